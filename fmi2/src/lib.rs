@@ -1,0 +1,12 @@
+//! FMI 2.0 Co-Simulation for this project's FMUs.
+//!
+//! - [`model`]: what a model implements (variable table, [`Model`] trait).
+//! - [`xml`]: modelDescription.xml and GUID generation from the table.
+//! - [`abi`]: the C types of the FMI 2.0 headers (shared with the master).
+//! - [`export`]: the ~34 exported functions, the CS state machine, FMU states; stamped into a
+//!   cdylib by [`export_fmus!`].
+
+pub mod model;
+pub mod xml;
+
+pub use model::*;

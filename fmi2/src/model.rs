@@ -1,0 +1,472 @@
+//! What a model implements: a variable table ([`ModelSpec`]) and the [`Model`] trait.
+//!
+//! The export layer (`crate::export`) owns everything FMI: the C functions, the state machine,
+//! get/set with type and range checks, start values, FMU states. A model only sees typed
+//! handles into a [`Values`] store and three hooks.
+
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+/// FMI 2.0 base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A typed value (start values, generic access).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// One scalar variable of the model description.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub description: String,
+    pub ty: VarType,
+    /// Value reference; numbered from 0 per base type in declaration order.
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Option<Value>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub unit: Option<String>,
+}
+
+/// `DefaultExperiment` of the model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// Handle of a Real variable (its value reference).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RealVar(pub u32);
+/// Handle of an Integer variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct IntVar(pub u32);
+/// Handle of a Boolean variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BoolVar(pub u32);
+/// Handle of a String variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct StrVar(pub u32);
+
+/// The complete static description of one FMU: identity, variables, default experiment.
+/// Built once per model type (see [`Model::spec`]); the XML and the GUID derive from it.
+#[derive(Clone, Debug)]
+pub struct ModelSpec {
+    pub model_name: String,
+    pub model_identifier: String,
+    pub description: String,
+    pub variables: Vec<Variable>,
+    pub default_experiment: DefaultExperiment,
+    /// Extra log categories besides the standard ones (name, description).
+    pub log_categories: Vec<(String, String)>,
+    /// `{uuid}` derived from the XML content, filled by [`SpecBuilder::finish`].
+    pub guid: String,
+    /// The complete modelDescription.xml text, filled by [`SpecBuilder::finish`].
+    pub xml: String,
+}
+
+impl ModelSpec {
+    /// Variables of one base type, indexed by value reference.
+    pub fn of_type(&self, ty: VarType) -> impl Iterator<Item = &Variable> {
+        self.variables.iter().filter(move |v| v.ty == ty)
+    }
+
+    /// Finds a variable by name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Number of variables of a base type.
+    pub fn count(&self, ty: VarType) -> usize {
+        self.of_type(ty).count()
+    }
+}
+
+/// The value store of one instance: one vector per base type, indexed by value reference.
+/// The export layer fills it with start values and with what the master sets; the model
+/// reads parameters and inputs from it and writes its outputs and locals into it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub integers: Vec<i32>,
+    pub booleans: Vec<bool>,
+    pub strings: Vec<String>,
+}
+
+impl Values {
+    #[inline]
+    pub fn real(&self, v: RealVar) -> f64 {
+        self.reals[v.0 as usize]
+    }
+    #[inline]
+    pub fn set_real(&mut self, v: RealVar, x: f64) {
+        self.reals[v.0 as usize] = x;
+    }
+    #[inline]
+    pub fn int(&self, v: IntVar) -> i32 {
+        self.integers[v.0 as usize]
+    }
+    #[inline]
+    pub fn set_int(&mut self, v: IntVar, x: i32) {
+        self.integers[v.0 as usize] = x;
+    }
+    #[inline]
+    pub fn bool(&self, v: BoolVar) -> bool {
+        self.booleans[v.0 as usize]
+    }
+    #[inline]
+    pub fn set_bool(&mut self, v: BoolVar, x: bool) {
+        self.booleans[v.0 as usize] = x;
+    }
+    #[inline]
+    pub fn str(&self, v: StrVar) -> &str {
+        &self.strings[v.0 as usize]
+    }
+    pub fn set_str(&mut self, v: StrVar, x: &str) {
+        x.clone_into(&mut self.strings[v.0 as usize]);
+    }
+
+    /// The store filled with the start values of `spec` (0, false, "" where none is given).
+    pub fn from_spec(spec: &ModelSpec) -> Values {
+        let mut v = Values::default();
+        for var in &spec.variables {
+            match (var.ty, &var.start) {
+                (VarType::Real, Some(Value::Real(x))) => v.reals.push(*x),
+                (VarType::Real, _) => v.reals.push(0.0),
+                (VarType::Integer, Some(Value::Integer(x))) => v.integers.push(*x),
+                (VarType::Integer, _) => v.integers.push(0),
+                (VarType::Boolean, Some(Value::Boolean(x))) => v.booleans.push(*x),
+                (VarType::Boolean, _) => v.booleans.push(false),
+                (VarType::String, Some(Value::String(x))) => v.strings.push(x.clone()),
+                (VarType::String, _) => v.strings.push(String::new()),
+            }
+        }
+        v
+    }
+}
+
+/// Status a model hook may return besides success.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    /// `fmi2Discard`: the step was not done, the instance stays usable.
+    Discard,
+    /// `fmi2Error`: the instance goes to the error state.
+    Error,
+    /// `fmi2Fatal`: all instances of this model are unusable.
+    Fatal,
+}
+
+/// An error from a model hook: its severity and the message that is logged.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelError {
+    pub severity: Severity,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError {
+            severity: Severity::Error,
+            message: message.into(),
+        }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError {
+            severity: Severity::Discard,
+            message: message.into(),
+        }
+    }
+    pub fn fatal(message: impl Into<String>) -> Self {
+        ModelError {
+            severity: Severity::Fatal,
+            message: message.into(),
+        }
+    }
+}
+
+impl From<String> for ModelError {
+    fn from(message: String) -> Self {
+        ModelError::error(message)
+    }
+}
+
+impl From<&str> for ModelError {
+    fn from(message: &str) -> Self {
+        ModelError::error(message)
+    }
+}
+
+/// Log sink handed to the hooks; implemented by the export layer over the master's logger.
+pub trait Log {
+    /// A message in a named category (`logAll`, `logEvents`, ... or a model category); shown
+    /// only if the master enabled that category with `fmi2SetDebugLogging`.
+    fn log(&self, category: &str, message: &str);
+    /// A warning (`fmi2Warning`, category `logStatusWarning`), always forwarded.
+    fn warning(&self, message: &str);
+}
+
+/// What the export layer tells a model about its instance.
+pub struct Context<'a> {
+    pub instance_name: &'a str,
+    /// Local path of the unzipped FMU's `resources` folder, if the master gave one.
+    pub resource_dir: Option<&'a std::path::Path>,
+    pub log: &'a dyn Log,
+}
+
+/// One FMU model. Cloning or serializing the model together with its [`Values`] is the FMU
+/// state (`fmi2GetFMUstate`, `fmi2SerializeFMUstate`): a clone must continue bit-identically.
+pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
+    /// The model description; built once (e.g. in a `OnceLock`), identical on every call.
+    fn spec() -> &'static ModelSpec;
+
+    /// A new instance at `fmi2Instantiate`. `values` holds the start values.
+    fn instantiate(values: &Values, ctx: &Context) -> Result<Self, ModelError>;
+
+    /// At `fmi2ExitInitializationMode`, after the master set parameters and inputs: check
+    /// parameters (reject bad ones here, before the first step), set up, write the outputs
+    /// at the start time into `values`.
+    fn initialize(&mut self, start_time: f64, values: &mut Values, ctx: &Context)
+        -> Result<(), ModelError>;
+
+    /// One communication step from `t` to `t + h`: read inputs and tunable parameters from
+    /// `values`, advance, write outputs and locals at `t + h`. The export layer has already
+    /// checked `h > 0`, the communication point and that no Real input is NaN or infinite.
+    fn do_step(&mut self, t: f64, h: f64, values: &mut Values, ctx: &Context)
+        -> Result<(), ModelError>;
+}
+
+/// Builds a [`ModelSpec`], assigning value references per base type in declaration order.
+pub struct SpecBuilder {
+    spec: ModelSpec,
+}
+
+/// A variable being declared; finish it with `.real()`, `.int()`, `.bool()` or `.str()` on
+/// the matching declaration (the type is fixed when it is created).
+pub struct VarDecl<'b> {
+    builder: &'b mut SpecBuilder,
+    var: Variable,
+}
+
+impl SpecBuilder {
+    pub fn new(model_identifier: &str, description: &str) -> Self {
+        SpecBuilder {
+            spec: ModelSpec {
+                model_name: model_identifier.to_string(),
+                model_identifier: model_identifier.to_string(),
+                description: description.to_string(),
+                variables: Vec::new(),
+                default_experiment: DefaultExperiment {
+                    start_time: 0.0,
+                    stop_time: 10.0,
+                    step_size: 0.1,
+                },
+                log_categories: Vec::new(),
+                guid: String::new(),
+                xml: String::new(),
+            },
+        }
+    }
+
+    pub fn default_experiment(&mut self, start_time: f64, stop_time: f64, step_size: f64) -> &mut Self {
+        self.spec.default_experiment = DefaultExperiment {
+            start_time,
+            stop_time,
+            step_size,
+        };
+        self
+    }
+
+    pub fn log_category(&mut self, name: &str, description: &str) -> &mut Self {
+        self.spec
+            .log_categories
+            .push((name.to_string(), description.to_string()));
+        self
+    }
+
+    fn decl(&mut self, name: &str, ty: VarType, causality: Causality, description: &str) -> VarDecl<'_> {
+        assert!(
+            self.spec.by_name(name).is_none(),
+            "variable {name} declared twice"
+        );
+        let vr = self.spec.count(ty) as u32;
+        let (variability, initial) = match causality {
+            Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
+            Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
+            Causality::Input => (
+                if ty == VarType::Real { Variability::Continuous } else { Variability::Discrete },
+                None,
+            ),
+            Causality::Output | Causality::Local => (
+                if ty == VarType::Real { Variability::Continuous } else { Variability::Discrete },
+                Some(Initial::Exact),
+            ),
+            Causality::Independent => (Variability::Continuous, None),
+        };
+        VarDecl {
+            builder: self,
+            var: Variable {
+                name: name.to_string(),
+                description: description.to_string(),
+                ty,
+                vr,
+                causality,
+                variability,
+                initial,
+                start: None,
+                min: None,
+                max: None,
+                unit: None,
+            },
+        }
+    }
+
+    /// Declares a Real variable. Parameters default to fixed, exact; inputs to continuous;
+    /// outputs and locals to continuous, exact with start 0 unless changed.
+    pub fn real(&mut self, name: &str, causality: Causality, description: &str) -> VarDecl<'_> {
+        self.decl(name, VarType::Real, causality, description)
+    }
+    pub fn integer(&mut self, name: &str, causality: Causality, description: &str) -> VarDecl<'_> {
+        self.decl(name, VarType::Integer, causality, description)
+    }
+    pub fn boolean(&mut self, name: &str, causality: Causality, description: &str) -> VarDecl<'_> {
+        self.decl(name, VarType::Boolean, causality, description)
+    }
+    pub fn string(&mut self, name: &str, causality: Causality, description: &str) -> VarDecl<'_> {
+        self.decl(name, VarType::String, causality, description)
+    }
+
+    /// Computes the XML and the GUID. Panics on an inconsistent table (a programming error).
+    pub fn finish(self) -> ModelSpec {
+        crate::xml::finish_spec(self.spec)
+    }
+}
+
+impl<'b> VarDecl<'b> {
+    pub fn start(mut self, v: Value) -> Self {
+        self.var.start = Some(v);
+        self
+    }
+    pub fn variability(mut self, v: Variability) -> Self {
+        self.var.variability = v;
+        self
+    }
+    /// Tunable parameter: may be set between steps.
+    pub fn tunable(self) -> Self {
+        self.variability(Variability::Tunable)
+    }
+    pub fn initial(mut self, i: Option<Initial>) -> Self {
+        self.var.initial = i;
+        self
+    }
+    /// Output computed at initialization (no start value, `initial="calculated"`).
+    pub fn calculated(mut self) -> Self {
+        self.var.initial = Some(Initial::Calculated);
+        self.var.start = None;
+        self
+    }
+    pub fn min(mut self, m: f64) -> Self {
+        self.var.min = Some(m);
+        self
+    }
+    pub fn max(mut self, m: f64) -> Self {
+        self.var.max = Some(m);
+        self
+    }
+    pub fn range(self, min: f64, max: f64) -> Self {
+        self.min(min).max(max)
+    }
+    pub fn unit(mut self, u: &str) -> Self {
+        self.var.unit = Some(u.to_string());
+        self
+    }
+
+    fn push(mut self, default: Value) -> u32 {
+        if self.var.start.is_none()
+            && self.var.initial != Some(Initial::Calculated)
+            && self.var.causality != Causality::Independent
+        {
+            self.var.start = Some(default);
+        }
+        let vr = self.var.vr;
+        self.builder.spec.variables.push(self.var);
+        vr
+    }
+
+    /// Ends a Real declaration; the start defaults to 0.
+    pub fn real(self) -> RealVar {
+        assert_eq!(self.var.ty, VarType::Real, "{} is not Real", self.var.name);
+        RealVar(self.push(Value::Real(0.0)))
+    }
+    pub fn real_start(self, x: f64) -> RealVar {
+        self.start(Value::Real(x)).real()
+    }
+    pub fn int(self) -> IntVar {
+        assert_eq!(self.var.ty, VarType::Integer, "{} is not Integer", self.var.name);
+        IntVar(self.push(Value::Integer(0)))
+    }
+    pub fn int_start(self, x: i32) -> IntVar {
+        self.start(Value::Integer(x)).int()
+    }
+    pub fn bool(self) -> BoolVar {
+        assert_eq!(self.var.ty, VarType::Boolean, "{} is not Boolean", self.var.name);
+        BoolVar(self.push(Value::Boolean(false)))
+    }
+    pub fn bool_start(self, x: bool) -> BoolVar {
+        self.start(Value::Boolean(x)).bool()
+    }
+    pub fn str(self) -> StrVar {
+        assert_eq!(self.var.ty, VarType::String, "{} is not String", self.var.name);
+        StrVar(self.push(Value::String(String::new())))
+    }
+    pub fn str_start(self, x: &str) -> StrVar {
+        self.start(Value::String(x.to_string())).str()
+    }
+}
+
+/// Names of an indexed array of variables with 1-based indices: `x[1]`, `x[2]`, ...
+pub fn indexed(base: &str, n: usize) -> Vec<String> {
+    (1..=n).map(|i| format!("{base}[{i}]")).collect()
+}

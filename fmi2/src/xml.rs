@@ -1,0 +1,231 @@
+//! modelDescription.xml generation from a [`ModelSpec`], and the GUID derived from it.
+
+use crate::model::{Causality, Initial, ModelSpec, Value, VarType, Variability};
+use std::fmt::Write;
+
+/// Namespace of the name-based (v5) GUIDs: the GUID changes whenever the XML does.
+const GUID_NAMESPACE: uuid::Uuid = uuid::Uuid::from_u128(0x6a1c_55f2_9d0e_4b7a_8c3e_2f41_d0b9_7e15);
+
+/// Standard log categories every FMU offers (FMI 2.0 section 2.2.4).
+pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Events and mode changes"),
+    ("logStatusWarning", "Calls that return fmi2Warning"),
+    ("logStatusDiscard", "Calls that return fmi2Discard"),
+    ("logStatusError", "Calls that return fmi2Error"),
+    ("logStatusFatal", "Calls that return fmi2Fatal"),
+    ("logAll", "Everything"),
+];
+
+pub(crate) fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// Shortest text that reads back as the same f64.
+pub(crate) fn real_text(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn render(spec: &ModelSpec, guid: &str) -> String {
+    let mut x = String::new();
+    let d = &spec.default_experiment;
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" generationTool="gos-fmi {}" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
+        escape(&spec.model_name),
+        guid,
+        escape(&spec.description),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        escape(&spec.model_identifier)
+    );
+    let mut units: Vec<&str> = spec.variables.iter().filter_map(|v| v.unit.as_deref()).collect();
+    units.sort_unstable();
+    units.dedup();
+    if !units.is_empty() {
+        let _ = writeln!(x, "  <UnitDefinitions>");
+        for u in units {
+            let _ = writeln!(x, r#"    <Unit name="{}"/>"#, escape(u));
+        }
+        let _ = writeln!(x, "  </UnitDefinitions>");
+    }
+    let _ = writeln!(x, "  <LogCategories>");
+    let extra = spec.log_categories.iter().map(|(n, d)| (n.as_str(), d.as_str()));
+    for (name, desc) in STANDARD_LOG_CATEGORIES.iter().copied().chain(extra) {
+        let _ = writeln!(x, r#"    <Category name="{}" description="{}"/>"#, escape(name), escape(desc));
+    }
+    let _ = writeln!(x, "  </LogCategories>");
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
+        real_text(d.start_time),
+        real_text(d.stop_time),
+        real_text(d.step_size)
+    );
+    let _ = writeln!(x, "  <ModelVariables>");
+    for (i, v) in spec.variables.iter().enumerate() {
+        let _ = write!(
+            x,
+            r#"    <!-- index {} -->
+    <ScalarVariable name="{}" valueReference="{}""#,
+            i + 1,
+            escape(&v.name),
+            v.vr
+        );
+        if !v.description.is_empty() {
+            let _ = write!(x, r#" description="{}""#, escape(&v.description));
+        }
+        let _ = write!(x, r#" causality="{}" variability="{}""#, causality(v.causality), variability(v.variability));
+        if let Some(i) = v.initial {
+            let _ = write!(x, r#" initial="{}""#, initial(i));
+        }
+        let tag = match v.ty {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        };
+        let _ = write!(x, ">\n      <{tag}");
+        if let Some(u) = &v.unit {
+            let _ = write!(x, r#" unit="{}""#, escape(u));
+        }
+        let bound = |b: f64| match v.ty {
+            VarType::Integer => format!("{}", b as i64),
+            _ => real_text(b),
+        };
+        if let Some(m) = v.min {
+            let _ = write!(x, r#" min="{}""#, bound(m));
+        }
+        if let Some(m) = v.max {
+            let _ = write!(x, r#" max="{}""#, bound(m));
+        }
+        match &v.start {
+            Some(Value::Real(s)) => {
+                let _ = write!(x, r#" start="{}""#, real_text(*s));
+            }
+            Some(Value::Integer(s)) => {
+                let _ = write!(x, r#" start="{s}""#);
+            }
+            Some(Value::Boolean(s)) => {
+                let _ = write!(x, r#" start="{s}""#);
+            }
+            Some(Value::String(s)) => {
+                let _ = write!(x, r#" start="{}""#, escape(s));
+            }
+            None => {}
+        }
+        let _ = writeln!(x, "/>\n    </ScalarVariable>");
+    }
+    let _ = writeln!(x, "  </ModelVariables>");
+    let _ = writeln!(x, "  <ModelStructure>");
+    let outputs: Vec<usize> = spec
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    // Outputs change only in fmi2DoStep: no direct feedthrough from any input.
+    if !outputs.is_empty() {
+        let _ = writeln!(x, "    <Outputs>");
+        for i in &outputs {
+            let _ = writeln!(x, r#"      <Unknown index="{i}" dependencies=""/>"#);
+        }
+        let _ = writeln!(x, "    </Outputs>");
+    }
+    let initial_unknowns: Vec<usize> = spec
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            (v.causality == Causality::Output
+                && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+    if !initial_unknowns.is_empty() {
+        let _ = writeln!(x, "    <InitialUnknowns>");
+        for i in &initial_unknowns {
+            let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
+        }
+        let _ = writeln!(x, "    </InitialUnknowns>");
+    }
+    let _ = writeln!(x, "  </ModelStructure>");
+    let _ = writeln!(x, "</fmiModelDescription>");
+    x
+}
+
+fn check(spec: &ModelSpec) {
+    for v in &spec.variables {
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            assert!(lo <= hi, "{}: min > max", v.name);
+        }
+        if let Some(Value::Real(s)) = &v.start {
+            assert!(s.is_finite(), "{}: start is not finite", v.name);
+            if let Some(lo) = v.min {
+                assert!(*s >= lo, "{}: start below min", v.name);
+            }
+            if let Some(hi) = v.max {
+                assert!(*s <= hi, "{}: start above max", v.name);
+            }
+        }
+        if v.causality == Causality::Input || v.initial == Some(Initial::Exact) {
+            assert!(v.start.is_some(), "{}: needs a start value", v.name);
+        }
+    }
+}
+
+/// Fills `xml` and `guid`: the GUID is a v5 UUID of the XML rendered with an empty GUID.
+pub(crate) fn finish_spec(mut spec: ModelSpec) -> ModelSpec {
+    check(&spec);
+    let draft = render(&spec, "");
+    let guid = format!("{{{}}}", uuid::Uuid::new_v5(&GUID_NAMESPACE, draft.as_bytes()));
+    spec.xml = render(&spec, &guid);
+    spec.guid = guid;
+    spec
+}

@@ -1,0 +1,1 @@
+//! The goal-orientation framework FMUs: Preprocessing (N) and Postprocessing (M)

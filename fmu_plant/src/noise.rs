@@ -1,0 +1,1 @@
+//! Colored sensor noise as LpzRobots adds it.

@@ -1,0 +1,1 @@
+//! The four-wheeled robot.
