@@ -2,10 +2,12 @@
 //!
 //! - [`model`]: what a model implements (variable table, [`Model`] trait).
 //! - [`xml`]: modelDescription.xml and GUID generation from the table.
-//! - [`abi`]: the C types of the FMI 2.0 headers (shared with the master).
-//! - [`export`]: the ~34 exported functions, the CS state machine, FMU states; stamped into a
-//!   cdylib by [`export_fmus!`].
+//! - [`abi`]: the C types of the FMI 2.0 headers and the function table of a loaded binary
+//!   (shared with the master).
+//! - `export`: the 34 exported functions, the CS state machine, FMU states; stamped into a
+//!   cdylib by `export_fmus!`.
 
+pub mod abi;
 pub mod model;
 pub mod xml;
 

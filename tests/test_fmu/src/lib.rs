@@ -1,0 +1,1 @@
+//! FMUs used only by tests and benchmarks.
