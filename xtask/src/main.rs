@@ -1,1 +1,240 @@
-fn main() {}
+//! `cargo xtask fmus | ssp | test | model-descriptions`: the project's build automation.
+//!
+//! The XML of every FMU comes from its binary (the variable table compiled into it, exported as
+//! `gosFmuModelDescription`), so a shipped XML can never disagree with the binary; the copies in
+//! `modelDescription/` are checked against it on every build.
+
+use anyhow::{bail, Context, Result};
+use std::ffi::{c_char, CStr};
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// FMU crates whose models are shipped (→ `target/fmu`).
+const SHIPPED: &[&str] = &["fmu_controller", "fmu_framework", "fmu_plant"];
+/// FMU crates used only by tests and benchmarks (→ `target/fmu-test`).
+const TEST_ONLY: &[&str] = &["test_fmu"];
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+}
+
+fn run(cmd: &mut Command) -> Result<()> {
+    eprintln!("xtask: {cmd:?}");
+    let status = cmd.status().with_context(|| format!("starting {cmd:?}"))?;
+    if !status.success() {
+        bail!("{cmd:?} failed with {status}");
+    }
+    Ok(())
+}
+
+/// The model descriptions a built FMU library exports, in its own order.
+fn model_descriptions(lib_path: &Path) -> Result<Vec<String>> {
+    type Describe = unsafe extern "C" fn(usize) -> *const c_char;
+    // SAFETY: our own cdylib, built just now by this workspace; the symbol has this signature.
+    unsafe {
+        let lib = libloading::Library::new(lib_path)
+            .with_context(|| format!("loading {}", lib_path.display()))?;
+        let describe: libloading::Symbol<Describe> = lib
+            .get(b"gosFmuModelDescription\0")
+            .with_context(|| format!("{} exports no gosFmuModelDescription", lib_path.display()))?;
+        let mut out = Vec::new();
+        for i in 0.. {
+            let p = describe(i);
+            if p.is_null() {
+                break;
+            }
+            out.push(CStr::from_ptr(p).to_str()?.to_owned());
+        }
+        Ok(out)
+    }
+}
+
+fn attribute<'a>(xml: &'a str, name: &str) -> Result<&'a str> {
+    let key = format!(" {name}=\"");
+    let start = xml.find(&key).with_context(|| format!("no {name} in model description"))? + key.len();
+    let len = xml[start..].find('"').context("unterminated attribute")?;
+    Ok(&xml[start..start + len])
+}
+
+fn write_fmu(out: &Path, id: &str, xml: &str, so: &Path) -> Result<()> {
+    let file = fs::File::create(out).with_context(|| format!("creating {}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("modelDescription.xml", opts)?;
+    zip.write_all(xml.as_bytes())?;
+    zip.add_directory("resources/", opts)?;
+    zip.start_file(format!("binaries/linux64/{id}.so"), opts.unix_permissions(0o755))?;
+    zip.write_all(&fs::read(so)?)?;
+    zip.finish()?;
+    Ok(())
+}
+
+/// Builds every FMU crate in release mode and packages `target/fmu/<id>.fmu`.
+/// With `check`, a stale `modelDescription/<id>.xml` is an error instead of being rewritten.
+fn fmus(check: bool) -> Result<Vec<PathBuf>> {
+    let mut build = cargo();
+    build.args(["build", "--release"]);
+    // The master comes along: the main command and the Python cross-checks run its release build.
+    for p in SHIPPED.iter().chain(TEST_ONLY).chain(&["master"]) {
+        build.args(["-p", p]);
+    }
+    run(&mut build)?;
+    let release = target_dir().join("release");
+    let mut written = Vec::new();
+    let mut stale = Vec::new();
+    for (crates, dir, shipped) in [(SHIPPED, "fmu", true), (TEST_ONLY, "fmu-test", false)] {
+        let out_dir = target_dir().join(dir);
+        fs::create_dir_all(&out_dir)?;
+        for krate in crates {
+            let so = release.join(format!("lib{krate}.so"));
+            for xml in model_descriptions(&so)? {
+                let id = attribute(&xml, "modelIdentifier")?.to_owned();
+                if shipped {
+                    let committed = root().join("modelDescription").join(format!("{id}.xml"));
+                    if fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+                        if check {
+                            stale.push(committed.display().to_string());
+                        } else {
+                            fs::create_dir_all(committed.parent().unwrap())?;
+                            fs::write(&committed, &xml)?;
+                            eprintln!("xtask: updated {} (commit it)", committed.display());
+                        }
+                    }
+                }
+                let fmu = out_dir.join(format!("{id}.fmu"));
+                write_fmu(&fmu, &id, &xml, &so)?;
+                eprintln!("xtask: wrote {}", fmu.display());
+                written.push(fmu);
+            }
+        }
+    }
+    if !stale.is_empty() {
+        bail!(
+            "these model descriptions differ from their binaries: {}; run `cargo xtask fmus` and commit them",
+            stale.join(", ")
+        );
+    }
+    ssp()?;
+    Ok(written)
+}
+
+/// Packages each system of `master/systems/*.ssd` with the FMUs it names as `target/ssp/<name>.ssp`.
+fn ssp() -> Result<()> {
+    let systems = root().join("master").join("systems");
+    let Ok(entries) = fs::read_dir(&systems) else {
+        return Ok(());
+    };
+    let out_dir = target_dir().join("ssp");
+    fs::create_dir_all(&out_dir)?;
+    let fmu_dir = target_dir().join("fmu");
+    let mut paths: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "ssd"))
+        .collect();
+    paths.sort();
+    for ssd in paths {
+        let text = fs::read_to_string(&ssd)?;
+        let name = ssd.file_stem().unwrap().to_string_lossy().into_owned();
+        let out = out_dir.join(format!("{name}.ssp"));
+        let file = fs::File::create(&out)?;
+        let mut zip = zip::ZipWriter::new(file);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .last_modified_time(zip::DateTime::default());
+        zip.start_file("SystemStructure.ssd", opts)?;
+        zip.write_all(text.as_bytes())?;
+        let mut sources: Vec<&str> = text
+            .match_indices("source=\"")
+            .map(|(i, m)| {
+                let rest = &text[i + m.len()..];
+                &rest[..rest.find('"').unwrap_or(0)]
+            })
+            .collect();
+        sources.sort_unstable();
+        sources.dedup();
+        for source in sources {
+            let Some(file_name) = source.strip_prefix("resources/") else {
+                bail!("{}: component source {source} is not under resources/", ssd.display());
+            };
+            let fmu = fmu_dir.join(file_name);
+            let bytes = fs::read(&fmu).with_context(|| format!("{}: {}", ssd.display(), fmu.display()))?;
+            zip.start_file(source, opts)?;
+            zip.write_all(&bytes)?;
+        }
+        zip.finish()?;
+        eprintln!("xtask: wrote {}", out.display());
+    }
+    Ok(())
+}
+
+/// Creates or updates the Python venv under `target/venv` from the one pinned requirements file.
+fn venv() -> Result<PathBuf> {
+    let venv = target_dir().join("venv");
+    let python = venv.join("bin").join("python");
+    let requirements = root().join("tests").join("python").join("requirements.txt");
+    let wanted = fs::read_to_string(&requirements)?;
+    let stamp = venv.join("requirements.installed");
+    if !python.exists() {
+        let host = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+        run(Command::new(host).args(["-m", "venv"]).arg(&venv))?;
+    }
+    if fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
+        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&requirements))?;
+        fs::write(&stamp, &wanted)?;
+    }
+    Ok(python)
+}
+
+/// The README's test command: FMUs, venv, `cargo test --workspace`, pytest.
+fn test(extra: &[String]) -> Result<()> {
+    let ci = std::env::var_os("CI").is_some();
+    fmus(ci)?;
+    let python = venv()?;
+    let fmu_dir = target_dir().join("fmu");
+    let mut t = cargo();
+    t.args(["test", "--workspace"]).args(extra);
+    t.env("GOS_FMU_DIR", &fmu_dir).env("GOS_PYTHON", &python);
+    run(&mut t)?;
+    let mut py = Command::new(&python);
+    py.args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
+        .arg(root().join("tests").join("python"))
+        .env("GOS_FMU_DIR", &fmu_dir)
+        .env("GOS_TARGET_DIR", target_dir())
+        .env("GOS_MASTER", target_dir().join("release").join("master"));
+    run(&mut py)?;
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("fmus") => fmus(args.iter().any(|a| a == "--check")).map(|_| ()),
+        Some("ssp") => ssp(),
+        Some("venv") => venv().map(|p| println!("{}", p.display())),
+        Some("test") => test(&args[1..]),
+        _ => {
+            eprintln!(
+                "usage: cargo xtask <command>\n\
+                 \n  fmus [--check]  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/\n  \
+                 ssp             package master/systems/*.ssd with their FMUs\n  \
+                 venv            create or update the pinned Python venv under target/venv\n  \
+                 test [ARGS]     fmus + venv + cargo test --workspace [ARGS] + pytest tests/python"
+            );
+            std::process::exit(2);
+        }
+    }
+}

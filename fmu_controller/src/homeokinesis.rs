@@ -1,0 +1,505 @@
+//! The n-channel homeokinetic controller of SPEC 4.1 as a plain Rust type (no FMI).
+//!
+//! Controller `y = tanh(C x̄ + h)`, linear forward model `x_{t+1} ≈ A y_t`; `C` and `h` follow
+//! the gradient of the Time-Loop Error `E = vᵀv`, `v = L⁻¹ξ`, `L = A·diag(g')·C`, and `A` the
+//! gradient of the model error `ξ`. See [`Homeokinetic::step`] for the exact order of one step.
+
+use crate::linalg::LuBuf;
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+/// Largest accepted `s4avg` / `s4delay`: the history buffers are preallocated with this many
+/// columns at most, so an absurd value is rejected instead of exhausting memory.
+pub const MAX_WINDOW: i32 = 10_000;
+
+/// `L` counts as near singular when the smallest LU pivot is below `SINGULAR_FACTOR·√ridge`.
+/// At that point the ridge pseudo-inverse `(LᵀL + λI)⁻¹Lᵀ` differs from the exact inverse by a
+/// factor `1/(1 + λ/σ²) ≈ 1/(1 + 1/SINGULAR_FACTOR²)`, i.e. about 1 %, so switching is nearly
+/// seamless; below it the exact `v = L⁻¹ξ` would grow like `1/σ` without bound (and `E` could
+/// overflow to infinity), while the ridge solution stays below `|ξ|/(2√λ)`.
+pub const SINGULAR_FACTOR: f64 = 10.0;
+
+/// Parameters of the controller (SPEC 4.1). `eps`, `factor_a` and `learning` may be changed
+/// between steps ([`Homeokinetic::params_mut`]); the others are fixed at construction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HomeokineticParams {
+    /// Learning rate ε of C and h (tunable).
+    pub eps: f64,
+    /// The model A learns with ε·`factor_a` (tunable).
+    pub factor_a: f64,
+    /// Learn the bias h; when false h stays at 0 (the paper's wheel setting).
+    pub learn_bias: bool,
+    /// Learning on/off (tunable); off freezes C, h and A.
+    pub learning: bool,
+    /// Averaging window (steps) of the inputs (or of the outputs, see `average_outputs`).
+    pub s4avg: i32,
+    /// Delay d of the learning rule: x' = x_{t−d}, y' = y_{t−d}.
+    pub s4delay: i32,
+    /// Number of steps without learning at the start (history must fill first).
+    pub warmup_steps: i32,
+    /// Initial C = c_init·I.
+    pub c_init: f64,
+    /// Initial A = a_init·I.
+    pub a_init: f64,
+    /// Every element of ΔC, Δh, ΔA is clipped to ±update_clip.
+    pub update_clip: f64,
+    /// Ridge λ of the pseudo-inverse used when L is near singular.
+    pub ridge: f64,
+    /// false (default, LpzRobots): average the inputs over `s4avg` before the controller;
+    /// true: compute `tanh(C x_t + h)` from the raw input and emit the average of the last
+    /// `s4avg` such values (the paper's literal "outputs averaged"). The emitted (averaged)
+    /// output is what acts on the world, so it is the y' the model learns from.
+    pub average_outputs: bool,
+}
+
+impl Default for HomeokineticParams {
+    fn default() -> Self {
+        HomeokineticParams {
+            eps: 0.1,
+            factor_a: 1.0,
+            learn_bias: true,
+            learning: true,
+            s4avg: 1,
+            s4delay: 1,
+            warmup_steps: 10,
+            c_init: 1.0,
+            a_init: 1.0,
+            update_clip: 0.1,
+            ridge: 1e-6,
+            average_outputs: false,
+        }
+    }
+}
+
+impl HomeokineticParams {
+    /// Checks the tunable parameters; the message names the offending parameter.
+    pub fn validate_tunable(&self) -> Result<(), String> {
+        if !(self.eps.is_finite() && self.eps >= 0.0) {
+            return Err(format!("eps must be finite and >= 0, got {}", self.eps));
+        }
+        if !(self.factor_a.is_finite() && self.factor_a >= 0.0) {
+            return Err(format!("factor_a must be finite and >= 0, got {}", self.factor_a));
+        }
+        Ok(())
+    }
+
+    /// Checks every parameter; the message names the offending parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        self.validate_tunable()?;
+        if !(1..=MAX_WINDOW).contains(&self.s4avg) {
+            return Err(format!("s4avg must be in 1..={MAX_WINDOW}, got {}", self.s4avg));
+        }
+        if !(1..=MAX_WINDOW).contains(&self.s4delay) {
+            return Err(format!("s4delay must be in 1..={MAX_WINDOW}, got {}", self.s4delay));
+        }
+        if self.warmup_steps < 0 {
+            return Err(format!("warmup_steps must be >= 0, got {}", self.warmup_steps));
+        }
+        if !self.c_init.is_finite() {
+            return Err(format!("c_init must be finite, got {}", self.c_init));
+        }
+        if !self.a_init.is_finite() {
+            return Err(format!("a_init must be finite, got {}", self.a_init));
+        }
+        if !(self.update_clip.is_finite() && self.update_clip > 0.0) {
+            return Err(format!("update_clip must be finite and > 0, got {}", self.update_clip));
+        }
+        if !(self.ridge.is_finite() && self.ridge > 0.0) {
+            return Err(format!("ridge must be finite and > 0, got {}", self.ridge));
+        }
+        Ok(())
+    }
+}
+
+/// Result of one evaluation of the learning rule (unclipped updates).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearningDeltas {
+    /// Time-Loop Error E = vᵀv.
+    pub e: f64,
+    /// ΔC = ε(2μvᵀ − 4(μ⊙ζ⊙u)x'ᵀ).
+    pub d_c: DMatrix<f64>,
+    /// Δh = −4ε(μ⊙ζ⊙u) (zero when learn_bias is off).
+    pub d_h: DVector<f64>,
+    /// ΔA = ε·factor_a·ξy'ᵀ.
+    pub d_a: DMatrix<f64>,
+    /// Model error ξ = x − A y'.
+    pub xi: DVector<f64>,
+    /// True when L was near singular and the ridge pseudo-inverse was used.
+    pub ridge_used: bool,
+}
+
+/// Preallocated buffers of the learning rule; fully overwritten by every evaluation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Learner {
+    z: DVector<f64>,
+    u: DVector<f64>,
+    gp: DVector<f64>,
+    xi: DVector<f64>,
+    ag: DMatrix<f64>,
+    l: DMatrix<f64>,
+    m: DMatrix<f64>,
+    lu: LuBuf,
+    rhs: DVector<f64>,
+    v: DVector<f64>,
+    chi: DVector<f64>,
+    tmp: DVector<f64>,
+    mu: DVector<f64>,
+    zeta: DVector<f64>,
+    w: DVector<f64>,
+    pub(crate) d_c: DMatrix<f64>,
+    pub(crate) d_h: DVector<f64>,
+    pub(crate) d_a: DMatrix<f64>,
+    pub(crate) ridge_used: bool,
+}
+
+impl Learner {
+    pub(crate) fn new(n: usize) -> Self {
+        let vz = || DVector::zeros(n);
+        let mz = || DMatrix::zeros(n, n);
+        Learner {
+            z: vz(),
+            u: vz(),
+            gp: vz(),
+            xi: vz(),
+            ag: mz(),
+            l: mz(),
+            m: mz(),
+            lu: LuBuf::new(n),
+            rhs: vz(),
+            v: vz(),
+            chi: vz(),
+            tmp: vz(),
+            mu: vz(),
+            zeta: vz(),
+            w: vz(),
+            d_c: mz(),
+            d_h: vz(),
+            d_a: mz(),
+            ridge_used: false,
+        }
+    }
+
+    /// Computes v and χ = L⁻ᵀv (or their ridge versions). Returns false if even the ridge
+    /// solve produced non-finite numbers (only possible with absurd magnitudes).
+    fn solve(&mut self, ridge: f64) -> bool {
+        let min_pivot = self.lu.factor(&self.l);
+        self.ridge_used = !(min_pivot >= SINGULAR_FACTOR * ridge.sqrt());
+        if !self.ridge_used {
+            self.lu.solve(&self.xi, &mut self.v);
+            self.lu.solve_transpose(&self.v, &mut self.chi);
+            if self.v.iter().chain(self.chi.iter()).all(|a| a.is_finite()) {
+                return true;
+            }
+            self.ridge_used = true;
+        }
+        // L⁺ = (LᵀL + λI)⁻¹Lᵀ: v = M⁻¹Lᵀξ and, M being symmetric, χ = L⁺ᵀv = L·M⁻¹v.
+        self.m.gemm_tr(1.0, &self.l, &self.l, 0.0);
+        for i in 0..self.m.nrows() {
+            self.m[(i, i)] += ridge;
+        }
+        self.rhs.gemv_tr(1.0, &self.l, &self.xi, 0.0);
+        let p = self.lu.factor(&self.m);
+        if !(p > 0.0) {
+            return false;
+        }
+        self.lu.solve(&self.rhs, &mut self.v);
+        self.lu.solve(&self.v, &mut self.tmp);
+        self.chi.gemv(1.0, &self.l, &self.tmp, 0.0);
+        self.v.iter().chain(self.chi.iter()).all(|a| a.is_finite())
+    }
+
+    /// Evaluates the Time-Loop Error and, if `with_deltas`, the updates into `d_c`, `d_h`,
+    /// `d_a` (unclipped). Returns E.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn eval(
+        &mut self,
+        c: &DMatrix<f64>,
+        a: &DMatrix<f64>,
+        h: &DVector<f64>,
+        xp: &DVector<f64>,
+        yp: &DVector<f64>,
+        x: &DVector<f64>,
+        p: &HomeokineticParams,
+        with_deltas: bool,
+    ) -> f64 {
+        let n = h.len();
+        // z = C x' + h, u = tanh z, g' = 1 − u².
+        self.z.copy_from(h);
+        self.z.gemv(1.0, c, xp, 1.0);
+        for i in 0..n {
+            let u = self.z[i].tanh();
+            self.u[i] = u;
+            self.gp[i] = 1.0 - u * u;
+        }
+        // ξ = x − A y'.
+        self.xi.copy_from(x);
+        self.xi.gemv(-1.0, a, yp, 1.0);
+        // L = A·diag(g')·C.
+        self.ag.copy_from(a);
+        for k in 0..n {
+            let g = self.gp[k];
+            self.ag.column_mut(k).scale_mut(g);
+        }
+        self.l.gemm(1.0, &self.ag, c, 0.0);
+
+        if !self.solve(p.ridge) {
+            // Cannot happen with finite inputs of sane magnitude; keep E finite and learn
+            // nothing rather than poison C with NaN.
+            self.d_c.fill(0.0);
+            self.d_h.fill(0.0);
+            self.d_a.fill(0.0);
+            return f64::MAX;
+        }
+        let e = self.v.dot(&self.v);
+        let e = if e.is_finite() { e } else { f64::MAX };
+        if !with_deltas {
+            return e;
+        }
+        // μ = g' ⊙ (Aᵀχ), ζ = C v, w = μ⊙ζ⊙u.
+        self.tmp.gemv_tr(1.0, a, &self.chi, 0.0);
+        self.zeta.gemv(1.0, c, &self.v, 0.0);
+        for i in 0..n {
+            self.mu[i] = self.gp[i] * self.tmp[i];
+            self.w[i] = self.mu[i] * self.zeta[i] * self.u[i];
+        }
+        let eps = p.eps;
+        self.d_c.ger(2.0 * eps, &self.mu, &self.v, 0.0);
+        self.d_c.ger(-4.0 * eps, &self.w, xp, 1.0);
+        if p.learn_bias {
+            self.d_h.copy_from(&self.w);
+            self.d_h.scale_mut(-4.0 * eps);
+        } else {
+            self.d_h.fill(0.0);
+        }
+        self.d_a.ger(eps * p.factor_a, &self.xi, yp, 0.0);
+        e
+    }
+}
+
+/// The Time-Loop Error E(C, h) with A, x' (`xp`), y' (`yp`) and x held fixed, computed by the
+/// same code the controller runs (ridge pseudo-inverse if L is near singular).
+pub fn time_loop_error(
+    c: &DMatrix<f64>,
+    a: &DMatrix<f64>,
+    h: &DVector<f64>,
+    xp: &DVector<f64>,
+    yp: &DVector<f64>,
+    x: &DVector<f64>,
+    ridge: f64,
+) -> f64 {
+    let p = HomeokineticParams { ridge, ..Default::default() };
+    Learner::new(h.len()).eval(c, a, h, xp, yp, x, &p, false)
+}
+
+/// The unclipped updates the controller would apply for this state (uses `eps`, `factor_a`,
+/// `learn_bias` and `ridge` of `p`). Allocates; for analysis and tests.
+pub fn learning_deltas(
+    c: &DMatrix<f64>,
+    a: &DMatrix<f64>,
+    h: &DVector<f64>,
+    xp: &DVector<f64>,
+    yp: &DVector<f64>,
+    x: &DVector<f64>,
+    p: &HomeokineticParams,
+) -> LearningDeltas {
+    let mut l = Learner::new(h.len());
+    let e = l.eval(c, a, h, xp, yp, x, p, true);
+    LearningDeltas {
+        e,
+        d_c: l.d_c.clone(),
+        d_h: l.d_h.clone(),
+        d_a: l.d_a.clone(),
+        xi: l.xi.clone(),
+        ridge_used: l.ridge_used,
+    }
+}
+
+/// The n-channel homeokinetic controller. All buffers are allocated at construction; a step
+/// does not allocate. Clone/serialize it to save its complete state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Homeokinetic {
+    n: usize,
+    params: HomeokineticParams,
+    c: DMatrix<f64>,
+    a: DMatrix<f64>,
+    h: DVector<f64>,
+    /// Time-Loop Error of the last step (0 until the history holds x_{t−d}).
+    e: f64,
+    /// Steps done so far.
+    t: u64,
+    /// Ring buffers, column `t % k`: raw inputs, emitted outputs, raw tanh outputs (the last
+    /// only used with `average_outputs`).
+    k: usize,
+    x_hist: DMatrix<f64>,
+    y_hist: DMatrix<f64>,
+    yraw_hist: DMatrix<f64>,
+    xbar: DVector<f64>,
+    xcur: DVector<f64>,
+    xp: DVector<f64>,
+    yp: DVector<f64>,
+    ycur: DVector<f64>,
+    learner: Learner,
+    ridge_used: bool,
+}
+
+impl Homeokinetic {
+    /// A controller with `n` inputs and `n` outputs. Fails with a message naming the parameter
+    /// if `params` is invalid.
+    pub fn new(n: usize, params: HomeokineticParams) -> Result<Self, String> {
+        if n == 0 {
+            return Err("the number of channels must be >= 1".into());
+        }
+        params.validate()?;
+        let k = (params.s4avg as usize).max(params.s4delay as usize + 1);
+        let vz = || DVector::zeros(n);
+        Ok(Homeokinetic {
+            n,
+            c: DMatrix::identity(n, n) * params.c_init,
+            a: DMatrix::identity(n, n) * params.a_init,
+            h: vz(),
+            e: 0.0,
+            t: 0,
+            k,
+            x_hist: DMatrix::zeros(n, k),
+            y_hist: DMatrix::zeros(n, k),
+            yraw_hist: DMatrix::zeros(n, if params.average_outputs { k } else { 0 }),
+            xbar: vz(),
+            xcur: vz(),
+            xp: vz(),
+            yp: vz(),
+            ycur: vz(),
+            learner: Learner::new(n),
+            ridge_used: false,
+            params,
+        })
+    }
+
+    /// Number of channels.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+    /// Current parameters.
+    pub fn params(&self) -> &HomeokineticParams {
+        &self.params
+    }
+    /// Sets the tunable parameters (`eps`, `factor_a`, `learning`); the fixed ones are kept.
+    pub fn set_tunables(&mut self, eps: f64, factor_a: f64, learning: bool) -> Result<(), String> {
+        let p = HomeokineticParams { eps, factor_a, learning, ..self.params.clone() };
+        p.validate_tunable()?;
+        self.params = p;
+        Ok(())
+    }
+    /// Controller matrix C.
+    pub fn c(&self) -> &DMatrix<f64> {
+        &self.c
+    }
+    /// Model matrix A.
+    pub fn a(&self) -> &DMatrix<f64> {
+        &self.a
+    }
+    /// Bias h.
+    pub fn h(&self) -> &DVector<f64> {
+        &self.h
+    }
+    /// Overwrites C (e.g. to start from a given state).
+    pub fn set_c(&mut self, c: &DMatrix<f64>) {
+        self.c.copy_from(c);
+    }
+    /// Overwrites A.
+    pub fn set_a(&mut self, a: &DMatrix<f64>) {
+        self.a.copy_from(a);
+    }
+    /// Overwrites h.
+    pub fn set_h(&mut self, h: &DVector<f64>) {
+        self.h.copy_from(h);
+    }
+    /// Time-Loop Error E of the last step (0 before the history holds x_{t−d}).
+    pub fn error(&self) -> f64 {
+        self.e
+    }
+    /// Whether the last step used the ridge pseudo-inverse (L near singular).
+    pub fn ridge_used(&self) -> bool {
+        self.ridge_used
+    }
+    /// Steps done.
+    pub fn steps(&self) -> u64 {
+        self.t
+    }
+
+    /// One controller step with input `x` (length n), writing `y` (length n):
+    /// 1. store x_t; `x̄` = mean of the last `s4avg` inputs (zeros before the start);
+    ///    `y_t = tanh(C x̄ + h)` (or, with `average_outputs`, the mean of the last `s4avg`
+    ///    values of `tanh(C x_t + h)`);
+    /// 2. if the history holds x_{t−d}: evaluate E with x' = x_{t−d}, y' = y_{t−d} and the
+    ///    current C, A, h; if learning is on and more than `warmup_steps` steps have passed,
+    ///    clip every element of ΔC, Δh, ΔA to ±`update_clip` and apply them (C, h, then A).
+    ///
+    /// The y written is the one computed in 1., before this step's update (as in LpzRobots:
+    /// control, then learn).
+    pub fn step(&mut self, x: &[f64], y: &mut [f64]) {
+        let n = self.n;
+        assert_eq!(x.len(), n, "input length");
+        assert_eq!(y.len(), n, "output length");
+        let k = self.k;
+        let t = self.t as usize;
+        let slot = t % k;
+        for i in 0..n {
+            self.xcur[i] = x[i];
+            self.x_hist[(i, slot)] = x[i];
+        }
+        let avg = self.params.s4avg as usize;
+        // Column of the entry j steps back; entries before the start are still zero.
+        let col = |j: usize| (t + k - j) % k;
+        if !self.params.average_outputs {
+            self.xbar.fill(0.0);
+            for j in 0..avg {
+                self.xbar += self.x_hist.column(col(j));
+            }
+            self.xbar /= avg as f64;
+            self.ycur.copy_from(&self.h);
+            self.ycur.gemv(1.0, &self.c, &self.xbar, 1.0);
+            self.ycur.apply(|v| *v = v.tanh());
+        } else {
+            self.ycur.copy_from(&self.h);
+            self.ycur.gemv(1.0, &self.c, &self.xcur, 1.0);
+            self.ycur.apply(|v| *v = v.tanh());
+            self.yraw_hist.set_column(slot, &self.ycur);
+            self.ycur.fill(0.0);
+            for j in 0..avg {
+                self.ycur += self.yraw_hist.column(col(j));
+            }
+            self.ycur /= avg as f64;
+        }
+        self.y_hist.set_column(slot, &self.ycur);
+        y.copy_from_slice(self.ycur.as_slice());
+
+        let d = self.params.s4delay as usize;
+        if t >= d {
+            self.xp.copy_from(&self.x_hist.column(col(d)));
+            self.yp.copy_from(&self.y_hist.column(col(d)));
+            let learn = self.params.learning && t > self.params.warmup_steps as usize;
+            self.e = self.learner.eval(
+                &self.c,
+                &self.a,
+                &self.h,
+                &self.xp,
+                &self.yp,
+                &self.xcur,
+                &self.params,
+                learn,
+            );
+            self.ridge_used = self.learner.ridge_used;
+            if learn {
+                let clip = self.params.update_clip;
+                let cl = |v: &mut f64| *v = v.clamp(-clip, clip);
+                self.learner.d_c.apply(cl);
+                self.learner.d_h.apply(cl);
+                self.learner.d_a.apply(cl);
+                self.c += &self.learner.d_c;
+                self.h += &self.learner.d_h;
+                self.a += &self.learner.d_a;
+            }
+        }
+        self.t += 1;
+    }
+}

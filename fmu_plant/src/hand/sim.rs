@@ -1,0 +1,585 @@
+//! The hand as a plain Rust simulation: rapier3d world, position servos, sensors, and the
+//! object-dropping environment. [`super::Hand`] wraps it as an FMU.
+//!
+//! Geometry (y up, units of LpzRobots' hand scene): a fixed palm box 1.8 × 0.3 × 1.8 centred at
+//! the origin (top face at y = 0.15); four fingers leave the palm's front edge (z = +0.9) along
+//! +z at x = −0.675, −0.225, 0.225, 0.675 (index … little, from the thumb side); the thumb leaves
+//! the palm's −x edge at z = −0.3 along −x. Every digit has three capsule segments of radius 0.2
+//! (proximal 0.7, middle 0.6, distal 0.5 joint-to-joint; thumb 0.6, 0.5, 0.5) on revolute
+//! multibody joints whose axis is `direction × up`, so a positive angle curls the digit up and
+//! back over the palm. Joint range 0 (straight, open) to 72°.
+
+use rand_pcg::rand_core::{RngCore, SeedableRng};
+use rand_pcg::Pcg64;
+use rapier3d::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::noise::ColoredNoise;
+
+/// Number of joints (thumb 3, four fingers × 3).
+pub const N_JOINTS: usize = 15;
+/// Half extents of the palm box (1.8 × 0.3 × 1.8).
+pub const PALM_HALF: [f32; 3] = [0.9, 0.15, 0.9];
+/// Height of the palm's top face.
+pub const PALM_TOP: f32 = PALM_HALF[1];
+/// Radius of every finger segment.
+pub const SEGMENT_RADIUS: f32 = 0.2;
+/// Extra horizontal margin (beyond the palm's footprint) of the volume in which a ball counts
+/// as "in the hand" (`object_present`): a finger's radius plus a little, so a ball held against
+/// the curled fingers at the palm's edge still counts.
+pub const HAND_VOLUME_MARGIN: f32 = 0.3;
+/// Height above the palm's top face (of the ball centre) up to which a ball is "in the hand":
+/// a ball resting on curled fingers still counts, a falling one from 2.5 above does not.
+pub const HAND_VOLUME_HEIGHT: f32 = 1.5;
+/// A ball is at rest when its speed stays below this (units/s) ...
+pub const REST_SPEED: f32 = 0.05;
+/// ... for this long (s); a moment of zero speed at the turning point of a bounce is not rest.
+pub const REST_DURATION: f64 = 0.3;
+/// Tolerance of "on the palm": the ball's lowest point at most this far above the palm's top.
+pub const ON_PALM_TOLERANCE: f32 = 0.05;
+/// Damping factor of the joint velocity motors. The motor is a stiff velocity servo bounded by
+/// its torque limit (RAPIER-NOTES: a factor of ~1e3 follows the target, ~100 loses to friction).
+const MOTOR_FACTOR: f32 = 1.0e3;
+/// Solver substeps: two keep the servo targets within 0.5 s (SPEC 9.3) at ~50 µs per step.
+const SOLVER_ITERATIONS: usize = 2;
+
+/// Parameters of the hand and its environment (the FMU parameters of the same names).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HandParams {
+    /// Internal physics step (s).
+    pub physics_step: f64,
+    /// Colored sensor noise amplitude σ (SPEC 4.3).
+    pub noise: f64,
+    /// Seed of all randomness (sensor noise, drop offsets).
+    pub seed: i64,
+    /// Joint range (deg), 0 = straight.
+    pub joint_range_deg: f64,
+    /// Position servo gain: target joint velocity = gain · (target − angle) (1/s).
+    pub servo_gain: f64,
+    /// Largest joint velocity the servo commands (rad/s).
+    pub servo_max_speed: f64,
+    /// Torque limit of each joint motor (N·m).
+    pub servo_torque: f64,
+    /// Drops begin at this time (s); the experiments use it as the settle time.
+    pub drop_start: f64,
+    /// Whether objects are dropped at all.
+    pub drops_enabled: bool,
+    /// Time the hand must have been empty before the next drop (s).
+    pub drop_delay: f64,
+    /// Number of drops in a trial (one simulation run).
+    pub objects_per_trial: i32,
+    /// A ball is removed this long after its drop (s).
+    pub hold_time: f64,
+    /// A ball counts as placed only if it comes to rest on the palm within this time of its drop (s).
+    pub place_window: f64,
+    /// Radius of the dropped sphere.
+    pub ball_radius: f64,
+    /// Mass of the dropped sphere.
+    pub ball_mass: f64,
+    /// Height of the ball's centre above the palm's top face at the drop.
+    pub drop_height: f64,
+    /// Largest horizontal offset (x and z, uniform) of the drop from the palm's centre.
+    pub drop_offset: f64,
+}
+
+impl Default for HandParams {
+    fn default() -> Self {
+        HandParams {
+            physics_step: 0.01,
+            noise: 0.05,
+            seed: 0,
+            joint_range_deg: 72.0,
+            servo_gain: 20.0,
+            servo_max_speed: 5.0,
+            servo_torque: 5.0,
+            drop_start: 300.0,
+            drops_enabled: true,
+            drop_delay: 3.0,
+            objects_per_trial: 10,
+            hold_time: 10.0,
+            place_window: 5.0,
+            ball_radius: 0.5,
+            ball_mass: 0.3,
+            drop_height: 2.5,
+            drop_offset: 0.2,
+        }
+    }
+}
+
+fn check(ok: bool, name: &str, value: impl std::fmt::Display, rule: &str) -> Result<(), String> {
+    if ok {
+        Ok(())
+    } else {
+        Err(format!("parameter {name} = {value} is invalid: {rule}"))
+    }
+}
+
+impl HandParams {
+    /// Checks every parameter; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), String> {
+        let p = self;
+        check(p.physics_step.is_finite() && p.physics_step > 0.0 && p.physics_step <= 0.1,
+            "physics_step", p.physics_step, "must be in (0, 0.1] s")?;
+        check(p.noise.is_finite() && p.noise >= 0.0, "noise", p.noise, "must be >= 0")?;
+        check(p.joint_range_deg.is_finite() && p.joint_range_deg > 0.0 && p.joint_range_deg <= 180.0,
+            "joint_range", p.joint_range_deg, "must be in (0, 180] deg")?;
+        check(p.servo_gain.is_finite() && p.servo_gain > 0.0, "servo_gain", p.servo_gain, "must be > 0")?;
+        check(p.servo_max_speed.is_finite() && p.servo_max_speed > 0.0,
+            "servo_max_speed", p.servo_max_speed, "must be > 0")?;
+        check(p.servo_torque.is_finite() && p.servo_torque > 0.0, "servo_torque", p.servo_torque, "must be > 0")?;
+        self.validate_tunable()?;
+        check(p.drop_delay.is_finite() && p.drop_delay >= 0.0, "drop_delay", p.drop_delay, "must be >= 0 s")?;
+        check(p.objects_per_trial >= 0, "objects_per_trial", p.objects_per_trial, "must be >= 0")?;
+        check(p.hold_time.is_finite() && p.hold_time > 0.0, "hold_time", p.hold_time, "must be > 0 s")?;
+        check(p.place_window.is_finite() && p.place_window > 0.0, "place_window", p.place_window, "must be > 0 s")?;
+        check(p.ball_radius.is_finite() && p.ball_radius > 0.0 && p.ball_radius <= 0.9,
+            "ball_radius", p.ball_radius, "must be in (0, 0.9] (the palm's half width)")?;
+        check(p.ball_mass.is_finite() && p.ball_mass > 0.0, "ball_mass", p.ball_mass, "must be > 0")?;
+        check(p.drop_height.is_finite() && p.drop_height >= p.ball_radius,
+            "drop_height", p.drop_height, "must be finite and >= ball_radius (the ball starts above the palm)")?;
+        check(p.drop_offset.is_finite() && p.drop_offset >= 0.0 && p.drop_offset <= 0.9,
+            "drop_offset", p.drop_offset, "must be in [0, 0.9] (over the palm)")?;
+        Ok(())
+    }
+
+    /// Checks the parameters that may change during a run (`noise`, `drop_start`).
+    pub fn validate_tunable(&self) -> Result<(), String> {
+        check(self.noise.is_finite() && self.noise >= 0.0, "noise", self.noise, "must be >= 0")?;
+        check(self.drop_start.is_finite() && self.drop_start >= 0.0,
+            "drop_start", self.drop_start, "must be >= 0 s")
+    }
+
+    fn joint_range(&self) -> f64 {
+        self.joint_range_deg.to_radians()
+    }
+}
+
+/// `PhysicsPipeline` holds only per-step workspace: it is neither cloned nor serialized, a
+/// restored state gets a fresh one (RAPIER-NOTES) and continues bit-identically.
+struct Pipeline(PhysicsPipeline);
+
+impl Default for Pipeline {
+    fn default() -> Self {
+        Pipeline(PhysicsPipeline::new())
+    }
+}
+
+impl Clone for Pipeline {
+    fn clone(&self) -> Self {
+        Pipeline::default()
+    }
+}
+
+/// All rapier state of the hand's world.
+#[derive(Clone, Serialize, Deserialize)]
+struct World {
+    gravity: Vector,
+    params: IntegrationParameters,
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+    ccd: CCDSolver,
+    #[serde(skip)]
+    pipeline: Pipeline,
+}
+
+impl World {
+    fn step(&mut self) {
+        self.pipeline.0.step(
+            self.gravity,
+            &self.params,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &(),
+            &(),
+        );
+    }
+}
+
+/// The ball currently in play.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Ball {
+    body: RigidBodyHandle,
+    drop_time: f64,
+    /// How long the ball has been at rest on the palm without interruption (s).
+    rest_time: f64,
+    placed: bool,
+}
+
+/// What happened to a ball (for logging).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BallEvent {
+    /// A ball was dropped (its number, 1-based).
+    Dropped(i32),
+    /// The ball came to rest on the palm in time.
+    Placed,
+    /// The ball fell below the palm and was removed.
+    FellOff,
+    /// The ball was removed after `hold_time`.
+    Removed,
+}
+
+/// Collision groups: hand parts touch only balls (the digits' capsules overlap at their joints
+/// and the first segments overlap the palm, so hand-hand contacts must never be generated).
+const HAND_GROUP: Group = Group::GROUP_1;
+const BALL_GROUP: Group = Group::GROUP_2;
+
+/// The hand simulation. `Clone` and serde give a snapshot that continues bit-identically.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct HandSim {
+    params: HandParams,
+    world: World,
+    /// Joint handles in output order (thumb proximal..distal, index, middle, ring, little).
+    joints: Vec<MultibodyJointHandle>,
+    /// Motor commands in [−1, 1], held over a communication step.
+    motor: [f64; N_JOINTS],
+    noise: ColoredNoise,
+    /// Drop offsets; separate from the noise stream so changing `noise` leaves the drops alone.
+    drop_rng: Pcg64,
+    start_time: f64,
+    steps: u64,
+    ball: Option<Ball>,
+    /// Since when the hand has been without a ball.
+    empty_since: f64,
+    dropped: i32,
+    placed: i32,
+    #[serde(skip)]
+    events: Vec<(f64, BallEvent)>,
+}
+
+/// Digit layout: root on the palm (palm-local), direction, segment lengths.
+fn digits() -> [([f32; 3], [f32; 3], [f32; 3]); 5] {
+    let y = 0.0;
+    let z = PALM_HALF[2];
+    [
+        ([-PALM_HALF[0], y, -0.3], [-1.0, 0.0, 0.0], [0.6, 0.5, 0.5]),
+        ([-0.675, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
+        ([-0.225, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
+        ([0.225, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
+        ([0.675, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
+    ]
+}
+
+fn v3(a: [f32; 3]) -> Vector {
+    Vector::new(a[0], a[1], a[2])
+}
+
+impl HandSim {
+    /// Builds the hand at rest (all joints straight) at `start_time`. Fails on invalid parameters.
+    pub fn new(params: HandParams, start_time: f64) -> Result<HandSim, String> {
+        params.validate()?;
+        let mut ip = IntegrationParameters::default();
+        ip.dt = params.physics_step as f32;
+        ip.num_solver_iterations = SOLVER_ITERATIONS;
+        let mut world = World {
+            gravity: Vector::new(0.0, -9.81, 0.0),
+            params: ip,
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies: RigidBodySet::new(),
+            colliders: ColliderSet::new(),
+            impulse_joints: ImpulseJointSet::new(),
+            multibody_joints: MultibodyJointSet::new(),
+            soft_bodies: SoftBodySet::new(),
+            ccd: CCDSolver::new(),
+            pipeline: Pipeline::default(),
+        };
+        let hand_groups = InteractionGroups::new(HAND_GROUP, BALL_GROUP, InteractionTestMode::And);
+        let palm = world.bodies.insert(RigidBodyBuilder::fixed());
+        world.colliders.insert_with_parent(
+            ColliderBuilder::cuboid(PALM_HALF[0], PALM_HALF[1], PALM_HALF[2]).collision_groups(hand_groups),
+            palm,
+            &mut world.bodies,
+        );
+        let range = params.joint_range() as f32;
+        let mut joints = Vec::with_capacity(N_JOINTS);
+        for (root, dir, lengths) in digits() {
+            let dir = v3(dir);
+            // Curling axis: a positive rotation about direction × up lifts the tip.
+            let axis = dir.cross(Vector::Y);
+            let mut parent = palm;
+            let mut anchor = v3(root);
+            let mut pos = v3(root);
+            for &len in &lengths {
+                let body = world.bodies.insert(
+                    RigidBodyBuilder::dynamic().translation(pos).can_sleep(false),
+                );
+                world.colliders.insert_with_parent(
+                    ColliderBuilder::capsule_from_endpoints(Vector::ZERO, dir * len, SEGMENT_RADIUS)
+                        .collision_groups(hand_groups),
+                    body,
+                    &mut world.bodies,
+                );
+                let joint = RevoluteJointBuilder::new(axis)
+                    .local_anchor1(anchor)
+                    .local_anchor2(Vector::ZERO)
+                    .limits([0.0, range])
+                    .motor_velocity(0.0, MOTOR_FACTOR)
+                    .motor_max_force(params.servo_torque as f32)
+                    .contacts_enabled(false);
+                let handle = world
+                    .multibody_joints
+                    .insert(parent, body, joint, true)
+                    .ok_or("internal error: the hand's joint tree could not be built")?;
+                joints.push(handle);
+                parent = body;
+                anchor = dir * len;
+                pos += dir * len;
+            }
+        }
+        let seed = params.seed as u64;
+        Ok(HandSim {
+            noise: ColoredNoise::new(N_JOINTS, params.noise, seed),
+            // A different stream than the noise's, derived from the same seed.
+            drop_rng: Pcg64::seed_from_u64(seed ^ 0x6a09_e667_f3bc_c908),
+            params,
+            world,
+            joints,
+            motor: [-1.0; N_JOINTS],
+            start_time,
+            steps: 0,
+            ball: None,
+            empty_since: start_time,
+            dropped: 0,
+            placed: 0,
+            events: Vec::new(),
+        })
+    }
+
+    /// The parameters in use.
+    pub fn params(&self) -> &HandParams {
+        &self.params
+    }
+
+    /// Changes the tunable parameters (`noise`, `drop_start`, `drops_enabled`) between steps.
+    pub fn set_tunable(&mut self, noise: f64, drop_start: f64, drops_enabled: bool) -> Result<(), String> {
+        let mut p = self.params.clone();
+        p.noise = noise;
+        p.drop_start = drop_start;
+        p.drops_enabled = drops_enabled;
+        p.validate_tunable()?;
+        self.params = p;
+        self.noise.set_sigma(noise);
+        Ok(())
+    }
+
+    /// Sets the motor commands, saturated to [−1, 1] (−1 = open / straight, +1 = fully curled).
+    /// A NaN command counts as −1 (open); the FMU layer rejects NaN before it gets here.
+    pub fn set_motors(&mut self, motor: &[f64]) {
+        assert_eq!(motor.len(), N_JOINTS, "HandSim::set_motors: need {N_JOINTS} commands");
+        for (m, &x) in self.motor.iter_mut().zip(motor) {
+            *m = if x.is_nan() { -1.0 } else { x.clamp(-1.0, 1.0) };
+        }
+    }
+
+    /// Current simulated time.
+    pub fn time(&self) -> f64 {
+        self.start_time + self.steps as f64 * self.params.physics_step
+    }
+
+    /// Number of physics steps done.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Number of whole physics steps in a communication step `h`; an error if `h` is not a
+    /// positive whole multiple of the physics step.
+    pub fn steps_in(&self, h: f64) -> Result<u64, String> {
+        let dt = self.params.physics_step;
+        let n = (h / dt).round();
+        if !(h.is_finite() && n >= 1.0 && (h - n * dt).abs() <= 1e-6 * dt) {
+            return Err(format!(
+                "communication step h = {h} is not a whole multiple of physics_step = {dt}"
+            ));
+        }
+        Ok(n as u64)
+    }
+
+    /// Advances by the communication step `h` (whole physics steps, motors held).
+    pub fn advance(&mut self, h: f64) -> Result<(), String> {
+        let n = self.steps_in(h)?;
+        for _ in 0..n {
+            self.physics_step();
+        }
+        Ok(())
+    }
+
+    /// One physics step: environment (drop), servos, physics, ball bookkeeping.
+    pub fn physics_step(&mut self) {
+        let t = self.time();
+        self.maybe_drop(t);
+        let range = self.params.joint_range();
+        let gain = self.params.servo_gain;
+        let vmax = self.params.servo_max_speed;
+        for (i, &h) in self.joints.iter().enumerate() {
+            let (mb, link) = self.world.multibody_joints.get_mut(h).expect("hand joint");
+            let link = mb.link_mut(link).expect("hand link");
+            let angle = link.joint.coords()[3] as f64;
+            let target = (self.motor[i] + 1.0) * 0.5 * range;
+            let vel = (gain * (target - angle)).clamp(-vmax, vmax);
+            link.joint
+                .data
+                .set_motor_velocity(JointAxis::AngX, vel as f32, MOTOR_FACTOR);
+        }
+        self.world.step();
+        self.steps += 1;
+        let t = self.time();
+        self.update_ball(t);
+    }
+
+    fn maybe_drop(&mut self, t: f64) {
+        let p = &self.params;
+        if self.ball.is_some()
+            || !p.drops_enabled
+            || self.dropped >= p.objects_per_trial
+            || t < p.drop_start - 1e-9
+            || t - self.empty_since < p.drop_delay - 1e-9
+        {
+            return;
+        }
+        let d = p.drop_offset;
+        let ox = d * self.uniform();
+        let oz = d * self.uniform();
+        let y = PALM_TOP as f64 + p.drop_height;
+        let body = self.world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(ox as f32, y as f32, oz as f32))
+                .can_sleep(false),
+        );
+        self.world.colliders.insert_with_parent(
+            ColliderBuilder::ball(p.ball_radius as f32)
+                .mass(p.ball_mass as f32)
+                .collision_groups(InteractionGroups::new(BALL_GROUP, HAND_GROUP, InteractionTestMode::And)),
+            body,
+            &mut self.world.bodies,
+        );
+        self.ball = Some(Ball { body, drop_time: t, rest_time: 0.0, placed: false });
+        self.dropped += 1;
+        self.events.push((t, BallEvent::Dropped(self.dropped)));
+    }
+
+    /// Uniform in [−1, 1) from one `u64` (by hand, so a `rand` upgrade cannot change the bits).
+    fn uniform(&mut self) -> f64 {
+        let u = (self.drop_rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+        2.0 * u - 1.0
+    }
+
+    fn update_ball(&mut self, t: f64) {
+        let Some(ball) = self.ball.as_mut() else { return };
+        let rb = &self.world.bodies[ball.body];
+        let c = rb.translation();
+        let speed = rb.linvel().length();
+        let r = self.params.ball_radius as f32;
+        let fell_off = c.y < -PALM_HALF[1];
+        let expired = t - ball.drop_time >= self.params.hold_time - 1e-9;
+        if !ball.placed {
+            let over_palm = c.x.abs() <= PALM_HALF[0] && c.z.abs() <= PALM_HALF[2];
+            let on_palm = over_palm && c.y - r - PALM_TOP <= ON_PALM_TOLERANCE;
+            let in_window = t - ball.drop_time <= self.params.place_window + 1e-9;
+            if in_window && on_palm && speed < REST_SPEED {
+                ball.rest_time += self.params.physics_step;
+                if ball.rest_time >= REST_DURATION - 1e-9 {
+                    ball.placed = true;
+                    self.placed += 1;
+                    self.events.push((t, BallEvent::Placed));
+                }
+            } else {
+                ball.rest_time = 0.0;
+            }
+        }
+        if fell_off || expired {
+            let body = ball.body;
+            let w = &mut self.world;
+            w.bodies.remove(
+                body,
+                &mut w.islands,
+                &mut w.colliders,
+                &mut w.impulse_joints,
+                &mut w.multibody_joints,
+                &mut w.soft_bodies,
+                true,
+            );
+            self.ball = None;
+            self.empty_since = t;
+            self.events.push((t, if fell_off { BallEvent::FellOff } else { BallEvent::Removed }));
+        }
+    }
+
+    /// Joint angles (rad), noise-free, in output order.
+    pub fn joint_angles(&self) -> [f64; N_JOINTS] {
+        let mut out = [0.0; N_JOINTS];
+        for (o, &h) in out.iter_mut().zip(&self.joints) {
+            let (mb, link) = self.world.multibody_joints.get(h).expect("hand joint");
+            *o = mb.link(link).expect("hand link").joint.coords()[3] as f64;
+        }
+        out
+    }
+
+    /// Normalized joint angles in [−1, 1] (−1 = straight/open), noise-free.
+    pub fn normalized_angles(&self) -> [f64; N_JOINTS] {
+        let range = self.params.joint_range();
+        self.joint_angles().map(|a| 2.0 * a / range - 1.0)
+    }
+
+    /// The sensor values: normalized angles plus colored noise. Advances the noise by one sample
+    /// (LpzRobots adds one noise sample per sensor reading, i.e. per communication step).
+    pub fn sense(&mut self) -> [f64; N_JOINTS] {
+        let mut x = self.normalized_angles();
+        self.noise.apply(&mut x);
+        x
+    }
+
+    /// Centre of the ball in play, if any.
+    pub fn ball_position(&self) -> Option<[f64; 3]> {
+        self.ball.as_ref().map(|b| {
+            let c = self.world.bodies[b.body].translation();
+            [c.x as f64, c.y as f64, c.z as f64]
+        })
+    }
+
+    /// Whether a ball is inside the hand's volume: over the palm's footprint widened by
+    /// [`HAND_VOLUME_MARGIN`], from the palm's bottom up to [`HAND_VOLUME_HEIGHT`] above its top.
+    /// This is the framework's trigger (`object_present`).
+    pub fn object_present(&self) -> bool {
+        self.ball_position().is_some_and(|c| {
+            let m = HAND_VOLUME_MARGIN as f64;
+            c[0].abs() <= PALM_HALF[0] as f64 + m
+                && c[2].abs() <= PALM_HALF[2] as f64 + m
+                && c[1] >= -(PALM_HALF[1] as f64)
+                && c[1] <= (PALM_TOP + HAND_VOLUME_HEIGHT) as f64
+        })
+    }
+
+    /// Whether the ball in play has been counted as placed.
+    pub fn ball_placed(&self) -> bool {
+        self.ball.as_ref().is_some_and(|b| b.placed)
+    }
+
+    /// Number of balls dropped so far.
+    pub fn objects_dropped(&self) -> i32 {
+        self.dropped
+    }
+
+    /// Number of balls placed so far.
+    pub fn objects_placed(&self) -> i32 {
+        self.placed
+    }
+
+    /// Ball events since the last call (time, event), oldest first; not part of the state.
+    pub fn take_events(&mut self) -> Vec<(f64, BallEvent)> {
+        std::mem::take(&mut self.events)
+    }
+}

@@ -1,0 +1,74 @@
+//! The master's error type. Every message names what failed: the file (and line), the
+//! component and variable, or the instance, FMI function and simulation time.
+
+use fmi2::abi::Fmi2Status;
+use std::path::PathBuf;
+
+/// Result with the master's [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Everything that can go wrong while loading or running FMUs and systems.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A malformed or unsupported XML file (modelDescription.xml, .ssd).
+    #[error("{}{}: {message}", path.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+    Xml {
+        path: PathBuf,
+        line: Option<usize>,
+        message: String,
+    },
+    /// An FMU or SSP archive that cannot be used (not a zip, missing file, missing binary...).
+    #[error("{}: {message}", path.display())]
+    Archive { path: PathBuf, message: String },
+    /// A file system error.
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// An FMI function returned Discard, Error or Fatal (or NULL from fmi2Instantiate).
+    #[error("{instance}: {function} returned {} at t = {time}{}", status.name(), detail(messages))]
+    Fmi {
+        instance: String,
+        function: &'static str,
+        time: f64,
+        status: Fmi2Status,
+        /// Error-level messages the FMU logged during the failing call.
+        messages: Vec<String>,
+    },
+    /// A wrong system description or wrong use of the API (unknown variable, type mismatch...).
+    #[error("{0}")]
+    System(String),
+}
+
+fn detail(messages: &[String]) -> String {
+    if messages.is_empty() {
+        String::new()
+    } else {
+        format!(": {}", messages.join("; "))
+    }
+}
+
+impl Error {
+    /// A [`Error::System`] error.
+    pub fn system(msg: impl Into<String>) -> Error {
+        Error::System(msg.into())
+    }
+
+    /// An [`Error::Io`] error for a path.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Error {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+
+    /// An [`Error::Archive`] error for a path.
+    pub fn archive(path: impl Into<PathBuf>, message: impl Into<String>) -> Error {
+        Error::Archive {
+            path: path.into(),
+            message: message.into(),
+        }
+    }
+}

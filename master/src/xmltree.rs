@@ -1,0 +1,132 @@
+//! A small element tree built from quick-xml events. The model description and SSD parsers
+//! walk it; namespace prefixes are dropped from element and attribute names (vendor tools and
+//! SSP files use various prefixes) and `xmlns` declarations are skipped, so both parsers are
+//! lenient about everything they do not look at.
+
+use crate::error::{Error, Result};
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::{Reader, XmlVersion};
+use std::path::Path;
+
+/// One XML element: local name, attributes (local names), children, line of its start tag.
+#[derive(Debug, Clone)]
+pub struct Element {
+    pub name: String,
+    pub attrs: Vec<(String, String)>,
+    pub children: Vec<Element>,
+    pub line: usize,
+}
+
+impl Element {
+    /// An attribute by local name.
+    pub fn attr(&self, name: &str) -> Option<&str> {
+        self.attrs.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+    }
+
+    /// The first child element with this local name.
+    pub fn child(&self, name: &str) -> Option<&Element> {
+        self.children.iter().find(|c| c.name == name)
+    }
+
+    /// All child elements with this local name.
+    pub fn children_named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
+        self.children.iter().filter(move |c| c.name == name)
+    }
+}
+
+fn local(name: &[u8]) -> String {
+    let s = String::from_utf8_lossy(name);
+    match s.rfind(':') {
+        Some(i) => s[i + 1..].to_string(),
+        None => s.into_owned(),
+    }
+}
+
+fn line_of(text: &str, pos: usize) -> usize {
+    let pos = pos.min(text.len());
+    text.as_bytes()[..pos].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+fn element(e: &BytesStart, text: &str, pos: usize, path: &Path) -> Result<Element> {
+    let line = line_of(text, pos);
+    let mut attrs = Vec::new();
+    for a in e.attributes() {
+        let a = a.map_err(|err| Error::Xml {
+            path: path.to_path_buf(),
+            line: Some(line),
+            message: format!("malformed attribute: {err}"),
+        })?;
+        let key = a.key.as_ref();
+        if key == b"xmlns" || key.starts_with(b"xmlns:") {
+            continue;
+        }
+        let value = a.normalized_value(XmlVersion::Implicit1_0).map_err(|err| Error::Xml {
+            path: path.to_path_buf(),
+            line: Some(line),
+            message: format!("attribute {}: {err}", local(key)),
+        })?;
+        attrs.push((local(key), value.into_owned()));
+    }
+    Ok(Element {
+        name: local(e.name().as_ref()),
+        attrs,
+        children: Vec::new(),
+        line,
+    })
+}
+
+/// Parses a whole document and returns its root element. `path` is only used in errors.
+pub fn parse(text: &str, path: &Path) -> Result<Element> {
+    let mut reader = Reader::from_str(text);
+    reader.config_mut().check_end_names = true;
+    let mut stack: Vec<Element> = Vec::new();
+    let mut root: Option<Element> = None;
+    let err = |line: usize, message: String| Error::Xml {
+        path: path.to_path_buf(),
+        line: Some(line),
+        message,
+    };
+    loop {
+        let start = reader.buffer_position() as usize;
+        let ev = reader.read_event().map_err(|e| {
+            err(
+                line_of(text, reader.error_position() as usize),
+                format!("malformed XML: {e}"),
+            )
+        })?;
+        match ev {
+            Event::Start(e) => {
+                if root.is_some() {
+                    return Err(err(line_of(text, start), "content after the root element".into()));
+                }
+                stack.push(element(&e, text, start, path)?);
+            }
+            Event::Empty(e) => {
+                if root.is_some() {
+                    return Err(err(line_of(text, start), "content after the root element".into()));
+                }
+                let el = element(&e, text, start, path)?;
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(el),
+                    None => root = Some(el),
+                }
+            }
+            Event::End(_) => {
+                let el = stack.pop().expect("quick-xml checks end names");
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(el),
+                    None => root = Some(el),
+                }
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    if !stack.is_empty() {
+        return Err(err(
+            line_of(text, text.len()),
+            format!("malformed XML: element <{}> is not closed", stack.last().unwrap().name),
+        ));
+    }
+    root.ok_or_else(|| err(1, "no root element".into()))
+}
