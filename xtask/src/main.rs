@@ -226,13 +226,19 @@ fn main() -> Result<()> {
         Some("ssp") => ssp(),
         Some("venv") => venv().map(|p| println!("{}", p.display())),
         Some("test") => test(&args[1..]),
+        Some("experiment") => {
+            fmus(false)?;
+            let master = target_dir().join("release").join("master");
+            run(Command::new(master).arg("experiment").args(&args[1..]).current_dir(root()))
+        }
         _ => {
             eprintln!(
                 "usage: cargo xtask <command>\n\
                  \n  fmus [--check]  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/\n  \
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
-                 test [ARGS]     fmus + venv + cargo test --workspace [ARGS] + pytest tests/python"
+                 test [ARGS]     fmus + venv + cargo test --workspace [ARGS] + pytest tests/python\n  \
+                 experiment ARGS fmus + `master experiment ARGS` (e.g. `wheeled`, `hand --trials 4`)"
             );
             std::process::exit(2);
         }

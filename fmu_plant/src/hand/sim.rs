@@ -441,7 +441,7 @@ impl HandSim {
     }
 
     fn maybe_drop(&mut self, t: f64) {
-        let p = &self.params;
+        let p = self.params.clone();
         if self.ball.is_some()
             || !p.drops_enabled
             || self.dropped >= p.objects_per_trial

@@ -1,0 +1,831 @@
+//! The plain (FMI-free) simulation of the four-wheeled robot: LpzRobots' Nimm4 in a walled arena
+//! with four goals, on rapier3d with the wheel–ground model of SPEC 9.1.
+//!
+//! World frame: rapier's Y is up, the arena lies in the X–Z plane. The planar coordinates reported
+//! as `x`, `y` are `x = X`, `y = −Z`, so `(x, y, up)` is right-handed and headings are counter-
+//! clockwise from +x seen from above (a left turn has a positive yaw rate).
+
+use rapier3d::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::noise::ColoredNoise;
+
+/// Number of wheels, ordered front-left, front-right, rear-left, rear-right.
+pub const WHEELS: usize = 4;
+/// Capsule body radius (Nimm4 at size 1).
+pub const BODY_RADIUS: f32 = 0.25;
+/// Capsule cylinder length.
+pub const BODY_LENGTH: f32 = 0.4;
+/// Body mass.
+pub const BODY_MASS: f32 = 8.0;
+/// Height of the body centre above ground at rest.
+pub const BODY_HEIGHT: f32 = 0.3;
+/// Wheel (sphere) radius.
+pub const WHEEL_RADIUS: f32 = 1.0 / 6.0;
+/// Wheel mass.
+pub const WHEEL_MASS: f32 = 1.0;
+/// Wheel centres in the body frame (X forward, Y up, Z right, i.e. −Z is the robot's left).
+pub const WHEEL_OFFSETS: [[f32; 3]; WHEELS] = [
+    [0.2, -0.133, -0.30],
+    [0.2, -0.133, 0.30],
+    [-0.2, -0.133, -0.30],
+    [-0.2, -0.133, 0.30],
+];
+/// Axle in the body frame about which a positive rotation rolls the wheel forward (+X).
+const AXLE: Vector = Vector::new(0.0, 0.0, -1.0);
+const GRAVITY: f32 = 9.81;
+/// Wall height (the capsule's top is at 0.55).
+const WALL_HEIGHT: f32 = 1.0;
+const WALL_THICKNESS: f32 = 0.5;
+/// Obstacle box height.
+const OBSTACLE_HEIGHT: f32 = 1.0;
+/// Contact points closer than this count as touching for `collision` (the speculative margin
+/// is 0.02; a resting contact sits at about −0.005).
+const TOUCH_DISTANCE: f32 = 0.005;
+
+/// How a defective wheel is broken (SPEC 4.3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DefectMode {
+    /// The wheel is mounted reversed: its joint axis is flipped, so actuator and rotation sensor
+    /// both see the opposite sense (the paper's setup).
+    ReversedWheel,
+    /// Only the command's sign flips; the sensor measures the true rotation.
+    MotorOnly,
+}
+
+impl DefectMode {
+    /// Parses the FMU string parameter (`reversed_wheel`, `motor_only`).
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "reversed_wheel" => Some(DefectMode::ReversedWheel),
+            "motor_only" => Some(DefectMode::MotorOnly),
+            _ => None,
+        }
+    }
+
+    /// The string form used by the FMU parameter.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DefectMode::ReversedWheel => "reversed_wheel",
+            DefectMode::MotorOnly => "motor_only",
+        }
+    }
+}
+
+/// All parameters of the wheeled plant; `Default` gives the FMU's start values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WheeledParams {
+    /// Internal physics step (s).
+    pub physics_step: f64,
+    /// Wheel–ground friction coefficient μ (cap of the tangential force per axis, μN).
+    pub mu: f64,
+    /// Force-dependent slip (m/s per N): the tyre is viscous with damping 1/slip.
+    pub slip: f64,
+    /// Wheel servo torque limit (N·m).
+    pub motor_torque: f64,
+    /// Wheel angular velocity at command 1 (rad/s); also the sensor scale.
+    pub max_wheel_speed: f64,
+    /// Velocity-servo gain of the wheel motors (rapier motor factor).
+    pub motor_factor: f64,
+    /// Softness of contacts with fixed bodies: natural frequency (Hz).
+    pub contact_frequency: f64,
+    /// Softness of contacts with fixed bodies: damping ratio.
+    pub contact_damping_ratio: f64,
+    /// Solver substeps per physics step.
+    pub solver_substeps: u32,
+    /// Internal PGS iterations per substep.
+    pub pgs_iterations: u32,
+    /// Inner side of the square arena.
+    pub arena_size: f64,
+    /// Side of the centred square whose corners are the goals.
+    pub goal_square: f64,
+    /// Distance from the body centre within which a goal counts as reached.
+    pub goal_radius: f64,
+    /// After this many seconds without reaching it the goal switches to the next (0 = never).
+    pub goal_timeout: f64,
+    /// Obstacle boxes at the midpoints of the goal square's sides.
+    pub obstacles: bool,
+    /// Side of the (square) obstacle boxes.
+    pub obstacle_size: f64,
+    /// Defective wheel, 1..4; 0 = none.
+    pub defect_wheel: u32,
+    /// What the defect does.
+    pub defect_mode: DefectMode,
+    /// Colored sensor-noise amplitude σ.
+    pub noise: f64,
+    /// Seed of the sensor noise.
+    pub seed: u64,
+    /// Start position x (planar, see module docs).
+    pub start_x: f64,
+    /// Start position y.
+    pub start_y: f64,
+    /// Start heading (deg, counter-clockwise from +x).
+    pub start_heading: f64,
+}
+
+impl Default for WheeledParams {
+    fn default() -> Self {
+        WheeledParams {
+            physics_step: 0.01,
+            mu: 2.4,
+            slip: 0.01,
+            motor_torque: 3.0,
+            max_wheel_speed: 15.0,
+            motor_factor: 1.0e4,
+            contact_frequency: 10.0,
+            contact_damping_ratio: 10.0,
+            solver_substeps: 4,
+            pgs_iterations: 2,
+            arena_size: 32.0,
+            goal_square: 16.0,
+            goal_radius: 1.0,
+            goal_timeout: 0.0,
+            obstacles: false,
+            obstacle_size: 2.0,
+            defect_wheel: 0,
+            defect_mode: DefectMode::ReversedWheel,
+            noise: 0.05,
+            seed: 1,
+            start_x: 0.0,
+            start_y: 0.0,
+            start_heading: 0.0,
+        }
+    }
+}
+
+impl WheeledParams {
+    /// Checks every parameter; the message names the offending one.
+    pub fn validate(&self) -> Result<(), String> {
+        fn pos(name: &str, v: f64) -> Result<(), String> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("parameter {name} must be finite and > 0, got {v}"))
+            }
+        }
+        fn nonneg(name: &str, v: f64) -> Result<(), String> {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("parameter {name} must be finite and >= 0, got {v}"))
+            }
+        }
+        pos("physics_step", self.physics_step)?;
+        nonneg("mu", self.mu)?;
+        pos("slip", self.slip)?;
+        nonneg("motor_torque", self.motor_torque)?;
+        pos("max_wheel_speed", self.max_wheel_speed)?;
+        pos("motor_factor", self.motor_factor)?;
+        pos("contact_frequency", self.contact_frequency)?;
+        nonneg("contact_damping_ratio", self.contact_damping_ratio)?;
+        if !(1..=64).contains(&self.solver_substeps) {
+            return Err(format!("parameter solver_substeps must be in 1..64, got {}", self.solver_substeps));
+        }
+        if !(1..=64).contains(&self.pgs_iterations) {
+            return Err(format!("parameter pgs_iterations must be in 1..64, got {}", self.pgs_iterations));
+        }
+        pos("arena_size", self.arena_size)?;
+        pos("goal_square", self.goal_square)?;
+        if self.goal_square >= self.arena_size {
+            return Err(format!(
+                "parameter goal_square ({}) must be smaller than arena_size ({})",
+                self.goal_square, self.arena_size
+            ));
+        }
+        pos("goal_radius", self.goal_radius)?;
+        nonneg("goal_timeout", self.goal_timeout)?;
+        pos("obstacle_size", self.obstacle_size)?;
+        if self.defect_wheel > WHEELS as u32 {
+            return Err(format!("parameter defect_wheel must be in 0..4, got {}", self.defect_wheel));
+        }
+        nonneg("noise", self.noise)?;
+        let half = self.arena_size / 2.0 - 0.5;
+        for (name, v) in [("start_x", self.start_x), ("start_y", self.start_y)] {
+            if !v.is_finite() || v.abs() > half {
+                return Err(format!("parameter {name} must lie inside the arena (|{name}| <= {half}), got {v}"));
+            }
+        }
+        if !self.start_heading.is_finite() {
+            return Err("parameter start_heading must be finite".into());
+        }
+        Ok(())
+    }
+
+    /// Goal `i` (0..3) in planar coordinates: corners of the goal square, counter-clockwise from
+    /// the upper right (+x, +y).
+    pub fn goal(&self, i: usize) -> [f64; 2] {
+        let s = self.goal_square / 2.0;
+        [[s, s], [-s, s], [-s, -s], [s, -s]][i % 4]
+    }
+
+    /// Centre of obstacle `i`: the midpoint of the side from goal `i` to goal `i+1`.
+    pub fn obstacle_centre(&self, i: usize) -> [f64; 2] {
+        let (a, b) = (self.goal(i), self.goal(i + 1));
+        [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]
+    }
+}
+
+/// What the plant reports after a step (SPEC names in the comments).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct WheeledOutputs {
+    /// `wheel_velocity[i]`: wheel angular velocity relative to the body about its (possibly
+    /// reversed) axle / `max_wheel_speed`, plus colored noise.
+    pub wheel_velocity: [f64; WHEELS],
+    /// The same without noise.
+    pub wheel_velocity_true: [f64; WHEELS],
+    /// `goal_angle` (deg, (−180, 180], positive when the active goal is on the right).
+    pub goal_angle: f64,
+    /// `x`, `y`: planar body-centre position.
+    pub x: f64,
+    pub y: f64,
+    /// `heading` (deg, counter-clockwise from +x, in (−180, 180]).
+    pub heading: f64,
+    /// `speed`: magnitude of the planar body-centre velocity.
+    pub speed: f64,
+    /// `forward_speed`: planar velocity along the heading (negative when reversing).
+    pub forward_speed: f64,
+    /// `yaw_rate` (deg/s, positive counter-clockwise = turning left).
+    pub yaw_rate: f64,
+    /// `goal_index` (0..3).
+    pub goal_index: i32,
+    /// `goals_reached` (cumulative, in order).
+    pub goals_reached: i32,
+    /// `collision`: body or a wheel touched a wall or obstacle during the last step.
+    pub collision: bool,
+    /// `wheel_load[i]` (N): normal force of each wheel on the ground.
+    pub wheel_load: [f64; WHEELS],
+    /// Vertical component of the body's up axis (1 = upright).
+    pub uprightness: f64,
+}
+
+/// All rapier state. Everything but the pipeline and the CCD workspace is serialized; cloning
+/// makes a fresh pipeline (the pipeline only holds per-step workspace).
+#[derive(Serialize, Deserialize)]
+struct Physics {
+    gravity: Vector,
+    params: IntegrationParameters,
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+    #[serde(skip)]
+    ccd: CCDSolver,
+    #[serde(skip)]
+    pipeline: PhysicsPipeline,
+}
+
+impl Clone for Physics {
+    fn clone(&self) -> Self {
+        Physics {
+            gravity: self.gravity,
+            params: self.params,
+            islands: self.islands.clone(),
+            broad_phase: self.broad_phase.clone(),
+            narrow_phase: self.narrow_phase.clone(),
+            bodies: self.bodies.clone(),
+            colliders: self.colliders.clone(),
+            impulse_joints: self.impulse_joints.clone(),
+            multibody_joints: self.multibody_joints.clone(),
+            soft_bodies: self.soft_bodies.clone(),
+            ccd: CCDSolver::new(),
+            pipeline: PhysicsPipeline::new(),
+        }
+    }
+}
+
+impl Physics {
+    fn step(&mut self) {
+        self.pipeline.step(
+            self.gravity,
+            &self.params,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &(),
+            &(),
+        );
+    }
+}
+
+/// Handles into the rapier sets.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Handles {
+    body: RigidBodyHandle,
+    body_collider: ColliderHandle,
+    wheels: [RigidBodyHandle; WHEELS],
+    wheel_colliders: [ColliderHandle; WHEELS],
+    wheel_joints: [ImpulseJointHandle; WHEELS],
+    ground_joints: [ImpulseJointHandle; WHEELS],
+    ground_collider: ColliderHandle,
+    /// Walls then obstacles: the colliders that count for `collision`.
+    walls: [ColliderHandle; 4],
+    obstacles: [ColliderHandle; 4],
+}
+
+/// The wheeled-robot simulation, usable without FMI. `Clone` and serde give a snapshot that
+/// continues bit-identically.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct WheeledSim {
+    params: WheeledParams,
+    phys: Physics,
+    h: Handles,
+    /// Commands held over a communication step, saturated to [−1, 1].
+    motors: [f64; WHEELS],
+    /// Wheel axle in the body frame as mounted (flipped for a reversed wheel).
+    axles: [Vector; WHEELS],
+    /// Command sign (−1 for the `motor_only` defect).
+    command_sign: [f32; WHEELS],
+    /// Normal force per wheel from the last physics step (N).
+    loads: [f32; WHEELS],
+    applied_defect: (u32, DefectMode),
+    applied_obstacles: bool,
+    time: f64,
+    physics_steps: u64,
+    goal_index: usize,
+    goals_reached: i32,
+    goal_since: f64,
+    collision: bool,
+    noise: ColoredNoise,
+    outputs: WheeledOutputs,
+}
+
+fn planar(v: Vector) -> [f64; 2] {
+    [v.x as f64, -(v.z as f64)]
+}
+
+fn world_point(x: f64, y: f64, height: f32) -> Vector {
+    Vector::new(x as f32, height, -(y as f32))
+}
+
+/// Wraps an angle in degrees into (−180, 180].
+pub fn wrap_deg(a: f64) -> f64 {
+    let mut r = a % 360.0;
+    if r <= -180.0 {
+        r += 360.0;
+    } else if r > 180.0 {
+        r -= 360.0;
+    }
+    r
+}
+
+impl WheeledSim {
+    /// Builds the world at the start pose. Fails with a message naming a bad parameter.
+    pub fn new(params: WheeledParams) -> Result<Self, String> {
+        params.validate()?;
+        let dt = params.physics_step as f32;
+        // Every field pinned: a rapier default that changes must not change our results.
+        let mut ip = IntegrationParameters::default();
+        ip.dt = dt;
+        ip.min_ccd_dt = dt / 100.0;
+        ip.contact_softness = SpringCoefficients::new(30.0, 10.0);
+        ip.static_contact_softness =
+            SpringCoefficients::new(params.contact_frequency as f32, params.contact_damping_ratio as f32);
+        ip.warmstart_coefficient = 1.0;
+        ip.length_unit = 1.0;
+        ip.normalized_allowed_linear_error = 0.005;
+        ip.normalized_max_corrective_velocity = 3.0;
+        ip.normalized_prediction_distance = 0.02;
+        ip.normalized_max_linear_velocity = 400.0;
+        ip.num_solver_iterations = params.solver_substeps as usize;
+        ip.num_internal_pgs_iterations = params.pgs_iterations as usize;
+        ip.num_internal_stabilization_iterations = 1;
+        ip.max_ccd_substeps = 1;
+        ip.contact_clustering = true;
+        // Recycled pairs keep stale contact data; the wheel loads must be fresh every step.
+        ip.contact_recycling = false;
+        ip.normalized_contact_recycle_distance = 0.05;
+        ip.friction_in_bias_pass = false;
+        ip.warmstart_joints = false;
+        ip.friction_model = FrictionModel::Simplified;
+
+        let mut bodies = RigidBodySet::new();
+        let mut colliders = ColliderSet::new();
+        let mut joints = ImpulseJointSet::new();
+
+        // Ground and walls on one fixed body.
+        let fixed = bodies.insert(RigidBodyBuilder::fixed());
+        let half = (params.arena_size / 2.0) as f32;
+        let ground_collider = colliders.insert_with_parent(
+            ColliderBuilder::cuboid(half + 2.0, 0.5, half + 2.0)
+                .translation(Vector::new(0.0, -0.5, 0.0))
+                .friction(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0),
+            fixed,
+            &mut bodies,
+        );
+        let t = WALL_THICKNESS / 2.0;
+        let wall_defs = [
+            (Vector::new(half + t, WALL_HEIGHT / 2.0, 0.0), Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t)),
+            (Vector::new(-half - t, WALL_HEIGHT / 2.0, 0.0), Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t)),
+            (Vector::new(0.0, WALL_HEIGHT / 2.0, half + t), Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t)),
+            (Vector::new(0.0, WALL_HEIGHT / 2.0, -half - t), Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t)),
+        ];
+        let walls = wall_defs.map(|(pos, he)| {
+            colliders.insert_with_parent(
+                ColliderBuilder::cuboid(he.x, he.y, he.z)
+                    .translation(pos)
+                    .friction(0.0)
+                    .friction_combine_rule(CoefficientCombineRule::Min)
+                    .restitution(0.0),
+                fixed,
+                &mut bodies,
+            )
+        });
+        let os = (params.obstacle_size / 2.0) as f32;
+        let obstacles = [0, 1, 2, 3].map(|i| {
+            let c = params.obstacle_centre(i);
+            let h = colliders.insert_with_parent(
+                ColliderBuilder::cuboid(os, OBSTACLE_HEIGHT / 2.0, os)
+                    .translation(world_point(c[0], c[1], OBSTACLE_HEIGHT / 2.0))
+                    .friction(0.0)
+                    .friction_combine_rule(CoefficientCombineRule::Min)
+                    .restitution(0.0)
+                    .enabled(params.obstacles),
+                fixed,
+                &mut bodies,
+            );
+            h
+        });
+
+        // Body: capsule along the driving direction (local X).
+        let rot = Rotation::from_rotation_y(params.start_heading.to_radians() as f32);
+        let centre = world_point(params.start_x, params.start_y, BODY_HEIGHT);
+        let body = bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(Pose::from_parts(centre, rot))
+                .can_sleep(false),
+        );
+        let body_collider = colliders.insert_with_parent(
+            ColliderBuilder::capsule_x(BODY_LENGTH / 2.0, BODY_RADIUS)
+                .mass(BODY_MASS)
+                .friction(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0),
+            body,
+            &mut bodies,
+        );
+
+        // The fixed body the wheel–ground "tyre" joints pull against; no collider.
+        let ground_anchor = bodies.insert(RigidBodyBuilder::fixed());
+
+        let mut axles = [AXLE; WHEELS];
+        let mut command_sign = [1.0f32; WHEELS];
+        if params.defect_wheel > 0 {
+            let k = params.defect_wheel as usize - 1;
+            match params.defect_mode {
+                DefectMode::ReversedWheel => axles[k] = -AXLE,
+                DefectMode::MotorOnly => command_sign[k] = -1.0,
+            }
+        }
+
+        let mut wheels = [body; WHEELS];
+        let mut wheel_colliders = [body_collider; WHEELS];
+        let mut wheel_joints = Vec::with_capacity(WHEELS);
+        let mut ground_joints = Vec::with_capacity(WHEELS);
+        for i in 0..WHEELS {
+            let off = Vector::from_array(WHEEL_OFFSETS[i]);
+            let wc = centre + rot * off;
+            let w = bodies.insert(
+                RigidBodyBuilder::dynamic().pose(Pose::from_parts(wc, rot)).can_sleep(false),
+            );
+            let c = colliders.insert_with_parent(
+                ColliderBuilder::ball(WHEEL_RADIUS)
+                    .mass(WHEEL_MASS)
+                    .friction(0.0)
+                    .friction_combine_rule(CoefficientCombineRule::Min)
+                    .restitution(0.0),
+                w,
+                &mut bodies,
+            );
+            let wj = RevoluteJointBuilder::new(axles[i])
+                .local_anchor1(off)
+                .local_anchor2(Vector::ZERO)
+                .contacts_enabled(false)
+                .motor_velocity(0.0, params.motor_factor as f32)
+                .motor_max_force(params.motor_torque as f32);
+            wheel_joints.push(joints.insert(body, w, wj, true));
+            let damping = (1.0 / params.slip) as f32;
+            let gj = GenericJointBuilder::new(JointAxesMask::empty())
+                .contacts_enabled(false)
+                .motor_model(JointAxis::LinX, MotorModel::ForceBased)
+                .motor_model(JointAxis::LinZ, MotorModel::ForceBased)
+                .motor_velocity(JointAxis::LinX, 0.0, damping)
+                .motor_velocity(JointAxis::LinZ, 0.0, damping)
+                .motor_max_force(JointAxis::LinX, 0.0)
+                .motor_max_force(JointAxis::LinZ, 0.0);
+            ground_joints.push(joints.insert(ground_anchor, w, gj, true));
+            wheels[i] = w;
+            wheel_colliders[i] = c;
+        }
+
+        let phys = Physics {
+            gravity: Vector::new(0.0, -GRAVITY, 0.0),
+            params: ip,
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies,
+            colliders,
+            impulse_joints: joints,
+            multibody_joints: MultibodyJointSet::new(),
+            soft_bodies: SoftBodySet::new(),
+            ccd: CCDSolver::new(),
+            pipeline: PhysicsPipeline::new(),
+        };
+        let h = Handles {
+            body,
+            body_collider,
+            wheels,
+            wheel_colliders,
+            wheel_joints: wheel_joints.try_into().unwrap(),
+            ground_joints: ground_joints.try_into().unwrap(),
+            ground_collider,
+            walls,
+            obstacles,
+        };
+        let noise = ColoredNoise::new(WHEELS, params.noise, params.seed);
+        let mut sim = WheeledSim {
+            applied_defect: (params.defect_wheel, params.defect_mode),
+            applied_obstacles: params.obstacles,
+            params,
+            phys,
+            h,
+            motors: [0.0; WHEELS],
+            axles,
+            command_sign,
+            loads: [0.0; WHEELS],
+            time: 0.0,
+            physics_steps: 0,
+            goal_index: 0,
+            goals_reached: 0,
+            goal_since: 0.0,
+            collision: false,
+            noise,
+            outputs: WheeledOutputs::default(),
+        };
+        sim.update_outputs(false);
+        Ok(sim)
+    }
+
+    /// The parameters in use (tunable ones as last applied).
+    pub fn params(&self) -> &WheeledParams {
+        &self.params
+    }
+
+    /// Outputs after the last step (or at the start).
+    pub fn outputs(&self) -> &WheeledOutputs {
+        &self.outputs
+    }
+
+    /// Simulated time since the start (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Physics steps done so far.
+    pub fn physics_steps(&self) -> u64 {
+        self.physics_steps
+    }
+
+    /// Sets the four motor commands (held until changed). Values outside [−1, 1] are saturated;
+    /// a non-finite value is rejected with a message naming `motor[i]`.
+    pub fn set_motors(&mut self, m: [f64; WHEELS]) -> Result<(), String> {
+        for (i, v) in m.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(format!("input motor[{}] is not finite ({v})", i + 1));
+            }
+        }
+        self.motors = m.map(|v| v.clamp(-1.0, 1.0));
+        Ok(())
+    }
+
+    /// Switches the obstacles on or off (takes effect at once).
+    pub fn set_obstacles(&mut self, on: bool) {
+        if on != self.applied_obstacles {
+            for c in self.h.obstacles {
+                if let Some(col) = self.phys.colliders.get_mut(c) {
+                    col.set_enabled(on);
+                }
+            }
+            self.applied_obstacles = on;
+            self.params.obstacles = on;
+        }
+    }
+
+    /// Sets the defective wheel (0 = none, 1..4) and the defect mode; the world is updated at
+    /// once (a reversed wheel gets its joint axis flipped).
+    pub fn set_defect(&mut self, wheel: u32, mode: DefectMode) -> Result<(), String> {
+        if wheel > WHEELS as u32 {
+            return Err(format!("parameter defect_wheel must be in 0..4, got {wheel}"));
+        }
+        if (wheel, mode) == self.applied_defect {
+            return Ok(());
+        }
+        let mut axles = [AXLE; WHEELS];
+        let mut sign = [1.0f32; WHEELS];
+        if wheel > 0 {
+            let k = wheel as usize - 1;
+            match mode {
+                DefectMode::ReversedWheel => axles[k] = -AXLE,
+                DefectMode::MotorOnly => sign[k] = -1.0,
+            }
+        }
+        for i in 0..WHEELS {
+            if axles[i] != self.axles[i] {
+                // The wheel's own frame turns only about the axle, so the axle is the same
+                // vector in body and wheel coordinates.
+                if let Some(j) = self.phys.impulse_joints.get_mut(self.h.wheel_joints[i], true) {
+                    j.data.set_local_axis1(axles[i]);
+                    j.data.set_local_axis2(axles[i]);
+                }
+            }
+        }
+        self.axles = axles;
+        self.command_sign = sign;
+        self.applied_defect = (wheel, mode);
+        self.params.defect_wheel = wheel;
+        self.params.defect_mode = mode;
+        Ok(())
+    }
+
+    /// Goal timeout (s, 0 = never); tunable.
+    pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(format!("parameter goal_timeout must be finite and >= 0, got {t}"));
+        }
+        self.params.goal_timeout = t;
+        Ok(())
+    }
+
+    /// Noise amplitude σ; tunable.
+    pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
+        if !(sigma.is_finite() && sigma >= 0.0) {
+            return Err(format!("parameter noise must be finite and >= 0, got {sigma}"));
+        }
+        self.params.noise = sigma;
+        self.noise.set_sigma(sigma);
+        Ok(())
+    }
+
+    /// Number of whole physics steps in a communication step `h`, or an error if `h` is not a
+    /// whole multiple of `physics_step` (relative tolerance 1e-9).
+    pub fn steps_for(&self, h: f64) -> Result<u64, String> {
+        let dt = self.params.physics_step;
+        let n = (h / dt).round();
+        if !(h.is_finite() && h > 0.0) || n < 1.0 || ((n * dt - h).abs() > 1e-9 * h) {
+            return Err(format!(
+                "communication step {h} is not a whole multiple of physics_step {dt}"
+            ));
+        }
+        Ok(n as u64)
+    }
+
+    /// One communication step of length `h`: whole physics steps with the motors held, then one
+    /// noise sample on the wheel sensors and the outputs.
+    pub fn step(&mut self, h: f64) -> Result<(), String> {
+        let n = self.steps_for(h)?;
+        self.collision = false;
+        for _ in 0..n {
+            self.physics_step();
+        }
+        self.update_outputs(true);
+        Ok(())
+    }
+
+    /// One physics step (no noise sample, outputs not refreshed).
+    pub fn physics_step(&mut self) {
+        let dt = self.phys.params.dt;
+        let mu = self.params.mu as f32;
+        let speed = self.params.max_wheel_speed as f32;
+        for i in 0..WHEELS {
+            let w = &self.phys.bodies[self.h.wheels[i]];
+            let wc = w.translation();
+            let wrot = *w.rotation();
+            // The tyre acts at the contact point straight below the wheel centre.
+            let contact = wc - Vector::new(0.0, WHEEL_RADIUS, 0.0);
+            let local2 = wrot.inverse();
+            let limit = mu * self.loads[i];
+            if let Some(j) = self.phys.impulse_joints.get_mut(self.h.ground_joints[i], false) {
+                j.data.set_local_frame1(Pose::from_translation(contact));
+                j.data.set_local_frame2(Pose::from_parts(local2 * (contact - wc), local2));
+                j.data.set_motor_max_force(JointAxis::LinX, limit);
+                j.data.set_motor_max_force(JointAxis::LinZ, limit);
+            }
+            let target = self.command_sign[i] * self.motors[i] as f32 * speed;
+            if let Some(j) = self.phys.impulse_joints.get_mut(self.h.wheel_joints[i], false) {
+                j.data
+                    .set_motor_velocity(JointAxis::AngX, target, self.params.motor_factor as f32);
+            }
+        }
+        self.phys.step();
+        self.physics_steps += 1;
+        self.time = self.physics_steps as f64 * self.params.physics_step;
+
+        // Wheel loads from this step's contact impulses (used by the next step's tyre limit).
+        for i in 0..WHEELS {
+            self.loads[i] = self
+                .phys
+                .narrow_phase
+                .contact_pair(self.h.wheel_colliders[i], self.h.ground_collider)
+                .map_or(0.0, |p| p.total_impulse_magnitude() / dt);
+        }
+        if self.touching_obstacle() {
+            self.collision = true;
+        }
+        self.update_goal();
+    }
+
+    fn touching_obstacle(&self) -> bool {
+        let np = &self.phys.narrow_phase;
+        let robot = std::iter::once(self.h.body_collider).chain(self.h.wheel_colliders);
+        for rc in robot {
+            for oc in self.h.walls.iter().chain(self.h.obstacles.iter()) {
+                if let Some(p) = np.contact_pair(rc, *oc) {
+                    if let Some((_, c)) = p.find_deepest_contact() {
+                        if c.dist < TOUCH_DISTANCE {
+                            return true;
+                        }
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    fn update_goal(&mut self) {
+        let p = planar(self.phys.bodies[self.h.body].translation());
+        let g = self.params.goal(self.goal_index);
+        let d = ((p[0] - g[0]).powi(2) + (p[1] - g[1]).powi(2)).sqrt();
+        if d < self.params.goal_radius {
+            self.goals_reached += 1;
+            self.goal_index = (self.goal_index + 1) % 4;
+            self.goal_since = self.time;
+        } else if self.params.goal_timeout > 0.0
+            && self.time - self.goal_since >= self.params.goal_timeout - 1e-9
+        {
+            self.goal_index = (self.goal_index + 1) % 4;
+            self.goal_since = self.time;
+        }
+    }
+
+    fn update_outputs(&mut self, sample_noise: bool) {
+        let b = &self.phys.bodies[self.h.body];
+        let rot = *b.rotation();
+        let pos = planar(b.translation());
+        let fwd = planar(rot * Vector::X);
+        let heading = fwd[1].atan2(fwd[0]).to_degrees();
+        let v = planar(b.linvel());
+        let body_w = b.angvel();
+        let mut wv = [0.0; WHEELS];
+        for i in 0..WHEELS {
+            let ww = self.phys.bodies[self.h.wheels[i]].angvel();
+            let axle = rot * self.axles[i];
+            wv[i] = ((ww - body_w).dot(axle) / self.params.max_wheel_speed as f32) as f64;
+        }
+        let mut noisy = wv;
+        if sample_noise {
+            self.noise.apply(&mut noisy);
+        }
+        let g = self.params.goal(self.goal_index);
+        let bearing = (g[1] - pos[1]).atan2(g[0] - pos[0]).to_degrees();
+        let fl = (fwd[0] * fwd[0] + fwd[1] * fwd[1]).sqrt().max(1e-12);
+        self.outputs = WheeledOutputs {
+            wheel_velocity: noisy,
+            wheel_velocity_true: wv,
+            goal_angle: wrap_deg(heading - bearing),
+            x: pos[0],
+            y: pos[1],
+            heading: wrap_deg(heading),
+            speed: (v[0] * v[0] + v[1] * v[1]).sqrt(),
+            forward_speed: (v[0] * fwd[0] + v[1] * fwd[1]) / fl,
+            yaw_rate: (body_w.y as f64).to_degrees(),
+            goal_index: self.goal_index as i32,
+            goals_reached: self.goals_reached,
+            collision: self.collision,
+            wheel_load: self.loads.map(|l| l as f64),
+            uprightness: (rot * Vector::Y).y as f64,
+        };
+    }
+
+    /// Applies a sideways force (N, towards the robot's right) at the body centre for the next
+    /// physics steps (until cleared with 0); used to measure lateral creep.
+    pub fn set_lateral_push(&mut self, force: f64) {
+        let b = &mut self.phys.bodies[self.h.body];
+        let right = *b.rotation() * Vector::Z;
+        b.reset_forces(true);
+        if force != 0.0 {
+            b.add_force(right * force as f32, true);
+        }
+    }
+}

@@ -1,0 +1,389 @@
+//! Parser of FMI 2.0 `modelDescription.xml` for Co-Simulation, lenient about everything it
+//! does not need (vendor attributes and elements, annotations, namespaces).
+
+use crate::error::{Error, Result};
+use crate::xmltree::{self, Element};
+pub use fmi2::model::{Causality, Initial, Value, VarType, Variability};
+use std::path::{Path, PathBuf};
+
+/// The `<CoSimulation>` element.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoSimulation {
+    pub model_identifier: String,
+    pub needs_execution_tool: bool,
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub can_run_asynchronuously: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// The `<DefaultExperiment>` element; every attribute is optional.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+/// One `<ScalarVariable>`. Enumeration variables are read as [`VarType::Integer`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub ty: VarType,
+    /// True if the type element was `<Enumeration>` (handled as Integer).
+    pub is_enumeration: bool,
+    pub start: Option<Value>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub unit: Option<String>,
+    pub declared_type: Option<String>,
+    /// Line of the element in the XML file.
+    pub line: usize,
+}
+
+/// The parsed model description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub description: String,
+    pub generation_tool: String,
+    pub co_simulation: CoSimulation,
+    pub default_experiment: DefaultExperiment,
+    /// Names of `<UnitDefinitions><Unit name=...>`.
+    pub units: Vec<String>,
+    /// Names of `<LogCategories><Category name=...>`.
+    pub log_categories: Vec<String>,
+    pub variables: Vec<ScalarVariable>,
+    /// Indices into `variables` (0-based) of `<ModelStructure><Outputs>`.
+    pub outputs: Vec<usize>,
+}
+
+impl ModelDescription {
+    /// Reads and parses a file.
+    pub fn from_file(path: &Path) -> Result<ModelDescription> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        ModelDescription::parse(&text, path)
+    }
+
+    /// Parses XML text; `path` names the file in errors.
+    pub fn parse(text: &str, path: &Path) -> Result<ModelDescription> {
+        let root = xmltree::parse(text, path)?;
+        Parser { path: path.to_path_buf() }.model(&root)
+    }
+
+    /// A variable by name.
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// All output variables, in declaration order.
+    pub fn output_variables(&self) -> impl Iterator<Item = &ScalarVariable> {
+        self.variables.iter().filter(|v| v.causality == Causality::Output)
+    }
+}
+
+struct Parser {
+    path: PathBuf,
+}
+
+impl Parser {
+    fn err(&self, el: &Element, message: String) -> Error {
+        Error::Xml {
+            path: self.path.clone(),
+            line: Some(el.line),
+            message,
+        }
+    }
+
+    fn required<'a>(&self, el: &'a Element, name: &str) -> Result<&'a str> {
+        el.attr(name)
+            .ok_or_else(|| self.err(el, format!("<{}> has no attribute {name}", el.name)))
+    }
+
+    fn bool_attr(&self, el: &Element, name: &str) -> Result<bool> {
+        match el.attr(name) {
+            None => Ok(false),
+            Some(v) => parse_bool(v).ok_or_else(|| {
+                self.err(el, format!("<{}> attribute {name}=\"{v}\" is not a boolean", el.name))
+            }),
+        }
+    }
+
+    fn f64_attr(&self, el: &Element, name: &str) -> Result<Option<f64>> {
+        match el.attr(name) {
+            None => Ok(None),
+            Some(v) => v.trim().parse::<f64>().map(Some).map_err(|_| {
+                self.err(el, format!("<{}> attribute {name}=\"{v}\" is not a number", el.name))
+            }),
+        }
+    }
+
+    fn model(&self, root: &Element) -> Result<ModelDescription> {
+        if root.name != "fmiModelDescription" {
+            return Err(self.err(
+                root,
+                format!("root element is <{}>, expected <fmiModelDescription>", root.name),
+            ));
+        }
+        let version = self.required(root, "fmiVersion")?.trim().to_string();
+        if version.starts_with('1') {
+            return Err(self.err(
+                root,
+                format!("fmiVersion=\"{version}\": FMI 1.0 is not supported (this master runs FMI 2.0 only)"),
+            ));
+        }
+        if version.starts_with('3') {
+            return Err(self.err(
+                root,
+                format!("fmiVersion=\"{version}\": FMI 3.0 is not supported (this master runs FMI 2.0 only)"),
+            ));
+        }
+        if !version.starts_with("2.") && version != "2" {
+            return Err(self.err(root, format!("fmiVersion=\"{version}\" is not FMI 2.0")));
+        }
+        let cs_el = root.child("CoSimulation").ok_or_else(|| {
+            let what = if root.child("ModelExchange").is_some() {
+                " (it is a Model Exchange FMU)"
+            } else {
+                ""
+            };
+            self.err(root, format!("not a Co-Simulation FMU: no <CoSimulation> element{what}"))
+        })?;
+        let co_simulation = CoSimulation {
+            model_identifier: self.required(cs_el, "modelIdentifier")?.to_string(),
+            needs_execution_tool: self.bool_attr(cs_el, "needsExecutionTool")?,
+            can_handle_variable_communication_step_size: self
+                .bool_attr(cs_el, "canHandleVariableCommunicationStepSize")?,
+            can_interpolate_inputs: self.bool_attr(cs_el, "canInterpolateInputs")?,
+            max_output_derivative_order: match cs_el.attr("maxOutputDerivativeOrder") {
+                None => 0,
+                Some(v) => v.trim().parse().map_err(|_| {
+                    self.err(cs_el, format!("maxOutputDerivativeOrder=\"{v}\" is not an integer"))
+                })?,
+            },
+            can_run_asynchronuously: self.bool_attr(cs_el, "canRunAsynchronuously")?,
+            can_be_instantiated_only_once_per_process: self
+                .bool_attr(cs_el, "canBeInstantiatedOnlyOncePerProcess")?,
+            can_not_use_memory_management_functions: self
+                .bool_attr(cs_el, "canNotUseMemoryManagementFunctions")?,
+            can_get_and_set_fmu_state: self.bool_attr(cs_el, "canGetAndSetFMUstate")?,
+            can_serialize_fmu_state: self.bool_attr(cs_el, "canSerializeFMUstate")?,
+            provides_directional_derivative: self.bool_attr(cs_el, "providesDirectionalDerivative")?,
+        };
+        let default_experiment = match root.child("DefaultExperiment") {
+            None => DefaultExperiment::default(),
+            Some(d) => DefaultExperiment {
+                start_time: self.f64_attr(d, "startTime")?,
+                stop_time: self.f64_attr(d, "stopTime")?,
+                tolerance: self.f64_attr(d, "tolerance")?,
+                step_size: self.f64_attr(d, "stepSize")?,
+            },
+        };
+        let units = root
+            .child("UnitDefinitions")
+            .map(|u| u.children_named("Unit").filter_map(|u| u.attr("name").map(str::to_string)).collect())
+            .unwrap_or_default();
+        let log_categories = root
+            .child("LogCategories")
+            .map(|u| {
+                u.children_named("Category")
+                    .filter_map(|u| u.attr("name").map(str::to_string))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let mut variables = Vec::new();
+        if let Some(mv) = root.child("ModelVariables") {
+            for sv in mv.children_named("ScalarVariable") {
+                variables.push(self.variable(sv)?);
+            }
+        }
+        for (i, a) in variables.iter().enumerate() {
+            if variables[..i].iter().any(|b| b.name == a.name) {
+                return Err(Error::Xml {
+                    path: self.path.clone(),
+                    line: Some(a.line),
+                    message: format!("variable {} is declared twice", a.name),
+                });
+            }
+        }
+        let mut outputs = Vec::new();
+        if let Some(outs) = root.child("ModelStructure").and_then(|m| m.child("Outputs")) {
+            for u in outs.children_named("Unknown") {
+                let idx = self.required(u, "index")?;
+                let i: usize = idx
+                    .trim()
+                    .parse()
+                    .ok()
+                    .filter(|&i| i >= 1 && i <= variables.len())
+                    .ok_or_else(|| {
+                        self.err(u, format!("<Unknown index=\"{idx}\"> is not a variable index (1..={})", variables.len()))
+                    })?;
+                outputs.push(i - 1);
+            }
+        }
+        Ok(ModelDescription {
+            fmi_version: version,
+            model_name: self.required(root, "modelName")?.to_string(),
+            guid: self.required(root, "guid")?.to_string(),
+            description: root.attr("description").unwrap_or("").to_string(),
+            generation_tool: root.attr("generationTool").unwrap_or("").to_string(),
+            co_simulation,
+            default_experiment,
+            units,
+            log_categories,
+            variables,
+            outputs,
+        })
+    }
+
+    fn variable(&self, sv: &Element) -> Result<ScalarVariable> {
+        let name = self.required(sv, "name")?.to_string();
+        let ctx = |m: String| self.err(sv, format!("variable {name}: {m}"));
+        let vr_text = self.required(sv, "valueReference")?;
+        let value_reference: u32 = vr_text
+            .trim()
+            .parse()
+            .map_err(|_| ctx(format!("valueReference=\"{vr_text}\" is not an unsigned integer")))?;
+        let causality = match sv.attr("causality").unwrap_or("local") {
+            "parameter" => Causality::Parameter,
+            "calculatedParameter" => Causality::CalculatedParameter,
+            "input" => Causality::Input,
+            "output" => Causality::Output,
+            "local" => Causality::Local,
+            "independent" => Causality::Independent,
+            other => return Err(ctx(format!("unknown causality \"{other}\""))),
+        };
+        let variability = match sv.attr("variability").unwrap_or("continuous") {
+            "constant" => Variability::Constant,
+            "fixed" => Variability::Fixed,
+            "tunable" => Variability::Tunable,
+            "discrete" => Variability::Discrete,
+            "continuous" => Variability::Continuous,
+            other => return Err(ctx(format!("unknown variability \"{other}\""))),
+        };
+        let initial = match sv.attr("initial") {
+            None => None,
+            Some("exact") => Some(Initial::Exact),
+            Some("approx") => Some(Initial::Approx),
+            Some("calculated") => Some(Initial::Calculated),
+            Some(other) => return Err(ctx(format!("unknown initial \"{other}\""))),
+        };
+        let type_el = sv
+            .children
+            .iter()
+            .find(|c| matches!(c.name.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration"))
+            .ok_or_else(|| ctx("no type element (Real, Integer, Boolean, String or Enumeration)".into()))?;
+        let (ty, is_enumeration) = match type_el.name.as_str() {
+            "Real" => (VarType::Real, false),
+            "Integer" => (VarType::Integer, false),
+            "Enumeration" => (VarType::Integer, true),
+            "Boolean" => (VarType::Boolean, false),
+            _ => (VarType::String, false),
+        };
+        let start = match type_el.attr("start") {
+            None => None,
+            Some(s) => Some(parse_value(ty, s).map_err(|m| ctx(format!("start: {m}")))?),
+        };
+        let bound = |attr: &str| -> Result<Option<f64>> {
+            match type_el.attr(attr) {
+                None => Ok(None),
+                Some(v) => v
+                    .trim()
+                    .parse::<f64>()
+                    .map(Some)
+                    .map_err(|_| ctx(format!("{attr}=\"{v}\" is not a number"))),
+            }
+        };
+        Ok(ScalarVariable {
+            value_reference,
+            description: sv.attr("description").unwrap_or("").to_string(),
+            causality,
+            variability,
+            initial,
+            ty,
+            is_enumeration,
+            start,
+            min: bound("min")?,
+            max: bound("max")?,
+            unit: type_el.attr("unit").map(str::to_string),
+            declared_type: type_el.attr("declaredType").map(str::to_string),
+            line: sv.line,
+            name,
+        })
+    }
+}
+
+/// `true`/`false`/`1`/`0` (xs:boolean).
+pub fn parse_bool(s: &str) -> Option<bool> {
+    match s.trim() {
+        "true" | "1" => Some(true),
+        "false" | "0" => Some(false),
+        _ => None,
+    }
+}
+
+/// Parses a value of a base type from text (XML attribute or command line).
+pub fn parse_value(ty: VarType, s: &str) -> std::result::Result<Value, String> {
+    match ty {
+        VarType::Real => s
+            .trim()
+            .parse::<f64>()
+            .map(Value::Real)
+            .map_err(|_| format!("\"{s}\" is not a Real")),
+        VarType::Integer => s
+            .trim()
+            .parse::<i32>()
+            .map(Value::Integer)
+            .map_err(|_| format!("\"{s}\" is not an Integer")),
+        VarType::Boolean => parse_bool(s)
+            .map(Value::Boolean)
+            .ok_or_else(|| format!("\"{s}\" is not a Boolean (true/false/1/0)")),
+        VarType::String => Ok(Value::String(s.to_string())),
+    }
+}
+
+/// The FMI name of a base type.
+pub fn type_name(ty: VarType) -> &'static str {
+    match ty {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// The FMI name of a causality.
+pub fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+/// The FMI name of a variability.
+pub fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
