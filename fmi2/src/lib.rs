@@ -4,10 +4,11 @@
 //! - [`xml`]: modelDescription.xml and GUID generation from the table.
 //! - [`abi`]: the C types of the FMI 2.0 headers and the function table of a loaded binary
 //!   (shared with the master).
-//! - `export`: the 34 exported functions, the CS state machine, FMU states; stamped into a
+//! - [`export`]: the 34 exported functions, the CS state machine, FMU states; stamped into a
 //!   cdylib by `export_fmus!`.
 
 pub mod abi;
+pub mod export;
 pub mod model;
 pub mod xml;
 

@@ -276,6 +276,17 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
     /// checked `h > 0`, the communication point and that no Real input is NaN or infinite.
     fn do_step(&mut self, t: f64, h: f64, values: &mut Values, ctx: &Context)
         -> Result<(), ModelError>;
+
+    /// Optional hook, called by the export layer after the state-machine and argument checks
+    /// of `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode` (before `initialize`),
+    /// `fmi2DoStep` (before `do_step`) and every `fmi2Get*`/`fmi2Set*` (before values are read
+    /// or written), with the FMI function name (e.g. `"fmi2GetReal"`) and the instance time.
+    /// An error aborts the call with its severity; a `ctx.log.warning` makes it return
+    /// `fmi2Warning`. Default: nothing (the test FMUs use it for fault injection).
+    fn on_call(&mut self, call: &str, time: f64, values: &Values, ctx: &Context) -> Result<(), ModelError> {
+        let _ = (call, time, values, ctx);
+        Ok(())
+    }
 }
 
 /// Builds a [`ModelSpec`], assigning value references per base type in declaration order.

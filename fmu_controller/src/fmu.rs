@@ -46,11 +46,17 @@ pub fn build_spec(model_identifier: &str, n: usize) -> (ModelSpec, HkVars) {
     b.default_experiment(0.0, 60.0, 0.1);
     let x = indexed("x", n)
         .iter()
-        .map(|nm| b.real(nm, Causality::Input, "sensor value (normalized)").real_start(0.0))
+        .map(|nm| {
+            b.real(nm, Causality::Input, "sensor value (normalized)")
+                .real_start(0.0)
+        })
         .collect();
     let y = indexed("y", n)
         .iter()
-        .map(|nm| b.real(nm, Causality::Output, "motor command in [-1, 1]").real_start(0.0))
+        .map(|nm| {
+            b.real(nm, Causality::Output, "motor command in [-1, 1]")
+                .real_start(0.0)
+        })
         .collect();
     let p = Causality::Parameter;
     let eps = b
@@ -63,30 +69,52 @@ pub fn build_spec(model_identifier: &str, n: usize) -> (ModelSpec, HkVars) {
         .tunable()
         .min(0.0)
         .real_start(d.factor_a);
-    let learn_bias = b.boolean("learn_bias", p, "learn the bias h (else h = 0)").bool_start(d.learn_bias);
+    let learn_bias = b
+        .boolean("learn_bias", p, "learn the bias h (else h = 0)")
+        .bool_start(d.learn_bias);
     let learning = b
         .boolean("learning", p, "learning of C, h and A on/off")
         .tunable()
         .bool_start(d.learning);
     let s4avg = b
-        .integer("s4avg", p, "averaging window in steps (inputs, or outputs with average_outputs)")
+        .integer(
+            "s4avg",
+            p,
+            "averaging window in steps (inputs, or outputs with average_outputs)",
+        )
         .range(1.0, MAX_WINDOW as f64)
         .int_start(d.s4avg);
     let s4delay = b
-        .integer("s4delay", p, "delay d of the learning rule: x' = x(t-d), y' = y(t-d)")
+        .integer(
+            "s4delay",
+            p,
+            "delay d of the learning rule: x' = x(t-d), y' = y(t-d)",
+        )
         .range(1.0, MAX_WINDOW as f64)
         .int_start(d.s4delay);
     let warmup_steps = b
         .integer("warmup_steps", p, "steps without learning at the start")
         .min(0.0)
         .int_start(d.warmup_steps);
-    let c_init = b.real("c_init", p, "initial C = c_init*I").real_start(d.c_init);
-    let a_init = b.real("a_init", p, "initial A = a_init*I").real_start(d.a_init);
+    let c_init = b
+        .real("c_init", p, "initial C = c_init*I")
+        .real_start(d.c_init);
+    let a_init = b
+        .real("a_init", p, "initial A = a_init*I")
+        .real_start(d.a_init);
     let update_clip = b
-        .real("update_clip", p, "every element of dC, dh, dA is clipped to +-update_clip")
+        .real(
+            "update_clip",
+            p,
+            "every element of dC, dh, dA is clipped to +-update_clip",
+        )
         .real_start(d.update_clip);
     let ridge = b
-        .real("ridge", p, "ridge of the pseudo-inverse (L^T L + ridge I)^-1 L^T when L is near singular")
+        .real(
+            "ridge",
+            p,
+            "ridge of the pseudo-inverse (L^T L + ridge I)^-1 L^T when L is near singular",
+        )
         .real_start(d.ridge);
     let average_outputs = b
         .boolean(
@@ -100,19 +128,27 @@ pub fn build_spec(model_identifier: &str, n: usize) -> (ModelSpec, HkVars) {
     let mut a = Vec::with_capacity(n * n);
     for i in 1..=n {
         for j in 1..=n {
-            c.push(b.real(&format!("C[{i},{j}]"), l, "controller matrix").real_start(0.0));
+            c.push(
+                b.real(&format!("C[{i},{j}]"), l, "controller matrix")
+                    .real_start(0.0),
+            );
         }
     }
     for i in 1..=n {
         for j in 1..=n {
-            a.push(b.real(&format!("A[{i},{j}]"), l, "model matrix").real_start(0.0));
+            a.push(
+                b.real(&format!("A[{i},{j}]"), l, "model matrix")
+                    .real_start(0.0),
+            );
         }
     }
     let h = indexed("h", n)
         .iter()
         .map(|nm| b.real(nm, l, "controller bias").real_start(0.0))
         .collect();
-    let e = b.real("E", l, "Time-Loop Error of the last step").real_start(0.0);
+    let e = b
+        .real("E", l, "Time-Loop Error of the last step")
+        .real_start(0.0);
     (
         b.finish(),
         HkVars {
@@ -166,7 +202,11 @@ pub struct HkState {
 
 impl HkState {
     fn new(n: usize, p: HomeokineticParams) -> Result<Self, String> {
-        Ok(HkState { ctrl: Homeokinetic::new(n, p)?, xbuf: vec![0.0; n], ybuf: vec![0.0; n] })
+        Ok(HkState {
+            ctrl: Homeokinetic::new(n, p)?,
+            xbuf: vec![0.0; n],
+            ybuf: vec![0.0; n],
+        })
     }
 
     fn write_locals(&self, v: &HkVars, values: &mut Values) {
@@ -195,7 +235,11 @@ impl HkState {
 
     fn do_step(&mut self, v: &HkVars, values: &mut Values) -> Result<(), ModelError> {
         self.ctrl
-            .set_tunables(values.real(v.eps), values.real(v.factor_a), values.bool(v.learning))
+            .set_tunables(
+                values.real(v.eps),
+                values.real(v.factor_a),
+                values.bool(v.learning),
+            )
             .map_err(ModelError::error)?;
         for (b, &xv) in self.xbuf.iter_mut().zip(&v.x) {
             *b = values.real(xv);

@@ -78,7 +78,10 @@ impl HomeokineticParams {
             return Err(format!("eps must be finite and >= 0, got {}", self.eps));
         }
         if !(self.factor_a.is_finite() && self.factor_a >= 0.0) {
-            return Err(format!("factor_a must be finite and >= 0, got {}", self.factor_a));
+            return Err(format!(
+                "factor_a must be finite and >= 0, got {}",
+                self.factor_a
+            ));
         }
         Ok(())
     }
@@ -87,13 +90,22 @@ impl HomeokineticParams {
     pub fn validate(&self) -> Result<(), String> {
         self.validate_tunable()?;
         if !(1..=MAX_WINDOW).contains(&self.s4avg) {
-            return Err(format!("s4avg must be in 1..={MAX_WINDOW}, got {}", self.s4avg));
+            return Err(format!(
+                "s4avg must be in 1..={MAX_WINDOW}, got {}",
+                self.s4avg
+            ));
         }
         if !(1..=MAX_WINDOW).contains(&self.s4delay) {
-            return Err(format!("s4delay must be in 1..={MAX_WINDOW}, got {}", self.s4delay));
+            return Err(format!(
+                "s4delay must be in 1..={MAX_WINDOW}, got {}",
+                self.s4delay
+            ));
         }
         if self.warmup_steps < 0 {
-            return Err(format!("warmup_steps must be >= 0, got {}", self.warmup_steps));
+            return Err(format!(
+                "warmup_steps must be >= 0, got {}",
+                self.warmup_steps
+            ));
         }
         if !self.c_init.is_finite() {
             return Err(format!("c_init must be finite, got {}", self.c_init));
@@ -102,7 +114,10 @@ impl HomeokineticParams {
             return Err(format!("a_init must be finite, got {}", self.a_init));
         }
         if !(self.update_clip.is_finite() && self.update_clip > 0.0) {
-            return Err(format!("update_clip must be finite and > 0, got {}", self.update_clip));
+            return Err(format!(
+                "update_clip must be finite and > 0, got {}",
+                self.update_clip
+            ));
         }
         if !(self.ridge.is_finite() && self.ridge > 0.0) {
             return Err(format!("ridge must be finite and > 0, got {}", self.ridge));
@@ -126,6 +141,21 @@ pub struct LearningDeltas {
     pub xi: DVector<f64>,
     /// True when L was near singular and the ridge pseudo-inverse was used.
     pub ridge_used: bool,
+}
+
+/// `out = a·b` (or `aᵀ·b` with `transpose_a`) for square matrices, without allocating.
+fn mat_mul(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>, transpose_a: bool) {
+    let n = a.nrows();
+    for j in 0..n {
+        for i in 0..n {
+            let mut s = 0.0;
+            for k in 0..n {
+                let aik = if transpose_a { a[(k, i)] } else { a[(i, k)] };
+                s += aik * b[(k, j)];
+            }
+            out[(i, j)] = s;
+        }
+    }
 }
 
 /// Preallocated buffers of the learning rule; fully overwritten by every evaluation.
@@ -183,7 +213,8 @@ impl Learner {
     /// solve produced non-finite numbers (only possible with absurd magnitudes).
     fn solve(&mut self, ridge: f64) -> bool {
         let min_pivot = self.lu.factor(&self.l);
-        self.ridge_used = !(min_pivot >= SINGULAR_FACTOR * ridge.sqrt());
+        // A NaN pivot (non-finite L) also takes the ridge path.
+        self.ridge_used = min_pivot.is_nan() || min_pivot < SINGULAR_FACTOR * ridge.sqrt();
         if !self.ridge_used {
             self.lu.solve(&self.xi, &mut self.v);
             self.lu.solve_transpose(&self.v, &mut self.chi);
@@ -193,13 +224,13 @@ impl Learner {
             self.ridge_used = true;
         }
         // L⁺ = (LᵀL + λI)⁻¹Lᵀ: v = M⁻¹Lᵀξ and, M being symmetric, χ = L⁺ᵀv = L·M⁻¹v.
-        self.m.gemm_tr(1.0, &self.l, &self.l, 0.0);
+        mat_mul(&self.l, &self.l, &mut self.m, true);
         for i in 0..self.m.nrows() {
             self.m[(i, i)] += ridge;
         }
         self.rhs.gemv_tr(1.0, &self.l, &self.xi, 0.0);
         let p = self.lu.factor(&self.m);
-        if !(p > 0.0) {
+        if p.is_nan() || p <= 0.0 {
             return false;
         }
         self.lu.solve(&self.rhs, &mut self.v);
@@ -234,13 +265,14 @@ impl Learner {
         // ξ = x − A y'.
         self.xi.copy_from(x);
         self.xi.gemv(-1.0, a, yp, 1.0);
-        // L = A·diag(g')·C.
+        // L = A·diag(g')·C. Plain loops: nalgebra's gemm on dynamic matrices goes through
+        // matrixmultiply, which allocates a packing buffer per call.
         self.ag.copy_from(a);
         for k in 0..n {
             let g = self.gp[k];
             self.ag.column_mut(k).scale_mut(g);
         }
-        self.l.gemm(1.0, &self.ag, c, 0.0);
+        mat_mul(&self.ag, c, &mut self.l, false);
 
         if !self.solve(p.ridge) {
             // Cannot happen with finite inputs of sane magnitude; keep E finite and learn
@@ -287,7 +319,10 @@ pub fn time_loop_error(
     x: &DVector<f64>,
     ridge: f64,
 ) -> f64 {
-    let p = HomeokineticParams { ridge, ..Default::default() };
+    let p = HomeokineticParams {
+        ridge,
+        ..Default::default()
+    };
     Learner::new(h.len()).eval(c, a, h, xp, yp, x, &p, false)
 }
 
@@ -384,7 +419,12 @@ impl Homeokinetic {
     }
     /// Sets the tunable parameters (`eps`, `factor_a`, `learning`); the fixed ones are kept.
     pub fn set_tunables(&mut self, eps: f64, factor_a: f64, learning: bool) -> Result<(), String> {
-        let p = HomeokineticParams { eps, factor_a, learning, ..self.params.clone() };
+        let p = HomeokineticParams {
+            eps,
+            factor_a,
+            learning,
+            ..self.params.clone()
+        };
         p.validate_tunable()?;
         self.params = p;
         Ok(())
@@ -443,9 +483,9 @@ impl Homeokinetic {
         let k = self.k;
         let t = self.t as usize;
         let slot = t % k;
-        for i in 0..n {
-            self.xcur[i] = x[i];
-            self.x_hist[(i, slot)] = x[i];
+        for (i, &xi) in x.iter().enumerate() {
+            self.xcur[i] = xi;
+            self.x_hist[(i, slot)] = xi;
         }
         let avg = self.params.s4avg as usize;
         // Column of the entry j steps back; entries before the start are still zero.
@@ -453,7 +493,7 @@ impl Homeokinetic {
         if !self.params.average_outputs {
             self.xbar.fill(0.0);
             for j in 0..avg {
-                self.xbar += self.x_hist.column(col(j));
+                self.xbar.axpy(1.0, &self.x_hist.column(col(j)), 1.0);
             }
             self.xbar /= avg as f64;
             self.ycur.copy_from(&self.h);
@@ -466,7 +506,7 @@ impl Homeokinetic {
             self.yraw_hist.set_column(slot, &self.ycur);
             self.ycur.fill(0.0);
             for j in 0..avg {
-                self.ycur += self.yraw_hist.column(col(j));
+                self.ycur.axpy(1.0, &self.yraw_hist.column(col(j)), 1.0);
             }
             self.ycur /= avg as f64;
         }
@@ -496,7 +536,7 @@ impl Homeokinetic {
                 self.learner.d_h.apply(cl);
                 self.learner.d_a.apply(cl);
                 self.c += &self.learner.d_c;
-                self.h += &self.learner.d_h;
+                self.h.axpy(1.0, &self.learner.d_h, 1.0);
                 self.a += &self.learner.d_a;
             }
         }

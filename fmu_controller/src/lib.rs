@@ -16,3 +16,5 @@ pub use homeokinesis::{
 };
 pub use linalg::LuBuf;
 pub use primitives::{Primitives, Primitives4, PrimitivesParams};
+
+fmi2::export_fmus!(Homeokinesis1, Homeokinesis15, Primitives4);

@@ -7,7 +7,9 @@
 //! Pushing into a wall the front pair keeps spinning (≈ 1.0) while the rear pair is held
 //! (≈ 0.07, SPEC 4.3), so `m` drops to ≈ 0.5 and lower once all wheels are stopped.
 
-use fmi2::{indexed, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder, Values};
+use fmi2::{
+    indexed, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder, Values,
+};
 use serde::{Deserialize, Serialize};
 
 /// Tolerance for comparing accumulated times (sums of step sizes are not exact).
@@ -35,7 +37,12 @@ pub struct PrimitivesParams {
 
 impl Default for PrimitivesParams {
     fn default() -> Self {
-        PrimitivesParams { speed: 1.0, stall_threshold: 0.7, stall_time: 0.3, reverse_hold: 1.5 }
+        PrimitivesParams {
+            speed: 1.0,
+            stall_threshold: 0.7,
+            stall_time: 0.3,
+            reverse_hold: 1.5,
+        }
     }
 }
 
@@ -46,13 +53,22 @@ impl PrimitivesParams {
             return Err(format!("speed must be in [0, 1], got {}", self.speed));
         }
         if !(self.stall_threshold.is_finite() && (0.0..=1.0).contains(&self.stall_threshold)) {
-            return Err(format!("stall_threshold must be in [0, 1], got {}", self.stall_threshold));
+            return Err(format!(
+                "stall_threshold must be in [0, 1], got {}",
+                self.stall_threshold
+            ));
         }
         if !(self.stall_time.is_finite() && self.stall_time >= 0.0) {
-            return Err(format!("stall_time must be finite and >= 0, got {}", self.stall_time));
+            return Err(format!(
+                "stall_time must be finite and >= 0, got {}",
+                self.stall_time
+            ));
         }
         if !(self.reverse_hold.is_finite() && self.reverse_hold >= 0.0) {
-            return Err(format!("reverse_hold must be finite and >= 0, got {}", self.reverse_hold));
+            return Err(format!(
+                "reverse_hold must be finite and >= 0, got {}",
+                self.reverse_hold
+            ));
         }
         Ok(())
     }
@@ -75,7 +91,13 @@ impl Primitives {
     /// Starts driving forward; detection is held off for `reverse_hold` while it spins up.
     pub fn new(params: PrimitivesParams) -> Self {
         let hold_left = params.reverse_hold;
-        Primitives { params, direction: 1.0, hold_left, stalled_for: 0.0, reversals: 0 }
+        Primitives {
+            params,
+            direction: 1.0,
+            hold_left,
+            stalled_for: 0.0,
+            reversals: 0,
+        }
     }
 
     /// +1 forward, −1 backward.
@@ -137,16 +159,30 @@ fn build_spec() -> (ModelSpec, PrimVars) {
     b.default_experiment(0.0, 60.0, 0.1);
     let x = indexed("x", 4)
         .iter()
-        .map(|nm| b.real(nm, Causality::Input, "measured wheel velocity (normalized)").real_start(0.0))
+        .map(|nm| {
+            b.real(nm, Causality::Input, "measured wheel velocity (normalized)")
+                .real_start(0.0)
+        })
         .collect();
     let y = indexed("y", 4)
         .iter()
-        .map(|nm| b.real(nm, Causality::Output, "wheel command").real_start(0.0))
+        .map(|nm| {
+            b.real(nm, Causality::Output, "wheel command")
+                .real_start(0.0)
+        })
         .collect();
     let p = Causality::Parameter;
-    let speed = b.real("speed", p, "command magnitude").tunable().range(0.0, 1.0).real_start(d.speed);
+    let speed = b
+        .real("speed", p, "command magnitude")
+        .tunable()
+        .range(0.0, 1.0)
+        .real_start(d.speed);
     let stall_threshold = b
-        .real("stall_threshold", p, "stall when mean(direction*x) < stall_threshold*speed")
+        .real(
+            "stall_threshold",
+            p,
+            "stall when mean(direction*x) < stall_threshold*speed",
+        )
         .tunable()
         .range(0.0, 1.0)
         .real_start(d.stall_threshold);
@@ -157,7 +193,11 @@ fn build_spec() -> (ModelSpec, PrimVars) {
         .unit("s")
         .real_start(d.stall_time);
     let reverse_hold = b
-        .real("reverse_hold", p, "stall detection off for this long after a reversal and at the start")
+        .real(
+            "reverse_hold",
+            p,
+            "stall detection off for this long after a reversal and at the start",
+        )
         .tunable()
         .min(0.0)
         .unit("s")
@@ -165,10 +205,21 @@ fn build_spec() -> (ModelSpec, PrimVars) {
     let direction = b
         .integer("direction", Causality::Local, "+1 forward, -1 backward")
         .int_start(1);
-    let reversals = b.integer("reversals", Causality::Local, "reversals so far").int_start(0);
+    let reversals = b
+        .integer("reversals", Causality::Local, "reversals so far")
+        .int_start(0);
     (
         b.finish(),
-        PrimVars { x, y, speed, stall_threshold, stall_time, reverse_hold, direction, reversals },
+        PrimVars {
+            x,
+            y,
+            speed,
+            stall_threshold,
+            stall_time,
+            reverse_hold,
+            direction,
+            reversals,
+        },
     )
 }
 
@@ -213,10 +264,17 @@ impl Model for Primitives4 {
     }
 
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
-        Ok(Primitives4 { ctrl: Primitives::new(PrimitivesParams::default()) })
+        Ok(Primitives4 {
+            ctrl: Primitives::new(PrimitivesParams::default()),
+        })
     }
 
-    fn initialize(&mut self, _start_time: f64, values: &mut Values, _ctx: &Context) -> Result<(), ModelError> {
+    fn initialize(
+        &mut self,
+        _start_time: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
         let p = Self::read_params(values);
         p.validate().map_err(ModelError::error)?;
         self.ctrl = Primitives::new(p);
@@ -225,7 +283,13 @@ impl Model for Primitives4 {
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, values: &mut Values, _ctx: &Context) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        _t: f64,
+        h: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
         let p = Self::read_params(values);
         p.validate().map_err(ModelError::error)?;
         self.ctrl.params = p;

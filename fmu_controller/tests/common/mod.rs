@@ -11,7 +11,11 @@ impl Log for NoLog {
 }
 
 pub fn ctx() -> Context<'static> {
-    Context { instance_name: "test", resource_dir: None, log: &NoLog }
+    Context {
+        instance_name: "test",
+        resource_dir: None,
+        log: &NoLog,
+    }
 }
 
 /// A model with its value store, as the export layer would hold them.
@@ -28,20 +32,28 @@ impl<M: Model> Inst<M> {
         let mut values = Values::from_spec(M::spec());
         let model = M::instantiate(&values, &ctx())?;
         setup(&mut values);
-        let mut inst = Inst { model, values, t: 0.0 };
+        let mut inst = Inst {
+            model,
+            values,
+            t: 0.0,
+        };
         inst.model.initialize(0.0, &mut inst.values, &ctx())?;
         Ok(inst)
     }
 
     pub fn step(&mut self, h: f64) {
-        self.model.do_step(self.t, h, &mut self.values, &ctx()).expect("do_step");
+        self.model
+            .do_step(self.t, h, &mut self.values, &ctx())
+            .expect("do_step");
         self.t += h;
     }
 }
 
 /// Value reference of a Real variable by name.
 pub fn real_vr<M: Model>(name: &str) -> fmi2::RealVar {
-    let v = M::spec().by_name(name).unwrap_or_else(|| panic!("no variable {name}"));
+    let v = M::spec()
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"));
     assert_eq!(v.ty, fmi2::VarType::Real);
     fmi2::RealVar(v.vr)
 }
