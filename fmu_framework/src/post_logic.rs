@@ -105,7 +105,13 @@ pub fn goal_reward(alpha: f64, alpha_prev: f64, ignore: bool) -> f64 {
 
 /// The full reward of one control step: [`goal_reward`] minus `brake_penalty` if any brake was
 /// applied during the step.
-pub fn step_reward(alpha: f64, alpha_prev: f64, ignore: bool, braked: bool, brake_penalty: f64) -> f64 {
+pub fn step_reward(
+    alpha: f64,
+    alpha_prev: f64,
+    ignore: bool,
+    braked: bool,
+    brake_penalty: f64,
+) -> f64 {
     goal_reward(alpha, alpha_prev, ignore) - if braked { brake_penalty } else { 0.0 }
 }
 
@@ -203,7 +209,8 @@ impl LearningSchedule {
                     (self.beta0, self.exploration0)
                 } else {
                     // t_decay_start < τ < t_learn_end here, so the span is > 0.
-                    let f = ((self.t_learn_end - tau) / (self.t_learn_end - self.t_decay_start)).clamp(0.0, 1.0);
+                    let f = ((self.t_learn_end - tau) / (self.t_learn_end - self.t_decay_start))
+                        .clamp(0.0, 1.0);
                     (self.beta0 * f, self.exploration0 * f)
                 }
             }
@@ -225,7 +232,11 @@ pub struct DecisionClock {
 impl DecisionClock {
     /// A clock whose first decision is due at `anchor`.
     pub fn new(anchor: f64, interval: f64) -> Self {
-        DecisionClock { anchor, interval, next: 0 }
+        DecisionClock {
+            anchor,
+            interval,
+            next: 0,
+        }
     }
 
     /// The next due time.
@@ -320,7 +331,11 @@ impl QLearner {
         let row = &self.q[s * self.n_actions..(s + 1) * self.n_actions];
         let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let ties = row.iter().filter(|&&v| v == best).count();
-        let mut pick = if ties > 1 { self.rng.random_range(0..ties) } else { 0 };
+        let mut pick = if ties > 1 {
+            self.rng.random_range(0..ties)
+        } else {
+            0
+        };
         for (a, &v) in row.iter().enumerate() {
             if v == best {
                 if pick == 0 {
@@ -335,7 +350,15 @@ impl QLearner {
     /// One decision in state `s`: if `learn` and there is a previous decision, update it with
     /// the reward `r` collected since then (successor `s`); then select and remember the next
     /// action.
-    pub fn decide(&mut self, s: usize, r: f64, beta: f64, gamma: f64, exploration: f64, learn: bool) -> usize {
+    pub fn decide(
+        &mut self,
+        s: usize,
+        r: f64,
+        beta: f64,
+        gamma: f64,
+        exploration: f64,
+        learn: bool,
+    ) -> usize {
         if learn {
             if let Some((ps, pa)) = self.last {
                 self.update(ps, pa, r, s, beta, gamma);

@@ -3,7 +3,8 @@
 use std::sync::{Mutex, OnceLock};
 
 use fmi2::{
-    indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder, Values,
+    indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
+    SpecBuilder, Values,
 };
 use serde::{Deserialize, Serialize};
 
@@ -49,12 +50,13 @@ fn build(k: usize) -> PreTables {
         ),
     );
     sb.default_experiment(0.0, 10.0, 0.1);
-    let reals = |sb: &mut SpecBuilder, base: &str, c: Causality, d: &str, start: f64| -> Vec<RealVar> {
-        indexed(base, k)
-            .iter()
-            .map(|n| sb.real(n, c, d).real_start(start))
-            .collect()
-    };
+    let reals =
+        |sb: &mut SpecBuilder, base: &str, c: Causality, d: &str, start: f64| -> Vec<RealVar> {
+            indexed(base, k)
+                .iter()
+                .map(|n| sb.real(n, c, d).real_start(start))
+                .collect()
+        };
     let x_r = reals(&mut sb, "xR", Causality::Input, "robot sensor x^R(t)", 0.0);
     let y_r = reals(
         &mut sb,
@@ -63,15 +65,47 @@ fn build(k: usize) -> PreTables {
         "motor command Post applied over the last step (it produced xR)",
         0.0,
     );
-    let p = reals(&mut sb, "p", Causality::Input, "p Post applied over the last step (> 0)", 1.0);
-    let q = reals(&mut sb, "q", Causality::Input, "q Post applied over the last step", 0.0);
-    let x_c = reals(&mut sb, "xC", Causality::Output, "controller sensor x^C", 0.0);
-    let b = reals(&mut sb, "b", Causality::Output, "model G response strength b_i (B_ii)", 1.0);
+    let p = reals(
+        &mut sb,
+        "p",
+        Causality::Input,
+        "p Post applied over the last step (> 0)",
+        1.0,
+    );
+    let q = reals(
+        &mut sb,
+        "q",
+        Causality::Input,
+        "q Post applied over the last step",
+        0.0,
+    );
+    let x_c = reals(
+        &mut sb,
+        "xC",
+        Causality::Output,
+        "controller sensor x^C",
+        0.0,
+    );
+    let b = reals(
+        &mut sb,
+        "b",
+        Causality::Output,
+        "model G response strength b_i (B_ii)",
+        1.0,
+    );
     let eps_b = sb
-        .real("eps_b", Causality::Parameter, "learning rate of model G (>= 0)")
+        .real(
+            "eps_b",
+            Causality::Parameter,
+            "learning rate of model G (>= 0)",
+        )
         .real_start(DEFAULT_EPS_B);
     let b_init = sb
-        .real("b_init", Causality::Parameter, "initial response strength (B = b_init I)")
+        .real(
+            "b_init",
+            Causality::Parameter,
+            "initial response strength (B = b_init I)",
+        )
         .real_start(1.0);
     let learn_b = sb
         .boolean("learn_b", Causality::Parameter, "model G learns (tunable)")
@@ -88,17 +122,38 @@ fn build(k: usize) -> PreTables {
     for i in 1..=k {
         for j in 1..=k {
             b_mat.push(
-                sb.real(&format!("B[{i},{j}]"), Causality::Local, "model G matrix entry B_ij")
-                    .real_start(0.0),
+                sb.real(
+                    &format!("B[{i},{j}]"),
+                    Causality::Local,
+                    "model G matrix entry B_ij",
+                )
+                .real_start(0.0),
             );
         }
     }
     let fallbacks = sb
-        .integer("fallbacks", Causality::Local, "Eq. 2 evaluations that fell back to Eq. 3")
+        .integer(
+            "fallbacks",
+            Causality::Local,
+            "Eq. 2 evaluations that fell back to Eq. 3",
+        )
         .int_start(0);
     PreTables {
         spec: sb.finish(),
-        vars: PreVars { x_r, y_r, p, q, x_c, b, eps_b, b_init, learn_b, general, b_mat, fallbacks },
+        vars: PreVars {
+            x_r,
+            y_r,
+            p,
+            q,
+            x_c,
+            b,
+            eps_b,
+            b_init,
+            learn_b,
+            general,
+            b_mat,
+            fallbacks,
+        },
     }
 }
 
@@ -186,7 +241,14 @@ impl<const K: usize> Preprocessing<K> {
                 self.y_c_prev[j] = (self.y_r[j] - self.q[j]) / self.p[j];
             }
             for i in 0..K {
-                let r = preprocess_general(i, self.x_r[i], self.g.row(i), &self.p, &self.q, &self.y_c_prev);
+                let r = preprocess_general(
+                    i,
+                    self.x_r[i],
+                    self.g.row(i),
+                    &self.p,
+                    &self.q,
+                    &self.y_c_prev,
+                );
                 if r.fell_back {
                     self.fallbacks = self.fallbacks.saturating_add(1);
                 }
@@ -194,7 +256,10 @@ impl<const K: usize> Preprocessing<K> {
             }
         } else {
             for i in 0..K {
-                values.set_real(v.x_c[i], preprocess_simplified(self.x_r[i], self.g.b(i), self.p[i], self.q[i]));
+                values.set_real(
+                    v.x_c[i],
+                    preprocess_simplified(self.x_r[i], self.g.b(i), self.p[i], self.q[i]),
+                );
             }
         }
         for i in 0..K {
@@ -227,7 +292,12 @@ impl<const K: usize> Model for Preprocessing<K> {
         })
     }
 
-    fn initialize(&mut self, _start_time: f64, values: &mut Values, _ctx: &Context) -> Result<(), ModelError> {
+    fn initialize(
+        &mut self,
+        _start_time: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
         let v = Self::vars();
         let eps_b = values.real(v.eps_b);
         if !(eps_b >= 0.0 && eps_b.is_finite()) {
@@ -237,11 +307,17 @@ impl<const K: usize> Model for Preprocessing<K> {
         }
         let b_init = values.real(v.b_init);
         if !b_init.is_finite() {
-            return Err(ModelError::error(format!("parameter b_init = {b_init} must be finite")));
+            return Err(ModelError::error(format!(
+                "parameter b_init = {b_init} must be finite"
+            )));
         }
         self.eps_b = eps_b;
         self.general = values.bool(v.general);
-        self.g = if self.general { ModelG::full(K, b_init) } else { ModelG::diagonal(K, b_init) };
+        self.g = if self.general {
+            ModelG::full(K, b_init)
+        } else {
+            ModelG::diagonal(K, b_init)
+        };
         self.fallbacks = 0;
         self.read_inputs(values)?;
         // The start time has no "previous step": no learning, only the outputs.
@@ -249,7 +325,13 @@ impl<const K: usize> Model for Preprocessing<K> {
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, _h: f64, values: &mut Values, _ctx: &Context) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        _t: f64,
+        _h: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
         let v = Self::vars();
         self.read_inputs(values)?;
         if values.bool(v.learn_b) {

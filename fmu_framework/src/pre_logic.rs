@@ -35,7 +35,11 @@ pub struct ModelG {
 impl ModelG {
     /// Diagonal model with every `b_i = b_init`.
     pub fn diagonal(k: usize, b_init: f64) -> Self {
-        ModelG { k, full: false, b: vec![b_init; k] }
+        ModelG {
+            k,
+            full: false,
+            b: vec![b_init; k],
+        }
     }
 
     /// Full-matrix model `B = b_init · I`.
@@ -106,7 +110,10 @@ impl ModelG {
     /// produced it) with learning rate `eps`.
     pub fn learn(&mut self, x_r: &[f64], y_r: &[f64], eps: f64) {
         let k = self.k;
-        assert!(x_r.len() == k && y_r.len() == k, "ModelG::learn: length mismatch");
+        assert!(
+            x_r.len() == k && y_r.len() == k,
+            "ModelG::learn: length mismatch"
+        );
         if self.full {
             for i in 0..k {
                 // The error uses the row before its own update (a true gradient step).
