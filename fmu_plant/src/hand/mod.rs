@@ -9,11 +9,14 @@
 mod sim;
 
 pub use sim::{
-    BallEvent, HandParams, HandSim, HAND_VOLUME_HEIGHT, HAND_VOLUME_MARGIN, N_JOINTS, ON_PALM_TOLERANCE,
-    PALM_HALF, PALM_TOP, REST_DURATION, REST_SPEED, SEGMENT_RADIUS,
+    BallEvent, HandParams, HandSim, HAND_VOLUME_HEIGHT, HAND_VOLUME_MARGIN, N_JOINTS,
+    ON_PALM_TOLERANCE, PALM_HALF, PALM_TOP, REST_DURATION, REST_SPEED, SEGMENT_RADIUS,
 };
 
-use fmi2::{indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder, Values};
+use fmi2::{
+    indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
+    SpecBuilder, Values,
+};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -31,6 +34,8 @@ pub struct HandVars {
     pub servo_gain: RealVar,
     pub servo_max_speed: RealVar,
     pub servo_torque: RealVar,
+    pub solver_substeps: IntVar,
+    pub segment_density: RealVar,
     pub drop_start: RealVar,
     pub drops_enabled: BoolVar,
     pub drop_delay: RealVar,
@@ -61,51 +66,111 @@ fn build() -> (ModelSpec, HandVars) {
     let angle = indexed("angle", N_JOINTS)
         .iter()
         .map(|n| {
-            b.real(n, Output, "Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise")
-                .real_start(-1.0)
+            b.real(
+                n,
+                Output,
+                "Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise",
+            )
+            .real_start(-1.0)
         })
         .collect();
     let object_present = b
-        .boolean("object_present", Output, "A ball is inside the hand's volume (the framework's trigger)")
+        .boolean(
+            "object_present",
+            Output,
+            "A ball is inside the hand's volume (the framework's trigger)",
+        )
         .bool_start(false);
     let objects_dropped = b
         .integer("objects_dropped", Output, "Number of balls dropped so far")
         .int_start(0);
     let objects_placed = b
-        .integer("objects_placed", Output, "Number of balls that came to rest on the palm within place_window")
+        .integer(
+            "objects_placed",
+            Output,
+            "Number of balls that came to rest on the palm within place_window",
+        )
         .int_start(0);
     let physics_step = b
-        .real("physics_step", Parameter, "Internal physics step; h must be a whole multiple")
+        .real(
+            "physics_step",
+            Parameter,
+            "Internal physics step; h must be a whole multiple",
+        )
         .unit("s")
         .min(1e-4)
         .max(0.1)
         .real_start(d.physics_step);
     let noise = b
-        .real("noise", Parameter, "Colored sensor noise amplitude sigma (tau = 0.1)")
+        .real(
+            "noise",
+            Parameter,
+            "Colored sensor noise amplitude sigma (tau = 0.1)",
+        )
         .tunable()
         .min(0.0)
         .real_start(d.noise);
     let seed = b
-        .integer("seed", Parameter, "Seed of the sensor noise and the drop offsets")
+        .integer(
+            "seed",
+            Parameter,
+            "Seed of the sensor noise and the drop offsets",
+        )
         .int_start(d.seed as i32);
     let joint_range = b
-        .real("joint_range", Parameter, "Joint range from straight (0) to fully curled")
+        .real(
+            "joint_range",
+            Parameter,
+            "Joint range from straight (0) to fully curled",
+        )
         .unit("deg")
         .real_start(d.joint_range_deg);
     let servo_gain = b
-        .real("servo_gain", Parameter, "Position servo: target joint velocity = gain * angle error")
+        .real(
+            "servo_gain",
+            Parameter,
+            "Position servo: target joint velocity = gain * angle error",
+        )
         .unit("1/s")
         .real_start(d.servo_gain);
     let servo_max_speed = b
-        .real("servo_max_speed", Parameter, "Largest joint velocity the servo commands")
+        .real(
+            "servo_max_speed",
+            Parameter,
+            "Largest joint velocity the servo commands",
+        )
         .unit("rad/s")
         .real_start(d.servo_max_speed);
     let servo_torque = b
-        .real("servo_torque", Parameter, "Torque limit of each joint motor")
+        .real(
+            "servo_torque",
+            Parameter,
+            "Torque limit of each joint motor",
+        )
         .unit("N.m")
         .real_start(d.servo_torque);
+    let solver_substeps = b
+        .integer(
+            "solver_substeps",
+            Parameter,
+            "rapier solver substeps per physics step",
+        )
+        .min(1.0)
+        .max(16.0)
+        .int_start(d.solver_substeps);
+    let segment_density = b
+        .real(
+            "segment_density",
+            Parameter,
+            "Density of the finger segments (palm fixed)",
+        )
+        .real_start(d.segment_density);
     let drop_start = b
-        .real("drop_start", Parameter, "Drops begin at this time (the experiments' settle time)")
+        .real(
+            "drop_start",
+            Parameter,
+            "Drops begin at this time (the experiments' settle time)",
+        )
         .tunable()
         .unit("s")
         .real_start(d.drop_start);
@@ -114,18 +179,34 @@ fn build() -> (ModelSpec, HandVars) {
         .tunable()
         .bool_start(d.drops_enabled);
     let drop_delay = b
-        .real("drop_delay", Parameter, "Time the hand must be empty before the next drop")
+        .real(
+            "drop_delay",
+            Parameter,
+            "Time the hand must be empty before the next drop",
+        )
         .unit("s")
         .real_start(d.drop_delay);
     let objects_per_trial = b
-        .integer("objects_per_trial", Parameter, "Number of drops in a trial (one run)")
+        .integer(
+            "objects_per_trial",
+            Parameter,
+            "Number of drops in a trial (one run)",
+        )
         .int_start(d.objects_per_trial);
     let hold_time = b
-        .real("hold_time", Parameter, "A ball is removed this long after its drop")
+        .real(
+            "hold_time",
+            Parameter,
+            "A ball is removed this long after its drop",
+        )
         .unit("s")
         .real_start(d.hold_time);
     let place_window = b
-        .real("place_window", Parameter, "A ball counts as placed if at rest on the palm within this time of its drop")
+        .real(
+            "place_window",
+            Parameter,
+            "A ball counts as placed if at rest on the palm within this time of its drop",
+        )
         .unit("s")
         .real_start(d.place_window);
     let ball_radius = b
@@ -135,10 +216,18 @@ fn build() -> (ModelSpec, HandVars) {
         .real("ball_mass", Parameter, "Mass of the dropped sphere")
         .real_start(d.ball_mass);
     let drop_height = b
-        .real("drop_height", Parameter, "Height of the ball's centre above the palm's top face at the drop")
+        .real(
+            "drop_height",
+            Parameter,
+            "Height of the ball's centre above the palm's top face at the drop",
+        )
         .real_start(d.drop_height);
     let drop_offset = b
-        .real("drop_offset", Parameter, "Largest horizontal drop offset from the palm's centre (uniform, x and z)")
+        .real(
+            "drop_offset",
+            Parameter,
+            "Largest horizontal drop offset from the palm's centre (uniform, x and z)",
+        )
         .real_start(d.drop_offset);
     b.log_category("logEvents", "Ball drops, placements and removals");
     let vars = HandVars {
@@ -154,6 +243,8 @@ fn build() -> (ModelSpec, HandVars) {
         servo_gain,
         servo_max_speed,
         servo_torque,
+        solver_substeps,
+        segment_density,
         drop_start,
         drops_enabled,
         drop_delay,
@@ -198,6 +289,8 @@ impl Hand {
             servo_gain: values.real(v.servo_gain),
             servo_max_speed: values.real(v.servo_max_speed),
             servo_torque: values.real(v.servo_torque),
+            solver_substeps: values.int(v.solver_substeps),
+            segment_density: values.real(v.segment_density),
             drop_start: values.real(v.drop_start),
             drops_enabled: values.bool(v.drops_enabled),
             drop_delay: values.real(v.drop_delay),
@@ -243,7 +336,12 @@ impl Model for Hand {
         Ok(Hand { sim: None })
     }
 
-    fn initialize(&mut self, start_time: f64, values: &mut Values, _ctx: &Context) -> Result<(), ModelError> {
+    fn initialize(
+        &mut self,
+        start_time: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
         let mut sim = HandSim::new(Self::params_from(values), start_time)?;
         sim.set_motors(&Self::read_motors(values));
         Self::write_outputs(&mut sim, values);
@@ -251,10 +349,23 @@ impl Model for Hand {
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, values: &mut Values, ctx: &Context) -> Result<(), ModelError> {
-        let sim = self.sim.as_mut().ok_or_else(|| ModelError::error("Hand: do_step before initialization"))?;
+    fn do_step(
+        &mut self,
+        _t: f64,
+        h: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| ModelError::error("Hand: do_step before initialization"))?;
         let v = vars();
-        sim.set_tunable(values.real(v.noise), values.real(v.drop_start), values.bool(v.drops_enabled))?;
+        sim.set_tunable(
+            values.real(v.noise),
+            values.real(v.drop_start),
+            values.bool(v.drops_enabled),
+        )?;
         // Check h before touching the state, so a rejected step leaves the instance as it was.
         sim.steps_in(h)?;
         sim.set_motors(&Self::read_motors(values));

@@ -7,7 +7,16 @@
 //! the palm's −x edge at z = −0.3 along −x. Every digit has three capsule segments of radius 0.2
 //! (proximal 0.7, middle 0.6, distal 0.5 joint-to-joint; thumb 0.6, 0.5, 0.5) on revolute
 //! multibody joints whose axis is `direction × up`, so a positive angle curls the digit up and
-//! back over the palm. Joint range 0 (straight, open) to 72°.
+//! back over the palm. Joint range 0 (straight, open) to 72°. Hand parts never collide with
+//! each other, only with the ball. Gravity −9.81 along y.
+//!
+//! Environment: one ball at a time. It is dropped (centre `drop_height` above the palm's top,
+//! uniform ±`drop_offset` in x and z) in the first physics step at which no ball is in play,
+//! drops are enabled, fewer than `objects_per_trial` were dropped, t ≥ `drop_start` and the hand
+//! has been empty for `drop_delay` (the run starts empty). It counts as placed once it has been
+//! at rest (speed < [`REST_SPEED`] for [`REST_DURATION`]) on the palm (centre over the palm,
+//! lowest point within [`ON_PALM_TOLERANCE`] of its top) within `place_window` of the drop; it
+//! is removed `hold_time` after the drop, or as soon as its centre is below the palm's bottom.
 
 use rand_pcg::rand_core::{RngCore, SeedableRng};
 use rand_pcg::Pcg64;
@@ -37,11 +46,10 @@ pub const REST_SPEED: f32 = 0.05;
 pub const REST_DURATION: f64 = 0.3;
 /// Tolerance of "on the palm": the ball's lowest point at most this far above the palm's top.
 pub const ON_PALM_TOLERANCE: f32 = 0.05;
-/// Damping factor of the joint velocity motors. The motor is a stiff velocity servo bounded by
-/// its torque limit (RAPIER-NOTES: a factor of ~1e3 follows the target, ~100 loses to friction).
-const MOTOR_FACTOR: f32 = 1.0e3;
-/// Solver substeps: two keep the servo targets within 0.5 s (SPEC 9.3) at ~50 µs per step.
-const SOLVER_ITERATIONS: usize = 2;
+/// Damping factor of the joint velocity motors (acceleration-based model): large, so the motor
+/// is a stiff velocity servo whose only bound is its torque limit (at 1e3 the velocity row is
+/// still soft, cfm = 1/(dt·factor) = 0.1).
+const MOTOR_FACTOR: f32 = 1.0e5;
 
 /// Parameters of the hand and its environment (the FMU parameters of the same names).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -60,6 +68,13 @@ pub struct HandParams {
     pub servo_max_speed: f64,
     /// Torque limit of each joint motor (N·m).
     pub servo_torque: f64,
+    /// Density of the finger segments (a proximal segment of 0.7 weighs 0.03 at 0.25). Light
+    /// enough that the torque-limited servos reach their targets within 0.5 s (SPEC 9.3);
+    /// at density 1 the proximal joints overshoot by up to 0.4 of the range and need 1 s.
+    pub segment_density: f64,
+    /// rapier solver substeps per physics step (`num_solver_iterations`). One holds the servo
+    /// targets to within 0.05 of the normalized range against gravity at ~50 µs per step.
+    pub solver_substeps: i32,
     /// Drops begin at this time (s); the experiments use it as the settle time.
     pub drop_start: f64,
     /// Whether objects are dropped at all.
@@ -92,6 +107,8 @@ impl Default for HandParams {
             servo_gain: 20.0,
             servo_max_speed: 5.0,
             servo_torque: 5.0,
+            solver_substeps: 1,
+            segment_density: 0.25,
             drop_start: 300.0,
             drops_enabled: true,
             drop_delay: 3.0,
@@ -118,35 +135,120 @@ impl HandParams {
     /// Checks every parameter; the error names the first bad one.
     pub fn validate(&self) -> Result<(), String> {
         let p = self;
-        check(p.physics_step.is_finite() && p.physics_step > 0.0 && p.physics_step <= 0.1,
-            "physics_step", p.physics_step, "must be in (0, 0.1] s")?;
-        check(p.noise.is_finite() && p.noise >= 0.0, "noise", p.noise, "must be >= 0")?;
-        check(p.joint_range_deg.is_finite() && p.joint_range_deg > 0.0 && p.joint_range_deg <= 180.0,
-            "joint_range", p.joint_range_deg, "must be in (0, 180] deg")?;
-        check(p.servo_gain.is_finite() && p.servo_gain > 0.0, "servo_gain", p.servo_gain, "must be > 0")?;
-        check(p.servo_max_speed.is_finite() && p.servo_max_speed > 0.0,
-            "servo_max_speed", p.servo_max_speed, "must be > 0")?;
-        check(p.servo_torque.is_finite() && p.servo_torque > 0.0, "servo_torque", p.servo_torque, "must be > 0")?;
+        check(
+            p.physics_step.is_finite() && p.physics_step > 0.0 && p.physics_step <= 0.1,
+            "physics_step",
+            p.physics_step,
+            "must be in (0, 0.1] s",
+        )?;
+        check(
+            p.noise.is_finite() && p.noise >= 0.0,
+            "noise",
+            p.noise,
+            "must be >= 0",
+        )?;
+        check(
+            p.joint_range_deg.is_finite() && p.joint_range_deg > 0.0 && p.joint_range_deg <= 180.0,
+            "joint_range",
+            p.joint_range_deg,
+            "must be in (0, 180] deg",
+        )?;
+        check(
+            p.servo_gain.is_finite() && p.servo_gain > 0.0,
+            "servo_gain",
+            p.servo_gain,
+            "must be > 0",
+        )?;
+        check(
+            p.servo_max_speed.is_finite() && p.servo_max_speed > 0.0,
+            "servo_max_speed",
+            p.servo_max_speed,
+            "must be > 0",
+        )?;
+        check(
+            p.servo_torque.is_finite() && p.servo_torque > 0.0,
+            "servo_torque",
+            p.servo_torque,
+            "must be > 0",
+        )?;
+        check(
+            p.segment_density.is_finite() && p.segment_density > 0.0,
+            "segment_density",
+            p.segment_density,
+            "must be > 0",
+        )?;
+        check(
+            (1..=16).contains(&p.solver_substeps),
+            "solver_substeps",
+            p.solver_substeps,
+            "must be in 1..=16",
+        )?;
         self.validate_tunable()?;
-        check(p.drop_delay.is_finite() && p.drop_delay >= 0.0, "drop_delay", p.drop_delay, "must be >= 0 s")?;
-        check(p.objects_per_trial >= 0, "objects_per_trial", p.objects_per_trial, "must be >= 0")?;
-        check(p.hold_time.is_finite() && p.hold_time > 0.0, "hold_time", p.hold_time, "must be > 0 s")?;
-        check(p.place_window.is_finite() && p.place_window > 0.0, "place_window", p.place_window, "must be > 0 s")?;
-        check(p.ball_radius.is_finite() && p.ball_radius > 0.0 && p.ball_radius <= 0.9,
-            "ball_radius", p.ball_radius, "must be in (0, 0.9] (the palm's half width)")?;
-        check(p.ball_mass.is_finite() && p.ball_mass > 0.0, "ball_mass", p.ball_mass, "must be > 0")?;
-        check(p.drop_height.is_finite() && p.drop_height >= p.ball_radius,
-            "drop_height", p.drop_height, "must be finite and >= ball_radius (the ball starts above the palm)")?;
-        check(p.drop_offset.is_finite() && p.drop_offset >= 0.0 && p.drop_offset <= 0.9,
-            "drop_offset", p.drop_offset, "must be in [0, 0.9] (over the palm)")?;
+        check(
+            p.drop_delay.is_finite() && p.drop_delay >= 0.0,
+            "drop_delay",
+            p.drop_delay,
+            "must be >= 0 s",
+        )?;
+        check(
+            p.objects_per_trial >= 0,
+            "objects_per_trial",
+            p.objects_per_trial,
+            "must be >= 0",
+        )?;
+        check(
+            p.hold_time.is_finite() && p.hold_time > 0.0,
+            "hold_time",
+            p.hold_time,
+            "must be > 0 s",
+        )?;
+        check(
+            p.place_window.is_finite() && p.place_window > 0.0,
+            "place_window",
+            p.place_window,
+            "must be > 0 s",
+        )?;
+        check(
+            p.ball_radius.is_finite() && p.ball_radius > 0.0 && p.ball_radius <= 0.9,
+            "ball_radius",
+            p.ball_radius,
+            "must be in (0, 0.9] (the palm's half width)",
+        )?;
+        check(
+            p.ball_mass.is_finite() && p.ball_mass > 0.0,
+            "ball_mass",
+            p.ball_mass,
+            "must be > 0",
+        )?;
+        check(
+            p.drop_height.is_finite() && p.drop_height >= p.ball_radius,
+            "drop_height",
+            p.drop_height,
+            "must be finite and >= ball_radius (the ball starts above the palm)",
+        )?;
+        check(
+            p.drop_offset.is_finite() && p.drop_offset >= 0.0 && p.drop_offset <= 0.9,
+            "drop_offset",
+            p.drop_offset,
+            "must be in [0, 0.9] (over the palm)",
+        )?;
         Ok(())
     }
 
     /// Checks the parameters that may change during a run (`noise`, `drop_start`).
     pub fn validate_tunable(&self) -> Result<(), String> {
-        check(self.noise.is_finite() && self.noise >= 0.0, "noise", self.noise, "must be >= 0")?;
-        check(self.drop_start.is_finite() && self.drop_start >= 0.0,
-            "drop_start", self.drop_start, "must be >= 0 s")
+        check(
+            self.noise.is_finite() && self.noise >= 0.0,
+            "noise",
+            self.noise,
+            "must be >= 0",
+        )?;
+        check(
+            self.drop_start.is_finite() && self.drop_start >= 0.0,
+            "drop_start",
+            self.drop_start,
+            "must be >= 0 s",
+        )
     }
 
     fn joint_range(&self) -> f64 {
@@ -280,9 +382,11 @@ impl HandSim {
     /// Builds the hand at rest (all joints straight) at `start_time`. Fails on invalid parameters.
     pub fn new(params: HandParams, start_time: f64) -> Result<HandSim, String> {
         params.validate()?;
-        let mut ip = IntegrationParameters::default();
-        ip.dt = params.physics_step as f32;
-        ip.num_solver_iterations = SOLVER_ITERATIONS;
+        let ip = IntegrationParameters {
+            dt: params.physics_step as f32,
+            num_solver_iterations: params.solver_substeps as usize,
+            ..IntegrationParameters::default()
+        };
         let mut world = World {
             gravity: Vector::new(0.0, -9.81, 0.0),
             params: ip,
@@ -300,7 +404,8 @@ impl HandSim {
         let hand_groups = InteractionGroups::new(HAND_GROUP, BALL_GROUP, InteractionTestMode::And);
         let palm = world.bodies.insert(RigidBodyBuilder::fixed());
         world.colliders.insert_with_parent(
-            ColliderBuilder::cuboid(PALM_HALF[0], PALM_HALF[1], PALM_HALF[2]).collision_groups(hand_groups),
+            ColliderBuilder::cuboid(PALM_HALF[0], PALM_HALF[1], PALM_HALF[2])
+                .collision_groups(hand_groups),
             palm,
             &mut world.bodies,
         );
@@ -315,11 +420,18 @@ impl HandSim {
             let mut pos = v3(root);
             for &len in &lengths {
                 let body = world.bodies.insert(
-                    RigidBodyBuilder::dynamic().translation(pos).can_sleep(false),
+                    RigidBodyBuilder::dynamic()
+                        .translation(pos)
+                        .can_sleep(false),
                 );
                 world.colliders.insert_with_parent(
-                    ColliderBuilder::capsule_from_endpoints(Vector::ZERO, dir * len, SEGMENT_RADIUS)
-                        .collision_groups(hand_groups),
+                    ColliderBuilder::capsule_from_endpoints(
+                        Vector::ZERO,
+                        dir * len,
+                        SEGMENT_RADIUS,
+                    )
+                    .density(params.segment_density as f32)
+                    .collision_groups(hand_groups),
                     body,
                     &mut world.bodies,
                 );
@@ -365,7 +477,12 @@ impl HandSim {
     }
 
     /// Changes the tunable parameters (`noise`, `drop_start`, `drops_enabled`) between steps.
-    pub fn set_tunable(&mut self, noise: f64, drop_start: f64, drops_enabled: bool) -> Result<(), String> {
+    pub fn set_tunable(
+        &mut self,
+        noise: f64,
+        drop_start: f64,
+        drops_enabled: bool,
+    ) -> Result<(), String> {
         let mut p = self.params.clone();
         p.noise = noise;
         p.drop_start = drop_start;
@@ -379,7 +496,11 @@ impl HandSim {
     /// Sets the motor commands, saturated to [−1, 1] (−1 = open / straight, +1 = fully curled).
     /// A NaN command counts as −1 (open); the FMU layer rejects NaN before it gets here.
     pub fn set_motors(&mut self, motor: &[f64]) {
-        assert_eq!(motor.len(), N_JOINTS, "HandSim::set_motors: need {N_JOINTS} commands");
+        assert_eq!(
+            motor.len(),
+            N_JOINTS,
+            "HandSim::set_motors: need {N_JOINTS} commands"
+        );
         for (m, &x) in self.motor.iter_mut().zip(motor) {
             *m = if x.is_nan() { -1.0 } else { x.clamp(-1.0, 1.0) };
         }
@@ -462,11 +583,20 @@ impl HandSim {
         self.world.colliders.insert_with_parent(
             ColliderBuilder::ball(p.ball_radius as f32)
                 .mass(p.ball_mass as f32)
-                .collision_groups(InteractionGroups::new(BALL_GROUP, HAND_GROUP, InteractionTestMode::And)),
+                .collision_groups(InteractionGroups::new(
+                    BALL_GROUP,
+                    HAND_GROUP,
+                    InteractionTestMode::And,
+                )),
             body,
             &mut self.world.bodies,
         );
-        self.ball = Some(Ball { body, drop_time: t, rest_time: 0.0, placed: false });
+        self.ball = Some(Ball {
+            body,
+            drop_time: t,
+            rest_time: 0.0,
+            placed: false,
+        });
         self.dropped += 1;
         self.events.push((t, BallEvent::Dropped(self.dropped)));
     }
@@ -478,7 +608,9 @@ impl HandSim {
     }
 
     fn update_ball(&mut self, t: f64) {
-        let Some(ball) = self.ball.as_mut() else { return };
+        let Some(ball) = self.ball.as_mut() else {
+            return;
+        };
         let rb = &self.world.bodies[ball.body];
         let c = rb.translation();
         let speed = rb.linvel().length();
@@ -514,7 +646,14 @@ impl HandSim {
             );
             self.ball = None;
             self.empty_since = t;
-            self.events.push((t, if fell_off { BallEvent::FellOff } else { BallEvent::Removed }));
+            self.events.push((
+                t,
+                if fell_off {
+                    BallEvent::FellOff
+                } else {
+                    BallEvent::Removed
+                },
+            ));
         }
     }
 

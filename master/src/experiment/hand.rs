@@ -1,0 +1,321 @@
+//! The hand experiment (paper section 4, Fig. 1): objects placed on the palm with and without
+//! the framework, and the transparency check of the controller's model.
+//!
+//! Placement trial: the controller settles for `settle` s (no drops), then `objects` balls are
+//! dropped one after the other (the plant drops a ball whenever the hand is empty); the trial
+//! ends `place_window` s after the last drop. Transparency: no drops; the framework is passive
+//! for `window` s after settling and active (schedule mode, hand empty ⇒ p 0.4, q −0.4) for the
+//! next `window` s; the controller's model entry `A[k,k]` is recorded throughout.
+
+use super::report::{self, Bar, Stat};
+use super::{interrupted, load_system, out_dir, pool, progress};
+use crate::error::{Error, Result};
+use crate::system::SystemBuilder;
+use crate::Value;
+use rayon::prelude::*;
+use serde_json::json;
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// The paper's means (Fig. 1): objects placed of 10.
+pub const PAPER: [(&str, f64); 2] = [("framework", 9.8), ("direct", 5.5)];
+
+/// Options of `master experiment hand`.
+#[derive(Clone, Debug)]
+pub struct HandOptions {
+    pub trials: usize,
+    pub seed: u64,
+    pub jobs: usize,
+    pub out: PathBuf,
+    pub systems: PathBuf,
+    /// Objects dropped per trial.
+    pub objects: usize,
+    /// Settling time before the first drop (s).
+    pub settle: f64,
+    /// Transparency: length of the window before and after switching the framework on (s).
+    pub window: f64,
+    /// Transparency: seeds (trials) over which it is measured.
+    pub transparency_trials: usize,
+    /// Transparency: the 1-based channel k of `A[k,k]` (6 = the index finger's distal joint).
+    pub channel: usize,
+}
+
+impl Default for HandOptions {
+    fn default() -> Self {
+        HandOptions {
+            trials: 10,
+            seed: 1,
+            jobs: 0,
+            out: PathBuf::from("results/hand"),
+            systems: super::default_systems_dir(),
+            objects: 10,
+            settle: 300.0,
+            window: 180.0,
+            transparency_trials: 3,
+            channel: 6,
+        }
+    }
+}
+
+const RECORD: [&str; 3] = ["plant.objects_dropped", "plant.objects_placed", "plant.object_present"];
+
+/// One placement trial.
+#[derive(Clone, Debug)]
+pub struct PlacementResult {
+    pub setup: String,
+    pub trial: usize,
+    pub dropped: f64,
+    pub placed: f64,
+}
+
+fn seed_of(o: &HandOptions, trial: usize) -> Value {
+    Value::Integer(((o.seed + trial as u64) % i32::MAX as u64) as i32)
+}
+
+fn placement(base: &SystemBuilder, setup: &str, trial: usize, o: &HandOptions) -> Result<PlacementResult> {
+    let mut b = base.clone();
+    b.set("plant", "seed", seed_of(o, trial));
+    b.set("plant", "drop_start", Value::Real(o.settle));
+    b.set("plant", "objects_per_trial", Value::Integer(o.objects as i32));
+    b.set("plant", "drops_enabled", Value::Boolean(true));
+    b.start_time(0.0);
+    let mut sys = b.build()?;
+    let dropped = sys.var(RECORD[0])?;
+    let placed = sys.var(RECORD[1])?;
+    let h = sys.step_size();
+    let window = match sys.value("plant.place_window")? {
+        Value::Real(x) => x,
+        _ => 5.0,
+    };
+    let hold = match sys.value("plant.hold_time")? {
+        Value::Real(x) => x,
+        _ => 10.0,
+    };
+    let delay = match sys.value("plant.drop_delay")? {
+        Value::Real(x) => x,
+        _ => 3.0,
+    };
+    // Upper bound: every ball held for the whole hold time; normally it ends much earlier.
+    let t_max = o.settle + o.objects as f64 * (delay + hold + window + 1.0) + 10.0;
+    let mut last_drop_time = f64::NAN;
+    let mut n_dropped = 0.0;
+    while sys.time() < t_max {
+        if interrupted() {
+            return Err(Error::system("interrupted"));
+        }
+        sys.step()?;
+        let d = sys.buffered(dropped).unwrap_or(0.0);
+        if d > n_dropped {
+            n_dropped = d;
+            last_drop_time = sys.time();
+        }
+        if n_dropped as usize >= o.objects && sys.time() > last_drop_time + window + h {
+            break;
+        }
+    }
+    Ok(PlacementResult {
+        setup: setup.to_string(),
+        trial,
+        dropped: n_dropped,
+        placed: sys.buffered(placed).unwrap_or(0.0),
+    })
+}
+
+/// The model entry before and after the framework is switched on.
+#[derive(Clone, Debug)]
+pub struct TransparencyResult {
+    pub trial: usize,
+    pub before: (f64, f64),
+    pub after: (f64, f64),
+    pub series: Vec<(f64, f64)>,
+}
+
+fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<TransparencyResult> {
+    let mut b = base.clone();
+    let on = o.settle + o.window;
+    b.set("plant", "seed", seed_of(o, trial));
+    b.set("plant", "drops_enabled", Value::Boolean(false));
+    b.set("post", "active_from", Value::Real(on));
+    b.start_time(0.0);
+    let mut sys = b.build()?;
+    let a = sys.var(&format!("ctrl.A[{k},{k}]", k = o.channel))?;
+    let h = sys.step_size();
+    let settle_steps = (o.settle / h).round() as u64;
+    let window_steps = (o.window / h).round() as u64;
+    for _ in 0..settle_steps {
+        if interrupted() {
+            return Err(Error::system("interrupted"));
+        }
+        sys.step()?;
+    }
+    let mut series = Vec::with_capacity(2 * window_steps as usize);
+    for _ in 0..2 * window_steps {
+        if interrupted() {
+            return Err(Error::system("interrupted"));
+        }
+        sys.step()?;
+        let v = match sys.get(a)? {
+            Value::Real(x) => x,
+            _ => f64::NAN,
+        };
+        series.push((sys.time(), v));
+    }
+    let (before, after): (Vec<f64>, Vec<f64>) = {
+        let b: Vec<f64> = series.iter().filter(|p| p.0 <= on + 1e-9).map(|p| p.1).collect();
+        let a: Vec<f64> = series.iter().filter(|p| p.0 > on + 1e-9).map(|p| p.1).collect();
+        (b, a)
+    };
+    let sb = Stat::of(&before);
+    let sa = Stat::of(&after);
+    Ok(TransparencyResult { trial, before: (sb.mean, sb.std), after: (sa.mean, sa.std), series })
+}
+
+/// Runs the hand experiment and writes `summary.json`, `summary.md`, `fig1.svg/.png`,
+/// `placements.csv` and `transparency_trial<k>.csv` into `o.out`.
+pub fn run(o: &HandOptions) -> Result<()> {
+    let started = Instant::now();
+    out_dir(&o.out)?;
+    let framework = load_system(&o.systems, "hand_framework", &RECORD)?;
+    let direct = load_system(&o.systems, "hand_direct", &RECORD)?;
+    enum Job {
+        Place(&'static str, usize),
+        Transparency(usize),
+    }
+    let mut jobs: Vec<Job> = Vec::new();
+    for t in 0..o.trials {
+        jobs.push(Job::Place("framework", t));
+        jobs.push(Job::Place("direct", t));
+    }
+    for t in 0..o.transparency_trials {
+        jobs.push(Job::Transparency(t));
+    }
+    let pb = progress(jobs.len() as u64, "hand");
+    enum Out {
+        Place(PlacementResult),
+        Transparency(TransparencyResult),
+    }
+    let outcomes: Vec<Result<Out>> = pool(o.jobs)?.install(|| {
+        jobs.par_iter()
+            .map(|j| {
+                let r = match j {
+                    Job::Place(setup, t) => {
+                        let b = if *setup == "framework" { &framework } else { &direct };
+                        placement(b, setup, *t, o)
+                            .map(Out::Place)
+                            .map_err(|e| Error::system(format!("setup {setup}, trial {t}: {e}")))
+                    }
+                    Job::Transparency(t) => transparency(&framework, *t, o)
+                        .map(Out::Transparency)
+                        .map_err(|e| Error::system(format!("transparency, trial {t}: {e}"))),
+                };
+                pb.inc(1);
+                r
+            })
+            .collect()
+    });
+    pb.finish_and_clear();
+    let mut places = Vec::new();
+    let mut trans = Vec::new();
+    let mut first_error = None;
+    for r in outcomes {
+        match r {
+            Ok(Out::Place(p)) => places.push(p),
+            Ok(Out::Transparency(t)) => trans.push(t),
+            Err(e) => {
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    let wall = started.elapsed().as_secs_f64();
+    let stat_of = |setup: &str| Stat::of(&places.iter().filter(|p| p.setup == setup).map(|p| p.placed).collect::<Vec<_>>());
+    let (sf, sd) = (stat_of("framework"), stat_of("direct"));
+    let mean_of = |v: Vec<f64>| Stat::of(&v).mean;
+    let tr_json: Vec<serde_json::Value> = trans
+        .iter()
+        .map(|t| json!({"trial": t.trial, "before": {"mean": t.before.0, "std": t.before.1}, "after": {"mean": t.after.0, "std": t.after.1}}))
+        .collect();
+    let transparency_summary = if trans.is_empty() {
+        json!(null)
+    } else {
+        json!({
+            "variable": format!("ctrl.A[{k},{k}]", k = o.channel),
+            "window_s": o.window,
+            "before": {"mean": mean_of(trans.iter().map(|t| t.before.0).collect()), "std": mean_of(trans.iter().map(|t| t.before.1).collect())},
+            "after": {"mean": mean_of(trans.iter().map(|t| t.after.0).collect()), "std": mean_of(trans.iter().map(|t| t.after.1).collect())},
+            "per_trial": tr_json,
+        })
+    };
+    let summary = json!({
+        "experiment": "hand",
+        "trials": o.trials,
+        "seed": o.seed,
+        "objects": o.objects,
+        "protocol": {"settle_s": o.settle, "transparency_window_s": o.window},
+        "results": {"framework": {"placed": sf}, "direct": {"placed": sd}},
+        "transparency": transparency_summary,
+        "paper": {"framework": {"placed": PAPER[0].1}, "direct": {"placed": PAPER[1].1}},
+        "wall_time_s": wall,
+    });
+    report::write_json(&o.out.join("summary.json"), &summary)?;
+
+    let mut csv = String::from("\"setup\",\"trial\",\"dropped\",\"placed\"\n");
+    let mut sorted: Vec<&PlacementResult> = places.iter().collect();
+    sorted.sort_by(|a, b| (a.setup.as_str(), a.trial).cmp(&(b.setup.as_str(), b.trial)));
+    for p in sorted {
+        csv += &format!("{},{},{},{}\n", p.setup, p.trial, p.dropped, p.placed);
+    }
+    let path = o.out.join("placements.csv");
+    std::fs::write(&path, csv).map_err(|e| Error::io(&path, e))?;
+    for t in &trans {
+        let path = o.out.join(format!("transparency_trial{:02}.csv", t.trial));
+        let mut f = std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?);
+        let io = |e| Error::io(&path, e);
+        writeln!(f, "\"time\",\"ctrl.A[{k},{k}]\"", k = o.channel).map_err(io)?;
+        for (time, v) in &t.series {
+            writeln!(f, "{time:?},{v:?}").map_err(io)?;
+        }
+        f.flush().map_err(io)?;
+    }
+
+    let mut md = format!(
+        "# Hand: objects placed of {} (mean ± std, standard error in brackets)\n\n\
+         {} trials per setup, seed {}, settle {} s before the first drop. Wall time {:.0} s.\n\n\
+         | setup | placed | paper |\n|---|---|---|\n\
+         | framework | {:.1} ± {:.1} ({:.2}) | {} |\n| direct | {:.1} ± {:.1} ({:.2}) | {} |\n",
+        o.objects, o.trials, o.seed, o.settle, wall, sf.mean, sf.std, sf.sem, PAPER[0].1, sd.mean, sd.std, sd.sem, PAPER[1].1
+    );
+    if !trans.is_empty() {
+        md += &format!("\n## Transparency: ctrl.A[{k},{k}] over {w} s before and {w} s after the framework is switched on\n\n\
+                        | trial | before (mean ± std) | after (mean ± std) |\n|---|---|---|\n", k = o.channel, w = o.window);
+        for t in &trans {
+            md += &format!("| {} | {:.4} ± {:.4} | {:.4} ± {:.4} |\n", t.trial, t.before.0, t.before.1, t.after.0, t.after.1);
+        }
+    }
+    let path = o.out.join("summary.md");
+    std::fs::write(&path, md).map_err(|e| Error::io(&path, e))?;
+
+    if !places.is_empty() {
+        let groups = vec![(
+            "objects placed",
+            vec![
+                Bar { series: "framework", stat: &sf, paper: Some(PAPER[0].1) },
+                Bar { series: "direct", stat: &sd, paper: Some(PAPER[1].1) },
+            ],
+        )];
+        report::bar_chart(&o.out.join("fig1"), &format!("Objects placed of {} (mean ± std; red: paper)", o.objects), "objects", &groups)?;
+    }
+    if let Some(t) = trans.first() {
+        report::series_plot(
+            &o.out.join("fig1_model"),
+            &format!("ctrl.A[{k},{k}] before and after the framework is switched on (red line)", k = o.channel),
+            "model entry",
+            &t.series,
+            Some(o.settle + o.window),
+        )?;
+    }
+    match first_error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,347 @@
+//! Statistics, tables and figures of the experiments (SVG and PNG through plotters).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+
+use crate::error::{Error, Result};
+
+/// Mean, sample standard deviation and standard error of per-trial values.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Stat {
+    pub mean: f64,
+    pub std: f64,
+    pub sem: f64,
+    pub per_trial: Vec<f64>,
+}
+
+impl Stat {
+    pub fn of(values: &[f64]) -> Stat {
+        let n = values.len() as f64;
+        let mean = if values.is_empty() { f64::NAN } else { values.iter().sum::<f64>() / n };
+        let std = if values.len() < 2 {
+            0.0
+        } else {
+            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+        };
+        Stat {
+            mean,
+            std,
+            sem: if values.is_empty() { f64::NAN } else { std / n.sqrt() },
+            per_trial: values.to_vec(),
+        }
+    }
+}
+
+/// One bar of a grouped bar chart.
+pub struct Bar<'a> {
+    pub series: &'a str,
+    pub stat: &'a Stat,
+    /// The paper's value, drawn as a marker.
+    pub paper: Option<f64>,
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(127, 127, 127),
+];
+
+fn plot_err<E: std::error::Error + Send + Sync + 'static>(path: &Path) -> impl Fn(DrawingAreaErrorKind<E>) -> Error + '_ {
+    move |e| Error::system(format!("drawing {}: {e}", path.display()))
+}
+
+/// Draws into `base.svg` and `base.png`.
+fn both(base: &Path, size: (u32, u32), draw: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>, draw_png: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>) -> Result<()> {
+    let svg = base.with_extension("svg");
+    {
+        let root = SVGBackend::new(&svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err(&svg))?;
+        draw(&root)?;
+        root.present().map_err(plot_err(&svg))?;
+    }
+    let png = base.with_extension("png");
+    let root = BitMapBackend::new(&png, size).into_drawing_area();
+    root.fill(&WHITE).map_err(plot_err(&png))?;
+    draw_png(&root)?;
+    root.present().map_err(plot_err(&png))?;
+    Ok(())
+}
+
+fn draw_bars<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    path: &Path,
+    title: &str,
+    y_label: &str,
+    groups: &[(&str, Vec<Bar>)],
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("drawing {}: {e}", path.display()));
+    let mut series: Vec<&str> = Vec::new();
+    for (_, bars) in groups {
+        for b in bars {
+            if !series.contains(&b.series) {
+                series.push(b.series);
+            }
+        }
+    }
+    let top = groups
+        .iter()
+        .flat_map(|(_, bars)| bars.iter())
+        .map(|b| (b.stat.mean + b.stat.std).max(b.paper.unwrap_or(0.0)))
+        .filter(|v| v.is_finite())
+        .fold(1.0f64, f64::max)
+        * 1.15;
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0f64..groups.len() as f64, 0f64..top)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .disable_x_axis()
+        .y_desc(y_label)
+        .draw()
+        .map_err(err)?;
+    let width = 0.8 / series.len().max(1) as f64;
+    for (g, (_, bars)) in groups.iter().enumerate() {
+        for b in bars {
+            let k = series.iter().position(|s| *s == b.series).unwrap();
+            let x0 = g as f64 + 0.1 + k as f64 * width;
+            let x1 = x0 + width * 0.9;
+            let color = PALETTE[k % PALETTE.len()];
+            let m = if b.stat.mean.is_finite() { b.stat.mean } else { 0.0 };
+            chart
+                .draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x1, m)], color.filled())))
+                .map_err(err)?;
+            let xc = (x0 + x1) / 2.0;
+            let lo = (m - b.stat.std).max(0.0);
+            let hi = m + b.stat.std;
+            chart
+                .draw_series(std::iter::once(PathElement::new(vec![(xc, lo), (xc, hi)], BLACK.stroke_width(2))))
+                .map_err(err)?;
+            for y in [lo, hi] {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(xc - width * 0.2, y), (xc + width * 0.2, y)],
+                        BLACK.stroke_width(2),
+                    )))
+                    .map_err(err)?;
+            }
+            if let Some(p) = b.paper {
+                chart
+                    .draw_series(std::iter::once(TriangleMarker::new((xc, p), 8, RED.filled())))
+                    .map_err(err)?;
+            }
+        }
+    }
+    // Legend: one swatch per series, then the paper's marker.
+    for (k, s) in series.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        chart
+            .draw_series(std::iter::once(Rectangle::new([(0.0, 0.0), (0.0, 0.0)], color.filled())))
+            .map_err(err)?
+            .label(*s)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled()));
+    }
+    chart
+        .draw_series(std::iter::once(TriangleMarker::new((0.0, -1.0), 0, RED.filled())))
+        .map_err(err)?
+        .label("paper")
+        .legend(|(x, y)| TriangleMarker::new((x + 6, y), 6, RED.filled()));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)?;
+    for (g, (name, _)) in groups.iter().enumerate() {
+        let (px, py) = chart.backend_coord(&(g as f64 + 0.5, 0.0));
+        root.draw(&Text::new(
+            name.to_string(),
+            (px - 6 * name.len() as i32 / 2, py + 10),
+            ("sans-serif", 18).into_font(),
+        ))
+        .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// Grouped bar chart (mean ± std, the paper's value as a red marker) as `base.svg` and `base.png`.
+pub fn bar_chart(base: &Path, title: &str, y_label: &str, groups: &[(&str, Vec<Bar>)]) -> Result<()> {
+    both(
+        base,
+        (900, 520),
+        |r| draw_bars(r, base, title, y_label, groups),
+        |r| draw_bars(r, base, title, y_label, groups),
+    )
+}
+
+/// What a trace plot shows of the arena.
+pub struct Arena<'a> {
+    pub half_side: f64,
+    pub goals: &'a [(f64, f64)],
+    pub goal_radius: f64,
+    /// Axis-aligned boxes (centre x, centre y, half x, half y).
+    pub boxes: &'a [(f64, f64, f64, f64)],
+}
+
+fn draw_trace<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    path: &Path,
+    title: &str,
+    arena: &Arena,
+    trace: &[(f64, f64)],
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("drawing {}: {e}", path.display()));
+    let h = arena.half_side;
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(40)
+        .build_cartesian_2d(-h..h, -h..h)
+        .map_err(err)?;
+    chart.configure_mesh().light_line_style(WHITE).draw().map_err(err)?;
+    chart
+        .draw_series(arena.boxes.iter().map(|&(x, y, hx, hy)| {
+            Rectangle::new([(x - hx, y - hy), (x + hx, y + hy)], RGBColor(120, 120, 120).filled())
+        }))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(trace.iter().copied(), RGBColor(31, 119, 180).stroke_width(1)))
+        .map_err(err)?;
+    let r_px = {
+        let (a, _) = chart.backend_coord(&(0.0, 0.0));
+        let (b, _) = chart.backend_coord(&(arena.goal_radius, 0.0));
+        (b - a).max(3)
+    };
+    for (i, &(gx, gy)) in arena.goals.iter().enumerate() {
+        chart
+            .draw_series(std::iter::once(Circle::new((gx, gy), r_px, BLACK.filled())))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("{i}"),
+                (gx + arena.goal_radius * 1.2, gy + arena.goal_radius * 1.2),
+                ("sans-serif", 18).into_font(),
+            )))
+            .map_err(err)?;
+    }
+    if let Some(&start) = trace.first() {
+        chart
+            .draw_series(std::iter::once(TriangleMarker::new(start, 7, GREEN.filled())))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// Robot trace in the arena with the goals (as the paper's Fig. 3) as `base.svg` and `base.png`.
+pub fn trace_plot(base: &Path, title: &str, arena: &Arena, trace: &[(f64, f64)]) -> Result<()> {
+    both(
+        base,
+        (560, 560),
+        |r| draw_trace(r, base, title, arena, trace),
+        |r| draw_trace(r, base, title, arena, trace),
+    )
+}
+
+/// A time series (e.g. a controller's model parameter) with a vertical line at `mark`.
+pub fn series_plot(base: &Path, title: &str, y_label: &str, series: &[(f64, f64)], mark: Option<f64>) -> Result<()> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        path: &Path,
+        title: &str,
+        y_label: &str,
+        series: &[(f64, f64)],
+        mark: Option<f64>,
+    ) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("drawing {}: {e}", path.display()));
+        let (t0, t1) = (series.first().map_or(0.0, |p| p.0), series.last().map_or(1.0, |p| p.0));
+        let lo = series.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+        let hi = series.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        let pad = ((hi - lo) * 0.1).max(1e-6);
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 20))
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(60)
+            .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
+            .map_err(err)?;
+        chart.configure_mesh().x_desc("time (s)").y_desc(y_label).draw().map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(series.iter().copied(), RGBColor(31, 119, 180)))
+            .map_err(err)?;
+        if let Some(m) = mark {
+            chart
+                .draw_series(std::iter::once(PathElement::new(vec![(m, lo - pad), (m, hi + pad)], RED.stroke_width(2))))
+                .map_err(err)?;
+        }
+        Ok(())
+    }
+    both(
+        base,
+        (900, 360),
+        |r| draw(r, base, title, y_label, series, mark),
+        |r| draw(r, base, title, y_label, series, mark),
+    )
+}
+
+/// Writes a JSON value, pretty-printed.
+pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
+    std::fs::write(path, text + "\n").map_err(|e| Error::io(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stat_uses_sample_std_and_standard_error() {
+        let s = Stat::of(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(s.mean, 2.5);
+        assert!((s.std - 1.2909944487358056).abs() < 1e-15);
+        assert!((s.sem - s.std / 2.0).abs() < 1e-15);
+        assert_eq!(Stat::of(&[5.0]).std, 0.0);
+    }
+
+    #[test]
+    fn figures_are_written_as_svg_and_png() {
+        let dir = tempfile::tempdir().unwrap();
+        let a = Stat::of(&[20.0, 30.0]);
+        let b = Stat::of(&[1.0, 2.0]);
+        let base = dir.path().join("fig");
+        bar_chart(
+            &base,
+            "t",
+            "goals",
+            &[("normal", vec![Bar { series: "framework", stat: &a, paper: Some(25.8) }, Bar { series: "direct", stat: &b, paper: Some(1.8) }])],
+        )
+        .unwrap();
+        let svg = std::fs::read_to_string(base.with_extension("svg")).unwrap();
+        assert!(svg.contains("framework") && svg.contains("paper"));
+        assert!(std::fs::metadata(base.with_extension("png")).unwrap().len() > 1000);
+        let goals = [(8.0, 8.0), (-8.0, 8.0)];
+        let arena = Arena { half_side: 16.0, goals: &goals, goal_radius: 1.0, boxes: &[(0.0, 8.0, 1.0, 1.0)] };
+        let t = dir.path().join("trace");
+        trace_plot(&t, "trace", &arena, &[(0.0, 0.0), (1.0, 2.0), (3.0, 3.0)]).unwrap();
+        assert!(std::fs::metadata(t.with_extension("png")).unwrap().len() > 1000);
+    }
+}
