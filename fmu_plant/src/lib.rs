@@ -4,3 +4,5 @@
 pub mod hand;
 pub mod noise;
 pub mod wheeled;
+
+fmi2::export_fmus!(wheeled::WheeledRobot, hand::Hand);

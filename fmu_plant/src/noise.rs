@@ -4,8 +4,8 @@
 //! τ = 0.1. The state (RNG and the per-channel means) is serde-serializable so it is part of an FMU
 //! state snapshot and a restored copy continues bit-identically.
 
-use rand_pcg::Pcg64;
 use rand_pcg::rand_core::{RngCore, SeedableRng};
+use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 
 /// Time constant τ of LpzRobots' `ColorUniformNoise` as used by the paper's setup.
@@ -79,7 +79,11 @@ impl ColoredNoise {
 
     /// Advance one sample and add the offsets to `values` (`values.len()` must equal `channels()`).
     pub fn apply(&mut self, values: &mut [f64]) {
-        assert_eq!(values.len(), self.mean.len(), "ColoredNoise::apply: channel count");
+        assert_eq!(
+            values.len(),
+            self.mean.len(),
+            "ColoredNoise::apply: channel count"
+        );
         self.step();
         for (v, m) in values.iter_mut().zip(&self.mean) {
             *v += *m;
@@ -121,6 +125,9 @@ mod tests {
         }
         let std = (s2 / k as f64).sqrt();
         let expected = 0.05 * (0.1f64 / 3.0).sqrt() / (0.2f64 - 0.01).sqrt();
-        assert!((std / expected - 1.0).abs() < 0.15, "std {std} vs {expected}");
+        assert!(
+            (std / expected - 1.0).abs() < 0.15,
+            "std {std} vs {expected}"
+        );
     }
 }

@@ -5,6 +5,9 @@
 //! as `x`, `y` are `x = X`, `y = −Z`, so `(x, y, up)` is right-handed and headings are counter-
 //! clockwise from +x seen from above (a left turn has a positive yaw rate).
 
+// Per-wheel parallel arrays read clearer indexed.
+#![allow(clippy::needless_range_loop)]
+
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -179,10 +182,16 @@ impl WheeledParams {
         pos("contact_frequency", self.contact_frequency)?;
         nonneg("contact_damping_ratio", self.contact_damping_ratio)?;
         if !(1..=64).contains(&self.solver_substeps) {
-            return Err(format!("parameter solver_substeps must be in 1..64, got {}", self.solver_substeps));
+            return Err(format!(
+                "parameter solver_substeps must be in 1..64, got {}",
+                self.solver_substeps
+            ));
         }
         if !(1..=64).contains(&self.pgs_iterations) {
-            return Err(format!("parameter pgs_iterations must be in 1..64, got {}", self.pgs_iterations));
+            return Err(format!(
+                "parameter pgs_iterations must be in 1..64, got {}",
+                self.pgs_iterations
+            ));
         }
         pos("arena_size", self.arena_size)?;
         pos("goal_square", self.goal_square)?;
@@ -196,13 +205,18 @@ impl WheeledParams {
         nonneg("goal_timeout", self.goal_timeout)?;
         pos("obstacle_size", self.obstacle_size)?;
         if self.defect_wheel > WHEELS as u32 {
-            return Err(format!("parameter defect_wheel must be in 0..4, got {}", self.defect_wheel));
+            return Err(format!(
+                "parameter defect_wheel must be in 0..4, got {}",
+                self.defect_wheel
+            ));
         }
         nonneg("noise", self.noise)?;
         let half = self.arena_size / 2.0 - 0.5;
         for (name, v) in [("start_x", self.start_x), ("start_y", self.start_y)] {
             if !v.is_finite() || v.abs() > half {
-                return Err(format!("parameter {name} must lie inside the arena (|{name}| <= {half}), got {v}"));
+                return Err(format!(
+                    "parameter {name} must lie inside the arena (|{name}| <= {half}), got {v}"
+                ));
             }
         }
         if !self.start_heading.is_finite() {
@@ -384,29 +398,34 @@ impl WheeledSim {
         params.validate()?;
         let dt = params.physics_step as f32;
         // Every field pinned: a rapier default that changes must not change our results.
-        let mut ip = IntegrationParameters::default();
-        ip.dt = dt;
-        ip.min_ccd_dt = dt / 100.0;
-        ip.contact_softness = SpringCoefficients::new(30.0, 10.0);
-        ip.static_contact_softness =
-            SpringCoefficients::new(params.contact_frequency as f32, params.contact_damping_ratio as f32);
-        ip.warmstart_coefficient = 1.0;
-        ip.length_unit = 1.0;
-        ip.normalized_allowed_linear_error = 0.005;
-        ip.normalized_max_corrective_velocity = 3.0;
-        ip.normalized_prediction_distance = 0.02;
-        ip.normalized_max_linear_velocity = 400.0;
-        ip.num_solver_iterations = params.solver_substeps as usize;
-        ip.num_internal_pgs_iterations = params.pgs_iterations as usize;
-        ip.num_internal_stabilization_iterations = 1;
-        ip.max_ccd_substeps = 1;
-        ip.contact_clustering = true;
-        // Recycled pairs keep stale contact data; the wheel loads must be fresh every step.
-        ip.contact_recycling = false;
-        ip.normalized_contact_recycle_distance = 0.05;
-        ip.friction_in_bias_pass = false;
-        ip.warmstart_joints = false;
-        ip.friction_model = FrictionModel::Simplified;
+        let ip = IntegrationParameters {
+            dt,
+            min_ccd_dt: dt / 100.0,
+            contact_softness: SpringCoefficients::new(30.0, 10.0),
+            static_contact_softness: SpringCoefficients::new(
+                params.contact_frequency as f32,
+                params.contact_damping_ratio as f32,
+            ),
+            warmstart_coefficient: 1.0,
+            length_unit: 1.0,
+            normalized_allowed_linear_error: 0.005,
+            normalized_max_corrective_velocity: 3.0,
+            normalized_prediction_distance: 0.02,
+            normalized_max_linear_velocity: 400.0,
+            num_solver_iterations: params.solver_substeps as usize,
+            num_internal_pgs_iterations: params.pgs_iterations as usize,
+            num_internal_stabilization_iterations: 1,
+            max_ccd_substeps: 1,
+            contact_clustering: true,
+            // Recycled pairs keep stale contact data; the wheel loads must be fresh every step.
+            contact_recycling: false,
+            normalized_contact_recycle_distance: 0.05,
+            friction_in_bias_pass: false,
+            warmstart_joints: false,
+            friction_model: FrictionModel::Simplified,
+            // Soft bodies are not used.
+            ..IntegrationParameters::default()
+        };
 
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
@@ -426,10 +445,22 @@ impl WheeledSim {
         );
         let t = WALL_THICKNESS / 2.0;
         let wall_defs = [
-            (Vector::new(half + t, WALL_HEIGHT / 2.0, 0.0), Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t)),
-            (Vector::new(-half - t, WALL_HEIGHT / 2.0, 0.0), Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t)),
-            (Vector::new(0.0, WALL_HEIGHT / 2.0, half + t), Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t)),
-            (Vector::new(0.0, WALL_HEIGHT / 2.0, -half - t), Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t)),
+            (
+                Vector::new(half + t, WALL_HEIGHT / 2.0, 0.0),
+                Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t),
+            ),
+            (
+                Vector::new(-half - t, WALL_HEIGHT / 2.0, 0.0),
+                Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t),
+            ),
+            (
+                Vector::new(0.0, WALL_HEIGHT / 2.0, half + t),
+                Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t),
+            ),
+            (
+                Vector::new(0.0, WALL_HEIGHT / 2.0, -half - t),
+                Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t),
+            ),
         ];
         let walls = wall_defs.map(|(pos, he)| {
             colliders.insert_with_parent(
@@ -445,7 +476,7 @@ impl WheeledSim {
         let os = (params.obstacle_size / 2.0) as f32;
         let obstacles = [0, 1, 2, 3].map(|i| {
             let c = params.obstacle_centre(i);
-            let h = colliders.insert_with_parent(
+            colliders.insert_with_parent(
                 ColliderBuilder::cuboid(os, OBSTACLE_HEIGHT / 2.0, os)
                     .translation(world_point(c[0], c[1], OBSTACLE_HEIGHT / 2.0))
                     .friction(0.0)
@@ -454,8 +485,7 @@ impl WheeledSim {
                     .enabled(params.obstacles),
                 fixed,
                 &mut bodies,
-            );
-            h
+            )
         });
 
         // Body: capsule along the driving direction (local X).
@@ -497,7 +527,9 @@ impl WheeledSim {
             let off = Vector::from_array(WHEEL_OFFSETS[i]);
             let wc = centre + rot * off;
             let w = bodies.insert(
-                RigidBodyBuilder::dynamic().pose(Pose::from_parts(wc, rot)).can_sleep(false),
+                RigidBodyBuilder::dynamic()
+                    .pose(Pose::from_parts(wc, rot))
+                    .can_sleep(false),
             );
             let c = colliders.insert_with_parent(
                 ColliderBuilder::ball(WHEEL_RADIUS)
@@ -627,7 +659,9 @@ impl WheeledSim {
     /// once (a reversed wheel gets its joint axis flipped).
     pub fn set_defect(&mut self, wheel: u32, mode: DefectMode) -> Result<(), String> {
         if wheel > WHEELS as u32 {
-            return Err(format!("parameter defect_wheel must be in 0..4, got {wheel}"));
+            return Err(format!(
+                "parameter defect_wheel must be in 0..4, got {wheel}"
+            ));
         }
         if (wheel, mode) == self.applied_defect {
             return Ok(());
@@ -645,7 +679,11 @@ impl WheeledSim {
             if axles[i] != self.axles[i] {
                 // The wheel's own frame turns only about the axle, so the axle is the same
                 // vector in body and wheel coordinates.
-                if let Some(j) = self.phys.impulse_joints.get_mut(self.h.wheel_joints[i], true) {
+                if let Some(j) = self
+                    .phys
+                    .impulse_joints
+                    .get_mut(self.h.wheel_joints[i], true)
+                {
                     j.data.set_local_axis1(axles[i]);
                     j.data.set_local_axis2(axles[i]);
                 }
@@ -662,7 +700,9 @@ impl WheeledSim {
     /// Goal timeout (s, 0 = never); tunable.
     pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
         if !(t.is_finite() && t >= 0.0) {
-            return Err(format!("parameter goal_timeout must be finite and >= 0, got {t}"));
+            return Err(format!(
+                "parameter goal_timeout must be finite and >= 0, got {t}"
+            ));
         }
         self.params.goal_timeout = t;
         Ok(())
@@ -671,7 +711,9 @@ impl WheeledSim {
     /// Noise amplitude σ; tunable.
     pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
         if !(sigma.is_finite() && sigma >= 0.0) {
-            return Err(format!("parameter noise must be finite and >= 0, got {sigma}"));
+            return Err(format!(
+                "parameter noise must be finite and >= 0, got {sigma}"
+            ));
         }
         self.params.noise = sigma;
         self.noise.set_sigma(sigma);
@@ -716,14 +758,23 @@ impl WheeledSim {
             let contact = wc - Vector::new(0.0, WHEEL_RADIUS, 0.0);
             let local2 = wrot.inverse();
             let limit = mu * self.loads[i];
-            if let Some(j) = self.phys.impulse_joints.get_mut(self.h.ground_joints[i], false) {
+            if let Some(j) = self
+                .phys
+                .impulse_joints
+                .get_mut(self.h.ground_joints[i], false)
+            {
                 j.data.set_local_frame1(Pose::from_translation(contact));
-                j.data.set_local_frame2(Pose::from_parts(local2 * (contact - wc), local2));
+                j.data
+                    .set_local_frame2(Pose::from_parts(local2 * (contact - wc), local2));
                 j.data.set_motor_max_force(JointAxis::LinX, limit);
                 j.data.set_motor_max_force(JointAxis::LinZ, limit);
             }
             let target = self.command_sign[i] * self.motors[i] as f32 * speed;
-            if let Some(j) = self.phys.impulse_joints.get_mut(self.h.wheel_joints[i], false) {
+            if let Some(j) = self
+                .phys
+                .impulse_joints
+                .get_mut(self.h.wheel_joints[i], false)
+            {
                 j.data
                     .set_motor_velocity(JointAxis::AngX, target, self.params.motor_factor as f32);
             }
@@ -749,8 +800,15 @@ impl WheeledSim {
     fn touching_obstacle(&self) -> bool {
         let np = &self.phys.narrow_phase;
         let robot = std::iter::once(self.h.body_collider).chain(self.h.wheel_colliders);
+        // Disabled obstacle colliders keep their narrow-phase pairs: only count enabled ones.
+        let n_obstacles = if self.applied_obstacles { 4 } else { 0 };
         for rc in robot {
-            for oc in self.h.walls.iter().chain(self.h.obstacles.iter()) {
+            for oc in self
+                .h
+                .walls
+                .iter()
+                .chain(self.h.obstacles[..n_obstacles].iter())
+            {
                 if let Some(p) = np.contact_pair(rc, *oc) {
                     if let Some((_, c)) = p.find_deepest_contact() {
                         if c.dist < TOUCH_DISTANCE {

@@ -1,0 +1,272 @@
+//! Determinism and FMU state of the wheeled plant, through the plain type and the Model hooks.
+
+use fmi2::model::{Context, Log, Model, Values};
+use fmu_plant::wheeled::{vars, WheeledOutputs, WheeledParams, WheeledRobot, WheeledSim};
+
+struct NullLog;
+impl Log for NullLog {
+    fn log(&self, _: &str, _: &str) {}
+    fn warning(&self, _: &str) {}
+}
+
+fn ctx() -> Context<'static> {
+    Context {
+        instance_name: "test",
+        resource_dir: None,
+        log: &NullLog,
+    }
+}
+
+/// A scripted motor pattern that drives, turns, brakes and hits walls.
+fn pattern(t: f64) -> [f64; 4] {
+    let phase = (t / 7.0).floor() as i64 % 5;
+    match phase {
+        0 => [1.0, 1.0, 1.0, 1.0],
+        1 => [0.5, 1.0, 0.5, 1.0],
+        2 => [-1.0, 1.0, -1.0, 1.0],
+        3 => [(0.7 * t).sin(), (0.5 * t).cos(), 0.3, -0.8],
+        _ => [1.0, 0.2, 1.0, 0.2],
+    }
+}
+
+/// Every output as bits, for exact comparison.
+fn bits(o: &WheeledOutputs) -> Vec<u64> {
+    let mut v: Vec<u64> = o
+        .wheel_velocity
+        .iter()
+        .chain(&o.wheel_load)
+        .map(|x| x.to_bits())
+        .collect();
+    for x in [
+        o.goal_angle,
+        o.x,
+        o.y,
+        o.heading,
+        o.speed,
+        o.forward_speed,
+        o.yaw_rate,
+    ] {
+        v.push(x.to_bits());
+    }
+    v.extend([
+        o.goal_index as u64,
+        o.goals_reached as u64,
+        o.collision as u64,
+    ]);
+    v
+}
+
+fn run(params: WheeledParams, seconds: f64) -> (WheeledSim, Vec<Vec<u64>>) {
+    let mut sim = WheeledSim::new(params).unwrap();
+    let mut trace = Vec::new();
+    let n = (seconds / 0.1).round() as usize;
+    for k in 0..n {
+        sim.set_motors(pattern(k as f64 * 0.1)).unwrap();
+        sim.step(0.1).unwrap();
+        trace.push(bits(sim.outputs()));
+    }
+    (sim, trace)
+}
+
+#[test]
+fn ten_minutes_bit_identical_and_seed_changes_noise() {
+    let p = WheeledParams {
+        goal_timeout: 50.0,
+        ..Default::default()
+    };
+    let (a, ta) = run(p.clone(), 600.0);
+    let (_, tb) = run(p.clone(), 600.0);
+    assert_eq!(ta.len(), 6000);
+    assert!(ta == tb, "two runs with the same parameters differ");
+    // The run actually moved around and touched walls (the comparison is not vacuous).
+    let o = a.outputs();
+    assert!(o.x.abs() > 0.5 || o.y.abs() > 0.5);
+    assert!(
+        ta.iter().any(|t| t[t.len() - 1] == 1),
+        "never touched a wall"
+    );
+    // Another seed: same physics path is not required, but the noise must differ at once.
+    let mut other = WheeledSim::new(WheeledParams {
+        seed: 2,
+        ..p.clone()
+    })
+    .unwrap();
+    let mut same = WheeledSim::new(p).unwrap();
+    other.set_motors([0.5; 4]).unwrap();
+    same.set_motors([0.5; 4]).unwrap();
+    other.step(0.1).unwrap();
+    same.step(0.1).unwrap();
+    assert_eq!(
+        other.outputs().wheel_velocity_true,
+        same.outputs().wheel_velocity_true
+    );
+    assert_ne!(
+        other.outputs().wheel_velocity,
+        same.outputs().wheel_velocity
+    );
+}
+
+#[test]
+fn clone_and_bincode_round_trip_continue_bit_identically() {
+    let p = WheeledParams {
+        obstacles: true,
+        ..Default::default()
+    };
+    let (mut sim, _) = run(p, 40.0);
+    let snapshot = sim.clone();
+    let bytes = bincode::serialize(&sim).unwrap();
+    let mut restored: WheeledSim = bincode::deserialize(&bytes).unwrap();
+    let mut cloned = snapshot;
+    for k in 400..1000 {
+        let m = pattern(k as f64 * 0.1);
+        // Change tunables on the way so their state is exercised too.
+        if k == 600 {
+            for s in [&mut sim, &mut cloned, &mut restored] {
+                s.set_obstacles(false);
+                s.set_defect(2, fmu_plant::wheeled::DefectMode::ReversedWheel)
+                    .unwrap();
+            }
+        }
+        for s in [&mut sim, &mut cloned, &mut restored] {
+            s.set_motors(m).unwrap();
+            s.step(0.1).unwrap();
+        }
+        let b = bits(sim.outputs());
+        assert!(b == bits(cloned.outputs()), "clone diverged at step {k}");
+        assert!(
+            b == bits(restored.outputs()),
+            "bincode restore diverged at step {k}"
+        );
+    }
+}
+
+fn init_model(values: &mut Values) -> WheeledRobot {
+    let c = ctx();
+    let mut m = WheeledRobot::instantiate(values, &c).unwrap();
+    m.initialize(0.0, values, &c).unwrap();
+    m
+}
+
+#[test]
+fn model_hooks_state_round_trip_and_tunables() {
+    let v = vars();
+    let mut values = Values::from_spec(WheeledRobot::spec());
+    values.set_real(v.noise, 0.05);
+    let mut model = init_model(&mut values);
+    let c = ctx();
+    let mut t = 0.0;
+    for k in 0..200 {
+        for (i, x) in pattern(k as f64 * 0.1).iter().enumerate() {
+            values.set_real(v.motor[i], *x);
+        }
+        model.do_step(t, 0.1, &mut values, &c).unwrap();
+        t += 0.1;
+    }
+    // FMU state = model + values, cloned and serialized.
+    let (mut m2, mut v2) = (model.clone(), values.clone());
+    let bytes = bincode::serialize(&(&model, &values)).unwrap();
+    let (mut m3, mut v3): (WheeledRobot, Values) = bincode::deserialize(&bytes).unwrap();
+    let t0 = t;
+    for k in 200..400 {
+        let tk = t0 + (k - 200) as f64 * 0.1;
+        for (m, vals) in [
+            (&mut model, &mut values),
+            (&mut m2, &mut v2),
+            (&mut m3, &mut v3),
+        ] {
+            for (i, x) in pattern(k as f64 * 0.1).iter().enumerate() {
+                vals.set_real(v.motor[i], *x);
+            }
+            if k == 300 {
+                vals.set_bool(v.obstacles, true);
+                vals.set_int(v.defect_wheel, 1);
+            }
+            m.do_step(tk, 0.1, vals, &c).unwrap();
+        }
+        assert!(
+            values == v2 && values == v3,
+            "state restore diverged at step {k}"
+        );
+    }
+    assert_eq!(model.sim().unwrap().params().defect_wheel, 1);
+    assert!(model.sim().unwrap().params().obstacles);
+}
+
+#[test]
+fn model_hooks_reject_bad_steps_inputs_and_parameters() {
+    let v = vars();
+    let c = ctx();
+    let mut values = Values::from_spec(WheeledRobot::spec());
+    let mut model = init_model(&mut values);
+    // Outputs at the start: at the arena centre, goal 0 at (8, 8) 45° to the left.
+    assert!((values.real(v.goal_angle) + 45.0).abs() < 0.5);
+    assert_eq!(values.int(v.goal_index), 0);
+    // h must be a whole multiple of physics_step.
+    let e = model.do_step(0.0, 0.105, &mut values, &c).unwrap_err();
+    assert!(e.message.contains("physics_step"), "{}", e.message);
+    model.do_step(0.0, 0.3, &mut values, &c).unwrap();
+    model.do_step(0.3, 0.1 + 1e-13, &mut values, &c).unwrap();
+    assert_eq!(model.sim().unwrap().physics_steps(), 40);
+    // NaN input named.
+    values.set_real(v.motor[2], f64::NAN);
+    let e = model.do_step(0.4, 0.1, &mut values, &c).unwrap_err();
+    assert!(e.message.contains("motor[3]"), "{}", e.message);
+    values.set_real(v.motor[2], 0.0);
+    // Bad tunable string.
+    values.set_str(v.defect_mode, "broken");
+    let e = model.do_step(0.4, 0.1, &mut values, &c).unwrap_err();
+    assert!(e.message.contains("defect_mode"), "{}", e.message);
+    values.set_str(v.defect_mode, "motor_only");
+    model.do_step(0.4, 0.1, &mut values, &c).unwrap();
+    // Bad fixed parameter at initialization.
+    let mut values = Values::from_spec(WheeledRobot::spec());
+    values.set_real(v.start_x, 40.0);
+    let e = WheeledRobot::instantiate(&values, &c)
+        .unwrap()
+        .initialize(0.0, &mut values, &c)
+        .unwrap_err();
+    assert!(e.message.contains("start_x"), "{}", e.message);
+}
+
+#[test]
+fn spec_has_the_contract_names() {
+    let s = WheeledRobot::spec();
+    assert_eq!(s.model_identifier, "WheeledRobot");
+    for name in [
+        "motor[1]",
+        "motor[4]",
+        "wheel_velocity[1]",
+        "wheel_velocity[4]",
+        "goal_angle",
+        "x",
+        "y",
+        "heading",
+        "speed",
+        "yaw_rate",
+        "goal_index",
+        "goals_reached",
+        "collision",
+        "wheel_load[1]",
+        "wheel_load[4]",
+        "goal_timeout",
+        "obstacles",
+        "defect_wheel",
+        "defect_mode",
+        "noise",
+        "seed",
+        "start_x",
+        "start_y",
+        "start_heading",
+        "physics_step",
+        "mu",
+        "slip",
+        "motor_torque",
+        "max_wheel_speed",
+        "goal_square",
+        "goal_radius",
+    ] {
+        assert!(s.by_name(name).is_some(), "missing {name}");
+    }
+    assert_eq!(s.default_experiment.stop_time, 600.0);
+    assert_eq!(s.default_experiment.step_size, 0.1);
+}
