@@ -27,8 +27,8 @@ def test_fmpy_validate_reports_no_problems(fmu):
 @pytest.mark.parametrize("fmu", FMUS, ids=IDS)
 def test_fmpy_simulate_cosimulation_completes(fmu):
     md = read_model_description(str(fmu))
-    step = md.defaultExperiment.stepSize
-    stop = min(md.defaultExperiment.stopTime, 3.0)
+    step = float(md.defaultExperiment.stepSize)
+    stop = min(float(md.defaultExperiment.stopTime), 3.0)
     result = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, step_size=step, output_interval=step)
     assert len(result) == round(stop / step) + 1
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
