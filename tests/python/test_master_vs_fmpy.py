@@ -14,6 +14,7 @@ times and steps exactly; at its default step, `test_default_step` states which F
 """
 
 import math
+import re
 
 import pytest
 from fmpy import read_model_description, simulate_fmu
@@ -24,6 +25,14 @@ from conftest import shipped_fmus
 FMUS = shipped_fmus()
 IDS = [p.stem for p in FMUS]
 PLANTS = {"WheeledRobot", "Hand"}
+DYADIC = 0.125
+# Start values that make an FMU do more than pass its constant inputs through: Post in Q-learning mode with a
+# short passive phase decides (randomly, seeded) every 0.2 s; the hand's Post (Q-learning needs 4 channels) ramps
+# p, q open on its schedule while trigger (object present) is false.
+EXTRA = {
+    "Postprocessing4": {"mode": "qlearning", "t_passive_end": 1.0},
+    "Postprocessing15": {"mode": "schedule", "trigger": False},
+}
 
 
 def _stop(md, h):
@@ -40,6 +49,8 @@ def _input_values(md):
     for v in md.modelVariables:
         if v.causality == "input" and v.type == "Real":
             x = (0.3 + 0.05 * (k // 2)) * (-1) ** k
+            if v.start is not None and float(v.start) > 0:
+                x = abs(x)  # e.g. Pre's p[i] (the gain Post applied) must stay > 0
             x = max(x, float(v.min)) if v.min is not None else x
             x = min(x, float(v.max)) if v.max is not None else x
             vals[v.name] = x
@@ -51,13 +62,20 @@ def _compare(fmu, tmp_path, h):
     md = read_model_description(str(fmu))
     stop = _stop(md, h)
     inputs = _input_values(md)
+    names = {v.name for v in md.modelVariables}
+    inputs.update(EXTRA.get(md.modelName, {}))
+    if "physics_step" in names and h == DYADIC:
+        # The plants step whole multiples of their physics step (0.01 s by default, never a divisor of 1/8 in
+        # binary); 1/64 s is, so the dyadic run stays exact all the way down.
+        inputs["physics_step"] = DYADIC / 8
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     assert outputs, f"{fmu.stem} has no outputs"
     ref = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, step_size=h, output_interval=h,
                        start_values=inputs, output=outputs)
     args = ["--stop-time", repr(stop), "--step-size", repr(h), "--record", "outputs", "-q"]
     for name, x in inputs.items():
-        args += ["--start-value", f"{name}={x!r}"]
+        text = x if isinstance(x, str) else str(x).lower() if isinstance(x, bool) else repr(x)
+        args += ["--start-value", f"{name}={text}"]
     ours = xcheck.master_simulate(fmu, tmp_path / "master.csv", *args)
     assert list(ours)[0] == "time", f"the first CSV column is {list(ours)[0]!r}, not time"
     n_steps = round(stop / h)
@@ -76,8 +94,9 @@ def _compare(fmu, tmp_path, h):
 
 @pytest.mark.parametrize("fmu", FMUS, ids=IDS)
 def test_dyadic_step_bit_identical(fmu, tmp_path):
-    """h = 1/8 s: times and steps are exact in binary, so both masters feed every FMU identical arguments."""
-    _compare(fmu, tmp_path, 0.125)
+    """h = 1/8 s: times and steps are exact in binary, so both masters feed every FMU identical arguments
+    (plants: physics_step = 1/64 s)."""
+    _compare(fmu, tmp_path, DYADIC)
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=IDS)
@@ -96,6 +115,8 @@ def test_default_step(fmu, tmp_path):
         n = round(stop / h)
         jitter = [k for k in range(n) if (k + 1) * h - k * h != h]
         assert jitter, f"fmpy's steps are all exactly h, yet the results differ: {e}"
+        row = int(re.search(r"at row (\d+)", str(e)).group(1))
+        assert row > jitter[0], f"the results differ at row {row}, before fmpy's first inexact step {jitter[0]}: {e}"
         pytest.fail(f"{fmu.stem} at h = {h}: results differ ({e}); fmpy passes {len(jitter)} of {n} steps that "
                     f"are not exactly h (first at step {jitter[0]}): the FMU's output depends on h at the last "
                     "bit; the dyadic-step test is the exact comparison")

@@ -61,7 +61,8 @@ def test_small_loop_orders_differ(tmp_path):
                              ("b", "gauss-seidel", ["prim", "echo", "ctrl", "drive"]), ("j", "jacobi", None)]:
         d = tmp_path / name
         ssd, _ = _loop(d, alg, order)
-        runs[name] = xcheck.master_simulate(ssd, d / "m.csv", "-q")["drive.y"]
+        r = xcheck.master_simulate(ssd, d / "m.csv", "-q")
+        runs[name] = [r[c] for c in sorted(r) if c != "time"]
     assert runs["a"] != runs["b"] and runs["a"] != runs["j"] and runs["b"] != runs["j"]
 
 

@@ -158,20 +158,23 @@ def _ring(tmp_path, n=6):
 
 
 def _four(sspf, tmp_path, stop, columns, with_ecos=True):
+    """pymaster is the reference; libcosim and ecos are compared with it first (so that a failure of the Rust
+    master does not hide whether the other three agree), then the Rust master."""
     h = 0.1
     n = round(stop / h)
-    ours = xcheck.master_simulate(sspf, tmp_path / "master.csv", "--algorithm", "jacobi", "--stop-time", repr(stop),
-                                  "--step-size", repr(h), "-q")
     ref = pymaster.simulate(sspf, stop_time=stop, step_size=h, algorithm="jacobi")
-    assert len(ours["time"]) == len(ref["time"]) == n + 1
-    xcheck.assert_bit_identical(ours, ref, columns, "master", "pymaster")
-    # libcosim: its step k sample is after k steps; its row 0 is the state after initialization.
+    assert len(ref["time"]) == n + 1
+    # libcosim: its step k sample is after k steps; its row 0 is the state after initialization (tested below).
     lc = run_libcosim(sspf, h, n, columns)
     lc = {"time": [0.0] + lc["time"], **{c: [ref[c][0]] + lc[c] for c in columns}}
-    xcheck.assert_bit_identical(ref, lc, columns, "pymaster", "libcosim", offset_b=0)
+    xcheck.assert_bit_identical(ref, lc, columns, "pymaster", "libcosim")
     if with_ecos:
         ec = run_ecos(sspf, h, n, columns, tmp_path)
         xcheck.assert_bit_identical(ref, ec, columns, "pymaster", "ecos")
+    ours = xcheck.master_simulate(sspf, tmp_path / "master.csv", "--algorithm", "jacobi", "--stop-time", repr(stop),
+                                  "--step-size", repr(h), "-q")
+    assert len(ours["time"]) == n + 1
+    xcheck.assert_bit_identical(ref, ours, columns, "pymaster", "master")
     return ref
 
 
@@ -235,9 +238,9 @@ def test_ecos_time_is_accumulated(tmp_path):
 
 def test_wheeled_framework_jacobi_four_masters(tmp_path):
     """The paper's wheeled framework system in Jacobi mode (each component sees the others' outputs of the
-    previous communication point), 120 s: plant outputs and every other output, four masters, same bits."""
+    previous communication point), 600 s: plant outputs and every other output, four masters, same bits."""
     sspf = xcheck.ssp("wheeled_framework")
     cols = _outputs(sspf)
     assert any(c.startswith("plant.") for c in cols)
-    ref = _four(sspf, tmp_path, 120.0, cols)
+    ref = _four(sspf, tmp_path, 600.0, cols)
     assert len(set(ref["plant.x"])) > 100

@@ -185,7 +185,8 @@ def test_crane_fmu_alone_matches_fmpy(tmp_path):
         fm[n] = list(map(float, ref[n]))
     assert len(ours["time"]) == len(fm["time"]) == 17
     xcheck.assert_bit_identical(ours, fm, outputs, "master", "fmpy")
-    assert len(set(ours["boom.end[1]"])) > 5, "the crane did not move"
+    moving = [n for n in outputs if len(set(fm[n])) > 5]
+    assert "boom.end[0]" in moving and "wire.end[0]" in moving, f"the crane did not move: {moving}"
 
 
 def test_crane_exit_without_workaround(tmp_path):

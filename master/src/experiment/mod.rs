@@ -87,3 +87,114 @@ pub fn pool(jobs: usize) -> Result<rayon::ThreadPool> {
 pub fn out_dir(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))
 }
+
+/// `master experiment ...`: the paper's experiments.
+#[derive(clap::Subcommand, Debug, Clone)]
+pub enum ExperimentCommand {
+    /// The wheeled robot: goals visited with and without the framework (Fig. 2, Fig. 3).
+    Wheeled(WheeledArgs),
+    /// The hand: objects placed with and without the framework, and transparency (Fig. 1).
+    Hand(HandArgs),
+}
+
+/// Options shared by both experiments.
+#[derive(clap::Args, Debug, Clone)]
+pub struct CommonArgs {
+    /// Trials per setup.
+    #[arg(long)]
+    pub trials: Option<usize>,
+    /// Seed of trial 0 (trial k uses seed + k for the plant's noise and the Q-learner).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
+    /// Output folder (default: results/<experiment>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Folder with the packaged systems (default: target/ssp next to this program).
+    #[arg(long)]
+    pub systems: Option<PathBuf>,
+}
+
+/// `master experiment wheeled`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct WheeledArgs {
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Setups, comma-separated, or `all`: framework, direct, primitives, qlearning_primitives, qlearning_motor.
+    #[arg(long, default_value = "framework,direct,primitives")]
+    pub setups: String,
+    /// Adaptation phase (s): homeokinesis only, framework passive.
+    #[arg(long, default_value_t = 60.0)]
+    pub adapt: f64,
+    /// Learning phase (s): Q-learning, goals switch every `goal_timeout`.
+    #[arg(long, default_value_t = 300.0)]
+    pub learn: f64,
+    /// Each task (s).
+    #[arg(long, default_value_t = 600.0)]
+    pub task: f64,
+}
+
+/// `master experiment hand`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct HandArgs {
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Objects dropped per trial.
+    #[arg(long, default_value_t = 10)]
+    pub objects: usize,
+    /// Settling time before the first drop (s).
+    #[arg(long, default_value_t = 300.0)]
+    pub settle: f64,
+    /// Transparency window before and after switching the framework on (s).
+    #[arg(long, default_value_t = 180.0)]
+    pub window: f64,
+}
+
+/// Runs `master experiment ...`; prints where the results are.
+pub fn command(cmd: &ExperimentCommand) -> Result<()> {
+    match cmd {
+        ExperimentCommand::Wheeled(a) => {
+            let d = wheeled::WheeledOptions::default();
+            let o = wheeled::WheeledOptions {
+                trials: a.common.trials.unwrap_or(d.trials),
+                seed: a.common.seed,
+                jobs: a.common.jobs,
+                out: a.common.out.clone().unwrap_or(d.out),
+                systems: a.common.systems.clone().unwrap_or(d.systems),
+                setups: wheeled::parse_setups(&a.setups)?,
+                adapt: a.adapt,
+                learn: a.learn,
+                task: a.task,
+                ..d
+            };
+            let r = wheeled::run(&o);
+            eprintln!("results in {}", o.out.display());
+            if let Ok(md) = std::fs::read_to_string(o.out.join("summary.md")) {
+                println!("{md}");
+            }
+            r.map(|_| ())
+        }
+        ExperimentCommand::Hand(a) => {
+            let d = hand::HandOptions::default();
+            let o = hand::HandOptions {
+                trials: a.common.trials.unwrap_or(d.trials),
+                seed: a.common.seed,
+                jobs: a.common.jobs,
+                out: a.common.out.clone().unwrap_or(d.out),
+                systems: a.common.systems.clone().unwrap_or(d.systems),
+                objects: a.objects,
+                settle: a.settle,
+                window: a.window,
+                ..d
+            };
+            let r = hand::run(&o);
+            eprintln!("results in {}", o.out.display());
+            if let Ok(md) = std::fs::read_to_string(o.out.join("summary.md")) {
+                println!("{md}");
+            }
+            r
+        }
+    }
+}

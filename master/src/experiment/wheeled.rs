@@ -361,7 +361,7 @@ fn goal_positions() -> Vec<(f64, f64)> {
 
 /// Obstacle boxes as drawn (the plant places them at the midpoints of the square's sides).
 fn obstacle_boxes() -> Vec<(f64, f64, f64, f64)> {
-    vec![(0.0, 8.0, 0.5, 1.5), (-8.0, 0.0, 1.5, 0.5), (0.0, -8.0, 0.5, 1.5), (8.0, 0.0, 1.5, 0.5)]
+    vec![(0.0, 8.0, 1.0, 1.0), (-8.0, 0.0, 1.0, 1.0), (0.0, -8.0, 1.0, 1.0), (8.0, 0.0, 1.0, 1.0)]
 }
 
 /// Parses the `--setups` list (`all` = every setup).

@@ -1,0 +1,239 @@
+//! `master`: inspect and simulate FMI 2.0 Co-Simulation FMUs and SSP systems.
+
+use clap::{Parser, Subcommand};
+use master::md::{causality_name, type_name, variability_name};
+use master::{Algorithm, CsvWriter, Fmu, LogLevel, RecordSelection, Value};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "master",
+    version,
+    about = "FMI 2.0 Co-Simulation master (FMUs and SSP systems)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the model description of an FMU.
+    Info {
+        /// The .fmu file (or an unpacked FMU folder).
+        file: PathBuf,
+    },
+    /// Simulate an FMU or an SSP system (.ssp archive or .ssd next to its FMUs).
+    Simulate(SimArgs),
+    /// Reproduce the paper's experiments (wheeled robot, hand).
+    #[command(subcommand)]
+    Experiment(master::experiment::ExperimentCommand),
+}
+
+#[derive(clap::Args)]
+struct SimArgs {
+    /// FILE.fmu, FILE.ssp or FILE.ssd.
+    file: PathBuf,
+    /// Start time (default: DefaultExperiment, else 0).
+    #[arg(long)]
+    start_time: Option<f64>,
+    /// Stop time (default: DefaultExperiment).
+    #[arg(long)]
+    stop_time: Option<f64>,
+    /// Macro step size (default: DefaultExperiment / SSD annotation).
+    #[arg(long)]
+    step_size: Option<f64>,
+    /// NAME=VALUE set before initialization ends (NAME = variable, or component.variable in a system).
+    #[arg(long = "start-value", value_name = "NAME=VALUE")]
+    start_values: Vec<String>,
+    /// Master algorithm (default: the SSD annotation, else jacobi).
+    #[arg(long, value_parser = ["jacobi", "gauss-seidel"])]
+    algorithm: Option<String>,
+    /// Gauss–Seidel order: component names separated by commas.
+    #[arg(long, value_delimiter = ',')]
+    order: Option<Vec<String>>,
+    /// Recorded variables: NAME,... | all | none | outputs (default: every output).
+    #[arg(long)]
+    record: Option<String>,
+    /// Result CSV file.
+    #[arg(long, short, default_value = "results.csv")]
+    output: PathBuf,
+    /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
+    #[arg(long)]
+    preload: Vec<PathBuf>,
+    /// Print everything the FMUs log (and switch on their debug logging).
+    #[arg(short, long, conflicts_with = "quiet")]
+    verbose: bool,
+    /// Print nothing but errors.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+fn fmt_value(v: &Value) -> String {
+    match v {
+        Value::Real(x) => format!("{x}"),
+        Value::Integer(x) => format!("{x}"),
+        Value::Boolean(x) => format!("{x}"),
+        Value::String(s) => format!("\"{s}\""),
+    }
+}
+
+fn info(file: &Path) -> master::Result<()> {
+    let fmu = Fmu::load(file)?;
+    let md = &fmu.md;
+    let cs = &md.co_simulation;
+    println!("Model:            {}", md.model_name);
+    if !md.description.is_empty() {
+        println!("Description:      {}", md.description);
+    }
+    println!("FMI version:      {}", md.fmi_version);
+    println!(
+        "FMI type:         Co-Simulation (modelIdentifier {})",
+        cs.model_identifier
+    );
+    println!("GUID:             {}", md.guid);
+    if !md.generation_tool.is_empty() {
+        println!("Generation tool:  {}", md.generation_tool);
+    }
+    let d = md.default_experiment;
+    let o = |x: Option<f64>| x.map(|x| x.to_string()).unwrap_or_else(|| "-".into());
+    println!(
+        "Default experiment: start {}, stop {}, step {}, tolerance {}",
+        o(d.start_time),
+        o(d.stop_time),
+        o(d.step_size),
+        o(d.tolerance)
+    );
+    println!(
+        "Capabilities:     variable step {}, get/set state {}, serialize state {}",
+        cs.can_handle_variable_communication_step_size,
+        cs.can_get_and_set_fmu_state,
+        cs.can_serialize_fmu_state
+    );
+    println!("Variables ({}):", md.variables.len());
+    println!(
+        "  {:<28} {:>5} {:<8} {:<20} {:<11} {:<14} description",
+        "name", "vr", "type", "causality", "variability", "start"
+    );
+    for v in &md.variables {
+        let start = v.start.as_ref().map(fmt_value).unwrap_or_default();
+        let unit = v
+            .unit
+            .as_ref()
+            .map(|u| format!(" [{u}]"))
+            .unwrap_or_default();
+        println!(
+            "  {:<28} {:>5} {:<8} {:<20} {:<11} {:<14} {}{}",
+            v.name,
+            v.value_reference,
+            if v.is_enumeration {
+                "Enum"
+            } else {
+                type_name(v.ty)
+            },
+            causality_name(v.causality),
+            variability_name(v.variability),
+            start,
+            v.description,
+            unit
+        );
+    }
+    Ok(())
+}
+
+fn simulate(a: &SimArgs) -> master::Result<()> {
+    for lib in &a.preload {
+        master::preload_library(lib)?;
+    }
+    let level = if a.quiet {
+        LogLevel::Quiet
+    } else if a.verbose {
+        LogLevel::Verbose
+    } else {
+        LogLevel::Normal
+    };
+    let mut b = master::load_any(&a.file)?;
+    b.log_level(level).define_stop_time(true);
+    if let Some(t) = a.start_time {
+        b.start_time(t);
+    }
+    if let Some(t) = a.stop_time {
+        b.stop_time(t);
+    }
+    if let Some(h) = a.step_size {
+        b.step_size(h);
+    }
+    if let Some(alg) = &a.algorithm {
+        b.algorithm(alg.parse::<Algorithm>()?);
+    }
+    if let Some(o) = &a.order {
+        b.order(o.clone());
+    }
+    if let Some(r) = &a.record {
+        b.record(RecordSelection::parse(r));
+    }
+    for sv in &a.start_values {
+        b.set_text(sv)?;
+    }
+    let mut out = CsvWriter::create(&a.output)?;
+    let mut sys = b.build()?;
+    let (t0, t1) = (sys.time(), sys.stop_time());
+    let show_bar = !a.quiet && std::io::stderr().is_terminal();
+    let started = std::time::Instant::now();
+    let mut bar: Option<indicatif::ProgressBar> = None;
+    let mut progress = |t: f64| {
+        // Only long runs get a bar: after a second of wall time.
+        if !show_bar || started.elapsed().as_secs_f64() < 1.0 {
+            return;
+        }
+        let b = bar.get_or_insert_with(|| {
+            let b = indicatif::ProgressBar::new(1000);
+            b.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{bar:40} {percent:>3}% t = {msg} [{elapsed} < {eta}]",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            b
+        });
+        let frac = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
+        b.set_position((frac.clamp(0.0, 1.0) * 1000.0) as u64);
+        b.set_message(format!("{t:.3}"));
+    };
+    let r = sys.simulate(&mut out, Some(&mut progress));
+    if let Some(b) = bar.take() {
+        b.finish_and_clear();
+    }
+    r?;
+    sys.terminate()?;
+    if !a.quiet {
+        eprintln!(
+            "simulated {} from {t0} to {} in {} steps ({:.3} s); results in {}",
+            a.file.display(),
+            sys.time(),
+            sys.steps(),
+            started.elapsed().as_secs_f64(),
+            a.output.display()
+        );
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let r = match &cli.command {
+        Command::Info { file } => info(file),
+        Command::Simulate(a) => simulate(a),
+        Command::Experiment(c) => master::experiment::command(c),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let msg = e.to_string().replace('\n', " ");
+            eprintln!("error: {msg}");
+            ExitCode::FAILURE
+        }
+    }
+}
