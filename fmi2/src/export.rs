@@ -37,7 +37,10 @@
 //! restore a saved FMU state, reset or terminate.
 
 use crate::abi::*;
-use crate::model::{Causality, Context, Log, Model, ModelError, ModelSpec, Severity, Values, VarType, Variability, Variable};
+use crate::model::{
+    Causality, Context, Log, Model, ModelError, ModelSpec, Severity, Values, VarType, Variability,
+    Variable,
+};
 use crate::xml::STANDARD_LOG_CATEGORIES;
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -95,7 +98,13 @@ const ALL_BUT_FATAL: &[MachineState] = &[
     S::Terminated,
     S::Error,
 ];
-const GET_STATES: &[MachineState] = &[S::InitializationMode, S::StepComplete, S::StepFailed, S::Terminated, S::Error];
+const GET_STATES: &[MachineState] = &[
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepFailed,
+    S::Terminated,
+    S::Error,
+];
 const SET_STATES: &[MachineState] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
 const STATUS_STATES: &[MachineState] = &[S::StepComplete, S::StepFailed];
 
@@ -105,9 +114,26 @@ const STATUS_STATES: &[MachineState] = &[S::StepComplete, S::StepFailed];
 /// What the export layer needs from a model, without its type. Implemented for every
 /// [`Model`] by a private wrapper; not meant to be implemented by hand.
 pub trait ErasedModel: Send {
-    fn initialize(&mut self, start_time: f64, values: &mut Values, ctx: &Context) -> Result<(), ModelError>;
-    fn do_step(&mut self, t: f64, h: f64, values: &mut Values, ctx: &Context) -> Result<(), ModelError>;
-    fn on_call(&mut self, call: &str, time: f64, values: &Values, ctx: &Context) -> Result<(), ModelError>;
+    fn initialize(
+        &mut self,
+        start_time: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
+    fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
+    fn on_call(
+        &mut self,
+        call: &str,
+        time: f64,
+        values: &Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
     /// A new model of the same type (`fmi2Reset`).
     fn fresh(&self, values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError>;
     fn clone_box(&self) -> Box<dyn ErasedModel>;
@@ -130,13 +156,30 @@ fn bincode_opts(limit: u64) -> impl bincode::Options {
 }
 
 impl<T: Model> ErasedModel for ModelBox<T> {
-    fn initialize(&mut self, start_time: f64, values: &mut Values, ctx: &Context) -> Result<(), ModelError> {
+    fn initialize(
+        &mut self,
+        start_time: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
         self.0.initialize(start_time, values, ctx)
     }
-    fn do_step(&mut self, t: f64, h: f64, values: &mut Values, ctx: &Context) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
         self.0.do_step(t, h, values, ctx)
     }
-    fn on_call(&mut self, call: &str, time: f64, values: &Values, ctx: &Context) -> Result<(), ModelError> {
+    fn on_call(
+        &mut self,
+        call: &str,
+        time: f64,
+        values: &Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
         self.0.on_call(call, time, values, ctx)
     }
     fn fresh(&self, values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError> {
@@ -147,23 +190,33 @@ impl<T: Model> ErasedModel for ModelBox<T> {
     }
     fn serialize(&self) -> Result<Vec<u8>, String> {
         use bincode::Options;
-        bincode_opts(u64::MAX).serialize(&self.0).map_err(|e| e.to_string())
+        bincode_opts(u64::MAX)
+            .serialize(&self.0)
+            .map_err(|e| e.to_string())
     }
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn ErasedModel>, String> {
         use bincode::Options;
-        let m: T = bincode_opts(bytes.len() as u64).deserialize(bytes).map_err(|e| e.to_string())?;
+        let m: T = bincode_opts(bytes.len() as u64)
+            .deserialize(bytes)
+            .map_err(|e| e.to_string())?;
         Ok(Box::new(ModelBox(m)))
     }
 }
+
+/// Creates the erased model of one type at `fmi2Instantiate`.
+pub type CreateFn = fn(&Values, &Context) -> Result<Box<dyn ErasedModel>, ModelError>;
 
 /// One model type of a binary: its spec and how to create it. Built by [`export_fmus!`].
 #[derive(Clone, Copy)]
 pub struct ModelEntry {
     pub spec: fn() -> &'static ModelSpec,
-    pub create: fn(&Values, &Context) -> Result<Box<dyn ErasedModel>, ModelError>,
+    pub create: CreateFn,
 }
 
-fn create_model<T: Model>(values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError> {
+fn create_model<T: Model>(
+    values: &Values,
+    ctx: &Context,
+) -> Result<Box<dyn ErasedModel>, ModelError> {
     Ok(Box::new(ModelBox(T::instantiate(values, ctx)?)))
 }
 
@@ -210,7 +263,13 @@ fn to_cstring(s: &str) -> CString {
 
 /// Calls the master's logger as `logger(env, name, status, category, "%s", message)`, so a `%`
 /// in the message is harmless.
-fn call_logger(cb: &Fmi2CallbackFunctions, name: &CStr, status: Fmi2Status, category: &str, message: &str) {
+fn call_logger(
+    cb: &Fmi2CallbackFunctions,
+    name: &CStr,
+    status: Fmi2Status,
+    category: &str,
+    message: &str,
+) {
     if let Some(logger) = cb.logger {
         let cat = to_cstring(category);
         let msg = to_cstring(message);
@@ -245,7 +304,10 @@ impl Logger {
         if self.enabled[CAT_LOG_ALL] {
             return true;
         }
-        self.categories.iter().position(|c| *c == category).is_some_and(|i| self.enabled[i])
+        self.categories
+            .iter()
+            .position(|c| *c == category)
+            .is_some_and(|i| self.enabled[i])
     }
 
     /// An `fmi2Error` message: always forwarded.
@@ -415,7 +477,12 @@ impl Instance {
         }
     }
 
-    fn variable(&self, call: &str, ty: VarType, vr: Fmi2ValueReference) -> Result<&'static Variable, String> {
+    fn variable(
+        &self,
+        call: &str,
+        ty: VarType,
+        vr: Fmi2ValueReference,
+    ) -> Result<&'static Variable, String> {
         match self.by_type[type_index(ty)].get(vr as usize) {
             Some(v) => Ok(v),
             None => {
@@ -456,7 +523,14 @@ impl Instance {
         }
         let what = match (var.causality, var.variability) {
             (_, Variability::Constant) => "a constant".to_string(),
-            (Causality::Parameter, v) => format!("a {} parameter", if v == Variability::Fixed { "fixed" } else { "non-tunable" }),
+            (Causality::Parameter, v) => format!(
+                "a {} parameter",
+                if v == Variability::Fixed {
+                    "fixed"
+                } else {
+                    "non-tunable"
+                }
+            ),
             (Causality::CalculatedParameter, _) => "a calculated parameter".to_string(),
             (Causality::Output, _) => "an output".to_string(),
             (Causality::Local, _) => "a local variable".to_string(),
@@ -472,7 +546,12 @@ impl Instance {
     }
 
     /// Range check of a numeric value for parameters and inputs.
-    fn check_range(call: &str, var: &Variable, x: f64, shown: &dyn std::fmt::Display) -> Result<(), String> {
+    fn check_range(
+        call: &str,
+        var: &Variable,
+        x: f64,
+        shown: &dyn std::fmt::Display,
+    ) -> Result<(), String> {
         if !matches!(var.causality, Causality::Parameter | Causality::Input) {
             return Ok(());
         }
@@ -497,7 +576,7 @@ impl Instance {
 /// `c` must be NULL or point to readable memory; a freed instance is detected only as long as
 /// its memory was not reused (best effort).
 unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
+    if c.is_null() || (c as usize) & (std::mem::align_of::<Instance>() - 1) != 0 {
         return None;
     }
     let p = c as *mut Instance;
@@ -519,7 +598,11 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 
 /// Runs `body` on the instance behind `c` under `catch_unwind`: NULL/garbage component →
 /// fmi2Error; panic → state fatal, fmi2Fatal and a log line.
-fn with_instance(c: Fmi2Component, call: &'static str, body: impl FnOnce(&mut Instance) -> CallResult) -> RawStatus {
+fn with_instance(
+    c: Fmi2Component,
+    call: &'static str,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> RawStatus {
     // SAFETY: see `instance`; the C caller guarantees no concurrent use of one instance.
     let Some(inst) = (unsafe { instance(c) }) else {
         return Fmi2Status::Error as RawStatus;
@@ -539,7 +622,8 @@ fn with_instance(c: Fmi2Component, call: &'static str, body: impl FnOnce(&mut In
                 // SAFETY: the borrow inside the closure ended with the unwinding.
                 let inst = unsafe { &mut *p };
                 inst.clock.state = S::Fatal;
-                inst.log.fatal(&format!("{call}: internal error (panic): {msg}"));
+                inst.log
+                    .fatal(&format!("{call}: internal error (panic): {msg}"));
             }));
             Fmi2Status::Fatal as RawStatus
         }
@@ -547,7 +631,13 @@ fn with_instance(c: Fmi2Component, call: &'static str, body: impl FnOnce(&mut In
 }
 
 /// Rejects a NULL array with a non-zero length.
-fn check_array<P>(inst: &mut Instance, call: &str, what: &str, p: *const P, n: usize) -> Result<(), Fmi2Status> {
+fn check_array<P>(
+    inst: &mut Instance,
+    call: &str,
+    what: &str,
+    p: *const P,
+    n: usize,
+) -> Result<(), Fmi2Status> {
     if n > 0 && p.is_null() {
         return Err(inst.fail(&format!("{call}: {what} is NULL but nvr = {n}")));
     }
@@ -631,9 +721,14 @@ pub fn get_version() -> *const c_char {
 
 /// `gosFmuModelDescription(index)`: the modelDescription.xml of the index-th model, NULL past
 /// the end. `cache` keeps the NUL-terminated copies alive for the life of the binary.
-pub fn model_description(models: &[ModelEntry], cache: &OnceLock<Vec<CString>>, index: usize) -> *const c_char {
+pub fn model_description(
+    models: &[ModelEntry],
+    cache: &OnceLock<Vec<CString>>,
+    index: usize,
+) -> *const c_char {
     let r = catch_unwind(|| {
-        let xmls = cache.get_or_init(|| models.iter().map(|m| to_cstring(&(m.spec)().xml)).collect());
+        let xmls =
+            cache.get_or_init(|| models.iter().map(|m| to_cstring(&(m.spec)().xml)).collect());
         xmls.get(index).map_or(std::ptr::null(), |x| x.as_ptr())
     });
     r.unwrap_or(std::ptr::null())
@@ -665,7 +760,13 @@ pub unsafe fn instantiate(
     };
     let r = catch_unwind(AssertUnwindSafe(|| {
         let fail = |msg: &str| {
-            call_logger(&cb, &name_for_log, Fmi2Status::Error, "logStatusError", &format!("fmi2Instantiate: {msg}"));
+            call_logger(
+                &cb,
+                &name_for_log,
+                Fmi2Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {msg}"),
+            );
             std::ptr::null_mut()
         };
         if instance_name.is_null() {
@@ -698,7 +799,8 @@ pub unsafe fn instantiate(
         } else {
             resource_path(&CStr::from_ptr(resource_location).to_string_lossy())
         };
-        let mut categories: Vec<&'static str> = STANDARD_LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+        let mut categories: Vec<&'static str> =
+            STANDARD_LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
         categories.extend(spec.log_categories.iter().map(|(n, _)| n.as_str()));
         let mut log = Logger {
             name,
@@ -714,7 +816,12 @@ pub unsafe fn instantiate(
         for v in &spec.variables {
             let list = &mut by_type[type_index(v.ty)];
             // Value references are dense per type (SpecBuilder); guard anyway.
-            assert_eq!(v.vr as usize, list.len(), "value references of {} are not dense", spec.model_identifier);
+            assert_eq!(
+                v.vr as usize,
+                list.len(),
+                "value references of {} are not dense",
+                spec.model_identifier
+            );
             list.push(v);
         }
         let values = Values::from_spec(spec);
@@ -747,7 +854,10 @@ pub unsafe fn instantiate(
             model,
             string_out: Vec::new(),
         });
-        inst.log.event(&format!("fmi2Instantiate: {} {}", spec.model_identifier, spec.guid));
+        inst.log.event(&format!(
+            "fmi2Instantiate: {} {}",
+            spec.model_identifier, spec.guid
+        ));
         Box::into_raw(inst) as Fmi2Component
     }));
     match r {
@@ -755,7 +865,13 @@ pub unsafe fn instantiate(
         Err(p) => {
             let msg = panic_message(&*p);
             let _ = catch_unwind(AssertUnwindSafe(|| {
-                call_logger(&cb, &name_for_log, Fmi2Status::Fatal, "logStatusFatal", &format!("fmi2Instantiate: internal error (panic): {msg}"))
+                call_logger(
+                    &cb,
+                    &name_for_log,
+                    Fmi2Status::Fatal,
+                    "logStatusFatal",
+                    &format!("fmi2Instantiate: internal error (panic): {msg}"),
+                )
             }));
             std::ptr::null_mut()
         }
@@ -780,7 +896,12 @@ pub unsafe fn free_instance(c: Fmi2Component) {
 ///
 /// # Safety
 /// `categories` points to `n` strings (or NULL if n = 0).
-pub unsafe fn set_debug_logging(c: Fmi2Component, on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> RawStatus {
+pub unsafe fn set_debug_logging(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> RawStatus {
     with_instance(c, "fmi2SetDebugLogging", |inst| {
         const CALL: &str = "fmi2SetDebugLogging";
         inst.require(CALL, ALL_BUT_FATAL)?;
@@ -801,7 +922,9 @@ pub unsafe fn set_debug_logging(c: Fmi2Component, on: Fmi2Boolean, n: usize, cat
                 Some(i) => idx.push(i),
                 None => {
                     let known = inst.log.categories.join(", ");
-                    return Err(inst.fail(&format!("{CALL}: unknown log category '{name}' (known: {known})")));
+                    return Err(inst.fail(&format!(
+                        "{CALL}: unknown log category '{name}' (known: {known})"
+                    )));
                 }
             }
         }
@@ -816,7 +939,14 @@ pub unsafe fn set_debug_logging(c: Fmi2Component, on: Fmi2Boolean, n: usize, cat
 }
 
 /// `fmi2SetupExperiment`: records start (and stop) time.
-pub fn setup_experiment(c: Fmi2Component, _tol_defined: Fmi2Boolean, _tol: Fmi2Real, start: Fmi2Real, stop_defined: Fmi2Boolean, stop: Fmi2Real) -> RawStatus {
+pub fn setup_experiment(
+    c: Fmi2Component,
+    _tol_defined: Fmi2Boolean,
+    _tol: Fmi2Real,
+    start: Fmi2Real,
+    stop_defined: Fmi2Boolean,
+    stop: Fmi2Real,
+) -> RawStatus {
     with_instance(c, "fmi2SetupExperiment", |inst| {
         const CALL: &str = "fmi2SetupExperiment";
         inst.require(CALL, &[S::Instantiated])?;
@@ -825,7 +955,9 @@ pub fn setup_experiment(c: Fmi2Component, _tol_defined: Fmi2Boolean, _tol: Fmi2R
         }
         let stop_time = if stop_defined != FMI2_FALSE {
             if !(stop.is_finite() && stop >= start) {
-                return Err(inst.fail(&format!("{CALL}: stopTime {stop} is not a finite time >= startTime {start}")));
+                return Err(inst.fail(&format!(
+                    "{CALL}: stopTime {stop} is not a finite time >= startTime {start}"
+                )));
             }
             Some(stop)
         } else {
@@ -847,7 +979,8 @@ pub fn enter_initialization_mode(c: Fmi2Component) -> RawStatus {
         inst.clock.time = inst.clock.start_time;
         inst.hook(CALL)?;
         inst.clock.state = S::InitializationMode;
-        inst.log.event(&format!("{CALL}: start time {}", inst.clock.start_time));
+        inst.log
+            .event(&format!("{CALL}: start time {}", inst.clock.start_time));
         Ok(inst.ok())
     })
 }
@@ -909,7 +1042,15 @@ pub fn reset(c: Fmi2Component) -> RawStatus {
 }
 
 /// Shared body of the four `fmi2GetXXX`.
-unsafe fn get_values<E>(c: Fmi2Component, call: &'static str, ty: VarType, vr: *const Fmi2ValueReference, n: usize, out: *mut E, read: impl Fn(&mut Instance, usize) -> E) -> RawStatus {
+unsafe fn get_values<E>(
+    c: Fmi2Component,
+    call: &'static str,
+    ty: VarType,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    out: *mut E,
+    read: impl Fn(&mut Instance, usize) -> E,
+) -> RawStatus {
     with_instance(c, call, |inst| {
         inst.require(call, GET_STATES)?;
         check_array(inst, call, "vr", vr, n)?;
@@ -932,23 +1073,42 @@ unsafe fn get_values<E>(c: Fmi2Component, call: &'static str, ty: VarType, vr: *
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn get_real(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, out: *mut Fmi2Real) -> RawStatus {
-    get_values(c, "fmi2GetReal", VarType::Real, vr, n, out, |i, k| i.values.reals[k])
+pub unsafe fn get_real(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    out: *mut Fmi2Real,
+) -> RawStatus {
+    get_values(c, "fmi2GetReal", VarType::Real, vr, n, out, |i, k| {
+        i.values.reals[k]
+    })
 }
 
 /// `fmi2GetInteger`.
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn get_integer(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, out: *mut Fmi2Integer) -> RawStatus {
-    get_values(c, "fmi2GetInteger", VarType::Integer, vr, n, out, |i, k| i.values.integers[k])
+pub unsafe fn get_integer(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    out: *mut Fmi2Integer,
+) -> RawStatus {
+    get_values(c, "fmi2GetInteger", VarType::Integer, vr, n, out, |i, k| {
+        i.values.integers[k]
+    })
 }
 
 /// `fmi2GetBoolean`.
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn get_boolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, out: *mut Fmi2Boolean) -> RawStatus {
+pub unsafe fn get_boolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    out: *mut Fmi2Boolean,
+) -> RawStatus {
     get_values(c, "fmi2GetBoolean", VarType::Boolean, vr, n, out, |i, k| {
         if i.values.booleans[k] {
             FMI2_TRUE
@@ -963,7 +1123,12 @@ pub unsafe fn get_boolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: us
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn get_string(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, out: *mut Fmi2String) -> RawStatus {
+pub unsafe fn get_string(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    out: *mut Fmi2String,
+) -> RawStatus {
     with_instance(c, "fmi2GetString", |inst| {
         const CALL: &str = "fmi2GetString";
         inst.require(CALL, GET_STATES)?;
@@ -1028,7 +1193,12 @@ unsafe fn set_values<E: Copy>(
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn set_real(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, vals: *const Fmi2Real) -> RawStatus {
+pub unsafe fn set_real(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    vals: *const Fmi2Real,
+) -> RawStatus {
     const CALL: &str = "fmi2SetReal";
     set_values(
         c,
@@ -1039,7 +1209,10 @@ pub unsafe fn set_real(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize
         vals,
         |var, x| {
             if !x.is_finite() {
-                return Err(format!("{CALL}: value {x} of '{}' (vr {}) is not finite", var.name, var.vr));
+                return Err(format!(
+                    "{CALL}: value {x} of '{}' (vr {}) is not finite",
+                    var.name, var.vr
+                ));
             }
             Instance::check_range(CALL, var, x, &x)
         },
@@ -1051,26 +1224,57 @@ pub unsafe fn set_real(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn set_integer(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, vals: *const Fmi2Integer) -> RawStatus {
+pub unsafe fn set_integer(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    vals: *const Fmi2Integer,
+) -> RawStatus {
     const CALL: &str = "fmi2SetInteger";
-    set_values(c, CALL, VarType::Integer, vr, n, vals, |var, x| Instance::check_range(CALL, var, x as f64, &x), |v, k, x| {
-        v.integers[k] = x
-    })
+    set_values(
+        c,
+        CALL,
+        VarType::Integer,
+        vr,
+        n,
+        vals,
+        |var, x| Instance::check_range(CALL, var, x as f64, &x),
+        |v, k, x| v.integers[k] = x,
+    )
 }
 
 /// `fmi2SetBoolean`: any non-zero value is true.
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL).
-pub unsafe fn set_boolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, vals: *const Fmi2Boolean) -> RawStatus {
-    set_values(c, "fmi2SetBoolean", VarType::Boolean, vr, n, vals, |_, _| Ok(()), |v, k, x| v.booleans[k] = x != FMI2_FALSE)
+pub unsafe fn set_boolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    vals: *const Fmi2Boolean,
+) -> RawStatus {
+    set_values(
+        c,
+        "fmi2SetBoolean",
+        VarType::Boolean,
+        vr,
+        n,
+        vals,
+        |_, _| Ok(()),
+        |v, k, x| v.booleans[k] = x != FMI2_FALSE,
+    )
 }
 
 /// `fmi2SetString`: strings are copied; NULL or non-UTF-8 strings are rejected.
 ///
 /// # Safety
 /// Arrays of `n` elements (checked for NULL); each string NUL-terminated.
-pub unsafe fn set_string(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, vals: *const Fmi2String) -> RawStatus {
+pub unsafe fn set_string(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    vals: *const Fmi2String,
+) -> RawStatus {
     const CALL: &str = "fmi2SetString";
     set_values(
         c,
@@ -1081,12 +1285,17 @@ pub unsafe fn set_string(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usi
         vals,
         |var, s| {
             if s.is_null() {
-                return Err(format!("{CALL}: value of '{}' (vr {}) is NULL", var.name, var.vr));
+                return Err(format!(
+                    "{CALL}: value of '{}' (vr {}) is NULL",
+                    var.name, var.vr
+                ));
             }
-            CStr::from_ptr(s)
-                .to_str()
-                .map(|_| ())
-                .map_err(|_| format!("{CALL}: value of '{}' (vr {}) is not valid UTF-8", var.name, var.vr))
+            CStr::from_ptr(s).to_str().map(|_| ()).map_err(|_| {
+                format!(
+                    "{CALL}: value of '{}' (vr {}) is not valid UTF-8",
+                    var.name, var.vr
+                )
+            })
         },
         |v, k, s| {
             let text = CStr::from_ptr(s).to_str().unwrap_or_default();
@@ -1096,12 +1305,19 @@ pub unsafe fn set_string(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usi
 }
 
 /// `fmi2DoStep`: checks `h > 0` and the communication point, runs `Model::do_step`.
-pub fn do_step(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real, _no_set_prior: Fmi2Boolean) -> RawStatus {
+pub fn do_step(
+    c: Fmi2Component,
+    t: Fmi2Real,
+    h: Fmi2Real,
+    _no_set_prior: Fmi2Boolean,
+) -> RawStatus {
     with_instance(c, "fmi2DoStep", |inst| {
         const CALL: &str = "fmi2DoStep";
         inst.require(CALL, &[S::StepComplete])?;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(inst.fail(&format!("{CALL}: communicationStepSize {h} must be finite and > 0")));
+            return Err(inst.fail(&format!(
+                "{CALL}: communicationStepSize {h} must be finite and > 0"
+            )));
         }
         let now = inst.clock.time;
         let tol = 1e-9 * now.abs().max(1.0);
@@ -1113,12 +1329,19 @@ pub fn do_step(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real, _no_set_prior: Fmi2Bo
         }
         if let Some(stop) = inst.clock.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(inst.fail(&format!("{CALL}: step to {} goes past stopTime {stop}", t + h)));
+                return Err(inst.fail(&format!(
+                    "{CALL}: step to {} goes past stopTime {stop}",
+                    t + h
+                )));
             }
         }
-        inst.hook(CALL)?;
+        // The hook's errors count as the step's (a discard there also leaves stepFailed).
         let ctx = ctx!(inst);
-        match inst.model.do_step(t, h, &mut inst.values, &ctx) {
+        let r = inst
+            .model
+            .on_call(CALL, now, &inst.values, &ctx)
+            .and_then(|_| inst.model.do_step(t, h, &mut inst.values, &ctx));
+        match r {
             Ok(()) => {
                 inst.clock.time = t + h;
                 inst.clock.last_successful_time = t + h;
@@ -1139,7 +1362,9 @@ pub fn do_step(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real, _no_set_prior: Fmi2Bo
 
 /// A function this FMU does not support: fmi2Error and a log line.
 pub fn unsupported(c: Fmi2Component, call: &'static str, why: &'static str) -> RawStatus {
-    with_instance(c, call, |inst| Err(inst.fail(&format!("{call} is not supported: {why}"))))
+    with_instance(c, call, |inst| {
+        Err(inst.fail(&format!("{call} is not supported: {why}")))
+    })
 }
 
 /// `fmi2GetStatus`: fmi2DoStepStatus and fmi2PendingStatus are not available (no asynchronous
@@ -1147,7 +1372,11 @@ pub fn unsupported(c: Fmi2Component, call: &'static str, why: &'static str) -> R
 ///
 /// # Safety
 /// `value` NULL or writable.
-pub unsafe fn get_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut RawStatus) -> RawStatus {
+pub unsafe fn get_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut RawStatus,
+) -> RawStatus {
     status_query(c, "fmi2GetStatus", kind, value, |_, _| None)
 }
 
@@ -1155,7 +1384,11 @@ pub unsafe fn get_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Raw
 ///
 /// # Safety
 /// `value` NULL or writable.
-pub unsafe fn get_real_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Real) -> RawStatus {
+pub unsafe fn get_real_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Real,
+) -> RawStatus {
     status_query(c, "fmi2GetRealStatus", kind, value, |inst, k| {
         (k == FMI2_LAST_SUCCESSFUL_TIME).then_some(inst.clock.last_successful_time)
     })
@@ -1165,7 +1398,11 @@ pub unsafe fn get_real_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mu
 ///
 /// # Safety
 /// `value` NULL or writable.
-pub unsafe fn get_integer_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Integer) -> RawStatus {
+pub unsafe fn get_integer_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Integer,
+) -> RawStatus {
     status_query(c, "fmi2GetIntegerStatus", kind, value, |_, _| None)
 }
 
@@ -1174,9 +1411,17 @@ pub unsafe fn get_integer_status(c: Fmi2Component, kind: Fmi2StatusKind, value: 
 ///
 /// # Safety
 /// `value` NULL or writable.
-pub unsafe fn get_boolean_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Boolean) -> RawStatus {
+pub unsafe fn get_boolean_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> RawStatus {
     status_query(c, "fmi2GetBooleanStatus", kind, value, |inst, k| {
-        (k == FMI2_TERMINATED).then_some(if inst.clock.state == S::StepFailed { FMI2_TRUE } else { FMI2_FALSE })
+        (k == FMI2_TERMINATED).then_some(if inst.clock.state == S::StepFailed {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        })
     })
 }
 
@@ -1184,11 +1429,21 @@ pub unsafe fn get_boolean_status(c: Fmi2Component, kind: Fmi2StatusKind, value: 
 ///
 /// # Safety
 /// `value` NULL or writable.
-pub unsafe fn get_string_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2String) -> RawStatus {
+pub unsafe fn get_string_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2String,
+) -> RawStatus {
     status_query(c, "fmi2GetStringStatus", kind, value, |_, _| None)
 }
 
-unsafe fn status_query<E>(c: Fmi2Component, call: &'static str, kind: Fmi2StatusKind, value: *mut E, get: impl Fn(&Instance, Fmi2StatusKind) -> Option<E>) -> RawStatus {
+unsafe fn status_query<E>(
+    c: Fmi2Component,
+    call: &'static str,
+    kind: Fmi2StatusKind,
+    value: *mut E,
+    get: impl Fn(&Instance, Fmi2StatusKind) -> Option<E>,
+) -> RawStatus {
     with_instance(c, call, |inst| {
         inst.require(call, STATUS_STATES)?;
         if value.is_null() {
@@ -1203,7 +1458,9 @@ unsafe fn status_query<E>(c: Fmi2Component, call: &'static str, kind: Fmi2Status
                 Ok(Fmi2Status::Ok)
             }
             None => {
-                inst.log.discard(&format!("{call}: status kind {kind} is not available from this FMU"));
+                inst.log.discard(&format!(
+                    "{call}: status kind {kind} is not available from this FMU"
+                ));
                 Ok(Fmi2Status::Discard)
             }
         }
@@ -1214,16 +1471,25 @@ unsafe fn status_query<E>(c: Fmi2Component, call: &'static str, kind: Fmi2Status
 // FMU states.
 
 /// Resolves an FMU state pointer of the instance's model.
-unsafe fn saved_state<'a>(inst: &mut Instance, call: &str, s: Fmi2FmuState) -> Result<&'a mut SavedState, Fmi2Status> {
-    if s.is_null() || (s as usize) % std::mem::align_of::<SavedState>() != 0 {
+unsafe fn saved_state<'a>(
+    inst: &mut Instance,
+    call: &str,
+    s: Fmi2FmuState,
+) -> Result<&'a mut SavedState, Fmi2Status> {
+    if s.is_null() || (s as usize) & (std::mem::align_of::<SavedState>() - 1) != 0 {
         return Err(inst.fail(&format!("{call}: FMUstate is NULL or not an FMU state")));
     }
     let p = s as *mut SavedState;
     if std::ptr::read_volatile(std::ptr::addr_of!((*p).magic)) != STATE_MAGIC {
-        return Err(inst.fail(&format!("{call}: FMUstate is not a live FMU state (freed already?)")));
+        return Err(inst.fail(&format!(
+            "{call}: FMUstate is not a live FMU state (freed already?)"
+        )));
     }
     if (*p).guid != inst.spec.guid {
-        return Err(inst.fail(&format!("{call}: the FMU state belongs to another model (GUID {})", (*p).guid)));
+        return Err(inst.fail(&format!(
+            "{call}: the FMU state belongs to another model (GUID {})",
+            (*p).guid
+        )));
     }
     Ok(&mut *p)
 }
@@ -1297,7 +1563,9 @@ pub unsafe fn free_fmu_state(c: Fmi2Component, state: *mut Fmi2FmuState) -> RawS
 
 /// FNV-1a, to detect corrupted serialized states.
 fn checksum(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 /// Layout: magic (8) | version u32 | GUID length u32 | GUID | payload length u64 |
@@ -1327,7 +1595,10 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
     let mut rest = bytes;
     let mut take = |n: usize, what: &str| -> Result<&[u8], String> {
         if rest.len() < n {
-            return Err(format!("truncated ({} bytes) while reading the {what}", bytes.len()));
+            return Err(format!(
+                "truncated ({} bytes) while reading the {what}",
+                bytes.len()
+            ));
         }
         let (a, b) = rest.split_at(n);
         rest = b;
@@ -1338,7 +1609,9 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
     }
     let version = u32::from_le_bytes(take(4, "version")?.try_into().unwrap());
     if version != SERIAL_VERSION {
-        return Err(format!("format version {version}, expected {SERIAL_VERSION}"));
+        return Err(format!(
+            "format version {version}, expected {SERIAL_VERSION}"
+        ));
     }
     let glen = u32::from_le_bytes(take(4, "GUID length")?.try_into().unwrap()) as usize;
     let guid = take(glen, "GUID")?;
@@ -1353,13 +1626,18 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
     let plen = u64::from_le_bytes(take(8, "payload length")?.try_into().unwrap());
     let sum = u64::from_le_bytes(take(8, "checksum")?.try_into().unwrap());
     if plen != rest.len() as u64 {
-        return Err(format!("payload length {plen} but {} bytes follow (truncated?)", rest.len()));
+        return Err(format!(
+            "payload length {plen} but {} bytes follow (truncated?)",
+            rest.len()
+        ));
     }
     let payload = rest;
     if checksum(payload) != sum {
         return Err("checksum mismatch (corrupted)".into());
     }
-    let s: SerialState = bincode_opts(payload.len() as u64).deserialize(payload).map_err(|e| e.to_string())?;
+    let s: SerialState = bincode_opts(payload.len() as u64)
+        .deserialize(payload)
+        .map_err(|e| e.to_string())?;
     let spec = inst.spec;
     let counts = [
         (s.values.reals.len(), spec.count(VarType::Real)),
@@ -1384,7 +1662,11 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
 ///
 /// # Safety
 /// `size` NULL (error) or writable.
-pub unsafe fn serialized_fmu_state_size(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> RawStatus {
+pub unsafe fn serialized_fmu_state_size(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> RawStatus {
     with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
         const CALL: &str = "fmi2SerializedFMUstateSize";
         inst.require(CALL, ALL_BUT_FATAL)?;
@@ -1406,7 +1688,12 @@ pub unsafe fn serialized_fmu_state_size(c: Fmi2Component, state: Fmi2FmuState, s
 ///
 /// # Safety
 /// `bytes` NULL (error) or `size` writable bytes.
-pub unsafe fn serialize_fmu_state(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> RawStatus {
+pub unsafe fn serialize_fmu_state(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> RawStatus {
     with_instance(c, "fmi2SerializeFMUstate", |inst| {
         const CALL: &str = "fmi2SerializeFMUstate";
         inst.require(CALL, ALL_BUT_FATAL)?;
@@ -1419,7 +1706,10 @@ pub unsafe fn serialize_fmu_state(c: Fmi2Component, state: Fmi2FmuState, bytes: 
                 std::ptr::copy_nonoverlapping(b.as_ptr(), bytes as *mut u8, size);
                 Ok(Fmi2Status::Ok)
             }
-            Ok(b) => Err(inst.fail(&format!("{CALL}: size {size} given, the state needs {} bytes", b.len()))),
+            Ok(b) => Err(inst.fail(&format!(
+                "{CALL}: size {size} given, the state needs {} bytes",
+                b.len()
+            ))),
             Err(e) => Err(inst.fail(&format!("{CALL}: {e}"))),
         }
     })
@@ -1429,7 +1719,12 @@ pub unsafe fn serialize_fmu_state(c: Fmi2Component, state: Fmi2FmuState, bytes: 
 ///
 /// # Safety
 /// `bytes` NULL (error) or `size` readable bytes; `state` NULL (error) or writable.
-pub unsafe fn de_serialize_fmu_state(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> RawStatus {
+pub unsafe fn de_serialize_fmu_state(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> RawStatus {
     with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
         const CALL: &str = "fmi2DeSerializeFMUstate";
         inst.require(CALL, ALL_BUT_FATAL)?;
@@ -1739,4 +2034,40 @@ macro_rules! export_fmus {
             $crate::export::get_string_status(c, kind, v)
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_uris() {
+        let p = |s: &str| resource_path(s).map(|p| p.to_string_lossy().into_owned());
+        assert_eq!(
+            p("file:///tmp/a%20b/resources").as_deref(),
+            Some("/tmp/a b/resources")
+        );
+        assert_eq!(p("file:/tmp/x").as_deref(), Some("/tmp/x"));
+        assert_eq!(p("file://localhost/tmp/x").as_deref(), Some("/tmp/x"));
+        assert_eq!(
+            p("file:///tmp/100%"),
+            Some("/tmp/100%".into()),
+            "a stray % is kept"
+        );
+        assert_eq!(p("file:///tmp/%e2%82%ac").as_deref(), Some("/tmp/€"));
+        assert_eq!(p("file://server/share"), None);
+        assert_eq!(p("http://x/y"), None);
+        assert_eq!(p("relative/path"), None);
+        assert_eq!(p(""), None);
+    }
+
+    #[test]
+    fn checksum_sees_every_byte() {
+        let a = checksum(b"hello world");
+        for i in 0..11 {
+            let mut b = *b"hello world";
+            b[i] ^= 1;
+            assert_ne!(checksum(&b), a);
+        }
+    }
 }

@@ -13,7 +13,7 @@ use std::sync::{Arc, Mutex};
 pub enum LogLevel {
     /// Nothing is printed; errors still end up in the error messages.
     Quiet,
-    /// Warnings, errors and fatal messages are printed.
+    /// Warnings are printed; error messages go into the error of the failing call.
     #[default]
     Normal,
     /// Everything is printed and the FMUs' debug logging is switched on (all categories).
@@ -153,13 +153,18 @@ impl Fmu {
         // SAFETY: loading an FMU binary runs its initialisers; that is the point of a master.
         let lib = unsafe { libloading::Library::new(&so) }.map_err(|e| {
             // libloading keeps the loader's reason (e.g. an undefined symbol) in the source.
-            let reason = std::error::Error::source(&e).map(|s| format!(": {s}")).unwrap_or_default();
+            let reason = std::error::Error::source(&e)
+                .map(|s| format!(": {s}"))
+                .unwrap_or_default();
             let hint = if reason.contains("undefined symbol: Py") {
                 " (the FMU needs libpython: pass --preload with the path of libpython3.x.so)"
             } else {
                 ""
             };
-            Error::archive(path, format!("cannot load binaries/linux64/{id}.so: {e}{reason}{hint}"))
+            Error::archive(
+                path,
+                format!("cannot load binaries/linux64/{id}.so: {e}{reason}{hint}"),
+            )
         })?;
         // SAFETY: the binary claims to be an FMI 2.0 FMU; symbols are typed by the standard.
         let fns = unsafe { Fmi2Functions::load(&lib) }

@@ -81,7 +81,10 @@ impl ModelDescription {
     /// Parses XML text; `path` names the file in errors.
     pub fn parse(text: &str, path: &Path) -> Result<ModelDescription> {
         let root = xmltree::parse(text, path)?;
-        Parser { path: path.to_path_buf() }.model(&root)
+        Parser {
+            path: path.to_path_buf(),
+        }
+        .model(&root)
     }
 
     /// A variable by name.
@@ -91,7 +94,9 @@ impl ModelDescription {
 
     /// All output variables, in declaration order.
     pub fn output_variables(&self) -> impl Iterator<Item = &ScalarVariable> {
-        self.variables.iter().filter(|v| v.causality == Causality::Output)
+        self.variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
     }
 }
 
@@ -117,7 +122,10 @@ impl Parser {
         match el.attr(name) {
             None => Ok(false),
             Some(v) => parse_bool(v).ok_or_else(|| {
-                self.err(el, format!("<{}> attribute {name}=\"{v}\" is not a boolean", el.name))
+                self.err(
+                    el,
+                    format!("<{}> attribute {name}=\"{v}\" is not a boolean", el.name),
+                )
             }),
         }
     }
@@ -126,7 +134,10 @@ impl Parser {
         match el.attr(name) {
             None => Ok(None),
             Some(v) => v.trim().parse::<f64>().map(Some).map_err(|_| {
-                self.err(el, format!("<{}> attribute {name}=\"{v}\" is not a number", el.name))
+                self.err(
+                    el,
+                    format!("<{}> attribute {name}=\"{v}\" is not a number", el.name),
+                )
             }),
         }
     }
@@ -135,7 +146,10 @@ impl Parser {
         if root.name != "fmiModelDescription" {
             return Err(self.err(
                 root,
-                format!("root element is <{}>, expected <fmiModelDescription>", root.name),
+                format!(
+                    "root element is <{}>, expected <fmiModelDescription>",
+                    root.name
+                ),
             ));
         }
         let version = self.required(root, "fmiVersion")?.trim().to_string();
@@ -160,7 +174,10 @@ impl Parser {
             } else {
                 ""
             };
-            self.err(root, format!("not a Co-Simulation FMU: no <CoSimulation> element{what}"))
+            self.err(
+                root,
+                format!("not a Co-Simulation FMU: no <CoSimulation> element{what}"),
+            )
         })?;
         let co_simulation = CoSimulation {
             model_identifier: self.required(cs_el, "modelIdentifier")?.to_string(),
@@ -171,7 +188,10 @@ impl Parser {
             max_output_derivative_order: match cs_el.attr("maxOutputDerivativeOrder") {
                 None => 0,
                 Some(v) => v.trim().parse().map_err(|_| {
-                    self.err(cs_el, format!("maxOutputDerivativeOrder=\"{v}\" is not an integer"))
+                    self.err(
+                        cs_el,
+                        format!("maxOutputDerivativeOrder=\"{v}\" is not an integer"),
+                    )
                 })?,
             },
             can_run_asynchronuously: self.bool_attr(cs_el, "canRunAsynchronuously")?,
@@ -181,7 +201,8 @@ impl Parser {
                 .bool_attr(cs_el, "canNotUseMemoryManagementFunctions")?,
             can_get_and_set_fmu_state: self.bool_attr(cs_el, "canGetAndSetFMUstate")?,
             can_serialize_fmu_state: self.bool_attr(cs_el, "canSerializeFMUstate")?,
-            provides_directional_derivative: self.bool_attr(cs_el, "providesDirectionalDerivative")?,
+            provides_directional_derivative: self
+                .bool_attr(cs_el, "providesDirectionalDerivative")?,
         };
         let default_experiment = match root.child("DefaultExperiment") {
             None => DefaultExperiment::default(),
@@ -194,7 +215,11 @@ impl Parser {
         };
         let units = root
             .child("UnitDefinitions")
-            .map(|u| u.children_named("Unit").filter_map(|u| u.attr("name").map(str::to_string)).collect())
+            .map(|u| {
+                u.children_named("Unit")
+                    .filter_map(|u| u.attr("name").map(str::to_string))
+                    .collect()
+            })
             .unwrap_or_default();
         let log_categories = root
             .child("LogCategories")
@@ -220,7 +245,10 @@ impl Parser {
             }
         }
         let mut outputs = Vec::new();
-        if let Some(outs) = root.child("ModelStructure").and_then(|m| m.child("Outputs")) {
+        if let Some(outs) = root
+            .child("ModelStructure")
+            .and_then(|m| m.child("Outputs"))
+        {
             for u in outs.children_named("Unknown") {
                 let idx = self.required(u, "index")?;
                 let i: usize = idx
@@ -229,7 +257,13 @@ impl Parser {
                     .ok()
                     .filter(|&i| i >= 1 && i <= variables.len())
                     .ok_or_else(|| {
-                        self.err(u, format!("<Unknown index=\"{idx}\"> is not a variable index (1..={})", variables.len()))
+                        self.err(
+                            u,
+                            format!(
+                                "<Unknown index=\"{idx}\"> is not a variable index (1..={})",
+                                variables.len()
+                            ),
+                        )
                     })?;
                 outputs.push(i - 1);
             }
@@ -253,10 +287,11 @@ impl Parser {
         let name = self.required(sv, "name")?.to_string();
         let ctx = |m: String| self.err(sv, format!("variable {name}: {m}"));
         let vr_text = self.required(sv, "valueReference")?;
-        let value_reference: u32 = vr_text
-            .trim()
-            .parse()
-            .map_err(|_| ctx(format!("valueReference=\"{vr_text}\" is not an unsigned integer")))?;
+        let value_reference: u32 = vr_text.trim().parse().map_err(|_| {
+            ctx(format!(
+                "valueReference=\"{vr_text}\" is not an unsigned integer"
+            ))
+        })?;
         let causality = match sv.attr("causality").unwrap_or("local") {
             "parameter" => Causality::Parameter,
             "calculatedParameter" => Causality::CalculatedParameter,
@@ -284,8 +319,15 @@ impl Parser {
         let type_el = sv
             .children
             .iter()
-            .find(|c| matches!(c.name.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration"))
-            .ok_or_else(|| ctx("no type element (Real, Integer, Boolean, String or Enumeration)".into()))?;
+            .find(|c| {
+                matches!(
+                    c.name.as_str(),
+                    "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
+                )
+            })
+            .ok_or_else(|| {
+                ctx("no type element (Real, Integer, Boolean, String or Enumeration)".into())
+            })?;
         let (ty, is_enumeration) = match type_el.name.as_str() {
             "Real" => (VarType::Real, false),
             "Integer" => (VarType::Integer, false),

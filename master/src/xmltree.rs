@@ -20,7 +20,10 @@ pub struct Element {
 impl Element {
     /// An attribute by local name.
     pub fn attr(&self, name: &str) -> Option<&str> {
-        self.attrs.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+        self.attrs
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
     }
 
     /// The first child element with this local name.
@@ -34,17 +37,20 @@ impl Element {
     }
 }
 
-fn local(name: &[u8]) -> String {
-    let s = String::from_utf8_lossy(name);
-    match s.rfind(':') {
-        Some(i) => s[i + 1..].to_string(),
-        None => s.into_owned(),
+fn local(name: &str) -> String {
+    match name.rfind(':') {
+        Some(i) => name[i + 1..].to_string(),
+        None => name.to_string(),
     }
 }
 
 fn line_of(text: &str, pos: usize) -> usize {
     let pos = pos.min(text.len());
-    text.as_bytes()[..pos].iter().filter(|&&b| b == b'\n').count() + 1
+    text.as_bytes()[..pos]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
 fn element(e: &BytesStart, text: &str, pos: usize, path: &Path) -> Result<Element> {
@@ -57,14 +63,16 @@ fn element(e: &BytesStart, text: &str, pos: usize, path: &Path) -> Result<Elemen
             message: format!("malformed attribute: {err}"),
         })?;
         let key = a.key.as_ref();
-        if key == b"xmlns" || key.starts_with(b"xmlns:") {
+        if key == "xmlns" || key.starts_with("xmlns:") {
             continue;
         }
-        let value = a.normalized_value(XmlVersion::Implicit1_0).map_err(|err| Error::Xml {
-            path: path.to_path_buf(),
-            line: Some(line),
-            message: format!("attribute {}: {err}", local(key)),
-        })?;
+        let value = a
+            .normalized_value(XmlVersion::Implicit1_0)
+            .map_err(|err| Error::Xml {
+                path: path.to_path_buf(),
+                line: Some(line),
+                message: format!("attribute {}: {err}", local(key)),
+            })?;
         attrs.push((local(key), value.into_owned()));
     }
     Ok(Element {
@@ -97,13 +105,19 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
         match ev {
             Event::Start(e) => {
                 if root.is_some() {
-                    return Err(err(line_of(text, start), "content after the root element".into()));
+                    return Err(err(
+                        line_of(text, start),
+                        "content after the root element".into(),
+                    ));
                 }
                 stack.push(element(&e, text, start, path)?);
             }
             Event::Empty(e) => {
                 if root.is_some() {
-                    return Err(err(line_of(text, start), "content after the root element".into()));
+                    return Err(err(
+                        line_of(text, start),
+                        "content after the root element".into(),
+                    ));
                 }
                 let el = element(&e, text, start, path)?;
                 match stack.last_mut() {
@@ -125,7 +139,10 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
     if !stack.is_empty() {
         return Err(err(
             line_of(text, text.len()),
-            format!("malformed XML: element <{}> is not closed", stack.last().unwrap().name),
+            format!(
+                "malformed XML: element <{}> is not closed",
+                stack.last().unwrap().name
+            ),
         ));
     }
     root.ok_or_else(|| err(1, "no root element".into()))

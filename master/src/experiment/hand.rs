@@ -58,7 +58,11 @@ impl Default for HandOptions {
     }
 }
 
-const RECORD: [&str; 3] = ["plant.objects_dropped", "plant.objects_placed", "plant.object_present"];
+const RECORD: [&str; 3] = [
+    "plant.objects_dropped",
+    "plant.objects_placed",
+    "plant.object_present",
+];
 
 /// One placement trial.
 #[derive(Clone, Debug)]
@@ -73,11 +77,20 @@ fn seed_of(o: &HandOptions, trial: usize) -> Value {
     Value::Integer(((o.seed + trial as u64) % i32::MAX as u64) as i32)
 }
 
-fn placement(base: &SystemBuilder, setup: &str, trial: usize, o: &HandOptions) -> Result<PlacementResult> {
+fn placement(
+    base: &SystemBuilder,
+    setup: &str,
+    trial: usize,
+    o: &HandOptions,
+) -> Result<PlacementResult> {
     let mut b = base.clone();
     b.set("plant", "seed", seed_of(o, trial));
     b.set("plant", "drop_start", Value::Real(o.settle));
-    b.set("plant", "objects_per_trial", Value::Integer(o.objects as i32));
+    b.set(
+        "plant",
+        "objects_per_trial",
+        Value::Integer(o.objects as i32),
+    );
     b.set("plant", "drops_enabled", Value::Boolean(true));
     b.start_time(0.0);
     let mut sys = b.build()?;
@@ -162,13 +175,26 @@ fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<T
         series.push((sys.time(), v));
     }
     let (before, after): (Vec<f64>, Vec<f64>) = {
-        let b: Vec<f64> = series.iter().filter(|p| p.0 <= on + 1e-9).map(|p| p.1).collect();
-        let a: Vec<f64> = series.iter().filter(|p| p.0 > on + 1e-9).map(|p| p.1).collect();
+        let b: Vec<f64> = series
+            .iter()
+            .filter(|p| p.0 <= on + 1e-9)
+            .map(|p| p.1)
+            .collect();
+        let a: Vec<f64> = series
+            .iter()
+            .filter(|p| p.0 > on + 1e-9)
+            .map(|p| p.1)
+            .collect();
         (b, a)
     };
     let sb = Stat::of(&before);
     let sa = Stat::of(&after);
-    Ok(TransparencyResult { trial, before: (sb.mean, sb.std), after: (sa.mean, sa.std), series })
+    Ok(TransparencyResult {
+        trial,
+        before: (sb.mean, sb.std),
+        after: (sa.mean, sa.std),
+        series,
+    })
 }
 
 /// Runs the hand experiment and writes `summary.json`, `summary.md`, `fig1.svg/.png`,
@@ -200,7 +226,11 @@ pub fn run(o: &HandOptions) -> Result<()> {
             .map(|j| {
                 let r = match j {
                     Job::Place(setup, t) => {
-                        let b = if *setup == "framework" { &framework } else { &direct };
+                        let b = if *setup == "framework" {
+                            &framework
+                        } else {
+                            &direct
+                        };
                         placement(b, setup, *t, o)
                             .map(Out::Place)
                             .map_err(|e| Error::system(format!("setup {setup}, trial {t}: {e}")))
@@ -228,7 +258,15 @@ pub fn run(o: &HandOptions) -> Result<()> {
         }
     }
     let wall = started.elapsed().as_secs_f64();
-    let stat_of = |setup: &str| Stat::of(&places.iter().filter(|p| p.setup == setup).map(|p| p.placed).collect::<Vec<_>>());
+    let stat_of = |setup: &str| {
+        Stat::of(
+            &places
+                .iter()
+                .filter(|p| p.setup == setup)
+                .map(|p| p.placed)
+                .collect::<Vec<_>>(),
+        )
+    };
     let (sf, sd) = (stat_of("framework"), stat_of("direct"));
     let mean_of = |v: Vec<f64>| Stat::of(&v).mean;
     let tr_json: Vec<serde_json::Value> = trans
@@ -269,7 +307,8 @@ pub fn run(o: &HandOptions) -> Result<()> {
     std::fs::write(&path, csv).map_err(|e| Error::io(&path, e))?;
     for t in &trans {
         let path = o.out.join(format!("transparency_trial{:02}.csv", t.trial));
-        let mut f = std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?);
+        let mut f =
+            std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?);
         let io = |e| Error::io(&path, e);
         writeln!(f, "\"time\",\"ctrl.A[{k},{k}]\"", k = o.channel).map_err(io)?;
         for (time, v) in &t.series {
@@ -283,13 +322,28 @@ pub fn run(o: &HandOptions) -> Result<()> {
          {} trials per setup, seed {}, settle {} s before the first drop. Wall time {:.0} s.\n\n\
          | setup | placed | paper |\n|---|---|---|\n\
          | framework | {:.1} ± {:.1} ({:.2}) | {} |\n| direct | {:.1} ± {:.1} ({:.2}) | {} |\n",
-        o.objects, o.trials, o.seed, o.settle, wall, sf.mean, sf.std, sf.sem, PAPER[0].1, sd.mean, sd.std, sd.sem, PAPER[1].1
+        o.objects,
+        o.trials,
+        o.seed,
+        o.settle,
+        wall,
+        sf.mean,
+        sf.std,
+        sf.sem,
+        PAPER[0].1,
+        sd.mean,
+        sd.std,
+        sd.sem,
+        PAPER[1].1
     );
     if !trans.is_empty() {
         md += &format!("\n## Transparency: ctrl.A[{k},{k}] over {w} s before and {w} s after the framework is switched on\n\n\
                         | trial | before (mean ± std) | after (mean ± std) |\n|---|---|---|\n", k = o.channel, w = o.window);
         for t in &trans {
-            md += &format!("| {} | {:.4} ± {:.4} | {:.4} ± {:.4} |\n", t.trial, t.before.0, t.before.1, t.after.0, t.after.1);
+            md += &format!(
+                "| {} | {:.4} ± {:.4} | {:.4} ± {:.4} |\n",
+                t.trial, t.before.0, t.before.1, t.after.0, t.after.1
+            );
         }
     }
     let path = o.out.join("summary.md");
@@ -299,16 +353,32 @@ pub fn run(o: &HandOptions) -> Result<()> {
         let groups = vec![(
             "objects placed",
             vec![
-                Bar { series: "framework", stat: &sf, paper: Some(PAPER[0].1) },
-                Bar { series: "direct", stat: &sd, paper: Some(PAPER[1].1) },
+                Bar {
+                    series: "framework",
+                    stat: &sf,
+                    paper: Some(PAPER[0].1),
+                },
+                Bar {
+                    series: "direct",
+                    stat: &sd,
+                    paper: Some(PAPER[1].1),
+                },
             ],
         )];
-        report::bar_chart(&o.out.join("fig1"), &format!("Objects placed of {} (mean ± std; red: paper)", o.objects), "objects", &groups)?;
+        report::bar_chart(
+            &o.out.join("fig1"),
+            &format!("Objects placed of {} (mean ± std; red: paper)", o.objects),
+            "objects",
+            &groups,
+        )?;
     }
     if let Some(t) = trans.first() {
         report::series_plot(
             &o.out.join("fig1_model"),
-            &format!("ctrl.A[{k},{k}] before and after the framework is switched on (red line)", k = o.channel),
+            &format!(
+                "ctrl.A[{k},{k}] before and after the framework is switched on (red line)",
+                k = o.channel
+            ),
             "model entry",
             &t.series,
             Some(o.settle + o.window),

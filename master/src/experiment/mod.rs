@@ -51,7 +51,9 @@ pub fn load_system(dir: &Path, name: &str, record: &[&str]) -> Result<SystemBuil
         )));
     }
     let mut b = ssp::load(&path)?.builder;
-    b.record(RecordSelection::Names(record.iter().map(|s| s.to_string()).collect()));
+    b.record(RecordSelection::Names(
+        record.iter().map(|s| s.to_string()).collect(),
+    ));
     Ok(b)
 }
 
@@ -67,9 +69,11 @@ pub fn apply(b: &mut SystemBuilder, settings: &[(String, Value)]) {
 pub fn progress(total: u64, what: &str) -> ProgressBar {
     let pb = ProgressBar::new(total);
     pb.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} trials, {elapsed} elapsed, ~{eta} left")
-            .unwrap()
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} trials, {elapsed} elapsed, ~{eta} left",
+        )
+        .unwrap()
+        .progress_chars("=> "),
     );
     pb.set_message(what.to_string());
     pb

@@ -19,7 +19,11 @@ pub struct Stat {
 impl Stat {
     pub fn of(values: &[f64]) -> Stat {
         let n = values.len() as f64;
-        let mean = if values.is_empty() { f64::NAN } else { values.iter().sum::<f64>() / n };
+        let mean = if values.is_empty() {
+            f64::NAN
+        } else {
+            values.iter().sum::<f64>() / n
+        };
         let std = if values.len() < 2 {
             0.0
         } else {
@@ -28,7 +32,11 @@ impl Stat {
         Stat {
             mean,
             std,
-            sem: if values.is_empty() { f64::NAN } else { std / n.sqrt() },
+            sem: if values.is_empty() {
+                f64::NAN
+            } else {
+                std / n.sqrt()
+            },
             per_trial: values.to_vec(),
         }
     }
@@ -51,12 +59,19 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(127, 127, 127),
 ];
 
-fn plot_err<E: std::error::Error + Send + Sync + 'static>(path: &Path) -> impl Fn(DrawingAreaErrorKind<E>) -> Error + '_ {
+fn plot_err<E: std::error::Error + Send + Sync + 'static>(
+    path: &Path,
+) -> impl Fn(DrawingAreaErrorKind<E>) -> Error + '_ {
     move |e| Error::system(format!("drawing {}: {e}", path.display()))
 }
 
 /// Draws into `base.svg` and `base.png`.
-fn both(base: &Path, size: (u32, u32), draw: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>, draw_png: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>) -> Result<()> {
+fn both(
+    base: &Path,
+    size: (u32, u32),
+    draw: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
+    draw_png: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
+) -> Result<()> {
     let svg = base.with_extension("svg");
     {
         let root = SVGBackend::new(&svg, size).into_drawing_area();
@@ -82,7 +97,9 @@ fn draw_bars<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("drawing {}: {e}", path.display()));
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        Error::system(format!("drawing {}: {e}", path.display()))
+    };
     let mut series: Vec<&str> = Vec::new();
     for (_, bars) in groups {
         for b in bars {
@@ -119,15 +136,25 @@ where
             let x0 = g as f64 + 0.1 + k as f64 * width;
             let x1 = x0 + width * 0.9;
             let color = PALETTE[k % PALETTE.len()];
-            let m = if b.stat.mean.is_finite() { b.stat.mean } else { 0.0 };
+            let m = if b.stat.mean.is_finite() {
+                b.stat.mean
+            } else {
+                0.0
+            };
             chart
-                .draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x1, m)], color.filled())))
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x0, 0.0), (x1, m)],
+                    color.filled(),
+                )))
                 .map_err(err)?;
             let xc = (x0 + x1) / 2.0;
             let lo = (m - b.stat.std).max(0.0);
             let hi = m + b.stat.std;
             chart
-                .draw_series(std::iter::once(PathElement::new(vec![(xc, lo), (xc, hi)], BLACK.stroke_width(2))))
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(xc, lo), (xc, hi)],
+                    BLACK.stroke_width(2),
+                )))
                 .map_err(err)?;
             for y in [lo, hi] {
                 chart
@@ -139,7 +166,11 @@ where
             }
             if let Some(p) = b.paper {
                 chart
-                    .draw_series(std::iter::once(TriangleMarker::new((xc, p), 8, RED.filled())))
+                    .draw_series(std::iter::once(TriangleMarker::new(
+                        (xc, p),
+                        8,
+                        RED.filled(),
+                    )))
                     .map_err(err)?;
             }
         }
@@ -148,13 +179,20 @@ where
     for (k, s) in series.iter().enumerate() {
         let color = PALETTE[k % PALETTE.len()];
         chart
-            .draw_series(std::iter::once(Rectangle::new([(0.0, 0.0), (0.0, 0.0)], color.filled())))
+            .draw_series(std::iter::once(Rectangle::new(
+                [(0.0, 0.0), (0.0, 0.0)],
+                color.filled(),
+            )))
             .map_err(err)?
             .label(*s)
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled()));
     }
     chart
-        .draw_series(std::iter::once(TriangleMarker::new((0.0, -1.0), 0, RED.filled())))
+        .draw_series(std::iter::once(TriangleMarker::new(
+            (0.0, -1.0),
+            0,
+            RED.filled(),
+        )))
         .map_err(err)?
         .label("paper")
         .legend(|(x, y)| TriangleMarker::new((x + 6, y), 6, RED.filled()));
@@ -178,7 +216,12 @@ where
 }
 
 /// Grouped bar chart (mean ± std, the paper's value as a red marker) as `base.svg` and `base.png`.
-pub fn bar_chart(base: &Path, title: &str, y_label: &str, groups: &[(&str, Vec<Bar>)]) -> Result<()> {
+pub fn bar_chart(
+    base: &Path,
+    title: &str,
+    y_label: &str,
+    groups: &[(&str, Vec<Bar>)],
+) -> Result<()> {
     both(
         base,
         (900, 520),
@@ -206,7 +249,9 @@ fn draw_trace<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("drawing {}: {e}", path.display()));
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        Error::system(format!("drawing {}: {e}", path.display()))
+    };
     let h = arena.half_side;
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 20))
@@ -215,14 +260,24 @@ where
         .y_label_area_size(40)
         .build_cartesian_2d(-h..h, -h..h)
         .map_err(err)?;
-    chart.configure_mesh().light_line_style(WHITE).draw().map_err(err)?;
+    chart
+        .configure_mesh()
+        .light_line_style(WHITE)
+        .draw()
+        .map_err(err)?;
     chart
         .draw_series(arena.boxes.iter().map(|&(x, y, hx, hy)| {
-            Rectangle::new([(x - hx, y - hy), (x + hx, y + hy)], RGBColor(120, 120, 120).filled())
+            Rectangle::new(
+                [(x - hx, y - hy), (x + hx, y + hy)],
+                RGBColor(120, 120, 120).filled(),
+            )
         }))
         .map_err(err)?;
     chart
-        .draw_series(LineSeries::new(trace.iter().copied(), RGBColor(31, 119, 180).stroke_width(1)))
+        .draw_series(LineSeries::new(
+            trace.iter().copied(),
+            RGBColor(31, 119, 180).stroke_width(1),
+        ))
         .map_err(err)?;
     let r_px = {
         let (a, _) = chart.backend_coord(&(0.0, 0.0));
@@ -243,7 +298,11 @@ where
     }
     if let Some(&start) = trace.first() {
         chart
-            .draw_series(std::iter::once(TriangleMarker::new(start, 7, GREEN.filled())))
+            .draw_series(std::iter::once(TriangleMarker::new(
+                start,
+                7,
+                GREEN.filled(),
+            )))
             .map_err(err)?;
     }
     Ok(())
@@ -260,7 +319,13 @@ pub fn trace_plot(base: &Path, title: &str, arena: &Arena, trace: &[(f64, f64)])
 }
 
 /// A time series (e.g. a controller's model parameter) with a vertical line at `mark`.
-pub fn series_plot(base: &Path, title: &str, y_label: &str, series: &[(f64, f64)], mark: Option<f64>) -> Result<()> {
+pub fn series_plot(
+    base: &Path,
+    title: &str,
+    y_label: &str,
+    series: &[(f64, f64)],
+    mark: Option<f64>,
+) -> Result<()> {
     fn draw<DB: DrawingBackend>(
         root: &DrawingArea<DB, Shift>,
         path: &Path,
@@ -272,8 +337,13 @@ pub fn series_plot(base: &Path, title: &str, y_label: &str, series: &[(f64, f64)
     where
         DB::ErrorType: 'static,
     {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("drawing {}: {e}", path.display()));
-        let (t0, t1) = (series.first().map_or(0.0, |p| p.0), series.last().map_or(1.0, |p| p.0));
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+            Error::system(format!("drawing {}: {e}", path.display()))
+        };
+        let (t0, t1) = (
+            series.first().map_or(0.0, |p| p.0),
+            series.last().map_or(1.0, |p| p.0),
+        );
         let lo = series.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
         let hi = series.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
         let pad = ((hi - lo) * 0.1).max(1e-6);
@@ -284,13 +354,24 @@ pub fn series_plot(base: &Path, title: &str, y_label: &str, series: &[(f64, f64)
             .y_label_area_size(60)
             .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
             .map_err(err)?;
-        chart.configure_mesh().x_desc("time (s)").y_desc(y_label).draw().map_err(err)?;
         chart
-            .draw_series(LineSeries::new(series.iter().copied(), RGBColor(31, 119, 180)))
+            .configure_mesh()
+            .x_desc("time (s)")
+            .y_desc(y_label)
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                series.iter().copied(),
+                RGBColor(31, 119, 180),
+            ))
             .map_err(err)?;
         if let Some(m) = mark {
             chart
-                .draw_series(std::iter::once(PathElement::new(vec![(m, lo - pad), (m, hi + pad)], RED.stroke_width(2))))
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(m, lo - pad), (m, hi + pad)],
+                    RED.stroke_width(2),
+                )))
                 .map_err(err)?;
         }
         Ok(())
@@ -305,7 +386,8 @@ pub fn series_plot(base: &Path, title: &str, y_label: &str, series: &[(f64, f64)
 
 /// Writes a JSON value, pretty-printed.
 pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
     std::fs::write(path, text + "\n").map_err(|e| Error::io(path, e))
 }
 
@@ -332,14 +414,33 @@ mod tests {
             &base,
             "t",
             "goals",
-            &[("normal", vec![Bar { series: "framework", stat: &a, paper: Some(25.8) }, Bar { series: "direct", stat: &b, paper: Some(1.8) }])],
+            &[(
+                "normal",
+                vec![
+                    Bar {
+                        series: "framework",
+                        stat: &a,
+                        paper: Some(25.8),
+                    },
+                    Bar {
+                        series: "direct",
+                        stat: &b,
+                        paper: Some(1.8),
+                    },
+                ],
+            )],
         )
         .unwrap();
         let svg = std::fs::read_to_string(base.with_extension("svg")).unwrap();
         assert!(svg.contains("framework") && svg.contains("paper"));
         assert!(std::fs::metadata(base.with_extension("png")).unwrap().len() > 1000);
         let goals = [(8.0, 8.0), (-8.0, 8.0)];
-        let arena = Arena { half_side: 16.0, goals: &goals, goal_radius: 1.0, boxes: &[(0.0, 8.0, 1.0, 1.0)] };
+        let arena = Arena {
+            half_side: 16.0,
+            goals: &goals,
+            goal_radius: 1.0,
+            boxes: &[(0.0, 8.0, 1.0, 1.0)],
+        };
         let t = dir.path().join("trace");
         trace_plot(&t, "trace", &arena, &[(0.0, 0.0), (1.0, 2.0), (3.0, 3.0)]).unwrap();
         assert!(std::fs::metadata(t.with_extension("png")).unwrap().len() > 1000);

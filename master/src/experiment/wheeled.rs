@@ -20,10 +20,19 @@ use std::time::Instant;
 pub const TASKS: [&str; 3] = ["normal", "obstacle", "defective"];
 
 /// The paper's means (Fig. 2): framework and pure homeokinetic control.
-pub const PAPER: [(&str, [f64; 3]); 2] = [("framework", [25.8, 19.5, 26.2]), ("direct", [1.8, 1.6, 2.3])];
+pub const PAPER: [(&str, [f64; 3]); 2] = [
+    ("framework", [25.8, 19.5, 26.2]),
+    ("direct", [1.8, 1.6, 2.3]),
+];
 
 /// Every setup this experiment knows; the first three are the default.
-pub const SETUPS: [&str; 5] = ["framework", "direct", "primitives", "qlearning_primitives", "qlearning_motor"];
+pub const SETUPS: [&str; 5] = [
+    "framework",
+    "direct",
+    "primitives",
+    "qlearning_primitives",
+    "qlearning_motor",
+];
 
 /// Options of `master experiment wheeled`.
 #[derive(Clone, Debug)]
@@ -77,8 +86,16 @@ fn setup(name: &str) -> Result<Setup> {
         "framework" => ("wheeled_framework", true, vec![]),
         "direct" => ("wheeled_direct", false, vec![]),
         "primitives" => ("wheeled_primitives", true, vec![]),
-        "qlearning_primitives" => ("wheeled_framework", true, vec![("post.mode".to_string(), s("qlearning_primitives"))]),
-        "qlearning_motor" => ("wheeled_framework", true, vec![("post.mode".to_string(), s("qlearning_motor"))]),
+        "qlearning_primitives" => (
+            "wheeled_framework",
+            true,
+            vec![("post.mode".to_string(), s("qlearning_primitives"))],
+        ),
+        "qlearning_motor" => (
+            "wheeled_framework",
+            true,
+            vec![("post.mode".to_string(), s("qlearning_motor"))],
+        ),
         other => {
             return Err(Error::system(format!(
                 "unknown setup \"{other}\" (one of {})",
@@ -86,7 +103,12 @@ fn setup(name: &str) -> Result<Setup> {
             )))
         }
     };
-    Ok(Setup { name: name.to_string(), system, framework, settings })
+    Ok(Setup {
+        name: name.to_string(),
+        system,
+        framework,
+        settings,
+    })
 }
 
 /// What one task of one trial produced.
@@ -119,7 +141,12 @@ const RECORD: [&str; 7] = [
     "plant.collision",
 ];
 
-fn run_trial(base: &SystemBuilder, setup: &Setup, trial: usize, o: &WheeledOptions) -> Result<TrialResult> {
+fn run_trial(
+    base: &SystemBuilder,
+    setup: &Setup,
+    trial: usize,
+    o: &WheeledOptions,
+) -> Result<TrialResult> {
     let seed = o.seed + trial as u64;
     // Every wheel is the defective one in a quarter of the trials.
     let defect_wheel = 1 + (trial % 4) as i32;
@@ -131,7 +158,11 @@ fn run_trial(base: &SystemBuilder, setup: &Setup, trial: usize, o: &WheeledOptio
     if setup.framework {
         b.set("post", "seed", int(seed));
         b.set("post", "t_passive_end", Value::Real(o.adapt));
-        b.set("post", "t_decay_start", Value::Real(o.adapt + o.learn / 2.0));
+        b.set(
+            "post",
+            "t_decay_start",
+            Value::Real(o.adapt + o.learn / 2.0),
+        );
         b.set("post", "t_learn_end", Value::Real(o.adapt + o.learn));
     }
     b.start_time(0.0);
@@ -155,14 +186,21 @@ fn run_trial(base: &SystemBuilder, setup: &Setup, trial: usize, o: &WheeledOptio
         sys.restore_state(&snapshot)?;
         sys.set_value("plant.goal_timeout", Value::Real(0.0))?;
         sys.set_value("plant.obstacles", Value::Boolean(task == "obstacle"))?;
-        sys.set_value("plant.defect_wheel", Value::Integer(if task == "defective" { defect_wheel } else { 0 }))?;
+        sys.set_value(
+            "plant.defect_wheel",
+            Value::Integer(if task == "defective" { defect_wheel } else { 0 }),
+        )?;
         let start = [value(&sys, 0), value(&sys, 1), value(&sys, 2), sys.time()];
         let g0 = value(&sys, 5);
         let path = dir.join(format!("{}_trial{:02}_{task}.csv", setup.name, trial));
         let file = std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?;
         let mut csv = std::io::BufWriter::new(file);
         let io = |e| Error::io(&path, e);
-        writeln!(csv, "\"time\",\"x\",\"y\",\"heading\",\"speed\",\"goal_index\",\"goals\",\"collision\"").map_err(io)?;
+        writeln!(
+            csv,
+            "\"time\",\"x\",\"y\",\"heading\",\"speed\",\"goal_index\",\"goals\",\"collision\""
+        )
+        .map_err(io)?;
         let mut trace = Vec::with_capacity((task_steps / o.trace_every + 2) as usize);
         let mut speed_sum = 0.0;
         for k in 0..=task_steps {
@@ -199,7 +237,13 @@ fn run_trial(base: &SystemBuilder, setup: &Setup, trial: usize, o: &WheeledOptio
             trace,
         });
     }
-    Ok(TrialResult { setup: setup.name.clone(), trial, seed, defect_wheel, tasks })
+    Ok(TrialResult {
+        setup: setup.name.clone(),
+        trial,
+        seed,
+        defect_wheel,
+        tasks,
+    })
 }
 
 /// Runs the experiment and writes everything into `o.out`. Trials that finished before an
@@ -212,13 +256,16 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
     for s in &setups {
         builders.push(load_system(&o.systems, s.system, &RECORD)?);
     }
-    let jobs: Vec<(usize, usize)> = (0..o.trials).flat_map(|t| (0..setups.len()).map(move |s| (s, t))).collect();
+    let jobs: Vec<(usize, usize)> = (0..o.trials)
+        .flat_map(|t| (0..setups.len()).map(move |s| (s, t)))
+        .collect();
     let pb = progress(jobs.len() as u64, "wheeled");
     let outcomes: Vec<Result<TrialResult>> = pool(o.jobs)?.install(|| {
         jobs.par_iter()
             .map(|&(s, t)| {
-                let r = run_trial(&builders[s], &setups[s], t, o)
-                    .map_err(|e| Error::system(format!("setup {}, trial {t}: {e}", setups[s].name)));
+                let r = run_trial(&builders[s], &setups[s], t, o).map_err(|e| {
+                    Error::system(format!("setup {}, trial {t}: {e}", setups[s].name))
+                });
                 pb.inc(1);
                 r
             })
@@ -244,7 +291,12 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
     }
 }
 
-fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult], wall: f64) -> Result<()> {
+fn write_summary(
+    o: &WheeledOptions,
+    setups: &[Setup],
+    done: &[TrialResult],
+    wall: f64,
+) -> Result<()> {
     let mut results = serde_json::Map::new();
     let mut stats: Vec<(String, Vec<Stat>)> = Vec::new();
     for s in setups {
@@ -266,7 +318,12 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult], wal
     }
     let paper: serde_json::Map<String, serde_json::Value> = PAPER
         .iter()
-        .map(|(s, v)| (s.to_string(), json!({"normal": v[0], "obstacle": v[1], "defective": v[2]})))
+        .map(|(s, v)| {
+            (
+                s.to_string(),
+                json!({"normal": v[0], "obstacle": v[1], "defective": v[2]}),
+            )
+        })
         .collect();
     let summary = json!({
         "experiment": "wheeled",
@@ -282,19 +339,28 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult], wal
     report::write_json(&o.out.join("summary.json"), &summary)?;
 
     // Per-trial goals, one row per setup and trial.
-    let mut rows = String::from("\"setup\",\"trial\",\"seed\",\"defect_wheel\",\"normal\",\"obstacle\",\"defective\"\n");
+    let mut rows = String::from(
+        "\"setup\",\"trial\",\"seed\",\"defect_wheel\",\"normal\",\"obstacle\",\"defective\"\n",
+    );
     let mut sorted: Vec<&TrialResult> = done.iter().collect();
     sorted.sort_by(|a, b| (a.setup.as_str(), a.trial).cmp(&(b.setup.as_str(), b.trial)));
     for t in &sorted {
         rows += &format!(
             "{},{},{},{},{},{},{}\n",
-            t.setup, t.trial, t.seed, t.defect_wheel, t.tasks[0].goals, t.tasks[1].goals, t.tasks[2].goals
+            t.setup,
+            t.trial,
+            t.seed,
+            t.defect_wheel,
+            t.tasks[0].goals,
+            t.tasks[1].goals,
+            t.tasks[2].goals
         );
     }
     let goals_csv = o.out.join("goals.csv");
     std::fs::write(&goals_csv, rows).map_err(|e| Error::io(&goals_csv, e))?;
 
-    let paper_of = |setup: &str, k: usize| PAPER.iter().find(|(s, _)| *s == setup).map(|(_, v)| v[k]);
+    let paper_of =
+        |setup: &str, k: usize| PAPER.iter().find(|(s, _)| *s == setup).map(|(_, v)| v[k]);
     let mut md = format!(
         "# Wheeled robot: goals visited in {} s (mean ± std, standard error in brackets)\n\n\
          {} trials per setup, seed {}, protocol {} s adaptation + {} s learning, tasks from the state saved \
@@ -330,12 +396,21 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult], wal
                 *task,
                 stats
                     .iter()
-                    .map(|(name, st)| Bar { series: name.as_str(), stat: &st[k], paper: paper_of(name, k) })
+                    .map(|(name, st)| Bar {
+                        series: name.as_str(),
+                        stat: &st[k],
+                        paper: paper_of(name, k),
+                    })
                     .collect(),
             )
         })
         .collect();
-    report::bar_chart(&o.out.join("fig2"), "Goals visited in 10 min (mean ± std; red: paper)", "goals", &groups)?;
+    report::bar_chart(
+        &o.out.join("fig2"),
+        "Goals visited in 10 min (mean ± std; red: paper)",
+        "goals",
+        &groups,
+    )?;
 
     let goals = goal_positions();
     for (setup, k) in [("direct", 0), ("framework", 0), ("framework", 1)] {
@@ -344,12 +419,30 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult], wal
             continue;
         }
         // The trial with the median number of goals: representative, not the best.
-        ts.sort_by(|a, b| a.tasks[k].goals.total_cmp(&b.tasks[k].goals).then(a.trial.cmp(&b.trial)));
+        ts.sort_by(|a, b| {
+            a.tasks[k]
+                .goals
+                .total_cmp(&b.tasks[k].goals)
+                .then(a.trial.cmp(&b.trial))
+        });
         let t = ts[ts.len() / 2];
         let boxes = if k == 1 { obstacle_boxes() } else { Vec::new() };
-        let arena = Arena { half_side: 16.0, goals: &goals, goal_radius: 1.0, boxes: &boxes };
-        let title = format!("{setup}, {} task: trial {} ({} goals)", TASKS[k], t.trial, t.tasks[k].goals);
-        report::trace_plot(&o.out.join(format!("fig3_{setup}_{}", TASKS[k])), &title, &arena, &t.tasks[k].trace)?;
+        let arena = Arena {
+            half_side: 16.0,
+            goals: &goals,
+            goal_radius: 1.0,
+            boxes: &boxes,
+        };
+        let title = format!(
+            "{setup}, {} task: trial {} ({} goals)",
+            TASKS[k], t.trial, t.tasks[k].goals
+        );
+        report::trace_plot(
+            &o.out.join(format!("fig3_{setup}_{}", TASKS[k])),
+            &title,
+            &arena,
+            &t.tasks[k].trace,
+        )?;
     }
     Ok(())
 }
@@ -361,7 +454,12 @@ fn goal_positions() -> Vec<(f64, f64)> {
 
 /// Obstacle boxes as drawn (the plant places them at the midpoints of the square's sides).
 fn obstacle_boxes() -> Vec<(f64, f64, f64, f64)> {
-    vec![(0.0, 8.0, 1.0, 1.0), (-8.0, 0.0, 1.0, 1.0), (0.0, -8.0, 1.0, 1.0), (8.0, 0.0, 1.0, 1.0)]
+    vec![
+        (0.0, 8.0, 1.0, 1.0),
+        (-8.0, 0.0, 1.0, 1.0),
+        (0.0, -8.0, 1.0, 1.0),
+        (8.0, 0.0, 1.0, 1.0),
+    ]
 }
 
 /// Parses the `--setups` list (`all` = every setup).
@@ -369,7 +467,11 @@ pub fn parse_setups(s: &str) -> Result<Vec<String>> {
     if s == "all" {
         return Ok(SETUPS.iter().map(|s| s.to_string()).collect());
     }
-    let v: Vec<String> = s.split(',').map(|x| x.trim().to_string()).filter(|x| !x.is_empty()).collect();
+    let v: Vec<String> = s
+        .split(',')
+        .map(|x| x.trim().to_string())
+        .filter(|x| !x.is_empty())
+        .collect();
     for name in &v {
         setup(name)?;
     }

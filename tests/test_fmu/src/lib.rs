@@ -1,1 +1,300 @@
-//! FMUs used only by tests and benchmarks.
+//! FMUs used only by tests and benchmarks (not shipped).
+//!
+//! - [`Passthrough`]: `y = gain * u + offset`, `steps` counts doSteps, plus one variable of
+//!   every type/causality the export layer treats differently, and fault injection:
+//!   `fault_call` names an FMI call (`"doStep"`, `"exitInitializationMode"`,
+//!   `"enterInitializationMode"`, `"getReal"`, `"setReal"`, or any other
+//!   `fmi2<Name>` that reaches [`fmi2::Model::on_call`]: `getInteger`, `setString`, ...),
+//!   `fault_status` what happens (`"warning"`, `"discard"`, `"error"`, `"fatal"`, `"panic"`),
+//!   `fault_time` from when: the fault fires once, on the first such call at or after that
+//!   time (the instance time: the start time before initialization, the communication point
+//!   of the step).
+//! - [`Counter`]: a second model in the same binary (GUID dispatch): `n` counts doSteps from
+//!   the parameter `n0`.
+
+use fmi2::{
+    BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder,
+    StrVar, Values,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Value references of [`Passthrough`].
+#[derive(Debug)]
+pub struct PassthroughVars {
+    pub u: RealVar,
+    pub y: RealVar,
+    pub gain: RealVar,
+    pub offset: RealVar,
+    pub gain2: RealVar,
+    pub time: RealVar,
+    pub fault_time: RealVar,
+    pub steps: IntVar,
+    pub k: IntVar,
+    pub k_out: IntVar,
+    pub flag: BoolVar,
+    pub flag_out: BoolVar,
+    pub fault_call: StrVar,
+    pub fault_status: StrVar,
+    pub label: StrVar,
+}
+
+fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
+    static S: OnceLock<(ModelSpec, PassthroughVars)> = OnceLock::new();
+    S.get_or_init(|| {
+        let mut b = SpecBuilder::new(
+            "Passthrough",
+            "Test FMU: y = gain*u + offset, with fault injection",
+        );
+        b.default_experiment(0.0, 10.0, 0.1);
+        b.log_category("logPassthrough", "Messages of the Passthrough model");
+        let p = Causality::Parameter;
+        let u = b
+            .real("u", Causality::Input, "input")
+            .range(-1e6, 1e6)
+            .real_start(0.0);
+        let y = b
+            .real("y", Causality::Output, "gain*u + offset")
+            .real_start(0.0);
+        let gain = b
+            .real("gain", p, "tunable gain")
+            .tunable()
+            .range(-100.0, 100.0)
+            .real_start(1.0);
+        let offset = b
+            .real("offset", p, "tunable offset")
+            .tunable()
+            .real_start(0.0);
+        let gain2 = b
+            .real(
+                "gain2",
+                Causality::CalculatedParameter,
+                "2*gain at initialization",
+            )
+            .calculated()
+            .real();
+        let time = b
+            .real("time", Causality::Local, "end of the last step")
+            .real_start(0.0);
+        let fault_time = b
+            .real(
+                "fault_time",
+                p,
+                "fault fires at the first call at/after this time",
+            )
+            .real_start(0.0);
+        let steps = b
+            .integer("steps", Causality::Output, "number of doSteps")
+            .int_start(0);
+        let k = b
+            .integer("k", Causality::Input, "integer input")
+            .range(-5.0, 5.0)
+            .int_start(1);
+        let k_out = b
+            .integer("k_out", Causality::Output, "k from the last step")
+            .int_start(1);
+        let flag = b
+            .boolean("flag", Causality::Input, "boolean input")
+            .bool_start(true);
+        let flag_out = b
+            .boolean(
+                "flag_out",
+                Causality::Output,
+                "not flag, from the last step",
+            )
+            .bool_start(false);
+        let fault_call = b
+            .string("fault_call", p, "call to fault: '', doStep, getReal, ...")
+            .str_start("");
+        let fault_status = b
+            .string("fault_status", p, "warning, discard, error, fatal or panic")
+            .str_start("error");
+        let label = b
+            .string("label", p, "a tunable string with a % sign")
+            .tunable()
+            .str_start("50% <test> & \"x\"");
+        let vars = PassthroughVars {
+            u,
+            y,
+            gain,
+            offset,
+            gain2,
+            time,
+            fault_time,
+            steps,
+            k,
+            k_out,
+            flag,
+            flag_out,
+            fault_call,
+            fault_status,
+            label,
+        };
+        (b.finish(), vars)
+    })
+}
+
+/// The variables of [`Passthrough`].
+pub fn passthrough_vars() -> &'static PassthroughVars {
+    &passthrough().1
+}
+
+/// The pass-through test model with fault injection (see the crate docs).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Passthrough {
+    /// Whether the injected fault already fired (it fires once).
+    fired: bool,
+}
+
+/// `"doStep"` → `"fmi2DoStep"`.
+fn fmi_name(call: &str) -> String {
+    let mut c = call.chars();
+    match c.next() {
+        Some(f) => format!("fmi2{}{}", f.to_ascii_uppercase(), c.as_str()),
+        None => String::new(),
+    }
+}
+
+const FAULT_STATUSES: &[&str] = &["warning", "discard", "error", "fatal", "panic"];
+
+impl Model for Passthrough {
+    fn spec() -> &'static ModelSpec {
+        &passthrough().0
+    }
+
+    fn instantiate(_values: &Values, ctx: &Context) -> Result<Self, ModelError> {
+        ctx.log.log("logPassthrough", "instantiated (100% fine)");
+        Ok(Passthrough { fired: false })
+    }
+
+    fn initialize(
+        &mut self,
+        start_time: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let v = passthrough_vars();
+        let status = values.str(v.fault_status);
+        if !values.str(v.fault_call).is_empty() && !FAULT_STATUSES.contains(&status) {
+            return Err(ModelError::error(format!(
+                "parameter fault_status = '{status}' is not one of {FAULT_STATUSES:?}"
+            )));
+        }
+        let g = values.real(v.gain);
+        values.set_real(v.gain2, 2.0 * g);
+        values.set_real(v.y, g * values.real(v.u) + values.real(v.offset));
+        values.set_real(v.time, start_time);
+        ctx.log.log(
+            "logPassthrough",
+            &format!("initialized at t = {start_time}"),
+        );
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let v = passthrough_vars();
+        let y = values.real(v.gain) * values.real(v.u) + values.real(v.offset);
+        values.set_real(v.y, y);
+        values.set_real(v.time, t + h);
+        values.set_int(v.steps, values.int(v.steps).wrapping_add(1));
+        values.set_int(v.k_out, values.int(v.k));
+        values.set_bool(v.flag_out, !values.bool(v.flag));
+        Ok(())
+    }
+
+    fn on_call(
+        &mut self,
+        call: &str,
+        time: f64,
+        values: &Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let v = passthrough_vars();
+        let target = values.str(v.fault_call);
+        if self.fired
+            || target.is_empty()
+            || time < values.real(v.fault_time) - 1e-12
+            || fmi_name(target) != call
+        {
+            return Ok(());
+        }
+        self.fired = true;
+        let msg = format!("injected fault in {call} at t = {time}");
+        match values.str(v.fault_status) {
+            "warning" => {
+                ctx.log.warning(&msg);
+                Ok(())
+            }
+            "discard" => Err(ModelError::discard(msg)),
+            "fatal" => Err(ModelError::fatal(msg)),
+            "panic" => panic!("{msg}"),
+            _ => Err(ModelError::error(msg)),
+        }
+    }
+}
+
+/// Value references of [`Counter`].
+#[derive(Debug)]
+pub struct CounterVars {
+    pub n0: IntVar,
+    pub n: IntVar,
+}
+
+fn counter() -> &'static (ModelSpec, CounterVars) {
+    static S: OnceLock<(ModelSpec, CounterVars)> = OnceLock::new();
+    S.get_or_init(|| {
+        let mut b = SpecBuilder::new("Counter", "Test FMU: counts doSteps");
+        let n0 = b
+            .integer("n0", Causality::Parameter, "initial count")
+            .int_start(0);
+        let n = b.integer("n", Causality::Output, "count").int_start(0);
+        (b.finish(), CounterVars { n0, n })
+    })
+}
+
+/// The variables of [`Counter`].
+pub fn counter_vars() -> &'static CounterVars {
+    &counter().1
+}
+
+/// A second test model in the same binary.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Counter;
+
+impl Model for Counter {
+    fn spec() -> &'static ModelSpec {
+        &counter().0
+    }
+    fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
+        Ok(Counter)
+    }
+    fn initialize(
+        &mut self,
+        _start_time: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let v = counter_vars();
+        values.set_int(v.n, values.int(v.n0));
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _t: f64,
+        _h: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let v = counter_vars();
+        values.set_int(v.n, values.int(v.n).wrapping_add(1));
+        Ok(())
+    }
+}
+
+fmi2::export_fmus!(Passthrough, Counter);

@@ -1,0 +1,174 @@
+//! Shared helpers of the master's integration tests: locating (or building) the test FMU and
+//! writing hand-made FMU/SSP archives.
+#![allow(dead_code)]
+
+use std::ffi::{c_char, CStr};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+pub fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace().join("target"))
+}
+
+/// Writes a zip with the given (name, bytes) entries.
+pub fn write_zip(path: &Path, files: &[(&str, &[u8])]) {
+    let f = std::fs::File::create(path).unwrap();
+    let mut z = zip::ZipWriter::new(f);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for (name, bytes) in files {
+        z.start_file(*name, opts.unix_permissions(0o755)).unwrap();
+        z.write_all(bytes).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+/// The compiled test_fmu library (built in release mode if needed) and the XML of each of
+/// its models.
+pub fn test_fmu_lib() -> &'static (PathBuf, Vec<String>) {
+    static LIB: OnceLock<(PathBuf, Vec<String>)> = OnceLock::new();
+    LIB.get_or_init(|| {
+        let so = target_dir().join("release").join("libtest_fmu.so");
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "--release", "--quiet", "-p", "test_fmu"])
+            .current_dir(workspace())
+            .env("CARGO_TARGET_DIR", target_dir())
+            .status()
+            .expect("running cargo");
+        assert!(status.success(), "building test_fmu failed");
+        type Describe = unsafe extern "C" fn(usize) -> *const c_char;
+        // SAFETY: our own cdylib; the symbol has this signature.
+        let xmls = unsafe {
+            let lib = libloading::Library::new(&so).unwrap();
+            let d: libloading::Symbol<Describe> = lib.get(b"gosFmuModelDescription\0").unwrap();
+            let mut out = Vec::new();
+            for i in 0.. {
+                let p = d(i);
+                if p.is_null() {
+                    break;
+                }
+                out.push(CStr::from_ptr(p).to_str().unwrap().to_owned());
+            }
+            out
+        };
+        (so, xmls)
+    })
+}
+
+/// The XML of one test model.
+pub fn test_xml(id: &str) -> String {
+    test_fmu_lib()
+        .1
+        .iter()
+        .find(|x| x.contains(&format!("modelIdentifier=\"{id}\"")))
+        .unwrap_or_else(|| panic!("test_fmu has no model {id}"))
+        .clone()
+}
+
+/// A test FMU `id` (Passthrough, Counter): `target/fmu-test/<id>.fmu` when `cargo xtask fmus`
+/// built it, else packaged here from a fresh build.
+pub fn test_fmu(id: &str) -> PathBuf {
+    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _guard = LOCK.lock().unwrap_or_else(|p| p.into_inner());
+    let shipped = workspace()
+        .join("target")
+        .join("fmu-test")
+        .join(format!("{id}.fmu"));
+    if shipped.is_file() && std::env::var_os("MASTER_TESTS_REBUILD_FMU").is_none() {
+        return shipped;
+    }
+    let dir = target_dir().join("master-test-fmus");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join(format!("{id}.fmu"));
+    let (so, _) = test_fmu_lib();
+    let xml = test_xml(id);
+    // Write to a unique temporary name and rename: test binaries run in parallel.
+    let tmp = dir.join(format!("{id}.{}.tmp", std::process::id()));
+    write_zip(
+        &tmp,
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            (
+                &format!("binaries/linux64/{id}.so"),
+                &std::fs::read(so).unwrap(),
+            ),
+        ],
+    );
+    std::fs::rename(&tmp, &out).unwrap();
+    out
+}
+
+pub fn passthrough() -> PathBuf {
+    test_fmu("Passthrough")
+}
+
+/// Runs the `master` binary.
+pub fn run_master(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_master"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A ring (or chain) SSD of Passthrough components p1..pn: p(i-1).y -> p(i).u, and pn.y -> p1.u
+/// if `ring`. `extra` is inserted into the <ssd:System> (connections etc. are generated).
+pub fn ring_ssd(n: usize, ring: bool, offset1: f64, source: &str, annotation: &str) -> String {
+    let mut comps = String::new();
+    for i in 1..=n {
+        let params = if i == 1 {
+            format!(
+                r#"<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="p"><ssv:Parameters><ssv:Parameter name="offset"><ssv:Real value="{offset1}"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>"#
+            )
+        } else {
+            String::new()
+        };
+        comps.push_str(&format!(
+            r#"<ssd:Component name="p{i}" type="application/x-fmu-sharedlibrary" source="{source}"><ssd:Connectors><ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector><ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors>{params}</ssd:Component>
+"#
+        ));
+    }
+    let mut cons = String::new();
+    for i in 2..=n {
+        cons.push_str(&format!(
+            r#"<ssd:Connection startElement="p{}" startConnector="y" endElement="p{i}" endConnector="u"/>
+"#,
+            i - 1
+        ));
+    }
+    if ring {
+        cons.push_str(&format!(
+            r#"<ssd:Connection startElement="p{n}" startConnector="y" endElement="p1" endConnector="u"/>
+"#
+        ));
+    }
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:gos="urn:gos:ssp-execution" version="1.0" name="ring">
+<ssd:System name="ring">
+<ssd:Elements>
+{comps}</ssd:Elements>
+<ssd:Connections>
+{cons}</ssd:Connections>
+{annotation}
+</ssd:System>
+<ssd:DefaultExperiment startTime="0" stopTime="1"/>
+</ssd:SystemStructureDescription>
+"#
+    )
+}
