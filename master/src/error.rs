@@ -37,6 +37,9 @@ pub enum Error {
         /// Error-level messages the FMU logged during the failing call.
         messages: Vec<String>,
     },
+    /// The run was stopped by SIGINT/SIGTERM (see [`crate::interrupt`]).
+    #[error("interrupted at t = {time}")]
+    Interrupted { time: f64 },
     /// A wrong system description or wrong use of the API (unknown variable, type mismatch...).
     #[error("{0}")]
     System(String),

@@ -11,6 +11,7 @@
 pub mod error;
 pub mod experiment;
 pub mod fmu;
+pub mod interrupt;
 pub mod md;
 pub mod results;
 pub mod ssp;

@@ -223,6 +223,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    master::interrupt::install();
     let r = match &cli.command {
         Command::Info { file } => info(file),
         Command::Simulate(a) => simulate(a),
@@ -233,7 +234,11 @@ fn main() -> ExitCode {
         Err(e) => {
             let msg = e.to_string().replace('\n', " ");
             eprintln!("error: {msg}");
-            ExitCode::FAILURE
+            if matches!(e, master::Error::Interrupted { .. }) || master::interrupt::interrupted() {
+                ExitCode::from(master::interrupt::EXIT_INTERRUPTED)
+            } else {
+                ExitCode::FAILURE
+            }
         }
     }
 }

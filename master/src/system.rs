@@ -912,6 +912,9 @@ impl System {
         let h = self.step_size;
         let eps = h * 1e-9;
         while self.time < t_end - eps {
+            if crate::interrupt::interrupted() {
+                return Err(Error::Interrupted { time: self.time });
+            }
             let rest = t_end - self.time;
             if rest < h - eps && self.variable_step {
                 self.step_by(rest)?;

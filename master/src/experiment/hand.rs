@@ -115,7 +115,7 @@ fn placement(
     let mut n_dropped = 0.0;
     while sys.time() < t_max {
         if interrupted() {
-            return Err(Error::system("interrupted"));
+            return Err(Error::Interrupted { time: sys.time() });
         }
         sys.step()?;
         let d = sys.buffered(dropped).unwrap_or(0.0);
@@ -158,14 +158,14 @@ fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<T
     let window_steps = (o.window / h).round() as u64;
     for _ in 0..settle_steps {
         if interrupted() {
-            return Err(Error::system("interrupted"));
+            return Err(Error::Interrupted { time: sys.time() });
         }
         sys.step()?;
     }
     let mut series = Vec::with_capacity(2 * window_steps as usize);
     for _ in 0..2 * window_steps {
         if interrupted() {
-            return Err(Error::system("interrupted"));
+            return Err(Error::Interrupted { time: sys.time() });
         }
         sys.step()?;
         let v = match sys.get(a)? {

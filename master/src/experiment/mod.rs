@@ -15,16 +15,10 @@ use crate::system::{RecordSelection, SystemBuilder};
 use crate::Value;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Set by a SIGINT/SIGTERM handler: running trials stop at their next macro step and the
-/// experiment writes what the finished trials produced.
-pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// True once an interrupt was requested.
-pub fn interrupted() -> bool {
-    INTERRUPTED.load(Ordering::Relaxed)
-}
+/// Running trials stop at their next macro step after SIGINT/SIGTERM; the experiment then
+/// writes what the finished trials produced.
+pub use crate::interrupt::interrupted;
 
 /// Where the packaged systems are: `--systems DIR`, else `target/ssp` next to this executable
 /// (`target/release/master` → `target/ssp`), else `./target/ssp`.

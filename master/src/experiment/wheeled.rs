@@ -174,7 +174,7 @@ fn run_trial(
     let learn_steps = ((o.adapt + o.learn) / h).round() as u64;
     for _ in 0..learn_steps {
         if interrupted() {
-            return Err(Error::system("interrupted"));
+            return Err(Error::Interrupted { time: sys.time() });
         }
         sys.step()?;
     }
@@ -206,7 +206,7 @@ fn run_trial(
         for k in 0..=task_steps {
             if k > 0 {
                 if interrupted() {
-                    return Err(Error::system("interrupted"));
+                    return Err(Error::Interrupted { time: sys.time() });
                 }
                 sys.step()?;
                 speed_sum += value(&sys, 3).abs();

@@ -1,0 +1,136 @@
+//! SIGINT/SIGTERM during `master simulate` and `master experiment`: a clean stop with every
+//! completed row kept (valid CSV), finished trials written, and a second signal exits at once.
+
+use std::path::PathBuf;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn ssp_dir() -> PathBuf {
+    let target = std::env::var_os("GOS_FMU_DIR")
+        .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
+    let d = target.join("ssp");
+    assert!(d.join("wheeled_direct.ssp").is_file(), "{} has no systems: run `cargo xtask fmus` first", d.display());
+    d
+}
+
+fn signal(child: &Child, sig: &str) {
+    let ok = Command::new("kill").args([sig, &child.id().to_string()]).status().unwrap().success();
+    assert!(ok, "kill {sig} failed");
+}
+
+fn wait(child: &mut Child, limit: Duration) -> std::process::ExitStatus {
+    let t0 = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            return s;
+        }
+        assert!(t0.elapsed() < limit, "the master did not stop within {limit:?}");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// Waits until the result file has at least `rows` lines (the run is under way).
+fn wait_for_rows(path: &std::path::Path, rows: usize) {
+    let t0 = Instant::now();
+    while std::fs::read_to_string(path).map(|s| s.lines().count()).unwrap_or(0) < rows {
+        assert!(t0.elapsed() < Duration::from_secs(60), "no rows appeared in {}", path.display());
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn simulate(out: &std::path::Path) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_master"))
+        .arg("simulate")
+        .arg(ssp_dir().join("wheeled_direct.ssp"))
+        .args(["--stop-time", "100000", "--record", "plant.x,plant.y,plant.goals_reached", "--output"])
+        .arg(out)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn check_csv(path: &std::path::Path) -> usize {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next().unwrap(), "\"time\",\"plant.x\",\"plant.y\",\"plant.goals_reached\"");
+    let mut n = 0;
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), 4, "a partial row: {line:?}");
+        for c in cells {
+            c.parse::<f64>().unwrap_or_else(|_| panic!("not a number: {c:?} in {line:?}"));
+        }
+        n += 1;
+    }
+    assert!(text.ends_with('\n'), "the last row is not complete");
+    n
+}
+
+#[test]
+fn sigint_stops_simulate_and_keeps_every_completed_row() {
+    for sig in ["-INT", "-TERM"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("r.csv");
+        let mut child = simulate(&out);
+        wait_for_rows(&out, 50);
+        signal(&child, sig);
+        let status = wait(&mut child, Duration::from_secs(20));
+        assert_eq!(status.code(), Some(130), "{sig}");
+        let mut err = String::new();
+        std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
+        assert!(err.contains("interrupted at t ="), "{err}");
+        assert!(check_csv(&out) >= 49);
+    }
+}
+
+#[test]
+fn second_sigint_exits_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    // An experiment: the first interrupt lets running trials reach their next step, the
+    // second one does not wait for anything.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
+        .args(["experiment", "wheeled", "--trials", "2", "--jobs", "1", "--setups", "direct", "--out"])
+        .arg(dir.path())
+        .arg("--systems")
+        .arg(ssp_dir())
+        .stderr(Stdio::null())
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(800));
+    signal(&child, "-INT");
+    std::thread::sleep(Duration::from_millis(5));
+    signal(&child, "-INT");
+    let status = wait(&mut child, Duration::from_secs(10));
+    assert_eq!(status.code(), Some(130));
+}
+
+#[test]
+fn interrupted_experiment_writes_the_finished_trials() {
+    let dir = tempfile::tempdir().unwrap();
+    // One worker: trials run one after the other, so trial 1's first file means trial 0 is done.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
+        .args(["experiment", "wheeled", "--trials", "3", "--jobs", "1", "--setups", "direct", "--out"])
+        .arg(dir.path())
+        .arg("--systems")
+        .arg(ssp_dir())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = dir.path().join("trials/direct_trial01_normal.csv");
+    let t0 = Instant::now();
+    while !started.is_file() {
+        assert!(t0.elapsed() < Duration::from_secs(120), "trial 1 never started");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    signal(&child, "-INT");
+    let status = wait(&mut child, Duration::from_secs(30));
+    assert_eq!(status.code(), Some(130));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["results"]["direct"]["trials"], 1, "{summary}");
+    assert_eq!(summary["results"]["direct"]["normal"]["per_trial"].as_array().unwrap().len(), 1);
+    assert!(dir.path().join("goals.csv").is_file());
+}
