@@ -8,7 +8,7 @@
 //! next `window` s; the controller's model entry `A[k,k]` is recorded throughout.
 
 use super::report::{self, Bar, Stat};
-use super::{interrupted, load_system, out_dir, pool, progress};
+use super::{apply_user, interrupted, load_system, out_dir, pool, progress};
 use crate::error::{Error, Result};
 use crate::system::SystemBuilder;
 use crate::Value;
@@ -39,6 +39,8 @@ pub struct HandOptions {
     pub transparency_trials: usize,
     /// Transparency: the 1-based channel k of `A[k,k]` (6 = the index finger's distal joint).
     pub channel: usize,
+    /// `component.variable=VALUE` settings for every setup with that component (`--set`).
+    pub overrides: Vec<String>,
 }
 
 impl Default for HandOptions {
@@ -54,6 +56,7 @@ impl Default for HandOptions {
             window: 180.0,
             transparency_trials: 3,
             channel: 6,
+            overrides: Vec::new(),
         }
     }
 }
@@ -84,6 +87,7 @@ fn placement(
     o: &HandOptions,
 ) -> Result<PlacementResult> {
     let mut b = base.clone();
+    apply_user(&mut b, &o.overrides)?;
     b.set("plant", "seed", seed_of(o, trial));
     b.set("plant", "drop_start", Value::Real(o.settle));
     b.set(
@@ -146,6 +150,7 @@ pub struct TransparencyResult {
 
 fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<TransparencyResult> {
     let mut b = base.clone();
+    apply_user(&mut b, &o.overrides)?;
     let on = o.settle + o.window;
     b.set("plant", "seed", seed_of(o, trial));
     b.set("plant", "drops_enabled", Value::Boolean(false));
@@ -289,6 +294,7 @@ pub fn run(o: &HandOptions) -> Result<()> {
         "trials": o.trials,
         "seed": o.seed,
         "objects": o.objects,
+        "overrides": o.overrides,
         "protocol": {"settle_s": o.settle, "transparency_window_s": o.window},
         "results": {"framework": {"placed": sf}, "direct": {"placed": sd}},
         "transparency": transparency_summary,

@@ -59,6 +59,20 @@ pub fn apply(b: &mut SystemBuilder, settings: &[(String, Value)]) {
     }
 }
 
+/// Applies the user's `--set comp.var=VALUE` texts to the components this system has.
+pub fn apply_user(b: &mut SystemBuilder, overrides: &[String]) -> Result<()> {
+    let names = b.component_names();
+    for o in overrides {
+        let comp = o.split_once('.').map(|(c, _)| c.trim()).unwrap_or("");
+        if names.iter().any(|n| n == comp) {
+            b.set_text(o)?;
+        } else if !o.contains('.') || !o.contains('=') {
+            return Err(Error::system(format!("--set {o}: expected component.variable=VALUE")));
+        }
+    }
+    Ok(())
+}
+
 /// A progress bar on stderr (drawn only when stderr is a terminal).
 pub fn progress(total: u64, what: &str) -> ProgressBar {
     let pb = ProgressBar::new(total);
@@ -113,6 +127,11 @@ pub struct CommonArgs {
     /// Folder with the packaged systems (default: target/ssp next to this program).
     #[arg(long)]
     pub systems: Option<PathBuf>,
+    /// component.variable=VALUE for every setup that has that component (e.g.
+    /// `plant.obstacle_size=1.5`, `ctrl1.eps=0.2`); repeatable. Applied before the protocol's own
+    /// settings (seeds, schedule times), which win.
+    #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
+    pub set: Vec<String>,
 }
 
 /// `master experiment wheeled`.
@@ -162,6 +181,7 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
                 out: a.common.out.clone().unwrap_or(d.out),
                 systems: a.common.systems.clone().unwrap_or(d.systems),
                 setups: wheeled::parse_setups(&a.setups)?,
+                overrides: a.common.set.clone(),
                 adapt: a.adapt,
                 learn: a.learn,
                 task: a.task,
@@ -185,6 +205,7 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
                 objects: a.objects,
                 settle: a.settle,
                 window: a.window,
+                overrides: a.common.set.clone(),
                 ..d
             };
             let r = hand::run(&o);

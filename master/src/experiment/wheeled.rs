@@ -6,7 +6,7 @@
 //! with goals switching only when reached. Goals counted are `goals_reached` increments.
 
 use super::report::{self, Arena, Bar, Stat};
-use super::{apply, interrupted, load_system, out_dir, pool, progress};
+use super::{apply, apply_user, interrupted, load_system, out_dir, pool, progress};
 use crate::error::{Error, Result};
 use crate::system::SystemBuilder;
 use crate::Value;
@@ -53,6 +53,8 @@ pub struct WheeledOptions {
     pub learn_goal_timeout: f64,
     /// Trace sampling: one CSV row every this many macro steps.
     pub trace_every: u64,
+    /// `component.variable=VALUE` settings for every setup with that component (`--set`).
+    pub overrides: Vec<String>,
 }
 
 impl Default for WheeledOptions {
@@ -69,6 +71,7 @@ impl Default for WheeledOptions {
             task: 600.0,
             learn_goal_timeout: 50.0,
             trace_every: 5,
+            overrides: Vec::new(),
         }
     }
 }
@@ -151,6 +154,7 @@ fn run_trial(
     // Every wheel is the defective one in a quarter of the trials.
     let defect_wheel = 1 + (trial % 4) as i32;
     let mut b = base.clone();
+    apply_user(&mut b, &o.overrides)?;
     apply(&mut b, &setup.settings);
     let int = |x: u64| Value::Integer((x % i32::MAX as u64) as i32);
     b.set("plant", "seed", int(seed));
@@ -329,6 +333,7 @@ fn write_summary(
         "experiment": "wheeled",
         "trials": o.trials,
         "seed": o.seed,
+        "overrides": o.overrides,
         "protocol": {"adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
                      "learn_goal_timeout_s": o.learn_goal_timeout,
                      "defect_wheel": "1 + trial % 4 (reversed wheel)"},
