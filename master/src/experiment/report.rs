@@ -326,62 +326,85 @@ pub fn series_plot(
     series: &[(f64, f64)],
     mark: Option<f64>,
 ) -> Result<()> {
+    both(
+        base,
+        (900, 360),
+        |r| draw_series(r, base, title, y_label, series, mark),
+        |r| draw_series(r, base, title, y_label, series, mark),
+    )
+}
+
+/// Bars on the left, a time series on the right (the paper's Fig. 1 layout).
+pub fn bars_and_series(
+    base: &Path,
+    bars: (&str, &str, &[(&str, Vec<Bar>)]),
+    series: (&str, &str, &[(f64, f64)], Option<f64>),
+) -> Result<()> {
     fn draw<DB: DrawingBackend>(
         root: &DrawingArea<DB, Shift>,
-        path: &Path,
-        title: &str,
-        y_label: &str,
-        series: &[(f64, f64)],
-        mark: Option<f64>,
+        base: &Path,
+        bars: (&str, &str, &[(&str, Vec<Bar>)]),
+        series: (&str, &str, &[(f64, f64)], Option<f64>),
     ) -> Result<()>
     where
         DB::ErrorType: 'static,
     {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
-            Error::system(format!("drawing {}: {e}", path.display()))
-        };
-        let (t0, t1) = (
-            series.first().map_or(0.0, |p| p.0),
-            series.last().map_or(1.0, |p| p.0),
-        );
-        let lo = series.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-        let hi = series.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-        let pad = ((hi - lo) * 0.1).max(1e-6);
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, ("sans-serif", 20))
-            .margin(10)
-            .x_label_area_size(35)
-            .y_label_area_size(60)
-            .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("time (s)")
-            .y_desc(y_label)
-            .draw()
-            .map_err(err)?;
-        chart
-            .draw_series(LineSeries::new(
-                series.iter().copied(),
-                RGBColor(31, 119, 180),
-            ))
-            .map_err(err)?;
-        if let Some(m) = mark {
-            chart
-                .draw_series(std::iter::once(PathElement::new(
-                    vec![(m, lo - pad), (m, hi + pad)],
-                    RED.stroke_width(2),
-                )))
-                .map_err(err)?;
-        }
-        Ok(())
+        let (left, right) = root.split_horizontally(420);
+        draw_bars(&left, base, bars.0, bars.1, bars.2)?;
+        draw_series(&right, base, series.0, series.1, series.2, series.3)
     }
-    both(
-        base,
-        (900, 360),
-        |r| draw(r, base, title, y_label, series, mark),
-        |r| draw(r, base, title, y_label, series, mark),
-    )
+    both(base, (1300, 420), |r| draw(r, base, bars, series), |r| draw(r, base, bars, series))
+}
+
+fn draw_series<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    path: &Path,
+    title: &str,
+    y_label: &str,
+    series: &[(f64, f64)],
+    mark: Option<f64>,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        Error::system(format!("drawing {}: {e}", path.display()))
+    };
+    let (t0, t1) = (
+        series.first().map_or(0.0, |p| p.0),
+        series.last().map_or(1.0, |p| p.0),
+    );
+    let lo = series.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let hi = series.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let pad = ((hi - lo) * 0.1).max(1e-6);
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(60)
+        .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc(y_label)
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            series.iter().copied(),
+            RGBColor(31, 119, 180),
+        ))
+        .map_err(err)?;
+    if let Some(m) = mark {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(m, lo - pad), (m, hi + pad)],
+                RED.stroke_width(2),
+            )))
+            .map_err(err)?;
+    }
+    Ok(())
 }
 
 /// Writes a JSON value, pretty-printed.
