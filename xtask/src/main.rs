@@ -205,8 +205,10 @@ fn test(extra: &[String]) -> Result<()> {
     fmus(ci)?;
     let python = venv()?;
     let fmu_dir = target_dir().join("fmu");
+    // --release: the tests share the FMUs' release build (rapier is compiled once, not twice),
+    // and the physics tests run at the speed users see.
     let mut t = cargo();
-    t.args(["test", "--workspace"]).args(extra);
+    t.args(["test", "--workspace", "--release"]).args(extra);
     t.env("GOS_FMU_DIR", &fmu_dir).env("GOS_PYTHON", &python);
     run(&mut t)?;
     let mut py = Command::new(&python);
@@ -237,7 +239,7 @@ fn main() -> Result<()> {
                  \n  fmus [--check]  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/\n  \
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
-                 test [ARGS]     fmus + venv + cargo test --workspace [ARGS] + pytest tests/python\n  \
+                 test [ARGS]     fmus + venv + cargo test --workspace --release [ARGS] + pytest tests/python\n  \
                  experiment ARGS fmus + `master experiment ARGS` (e.g. `wheeled`, `hand --trials 4`)"
             );
             std::process::exit(2);
