@@ -82,9 +82,11 @@ pub type Fmi2CallbackLogger = Option<
         ...
     ),
 >;
-pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
+pub type Fmi2CallbackAllocateMemory =
+    Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
 pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
-pub type Fmi2StepFinished = Option<unsafe extern "C" fn(env: Fmi2ComponentEnvironment, status: RawStatus)>;
+pub type Fmi2StepFinished =
+    Option<unsafe extern "C" fn(env: Fmi2ComponentEnvironment, status: RawStatus)>;
 
 /// `fmi2CallbackFunctions`.
 #[repr(C)]
@@ -112,25 +114,63 @@ pub type InstantiateFn = unsafe extern "C" fn(
     Fmi2Boolean,
 ) -> Fmi2Component;
 pub type FreeInstanceFn = unsafe extern "C" fn(Fmi2Component);
-pub type SetupExperimentFn =
-    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, Fmi2Real, Fmi2Real, Fmi2Boolean, Fmi2Real) -> RawStatus;
+pub type SetupExperimentFn = unsafe extern "C" fn(
+    Fmi2Component,
+    Fmi2Boolean,
+    Fmi2Real,
+    Fmi2Real,
+    Fmi2Boolean,
+    Fmi2Real,
+) -> RawStatus;
 pub type ComponentFn = unsafe extern "C" fn(Fmi2Component) -> RawStatus;
-pub type GetRealFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut Fmi2Real) -> RawStatus;
-pub type GetIntegerFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut Fmi2Integer) -> RawStatus;
-pub type GetBooleanFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut Fmi2Boolean) -> RawStatus;
-pub type GetStringFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut Fmi2String) -> RawStatus;
-pub type SetRealFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const Fmi2Real) -> RawStatus;
-pub type SetIntegerFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const Fmi2Integer) -> RawStatus;
-pub type SetBooleanFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const Fmi2Boolean) -> RawStatus;
-pub type SetStringFn =
-    unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const Fmi2String) -> RawStatus;
+pub type GetRealFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *mut Fmi2Real,
+) -> RawStatus;
+pub type GetIntegerFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *mut Fmi2Integer,
+) -> RawStatus;
+pub type GetBooleanFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *mut Fmi2Boolean,
+) -> RawStatus;
+pub type GetStringFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *mut Fmi2String,
+) -> RawStatus;
+pub type SetRealFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *const Fmi2Real,
+) -> RawStatus;
+pub type SetIntegerFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *const Fmi2Integer,
+) -> RawStatus;
+pub type SetBooleanFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *const Fmi2Boolean,
+) -> RawStatus;
+pub type SetStringFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const Fmi2ValueReference,
+    usize,
+    *const Fmi2String,
+) -> RawStatus;
 pub type GetFmuStateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> RawStatus;
 pub type SetFmuStateFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> RawStatus;
 pub type FreeFmuStateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> RawStatus;
@@ -163,9 +203,12 @@ pub type RealOutputDerivativesFn = unsafe extern "C" fn(
     *const Fmi2Integer,
     *mut Fmi2Real,
 ) -> RawStatus;
-pub type DoStepFn = unsafe extern "C" fn(Fmi2Component, Fmi2Real, Fmi2Real, Fmi2Boolean) -> RawStatus;
-pub type GetStatusFn = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut RawStatus) -> RawStatus;
-pub type GetRealStatusFn = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Real) -> RawStatus;
+pub type DoStepFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2Real, Fmi2Real, Fmi2Boolean) -> RawStatus;
+pub type GetStatusFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut RawStatus) -> RawStatus;
+pub type GetRealStatusFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Real) -> RawStatus;
 pub type GetIntegerStatusFn =
     unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Integer) -> RawStatus;
 pub type GetBooleanStatusFn =

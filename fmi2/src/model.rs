@@ -268,14 +268,23 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
     /// At `fmi2ExitInitializationMode`, after the master set parameters and inputs: check
     /// parameters (reject bad ones here, before the first step), set up, write the outputs
     /// at the start time into `values`.
-    fn initialize(&mut self, start_time: f64, values: &mut Values, ctx: &Context)
-        -> Result<(), ModelError>;
+    fn initialize(
+        &mut self,
+        start_time: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
 
     /// One communication step from `t` to `t + h`: read inputs and tunable parameters from
     /// `values`, advance, write outputs and locals at `t + h`. The export layer has already
     /// checked `h > 0`, the communication point and that no Real input is NaN or infinite.
-    fn do_step(&mut self, t: f64, h: f64, values: &mut Values, ctx: &Context)
-        -> Result<(), ModelError>;
+    fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        values: &mut Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
 
     /// Optional hook, called by the export layer after the state-machine and argument checks
     /// of `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode` (before `initialize`),
@@ -283,7 +292,13 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
     /// or written), with the FMI function name (e.g. `"fmi2GetReal"`) and the instance time.
     /// An error aborts the call with its severity; a `ctx.log.warning` makes it return
     /// `fmi2Warning`. Default: nothing (the test FMUs use it for fault injection).
-    fn on_call(&mut self, call: &str, time: f64, values: &Values, ctx: &Context) -> Result<(), ModelError> {
+    fn on_call(
+        &mut self,
+        call: &str,
+        time: f64,
+        values: &Values,
+        ctx: &Context,
+    ) -> Result<(), ModelError> {
         let _ = (call, time, values, ctx);
         Ok(())
     }
@@ -321,7 +336,12 @@ impl SpecBuilder {
         }
     }
 
-    pub fn default_experiment(&mut self, start_time: f64, stop_time: f64, step_size: f64) -> &mut Self {
+    pub fn default_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: f64,
+        step_size: f64,
+    ) -> &mut Self {
         self.spec.default_experiment = DefaultExperiment {
             start_time,
             stop_time,
@@ -337,7 +357,13 @@ impl SpecBuilder {
         self
     }
 
-    fn decl(&mut self, name: &str, ty: VarType, causality: Causality, description: &str) -> VarDecl<'_> {
+    fn decl(
+        &mut self,
+        name: &str,
+        ty: VarType,
+        causality: Causality,
+        description: &str,
+    ) -> VarDecl<'_> {
         assert!(
             self.spec.by_name(name).is_none(),
             "variable {name} declared twice"
@@ -347,11 +373,19 @@ impl SpecBuilder {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
             Causality::Input => (
-                if ty == VarType::Real { Variability::Continuous } else { Variability::Discrete },
+                if ty == VarType::Real {
+                    Variability::Continuous
+                } else {
+                    Variability::Discrete
+                },
                 None,
             ),
             Causality::Output | Causality::Local => (
-                if ty == VarType::Real { Variability::Continuous } else { Variability::Discrete },
+                if ty == VarType::Real {
+                    Variability::Continuous
+                } else {
+                    Variability::Discrete
+                },
                 Some(Initial::Exact),
             ),
             Causality::Independent => (Variability::Continuous, None),
@@ -455,21 +489,36 @@ impl<'b> VarDecl<'b> {
         self.start(Value::Real(x)).real()
     }
     pub fn int(self) -> IntVar {
-        assert_eq!(self.var.ty, VarType::Integer, "{} is not Integer", self.var.name);
+        assert_eq!(
+            self.var.ty,
+            VarType::Integer,
+            "{} is not Integer",
+            self.var.name
+        );
         IntVar(self.push(Value::Integer(0)))
     }
     pub fn int_start(self, x: i32) -> IntVar {
         self.start(Value::Integer(x)).int()
     }
     pub fn bool(self) -> BoolVar {
-        assert_eq!(self.var.ty, VarType::Boolean, "{} is not Boolean", self.var.name);
+        assert_eq!(
+            self.var.ty,
+            VarType::Boolean,
+            "{} is not Boolean",
+            self.var.name
+        );
         BoolVar(self.push(Value::Boolean(false)))
     }
     pub fn bool_start(self, x: bool) -> BoolVar {
         self.start(Value::Boolean(x)).bool()
     }
     pub fn str(self) -> StrVar {
-        assert_eq!(self.var.ty, VarType::String, "{} is not String", self.var.name);
+        assert_eq!(
+            self.var.ty,
+            VarType::String,
+            "{} is not String",
+            self.var.name
+        );
         StrVar(self.push(Value::String(String::new())))
     }
     pub fn str_start(self, x: &str) -> StrVar {

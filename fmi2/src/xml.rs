@@ -83,7 +83,11 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
         r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
         escape(&spec.model_identifier)
     );
-    let mut units: Vec<&str> = spec.variables.iter().filter_map(|v| v.unit.as_deref()).collect();
+    let mut units: Vec<&str> = spec
+        .variables
+        .iter()
+        .filter_map(|v| v.unit.as_deref())
+        .collect();
     units.sort_unstable();
     units.dedup();
     if !units.is_empty() {
@@ -94,9 +98,17 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
         let _ = writeln!(x, "  </UnitDefinitions>");
     }
     let _ = writeln!(x, "  <LogCategories>");
-    let extra = spec.log_categories.iter().map(|(n, d)| (n.as_str(), d.as_str()));
+    let extra = spec
+        .log_categories
+        .iter()
+        .map(|(n, d)| (n.as_str(), d.as_str()));
     for (name, desc) in STANDARD_LOG_CATEGORIES.iter().copied().chain(extra) {
-        let _ = writeln!(x, r#"    <Category name="{}" description="{}"/>"#, escape(name), escape(desc));
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            escape(name),
+            escape(desc)
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
     let _ = writeln!(
@@ -119,7 +131,12 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
         if !v.description.is_empty() {
             let _ = write!(x, r#" description="{}""#, escape(&v.description));
         }
-        let _ = write!(x, r#" causality="{}" variability="{}""#, causality(v.causality), variability(v.variability));
+        let _ = write!(
+            x,
+            r#" causality="{}" variability="{}""#,
+            causality(v.causality),
+            variability(v.variability)
+        );
         if let Some(i) = v.initial {
             let _ = write!(x, r#" initial="{}""#, initial(i));
         }
@@ -224,7 +241,10 @@ fn check(spec: &ModelSpec) {
 pub(crate) fn finish_spec(mut spec: ModelSpec) -> ModelSpec {
     check(&spec);
     let draft = render(&spec, "");
-    let guid = format!("{{{}}}", uuid::Uuid::new_v5(&GUID_NAMESPACE, draft.as_bytes()));
+    let guid = format!(
+        "{{{}}}",
+        uuid::Uuid::new_v5(&GUID_NAMESPACE, draft.as_bytes())
+    );
     spec.xml = render(&spec, &guid);
     spec.guid = guid;
     spec

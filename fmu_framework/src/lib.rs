@@ -52,4 +52,9 @@ pub mod pre_logic;
 pub use post::{Mode, Postprocessing, Postprocessing15, Postprocessing4, MODES};
 pub use pre::{Preprocessing, Preprocessing15, Preprocessing4};
 
-fmi2::export_fmus!(Preprocessing4, Preprocessing15, Postprocessing4, Postprocessing15);
+fmi2::export_fmus!(
+    Preprocessing4,
+    Preprocessing15,
+    Postprocessing4,
+    Postprocessing15
+);

@@ -10,7 +10,11 @@ fn builder(name: &str) -> master::SystemBuilder {
         .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
     let p = target.join("ssp").join(format!("{name}.ssp"));
-    assert!(p.is_file(), "{} is missing: run `cargo xtask fmus` first", p.display());
+    assert!(
+        p.is_file(),
+        "{} is missing: run `cargo xtask fmus` first",
+        p.display()
+    );
     ssp::load(&p).unwrap().builder
 }
 
@@ -33,12 +37,19 @@ fn identity_framework_gives_the_controllers_the_direct_wirings_inputs() {
         let mut rows = Vec::new();
         for _ in 0..3000 {
             sys.step().unwrap();
-            rows.push(refs.iter().map(|&r| sys.buffered(r).unwrap().to_bits()).collect::<Vec<u64>>());
+            rows.push(
+                refs.iter()
+                    .map(|&r| sys.buffered(r).unwrap().to_bits())
+                    .collect::<Vec<u64>>(),
+            );
         }
         runs.push(rows);
     }
     for (k, (a, b)) in runs[0].iter().zip(&runs[1]).enumerate() {
-        assert_eq!(a, b, "step {k}: the controllers' signals differ ({names:?})");
+        assert_eq!(
+            a, b,
+            "step {k}: the controllers' signals differ ({names:?})"
+        );
     }
     // Not a trivial run: the robot moved.
     let last = &runs[0][2999];

@@ -10,12 +10,20 @@ fn ssp_dir() -> PathBuf {
         .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
     let d = target.join("ssp");
-    assert!(d.join("wheeled_direct.ssp").is_file(), "{} has no systems: run `cargo xtask fmus` first", d.display());
+    assert!(
+        d.join("wheeled_direct.ssp").is_file(),
+        "{} has no systems: run `cargo xtask fmus` first",
+        d.display()
+    );
     d
 }
 
 fn signal(child: &Child, sig: &str) {
-    let ok = Command::new("kill").args([sig, &child.id().to_string()]).status().unwrap().success();
+    let ok = Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success();
     assert!(ok, "kill {sig} failed");
 }
 
@@ -25,7 +33,10 @@ fn wait(child: &mut Child, limit: Duration) -> std::process::ExitStatus {
         if let Some(s) = child.try_wait().unwrap() {
             return s;
         }
-        assert!(t0.elapsed() < limit, "the master did not stop within {limit:?}");
+        assert!(
+            t0.elapsed() < limit,
+            "the master did not stop within {limit:?}"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -33,8 +44,16 @@ fn wait(child: &mut Child, limit: Duration) -> std::process::ExitStatus {
 /// Waits until the result file has at least `rows` lines (the run is under way).
 fn wait_for_rows(path: &std::path::Path, rows: usize) {
     let t0 = Instant::now();
-    while std::fs::read_to_string(path).map(|s| s.lines().count()).unwrap_or(0) < rows {
-        assert!(t0.elapsed() < Duration::from_secs(60), "no rows appeared in {}", path.display());
+    while std::fs::read_to_string(path)
+        .map(|s| s.lines().count())
+        .unwrap_or(0)
+        < rows
+    {
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "no rows appeared in {}",
+            path.display()
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -43,7 +62,13 @@ fn simulate(out: &std::path::Path) -> Child {
     Command::new(env!("CARGO_BIN_EXE_master"))
         .arg("simulate")
         .arg(ssp_dir().join("wheeled_direct.ssp"))
-        .args(["--stop-time", "100000", "--record", "plant.x,plant.y,plant.goals_reached", "--output"])
+        .args([
+            "--stop-time",
+            "100000",
+            "--record",
+            "plant.x,plant.y,plant.goals_reached",
+            "--output",
+        ])
         .arg(out)
         .stderr(Stdio::piped())
         .spawn()
@@ -53,13 +78,17 @@ fn simulate(out: &std::path::Path) -> Child {
 fn check_csv(path: &std::path::Path) -> usize {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next().unwrap(), "\"time\",\"plant.x\",\"plant.y\",\"plant.goals_reached\"");
+    assert_eq!(
+        lines.next().unwrap(),
+        "\"time\",\"plant.x\",\"plant.y\",\"plant.goals_reached\""
+    );
     let mut n = 0;
     for line in lines {
         let cells: Vec<&str> = line.split(',').collect();
         assert_eq!(cells.len(), 4, "a partial row: {line:?}");
         for c in cells {
-            c.parse::<f64>().unwrap_or_else(|_| panic!("not a number: {c:?} in {line:?}"));
+            c.parse::<f64>()
+                .unwrap_or_else(|_| panic!("not a number: {c:?} in {line:?}"));
         }
         n += 1;
     }
@@ -90,7 +119,17 @@ fn second_sigint_exits_at_once() {
     // An experiment: the first interrupt lets running trials reach their next step, the
     // second one does not wait for anything.
     let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
-        .args(["experiment", "wheeled", "--trials", "2", "--jobs", "1", "--setups", "direct", "--out"])
+        .args([
+            "experiment",
+            "wheeled",
+            "--trials",
+            "2",
+            "--jobs",
+            "1",
+            "--setups",
+            "direct",
+            "--out",
+        ])
         .arg(dir.path())
         .arg("--systems")
         .arg(ssp_dir())
@@ -111,7 +150,17 @@ fn interrupted_experiment_writes_the_finished_trials() {
     let dir = tempfile::tempdir().unwrap();
     // One worker: trials run one after the other, so trial 1's first file means trial 0 is done.
     let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
-        .args(["experiment", "wheeled", "--trials", "3", "--jobs", "1", "--setups", "direct", "--out"])
+        .args([
+            "experiment",
+            "wheeled",
+            "--trials",
+            "3",
+            "--jobs",
+            "1",
+            "--setups",
+            "direct",
+            "--out",
+        ])
         .arg(dir.path())
         .arg("--systems")
         .arg(ssp_dir())
@@ -122,15 +171,25 @@ fn interrupted_experiment_writes_the_finished_trials() {
     let started = dir.path().join("trials/direct_trial01_normal.csv");
     let t0 = Instant::now();
     while !started.is_file() {
-        assert!(t0.elapsed() < Duration::from_secs(120), "trial 1 never started");
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "trial 1 never started"
+        );
         std::thread::sleep(Duration::from_millis(5));
     }
     signal(&child, "-INT");
     let status = wait(&mut child, Duration::from_secs(30));
     assert_eq!(status.code(), Some(130));
     let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
     assert_eq!(summary["results"]["direct"]["trials"], 1, "{summary}");
-    assert_eq!(summary["results"]["direct"]["normal"]["per_trial"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        summary["results"]["direct"]["normal"]["per_trial"]
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
     assert!(dir.path().join("goals.csv").is_file());
 }

@@ -10,7 +10,11 @@ fn ssp_path(name: &str) -> PathBuf {
         .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
     let p = target.join("ssp").join(format!("{name}.ssp"));
-    assert!(p.is_file(), "{} is missing: run `cargo xtask fmus` first", p.display());
+    assert!(
+        p.is_file(),
+        "{} is missing: run `cargo xtask fmus` first",
+        p.display()
+    );
     p
 }
 
@@ -27,7 +31,14 @@ fn run(seed: i32) -> Run {
     b.set("plant", "seed", Value::Integer(seed));
     b.set("plant", "goal_timeout", Value::Real(0.0));
     b.record(master::RecordSelection::Names(
-        ["plant.speed", "plant.yaw_rate", "plant.forward_speed", "plant.collision"].map(String::from).to_vec(),
+        [
+            "plant.speed",
+            "plant.yaw_rate",
+            "plant.forward_speed",
+            "plant.collision",
+        ]
+        .map(String::from)
+        .to_vec(),
     ));
     let mut sys = b.build().unwrap();
     let speed = sys.var("plant.speed").unwrap();
@@ -92,7 +103,14 @@ fn four_homeokinetic_controllers_drive_turn_and_reverse_at_walls() {
     let speed = mean(&|r| r.mean_speed);
     let spin = mean(&|r| r.spin_fraction);
     assert!(speed >= 0.5, "mean speed {speed:.2} units/s");
-    assert!(spin < 0.2, "spinning in place {:.0} % of the time", 100.0 * spin);
+    assert!(
+        spin < 0.2,
+        "spinning in place {:.0} % of the time",
+        100.0 * spin
+    );
     let after_contact = mean(&|r| r.reversals_after_contact as f64);
-    assert!(after_contact >= 3.0, "only {after_contact:.1} reversals after wall contacts per run");
+    assert!(
+        after_contact >= 3.0,
+        "only {after_contact:.1} reversals after wall contacts per run"
+    );
 }

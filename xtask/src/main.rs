@@ -17,7 +17,10 @@ const SHIPPED: &[&str] = &["fmu_controller", "fmu_framework", "fmu_plant"];
 const TEST_ONLY: &[&str] = &["test_fmu"];
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 fn target_dir() -> PathBuf {
@@ -63,7 +66,10 @@ fn model_descriptions(lib_path: &Path) -> Result<Vec<String>> {
 
 fn attribute<'a>(xml: &'a str, name: &str) -> Result<&'a str> {
     let key = format!(" {name}=\"");
-    let start = xml.find(&key).with_context(|| format!("no {name} in model description"))? + key.len();
+    let start = xml
+        .find(&key)
+        .with_context(|| format!("no {name} in model description"))?
+        + key.len();
     let len = xml[start..].find('"').context("unterminated attribute")?;
     Ok(&xml[start..start + len])
 }
@@ -77,7 +83,10 @@ fn write_fmu(out: &Path, id: &str, xml: &str, so: &Path) -> Result<()> {
     zip.start_file("modelDescription.xml", opts)?;
     zip.write_all(xml.as_bytes())?;
     zip.add_directory("resources/", opts)?;
-    zip.start_file(format!("binaries/linux64/{id}.so"), opts.unix_permissions(0o755))?;
+    zip.start_file(
+        format!("binaries/linux64/{id}.so"),
+        opts.unix_permissions(0o755),
+    )?;
     zip.write_all(&fs::read(so)?)?;
     zip.finish()?;
     Ok(())
@@ -168,10 +177,14 @@ fn ssp() -> Result<()> {
         sources.dedup();
         for source in sources {
             let Some(file_name) = source.strip_prefix("resources/") else {
-                bail!("{}: component source {source} is not under resources/", ssd.display());
+                bail!(
+                    "{}: component source {source} is not under resources/",
+                    ssd.display()
+                );
             };
             let fmu = fmu_dir.join(file_name);
-            let bytes = fs::read(&fmu).with_context(|| format!("{}: {}", ssd.display(), fmu.display()))?;
+            let bytes =
+                fs::read(&fmu).with_context(|| format!("{}: {}", ssd.display(), fmu.display()))?;
             zip.start_file(source, opts)?;
             zip.write_all(&bytes)?;
         }
@@ -193,7 +206,16 @@ fn venv() -> Result<PathBuf> {
         run(Command::new(host).args(["-m", "venv"]).arg(&venv))?;
     }
     if fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
-        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&requirements))?;
+        run(Command::new(&python)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+                "-r",
+            ])
+            .arg(&requirements))?;
         fs::write(&stamp, &wanted)?;
     }
     Ok(python)
@@ -231,7 +253,10 @@ fn main() -> Result<()> {
         Some("experiment") => {
             fmus(false)?;
             let master = target_dir().join("release").join("master");
-            run(Command::new(master).arg("experiment").args(&args[1..]).current_dir(root()))
+            run(Command::new(master)
+                .arg("experiment")
+                .args(&args[1..])
+                .current_dir(root()))
         }
         _ => {
             eprintln!(

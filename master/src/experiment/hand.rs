@@ -359,18 +359,34 @@ pub fn run(o: &HandOptions) -> Result<()> {
         let groups = vec![(
             "objects placed",
             vec![
-                Bar { series: "framework", stat: &sf, paper: Some(PAPER[0].1) },
-                Bar { series: "direct", stat: &sd, paper: Some(PAPER[1].1) },
+                Bar {
+                    series: "framework",
+                    stat: &sf,
+                    paper: Some(PAPER[0].1),
+                },
+                Bar {
+                    series: "direct",
+                    stat: &sd,
+                    paper: Some(PAPER[1].1),
+                },
             ],
         )];
         let title = format!("Objects placed of {} (red: paper)", o.objects);
         let bars = (title.as_str(), "objects", groups.as_slice());
-        let var = format!("ctrl.A[{k},{k}], framework on at the red line", k = o.channel);
+        let var = format!(
+            "ctrl.A[{k},{k}], framework on at the red line",
+            k = o.channel
+        );
         match trans.first() {
             Some(t) => report::bars_and_series(
                 &o.out.join("fig1"),
                 bars,
-                (var.as_str(), "model entry", &t.series, Some(o.settle + o.window)),
+                (
+                    var.as_str(),
+                    "model entry",
+                    &t.series,
+                    Some(o.settle + o.window),
+                ),
             )?,
             None => report::bar_chart(&o.out.join("fig1"), bars.0, bars.1, bars.2)?,
         }

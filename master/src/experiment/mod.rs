@@ -67,7 +67,9 @@ pub fn apply_user(b: &mut SystemBuilder, overrides: &[String]) -> Result<()> {
         if names.iter().any(|n| n == comp) {
             b.set_text(o)?;
         } else if !o.contains('.') || !o.contains('=') {
-            return Err(Error::system(format!("--set {o}: expected component.variable=VALUE")));
+            return Err(Error::system(format!(
+                "--set {o}: expected component.variable=VALUE"
+            )));
         }
     }
     Ok(())

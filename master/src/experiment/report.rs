@@ -353,7 +353,12 @@ pub fn bars_and_series(
         draw_bars(&left, base, bars.0, bars.1, bars.2)?;
         draw_series(&right, base, series.0, series.1, series.2, series.3)
     }
-    both(base, (1300, 420), |r| draw(r, base, bars, series), |r| draw(r, base, bars, series))
+    both(
+        base,
+        (1300, 420),
+        |r| draw(r, base, bars, series),
+        |r| draw(r, base, bars, series),
+    )
 }
 
 fn draw_series<DB: DrawingBackend>(
