@@ -3,20 +3,7 @@
 //! same saved state, and `summary.json` has the documented shape.
 
 use master::experiment::wheeled::{run, WheeledOptions, TASKS};
-use std::path::PathBuf;
-
-fn systems_dir() -> PathBuf {
-    let target = std::env::var_os("GOS_FMU_DIR")
-        .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let d = target.join("ssp");
-    assert!(
-        d.join("wheeled_framework.ssp").is_file(),
-        "{} has no systems: run `cargo xtask fmus` first",
-        d.display()
-    );
-    d
-}
+mod common;
 
 #[test]
 fn framework_beats_direct_and_tasks_share_their_start() {
@@ -26,7 +13,7 @@ fn framework_beats_direct_and_tasks_share_their_start() {
         seed: 1,
         jobs: 2,
         out: out.path().to_path_buf(),
-        systems: systems_dir(),
+        systems: common::ssp_dir(),
         setups: vec!["framework".into(), "direct".into()],
         ..WheeledOptions::default()
     };

@@ -2,20 +2,12 @@
 //! the controllers exactly the inputs of the direct wiring (controllers → plant), step for step,
 //! so the whole run is the same. This is what makes the comparison of the two setups fair.
 
+mod common;
+
 use master::{ssp, RecordSelection, Value};
-use std::path::PathBuf;
 
 fn builder(name: &str) -> master::SystemBuilder {
-    let target = std::env::var_os("GOS_FMU_DIR")
-        .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let p = target.join("ssp").join(format!("{name}.ssp"));
-    assert!(
-        p.is_file(),
-        "{} is missing: run `cargo xtask fmus` first",
-        p.display()
-    );
-    ssp::load(&p).unwrap().builder
+    ssp::load(&common::ssp_path(name)).unwrap().builder
 }
 
 #[test]

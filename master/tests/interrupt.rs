@@ -1,22 +1,11 @@
 //! SIGINT/SIGTERM during `master simulate` and `master experiment`: a clean stop with every
 //! completed row kept (valid CSV), finished trials written, and a second signal exits at once.
 
-use std::path::PathBuf;
+mod common;
+
+use common::ssp_dir;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn ssp_dir() -> PathBuf {
-    let target = std::env::var_os("GOS_FMU_DIR")
-        .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let d = target.join("ssp");
-    assert!(
-        d.join("wheeled_direct.ssp").is_file(),
-        "{} has no systems: run `cargo xtask fmus` first",
-        d.display()
-    );
-    d
-}
 
 fn signal(child: &Child, sig: &str) {
     let ok = Command::new("kill")

@@ -2,21 +2,10 @@
 //! the WheeledRobot (the shipped `wheeled_direct` system, through this master) drive, turn and
 //! reverse at walls; they neither stand still nor collapse into spinning in place.
 
-use master::{ssp, Value};
-use std::path::PathBuf;
+mod common;
 
-fn ssp_path(name: &str) -> PathBuf {
-    let target = std::env::var_os("GOS_FMU_DIR")
-        .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let p = target.join("ssp").join(format!("{name}.ssp"));
-    assert!(
-        p.is_file(),
-        "{} is missing: run `cargo xtask fmus` first",
-        p.display()
-    );
-    p
-}
+use common::ssp_path;
+use master::{ssp, Value};
 
 struct Run {
     mean_speed: f64,

@@ -172,3 +172,22 @@ pub fn ring_ssd(n: usize, ring: bool, offset1: f64, source: &str, annotation: &s
 "#
     )
 }
+
+/// The packaged paper systems (`cargo xtask fmus` → `target/ssp`, or next to `$GOS_FMU_DIR`).
+pub fn ssp_dir() -> PathBuf {
+    let target = std::env::var_os("GOS_FMU_DIR")
+        .map(|d| PathBuf::from(d).parent().unwrap().to_path_buf())
+        .unwrap_or_else(|| workspace().join("target"));
+    let d = target.join("ssp");
+    assert!(
+        d.join("wheeled_framework.ssp").is_file(),
+        "{} has no systems: run `cargo xtask fmus` first (cargo xtask test does it)",
+        d.display()
+    );
+    d
+}
+
+/// `target/ssp/<name>.ssp`.
+pub fn ssp_path(name: &str) -> PathBuf {
+    ssp_dir().join(format!("{name}.ssp"))
+}
