@@ -85,8 +85,11 @@ def bench_fmpy(sspf, steps):
         pymaster.simulate(sspf, stop_time=n * H, step_size=H, algorithm="jacobi", record="none")
         return time.perf_counter() - t
 
+    # Setup (unzip, load, instantiate) is subtracted with a short run; the minimum of two runs
+    # each keeps a scheduling hiccup in one of them from dominating small step counts.
     short = max(1, steps // 100)
-    return (run(steps) - run(short)) / (steps - short) * 1e6
+    dt = min(run(steps) for _ in range(2)) - min(run(short) for _ in range(2))
+    return max(dt, 0.0) / (steps - short) * 1e6
 
 
 def bench_libcosim(sspf, steps):

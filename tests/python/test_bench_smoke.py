@@ -1,5 +1,6 @@
 """tests/bench/bench_masters.py still runs: every master of the benchmark completes a few macro steps on the
-six-Passthrough ring and reports a positive time (the timings themselves are not asserted)."""
+six-Passthrough ring and reports a time (the timings themselves are not asserted: a benchmark, not a
+timed test)."""
 
 import pathlib
 import re
@@ -17,4 +18,4 @@ def test_bench_masters_smoke():
         line = next((l for l in p.stdout.splitlines() if l.startswith(name)), None)
         assert line, f"no result line for {name}:\n{p.stdout}"
         us = float(re.split(r"\s{2,}", line.strip())[1])
-        assert us >= 0, line
+        assert us == us and us >= 0, line  # a number; with few steps setup noise may round it to 0
