@@ -140,6 +140,8 @@ pub trait ErasedModel: Send {
     fn serialize(&self) -> Result<Vec<u8>, String>;
     /// A model of the same type read from `bytes` (never panics on garbage).
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn ErasedModel>, String>;
+    /// The model's own invariants of a decoded state ([`Model::check_restored`]).
+    fn check_restored(&self, values: &Values) -> Result<(), String>;
 }
 
 struct ModelBox<T: Model>(T);
@@ -200,6 +202,9 @@ impl<T: Model> ErasedModel for ModelBox<T> {
             .deserialize(bytes)
             .map_err(|e| e.to_string())?;
         Ok(Box::new(ModelBox(m)))
+    }
+    fn check_restored(&self, values: &Values) -> Result<(), String> {
+        self.0.check_restored(values)
     }
 }
 
@@ -1648,7 +1653,24 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
     if counts.iter().any(|(a, b)| a != b) {
         return Err("value counts do not match the model".into());
     }
+    // fmi2GetFMUstate is refused in state fatal and all clock times are finite, so a state
+    // claiming otherwise is forged or corrupted; restoring it would lock the instance in
+    // fatal (found by fuzzing: tests/tests/runtime_forged_state.rs).
+    let c = &s.clock;
+    if c.state == MachineState::Fatal {
+        return Err("the state claims machine state fatal (never saved)".into());
+    }
+    if !(c.time.is_finite()
+        && c.start_time.is_finite()
+        && c.last_successful_time.is_finite()
+        && c.stop_time.is_none_or(f64::is_finite))
+    {
+        return Err("the state holds a non-finite time".into());
+    }
     let model = inst.model.deserialize(&s.model)?;
+    model
+        .check_restored(&s.values)
+        .map_err(|e| format!("inconsistent state: {e}"))?;
     Ok(SavedState {
         magic: STATE_MAGIC,
         guid: spec.guid.as_str(),

@@ -302,6 +302,15 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
         let _ = (call, time, values, ctx);
         Ok(())
     }
+
+    /// Optional hook, called after `fmi2DeSerializeFMUstate` decoded a state (header and
+    /// checksum already verified): reject a state whose invariants do not hold (sizes,
+    /// parameter ranges), so that a forged or foreign state is an `fmi2Error` and not a hang
+    /// or crash in the next step. Default: accept.
+    fn check_restored(&self, values: &Values) -> Result<(), String> {
+        let _ = values;
+        Ok(())
+    }
 }
 
 /// Builds a [`ModelSpec`], assigning value references per base type in declaration order.

@@ -201,6 +201,15 @@ pub struct HkState {
 }
 
 impl HkState {
+    /// Invariants of a restored state: the controller's and the I/O buffers' sizes.
+    fn check_consistent(&self, n: usize) -> Result<(), String> {
+        self.ctrl.check_consistent(n)?;
+        if self.xbuf.len() != n || self.ybuf.len() != n {
+            return Err(format!("I/O buffers do not match {n} channels"));
+        }
+        Ok(())
+    }
+
     fn new(n: usize, p: HomeokineticParams) -> Result<Self, String> {
         Ok(HkState {
             ctrl: Homeokinetic::new(n, p)?,
@@ -281,6 +290,10 @@ macro_rules! homeokinesis_fmu {
         impl Model for $name {
             fn spec() -> &'static ModelSpec {
                 &Self::table().0
+            }
+
+            fn check_restored(&self, _values: &Values) -> Result<(), String> {
+                self.state.check_consistent($n)
             }
 
             fn instantiate(values: &Values, _ctx: &Context) -> Result<Self, ModelError> {

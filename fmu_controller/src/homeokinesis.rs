@@ -183,6 +183,18 @@ pub(crate) struct Learner {
 }
 
 impl Learner {
+    /// True if every buffer is sized for `n` channels.
+    fn has_size(&self, n: usize) -> bool {
+        let vectors = [
+            &self.z, &self.u, &self.gp, &self.xi, &self.rhs, &self.v, &self.chi, &self.tmp,
+            &self.mu, &self.zeta, &self.w, &self.d_h,
+        ];
+        let matrices = [&self.ag, &self.l, &self.m, &self.d_c, &self.d_a];
+        vectors.iter().all(|v| v.len() == n)
+            && matrices.iter().all(|m| m.shape() == (n, n))
+            && self.lu.has_size(n)
+    }
+
     pub(crate) fn new(n: usize) -> Self {
         let vz = || DVector::zeros(n);
         let mz = || DMatrix::zeros(n, n);
@@ -407,6 +419,34 @@ impl Homeokinetic {
             ridge_used: false,
             params,
         })
+    }
+
+    /// Checks the invariants of a controller restored from bytes: valid parameters and every
+    /// buffer of the size they imply (a forged state must not make a step loop or index out of
+    /// bounds).
+    pub fn check_consistent(&self, n: usize) -> Result<(), String> {
+        self.params.validate()?;
+        let k = (self.params.s4avg as usize).max(self.params.s4delay as usize + 1);
+        let yraw = if self.params.average_outputs { k } else { 0 };
+        let square = |m: &DMatrix<f64>| m.nrows() == n && m.ncols() == n;
+        let vectors = [
+            &self.h, &self.xbar, &self.xcur, &self.xp, &self.yp, &self.ycur,
+        ];
+        if self.n != n
+            || self.k != k
+            || !square(&self.c)
+            || !square(&self.a)
+            || vectors.iter().any(|v| v.len() != n)
+            || self.x_hist.shape() != (n, k)
+            || self.y_hist.shape() != (n, k)
+            || self.yraw_hist.shape() != (n, yraw)
+            || !self.learner.has_size(n)
+        {
+            return Err(format!(
+                "buffer sizes do not match {n} channels and the parameters"
+            ));
+        }
+        Ok(())
     }
 
     /// Number of channels.

@@ -18,6 +18,19 @@ pub struct LuBuf {
 }
 
 impl LuBuf {
+    /// True if the buffers are those of `n × n` systems with a permutation of `0..n`
+    /// (a restored state is checked with it).
+    pub fn has_size(&self, n: usize) -> bool {
+        let mut seen = vec![false; n];
+        self.lu.shape() == (n, n)
+            && self.tmp.len() == n
+            && self.perm.len() == n
+            && self
+                .perm
+                .iter()
+                .all(|&p| p < n && !std::mem::replace(&mut seen[p], true))
+    }
+
     /// Buffers for `n × n` systems.
     pub fn new(n: usize) -> Self {
         LuBuf {

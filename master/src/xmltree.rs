@@ -44,17 +44,45 @@ fn local(name: &str) -> String {
     }
 }
 
-fn line_of(text: &str, pos: usize) -> usize {
-    let pos = pos.min(text.len());
-    text.as_bytes()[..pos]
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count()
-        + 1
+/// Deepest element nesting accepted. Real model descriptions and SSDs nest a handful of
+/// levels; a bound keeps a hostile file from exhausting the stack (the tree is dropped
+/// recursively).
+pub const MAX_DEPTH: usize = 256;
+
+/// Line numbers of byte positions that only move forward: counting from the previous position
+/// keeps a whole parse linear in the text's length.
+struct Lines<'t> {
+    text: &'t [u8],
+    pos: usize,
+    line: usize,
 }
 
-fn element(e: &BytesStart, text: &str, pos: usize, path: &Path) -> Result<Element> {
-    let line = line_of(text, pos);
+impl<'t> Lines<'t> {
+    fn new(text: &'t str) -> Self {
+        Lines {
+            text: text.as_bytes(),
+            pos: 0,
+            line: 1,
+        }
+    }
+
+    fn at(&mut self, pos: usize) -> usize {
+        let pos = pos.min(self.text.len());
+        if pos < self.pos {
+            // Not expected (positions are monotonic), but stay correct.
+            self.pos = 0;
+            self.line = 1;
+        }
+        self.line += self.text[self.pos..pos]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        self.pos = pos;
+        self.line
+    }
+}
+
+fn element(e: &BytesStart, line: usize, path: &Path) -> Result<Element> {
     let mut attrs = Vec::new();
     for a in e.attributes() {
         let a = a.map_err(|err| Error::Xml {
@@ -89,6 +117,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
     reader.config_mut().check_end_names = true;
     let mut stack: Vec<Element> = Vec::new();
     let mut root: Option<Element> = None;
+    let mut lines = Lines::new(text);
     let err = |line: usize, message: String| Error::Xml {
         path: path.to_path_buf(),
         line: Some(line),
@@ -98,28 +127,30 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
         let start = reader.buffer_position() as usize;
         let ev = reader.read_event().map_err(|e| {
             err(
-                line_of(text, reader.error_position() as usize),
+                lines.at(reader.error_position() as usize),
                 format!("malformed XML: {e}"),
             )
         })?;
         match ev {
             Event::Start(e) => {
+                let line = lines.at(start);
                 if root.is_some() {
+                    return Err(err(line, "content after the root element".into()));
+                }
+                if stack.len() >= MAX_DEPTH {
                     return Err(err(
-                        line_of(text, start),
-                        "content after the root element".into(),
+                        line,
+                        format!("elements nested deeper than {MAX_DEPTH} levels"),
                     ));
                 }
-                stack.push(element(&e, text, start, path)?);
+                stack.push(element(&e, line, path)?);
             }
             Event::Empty(e) => {
+                let line = lines.at(start);
                 if root.is_some() {
-                    return Err(err(
-                        line_of(text, start),
-                        "content after the root element".into(),
-                    ));
+                    return Err(err(line, "content after the root element".into()));
                 }
-                let el = element(&e, text, start, path)?;
+                let el = element(&e, line, path)?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None => root = Some(el),
@@ -138,7 +169,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
     }
     if !stack.is_empty() {
         return Err(err(
-            line_of(text, text.len()),
+            lines.at(text.len()),
             format!(
                 "malformed XML: element <{}> is not closed",
                 stack.last().unwrap().name

@@ -7,6 +7,8 @@
 //! `fmu-test` of the FMU directory).
 
 pub mod checks;
+pub mod fuzz_state;
+pub mod mutate;
 
 use fmi2::abi::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};

@@ -1,0 +1,204 @@
+//! Regression tests for crashes/hangs found by `gos_fuzz run state:WheeledRobot` (seed 21) and
+//! `state:Homeokinesis1` (seed 22): a serialized state whose payload was changed AND whose header (payload length,
+//! FNV-1a checksum) was recomputed — a forged state, not accidental corruption, which the
+//! checksum rejects — is accepted by fmi2DeSerializeFMUstate; restoring it and stepping then
+//! aborts the process (rapier `SoftBodySet::sync_particle_positions_and_collect`: "memory
+//! allocation of 34359738368 bytes failed") or hangs in the physics step. The model trusts the
+//! deserialized rapier world; Homeokinesis1 loops `s4avg` times per step in `Homeokinetic::step`
+//! on a forged `params.s4avg` (not range-checked on restore). Fixes belong in fmu_plant / fmu_controller (validate the restored world against
+//! the model's fixed topology, or serialize body/joint states and rebuild the world); ignored
+//! until then. Each case runs in a child process so an abort cannot take the suite down.
+//!
+//! Inputs (inline): the state of a fresh instance after `steps` steps of 0.1 s (the fuzz
+//! seeds), with the payload bytes at the given offsets (from the start of the whole buffer)
+//! replaced, then the header fixed up. Offsets are for the binaries of 13 Dec 2026; if the
+//! layout changes, re-run the fuzzer (tests/fuzz/README.md).
+
+use fmi2::abi::Fmi2Status;
+use std::process::Command;
+use std::time::{Duration, Instant};
+use system_tests::fuzz_state::fix_header;
+use system_tests::Fmu;
+
+/// (FMU, name, steps before the state was taken, (offset, new byte) edits).
+type Case = (&'static str, &'static str, usize, &'static [(usize, u8)]);
+
+const CASES: &[Case] = &[
+    ("WheeledRobot", "alloc-abort-1", 0, &[(12031, 1)]),
+    ("WheeledRobot", "alloc-abort-2", 7, &[(9386, 255)]),
+    ("WheeledRobot", "hang", 0, &[(783, 8), (3364, 77)]),
+    // The model's copy of s4avg (u32 at bytes 276..280; the variable itself is range-checked
+    // to [1, 10000] on fmi2SetInteger) forged to ~4.3e9: Homeokinetic::step averages over
+    // `s4avg` history columns, ~35 s per step (fuzz input: byte 279 = 91, 13 s per step).
+    (
+        "Homeokinesis1",
+        "slow-loop",
+        0,
+        &[(277, 255), (278, 255), (279, 255)],
+    ),
+];
+
+fn forged(f: &Fmu, steps: usize, edits: &[(usize, u8)]) -> Vec<u8> {
+    let mut i = f.instantiate("seed");
+    i.init(0.0);
+    for k in 0..steps {
+        assert_eq!(i.do_step(k as f64 * 0.1, 0.1), Fmi2Status::Ok);
+    }
+    let mut s = i.get_state();
+    let mut b = i.serialize_state(s);
+    i.free_state(&mut s);
+    for &(at, v) in edits {
+        b[at] = v;
+    }
+    fix_header(&mut b);
+    b
+}
+
+#[test]
+#[ignore = "run by forged_states_neither_abort_nor_hang in a child process"]
+fn forged_state_child() {
+    let Ok(name) = std::env::var("GOS_FORGED_CASE") else {
+        return;
+    };
+    let &(id, _, steps, edits) = CASES
+        .iter()
+        .find(|c| format!("{}/{}", c.0, c.1) == name)
+        .unwrap();
+    let f = Fmu::load(id);
+    let bytes = forged(&f, steps, edits);
+    let mut i = f.instantiate("victim");
+    i.init(0.0);
+    let (st, mut s) = i.deserialize_state(&bytes);
+    if st == Fmi2Status::Ok {
+        let mut r = f.instantiate("restored");
+        r.init(0.0);
+        for t0 in [0.0, steps as f64 * 0.1] {
+            r.set_state(s);
+            for k in 0..3 {
+                if r.do_step(t0 + k as f64 * 0.1, 0.1) != Fmi2Status::Ok {
+                    break;
+                }
+            }
+        }
+        i.free_state(&mut s);
+    }
+    eprintln!("CHILD DONE {name}");
+}
+
+/// Forged Homeokinesis1 states (checksum recomputed) are rejected by the model's
+/// `check_restored` (parameters and buffer sizes), so they never reach a step.
+#[test]
+fn forged_controller_states_neither_abort_nor_hang() {
+    forged_cases_survive("Homeokinesis1");
+}
+
+/// Known limitation: the plant's state is its rapier world, and a deliberately forged world
+/// (payload edited, checksum recomputed) can make rapier abort or hang; random corruption is
+/// rejected by the header and checksum (`fuzz_short.rs`). Fixing it needs a plant state made
+/// of body and joint states from which the world is rebuilt.
+#[test]
+#[ignore = "known limitation: a forged rapier world (with a recomputed checksum) can abort or hang the plant"]
+fn forged_plant_states_neither_abort_nor_hang() {
+    forged_cases_survive("WheeledRobot");
+}
+
+fn forged_cases_survive(model: &str) {
+    let mut bad = Vec::new();
+    for (id, case, _, _) in CASES.iter().filter(|c| c.0 == model) {
+        let name = format!("{id}/{case}");
+        let mut child = Command::new(std::env::current_exe().unwrap())
+            .args([
+                "--exact",
+                "forged_state_child",
+                "--ignored",
+                "--nocapture",
+                "--test-threads=1",
+            ])
+            .env("GOS_FORGED_CASE", &name)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let t = Instant::now();
+        let status = loop {
+            if let Some(s) = child.try_wait().unwrap() {
+                break Some(s);
+            }
+            if t.elapsed() > Duration::from_secs(60) {
+                child.kill().unwrap();
+                child.wait().unwrap();
+                break None;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        };
+        match status {
+            Some(s) if s.success() => {}
+            Some(s) => bad.push(format!("{name}: child died ({s})")),
+            None => bad.push(format!("{name}: hang (> 60 s)")),
+        }
+    }
+    assert!(bad.is_empty(), "{bad:?}");
+}
+
+/// Export-layer bug found by `gos_fuzz run state:Postprocessing4` (seed 23, iterations 154530,
+/// 290212, 468376, 1182537) and fixed in fmi2/src/export.rs: the machine state and the times
+/// of the clock are part of a serialized state and were restored unchecked, so a forged state
+/// claiming "fatal" was accepted and fmi2SetFMUstate locked the instance in fatal forever
+/// (every later call, SetFMUstate included, refused). Now such states, and states with a
+/// non-finite time, are rejected by fmi2DeSerializeFMUstate with fmi2Error.
+/// Payload layout (bincode, fixint, little endian): clock.state u32 variant (Fatal = 6), then
+/// clock.time f64.
+#[test]
+fn forged_clock_in_a_state_is_rejected() {
+    let f = Fmu::load("Passthrough");
+    let mut i = f.instantiate("forge");
+    i.init(0.0);
+    assert_eq!(i.do_step(0.0, 0.1), Fmi2Status::Ok);
+    let mut s = i.get_state();
+    let genuine = i.serialize_state(s);
+    i.free_state(&mut s);
+    let glen = u32::from_le_bytes(genuine[12..16].try_into().unwrap()) as usize;
+    let payload = 16 + glen + 16;
+    // The genuine state is in stepComplete (variant 2) at t = 0.1: the layout is as assumed.
+    assert_eq!(genuine[payload..payload + 4], 2u32.to_le_bytes());
+    assert_eq!(genuine[payload + 4..payload + 12], 0.1f64.to_le_bytes());
+    let forge = |edit: &dyn Fn(&mut [u8])| {
+        let mut b = genuine.clone();
+        edit(&mut b[payload..]);
+        fix_header(&mut b);
+        b
+    };
+    let cases: [(&str, Vec<u8>); 3] = [
+        (
+            "fatal",
+            forge(&|p| p[0..4].copy_from_slice(&6u32.to_le_bytes())),
+        ),
+        (
+            "NaN time",
+            forge(&|p| p[4..12].copy_from_slice(&f64::NAN.to_le_bytes())),
+        ),
+        (
+            "infinite time",
+            forge(&|p| p[4..12].copy_from_slice(&f64::INFINITY.to_le_bytes())),
+        ),
+    ];
+    for (what, bytes) in &cases {
+        i.clear_log();
+        let (st, p) = i.deserialize_state(bytes);
+        assert_eq!(st, Fmi2Status::Error, "forged state ({what}) accepted");
+        assert!(p.is_null());
+        assert!(
+            i.logged(Fmi2Status::Error, "fmi2DeSerializeFMUstate"),
+            "{what}: {:?}",
+            i.log()
+        );
+    }
+    // A genuine state still restores, also into a fresh instance.
+    let mut j = f.instantiate("fresh");
+    j.init(0.0);
+    let (st, mut p) = j.deserialize_state(&genuine);
+    assert_eq!(st, Fmi2Status::Ok, "{:?}", j.log());
+    assert_eq!(j.set_state(p), Fmi2Status::Ok);
+    assert_eq!(j.do_step(0.1, 0.1), Fmi2Status::Ok, "{:?}", j.log());
+    j.free_state(&mut p);
+}
