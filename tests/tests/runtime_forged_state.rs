@@ -92,12 +92,14 @@ fn forged_controller_states_neither_abort_nor_hang() {
     forged_cases_survive("Homeokinesis1");
 }
 
-/// Known limitation: the plant's state is its rapier world, and a deliberately forged world
-/// (payload edited, checksum recomputed) can make rapier abort or hang; random corruption is
-/// rejected by the header and checksum (`fuzz_short.rs`). Fixing it needs a plant state made
-/// of body and joint states from which the world is rebuilt.
+/// Known limitation: the plant's state is its rapier world. `WheeledSim::check_restored`
+/// rejects forged parameters, handles, counts and poses (that fixed the "hang" case), but a
+/// forged index inside rapier's internal sets (payload edited, checksum recomputed) can still
+/// make rapier abort on a huge allocation in the next step (the two "alloc-abort" cases);
+/// random corruption is rejected by the header and checksum (`fuzz_short.rs`). Fixing it
+/// needs a plant state made of body and joint states from which the world is rebuilt.
 #[test]
-#[ignore = "known limitation: a forged rapier world (with a recomputed checksum) can abort or hang the plant"]
+#[ignore = "known limitation: a forged rapier world (with a recomputed checksum) can abort the plant"]
 fn forged_plant_states_neither_abort_nor_hang() {
     forged_cases_survive("WheeledRobot");
 }

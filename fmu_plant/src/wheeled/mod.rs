@@ -444,6 +444,13 @@ impl Model for WheeledRobot {
         &built().0
     }
 
+    fn check_restored(&self, _values: &Values) -> Result<(), String> {
+        match &self.sim {
+            Some(sim) => sim.check_restored(),
+            None => Ok(()),
+        }
+    }
+
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
         // The world depends on parameters the master may still set: built in initialize.
         Ok(WheeledRobot { sim: None })

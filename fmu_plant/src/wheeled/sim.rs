@@ -332,7 +332,7 @@ impl Physics {
 }
 
 /// Handles into the rapier sets.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Handles {
     body: RigidBodyHandle,
     body_collider: ColliderHandle,
@@ -393,6 +393,63 @@ pub fn wrap_deg(a: f64) -> f64 {
 }
 
 impl WheeledSim {
+    /// Checks a simulation restored from bytes against a freshly built one of the same
+    /// parameters: valid parameters, the same integration settings, the same bodies,
+    /// colliders and joints under the same handles, finite poses and velocities. A forged state
+    /// that fails this is rejected before rapier ever steps it.
+    pub fn check_restored(&self) -> Result<(), String> {
+        let fresh = WheeledSim::new(self.params.clone())?;
+        let (a, b) = (&self.phys, &fresh.phys);
+        if a.params != b.params || a.gravity != b.gravity {
+            return Err("integration parameters differ from the model's".into());
+        }
+        if self.h != fresh.h {
+            return Err("body, collider or joint handles differ from the model's".into());
+        }
+        if a.bodies.len() != b.bodies.len()
+            || a.colliders.len() != b.colliders.len()
+            || a.impulse_joints.len() != b.impulse_joints.len()
+            || a.multibody_joints.iter().count() != 0
+        {
+            return Err("the world's bodies, colliders or joints differ from the model's".into());
+        }
+        for (handle, _) in b.bodies.iter() {
+            let body = a
+                .bodies
+                .get(handle)
+                .ok_or("a body of the model is missing")?;
+            let pose = body.position();
+            let finite = |v: Vector| v.is_finite();
+            if !(finite(pose.translation)
+                && pose.rotation.is_finite()
+                && finite(body.linvel())
+                && finite(body.angvel()))
+            {
+                return Err("a body has a non-finite pose or velocity".into());
+            }
+            if pose.translation.length() > 10.0 * self.params.arena_size as f32 {
+                return Err("a body is far outside the arena".into());
+            }
+        }
+        for (handle, _) in b.colliders.iter() {
+            if a.colliders.get(handle).is_none() {
+                return Err("a collider of the model is missing".into());
+            }
+        }
+        for (handle, _) in b.impulse_joints.iter() {
+            if a.impulse_joints.get(handle).is_none() {
+                return Err("a joint of the model is missing".into());
+            }
+        }
+        if !(self.time.is_finite()
+            && self.goal_index < 4
+            && self.motors.iter().all(|m| m.is_finite()))
+        {
+            return Err("time, goal index or motor commands out of range".into());
+        }
+        Ok(())
+    }
+
     /// Builds the world at the start pose. Fails with a message naming a bad parameter.
     pub fn new(params: WheeledParams) -> Result<Self, String> {
         params.validate()?;
