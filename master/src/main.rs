@@ -7,6 +7,13 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+/// `writeln!` into a String (cannot fail).
+macro_rules! w {
+    ($out:expr, $($arg:tt)*) => {
+        let _ = writeln!($out, $($arg)*);
+    };
+}
+
 #[derive(Parser)]
 #[command(
     name = "master",
@@ -81,41 +88,52 @@ fn fmt_value(v: &Value) -> String {
 }
 
 fn info(file: &Path) -> master::Result<()> {
+    use std::fmt::Write as _;
+    let mut out = String::new();
     let fmu = Fmu::load(file)?;
     let md = &fmu.md;
     let cs = &md.co_simulation;
-    println!("Model:            {}", md.model_name);
+    w!(out, "Model:            {}", md.model_name);
     if !md.description.is_empty() {
-        println!("Description:      {}", md.description);
+        w!(out, "Description:      {}", md.description);
     }
-    println!("FMI version:      {}", md.fmi_version);
-    println!(
+    w!(out, "FMI version:      {}", md.fmi_version);
+    w!(
+        out,
         "FMI type:         Co-Simulation (modelIdentifier {})",
         cs.model_identifier
     );
-    println!("GUID:             {}", md.guid);
+    w!(out, "GUID:             {}", md.guid);
     if !md.generation_tool.is_empty() {
-        println!("Generation tool:  {}", md.generation_tool);
+        w!(out, "Generation tool:  {}", md.generation_tool);
     }
     let d = md.default_experiment;
     let o = |x: Option<f64>| x.map(|x| x.to_string()).unwrap_or_else(|| "-".into());
-    println!(
+    w!(
+        out,
         "Default experiment: start {}, stop {}, step {}, tolerance {}",
         o(d.start_time),
         o(d.stop_time),
         o(d.step_size),
         o(d.tolerance)
     );
-    println!(
+    w!(
+        out,
         "Capabilities:     variable step {}, get/set state {}, serialize state {}",
         cs.can_handle_variable_communication_step_size,
         cs.can_get_and_set_fmu_state,
         cs.can_serialize_fmu_state
     );
-    println!("Variables ({}):", md.variables.len());
-    println!(
+    w!(out, "Variables ({}):", md.variables.len());
+    w!(
+        out,
         "  {:<28} {:>5} {:<8} {:<20} {:<11} {:<14} description",
-        "name", "vr", "type", "causality", "variability", "start"
+        "name",
+        "vr",
+        "type",
+        "causality",
+        "variability",
+        "start"
     );
     for v in &md.variables {
         let start = v.start.as_ref().map(fmt_value).unwrap_or_default();
@@ -124,7 +142,8 @@ fn info(file: &Path) -> master::Result<()> {
             .as_ref()
             .map(|u| format!(" [{u}]"))
             .unwrap_or_default();
-        println!(
+        w!(
+            out,
             "  {:<28} {:>5} {:<8} {:<20} {:<11} {:<14} {}{}",
             v.name,
             v.value_reference,
@@ -140,7 +159,13 @@ fn info(file: &Path) -> master::Result<()> {
             unit
         );
     }
-    Ok(())
+    // Written at once, and a closed pipe (`master info X | head`) is not an error.
+    match std::io::Write::write_all(&mut std::io::stdout().lock(), out.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(master::Error::io("<stdout>", e))
+        }
+        _ => Ok(()),
+    }
 }
 
 fn simulate(a: &SimArgs) -> master::Result<()> {
