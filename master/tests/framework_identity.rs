@@ -57,9 +57,9 @@ fn identity_framework_gives_the_controllers_the_direct_wirings_inputs() {
     let mut sys = b.build().unwrap();
     let r = sys.var("plant.x").unwrap();
     let mut differs = false;
-    for k in 0..3000 {
+    for direct in &runs[1] {
         sys.step().unwrap();
-        differs |= sys.buffered(r).unwrap().to_bits() != runs[1][k][8];
+        differs |= sys.buffered(r).unwrap().to_bits() != direct[8];
     }
     assert!(differs, "a fixed p = 0.5 changed nothing");
 }

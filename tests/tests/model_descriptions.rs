@@ -36,7 +36,7 @@ fn committed_model_descriptions_equal_the_binaries() {
         );
         let from_binary = fmu.binary_model_descriptions();
         assert!(
-            from_binary.iter().any(|x| *x == file),
+            from_binary.contains(&file),
             "modelDescription/{id}.xml is not what the binary exports"
         );
     }
