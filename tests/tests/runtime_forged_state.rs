@@ -93,9 +93,12 @@ fn forged_controller_states_neither_abort_nor_hang() {
 }
 
 /// Known limitation: the plant's state is its rapier world. `WheeledSim::check_restored`
-/// rejects forged parameters, handles, counts and poses (that fixed the "hang" case), but a
-/// forged index inside rapier's internal sets (payload edited, checksum recomputed) can still
-/// make rapier abort on a huge allocation in the next step (the two "alloc-abort" cases);
+/// rejects forged parameters, handles, counts and poses (that fixed the "hang" case), and the
+/// (always empty) soft-body set is no longer serialized (the first "alloc-abort" aborted in
+/// rapier's soft-body sync). A forged index inside rapier's solver bookkeeping (payload edited,
+/// checksum recomputed) can still make rapier abort on a huge allocation in the next step
+/// ("alloc-abort-2": `ParallelInteractionGroups::group_interactions`). The byte offsets were
+/// found against the earlier layout; they still forge the payload, at shifted fields;
 /// random corruption is rejected by the header and checksum (`fuzz_short.rs`). Fixing it
 /// needs a plant state made of body and joint states from which the world is rebuilt.
 #[test]

@@ -284,6 +284,9 @@ struct World {
     colliders: ColliderSet,
     impulse_joints: ImpulseJointSet,
     multibody_joints: MultibodyJointSet,
+    /// Always empty (the robots have no soft bodies): not part of the serialized state, so a
+    /// forged state cannot smuggle particles in (found by fuzzing: a forged set aborted rapier).
+    #[serde(skip)]
     soft_bodies: SoftBodySet,
     ccd: CCDSolver,
     #[serde(skip)]
