@@ -44,6 +44,7 @@
 // parallel per-channel arrays read closer to the equations than zipped iterators.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
+mod per_k;
 pub mod post;
 pub mod post_logic;
 pub mod pre;

@@ -1,7 +1,7 @@
 //! The post-processing FMU M (`Postprocessing4`, `Postprocessing15`): `y^R = p y^C + q` with
 //! the p, q source chosen by the String parameter `mode`.
 
-use std::sync::{Mutex, OnceLock};
+use crate::per_k::PerK;
 
 use fmi2::{
     indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
@@ -410,22 +410,8 @@ fn build(k: usize) -> PostTables {
 
 /// The tables for `K`, built once (see [`crate::pre::pre_tables`]).
 pub fn post_tables<const K: usize>() -> &'static PostTables {
-    static T4: OnceLock<PostTables> = OnceLock::new();
-    static T15: OnceLock<PostTables> = OnceLock::new();
-    static OTHER: Mutex<Vec<(usize, &'static PostTables)>> = Mutex::new(Vec::new());
-    match K {
-        4 => T4.get_or_init(|| build(4)),
-        15 => T15.get_or_init(|| build(15)),
-        _ => {
-            let mut reg = OTHER.lock().unwrap_or_else(|e| e.into_inner());
-            if let Some((_, t)) = reg.iter().find(|(k, _)| *k == K) {
-                return t;
-            }
-            let t: &'static PostTables = Box::leak(Box::new(build(K)));
-            reg.push((K, t));
-            t
-        }
-    }
+    static TABLES: PerK<PostTables> = PerK::new();
+    TABLES.get(K, build)
 }
 
 /// The validated fixed parameters.

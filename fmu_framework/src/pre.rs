@@ -1,6 +1,6 @@
 //! The pre-processing FMU N (`Preprocessing4`, `Preprocessing15`).
 
-use std::sync::{Mutex, OnceLock};
+use crate::per_k::PerK;
 
 use fmi2::{
     indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
@@ -157,25 +157,10 @@ fn build(k: usize) -> PreTables {
     }
 }
 
-/// The tables for `K`, built once. 4 and 15 have their own cells; any other `K` is built once
-/// and leaked into a small registry.
+/// The tables for `K`, built once.
 pub fn pre_tables<const K: usize>() -> &'static PreTables {
-    static T4: OnceLock<PreTables> = OnceLock::new();
-    static T15: OnceLock<PreTables> = OnceLock::new();
-    static OTHER: Mutex<Vec<(usize, &'static PreTables)>> = Mutex::new(Vec::new());
-    match K {
-        4 => T4.get_or_init(|| build(4)),
-        15 => T15.get_or_init(|| build(15)),
-        _ => {
-            let mut reg = OTHER.lock().unwrap_or_else(|e| e.into_inner());
-            if let Some((_, t)) = reg.iter().find(|(k, _)| *k == K) {
-                return t;
-            }
-            let t: &'static PreTables = Box::leak(Box::new(build(K)));
-            reg.push((K, t));
-            t
-        }
-    }
+    static TABLES: PerK<PreTables> = PerK::new();
+    TABLES.get(K, build)
 }
 
 /// Pre-processing N with `K` paired channels. Each step (inputs x^R(t) and the y^R, p, q that
