@@ -4,5 +4,6 @@
 pub mod hand;
 pub mod noise;
 pub mod wheeled;
+mod world;
 
 fmi2::export_fmus!(wheeled::WheeledRobot, hand::Hand);

@@ -24,6 +24,7 @@ use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::noise::ColoredNoise;
+use crate::world::World;
 
 /// Number of joints (thumb 3, four fingers × 3).
 pub const N_JOINTS: usize = 15;
@@ -256,63 +257,6 @@ impl HandParams {
     }
 }
 
-/// `PhysicsPipeline` holds only per-step workspace: it is neither cloned nor serialized, a
-/// restored state gets a fresh one (RAPIER-NOTES) and continues bit-identically.
-struct Pipeline(PhysicsPipeline);
-
-impl Default for Pipeline {
-    fn default() -> Self {
-        Pipeline(PhysicsPipeline::new())
-    }
-}
-
-impl Clone for Pipeline {
-    fn clone(&self) -> Self {
-        Pipeline::default()
-    }
-}
-
-/// All rapier state of the hand's world.
-#[derive(Clone, Serialize, Deserialize)]
-struct World {
-    gravity: Vector,
-    params: IntegrationParameters,
-    islands: IslandManager,
-    broad_phase: BroadPhaseBvh,
-    narrow_phase: NarrowPhase,
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    /// Always empty (the robots have no soft bodies): not part of the serialized state, so a
-    /// forged state cannot smuggle particles in (found by fuzzing: a forged set aborted rapier).
-    #[serde(skip)]
-    soft_bodies: SoftBodySet,
-    ccd: CCDSolver,
-    #[serde(skip)]
-    pipeline: Pipeline,
-}
-
-impl World {
-    fn step(&mut self) {
-        self.pipeline.0.step(
-            self.gravity,
-            &self.params,
-            &mut self.islands,
-            &mut self.broad_phase,
-            &mut self.narrow_phase,
-            &mut self.bodies,
-            &mut self.colliders,
-            &mut self.impulse_joints,
-            &mut self.multibody_joints,
-            &mut self.soft_bodies,
-            &mut self.ccd,
-            &(),
-            &(),
-        );
-    }
-}
-
 /// The ball currently in play.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Ball {
@@ -390,20 +334,7 @@ impl HandSim {
             num_solver_iterations: params.solver_substeps as usize,
             ..IntegrationParameters::default()
         };
-        let mut world = World {
-            gravity: Vector::new(0.0, -9.81, 0.0),
-            params: ip,
-            islands: IslandManager::new(),
-            broad_phase: BroadPhaseBvh::new(),
-            narrow_phase: NarrowPhase::new(),
-            bodies: RigidBodySet::new(),
-            colliders: ColliderSet::new(),
-            impulse_joints: ImpulseJointSet::new(),
-            multibody_joints: MultibodyJointSet::new(),
-            soft_bodies: SoftBodySet::new(),
-            ccd: CCDSolver::new(),
-            pipeline: Pipeline::default(),
-        };
+        let mut world = World::new(Vector::new(0.0, -9.81, 0.0), ip);
         let hand_groups = InteractionGroups::new(HAND_GROUP, BALL_GROUP, InteractionTestMode::And);
         let palm = world.bodies.insert(RigidBodyBuilder::fixed());
         world.colliders.insert_with_parent(

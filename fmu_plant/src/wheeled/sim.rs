@@ -12,6 +12,7 @@ use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::noise::ColoredNoise;
+use crate::world::World;
 
 /// Number of wheels, ordered front-left, front-right, rear-left, rear-right.
 pub const WHEELS: usize = 4;
@@ -272,68 +273,6 @@ pub struct WheeledOutputs {
     pub uprightness: f64,
 }
 
-/// All rapier state. Everything but the pipeline and the CCD workspace is serialized; cloning
-/// makes a fresh pipeline (the pipeline only holds per-step workspace).
-#[derive(Serialize, Deserialize)]
-struct Physics {
-    gravity: Vector,
-    params: IntegrationParameters,
-    islands: IslandManager,
-    broad_phase: BroadPhaseBvh,
-    narrow_phase: NarrowPhase,
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    /// Always empty (the robots have no soft bodies): not part of the serialized state, so a
-    /// forged state cannot smuggle particles in (found by fuzzing: a forged set aborted rapier).
-    #[serde(skip)]
-    soft_bodies: SoftBodySet,
-    #[serde(skip)]
-    ccd: CCDSolver,
-    #[serde(skip)]
-    pipeline: PhysicsPipeline,
-}
-
-impl Clone for Physics {
-    fn clone(&self) -> Self {
-        Physics {
-            gravity: self.gravity,
-            params: self.params,
-            islands: self.islands.clone(),
-            broad_phase: self.broad_phase.clone(),
-            narrow_phase: self.narrow_phase.clone(),
-            bodies: self.bodies.clone(),
-            colliders: self.colliders.clone(),
-            impulse_joints: self.impulse_joints.clone(),
-            multibody_joints: self.multibody_joints.clone(),
-            soft_bodies: self.soft_bodies.clone(),
-            ccd: CCDSolver::new(),
-            pipeline: PhysicsPipeline::new(),
-        }
-    }
-}
-
-impl Physics {
-    fn step(&mut self) {
-        self.pipeline.step(
-            self.gravity,
-            &self.params,
-            &mut self.islands,
-            &mut self.broad_phase,
-            &mut self.narrow_phase,
-            &mut self.bodies,
-            &mut self.colliders,
-            &mut self.impulse_joints,
-            &mut self.multibody_joints,
-            &mut self.soft_bodies,
-            &mut self.ccd,
-            &(),
-            &(),
-        );
-    }
-}
-
 /// Handles into the rapier sets.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Handles {
@@ -354,7 +293,7 @@ struct Handles {
 #[derive(Clone, Serialize, Deserialize)]
 pub struct WheeledSim {
     params: WheeledParams,
-    phys: Physics,
+    phys: World,
     h: Handles,
     /// Commands held over a communication step, saturated to [−1, 1].
     motors: [f64; WHEELS],
@@ -621,20 +560,10 @@ impl WheeledSim {
             wheel_colliders[i] = c;
         }
 
-        let phys = Physics {
-            gravity: Vector::new(0.0, -GRAVITY, 0.0),
-            params: ip,
-            islands: IslandManager::new(),
-            broad_phase: BroadPhaseBvh::new(),
-            narrow_phase: NarrowPhase::new(),
-            bodies,
-            colliders,
-            impulse_joints: joints,
-            multibody_joints: MultibodyJointSet::new(),
-            soft_bodies: SoftBodySet::new(),
-            ccd: CCDSolver::new(),
-            pipeline: PhysicsPipeline::new(),
-        };
+        let mut phys = World::new(Vector::new(0.0, -GRAVITY, 0.0), ip);
+        phys.bodies = bodies;
+        phys.colliders = colliders;
+        phys.impulse_joints = joints;
         let h = Handles {
             body,
             body_collider,
