@@ -41,6 +41,7 @@ use crate::model::{
     Causality, Context, Log, Model, ModelError, ModelSpec, Severity, Values, VarType, Variability,
     Variable,
 };
+use crate::state_mac;
 use crate::xml::STANDARD_LOG_CATEGORIES;
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -58,7 +59,7 @@ const DEAD_MAGIC: u64 = 0xdead_dead_dead_dead;
 /// First bytes of a serialized FMU state.
 const SERIAL_MAGIC: &[u8; 8] = b"GOSFMUST";
 /// Version of the serialized layout below; bump when it changes.
-const SERIAL_VERSION: u32 = 1;
+const SERIAL_VERSION: u32 = 2;
 
 /// State of the Co-Simulation state machine of one instance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -142,6 +143,8 @@ pub trait ErasedModel: Send {
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn ErasedModel>, String>;
     /// The model's own invariants of a decoded state ([`Model::check_restored`]).
     fn check_restored(&self, values: &Values) -> Result<(), String>;
+    /// Rebuilds what a state from elsewhere cannot be trusted with ([`Model::adopt_foreign`]).
+    fn adopt_foreign(&mut self, values: &Values) -> Result<Option<String>, String>;
 }
 
 struct ModelBox<T: Model>(T);
@@ -205,6 +208,9 @@ impl<T: Model> ErasedModel for ModelBox<T> {
     }
     fn check_restored(&self, values: &Values) -> Result<(), String> {
         self.0.check_restored(values)
+    }
+    fn adopt_foreign(&mut self, values: &Values) -> Result<Option<String>, String> {
+        self.0.adopt_foreign(values)
     }
 }
 
@@ -1574,7 +1580,9 @@ fn checksum(bytes: &[u8]) -> u64 {
 }
 
 /// Layout: magic (8) | version u32 | GUID length u32 | GUID | payload length u64 |
-/// FNV-1a of the payload u64 | payload (bincode of [`SerialState`]). Little endian.
+/// FNV-1a of the payload u64 | provenance tag (32, [`state_mac`]) | payload (bincode of
+/// [`SerialState`]). Little endian. The checksum tells corruption; the tag tells whether this
+/// process wrote the bytes.
 fn serialize_state(s: &SavedState) -> Result<Vec<u8>, String> {
     use bincode::Options;
     let payload = bincode_opts(u64::MAX)
@@ -1591,11 +1599,17 @@ fn serialize_state(s: &SavedState) -> Result<Vec<u8>, String> {
     out.extend_from_slice(s.guid.as_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&checksum(&payload).to_le_bytes());
+    out.extend_from_slice(&state_mac::tag(s.guid.as_bytes(), &payload));
     out.extend_from_slice(&payload);
     Ok(out)
 }
 
-fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String> {
+/// A decoded state, and the note of [`Model::adopt_foreign`] if it came from elsewhere and its
+/// continuation is not bit-identical.
+fn deserialize_state(
+    inst: &Instance,
+    bytes: &[u8],
+) -> Result<(SavedState, Option<String>), String> {
     use bincode::Options;
     let mut rest = bytes;
     let mut take = |n: usize, what: &str| -> Result<&[u8], String> {
@@ -1630,6 +1644,7 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
     }
     let plen = u64::from_le_bytes(take(8, "payload length")?.try_into().unwrap());
     let sum = u64::from_le_bytes(take(8, "checksum")?.try_into().unwrap());
+    let tag = take(state_mac::TAG_LEN, "provenance tag")?;
     if plen != rest.len() as u64 {
         return Err(format!(
             "payload length {plen} but {} bytes follow (truncated?)",
@@ -1667,17 +1682,37 @@ fn deserialize_state(inst: &Instance, bytes: &[u8]) -> Result<SavedState, String
     {
         return Err("the state holds a non-finite time".into());
     }
-    let model = inst.model.deserialize(&s.model)?;
-    model
-        .check_restored(&s.values)
-        .map_err(|e| format!("inconsistent state: {e}"))?;
-    Ok(SavedState {
+    let trusted = state_mac::verify(guid, payload, tag);
+    // The model-side decoding reads untrusted bytes: a panic there rejects the state instead of
+    // making the instance fatal (nothing of the instance has been touched yet).
+    let decoded = catch_unwind(AssertUnwindSafe(|| {
+        let mut model = inst.model.deserialize(&s.model)?;
+        model
+            .check_restored(&s.values)
+            .map_err(|e| format!("inconsistent state: {e}"))?;
+        let note = if trusted {
+            None
+        } else {
+            model
+                .adopt_foreign(&s.values)
+                .map_err(|e| format!("state from another process not adoptable: {e}"))?
+        };
+        Ok::<_, String>((model, note))
+    }));
+    let (model, note) = decoded.map_err(|p| {
+        format!(
+            "state rejected, checking it panicked: {}",
+            panic_message(&*p)
+        )
+    })??;
+    let saved = SavedState {
         magic: STATE_MAGIC,
         guid: spec.guid.as_str(),
         clock: s.clock,
         values: s.values,
         model,
-    })
+    };
+    Ok((saved, note))
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -1756,7 +1791,11 @@ pub unsafe fn de_serialize_fmu_state(
         check_array(inst, CALL, "serializedState", bytes, size)?;
         let buf = slice(bytes as *const u8, size);
         let s = match deserialize_state(inst, buf) {
-            Ok(s) => s,
+            Ok((s, None)) => s,
+            Ok((s, Some(note))) => {
+                inst.log.warning(&format!("{CALL}: {note}"));
+                s
+            }
             Err(e) => return Err(inst.fail(&format!("{CALL}: {e}"))),
         };
         if (*state).is_null() {
@@ -1765,7 +1804,7 @@ pub unsafe fn de_serialize_fmu_state(
             let old = saved_state(inst, CALL, *state)?;
             *old = s;
         }
-        Ok(Fmi2Status::Ok)
+        Ok(inst.ok())
     })
 }
 

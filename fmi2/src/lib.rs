@@ -6,10 +6,13 @@
 //!   (shared with the master).
 //! - [`export`]: the 34 exported functions, the CS state machine, FMU states; stamped into a
 //!   cdylib by `export_fmus!`.
+//! - `state_mac`: the provenance tag of serialized FMU states (trusted only if this process
+//!   wrote them).
 
 pub mod abi;
 pub mod export;
 pub mod model;
+mod state_mac;
 pub mod xml;
 
 pub use model::*;

@@ -311,6 +311,18 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
         let _ = values;
         Ok(())
     }
+
+    /// Optional hook, called after `check_restored` for a decoded state that this process did
+    /// not serialize (its provenance tag does not verify: another process, a file, or edited
+    /// bytes). A model whose state holds data that cannot be validated (a physics engine's
+    /// internal indices) rebuilds that data here from validated quantities. Returns a note if
+    /// the continuation is then not bit-identical to the original's: it is logged as a warning
+    /// and `fmi2DeSerializeFMUstate` returns `fmi2Warning`. Default: nothing to rebuild (the
+    /// state is plain data that `check_restored` fully checks).
+    fn adopt_foreign(&mut self, values: &Values) -> Result<Option<String>, String> {
+        let _ = values;
+        Ok(None)
+    }
 }
 
 /// Builds a [`ModelSpec`], assigning value references per base type in declaration order.

@@ -39,6 +39,19 @@ impl ColoredNoise {
     }
 
     /// Number of channels.
+    /// Checks a generator decoded from untrusted bytes: `channels` finite offsets, the
+    /// amplitude `sigma`, a time constant in (0, 1].
+    pub fn check(&self, channels: usize, sigma: f64) -> Result<(), String> {
+        if self.mean.len() != channels
+            || !self.mean.iter().all(|m| m.is_finite())
+            || self.sigma != sigma
+            || !(self.tau > 0.0 && self.tau <= 1.0)
+        {
+            return Err("the sensor-noise state is inconsistent".into());
+        }
+        Ok(())
+    }
+
     pub fn channels(&self) -> usize {
         self.mean.len()
     }

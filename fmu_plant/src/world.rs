@@ -78,4 +78,72 @@ impl World {
             &(),
         );
     }
+
+    /// Copies the motion of the bodies `handles` from `from`, a world decoded from untrusted
+    /// bytes, into the same handles of this freshly built one ([`World::motion`]).
+    pub fn copy_motion(
+        &mut self,
+        from: &World,
+        handles: impl IntoIterator<Item = RigidBodyHandle>,
+    ) -> Result<(), String> {
+        for h in handles {
+            let m = from.motion(h)?;
+            self.set_motion(h, &m)?;
+        }
+        Ok(())
+    }
+
+    /// The motion of body `h`, checked: finite, a unit rotation. Only public,
+    /// generation-checked accessors are used, so an untrusted world's internal bookkeeping
+    /// (which cannot be validated) is never read.
+    pub fn motion(&self, h: RigidBodyHandle) -> Result<BodyMotion, String> {
+        let b = self.bodies.get(h).ok_or("a body of the model is missing")?;
+        let m = BodyMotion {
+            pose: *b.position(),
+            linvel: b.linvel(),
+            angvel: b.angvel(),
+            force: b.user_force(),
+            torque: b.user_torque(),
+        };
+        let vectors = [m.pose.translation, m.linvel, m.angvel, m.force, m.torque];
+        if !(vectors.iter().all(|v| v.is_finite()) && m.pose.rotation.is_finite()) {
+            return Err("a body has a non-finite pose, velocity or force".into());
+        }
+        if (m.pose.rotation.length() - 1.0).abs() > 1e-3 {
+            return Err("a body's rotation is not a unit quaternion".into());
+        }
+        Ok(m)
+    }
+
+    /// Puts body `h` into motion `m` (pose, velocities, user force and torque).
+    pub fn set_motion(&mut self, h: RigidBodyHandle, m: &BodyMotion) -> Result<(), String> {
+        let b = self
+            .bodies
+            .get_mut(h)
+            .ok_or("internal error: body missing")?;
+        b.set_position(m.pose, true);
+        b.set_linvel(m.linvel, true);
+        b.set_angvel(m.angvel, true);
+        b.reset_forces(true);
+        b.reset_torques(true);
+        b.add_force(m.force, true);
+        b.add_torque(m.torque, true);
+        Ok(())
+    }
 }
+
+/// What [`World::motion`] reads of a rigid body.
+pub(crate) struct BodyMotion {
+    pub pose: Pose,
+    pub linvel: Vector,
+    pub angvel: Vector,
+    pub force: Vector,
+    pub torque: Vector,
+}
+
+/// The note of a plant state restored from bytes this process did not write
+/// (`Model::adopt_foreign`).
+pub(crate) const REBUILT_NOTE: &str = "the state was not serialized by this process, so \
+    rapier's internal bookkeeping in it cannot be trusted: the physics world was rebuilt from \
+    the bodies' poses, velocities and joint coordinates (contact impulses are not carried \
+    over); the continuation is physically the same but not bit-identical to the original's";

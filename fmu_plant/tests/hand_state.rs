@@ -194,3 +194,64 @@ fn outputs_carry_noise_and_track_the_joints() {
     assert!(any_dev);
     assert!(max_dev <= 0.05 / 0.1f64.sqrt() + 1e-9, "{max_dev}");
 }
+
+/// A state from elsewhere (`Model::adopt_foreign`): the hand's world is rebuilt from the joint
+/// angles and velocities and the ball's motion. Taken while the ball is falling (no contact
+/// in progress), the continuation through the impact, the bounce, the next drop must be the
+/// same (measured: bit for bit; asserted to 1e-6). Taken during an impact, the rebuilt world
+/// lacks the contact impulses to warm-start from, so that contact resolves differently: the
+/// run goes on with consistent bookkeeping, but the ball's path is not the original's.
+#[test]
+fn rebuilt_world_continues_the_same_motion() {
+    let v = vars();
+    let (mut m, mut values) = setup(3);
+    run(&mut m, &mut values, 0, 11);
+    assert!(
+        m.sim().unwrap().ball_position().is_some(),
+        "no ball in play"
+    );
+    let (mut r, mut rv) = (m.clone(), values.clone());
+    r.check_restored(&rv).unwrap();
+    let note = r.adopt_foreign(&rv).unwrap();
+    assert!(note.unwrap().contains("not bit-identical"));
+    let (mut max_angle, mut max_ball, mut balls) = (0.0f64, 0.0f64, 0);
+    let (mut mid, mut mid_v) = (None, None);
+    for k in 11..40 {
+        run(&mut m, &mut values, k, 1);
+        run(&mut r, &mut rv, k, 1);
+        if k == 13 {
+            // In contact with the curled fingers now.
+            mid = Some(m.clone());
+            mid_v = Some(values.clone());
+        }
+        for a in &v.angle {
+            max_angle = max_angle.max((values.real(*a) - rv.real(*a)).abs());
+        }
+        let (a, b) = (m.sim().unwrap(), r.sim().unwrap());
+        assert_eq!(a.objects_dropped(), b.objects_dropped(), "step {k}");
+        assert_eq!(a.objects_placed(), b.objects_placed(), "step {k}");
+        assert_eq!(a.ball_position().is_some(), b.ball_position().is_some());
+        if let (Some(p), Some(q)) = (a.ball_position(), b.ball_position()) {
+            let d = (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt();
+            max_ball = max_ball.max(d);
+            balls += 1;
+        }
+    }
+    eprintln!(
+        "rebuilt in flight vs original over 2.9 s: angles {max_angle:.2e} rad, ball {max_ball:.2e}"
+    );
+    assert!(balls > 10 && m.sim().unwrap().objects_dropped() == 2);
+    assert!(max_angle < 1e-6, "joint angles differ by {max_angle} rad");
+    assert!(max_ball < 1e-6, "ball differs by {max_ball}");
+
+    // Mid-impact: valid, consistent, different.
+    let (mut m, mut values) = (mid.unwrap(), mid_v.unwrap());
+    let (mut r, mut rv) = (m.clone(), values.clone());
+    r.adopt_foreign(&rv).unwrap();
+    let dropped = m.sim().unwrap().objects_dropped();
+    run(&mut m, &mut values, 14, 20);
+    run(&mut r, &mut rv, 14, 20);
+    let b = r.sim().unwrap();
+    assert_eq!(b.objects_dropped(), dropped.max(b.objects_dropped()));
+    assert!(v.angle.iter().all(|a| rv.real(*a).is_finite()));
+}

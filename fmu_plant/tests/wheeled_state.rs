@@ -270,3 +270,45 @@ fn spec_has_the_contract_names() {
     assert_eq!(s.default_experiment.stop_time, 600.0);
     assert_eq!(s.default_experiment.step_size, 0.1);
 }
+
+/// A state from elsewhere (`Model::adopt_foreign`): the world is rebuilt from the checked body
+/// motion. The continuation is not bit-identical (contact impulses start from zero) but must
+/// be the same motion: over 5 s of driving, turning and a wall contact, positions within
+/// 5 mm, heading within 0.5°, the same goal bookkeeping. And a rebuilt world rebuilds to
+/// the same bits (the rebuild depends only on the checked quantities).
+#[test]
+fn rebuilt_world_continues_the_same_motion() {
+    let p = WheeledParams {
+        obstacles: true,
+        defect_wheel: 3,
+        ..Default::default()
+    };
+    let (mut sim, _) = run(p, 40.0);
+    let mut rebuilt = sim.clone();
+    rebuilt.check_restored().unwrap();
+    rebuilt.rebuild_world().unwrap();
+    let mut twice = rebuilt.clone();
+    twice.rebuild_world().unwrap();
+    let (mut max_dx, mut max_dh) = (0.0f64, 0.0f64);
+    for k in 400..450 {
+        let m = pattern(k as f64 * 0.1);
+        for s in [&mut sim, &mut rebuilt, &mut twice] {
+            s.set_motors(m).unwrap();
+            s.step(0.1).unwrap();
+        }
+        let (a, b) = (sim.outputs(), rebuilt.outputs());
+        max_dx = max_dx.max((a.x - b.x).hypot(a.y - b.y));
+        max_dh = max_dh.max(fmu_plant::wheeled::wrap_deg(a.heading - b.heading).abs());
+        assert_eq!(a.goal_index, b.goal_index, "step {k}");
+        assert_eq!(a.goals_reached, b.goals_reached, "step {k}");
+        assert!(
+            bits(b) == bits(twice.outputs()),
+            "rebuilding twice differs at step {k}"
+        );
+    }
+    eprintln!("rebuilt vs original over 5 s: position {max_dx:.2e} m, heading {max_dh:.2e}°");
+    assert!(max_dx < 5e-3, "position differs by {max_dx} m");
+    assert!(max_dh < 0.5, "heading differs by {max_dh}°");
+    // The robot did move in those 5 s (the comparison is not vacuous).
+    assert!(sim.outputs().speed > 0.1);
+}

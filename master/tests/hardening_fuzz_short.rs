@@ -41,9 +41,9 @@ fn campaign(
                 for i in 0..n {
                     let input = gen(i);
                     match std::panic::catch_unwind(AssertUnwindSafe(|| run(&input))) {
-                        Ok(Outcome::Accepted) => acc += 1,
+                        Ok(Outcome::Accepted | Outcome::Adopted) => acc += 1,
                         Ok(Outcome::Rejected) => rej += 1,
-                        Ok(Outcome::Contained(m) | Outcome::Finding(m)) => findings.push((i, m)),
+                        Ok(Outcome::Finding(m)) => findings.push((i, m)),
                         Err(_) => findings.push((i, "panic".to_string())),
                     }
                 }

@@ -102,36 +102,51 @@ fn sigint_stops_simulate_and_keeps_every_completed_row() {
     }
 }
 
+/// A second signal exits at once, without waiting for the step in progress: the test FMU's
+/// doStep at t = 1 stalls for 30 s (fault injection). The first signal asks for a clean stop,
+/// which has to wait for that step (the master is still running 0.5 s later); the second one
+/// exits with 130 at once, the rows before the stalled step intact.
 #[test]
-fn second_sigint_exits_at_once() {
-    let dir = tempfile::tempdir().unwrap();
-    // An experiment: the first interrupt lets running trials reach their next step, the
-    // second one does not wait for anything.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
-        .args([
-            "experiment",
-            "wheeled",
-            "--trials",
-            "2",
-            "--jobs",
-            "1",
-            "--setups",
-            "direct",
-            "--out",
-        ])
-        .arg(dir.path())
-        .arg("--systems")
-        .arg(ssp_dir())
-        .stderr(Stdio::null())
-        .stdout(Stdio::null())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(Duration::from_millis(800));
-    signal(&child, "-INT");
-    std::thread::sleep(Duration::from_millis(5));
-    signal(&child, "-INT");
-    let status = wait(&mut child, Duration::from_secs(10));
-    assert_eq!(status.code(), Some(130));
+fn second_signal_exits_at_once_without_waiting_for_the_step() {
+    for second in ["-INT", "-TERM"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("r.csv");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
+            .arg("simulate")
+            .arg(common::passthrough())
+            .args(["--stop-time", "10", "--record", "y,steps"])
+            .args(["--start-value", "fault_call=doStep"])
+            .args(["--start-value", "fault_status=stall"])
+            .args(["--start-value", "fault_time=1"])
+            .arg("--output")
+            .arg(&out)
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Header and the rows of t = 0 .. 1: the step from t = 1 is now stalled.
+        wait_for_rows(&out, 12);
+        signal(&child, "-INT");
+        std::thread::sleep(Duration::from_millis(500));
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the first signal did not wait for the step in progress"
+        );
+        signal(&child, second);
+        let status = wait(&mut child, Duration::from_secs(10));
+        assert_eq!(status.code(), Some(130), "{second}");
+        let mut err = String::new();
+        std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
+        assert!(err.contains("second interrupt: exiting now"), "{err}");
+        assert!(!err.contains("interrupted at t ="), "a clean stop: {err}");
+        let text = std::fs::read_to_string(&out).unwrap();
+        let rows: Vec<&str> = text.lines().skip(1).collect();
+        assert_eq!(rows.len(), 11, "{text}");
+        assert!(
+            rows[10].starts_with("1,") || rows[10].starts_with("1.0"),
+            "{text}"
+        );
+        assert!(text.ends_with('\n'));
+    }
 }
 
 #[test]

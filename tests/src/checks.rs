@@ -226,11 +226,28 @@ pub fn state_round_trip(fmu: &Fmu, h: f64) {
             .chain((128..bytes.len()).step_by(bytes.len() / 1024))
             .collect()
     };
+    // A flipped byte of the provenance tag leaves the checksummed payload intact: the state
+    // is then one from elsewhere, accepted (plants: fmi2Warning, world rebuilt).
+    let off = crate::fuzz_state::payload_offset(&bytes).unwrap();
+    let tag = off - 32..off;
     let mut rejected = 0;
-    for &i in &positions {
+    for &i in positions
+        .iter()
+        .chain(tag.clone().collect::<Vec<_>>().iter())
+    {
         let mut bad = bytes.clone();
         bad[i] ^= 0x5a;
-        let (st, p) = c.deserialize_state(&bad);
+        let (st, mut p) = c.deserialize_state(&bad);
+        if tag.contains(&i) {
+            assert!(
+                matches!(st, Fmi2Status::Ok | Fmi2Status::Warning) && !p.is_null(),
+                "{}: state with a flipped tag byte {i} not adopted: {st:?} {:?}",
+                fmu.id,
+                c.log()
+            );
+            c.free_state(&mut p);
+            continue;
+        }
         assert_eq!(
             st,
             Fmi2Status::Error,

@@ -11,11 +11,14 @@ use crate::mutate::{Mutator, Rng};
 use crate::{Fmu, Instance};
 use fmi2::abi::Fmi2Status;
 
-/// Header layout of the export layer: magic (8) | version u32 | GUID len u32 | GUID |
-/// payload len u64 | FNV-1a u64 | payload.
-fn payload_offset(bytes: &[u8]) -> Option<usize> {
+/// Length of the provenance tag in the header.
+const TAG_LEN: usize = 32;
+
+/// Where the payload starts. Header layout of the export layer: magic (8) | version u32 |
+/// GUID len u32 | GUID | payload len u64 | FNV-1a u64 | provenance tag (32) | payload.
+pub fn payload_offset(bytes: &[u8]) -> Option<usize> {
     let glen = u32::from_le_bytes(bytes.get(12..16)?.try_into().ok()?) as usize;
-    let off = 16 + glen + 16;
+    let off = 16 + glen + 16 + TAG_LEN;
     (off <= bytes.len()).then_some(off)
 }
 
@@ -25,13 +28,15 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     })
 }
 
-/// Rewrites the payload length and checksum of `bytes` to match its payload.
+/// Rewrites the payload length and checksum of `bytes` to match its payload (what a forger
+/// can do; the provenance tag needs the process's key, so it stays as it was).
 pub fn fix_header(bytes: &mut [u8]) {
     if let Some(off) = payload_offset(bytes) {
         let plen = (bytes.len() - off) as u64;
         let sum = fnv1a(&bytes[off..]);
-        bytes[off - 16..off - 8].copy_from_slice(&plen.to_le_bytes());
-        bytes[off - 8..off].copy_from_slice(&sum.to_le_bytes());
+        let at = off - TAG_LEN;
+        bytes[at - 16..at - 8].copy_from_slice(&plen.to_le_bytes());
+        bytes[at - 8..at].copy_from_slice(&sum.to_le_bytes());
     }
 }
 
@@ -42,10 +47,11 @@ pub enum Outcome {
     Rejected,
     /// Accepted (the mutation kept the state valid) and the restored instance behaved.
     Accepted,
-    /// A forged state (payload changed, header checksum recomputed) was accepted and the
-    /// model panicked on it later: the panic guard turned it into `fmi2Fatal` with a log line.
-    /// Contained (no crash, no unwinding across the ABI), but the state was not validated.
-    Contained(String),
+    /// Accepted as a state from elsewhere (its provenance tag does not verify: the payload
+    /// was changed and the checksum recomputed): the model rebuilt what it cannot validate,
+    /// `fmi2DeSerializeFMUstate` returned fmi2Warning with a log line, and the restored
+    /// instance behaved.
+    Adopted,
     /// A bug: the message says what happened.
     Finding(String),
 }
@@ -127,14 +133,21 @@ impl<'f> StateFuzz<'f> {
                 }
                 Outcome::Rejected
             }
-            Fmi2Status::Ok => {
-                let forged = payload_offset(bytes).is_some_and(|off| {
-                    let plen = u64::from_le_bytes(bytes[off - 16..off - 8].try_into().unwrap());
-                    plen == (bytes.len() - off) as u64
-                        && !self.mutator.corpus.iter().any(|c| c.as_slice() == bytes)
-                });
+            Fmi2Status::Ok | Fmi2Status::Warning => {
+                let warned = st == Fmi2Status::Warning;
+                if warned
+                    && !self
+                        .inst
+                        .logged(Fmi2Status::Warning, "fmi2DeSerializeFMUstate")
+                {
+                    self.inst.free_state(&mut s);
+                    return Outcome::Finding(format!(
+                        "fmi2Warning without a log line naming the call: {:?}",
+                        self.inst.log()
+                    ));
+                }
                 let out = match self.exercise(s) {
-                    Outcome::Finding(m) if forged && m.contains("(panic)") => Outcome::Contained(m),
+                    Outcome::Accepted if warned => Outcome::Adopted,
                     o => o,
                 };
                 self.inst.free_state(&mut s);

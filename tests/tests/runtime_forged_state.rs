@@ -1,40 +1,43 @@
 //! Regression tests for crashes/hangs found by `gos_fuzz run state:WheeledRobot` (seed 21) and
-//! `state:Homeokinesis1` (seed 22): a serialized state whose payload was changed AND whose header (payload length,
-//! FNV-1a checksum) was recomputed — a forged state, not accidental corruption, which the
-//! checksum rejects — is accepted by fmi2DeSerializeFMUstate; restoring it and stepping then
-//! aborts the process (rapier `SoftBodySet::sync_particle_positions_and_collect`: "memory
-//! allocation of 34359738368 bytes failed") or hangs in the physics step. The model trusts the
-//! deserialized rapier world; Homeokinesis1 loops `s4avg` times per step in `Homeokinetic::step`
-//! on a forged `params.s4avg` (not range-checked on restore). Fixes belong in fmu_plant / fmu_controller (validate the restored world against
-//! the model's fixed topology, or serialize body/joint states and rebuild the world); ignored
-//! until then. Each case runs in a child process so an abort cannot take the suite down.
+//! `state:Homeokinesis1` (seed 22): a serialized state whose payload was changed AND whose
+//! header (payload length, FNV-1a checksum) was recomputed — a forged state, not accidental
+//! corruption, which the checksum rejects. Before the fixes, restoring such a state and
+//! stepping aborted the process (rapier: "memory allocation of 34359738368 bytes failed", in
+//! the soft-body sync and in `ParallelInteractionGroups::group_interactions`, from forged
+//! solver indices) or hung (forged WheeledRobot parameters; Homeokinesis1 looping `s4avg`
+//! times per step on a forged `params.s4avg`).
+//!
+//! Fixes: the models check what they can (`check_restored`), and a state whose provenance tag
+//! (keyed by this process, fmi2/src/state_mac.rs) does not verify never reaches rapier's
+//! internal bookkeeping: the plants rebuild their world from the checked poses and velocities
+//! (`adopt_foreign`, fmi2Warning). Each case runs in a child process so an abort cannot take
+//! the suite down.
 //!
 //! Inputs (inline): the state of a fresh instance after `steps` steps of 0.1 s (the fuzz
-//! seeds), with the payload bytes at the given offsets (from the start of the whole buffer)
-//! replaced, then the header fixed up. Offsets are for the binaries of 13 Dec 2026; if the
-//! layout changes, re-run the fuzzer (tests/fuzz/README.md).
+//! seeds), with the payload bytes at the given offsets (from the start of the payload)
+//! replaced, then the header fixed up.
 
 use fmi2::abi::Fmi2Status;
 use std::process::Command;
 use std::time::{Duration, Instant};
-use system_tests::fuzz_state::fix_header;
+use system_tests::fuzz_state::{fix_header, payload_offset};
 use system_tests::Fmu;
 
-/// (FMU, name, steps before the state was taken, (offset, new byte) edits).
+/// (FMU, name, steps before the state was taken, (payload offset, new byte) edits).
 type Case = (&'static str, &'static str, usize, &'static [(usize, u8)]);
 
 const CASES: &[Case] = &[
-    ("WheeledRobot", "alloc-abort-1", 0, &[(12031, 1)]),
-    ("WheeledRobot", "alloc-abort-2", 7, &[(9386, 255)]),
-    ("WheeledRobot", "hang", 0, &[(783, 8), (3364, 77)]),
-    // The model's copy of s4avg (u32 at bytes 276..280; the variable itself is range-checked
-    // to [1, 10000] on fmi2SetInteger) forged to ~4.3e9: Homeokinetic::step averages over
-    // `s4avg` history columns, ~35 s per step (fuzz input: byte 279 = 91, 13 s per step).
+    ("WheeledRobot", "alloc-abort-1", 0, &[(11963, 1)]),
+    ("WheeledRobot", "alloc-abort-2", 7, &[(9318, 255)]),
+    ("WheeledRobot", "hang", 0, &[(715, 8), (3296, 77)]),
+    // The model's copy of s4avg (u32 at payload bytes 208..212; the variable itself is
+    // range-checked to [1, 10000] on fmi2SetInteger) forged to ~4.3e9: Homeokinetic::step
+    // averages over `s4avg` history columns, ~35 s per step (fuzz input: byte 211 = 91).
     (
         "Homeokinesis1",
         "slow-loop",
         0,
-        &[(277, 255), (278, 255), (279, 255)],
+        &[(209, 255), (210, 255), (211, 255)],
     ),
 ];
 
@@ -47,8 +50,9 @@ fn forged(f: &Fmu, steps: usize, edits: &[(usize, u8)]) -> Vec<u8> {
     let mut s = i.get_state();
     let mut b = i.serialize_state(s);
     i.free_state(&mut s);
+    let off = payload_offset(&b).unwrap();
     for &(at, v) in edits {
-        b[at] = v;
+        b[off + at] = v;
     }
     fix_header(&mut b);
     b
@@ -69,7 +73,7 @@ fn forged_state_child() {
     let mut i = f.instantiate("victim");
     i.init(0.0);
     let (st, mut s) = i.deserialize_state(&bytes);
-    if st == Fmi2Status::Ok {
+    if matches!(st, Fmi2Status::Ok | Fmi2Status::Warning) {
         let mut r = f.instantiate("restored");
         r.init(0.0);
         for t0 in [0.0, steps as f64 * 0.1] {
@@ -82,7 +86,7 @@ fn forged_state_child() {
         }
         i.free_state(&mut s);
     }
-    eprintln!("CHILD DONE {name}");
+    eprintln!("CHILD DONE {name}: deserialized with {st:?}");
 }
 
 /// Forged Homeokinesis1 states (checksum recomputed) are rejected by the model's
@@ -92,17 +96,11 @@ fn forged_controller_states_neither_abort_nor_hang() {
     forged_cases_survive("Homeokinesis1");
 }
 
-/// Known limitation: the plant's state is its rapier world. `WheeledSim::check_restored`
-/// rejects forged parameters, handles, counts and poses (that fixed the "hang" case), and the
-/// (always empty) soft-body set is no longer serialized (the first "alloc-abort" aborted in
-/// rapier's soft-body sync). A forged index inside rapier's solver bookkeeping (payload edited,
-/// checksum recomputed) can still make rapier abort on a huge allocation in the next step
-/// ("alloc-abort-2": `ParallelInteractionGroups::group_interactions`). The byte offsets were
-/// found against the earlier layout; they still forge the payload, at shifted fields;
-/// random corruption is rejected by the header and checksum (`fuzz_short.rs`). Fixing it
-/// needs a plant state made of body and joint states from which the world is rebuilt.
+/// Forged WheeledRobot states: rejected by `WheeledSim::check_restored` (parameters, handles,
+/// counts, poses: the "hang" case), or adopted as states from elsewhere, whose rapier world is
+/// rebuilt from the checked body motion, so a forged solver index ("alloc-abort-2") never
+/// reaches rapier.
 #[test]
-#[ignore = "known limitation: a forged rapier world (with a recomputed checksum) can abort the plant"]
 fn forged_plant_states_neither_abort_nor_hang() {
     forged_cases_survive("WheeledRobot");
 }
@@ -162,8 +160,7 @@ fn forged_clock_in_a_state_is_rejected() {
     let mut s = i.get_state();
     let genuine = i.serialize_state(s);
     i.free_state(&mut s);
-    let glen = u32::from_le_bytes(genuine[12..16].try_into().unwrap()) as usize;
-    let payload = 16 + glen + 16;
+    let payload = payload_offset(&genuine).unwrap();
     // The genuine state is in stepComplete (variant 2) at t = 0.1: the layout is as assumed.
     assert_eq!(genuine[payload..payload + 4], 2u32.to_le_bytes());
     assert_eq!(genuine[payload + 4..payload + 12], 0.1f64.to_le_bytes());

@@ -13,6 +13,7 @@ pub use sim::{
     ON_PALM_TOLERANCE, PALM_HALF, PALM_TOP, REST_DURATION, REST_SPEED, SEGMENT_RADIUS,
 };
 
+use crate::world::REBUILT_NOTE;
 use fmi2::{
     indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
     SpecBuilder, Values,
@@ -334,6 +335,20 @@ impl Model for Hand {
 
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
         Ok(Hand { sim: None })
+    }
+
+    fn check_restored(&self, _values: &Values) -> Result<(), String> {
+        self.sim.as_ref().map_or(Ok(()), HandSim::check_restored)
+    }
+
+    fn adopt_foreign(&mut self, _values: &Values) -> Result<Option<String>, String> {
+        match &mut self.sim {
+            Some(sim) => {
+                sim.rebuild_world()?;
+                Ok(Some(REBUILT_NOTE.into()))
+            }
+            None => Ok(None),
+        }
     }
 
     fn initialize(

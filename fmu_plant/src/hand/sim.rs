@@ -325,6 +325,27 @@ fn v3(a: [f32; 3]) -> Vector {
     Vector::new(a[0], a[1], a[2])
 }
 
+/// A ball of the parameters' size and mass at `centre`, at rest.
+fn insert_ball(world: &mut World, p: &HandParams, centre: Vector) -> RigidBodyHandle {
+    let body = world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(centre)
+            .can_sleep(false),
+    );
+    world.colliders.insert_with_parent(
+        ColliderBuilder::ball(p.ball_radius as f32)
+            .mass(p.ball_mass as f32)
+            .collision_groups(InteractionGroups::new(
+                BALL_GROUP,
+                HAND_GROUP,
+                InteractionTestMode::And,
+            )),
+        body,
+        &mut world.bodies,
+    );
+    body
+}
+
 impl HandSim {
     /// Builds the hand at rest (all joints straight) at `start_time`. Fails on invalid parameters.
     pub fn new(params: HandParams, start_time: f64) -> Result<HandSim, String> {
@@ -403,6 +424,104 @@ impl HandSim {
             placed: 0,
             events: Vec::new(),
         })
+    }
+
+    /// Checks a simulation restored from bytes against a freshly built one of the same
+    /// parameters: valid parameters, the same integration settings, joints and bodies under
+    /// the same handles (plus the ball in play), counters and times in range. A forged state
+    /// that fails this is rejected before rapier ever steps it.
+    pub fn check_restored(&self) -> Result<(), String> {
+        let fresh = HandSim::new(self.params.clone(), self.start_time)?;
+        let (a, b) = (&self.world, &fresh.world);
+        if a.params != b.params || a.gravity != b.gravity {
+            return Err("integration parameters differ from the model's".into());
+        }
+        if self.joints != fresh.joints {
+            return Err("joint handles differ from the model's".into());
+        }
+        let balls = usize::from(self.ball.is_some());
+        if a.bodies.len() != b.bodies.len() + balls
+            || a.colliders.len() != b.colliders.len() + balls
+            || !a.impulse_joints.is_empty()
+        {
+            return Err("the world's bodies, colliders or joints differ from the model's".into());
+        }
+        for (handle, _) in b.bodies.iter() {
+            a.motion(handle)?;
+        }
+        for &j in &self.joints {
+            let (mb, link) = a
+                .multibody_joints
+                .get(j)
+                .ok_or("a joint of the model is missing")?;
+            let angle = mb
+                .link(link)
+                .ok_or("a joint link is missing")?
+                .joint
+                .coords()[3];
+            if !(angle.is_finite() && angle.abs() <= 4.0 * std::f32::consts::PI) {
+                return Err("a joint angle is not finite or out of range".into());
+            }
+        }
+        if let Some(ball) = &self.ball {
+            a.motion(ball.body)?;
+            if !(ball.drop_time.is_finite() && ball.rest_time.is_finite() && ball.rest_time >= 0.0)
+            {
+                return Err("the ball's times are out of range".into());
+            }
+        }
+        let p = &self.params;
+        if !(self.start_time.is_finite()
+            && self.time().is_finite()
+            && self.empty_since.is_finite()
+            && self.motor.iter().all(|m| m.abs() <= 1.0)
+            && (0..=p.objects_per_trial).contains(&self.dropped)
+            && (0..=self.dropped).contains(&self.placed))
+        {
+            return Err("times, motor commands or ball counters out of range".into());
+        }
+        self.noise.check(N_JOINTS, p.noise)
+    }
+
+    /// Replaces the world of a simulation restored from bytes that this process did not write:
+    /// rapier's internal bookkeeping (solver and island indices, multibody assembly) cannot be
+    /// validated, and a forged index there aborts the process. The new world is built from
+    /// the parameters and takes over the joint angles and velocities and the ball's motion;
+    /// contacts are found again in the next step, without the old impulses to warm-start
+    /// from. Call after [`HandSim::check_restored`] accepted the simulation.
+    pub fn rebuild_world(&mut self) -> Result<(), String> {
+        let mut fresh = HandSim::new(self.params.clone(), self.start_time)?;
+        let w = &mut fresh.world;
+        for &j in &self.joints {
+            let (mb, link) = self.world.multibody_joints.get(j).ok_or("joint missing")?;
+            let l = mb.link(link).ok_or("joint link missing")?;
+            let angle = l.joint.coords()[3];
+            let speed = mb
+                .generalized_velocity()
+                .get(l.assembly_id())
+                .copied()
+                .filter(|v| v.is_finite())
+                .ok_or("a joint velocity is missing or not finite")?;
+            let (fmb, flink) = w.multibody_joints.get_mut(j).ok_or("joint missing")?;
+            let fl = fmb.link_mut(flink).ok_or("joint link missing")?;
+            // A fresh joint is at angle 0.
+            fl.joint.apply_displacement(&[angle]);
+            let id = fl.assembly_id();
+            fmb.generalized_velocity_mut()[id] = speed;
+        }
+        for &j in &self.joints {
+            let (mb, _) = w.multibody_joints.get_mut(j).ok_or("joint missing")?;
+            mb.forward_kinematics(&w.bodies, false);
+            mb.update_rigid_bodies(&mut w.bodies, true);
+        }
+        if let Some(ball) = &mut self.ball {
+            let m = self.world.motion(ball.body)?;
+            let body = insert_ball(w, &self.params, m.pose.translation);
+            w.set_motion(body, &m)?;
+            ball.body = body;
+        }
+        self.world = fresh.world;
+        Ok(())
     }
 
     /// The parameters in use.
@@ -509,21 +628,10 @@ impl HandSim {
         let ox = d * self.uniform();
         let oz = d * self.uniform();
         let y = PALM_TOP as f64 + p.drop_height;
-        let body = self.world.bodies.insert(
-            RigidBodyBuilder::dynamic()
-                .translation(Vector::new(ox as f32, y as f32, oz as f32))
-                .can_sleep(false),
-        );
-        self.world.colliders.insert_with_parent(
-            ColliderBuilder::ball(p.ball_radius as f32)
-                .mass(p.ball_mass as f32)
-                .collision_groups(InteractionGroups::new(
-                    BALL_GROUP,
-                    HAND_GROUP,
-                    InteractionTestMode::And,
-                )),
-            body,
-            &mut self.world.bodies,
+        let body = insert_ball(
+            &mut self.world,
+            &p,
+            Vector::new(ox as f32, y as f32, oz as f32),
         );
         self.ball = Some(Ball {
             body,

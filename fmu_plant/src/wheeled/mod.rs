@@ -15,6 +15,7 @@ pub use sim::{
 
 use std::sync::OnceLock;
 
+use crate::world::REBUILT_NOTE;
 use fmi2::model::{
     indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
     SpecBuilder, StrVar, Values,
@@ -448,6 +449,16 @@ impl Model for WheeledRobot {
         match &self.sim {
             Some(sim) => sim.check_restored(),
             None => Ok(()),
+        }
+    }
+
+    fn adopt_foreign(&mut self, _values: &Values) -> Result<Option<String>, String> {
+        match &mut self.sim {
+            Some(sim) => {
+                sim.rebuild_world()?;
+                Ok(Some(REBUILT_NOTE.into()))
+            }
+            None => Ok(None),
         }
     }
 

@@ -384,11 +384,35 @@ impl WheeledSim {
             }
         }
         if !(self.time.is_finite()
+            && self.goal_since.is_finite()
             && self.goal_index < 4
-            && self.motors.iter().all(|m| m.is_finite()))
+            && self.motors.iter().all(|m| m.abs() <= 1.0)
+            && self.loads.iter().all(|l| l.is_finite() && *l >= 0.0))
         {
-            return Err("time, goal index or motor commands out of range".into());
+            return Err("time, goal index, motor commands or wheel loads out of range".into());
         }
+        // What the world was built with must be what the bookkeeping says was applied.
+        if self.applied_defect != (self.params.defect_wheel, self.params.defect_mode)
+            || self.applied_obstacles != self.params.obstacles
+            || self.axles != fresh.axles
+            || self.command_sign != fresh.command_sign
+        {
+            return Err("the applied defect or obstacle switch is inconsistent".into());
+        }
+        self.noise.check(WHEELS, self.params.noise)
+    }
+
+    /// Replaces the world of a simulation restored from bytes that this process did not write:
+    /// rapier's internal bookkeeping (solver and island indices) cannot be validated, and a
+    /// forged index there aborts the process. The new world is built from the parameters and
+    /// takes over the bodies' poses, velocities and applied forces; contacts are found again
+    /// in the next step, without the old contact impulses to warm-start from. Call after
+    /// [`WheeledSim::check_restored`] accepted the simulation.
+    pub fn rebuild_world(&mut self) -> Result<(), String> {
+        let mut fresh = WheeledSim::new(self.params.clone())?;
+        let dynamic = std::iter::once(self.h.body).chain(self.h.wheels);
+        fresh.phys.copy_motion(&self.phys, dynamic)?;
+        self.phys = fresh.phys;
         Ok(())
     }
 

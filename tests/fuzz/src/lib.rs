@@ -46,9 +46,8 @@ pub struct Stats {
     pub executions: u64,
     pub accepted: u64,
     pub rejected: u64,
-    /// Contained outcomes (e.g. caught panics on forged FMU states) and the first messages.
-    pub contained: u64,
-    pub contained_examples: Vec<(u64, String)>,
+    /// Forged FMU states accepted as foreign states (rebuilt by the model, fmi2Warning).
+    pub adopted: u64,
     /// (iteration, message) of every finding.
     pub findings: Vec<(u64, String)>,
     /// Iteration after the last one run.
@@ -62,11 +61,11 @@ impl Stats {
     /// One summary line (parsed back by the supervisor).
     pub fn line(&self) -> String {
         format!(
-            "STATS executions={} accepted={} rejected={} contained={} findings={} next={} seconds={:.1} slowest={:.3}@{}",
+            "STATS executions={} accepted={} rejected={} adopted={} findings={} next={} seconds={:.1} slowest={:.3}@{}",
             self.executions,
             self.accepted,
             self.rejected,
-            self.contained,
+            self.adopted,
             self.findings.len(),
             self.next,
             self.seconds,
@@ -155,13 +154,7 @@ pub fn campaign(
         match out {
             Outcome::Accepted => st.accepted += 1,
             Outcome::Rejected => st.rejected += 1,
-            Outcome::Contained(m) => {
-                st.contained += 1;
-                if st.contained_examples.len() < 5 {
-                    eprintln!("CONTAINED {name} seed {seed} iteration {i}: {m}");
-                    st.contained_examples.push((i, m));
-                }
-            }
+            Outcome::Adopted => st.adopted += 1,
             Outcome::Finding(m) => {
                 eprintln!("FINDING {name} seed {seed} iteration {i}: {m}");
                 if let Some(d) = findings_dir {
@@ -280,7 +273,7 @@ fn run_inner(
                 |b| match sf.run(b) {
                     system_tests::fuzz_state::Outcome::Accepted => Outcome::Accepted,
                     system_tests::fuzz_state::Outcome::Rejected => Outcome::Rejected,
-                    system_tests::fuzz_state::Outcome::Contained(m) => Outcome::Contained(m),
+                    system_tests::fuzz_state::Outcome::Adopted => Outcome::Adopted,
                     system_tests::fuzz_state::Outcome::Finding(m) => Outcome::Finding(m),
                 },
             )

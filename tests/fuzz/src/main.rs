@@ -105,7 +105,7 @@ fn supervise(a: &Args) {
     let exe = std::env::current_exe().unwrap();
     let mut next = a.start;
     let (mut execs, mut acc, mut rej, mut finds, mut crashes) = (0u64, 0u64, 0u64, 0u64, 0u64);
-    let mut contained = 0u64;
+    let mut adopted = 0u64;
     loop {
         let left_s = a.seconds.map(|s| s - t0.elapsed().as_secs_f64());
         let left_n = a.iterations.map(|n| (a.start + n).saturating_sub(next));
@@ -147,7 +147,7 @@ fn supervise(a: &Args) {
             execs += get("executions");
             acc += get("accepted");
             rej += get("rejected");
-            contained += get("contained");
+            adopted += get("adopted");
             finds += get("findings");
             println!("{line}");
         }
@@ -200,7 +200,7 @@ fn supervise(a: &Args) {
         next = i + 1;
     }
     println!(
-        "TOTAL {} seed {}: executions={execs} accepted={acc} rejected={rej} contained={contained} findings={finds} (process deaths {crashes}) in {:.0} s ({:.0}/s)",
+        "TOTAL {} seed {}: executions={execs} accepted={acc} rejected={rej} adopted={adopted} findings={finds} (process deaths {crashes}) in {:.0} s ({:.0}/s)",
         a.target,
         a.seed,
         t0.elapsed().as_secs_f64(),

@@ -15,8 +15,9 @@ pub enum Outcome {
     Rejected,
     /// Accepted (the mutation kept the input valid).
     Accepted,
-    /// Contained misbehaviour (see `system_tests::fuzz_state::Outcome::Contained`).
-    Contained(String),
+    /// Accepted as a foreign FMU state and rebuilt (see
+    /// `system_tests::fuzz_state::Outcome::Adopted`).
+    Adopted,
     /// A bug: the message says what happened.
     Finding(String),
 }

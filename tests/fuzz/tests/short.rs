@@ -24,7 +24,7 @@ fn every_target_runs_clean_and_reproducibly() {
         let a = run_target(t, 3, budget(n), None, false);
         assert_eq!(a.executions, n, "{t}");
         assert_eq!(
-            a.accepted + a.rejected + a.contained + a.findings.len() as u64,
+            a.accepted + a.rejected + a.adopted + a.findings.len() as u64,
             n,
             "{t}"
         );

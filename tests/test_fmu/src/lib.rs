@@ -5,7 +5,8 @@
 //!   `fault_call` names an FMI call (`"doStep"`, `"exitInitializationMode"`,
 //!   `"enterInitializationMode"`, `"getReal"`, `"setReal"`, or any other
 //!   `fmi2<Name>` that reaches [`fmi2::Model::on_call`]: `getInteger`, `setString`, ...),
-//!   `fault_status` what happens (`"warning"`, `"discard"`, `"error"`, `"fatal"`, `"panic"`),
+//!   `fault_status` what happens (`"warning"`, `"discard"`, `"error"`, `"fatal"`, `"panic"`,
+//!   or `"stall"`: the call sleeps 30 s, then succeeds),
 //!   `fault_time` from when: the fault fires once, on the first such call at or after that
 //!   time (the instance time: the start time before initialization, the communication point
 //!   of the step).
@@ -107,7 +108,11 @@ fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
             .string("fault_call", p, "call to fault: '', doStep, getReal, ...")
             .str_start("");
         let fault_status = b
-            .string("fault_status", p, "warning, discard, error, fatal or panic")
+            .string(
+                "fault_status",
+                p,
+                "warning, discard, error, fatal, panic or stall (30 s)",
+            )
             .str_start("error");
         let label = b
             .string("label", p, "a tunable string with a % sign")
@@ -155,7 +160,7 @@ fn fmi_name(call: &str) -> String {
     }
 }
 
-const FAULT_STATUSES: &[&str] = &["warning", "discard", "error", "fatal", "panic"];
+const FAULT_STATUSES: &[&str] = &["warning", "discard", "error", "fatal", "panic", "stall"];
 
 impl Model for Passthrough {
     fn spec() -> &'static ModelSpec {
@@ -234,6 +239,11 @@ impl Model for Passthrough {
             "discard" => Err(ModelError::discard(msg)),
             "fatal" => Err(ModelError::fatal(msg)),
             "panic" => panic!("{msg}"),
+            // A call that takes long (a slow or stuck FMU): what an interrupt has to cope with.
+            "stall" => {
+                std::thread::sleep(std::time::Duration::from_secs(30));
+                Ok(())
+            }
             _ => Err(ModelError::error(msg)),
         }
     }
