@@ -1693,9 +1693,9 @@ fn deserialize_state(
         let note = if trusted {
             None
         } else {
-            model
-                .adopt_foreign(&s.values)
-                .map_err(|e| format!("state from another process not adoptable: {e}"))?
+            model.adopt_foreign(&s.values).map_err(|e| {
+                format!("state from elsewhere (not written by this process) not adoptable: {e}")
+            })?
         };
         Ok::<_, String>((model, note))
     }));

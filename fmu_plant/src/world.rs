@@ -109,6 +109,13 @@ impl World {
         if !(vectors.iter().all(|v| v.is_finite()) && m.pose.rotation.is_finite()) {
             return Err("a body has a non-finite pose, velocity or force".into());
         }
+        // Finite is not enough: a forged 1e38 overflows inside the solver (found by fuzzing).
+        if m.linvel.length() > MAX_SPEED
+            || m.angvel.length() > MAX_ANGULAR_SPEED
+            || m.force.length().max(m.torque.length()) > MAX_FORCE
+        {
+            return Err("a body has an implausible velocity or applied force".into());
+        }
         if (m.pose.rotation.length() - 1.0).abs() > 1e-3 {
             return Err("a body's rotation is not a unit quaternion".into());
         }
@@ -131,6 +138,14 @@ impl World {
         Ok(())
     }
 }
+
+/// Plausibility bounds of a restored state, far beyond anything the plants reach (the
+/// wheeled robot drives at 2.5 m/s, wheels spin at 15 rad/s, the hand's servos at 5 rad/s).
+pub(crate) const MAX_SPEED: f32 = 1e3;
+/// See [`MAX_SPEED`]; rad/s, also for joint velocities.
+pub(crate) const MAX_ANGULAR_SPEED: f32 = 1e4;
+/// See [`MAX_SPEED`]; N and N·m of user forces and torques.
+pub(crate) const MAX_FORCE: f32 = 1e7;
 
 /// What [`World::motion`] reads of a rigid body.
 pub(crate) struct BodyMotion {

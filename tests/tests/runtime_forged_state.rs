@@ -30,6 +30,10 @@ const CASES: &[Case] = &[
     ("WheeledRobot", "alloc-abort-1", 0, &[(11963, 1)]),
     ("WheeledRobot", "alloc-abort-2", 7, &[(9318, 255)]),
     ("WheeledRobot", "hang", 0, &[(715, 8), (3296, 77)]),
+    // `gos_fuzz run state:Hand` (seed 32, iteration 165203): a joint velocity forged to
+    // 1.7e38 — finite, so it passed, and the rebuilt world's solver overflowed and panicked
+    // ("Matrix slicing out of bounds", fmi2Fatal). Now bounded (fmu_plant/src/world.rs).
+    ("Hand", "huge-joint-velocity", 0, &[(15435, 39), (21850, 127)]),
     // The model's copy of s4avg (u32 at payload bytes 208..212; the variable itself is
     // range-checked to [1, 10000] on fmi2SetInteger) forged to ~4.3e9: Homeokinetic::step
     // averages over `s4avg` history columns, ~35 s per step (fuzz input: byte 211 = 91).
@@ -73,13 +77,17 @@ fn forged_state_child() {
     let mut i = f.instantiate("victim");
     i.init(0.0);
     let (st, mut s) = i.deserialize_state(&bytes);
+    // A panic inside the FMU is contained as fmi2Fatal; for a forged input it is still a bug.
+    assert_ne!(st, Fmi2Status::Fatal, "{:?}", i.log());
     if matches!(st, Fmi2Status::Ok | Fmi2Status::Warning) {
         let mut r = f.instantiate("restored");
         r.init(0.0);
         for t0 in [0.0, steps as f64 * 0.1] {
-            r.set_state(s);
+            assert_eq!(r.set_state(s), Fmi2Status::Ok, "{:?}", r.log());
             for k in 0..3 {
-                if r.do_step(t0 + k as f64 * 0.1, 0.1) != Fmi2Status::Ok {
+                let st = r.do_step(t0 + k as f64 * 0.1, 0.1);
+                assert_ne!(st, Fmi2Status::Fatal, "{:?}", r.log());
+                if st != Fmi2Status::Ok {
                     break;
                 }
             }
@@ -103,6 +111,13 @@ fn forged_controller_states_neither_abort_nor_hang() {
 #[test]
 fn forged_plant_states_neither_abort_nor_hang() {
     forged_cases_survive("WheeledRobot");
+}
+
+/// Forged Hand states: rejected by `HandSim::check_restored` and the plausibility bounds of the
+/// rebuild, or adopted with a rebuilt world; none may abort, hang or panic in a later step.
+#[test]
+fn forged_hand_states_neither_abort_nor_hang() {
+    forged_cases_survive("Hand");
 }
 
 fn forged_cases_survive(model: &str) {

@@ -24,7 +24,7 @@ use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::noise::ColoredNoise;
-use crate::world::World;
+use crate::world::{World, MAX_ANGULAR_SPEED};
 
 /// Number of joints (thumb 3, four fingers × 3).
 pub const N_JOINTS: usize = 15;
@@ -500,8 +500,8 @@ impl HandSim {
                 .generalized_velocity()
                 .get(l.assembly_id())
                 .copied()
-                .filter(|v| v.is_finite())
-                .ok_or("a joint velocity is missing or not finite")?;
+                .filter(|v| v.abs() <= MAX_ANGULAR_SPEED)
+                .ok_or("a joint velocity is missing or implausible")?;
             let (fmb, flink) = w.multibody_joints.get_mut(j).ok_or("joint missing")?;
             let fl = fmb.link_mut(flink).ok_or("joint link missing")?;
             // A fresh joint is at angle 0.

@@ -337,7 +337,7 @@ pub fn wrap_deg(a: f64) -> f64 {
 impl WheeledSim {
     /// Checks a simulation restored from bytes against a freshly built one of the same
     /// parameters: valid parameters, the same integration settings, the same bodies,
-    /// colliders and joints under the same handles, finite poses and velocities. A forged state
+    /// colliders and joints under the same handles, plausible poses and velocities. A forged state
     /// that fails this is rejected before rapier ever steps it.
     pub fn check_restored(&self) -> Result<(), String> {
         let fresh = WheeledSim::new(self.params.clone())?;
@@ -356,20 +356,8 @@ impl WheeledSim {
             return Err("the world's bodies, colliders or joints differ from the model's".into());
         }
         for (handle, _) in b.bodies.iter() {
-            let body = a
-                .bodies
-                .get(handle)
-                .ok_or("a body of the model is missing")?;
-            let pose = body.position();
-            let finite = |v: Vector| v.is_finite();
-            if !(finite(pose.translation)
-                && pose.rotation.is_finite()
-                && finite(body.linvel())
-                && finite(body.angvel()))
-            {
-                return Err("a body has a non-finite pose or velocity".into());
-            }
-            if pose.translation.length() > 10.0 * self.params.arena_size as f32 {
+            let m = a.motion(handle)?;
+            if m.pose.translation.length() > 10.0 * self.params.arena_size as f32 {
                 return Err("a body is far outside the arena".into());
             }
         }
