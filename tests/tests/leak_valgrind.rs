@@ -1,11 +1,13 @@
 //! Leaks under valgrind (memcheck): `cycle_driver` instantiates, initializes, steps, saves and
-//! frees an FMU state, terminates and frees an FMU `GOS_CYCLE_COUNT` times (the FMU id in
+//! frees an FMU state (also restored as a state from elsewhere), terminates and frees an FMU
+//! `GOS_CYCLE_COUNT` times (the FMU id in
 //! `GOS_CYCLE_FMU`). tests/valgrind/run.sh runs it for every shipped FMU x 1,000; the short
 //! test here runs it for Homeokinesis1 and Passthrough x 20 (skipped if valgrind is absent).
 //! Definite leaks and memory errors fail (`--errors-for-leak-kinds=definite --error-exitcode`).
 
 use fmi2::abi::Fmi2Status;
 use std::process::Command;
+use system_tests::fuzz_state::payload_offset;
 use system_tests::Fmu;
 
 fn step_size(f: &Fmu) -> f64 {
@@ -36,8 +38,18 @@ pub fn cycles(id: &str, n: usize) {
         let (ok, mut st2) = i.deserialize_state(&bytes);
         assert_eq!(ok, Fmi2Status::Ok);
         assert_eq!(i.set_state(st2), Fmi2Status::Ok);
+        // The same bytes as a state from elsewhere (a tag byte changed): the plants rebuild
+        // their world from the state's body motion.
+        let mut foreign = bytes.clone();
+        let off = payload_offset(&foreign).unwrap();
+        foreign[off - 1] ^= 1;
+        let (ok, mut st3) = i.deserialize_state(&foreign);
+        assert!(matches!(ok, Fmi2Status::Ok | Fmi2Status::Warning), "{id}: {ok:?}");
+        assert_eq!(i.set_state(st3), Fmi2Status::Ok);
+        assert_eq!(i.do_step(3.0 * h, h), Fmi2Status::Ok, "{id}: {:?}", i.log());
         i.free_state(&mut st);
         i.free_state(&mut st2);
+        i.free_state(&mut st3);
         assert_eq!(i.terminate(), Fmi2Status::Ok);
         // An errored call on the way (logs, error state) must not leak either.
         let _ = i.do_step(0.0, -1.0);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Leak check of every shipped FMU under valgrind memcheck: COUNT (default 1000) cycles of
-# instantiate / initialize / 3 steps / get+serialize+deserialize+set+free state / terminate /
-# free, through the driver test `cycle_driver` of tests/tests/leak_valgrind.rs.
+# instantiate / initialize / 3 steps / get+serialize+deserialize+set+free state (also as a
+# state from elsewhere, which the plants rebuild) / terminate / free, through the driver test
+# `cycle_driver` of tests/tests/leak_valgrind.rs.
 # Fails on any definite leak or memory error.
 #
 #   tests/valgrind/run.sh [COUNT] [FMU_ID...]     (default: every FMU in target/fmu)
