@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{88156547-cf65-5495-bb88-ac88369d2cf4}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{c0cc1c09-e837-5494-9e3b-fc1e978cbee2}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WheeledRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -98,59 +98,59 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="physics_step" valueReference="19" description="internal physics step; h must be a whole multiple" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-5" start="0.01"/>
+      <Real unit="s" min="0.0001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="mu" valueReference="20" description="wheel-ground friction coefficient (tangential force cap mu*N per axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="2.4"/>
+      <Real min="0.0" max="100.0" start="2.4"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="slip" valueReference="21" description="force-dependent slip of the tyres (m/s per N)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-9" start="0.01"/>
+      <Real min="1e-6" max="10.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="motor_torque" valueReference="22" description="wheel servo torque limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="3.0"/>
+      <Real unit="N.m" min="0.0" max="10000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="max_wheel_speed" valueReference="23" description="wheel angular velocity at command 1 and sensor scale" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="1e-6" start="15.0"/>
+      <Real unit="rad/s" min="0.001" max="1000.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="motor_factor" valueReference="24" description="gain of the wheel velocity servos (rapier motor factor)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-6" start="10000.0"/>
+      <Real min="1e-6" max="1000000.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="contact_frequency" valueReference="25" description="natural frequency of contacts with fixed bodies (softness)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" min="0.001" start="10.0"/>
+      <Real unit="Hz" min="0.001" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="contact_damping_ratio" valueReference="26" description="damping ratio of contacts with fixed bodies" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="0.0" max="1000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="arena_size" valueReference="27" description="inner side of the square arena" causality="parameter" variability="fixed" initial="exact">
-      <Real min="2.0" start="32.0"/>
+      <Real min="2.0" max="1000.0" start="32.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="goal_square" valueReference="28" description="side of the centred square whose corners are the goals" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" start="16.0"/>
+      <Real min="0.1" max="1000.0" start="16.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="goal_radius" valueReference="29" description="a goal is reached within this distance of the body centre" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" start="1.0"/>
+      <Real min="0.001" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="goal_timeout" valueReference="30" description="switch to the next goal after this time without reaching it (0 = never)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.0" start="0.0"/>
+      <Real unit="s" min="0.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="obstacle_size" valueReference="31" description="side of the square obstacle boxes (height 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" start="2.0"/>
+      <Real min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="noise" valueReference="32" description="amplitude of the colored sensor noise" causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" start="0.05"/>
+      <Real min="0.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="start_x" valueReference="33" description="start position x" causality="parameter" variability="fixed" initial="exact">

@@ -61,6 +61,19 @@ impl Mode {
         })
     }
 
+    /// The `mode` value that parses to this mode.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::Identity => "identity",
+            Mode::Fixed => "fixed",
+            Mode::External => "external",
+            Mode::Schedule => "schedule",
+            Mode::QLearning => "qlearning",
+            Mode::QLearningPrimitives => "qlearning_primitives",
+            Mode::QLearningMotor => "qlearning_motor",
+        }
+    }
+
     /// One of the three Q-learning modes.
     pub fn is_learning(self) -> bool {
         matches!(
@@ -449,93 +462,100 @@ impl PostConfig {
             ))
         })?;
         let r = |h: RealVar| values.real(h);
-        let positive = |name: &str, x: f64| -> Result<f64, ModelError> {
-            if x > 0.0 && x.is_finite() {
-                Ok(x)
-            } else {
-                Err(err(format!("parameter {name} = {x} must be > 0")))
-            }
-        };
-        let in_range =
-            |name: &str, x: f64, lo: f64, hi: f64, hi_open: bool| -> Result<f64, ModelError> {
-                let ok = x >= lo && if hi_open { x < hi } else { x <= hi };
-                if ok {
-                    Ok(x)
-                } else {
-                    let close = if hi_open { ")" } else { "]" };
-                    Err(err(format!(
-                        "parameter {name} = {x} must be in [{lo}, {hi}{close}"
-                    )))
-                }
-            };
         let cfg = PostConfig {
             mode,
-            p0: positive("p0", r(v.p0))?,
+            p0: r(v.p0),
             q0: r(v.q0),
             active_from: r(v.active_from),
-            ramp_time: {
-                let x = r(v.ramp_time);
-                if x >= 0.0 {
-                    x
-                } else {
-                    return Err(err(format!("parameter ramp_time = {x} must be >= 0")));
-                }
-            },
-            p_open: positive("p_open", r(v.p_open))?,
+            ramp_time: r(v.ramp_time),
+            p_open: r(v.p_open),
             q_open: r(v.q_open),
-            p_brake: positive("p_brake", r(v.p_brake))?,
-            brake_penalty: {
-                let x = r(v.brake_penalty);
-                if x >= 0.0 {
-                    x
-                } else {
-                    return Err(err(format!(
-                        "parameter brake_penalty = {x} must be >= 0 (it is the magnitude subtracted: 0.3 gives -0.3)"
-                    )));
-                }
-            },
+            p_brake: r(v.p_brake),
+            brake_penalty: r(v.brake_penalty),
             ignore_goal_switch: values.bool(v.ignore_goal_switch),
-            gamma: in_range("gamma", r(v.gamma), 0.0, 1.0, true)?,
+            gamma: r(v.gamma),
             schedule: LearningSchedule {
                 t_passive_end: r(v.t_passive_end),
                 t_decay_start: r(v.t_decay_start),
                 t_learn_end: r(v.t_learn_end),
-                beta0: in_range("beta0", r(v.beta0), 0.0, 1.0, false)?,
-                exploration0: in_range("exploration0", r(v.exploration0), 0.0, 1.0, false)?,
+                beta0: r(v.beta0),
+                exploration0: r(v.exploration0),
             },
-            decision_interval: positive("decision_interval", r(v.decision_interval))?,
-            stall_threshold: {
-                let x = r(v.stall_threshold);
-                if x >= 0.0 {
-                    x
-                } else {
-                    return Err(err(format!("parameter stall_threshold = {x} must be >= 0")));
-                }
-            },
-            turn_ratio: in_range("turn_ratio", r(v.turn_ratio), -1.0, 1.0, true)?,
+            decision_interval: r(v.decision_interval),
+            stall_threshold: r(v.stall_threshold),
+            turn_ratio: r(v.turn_ratio),
         };
-        let s = &cfg.schedule;
+        cfg.validate(k).map_err(err)?;
+        Ok(cfg)
+    }
+
+    /// Checks every parameter for `k` channels (at initialization, and of a restored state);
+    /// the message names the first bad one.
+    pub fn validate(&self, k: usize) -> Result<(), String> {
+        let positive = |name: &str, x: f64| -> Result<(), String> {
+            if x > 0.0 && x.is_finite() {
+                Ok(())
+            } else {
+                Err(format!("parameter {name} = {x} must be > 0"))
+            }
+        };
+        let nonneg = |name: &str, x: f64, why: &str| -> Result<(), String> {
+            if x >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("parameter {name} = {x} must be >= 0{why}"))
+            }
+        };
+        let in_range =
+            |name: &str, x: f64, lo: f64, hi: f64, hi_open: bool| -> Result<(), String> {
+                let ok = x >= lo && if hi_open { x < hi } else { x <= hi };
+                if ok {
+                    Ok(())
+                } else {
+                    let close = if hi_open { ")" } else { "]" };
+                    Err(format!(
+                        "parameter {name} = {x} must be in [{lo}, {hi}{close}"
+                    ))
+                }
+            };
+        positive("p0", self.p0)?;
+        nonneg("ramp_time", self.ramp_time, "")?;
+        positive("p_open", self.p_open)?;
+        positive("p_brake", self.p_brake)?;
+        nonneg(
+            "brake_penalty",
+            self.brake_penalty,
+            " (it is the magnitude subtracted: 0.3 gives -0.3)",
+        )?;
+        in_range("gamma", self.gamma, 0.0, 1.0, true)?;
+        in_range("beta0", self.schedule.beta0, 0.0, 1.0, false)?;
+        in_range("exploration0", self.schedule.exploration0, 0.0, 1.0, false)?;
+        positive("decision_interval", self.decision_interval)?;
+        nonneg("stall_threshold", self.stall_threshold, "")?;
+        in_range("turn_ratio", self.turn_ratio, -1.0, 1.0, true)?;
+        let s = &self.schedule;
         if !(s.t_passive_end <= s.t_decay_start) {
-            return Err(err(format!(
+            return Err(format!(
                 "parameters t_passive_end = {} and t_decay_start = {} are out of order \
                  (need t_passive_end <= t_decay_start <= t_learn_end)",
                 s.t_passive_end, s.t_decay_start
-            )));
+            ));
         }
         if !(s.t_decay_start <= s.t_learn_end) {
-            return Err(err(format!(
+            return Err(format!(
                 "parameters t_decay_start = {} and t_learn_end = {} are out of order \
                  (need t_passive_end <= t_decay_start <= t_learn_end)",
                 s.t_decay_start, s.t_learn_end
-            )));
+            ));
         }
-        if mode.is_learning() && k != 4 {
-            return Err(err(format!(
-                "parameter mode = \"{mode_s}\" needs k = 4 channels (the wheeled robot, Postprocessing4); \
-                 this FMU has {k}"
-            )));
+        if self.mode.is_learning() && k != 4 {
+            return Err(format!(
+                "parameter mode = \"{}\" needs k = 4 channels (the wheeled robot, Postprocessing4); \
+                 this FMU has {k}",
+                self.mode.as_str()
+            ));
         }
-        Ok(cfg)
+        Ok(())
     }
 }
 
@@ -806,6 +826,46 @@ impl<const K: usize> Postprocessing<K> {
 impl<const K: usize> Model for Postprocessing<K> {
     fn spec() -> &'static ModelSpec {
         &post_tables::<K>().spec
+    }
+
+    fn check_restored(&self, _values: &Values) -> Result<(), String> {
+        self.cfg.validate(K)?;
+        match (self.cfg.mode.table_shape(), &self.learner) {
+            (Some((ns, na)), Some(l)) => {
+                l.check(ns, na)?;
+                if self.action.is_some_and(|a| a >= na) || !(-1..ns as i32).contains(&self.state) {
+                    return Err("the current state or action is outside the Q table".into());
+                }
+            }
+            (None, None) => {}
+            _ => return Err("the Q-learner does not match the mode".into()),
+        }
+        let c = &self.clock;
+        if c.anchor != self.cfg.schedule.t_passive_end || c.interval != self.cfg.decision_interval {
+            return Err("the decision clock does not match the schedule".into());
+        }
+        let vectors = [&self.y_c, &self.x_r, &self.p, &self.q];
+        if !vectors
+            .iter()
+            .all(|v| v.len() == K && v.iter().all(|x| x.is_finite()))
+        {
+            return Err("a channel buffer has the wrong length or a non-finite entry".into());
+        }
+        let scalars = [
+            self.start_time,
+            self.alpha_prev,
+            self.r_acc,
+            self.last_reward,
+            self.beta,
+            self.exploration,
+        ];
+        if !(scalars.iter().all(|x| x.is_finite())
+            && (0.0..=1.0).contains(&self.ramp.level)
+            && self.decisions >= 0)
+        {
+            return Err("times, rates, rewards or the ramp level are out of range".into());
+        }
+        Ok(())
     }
 
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {

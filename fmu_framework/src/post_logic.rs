@@ -282,6 +282,27 @@ impl QLearner {
         }
     }
 
+    /// Checks a learner decoded from untrusted bytes against its table shape: table size,
+    /// finite values, the last (state, action) inside the table.
+    pub fn check(&self, n_states: usize, n_actions: usize) -> Result<(), String> {
+        if self.n_states != n_states
+            || self.n_actions != n_actions
+            || self.q.len() != n_states * n_actions
+        {
+            return Err("the Q table has the wrong shape".into());
+        }
+        if !self.q.iter().all(|q| q.is_finite()) {
+            return Err("the Q table holds a non-finite value".into());
+        }
+        if self
+            .last
+            .is_some_and(|(s, a)| s >= n_states || a >= n_actions)
+        {
+            return Err("the last state or action is outside the Q table".into());
+        }
+        Ok(())
+    }
+
     pub fn n_states(&self) -> usize {
         self.n_states
     }

@@ -262,6 +262,21 @@ impl<const K: usize> Model for Preprocessing<K> {
         &pre_tables::<K>().spec
     }
 
+    fn check_restored(&self, _values: &Values) -> Result<(), String> {
+        self.g.check(K, self.general)?;
+        let vectors = [&self.x_r, &self.y_r, &self.p, &self.q, &self.y_c_prev];
+        if !vectors
+            .iter()
+            .all(|v| v.len() == K && v.iter().all(|x| x.is_finite()))
+        {
+            return Err("an input buffer has the wrong length or a non-finite entry".into());
+        }
+        if !(self.eps_b >= 0.0 && self.eps_b.is_finite() && self.fallbacks >= 0) {
+            return Err("eps_b or the fallback count is out of range".into());
+        }
+        Ok(())
+    }
+
     fn instantiate(values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
         let v = Self::vars();
         Ok(Preprocessing {

@@ -51,6 +51,19 @@ impl ModelG {
         ModelG { k, full: true, b }
     }
 
+    /// Checks a model decoded from untrusted bytes: `k` channels, the form's number of finite
+    /// entries.
+    pub fn check(&self, k: usize, full: bool) -> Result<(), String> {
+        let n = if full { k * k } else { k };
+        if self.k != k || self.full != full || self.b.len() != n {
+            return Err(format!("model G has the wrong shape for {k} channels"));
+        }
+        if !self.b.iter().all(|b| b.is_finite()) {
+            return Err("model G holds a non-finite entry".into());
+        }
+        Ok(())
+    }
+
     /// Number of channels.
     pub fn k(&self) -> usize {
         self.k

@@ -312,3 +312,67 @@ fn rebuilt_world_continues_the_same_motion() {
     // The robot did move in those 5 s (the comparison is not vacuous).
     assert!(sim.outputs().speed > 0.1);
 }
+
+/// Parameters beyond what f32 physics and a bounded step cost allow are rejected with a
+/// message naming them (found by fuzzing: a 5.9e20 m arena made parry's EPA panic), and the
+/// modelDescription declares the same ranges.
+#[test]
+fn absurd_parameters_are_rejected_and_declared() {
+    let ok = WheeledParams::default();
+    ok.validate().unwrap();
+    let cases: [(&str, WheeledParams); 6] = [
+        (
+            "arena_size",
+            WheeledParams {
+                arena_size: 5.9e20,
+                ..ok.clone()
+            },
+        ),
+        (
+            "physics_step",
+            WheeledParams {
+                physics_step: 1e-9,
+                ..ok.clone()
+            },
+        ),
+        (
+            "motor_factor",
+            WheeledParams {
+                motor_factor: 1e30,
+                ..ok.clone()
+            },
+        ),
+        (
+            "contact_frequency",
+            WheeledParams {
+                contact_frequency: f64::MAX,
+                ..ok.clone()
+            },
+        ),
+        (
+            "obstacle_size",
+            WheeledParams {
+                obstacle_size: 9.0,
+                ..ok.clone()
+            },
+        ),
+        (
+            "noise",
+            WheeledParams {
+                noise: 1e9,
+                ..ok.clone()
+            },
+        ),
+    ];
+    for (name, p) in cases {
+        let e = p.validate().expect_err(name);
+        assert!(e.contains(name), "{name}: {e}");
+        assert!(WheeledSim::new(p).is_err());
+    }
+    let spec = WheeledRobot::spec();
+    let arena = spec.by_name("arena_size").unwrap();
+    assert_eq!(
+        (arena.min, arena.max),
+        (Some(fmu_plant::wheeled::limits::ARENA_SIZE.0), Some(1e3))
+    );
+}

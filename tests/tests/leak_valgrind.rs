@@ -44,7 +44,10 @@ pub fn cycles(id: &str, n: usize) {
         let off = payload_offset(&foreign).unwrap();
         foreign[off - 1] ^= 1;
         let (ok, mut st3) = i.deserialize_state(&foreign);
-        assert!(matches!(ok, Fmi2Status::Ok | Fmi2Status::Warning), "{id}: {ok:?}");
+        assert!(
+            matches!(ok, Fmi2Status::Ok | Fmi2Status::Warning),
+            "{id}: {ok:?}"
+        );
         assert_eq!(i.set_state(st3), Fmi2Status::Ok);
         assert_eq!(i.do_step(3.0 * h, h), Fmi2Status::Ok, "{id}: {:?}", i.log());
         i.free_state(&mut st);

@@ -30,10 +30,28 @@ const CASES: &[Case] = &[
     ("WheeledRobot", "alloc-abort-1", 0, &[(11963, 1)]),
     ("WheeledRobot", "alloc-abort-2", 7, &[(9318, 255)]),
     ("WheeledRobot", "hang", 0, &[(715, 8), (3296, 77)]),
+    // `gos_fuzz run state:WheeledRobot` (seed 36, iteration 1174594): arena_size forged to
+    // 5.9e20 — finite and positive, so valid then; the rebuilt world's 1e20 m ground made
+    // parry's EPA panic in the next step (fmi2Fatal). Now bounded (`wheeled::limits`).
+    ("WheeledRobot", "huge-arena", 7, &[(485, 68)]),
     // `gos_fuzz run state:Hand` (seed 32, iteration 165203): a joint velocity forged to
     // 1.7e38 — finite, so it passed, and the rebuilt world's solver overflowed and panicked
     // ("Matrix slicing out of bounds", fmi2Fatal). Now bounded (fmu_plant/src/world.rs).
-    ("Hand", "huge-joint-velocity", 0, &[(15435, 39), (21850, 127)]),
+    (
+        "Hand",
+        "huge-joint-velocity",
+        0,
+        &[(15435, 39), (21850, 127)],
+    ),
+    // `gos_fuzz run state:Postprocessing4` (seed 35, iteration 1233606): a channel buffer
+    // forged to length 0 — index out of bounds in the next step (fmi2Fatal). Now rejected by
+    // `Postprocessing::check_restored` (as are forged parameters, Q tables, clocks).
+    (
+        "Postprocessing4",
+        "empty-buffer",
+        1,
+        &[(1509, 64), (1888, 12)],
+    ),
     // The model's copy of s4avg (u32 at payload bytes 208..212; the variable itself is
     // range-checked to [1, 10000] on fmi2SetInteger) forged to ~4.3e9: Homeokinetic::step
     // averages over `s4avg` history columns, ~35 s per step (fuzz input: byte 211 = 91).
@@ -111,6 +129,12 @@ fn forged_controller_states_neither_abort_nor_hang() {
 #[test]
 fn forged_plant_states_neither_abort_nor_hang() {
     forged_cases_survive("WheeledRobot");
+}
+
+/// Forged framework states: rejected by the models' `check_restored`.
+#[test]
+fn forged_framework_states_neither_abort_nor_hang() {
+    forged_cases_survive("Postprocessing4");
 }
 
 /// Forged Hand states: rejected by `HandSim::check_restored` and the plausibility bounds of the

@@ -133,20 +133,21 @@ fn check(ok: bool, name: &str, value: impl std::fmt::Display, rule: &str) -> Res
 }
 
 impl HandParams {
-    /// Checks every parameter; the error names the first bad one.
+    /// Checks every parameter; the error names the first bad one. The upper bounds keep the
+    /// f32 physics finite and a step's cost bounded (as for the wheeled robot's `limits`).
     pub fn validate(&self) -> Result<(), String> {
         let p = self;
         check(
-            p.physics_step.is_finite() && p.physics_step > 0.0 && p.physics_step <= 0.1,
+            p.physics_step.is_finite() && p.physics_step >= 1e-4 && p.physics_step <= 0.1,
             "physics_step",
             p.physics_step,
-            "must be in (0, 0.1] s",
+            "must be in [1e-4, 0.1] s",
         )?;
         check(
-            p.noise.is_finite() && p.noise >= 0.0,
+            p.noise >= 0.0 && p.noise <= 10.0,
             "noise",
             p.noise,
-            "must be >= 0",
+            "must be in [0, 10]",
         )?;
         check(
             p.joint_range_deg.is_finite() && p.joint_range_deg > 0.0 && p.joint_range_deg <= 180.0,
@@ -155,28 +156,28 @@ impl HandParams {
             "must be in (0, 180] deg",
         )?;
         check(
-            p.servo_gain.is_finite() && p.servo_gain > 0.0,
+            p.servo_gain.is_finite() && p.servo_gain > 0.0 && p.servo_gain <= 1e4,
             "servo_gain",
             p.servo_gain,
-            "must be > 0",
+            "must be in (0, 1e4]",
         )?;
         check(
-            p.servo_max_speed.is_finite() && p.servo_max_speed > 0.0,
+            p.servo_max_speed.is_finite() && p.servo_max_speed > 0.0 && p.servo_max_speed <= 1e3,
             "servo_max_speed",
             p.servo_max_speed,
-            "must be > 0",
+            "must be in (0, 1e3] rad/s",
         )?;
         check(
-            p.servo_torque.is_finite() && p.servo_torque > 0.0,
+            p.servo_torque.is_finite() && p.servo_torque > 0.0 && p.servo_torque <= 1e4,
             "servo_torque",
             p.servo_torque,
-            "must be > 0",
+            "must be in (0, 1e4] N.m",
         )?;
         check(
-            p.segment_density.is_finite() && p.segment_density > 0.0,
+            p.segment_density >= 1e-3 && p.segment_density <= 1e3,
             "segment_density",
             p.segment_density,
-            "must be > 0",
+            "must be in [1e-3, 1e3]",
         )?;
         check(
             (1..=16).contains(&p.solver_substeps),
@@ -186,28 +187,28 @@ impl HandParams {
         )?;
         self.validate_tunable()?;
         check(
-            p.drop_delay.is_finite() && p.drop_delay >= 0.0,
+            p.drop_delay >= 0.0 && p.drop_delay <= 1e9,
             "drop_delay",
             p.drop_delay,
-            "must be >= 0 s",
+            "must be in [0, 1e9] s",
         )?;
         check(
-            p.objects_per_trial >= 0,
+            (0..=1_000_000).contains(&p.objects_per_trial),
             "objects_per_trial",
             p.objects_per_trial,
-            "must be >= 0",
+            "must be in 0..=1000000",
         )?;
         check(
-            p.hold_time.is_finite() && p.hold_time > 0.0,
+            p.hold_time > 0.0 && p.hold_time <= 1e9,
             "hold_time",
             p.hold_time,
-            "must be > 0 s",
+            "must be in (0, 1e9] s",
         )?;
         check(
-            p.place_window.is_finite() && p.place_window > 0.0,
+            p.place_window > 0.0 && p.place_window <= 1e9,
             "place_window",
             p.place_window,
-            "must be > 0 s",
+            "must be in (0, 1e9] s",
         )?;
         check(
             p.ball_radius.is_finite() && p.ball_radius > 0.0 && p.ball_radius <= 0.9,
@@ -216,16 +217,16 @@ impl HandParams {
             "must be in (0, 0.9] (the palm's half width)",
         )?;
         check(
-            p.ball_mass.is_finite() && p.ball_mass > 0.0,
+            p.ball_mass >= 1e-6 && p.ball_mass <= 1e3,
             "ball_mass",
             p.ball_mass,
-            "must be > 0",
+            "must be in [1e-6, 1e3]",
         )?;
         check(
-            p.drop_height.is_finite() && p.drop_height >= p.ball_radius,
+            p.drop_height >= p.ball_radius && p.drop_height <= 1e3,
             "drop_height",
             p.drop_height,
-            "must be finite and >= ball_radius (the ball starts above the palm)",
+            "must be in [ball_radius, 1e3] (the ball starts above the palm)",
         )?;
         check(
             p.drop_offset.is_finite() && p.drop_offset >= 0.0 && p.drop_offset <= 0.9,
@@ -239,16 +240,16 @@ impl HandParams {
     /// Checks the parameters that may change during a run (`noise`, `drop_start`).
     pub fn validate_tunable(&self) -> Result<(), String> {
         check(
-            self.noise.is_finite() && self.noise >= 0.0,
+            self.noise >= 0.0 && self.noise <= 10.0,
             "noise",
             self.noise,
-            "must be >= 0",
+            "must be in [0, 10]",
         )?;
         check(
-            self.drop_start.is_finite() && self.drop_start >= 0.0,
+            self.drop_start >= 0.0 && self.drop_start <= 1e9,
             "drop_start",
             self.drop_start,
-            "must be >= 0 s",
+            "must be in [0, 1e9] s",
         )
     }
 

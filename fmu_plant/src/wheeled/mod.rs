@@ -9,7 +9,7 @@
 mod sim;
 
 pub use sim::{
-    wrap_deg, DefectMode, WheeledOutputs, WheeledParams, WheeledSim, BODY_HEIGHT, WHEELS,
+    limits, wrap_deg, DefectMode, WheeledOutputs, WheeledParams, WheeledSim, BODY_HEIGHT, WHEELS,
     WHEEL_OFFSETS, WHEEL_RADIUS,
 };
 
@@ -141,7 +141,7 @@ fn build() -> (ModelSpec, Vars) {
             "internal physics step; h must be a whole multiple",
         )
         .unit("s")
-        .min(1e-5)
+        .range(limits::PHYSICS_STEP.0, limits::PHYSICS_STEP.1)
         .real_start(d.physics_step);
     let mu = b
         .real(
@@ -149,7 +149,7 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "wheel-ground friction coefficient (tangential force cap mu*N per axis)",
         )
-        .min(0.0)
+        .range(limits::MU.0, limits::MU.1)
         .real_start(d.mu);
     let slip = b
         .real(
@@ -157,12 +157,12 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "force-dependent slip of the tyres (m/s per N)",
         )
-        .min(1e-9)
+        .range(limits::SLIP.0, limits::SLIP.1)
         .real_start(d.slip);
     let motor_torque = b
         .real("motor_torque", Parameter, "wheel servo torque limit")
         .unit("N.m")
-        .min(0.0)
+        .range(limits::MOTOR_TORQUE.0, limits::MOTOR_TORQUE.1)
         .real_start(d.motor_torque);
     let max_wheel_speed = b
         .real(
@@ -171,7 +171,7 @@ fn build() -> (ModelSpec, Vars) {
             "wheel angular velocity at command 1 and sensor scale",
         )
         .unit("rad/s")
-        .min(1e-6)
+        .range(limits::MAX_WHEEL_SPEED.0, limits::MAX_WHEEL_SPEED.1)
         .real_start(d.max_wheel_speed);
     let motor_factor = b
         .real(
@@ -179,7 +179,7 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "gain of the wheel velocity servos (rapier motor factor)",
         )
-        .min(1e-6)
+        .range(limits::MOTOR_FACTOR.0, limits::MOTOR_FACTOR.1)
         .real_start(d.motor_factor);
     let contact_frequency = b
         .real(
@@ -188,7 +188,7 @@ fn build() -> (ModelSpec, Vars) {
             "natural frequency of contacts with fixed bodies (softness)",
         )
         .unit("Hz")
-        .min(1e-3)
+        .range(limits::CONTACT_FREQUENCY.0, limits::CONTACT_FREQUENCY.1)
         .real_start(d.contact_frequency);
     let contact_damping_ratio = b
         .real(
@@ -196,11 +196,14 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "damping ratio of contacts with fixed bodies",
         )
-        .min(0.0)
+        .range(
+            limits::CONTACT_DAMPING_RATIO.0,
+            limits::CONTACT_DAMPING_RATIO.1,
+        )
         .real_start(d.contact_damping_ratio);
     let arena_size = b
         .real("arena_size", Parameter, "inner side of the square arena")
-        .min(2.0)
+        .range(limits::ARENA_SIZE.0, limits::ARENA_SIZE.1)
         .real_start(d.arena_size);
     let goal_square = b
         .real(
@@ -208,7 +211,7 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "side of the centred square whose corners are the goals",
         )
-        .min(0.1)
+        .range(limits::GOAL_SQUARE.0, limits::GOAL_SQUARE.1)
         .real_start(d.goal_square);
     let goal_radius = b
         .real(
@@ -216,7 +219,7 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "a goal is reached within this distance of the body centre",
         )
-        .min(1e-3)
+        .range(limits::GOAL_RADIUS.0, limits::GOAL_RADIUS.1)
         .real_start(d.goal_radius);
     let goal_timeout = b
         .real(
@@ -225,8 +228,8 @@ fn build() -> (ModelSpec, Vars) {
             "switch to the next goal after this time without reaching it (0 = never)",
         )
         .unit("s")
-        .min(0.0)
         .tunable()
+        .range(limits::GOAL_TIMEOUT.0, limits::GOAL_TIMEOUT.1)
         .real_start(d.goal_timeout);
     let obstacle_size = b
         .real(
@@ -234,12 +237,12 @@ fn build() -> (ModelSpec, Vars) {
             Parameter,
             "side of the square obstacle boxes (height 1)",
         )
-        .min(0.01)
+        .range(limits::OBSTACLE_SIZE.0, limits::OBSTACLE_SIZE.1)
         .real_start(d.obstacle_size);
     let noise = b
         .real("noise", Parameter, "amplitude of the colored sensor noise")
-        .min(0.0)
         .tunable()
+        .range(limits::NOISE.0, limits::NOISE.1)
         .real_start(d.noise);
     let start_x = b
         .real("start_x", Parameter, "start position x")

@@ -157,31 +157,61 @@ impl Default for WheeledParams {
     }
 }
 
+/// Allowed ranges (inclusive) of the bounded parameters: the modelDescription's min/max and
+/// [`WheeledParams::validate`] use these. The upper bounds keep the f32 physics finite and the
+/// cost of a step bounded (a 1e20 m arena, from a forged state, made parry's EPA panic; a
+/// 1e-300 s physics step would never finish a communication step).
+pub mod limits {
+    pub const PHYSICS_STEP: (f64, f64) = (1e-4, 0.1);
+    pub const MU: (f64, f64) = (0.0, 100.0);
+    pub const SLIP: (f64, f64) = (1e-6, 10.0);
+    pub const MOTOR_TORQUE: (f64, f64) = (0.0, 1e4);
+    pub const MAX_WHEEL_SPEED: (f64, f64) = (1e-3, 1e3);
+    pub const MOTOR_FACTOR: (f64, f64) = (1e-6, 1e6);
+    pub const CONTACT_FREQUENCY: (f64, f64) = (1e-3, 1e4);
+    pub const CONTACT_DAMPING_RATIO: (f64, f64) = (0.0, 1e3);
+    pub const ARENA_SIZE: (f64, f64) = (2.0, 1e3);
+    /// Also below `arena_size`.
+    pub const GOAL_SQUARE: (f64, f64) = (0.1, 1e3);
+    pub const GOAL_RADIUS: (f64, f64) = (1e-3, 1e3);
+    pub const GOAL_TIMEOUT: (f64, f64) = (0.0, 1e9);
+    /// Also at most `arena_size / 4`.
+    pub const OBSTACLE_SIZE: (f64, f64) = (0.01, 1e3);
+    pub const NOISE: (f64, f64) = (0.0, 10.0);
+}
+
+/// `Ok` if `v` is finite and within `range`, else a message naming the parameter.
+pub(crate) fn within(name: &str, v: f64, range: (f64, f64)) -> Result<(), String> {
+    if v.is_finite() && v >= range.0 && v <= range.1 {
+        Ok(())
+    } else {
+        Err(format!(
+            "parameter {name} must be in [{}, {}], got {v}",
+            range.0, range.1
+        ))
+    }
+}
+
 impl WheeledParams {
     /// Checks every parameter; the message names the offending one.
     pub fn validate(&self) -> Result<(), String> {
-        fn pos(name: &str, v: f64) -> Result<(), String> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(format!("parameter {name} must be finite and > 0, got {v}"))
-            }
-        }
-        fn nonneg(name: &str, v: f64) -> Result<(), String> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(format!("parameter {name} must be finite and >= 0, got {v}"))
-            }
-        }
-        pos("physics_step", self.physics_step)?;
-        nonneg("mu", self.mu)?;
-        pos("slip", self.slip)?;
-        nonneg("motor_torque", self.motor_torque)?;
-        pos("max_wheel_speed", self.max_wheel_speed)?;
-        pos("motor_factor", self.motor_factor)?;
-        pos("contact_frequency", self.contact_frequency)?;
-        nonneg("contact_damping_ratio", self.contact_damping_ratio)?;
+        use limits::*;
+        within("physics_step", self.physics_step, PHYSICS_STEP)?;
+        within("mu", self.mu, MU)?;
+        within("slip", self.slip, SLIP)?;
+        within("motor_torque", self.motor_torque, MOTOR_TORQUE)?;
+        within("max_wheel_speed", self.max_wheel_speed, MAX_WHEEL_SPEED)?;
+        within("motor_factor", self.motor_factor, MOTOR_FACTOR)?;
+        within(
+            "contact_frequency",
+            self.contact_frequency,
+            CONTACT_FREQUENCY,
+        )?;
+        within(
+            "contact_damping_ratio",
+            self.contact_damping_ratio,
+            CONTACT_DAMPING_RATIO,
+        )?;
         if !(1..=64).contains(&self.solver_substeps) {
             return Err(format!(
                 "parameter solver_substeps must be in 1..64, got {}",
@@ -194,24 +224,31 @@ impl WheeledParams {
                 self.pgs_iterations
             ));
         }
-        pos("arena_size", self.arena_size)?;
-        pos("goal_square", self.goal_square)?;
+        within("arena_size", self.arena_size, ARENA_SIZE)?;
+        within("goal_square", self.goal_square, GOAL_SQUARE)?;
         if self.goal_square >= self.arena_size {
             return Err(format!(
                 "parameter goal_square ({}) must be smaller than arena_size ({})",
                 self.goal_square, self.arena_size
             ));
         }
-        pos("goal_radius", self.goal_radius)?;
-        nonneg("goal_timeout", self.goal_timeout)?;
-        pos("obstacle_size", self.obstacle_size)?;
+        within("goal_radius", self.goal_radius, GOAL_RADIUS)?;
+        within("goal_timeout", self.goal_timeout, GOAL_TIMEOUT)?;
+        within("obstacle_size", self.obstacle_size, OBSTACLE_SIZE)?;
+        if self.obstacle_size > self.arena_size / 4.0 {
+            return Err(format!(
+                "parameter obstacle_size ({}) must be at most arena_size / 4 ({})",
+                self.obstacle_size,
+                self.arena_size / 4.0
+            ));
+        }
         if self.defect_wheel > WHEELS as u32 {
             return Err(format!(
                 "parameter defect_wheel must be in 0..4, got {}",
                 self.defect_wheel
             ));
         }
-        nonneg("noise", self.noise)?;
+        within("noise", self.noise, NOISE)?;
         let half = self.arena_size / 2.0 - 0.5;
         for (name, v) in [("start_x", self.start_x), ("start_y", self.start_y)] {
             if !v.is_finite() || v.abs() > half {
@@ -700,22 +737,14 @@ impl WheeledSim {
 
     /// Goal timeout (s, 0 = never); tunable.
     pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
-        if !(t.is_finite() && t >= 0.0) {
-            return Err(format!(
-                "parameter goal_timeout must be finite and >= 0, got {t}"
-            ));
-        }
+        within("goal_timeout", t, limits::GOAL_TIMEOUT)?;
         self.params.goal_timeout = t;
         Ok(())
     }
 
     /// Noise amplitude σ; tunable.
     pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
-        if !(sigma.is_finite() && sigma >= 0.0) {
-            return Err(format!(
-                "parameter noise must be finite and >= 0, got {sigma}"
-            ));
-        }
+        within("noise", sigma, limits::NOISE)?;
         self.params.noise = sigma;
         self.noise.set_sigma(sigma);
         Ok(())
