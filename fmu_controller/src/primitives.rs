@@ -88,6 +88,19 @@ pub struct Primitives {
 }
 
 impl Primitives {
+    /// Checks a controller decoded from untrusted bytes: valid parameters, direction ±1,
+    /// finite timers (the hold may end up to one step below zero).
+    pub fn check_consistent(&self) -> Result<(), String> {
+        self.params.validate()?;
+        if !(self.direction == 1.0 || self.direction == -1.0)
+            || !(self.hold_left.is_finite() && self.hold_left <= self.params.reverse_hold + 1e-9)
+            || !(self.stalled_for.is_finite() && self.stalled_for >= 0.0)
+        {
+            return Err("direction or timers out of range".into());
+        }
+        Ok(())
+    }
+
     /// Starts driving forward; detection is held off for `reverse_hold` while it spins up.
     pub fn new(params: PrimitivesParams) -> Self {
         let hold_left = params.reverse_hold;
@@ -261,6 +274,10 @@ impl Primitives4 {
 impl Model for Primitives4 {
     fn spec() -> &'static ModelSpec {
         &Self::table().0
+    }
+
+    fn check_restored(&self, _values: &Values) -> Result<(), String> {
+        self.ctrl.check_consistent()
     }
 
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {

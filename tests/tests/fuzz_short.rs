@@ -1,6 +1,6 @@
 //! Short, seeded version of the FMU state deserialization fuzz target (the long one:
 //! `gos_fuzz run state:<FMU>` in tests/fuzz): mutated serialized states of Homeokinesis1,
-//! Postprocessing4, WheeledRobot and Hand through `fmi2DeSerializeFMUstate` must be rejected with
+//! Preprocessing4, Postprocessing4, Primitives4, WheeledRobot and Hand through `fmi2DeSerializeFMUstate` must be rejected with
 //! fmi2Error and a log line naming the call; states that stay decodable must restore and step
 //! without crashing.
 //!
@@ -38,6 +38,16 @@ fn fuzz_short_state_homeokinesis1() {
 #[test]
 fn fuzz_short_state_postprocessing4() {
     short("Postprocessing4", 2000);
+}
+
+#[test]
+fn fuzz_short_state_preprocessing4() {
+    short("Preprocessing4", 2000);
+}
+
+#[test]
+fn fuzz_short_state_primitives4() {
+    short("Primitives4", 2000);
 }
 
 #[test]
