@@ -156,9 +156,17 @@ pub(crate) struct BodyMotion {
     pub torque: Vector,
 }
 
-/// The note of a plant state restored from bytes this process did not write
-/// (`Model::adopt_foreign`).
-pub(crate) const REBUILT_NOTE: &str = "the state was not serialized by this process, so \
+/// `Model::adopt_foreign` of a plant: `rebuild` is the world rebuild of the simulation, `None`
+/// before initialization (nothing to rebuild).
+pub(crate) fn adopt_rebuilt(rebuild: Option<Result<(), String>>) -> Result<Option<String>, String> {
+    match rebuild {
+        Some(r) => r.map(|()| Some(REBUILT_NOTE.into())),
+        None => Ok(None),
+    }
+}
+
+/// The note of a plant state restored from bytes this process did not write.
+const REBUILT_NOTE: &str = "the state was not serialized by this process, so \
     rapier's internal bookkeeping in it cannot be trusted: the physics world was rebuilt from \
     the bodies' poses, velocities and joint coordinates (contact impulses are not carried \
     over); the continuation is physically the same but not bit-identical to the original's";

@@ -13,7 +13,7 @@ pub use sim::{
     ON_PALM_TOLERANCE, PALM_HALF, PALM_TOP, REST_DURATION, REST_SPEED, SEGMENT_RADIUS,
 };
 
-use crate::world::REBUILT_NOTE;
+use crate::world::adopt_rebuilt;
 use fmi2::{
     indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
     SpecBuilder, Values,
@@ -342,13 +342,7 @@ impl Model for Hand {
     }
 
     fn adopt_foreign(&mut self, _values: &Values) -> Result<Option<String>, String> {
-        match &mut self.sim {
-            Some(sim) => {
-                sim.rebuild_world()?;
-                Ok(Some(REBUILT_NOTE.into()))
-            }
-            None => Ok(None),
-        }
+        adopt_rebuilt(self.sim.as_mut().map(HandSim::rebuild_world))
     }
 
     fn initialize(

@@ -15,7 +15,7 @@ pub use sim::{
 
 use std::sync::OnceLock;
 
-use crate::world::REBUILT_NOTE;
+use crate::world::adopt_rebuilt;
 use fmi2::model::{
     indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
     SpecBuilder, StrVar, Values,
@@ -449,20 +449,11 @@ impl Model for WheeledRobot {
     }
 
     fn check_restored(&self, _values: &Values) -> Result<(), String> {
-        match &self.sim {
-            Some(sim) => sim.check_restored(),
-            None => Ok(()),
-        }
+        self.sim.as_ref().map_or(Ok(()), WheeledSim::check_restored)
     }
 
     fn adopt_foreign(&mut self, _values: &Values) -> Result<Option<String>, String> {
-        match &mut self.sim {
-            Some(sim) => {
-                sim.rebuild_world()?;
-                Ok(Some(REBUILT_NOTE.into()))
-            }
-            None => Ok(None),
-        }
+        adopt_rebuilt(self.sim.as_mut().map(WheeledSim::rebuild_world))
     }
 
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
