@@ -7,19 +7,32 @@ use fmu_controller::{Homeokinesis15, Homeokinetic, HomeokineticParams};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+/// Counts the allocations of the test thread only: libtest's main thread allocates when it
+/// first blocks on its result channel, which on a loaded machine can fall into the measured
+/// window (seen in CI: 4 foreign allocations).
 struct Counting;
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 
+std::thread_local! {
+    static COUNTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+fn count() {
+    if COUNTED.try_with(|c| c.get()).unwrap_or(false) {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(p, l, n) }
     }
 }
@@ -29,6 +42,11 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn steps_do_not_allocate() {
+    COUNTED.with(|c| c.set(true));
+    // The counter sees this thread's allocations (a sanity check that it counts at all).
+    let before = ALLOCS.load(Ordering::SeqCst);
+    drop(std::hint::black_box(vec![1u8; 16]));
+    assert_eq!(ALLOCS.load(Ordering::SeqCst) - before, 1);
     // Plain type, with the ridge path (a_init tiny) and the exact path, both averaging modes.
     for (a_init, avg_out) in [(1.0, false), (1e-9, false), (1.0, true)] {
         let p = HomeokineticParams {
