@@ -231,10 +231,7 @@ pub fn state_round_trip(fmu: &Fmu, h: f64) {
     let off = crate::fuzz_state::payload_offset(&bytes).unwrap();
     let tag = off - 32..off;
     let mut rejected = 0;
-    for &i in positions
-        .iter()
-        .chain(tag.clone().collect::<Vec<_>>().iter())
-    {
+    for i in positions.iter().copied().chain(tag.clone()) {
         let mut bad = bytes.clone();
         bad[i] ^= 0x5a;
         let (st, mut p) = c.deserialize_state(&bad);
