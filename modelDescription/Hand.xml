@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{524ab99d-be7f-5874-bffc-d1980007089a}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{77f7055a-acf6-524b-ac4a-7155f6451f10}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"/>
@@ -157,7 +157,7 @@
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="noise" valueReference="31" description="Colored sensor noise amplitude sigma (tau = 0.1)" causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" start="0.05"/>
+      <Real min="0.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="seed" valueReference="2" description="Seed of the sensor noise and the drop offsets" causality="parameter" variability="fixed" initial="exact">
@@ -165,19 +165,19 @@
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="joint_range" valueReference="32" description="Joint range from straight (0) to fully curled" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="deg" start="72.0"/>
+      <Real unit="deg" min="0.0" max="180.0" start="72.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="servo_gain" valueReference="33" description="Position servo: target joint velocity = gain * angle error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="20.0"/>
+      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="servo_max_speed" valueReference="34" description="Largest joint velocity the servo commands" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="5.0"/>
+      <Real unit="rad/s" min="0.0" max="1000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="servo_torque" valueReference="35" description="Torque limit of each joint motor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="5.0"/>
+      <Real unit="N.m" min="0.0" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="solver_substeps" valueReference="3" description="rapier solver substeps per physics step" causality="parameter" variability="fixed" initial="exact">
@@ -185,11 +185,11 @@
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="segment_density" valueReference="36" description="Density of the finger segments (palm fixed)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25"/>
+      <Real min="0.001" max="1000.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="drop_start" valueReference="37" description="Drops begin at this time (the experiments&apos; settle time)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="300.0"/>
+      <Real unit="s" min="0.0" max="1000000000.0" start="300.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="drops_enabled" valueReference="1" description="Whether balls are dropped" causality="parameter" variability="tunable" initial="exact">
@@ -197,35 +197,35 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="drop_delay" valueReference="38" description="Time the hand must be empty before the next drop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="3.0"/>
+      <Real unit="s" min="0.0" max="1000000000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="objects_per_trial" valueReference="4" description="Number of drops in a trial (one run)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="10"/>
+      <Integer min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="hold_time" valueReference="39" description="A ball is removed this long after its drop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="10.0"/>
+      <Real unit="s" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="place_window" valueReference="40" description="A ball counts as placed if at rest on the palm within this time of its drop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5.0"/>
+      <Real unit="s" min="0.0" max="1000000000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="ball_radius" valueReference="41" description="Radius of the dropped sphere" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5"/>
+      <Real min="0.0" max="0.9" start="0.5"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="ball_mass" valueReference="42" description="Mass of the dropped sphere" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real min="1e-6" max="1000.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="drop_height" valueReference="43" description="Height of the ball&apos;s centre above the palm&apos;s top face at the drop" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5"/>
+      <Real min="0.0" max="1000.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="drop_offset" valueReference="44" description="Largest horizontal drop offset from the palm&apos;s centre (uniform, x and z)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+      <Real min="0.0" max="0.9" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

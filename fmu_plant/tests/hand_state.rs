@@ -255,3 +255,59 @@ fn rebuilt_world_continues_the_same_motion() {
     assert_eq!(b.objects_dropped(), dropped.max(b.objects_dropped()));
     assert!(v.angle.iter().all(|a| rv.real(*a).is_finite()));
 }
+
+/// Parameters beyond `hand::limits` are rejected with a message naming them, and the
+/// modelDescription declares the same ranges.
+#[test]
+fn absurd_parameters_are_rejected_and_declared() {
+    use fmu_plant::hand::{limits, HandParams, HandSim};
+    let ok = HandParams::default();
+    ok.validate().unwrap();
+    let cases: [(&str, HandParams); 5] = [
+        (
+            "physics_step",
+            HandParams {
+                physics_step: 1e-9,
+                ..ok.clone()
+            },
+        ),
+        (
+            "servo_gain",
+            HandParams {
+                servo_gain: 1e30,
+                ..ok.clone()
+            },
+        ),
+        (
+            "segment_density",
+            HandParams {
+                segment_density: 0.0,
+                ..ok.clone()
+            },
+        ),
+        (
+            "ball_mass",
+            HandParams {
+                ball_mass: 1e20,
+                ..ok.clone()
+            },
+        ),
+        (
+            "noise",
+            HandParams {
+                noise: 1e9,
+                ..ok.clone()
+            },
+        ),
+    ];
+    for (name, p) in cases {
+        let e = p.validate().expect_err(name);
+        assert!(e.contains(name), "{name}: {e}");
+        assert!(HandSim::new(p, 0.0).is_err());
+    }
+    let mass = Hand::spec().by_name("ball_mass").unwrap();
+    assert_eq!(
+        (mass.min, mass.max),
+        (Some(limits::BALL_MASS.0), Some(limits::BALL_MASS.1))
+    );
+}

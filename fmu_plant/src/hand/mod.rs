@@ -9,7 +9,7 @@
 mod sim;
 
 pub use sim::{
-    BallEvent, HandParams, HandSim, HAND_VOLUME_HEIGHT, HAND_VOLUME_MARGIN, N_JOINTS,
+    limits, BallEvent, HandParams, HandSim, HAND_VOLUME_HEIGHT, HAND_VOLUME_MARGIN, N_JOINTS,
     ON_PALM_TOLERANCE, PALM_HALF, PALM_TOP, REST_DURATION, REST_SPEED, SEGMENT_RADIUS,
 };
 
@@ -99,8 +99,7 @@ fn build() -> (ModelSpec, HandVars) {
             "Internal physics step; h must be a whole multiple",
         )
         .unit("s")
-        .min(1e-4)
-        .max(0.1)
+        .range(limits::PHYSICS_STEP.0, limits::PHYSICS_STEP.1)
         .real_start(d.physics_step);
     let noise = b
         .real(
@@ -109,7 +108,7 @@ fn build() -> (ModelSpec, HandVars) {
             "Colored sensor noise amplitude sigma (tau = 0.1)",
         )
         .tunable()
-        .min(0.0)
+        .range(limits::NOISE.0, limits::NOISE.1)
         .real_start(d.noise);
     let seed = b
         .integer(
@@ -125,6 +124,7 @@ fn build() -> (ModelSpec, HandVars) {
             "Joint range from straight (0) to fully curled",
         )
         .unit("deg")
+        .range(limits::JOINT_RANGE.0, limits::JOINT_RANGE.1)
         .real_start(d.joint_range_deg);
     let servo_gain = b
         .real(
@@ -133,6 +133,7 @@ fn build() -> (ModelSpec, HandVars) {
             "Position servo: target joint velocity = gain * angle error",
         )
         .unit("1/s")
+        .range(limits::SERVO_GAIN.0, limits::SERVO_GAIN.1)
         .real_start(d.servo_gain);
     let servo_max_speed = b
         .real(
@@ -141,6 +142,7 @@ fn build() -> (ModelSpec, HandVars) {
             "Largest joint velocity the servo commands",
         )
         .unit("rad/s")
+        .range(limits::SERVO_MAX_SPEED.0, limits::SERVO_MAX_SPEED.1)
         .real_start(d.servo_max_speed);
     let servo_torque = b
         .real(
@@ -149,6 +151,7 @@ fn build() -> (ModelSpec, HandVars) {
             "Torque limit of each joint motor",
         )
         .unit("N.m")
+        .range(limits::SERVO_TORQUE.0, limits::SERVO_TORQUE.1)
         .real_start(d.servo_torque);
     let solver_substeps = b
         .integer(
@@ -156,8 +159,10 @@ fn build() -> (ModelSpec, HandVars) {
             Parameter,
             "rapier solver substeps per physics step",
         )
-        .min(1.0)
-        .max(16.0)
+        .range(
+            limits::SOLVER_SUBSTEPS.0 as f64,
+            limits::SOLVER_SUBSTEPS.1 as f64,
+        )
         .int_start(d.solver_substeps);
     let segment_density = b
         .real(
@@ -165,6 +170,7 @@ fn build() -> (ModelSpec, HandVars) {
             Parameter,
             "Density of the finger segments (palm fixed)",
         )
+        .range(limits::SEGMENT_DENSITY.0, limits::SEGMENT_DENSITY.1)
         .real_start(d.segment_density);
     let drop_start = b
         .real(
@@ -174,6 +180,7 @@ fn build() -> (ModelSpec, HandVars) {
         )
         .tunable()
         .unit("s")
+        .range(limits::TIMES.0, limits::TIMES.1)
         .real_start(d.drop_start);
     let drops_enabled = b
         .boolean("drops_enabled", Parameter, "Whether balls are dropped")
@@ -186,12 +193,17 @@ fn build() -> (ModelSpec, HandVars) {
             "Time the hand must be empty before the next drop",
         )
         .unit("s")
+        .range(limits::TIMES.0, limits::TIMES.1)
         .real_start(d.drop_delay);
     let objects_per_trial = b
         .integer(
             "objects_per_trial",
             Parameter,
             "Number of drops in a trial (one run)",
+        )
+        .range(
+            limits::OBJECTS_PER_TRIAL.0 as f64,
+            limits::OBJECTS_PER_TRIAL.1 as f64,
         )
         .int_start(d.objects_per_trial);
     let hold_time = b
@@ -201,6 +213,7 @@ fn build() -> (ModelSpec, HandVars) {
             "A ball is removed this long after its drop",
         )
         .unit("s")
+        .range(limits::TIMES.0, limits::TIMES.1)
         .real_start(d.hold_time);
     let place_window = b
         .real(
@@ -209,12 +222,15 @@ fn build() -> (ModelSpec, HandVars) {
             "A ball counts as placed if at rest on the palm within this time of its drop",
         )
         .unit("s")
+        .range(limits::TIMES.0, limits::TIMES.1)
         .real_start(d.place_window);
     let ball_radius = b
         .real("ball_radius", Parameter, "Radius of the dropped sphere")
+        .range(limits::BALL_RADIUS.0, limits::BALL_RADIUS.1)
         .real_start(d.ball_radius);
     let ball_mass = b
         .real("ball_mass", Parameter, "Mass of the dropped sphere")
+        .range(limits::BALL_MASS.0, limits::BALL_MASS.1)
         .real_start(d.ball_mass);
     let drop_height = b
         .real(
@@ -222,6 +238,7 @@ fn build() -> (ModelSpec, HandVars) {
             Parameter,
             "Height of the ball's centre above the palm's top face at the drop",
         )
+        .range(limits::DROP_HEIGHT.0, limits::DROP_HEIGHT.1)
         .real_start(d.drop_height);
     let drop_offset = b
         .real(
@@ -229,6 +246,7 @@ fn build() -> (ModelSpec, HandVars) {
             Parameter,
             "Largest horizontal drop offset from the palm's centre (uniform, x and z)",
         )
+        .range(limits::DROP_OFFSET.0, limits::DROP_OFFSET.1)
         .real_start(d.drop_offset);
     b.log_category("logEvents", "Ball drops, placements and removals");
     let vars = HandVars {

@@ -132,125 +132,117 @@ fn check(ok: bool, name: &str, value: impl std::fmt::Display, rule: &str) -> Res
     }
 }
 
+/// Allowed ranges (inclusive) of the bounded parameters: the modelDescription's min/max and
+/// [`HandParams::validate`] use these. The upper bounds keep the f32 physics finite and a
+/// step's cost bounded (as the wheeled robot's `limits`).
+pub mod limits {
+    pub const PHYSICS_STEP: (f64, f64) = (1e-4, 0.1);
+    pub const NOISE: (f64, f64) = (0.0, 10.0);
+    /// Degrees; 0 itself is excluded.
+    pub const JOINT_RANGE: (f64, f64) = (0.0, 180.0);
+    /// 0 itself is excluded.
+    pub const SERVO_GAIN: (f64, f64) = (0.0, 1e4);
+    /// rad/s; 0 itself is excluded.
+    pub const SERVO_MAX_SPEED: (f64, f64) = (0.0, 1e3);
+    /// N·m; 0 itself is excluded.
+    pub const SERVO_TORQUE: (f64, f64) = (0.0, 1e4);
+    pub const SEGMENT_DENSITY: (f64, f64) = (1e-3, 1e3);
+    pub const SOLVER_SUBSTEPS: (i32, i32) = (1, 16);
+    /// Seconds, also for `drop_start`, `hold_time` (0 excluded) and `place_window` (0 excluded).
+    pub const TIMES: (f64, f64) = (0.0, 1e9);
+    pub const OBJECTS_PER_TRIAL: (i32, i32) = (0, 1_000_000);
+    /// 0 itself is excluded; at most the palm's half width.
+    pub const BALL_RADIUS: (f64, f64) = (0.0, 0.9);
+    pub const BALL_MASS: (f64, f64) = (1e-6, 1e3);
+    /// Also at least `ball_radius` (the ball starts above the palm).
+    pub const DROP_HEIGHT: (f64, f64) = (0.0, 1e3);
+    /// Over the palm.
+    pub const DROP_OFFSET: (f64, f64) = (0.0, 0.9);
+}
+
+/// `v` in `range`; with `open_low` the lower end itself is excluded.
+fn within(name: &str, v: f64, range: (f64, f64), open_low: bool, unit: &str) -> Result<(), String> {
+    let low_ok = if open_low { v > range.0 } else { v >= range.0 };
+    let open = if open_low { "(" } else { "[" };
+    check(
+        low_ok && v <= range.1,
+        name,
+        v,
+        &format!("must be in {open}{}, {}]{unit}", range.0, range.1),
+    )
+}
+
 impl HandParams {
-    /// Checks every parameter; the error names the first bad one. The upper bounds keep the
-    /// f32 physics finite and a step's cost bounded (as for the wheeled robot's `limits`).
+    /// Checks every parameter against [`limits`]; the error names the first bad one.
     pub fn validate(&self) -> Result<(), String> {
+        use limits::*;
         let p = self;
-        check(
-            p.physics_step.is_finite() && p.physics_step >= 1e-4 && p.physics_step <= 0.1,
-            "physics_step",
-            p.physics_step,
-            "must be in [1e-4, 0.1] s",
-        )?;
-        check(
-            p.noise >= 0.0 && p.noise <= 10.0,
-            "noise",
-            p.noise,
-            "must be in [0, 10]",
-        )?;
-        check(
-            p.joint_range_deg.is_finite() && p.joint_range_deg > 0.0 && p.joint_range_deg <= 180.0,
-            "joint_range",
-            p.joint_range_deg,
-            "must be in (0, 180] deg",
-        )?;
-        check(
-            p.servo_gain.is_finite() && p.servo_gain > 0.0 && p.servo_gain <= 1e4,
-            "servo_gain",
-            p.servo_gain,
-            "must be in (0, 1e4]",
-        )?;
-        check(
-            p.servo_max_speed.is_finite() && p.servo_max_speed > 0.0 && p.servo_max_speed <= 1e3,
+        within("physics_step", p.physics_step, PHYSICS_STEP, false, " s")?;
+        within("joint_range", p.joint_range_deg, JOINT_RANGE, true, " deg")?;
+        within("servo_gain", p.servo_gain, SERVO_GAIN, true, "")?;
+        within(
             "servo_max_speed",
             p.servo_max_speed,
-            "must be in (0, 1e3] rad/s",
+            SERVO_MAX_SPEED,
+            true,
+            " rad/s",
         )?;
-        check(
-            p.servo_torque.is_finite() && p.servo_torque > 0.0 && p.servo_torque <= 1e4,
-            "servo_torque",
-            p.servo_torque,
-            "must be in (0, 1e4] N.m",
-        )?;
-        check(
-            p.segment_density >= 1e-3 && p.segment_density <= 1e3,
+        within("servo_torque", p.servo_torque, SERVO_TORQUE, true, " N.m")?;
+        within(
             "segment_density",
             p.segment_density,
-            "must be in [1e-3, 1e3]",
+            SEGMENT_DENSITY,
+            false,
+            "",
         )?;
         check(
-            (1..=16).contains(&p.solver_substeps),
+            (SOLVER_SUBSTEPS.0..=SOLVER_SUBSTEPS.1).contains(&p.solver_substeps),
             "solver_substeps",
             p.solver_substeps,
-            "must be in 1..=16",
+            &format!("must be in {}..={}", SOLVER_SUBSTEPS.0, SOLVER_SUBSTEPS.1),
         )?;
         self.validate_tunable()?;
+        within("drop_delay", p.drop_delay, TIMES, false, " s")?;
         check(
-            p.drop_delay >= 0.0 && p.drop_delay <= 1e9,
-            "drop_delay",
-            p.drop_delay,
-            "must be in [0, 1e9] s",
-        )?;
-        check(
-            (0..=1_000_000).contains(&p.objects_per_trial),
+            (OBJECTS_PER_TRIAL.0..=OBJECTS_PER_TRIAL.1).contains(&p.objects_per_trial),
             "objects_per_trial",
             p.objects_per_trial,
-            "must be in 0..=1000000",
+            &format!(
+                "must be in {}..={}",
+                OBJECTS_PER_TRIAL.0, OBJECTS_PER_TRIAL.1
+            ),
         )?;
-        check(
-            p.hold_time > 0.0 && p.hold_time <= 1e9,
-            "hold_time",
-            p.hold_time,
-            "must be in (0, 1e9] s",
-        )?;
-        check(
-            p.place_window > 0.0 && p.place_window <= 1e9,
-            "place_window",
-            p.place_window,
-            "must be in (0, 1e9] s",
-        )?;
-        check(
-            p.ball_radius.is_finite() && p.ball_radius > 0.0 && p.ball_radius <= 0.9,
+        within("hold_time", p.hold_time, TIMES, true, " s")?;
+        within("place_window", p.place_window, TIMES, true, " s")?;
+        within(
             "ball_radius",
             p.ball_radius,
-            "must be in (0, 0.9] (the palm's half width)",
+            BALL_RADIUS,
+            true,
+            " (the palm's half width)",
         )?;
+        within("ball_mass", p.ball_mass, BALL_MASS, false, "")?;
+        within("drop_height", p.drop_height, DROP_HEIGHT, false, "")?;
         check(
-            p.ball_mass >= 1e-6 && p.ball_mass <= 1e3,
-            "ball_mass",
-            p.ball_mass,
-            "must be in [1e-6, 1e3]",
-        )?;
-        check(
-            p.drop_height >= p.ball_radius && p.drop_height <= 1e3,
+            p.drop_height >= p.ball_radius,
             "drop_height",
             p.drop_height,
-            "must be in [ball_radius, 1e3] (the ball starts above the palm)",
+            "must be >= ball_radius (the ball starts above the palm)",
         )?;
-        check(
-            p.drop_offset.is_finite() && p.drop_offset >= 0.0 && p.drop_offset <= 0.9,
+        within(
             "drop_offset",
             p.drop_offset,
-            "must be in [0, 0.9] (over the palm)",
+            DROP_OFFSET,
+            false,
+            " (over the palm)",
         )?;
         Ok(())
     }
 
     /// Checks the parameters that may change during a run (`noise`, `drop_start`).
     pub fn validate_tunable(&self) -> Result<(), String> {
-        check(
-            self.noise >= 0.0 && self.noise <= 10.0,
-            "noise",
-            self.noise,
-            "must be in [0, 10]",
-        )?;
-        check(
-            self.drop_start >= 0.0 && self.drop_start <= 1e9,
-            "drop_start",
-            self.drop_start,
-            "must be in [0, 1e9] s",
-        )
+        within("noise", self.noise, limits::NOISE, false, "")?;
+        within("drop_start", self.drop_start, limits::TIMES, false, " s")
     }
 
     fn joint_range(&self) -> f64 {
