@@ -3,6 +3,7 @@
 
 pub mod hand;
 pub mod noise;
+mod param_range;
 pub mod wheeled;
 mod world;
 

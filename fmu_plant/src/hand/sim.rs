@@ -24,6 +24,7 @@ use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::noise::ColoredNoise;
+use crate::param_range::check_range;
 use crate::world::{World, MAX_ANGULAR_SPEED};
 
 /// Number of joints (thumb 3, four fingers × 3).
@@ -160,35 +161,23 @@ pub mod limits {
     pub const DROP_OFFSET: (f64, f64) = (0.0, 0.9);
 }
 
-/// `v` in `range`; with `open_low` the lower end itself is excluded.
-fn within(name: &str, v: f64, range: (f64, f64), open_low: bool, unit: &str) -> Result<(), String> {
-    let low_ok = if open_low { v > range.0 } else { v >= range.0 };
-    let open = if open_low { "(" } else { "[" };
-    check(
-        low_ok && v <= range.1,
-        name,
-        v,
-        &format!("must be in {open}{}, {}]{unit}", range.0, range.1),
-    )
-}
-
 impl HandParams {
     /// Checks every parameter against [`limits`]; the error names the first bad one.
     pub fn validate(&self) -> Result<(), String> {
         use limits::*;
         let p = self;
-        within("physics_step", p.physics_step, PHYSICS_STEP, false, " s")?;
-        within("joint_range", p.joint_range_deg, JOINT_RANGE, true, " deg")?;
-        within("servo_gain", p.servo_gain, SERVO_GAIN, true, "")?;
-        within(
+        check_range("physics_step", p.physics_step, PHYSICS_STEP, false, " s")?;
+        check_range("joint_range", p.joint_range_deg, JOINT_RANGE, true, " deg")?;
+        check_range("servo_gain", p.servo_gain, SERVO_GAIN, true, "")?;
+        check_range(
             "servo_max_speed",
             p.servo_max_speed,
             SERVO_MAX_SPEED,
             true,
             " rad/s",
         )?;
-        within("servo_torque", p.servo_torque, SERVO_TORQUE, true, " N.m")?;
-        within(
+        check_range("servo_torque", p.servo_torque, SERVO_TORQUE, true, " N.m")?;
+        check_range(
             "segment_density",
             p.segment_density,
             SEGMENT_DENSITY,
@@ -202,7 +191,7 @@ impl HandParams {
             &format!("must be in {}..={}", SOLVER_SUBSTEPS.0, SOLVER_SUBSTEPS.1),
         )?;
         self.validate_tunable()?;
-        within("drop_delay", p.drop_delay, TIMES, false, " s")?;
+        check_range("drop_delay", p.drop_delay, TIMES, false, " s")?;
         check(
             (OBJECTS_PER_TRIAL.0..=OBJECTS_PER_TRIAL.1).contains(&p.objects_per_trial),
             "objects_per_trial",
@@ -212,24 +201,24 @@ impl HandParams {
                 OBJECTS_PER_TRIAL.0, OBJECTS_PER_TRIAL.1
             ),
         )?;
-        within("hold_time", p.hold_time, TIMES, true, " s")?;
-        within("place_window", p.place_window, TIMES, true, " s")?;
-        within(
+        check_range("hold_time", p.hold_time, TIMES, true, " s")?;
+        check_range("place_window", p.place_window, TIMES, true, " s")?;
+        check_range(
             "ball_radius",
             p.ball_radius,
             BALL_RADIUS,
             true,
             " (the palm's half width)",
         )?;
-        within("ball_mass", p.ball_mass, BALL_MASS, false, "")?;
-        within("drop_height", p.drop_height, DROP_HEIGHT, false, "")?;
+        check_range("ball_mass", p.ball_mass, BALL_MASS, false, "")?;
+        check_range("drop_height", p.drop_height, DROP_HEIGHT, false, "")?;
         check(
             p.drop_height >= p.ball_radius,
             "drop_height",
             p.drop_height,
             "must be >= ball_radius (the ball starts above the palm)",
         )?;
-        within(
+        check_range(
             "drop_offset",
             p.drop_offset,
             DROP_OFFSET,
@@ -241,8 +230,8 @@ impl HandParams {
 
     /// Checks the parameters that may change during a run (`noise`, `drop_start`).
     pub fn validate_tunable(&self) -> Result<(), String> {
-        within("noise", self.noise, limits::NOISE, false, "")?;
-        within("drop_start", self.drop_start, limits::TIMES, false, " s")
+        check_range("noise", self.noise, limits::NOISE, false, "")?;
+        check_range("drop_start", self.drop_start, limits::TIMES, false, " s")
     }
 
     fn joint_range(&self) -> f64 {

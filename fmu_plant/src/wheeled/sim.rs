@@ -12,6 +12,7 @@ use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::noise::ColoredNoise;
+use crate::param_range::check_range;
 use crate::world::World;
 
 /// Number of wheels, ordered front-left, front-right, rear-left, rear-right.
@@ -180,16 +181,9 @@ pub mod limits {
     pub const NOISE: (f64, f64) = (0.0, 10.0);
 }
 
-/// `Ok` if `v` is finite and within `range`, else a message naming the parameter.
-pub(crate) fn within(name: &str, v: f64, range: (f64, f64)) -> Result<(), String> {
-    if v.is_finite() && v >= range.0 && v <= range.1 {
-        Ok(())
-    } else {
-        Err(format!(
-            "parameter {name} must be in [{}, {}], got {v}",
-            range.0, range.1
-        ))
-    }
+/// [`check_range`] over a closed range, as every wheeled parameter has.
+fn within(name: &str, v: f64, range: (f64, f64)) -> Result<(), String> {
+    check_range(name, v, range, false, "")
 }
 
 impl WheeledParams {
