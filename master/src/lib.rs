@@ -27,12 +27,71 @@ pub use system::{Algorithm, RecordSelection, Snapshot, System, SystemBuilder, Va
 
 /// Loads what `path` names as a system builder: a `.ssp`/`.ssd` system or a single `.fmu`.
 pub fn load_any(path: &std::path::Path) -> Result<SystemBuilder> {
+    load_named(path).map(|(b, _)| b)
+}
+
+/// Like [`load_any`], with the name of what was loaded: the system's name (the SSD's `name`,
+/// else its `<System>`'s), or the FMU's `modelName`.
+pub fn load_named(path: &std::path::Path) -> Result<(SystemBuilder, String)> {
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     match ext.as_str() {
-        "ssp" | "ssd" => Ok(ssp::load(path)?.builder),
-        _ => Ok(SystemBuilder::single_fmu(Fmu::load(path)?)),
+        "ssp" | "ssd" => {
+            let loaded = ssp::load(path)?;
+            let name = [&loaded.ssd.name, &loaded.ssd.system_name]
+                .into_iter()
+                .find(|n| !n.is_empty())
+                .cloned()
+                .unwrap_or_default();
+            Ok((loaded.builder, name))
+        }
+        _ => {
+            let fmu = Fmu::load(path)?;
+            let name = fmu.md.model_name.clone();
+            Ok((SystemBuilder::single_fmu(fmu), name))
+        }
+    }
+}
+
+/// The result file `master simulate` writes when no `--output` is given: `<name>_out.csv`, as
+/// fmpy and the FMU Compliance Checker name theirs, with `name` made file-safe; the file's stem
+/// where the model or system has no name.
+pub fn default_output(path: &std::path::Path, name: &str) -> std::path::PathBuf {
+    let stem = if name.trim().is_empty() {
+        path.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "model".into())
+    } else {
+        name.to_string()
+    };
+    let safe: String = stem
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    std::path::PathBuf::from(format!("{safe}_out.csv"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::default_output;
+    use std::path::{Path, PathBuf};
+
+    #[test]
+    fn default_output_is_name_out_csv_and_file_safe() {
+        let p = Path::new("dir/x.fmu");
+        assert_eq!(
+            default_output(p, "Homeokinesis4"),
+            PathBuf::from("Homeokinesis4_out.csv")
+        );
+        assert_eq!(default_output(p, "a/b c"), PathBuf::from("a_b_c_out.csv"));
+        assert_eq!(default_output(p, " "), PathBuf::from("x_out.csv"));
     }
 }

@@ -64,9 +64,9 @@ struct SimArgs {
     /// Recorded variables: NAME,... | all | none | outputs (default: every output).
     #[arg(long)]
     record: Option<String>,
-    /// Result CSV file.
-    #[arg(long, short, default_value = "results.csv")]
-    output: PathBuf,
+    /// Result CSV file (default: <model or system name>_out.csv in the current folder).
+    #[arg(long, short)]
+    output: Option<PathBuf>,
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
@@ -179,7 +179,11 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     } else {
         LogLevel::Normal
     };
-    let mut b = master::load_any(&a.file)?;
+    let (mut b, name) = master::load_named(&a.file)?;
+    let output = a
+        .output
+        .clone()
+        .unwrap_or_else(|| master::default_output(&a.file, &name));
     b.log_level(level).define_stop_time(true);
     if let Some(t) = a.start_time {
         b.start_time(t);
@@ -202,7 +206,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     for sv in &a.start_values {
         b.set_text(sv)?;
     }
-    let mut out = CsvWriter::create(&a.output)?;
+    let mut out = CsvWriter::create(&output)?;
     let mut sys = b.build()?;
     let (t0, t1) = (sys.time(), sys.stop_time());
     let show_bar = !a.quiet && std::io::stderr().is_terminal();
@@ -240,7 +244,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
             sys.time(),
             sys.steps(),
             started.elapsed().as_secs_f64(),
-            a.output.display()
+            output.display()
         );
     }
     Ok(())

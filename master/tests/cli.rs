@@ -151,3 +151,53 @@ fn simulate_system_and_errors() {
     assert_eq!(code, 1);
     assert!(err.contains("cannot preload the library"), "{err}");
 }
+
+/// Without --output, `simulate` writes `<model or system name>_out.csv` in the current folder
+/// (fmpy's and the FMU Compliance Checker's name), never a shared `results.csv`.
+#[test]
+fn simulate_without_output_writes_name_out_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let run_in = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_master"))
+            .args(args)
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let (_, info, _) = run_master(&["info", passthrough().to_str().unwrap()]);
+    let model = info
+        .lines()
+        .find_map(|l| l.strip_prefix("Model:"))
+        .unwrap()
+        .trim()
+        .to_string();
+    let fmu = passthrough();
+    let err = run_in(&["simulate", fmu.to_str().unwrap(), "--stop-time", "0.2"]);
+    let csv = dir.path().join(format!("{model}_out.csv"));
+    assert!(
+        err.contains(&format!("results in {model}_out.csv")),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 4);
+
+    std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
+    let ssd = dir.path().join("ring.ssd");
+    std::fs::write(&ssd, ring_ssd(2, true, 1.0, "Passthrough.fmu", "")).unwrap();
+    let text = std::fs::read_to_string(&ssd).unwrap();
+    let system = text
+        .split("<ssd:SystemStructureDescription")
+        .nth(1)
+        .and_then(|r| r.split("name=\"").nth(1))
+        .and_then(|r| r.split('"').next())
+        .unwrap()
+        .to_string();
+    run_in(&["simulate", "ring.ssd", "--stop-time", "0.2", "-q"]);
+    assert!(dir.path().join(format!("{system}_out.csv")).is_file());
+    assert!(!dir.path().join("results.csv").exists());
+}

@@ -234,6 +234,18 @@ fn test(extra: &[String]) -> Result<()> {
     t.env("GOS_FMU_DIR", &fmu_dir).env("GOS_PYTHON", &python);
     run(&mut t)?;
     let mut py = Command::new(&python);
+    // ecospy's engine links libtbb.so.12, which the pinned `tbb` wheel puts in the venv's lib/:
+    // no system package needed (tests/python/test_fresh_machine.py checks which one was loaded).
+    let venv_lib = target_dir().join("venv").join("lib");
+    let ld_path = match std::env::var_os("LD_LIBRARY_PATH").filter(|p| !p.is_empty()) {
+        Some(old) => {
+            let mut paths = vec![venv_lib];
+            paths.extend(std::env::split_paths(&old));
+            std::env::join_paths(paths)?
+        }
+        None => venv_lib.into_os_string(),
+    };
+    py.env("LD_LIBRARY_PATH", ld_path);
     py.args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
         .arg(root().join("tests").join("python"))
         .env("GOS_FMU_DIR", &fmu_dir)

@@ -65,6 +65,25 @@ fn plot_err<E: std::error::Error + Send + Sync + 'static>(
     move |e| Error::system(format!("drawing {}: {e}", path.display()))
 }
 
+/// Registers the embedded DejaVu Sans as plotters' "sans-serif" (once per process): the figures'
+/// text then needs no system font, fontconfig or FreeType.
+fn register_fonts() -> Result<()> {
+    static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| {
+        plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
+            .is_ok()
+            && plotters::style::register_font("sans-serif", FontStyle::Bold, dejavu::sans::bold())
+                .is_ok()
+    });
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::system(
+            "the embedded DejaVu Sans font could not be parsed",
+        ))
+    }
+}
+
 /// Draws into `base.svg` and `base.png`.
 fn both(
     base: &Path,
@@ -72,6 +91,7 @@ fn both(
     draw: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
     draw_png: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
 ) -> Result<()> {
+    register_fonts()?;
     let svg = base.with_extension("svg");
     {
         let root = SVGBackend::new(&svg, size).into_drawing_area();
@@ -430,6 +450,30 @@ mod tests {
         assert!((s.std - 1.2909944487358056).abs() < 1e-15);
         assert!((s.sem - s.std / 2.0).abs() < 1e-15);
         assert_eq!(Stat::of(&[5.0]).std, 0.0);
+    }
+
+    #[test]
+    fn text_is_drawn_with_the_embedded_font() {
+        register_fonts().unwrap();
+        let (w, h) = (240u32, 48u32);
+        let mut pixels = vec![255u8; (w * h * 3) as usize];
+        let font = ("sans-serif", 28).into_font();
+        {
+            let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
+            let (tw, th) = root
+                .estimate_text_size("goals 25.8", &font.clone().into())
+                .unwrap();
+            // DejaVu Sans at 28 px: about 14 px per character, cap height above 15 px.
+            assert!(
+                (100..200).contains(&tw) && (15..40).contains(&th),
+                "{tw} x {th}"
+            );
+            root.draw(&Text::new("goals 25.8", (4, 4), font.clone()))
+                .unwrap();
+            root.present().unwrap();
+        }
+        let dark = pixels.chunks(3).filter(|p| p[0] < 100).count();
+        assert!(dark > 300, "only {dark} dark pixels: no glyphs drawn");
     }
 
     #[test]
