@@ -1,12 +1,11 @@
 //! Leaks under valgrind (memcheck): `cycle_driver` instantiates, initializes, steps, saves and
 //! frees an FMU state (also restored as a state from elsewhere), terminates and frees an FMU
 //! `GOS_CYCLE_COUNT` times (the FMU id in
-//! `GOS_CYCLE_FMU`). tests/valgrind/run.sh runs it for every shipped FMU x 1,000; the short
-//! test here runs it for Homeokinesis1 and Passthrough x 20 (skipped if valgrind is absent).
-//! Definite leaks and memory errors fail (`--errors-for-leak-kinds=definite --error-exitcode`).
+//! `GOS_CYCLE_FMU`). `cargo xtask leaks [COUNT] [FMU...]` runs it under valgrind for every
+//! shipped FMU (20 cycles by default; .ci/run runs it after the suite); definite leaks and memory
+//! errors fail. The suite itself needs no valgrind: here it only checks that the driver runs.
 
 use fmi2::abi::Fmi2Status;
-use std::process::Command;
 use system_tests::fuzz_state::payload_offset;
 use system_tests::Fmu;
 
@@ -77,54 +76,6 @@ fn cycle_driver() {
     let n: usize = std::env::var("GOS_CYCLE_COUNT").map_or(20, |s| s.parse().unwrap());
     cycles(&id, n);
     eprintln!("{id}: {n} cycles");
-}
-
-fn have_valgrind() -> bool {
-    Command::new("valgrind")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
-/// Runs this test binary's `cycle_driver` under memcheck; (success, report tail).
-pub fn under_valgrind(id: &str, n: usize) -> (bool, String) {
-    let out = Command::new("valgrind")
-        .args([
-            "--tool=memcheck",
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite",
-            "--error-exitcode=99",
-            "--quiet",
-        ])
-        .arg(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "cycle_driver",
-            "--ignored",
-            "--test-threads=1",
-            "--nocapture",
-        ])
-        .env("GOS_CYCLE_FMU", id)
-        .env("GOS_CYCLE_COUNT", n.to_string())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    (
-        out.status.success() && err.contains(&format!("{id}: {n} cycles")),
-        err,
-    )
-}
-
-#[test]
-fn short_valgrind_homeokinesis1_and_passthrough_20_cycles() {
-    if !have_valgrind() {
-        eprintln!("SKIPPED: valgrind not installed (.ci/run installs it)");
-        return;
-    }
-    for id in ["Homeokinesis1", "Passthrough"] {
-        let (ok, report) = under_valgrind(id, 20);
-        assert!(ok, "{id} under valgrind:\n{report}");
-    }
 }
 
 /// The driver itself works outside valgrind (quick, so a broken driver is noticed).

@@ -1,4 +1,4 @@
-//! `cargo xtask fmus | ssp | test | model-descriptions`: the project's build automation.
+//! `cargo xtask fmus | ssp | venv | test | leaks | experiment`: the project's build automation.
 //!
 //! The XML of every FMU comes from its binary (the variable table compiled into it, exported as
 //! `gosFmuModelDescription`), so a shipped XML can never disagree with the binary; the copies in
@@ -255,6 +255,118 @@ fn test(extra: &[String]) -> Result<()> {
     Ok(())
 }
 
+/// `cargo xtask leaks [COUNT] [FMU...]`: valgrind memcheck over COUNT (default 20) life cycles of
+/// each FMU (default: every shipped one): instantiate, initialize, step, get/serialize/restore
+/// FMU states (also as states from elsewhere), terminate, free. The driver is the ignored test
+/// `cycle_driver` of tests/tests/leak_valgrind.rs. Fails on any definite leak or memory error.
+/// Not part of `test`: it needs valgrind, which the suite does not (its leak checks count RSS
+/// and allocations in-process).
+fn leaks(args: &[String]) -> Result<()> {
+    let (count, ids) = match args.first().map(|a| a.parse::<usize>()) {
+        Some(Ok(n)) => (n, &args[1..]),
+        Some(Err(_)) if args[0].starts_with('-') => {
+            bail!("usage: cargo xtask leaks [COUNT] [FMU...]")
+        }
+        _ => (20, args),
+    };
+    let valgrind_ok = Command::new("valgrind")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !valgrind_ok {
+        bail!("valgrind is not installed (Debian: apt-get install valgrind); .ci/run installs it");
+    }
+    let shipped = fmus(false)?;
+    let ids: Vec<String> = if ids.is_empty() {
+        shipped
+            .iter()
+            .filter(|p| p.parent().is_some_and(|d| d.ends_with("fmu")))
+            .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+            .collect()
+    } else {
+        ids.to_vec()
+    };
+    let mut build = cargo();
+    build.args([
+        "test",
+        "--release",
+        "-p",
+        "system_tests",
+        "--test",
+        "leak_valgrind",
+        "--no-run",
+        "--message-format=json",
+    ]);
+    eprintln!("xtask: {build:?}");
+    let out = build.output().context("building the leak driver")?;
+    if !out.status.success() {
+        bail!(
+            "building the leak driver failed:\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let driver = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| serde_json::from_str::<serde_json::Value>(l).ok())
+        .filter(|m| m["reason"] == "compiler-artifact" && m["target"]["name"] == "leak_valgrind")
+        .filter_map(|m| m["executable"].as_str().map(PathBuf::from))
+        .next_back()
+        .context("the leak driver's executable was not reported by cargo")?;
+    let log_dir = target_dir().join("valgrind");
+    fs::create_dir_all(&log_dir)?;
+    let mut failed = Vec::new();
+    for id in &ids {
+        let log = log_dir.join(format!("{id}.log"));
+        let started = std::time::Instant::now();
+        let status = Command::new("valgrind")
+            .args([
+                "--tool=memcheck",
+                "--leak-check=full",
+                "--errors-for-leak-kinds=definite",
+                "--error-exitcode=99",
+            ])
+            .arg(&driver)
+            .args([
+                "--exact",
+                "cycle_driver",
+                "--ignored",
+                "--test-threads=1",
+                "--nocapture",
+            ])
+            .env("GOS_CYCLE_FMU", id)
+            .env("GOS_CYCLE_COUNT", count.to_string())
+            .env("GOS_FMU_DIR", target_dir().join("fmu"))
+            .stdout(fs::File::create(&log)?)
+            .stderr(fs::OpenOptions::new().append(true).open(&log)?)
+            .status()
+            .context("starting valgrind")?;
+        let text = fs::read_to_string(&log).unwrap_or_default();
+        let last = |key: &str| {
+            text.lines()
+                .rev()
+                .find_map(|l| l.split_once(key).map(|(_, r)| r.trim().to_string()))
+                .unwrap_or_else(|| "?".into())
+        };
+        let ok = status.success() && text.contains(&format!("{id}: {count} cycles"));
+        println!(
+            "{id}: {}, {count} cycles in {:.0} s; definitely lost: {}; errors: {} (log {})",
+            if ok { "ok" } else { "FAIL" },
+            started.elapsed().as_secs_f64(),
+            last("definitely lost:"),
+            last("ERROR SUMMARY:"),
+            log.display()
+        );
+        if !ok {
+            failed.push(id.clone());
+        }
+    }
+    if !failed.is_empty() {
+        bail!("leaks or memory errors in {}", failed.join(", "));
+    }
+    println!("{} passed, 0 failed", ids.len());
+    Ok(())
+}
+
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
@@ -262,6 +374,7 @@ fn main() -> Result<()> {
         Some("ssp") => ssp(),
         Some("venv") => venv().map(|p| println!("{}", p.display())),
         Some("test") => test(&args[1..]),
+        Some("leaks") => leaks(&args[1..]),
         Some("experiment") => {
             fmus(false)?;
             let master = target_dir().join("release").join("master");
@@ -277,6 +390,7 @@ fn main() -> Result<()> {
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
                  test [ARGS]     fmus + venv + cargo test --workspace --release [ARGS] + pytest tests/python\n  \
+                 leaks [N] [FMU] valgrind memcheck over N (20) life cycles of each FMU (default: all shipped)\n  \
                  experiment ARGS fmus + `master experiment ARGS` (e.g. `wheeled`, `hand --trials 4`)"
             );
             std::process::exit(2);
