@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use master::md::{causality_name, type_name, variability_name};
-use master::{Algorithm, CsvWriter, Fmu, LogLevel, RecordSelection, Value};
+use master::{Algorithm, CsvWriter, Fmu, LogLevel, NoRecorder, RecordSelection, Recorder, Value};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -206,7 +206,13 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     for sv in &a.start_values {
         b.set_text(sv)?;
     }
-    let mut out = CsvWriter::create(&output)?;
+    // `--record none` writes no file at all: the run is for its side effects or timing.
+    let record_nothing = a.record.as_deref().map(str::trim) == Some("none");
+    let mut out: Box<dyn Recorder> = if record_nothing {
+        Box::new(NoRecorder)
+    } else {
+        Box::new(CsvWriter::create(&output)?)
+    };
     let mut sys = b.build()?;
     let (t0, t1) = (sys.time(), sys.stop_time());
     let show_bar = !a.quiet && std::io::stderr().is_terminal();
@@ -231,7 +237,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         b.set_position((frac.clamp(0.0, 1.0) * 1000.0) as u64);
         b.set_message(format!("{t:.3}"));
     };
-    let r = sys.simulate(&mut out, Some(&mut progress));
+    let r = sys.simulate(out.as_mut(), Some(&mut progress));
     if let Some(b) = bar.take() {
         b.finish_and_clear();
     }
@@ -239,12 +245,16 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     sys.terminate()?;
     if !a.quiet {
         eprintln!(
-            "simulated {} from {t0} to {} in {} steps ({:.3} s); results in {}",
+            "simulated {} from {t0} to {} in {} steps ({:.3} s); {}",
             a.file.display(),
             sys.time(),
             sys.steps(),
             started.elapsed().as_secs_f64(),
-            output.display()
+            if record_nothing {
+                "nothing recorded (--record none)".to_string()
+            } else {
+                format!("results in {}", output.display())
+            }
         );
     }
     Ok(())

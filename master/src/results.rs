@@ -108,12 +108,35 @@ impl Recorder for Results {
     }
 }
 
-/// Writes rows to a CSV file as they come; each row is flushed to the file so that the rows
-/// computed before an error (or a crash of an FMU) are kept.
-pub struct CsvWriter {
+/// How long rows may wait in the buffer: a background thread writes them out at this interval,
+/// so an abrupt kill (SIGKILL, a second Ctrl-C) loses at most the rows of the last half second;
+/// every other way out flushes them all.
+pub const FLUSH_INTERVAL: std::time::Duration = std::time::Duration::from_millis(500);
+
+struct Buffered {
     out: std::io::BufWriter<std::fs::File>,
+    /// Rows written since the last flush.
+    dirty: bool,
+    /// A write error of the background flush, reported at the next row or at finish.
+    error: Option<std::io::Error>,
+}
+
+fn lock(m: &std::sync::Mutex<Buffered>) -> std::sync::MutexGuard<'_, Buffered> {
+    // A panic while holding the lock leaves the buffer consistent (rows are whole or absent).
+    m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// Writes rows to a CSV file as they come, buffered: the buffer goes to the file when it is full,
+/// every [`FLUSH_INTERVAL`] (a background thread, so rows computed before a long or stalled step
+/// reach the file too), at [`Recorder::finish`] (normal end, an FMU's error status, an interrupt)
+/// and when the writer is dropped (a panic unwinding through the run).
+pub struct CsvWriter {
+    buf: std::sync::Arc<std::sync::Mutex<Buffered>>,
     path: PathBuf,
-    /// Flush after every row (default true).
+    /// Dropping it stops the flusher thread.
+    stop: Option<std::sync::mpsc::Sender<()>>,
+    flusher: Option<std::thread::JoinHandle<()>>,
+    /// Flush after every row instead (default false).
     pub flush_each_row: bool,
 }
 
@@ -121,15 +144,50 @@ impl CsvWriter {
     /// Creates (truncates) the file.
     pub fn create(path: &Path) -> Result<CsvWriter> {
         let f = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
+        let buf = std::sync::Arc::new(std::sync::Mutex::new(Buffered {
+            out: std::io::BufWriter::with_capacity(1 << 16, f),
+            dirty: false,
+            error: None,
+        }));
+        let (stop, stopped) = std::sync::mpsc::channel::<()>();
+        let shared = buf.clone();
+        let flusher = std::thread::Builder::new()
+            .name("csv-flush".into())
+            .spawn(move || {
+                while let Err(std::sync::mpsc::RecvTimeoutError::Timeout) =
+                    stopped.recv_timeout(FLUSH_INTERVAL)
+                {
+                    let mut b = lock(&shared);
+                    if b.dirty {
+                        b.dirty = false;
+                        if let Err(e) = b.out.flush() {
+                            b.error.get_or_insert(e);
+                        }
+                    }
+                }
+            })
+            .map_err(|e| Error::io(path, e))?;
         Ok(CsvWriter {
-            out: std::io::BufWriter::new(f),
+            buf,
             path: path.to_path_buf(),
-            flush_each_row: true,
+            stop: Some(stop),
+            flusher: Some(flusher),
+            flush_each_row: false,
         })
     }
 
     fn io(&self, e: std::io::Error) -> Error {
         Error::io(&self.path, e)
+    }
+}
+
+impl Drop for CsvWriter {
+    fn drop(&mut self) {
+        drop(self.stop.take());
+        if let Some(t) = self.flusher.take() {
+            let _ = t.join();
+        }
+        let _ = lock(&self.buf).out.flush();
     }
 }
 
@@ -143,15 +201,43 @@ fn write_number(w: &mut impl Write, v: f64) -> std::io::Result<()> {
     // Whole numbers print without ".0" (integer and boolean columns), but -0.0 keeps its sign:
     // results must round-trip bit for bit.
     if v == v.trunc() && v.abs() < 1e15 && !(v == 0.0 && v.is_sign_negative()) {
-        write!(w, "{}", v as i64)
+        w.write_all(itoa::Buffer::new().format(v as i64).as_bytes())
+    } else if v.is_finite() {
+        // Shortest round-trip digits (Ryū), several times faster than `{:?}`.
+        w.write_all(ryu::Buffer::new().format_finite(v).as_bytes())
     } else {
         write!(w, "{v:?}")
     }
 }
 
+/// Significant digits of a finite, non-zero ryu output ("1.2345e-7" → 5).
+fn significant_digits(s: &str) -> usize {
+    let mantissa = s.split(['e', 'E']).next().unwrap_or(s);
+    let digits = mantissa.bytes().filter(u8::is_ascii_digit);
+    let mut count = 0;
+    let mut significant = 0;
+    for d in digits.skip_while(|&d| d == b'0') {
+        count += 1;
+        if d != b'0' {
+            significant = count;
+        }
+    }
+    significant
+}
+
 /// The time rounded to 15 significant digits, as fmpy prints it: communication points
 /// t0 + n*h carry rounding noise (3 * 0.1 = 0.30000000000000004) that is not information.
 fn write_time(w: &mut impl Write, t: f64) -> std::io::Result<()> {
+    if t.is_finite() {
+        if t == t.trunc() && t.abs() < 1e15 {
+            return write_number(w, t);
+        }
+        let mut b = ryu::Buffer::new();
+        let s = b.format_finite(t);
+        if significant_digits(s) <= 15 {
+            return w.write_all(s.as_bytes());
+        }
+    }
     let mut buf = [0u8; 48];
     let mut cur = std::io::Cursor::new(&mut buf[..]);
     write!(cur, "{t:.14e}")?;
@@ -171,30 +257,45 @@ impl Recorder for CsvWriter {
             line.push_str(&quote(c));
         }
         line.push('\n');
-        self.out
-            .write_all(line.as_bytes())
-            .map_err(|e| self.io(e))?;
-        self.out.flush().map_err(|e| self.io(e))
+        let mut b = lock(&self.buf);
+        let r = b.out.write_all(line.as_bytes()).and_then(|_| b.out.flush());
+        drop(b);
+        r.map_err(|e| self.io(e))
     }
 
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        let mut guard = lock(&self.buf);
+        let b = &mut *guard;
         let r = (|| -> std::io::Result<()> {
-            write_time(&mut self.out, time)?;
-            for &v in values {
-                self.out.write_all(b",")?;
-                write_number(&mut self.out, v)?;
+            if let Some(e) = b.error.take() {
+                return Err(e);
             }
-            self.out.write_all(b"\n")?;
+            write_time(&mut b.out, time)?;
+            for &v in values {
+                b.out.write_all(b",")?;
+                write_number(&mut b.out, v)?;
+            }
+            b.out.write_all(b"\n")?;
             if self.flush_each_row {
-                self.out.flush()?;
+                b.out.flush()?;
+            } else {
+                b.dirty = true;
             }
             Ok(())
         })();
+        drop(guard);
         r.map_err(|e| self.io(e))
     }
 
     fn finish(&mut self) -> Result<()> {
-        self.out.flush().map_err(|e| self.io(e))
+        let mut b = lock(&self.buf);
+        b.dirty = false;
+        let r = match b.error.take() {
+            Some(e) => Err(e),
+            None => b.out.flush(),
+        };
+        drop(b);
+        r.map_err(|e| self.io(e))
     }
 }
 
@@ -214,5 +315,95 @@ impl Recorder for Tee<'_> {
         let a = self.0.finish();
         let b = self.1.finish();
         a.and(b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference_time(t: f64) -> f64 {
+        format!("{t:.14e}").parse().unwrap()
+    }
+
+    fn text(f: impl Fn(&mut Vec<u8>)) -> String {
+        let mut v = Vec::new();
+        f(&mut v);
+        String::from_utf8(v).unwrap()
+    }
+
+    #[test]
+    fn numbers_round_trip_bit_for_bit() {
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut values = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -3.0,
+            0.1,
+            1e-7,
+            1e300,
+            5e-324,
+            f64::MAX,
+            123456.5,
+        ];
+        for _ in 0..20_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let v = f64::from_bits(x);
+            if v.is_finite() {
+                values.push(v);
+            }
+        }
+        for v in values {
+            let s = text(|w| write_number(w, v).unwrap());
+            let back: f64 = s.parse().unwrap();
+            assert_eq!(back.to_bits(), v.to_bits(), "{v:?} written as {s}");
+        }
+        assert_eq!(text(|w| write_number(w, 3.0).unwrap()), "3");
+        assert_eq!(text(|w| write_number(w, -0.0).unwrap()), "-0.0");
+        assert_eq!(text(|w| write_number(w, f64::NAN).unwrap()), "NaN");
+    }
+
+    #[test]
+    fn times_are_rounded_to_15_digits() {
+        for h in [0.1, 0.01, 1e-3, 0.05, 1.0 / 3.0, 0.7] {
+            for n in 0..3000u32 {
+                let t = n as f64 * h;
+                let s = text(|w| write_time(w, t).unwrap());
+                let got: f64 = s.parse().unwrap();
+                assert_eq!(got.to_bits(), reference_time(t).to_bits(), "t = {t:?}: {s}");
+            }
+        }
+        assert_eq!(text(|w| write_time(w, 3.0 * 0.1).unwrap()), "0.3");
+        assert_eq!(text(|w| write_time(w, 2.0).unwrap()), "2");
+    }
+
+    #[test]
+    fn rows_reach_the_file_within_the_flush_interval_and_at_finish() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("r.csv");
+        let mut w = CsvWriter::create(&path).unwrap();
+        w.start(&["y".to_string()]).unwrap();
+        w.row(0.0, &[1.5]).unwrap();
+        w.row(0.1, &[2.5]).unwrap();
+        // No further row comes (a stalled step): the flusher writes the buffered ones out.
+        let t0 = std::time::Instant::now();
+        while std::fs::read_to_string(&path).unwrap() != "\"time\",\"y\"\n0,1.5\n0.1,2.5\n" {
+            assert!(t0.elapsed() < 10 * FLUSH_INTERVAL, "rows not flushed");
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+        w.row(0.2, &[3.5]).unwrap();
+        w.finish().unwrap();
+        assert!(std::fs::read_to_string(&path)
+            .unwrap()
+            .ends_with("0.2,3.5\n"));
+        // Dropping the writer (a panic unwinding through the run) flushes too.
+        w.row(0.3, &[4.5]).unwrap();
+        drop(w);
+        assert!(std::fs::read_to_string(&path)
+            .unwrap()
+            .ends_with("0.3,4.5\n"));
     }
 }

@@ -201,3 +201,23 @@ fn simulate_without_output_writes_name_out_csv() {
     assert!(dir.path().join(format!("{system}_out.csv")).is_file());
     assert!(!dir.path().join("results.csv").exists());
 }
+
+/// `--record none` records nothing: no result file is written, and the run still ends normally.
+#[test]
+fn record_none_writes_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("r.csv");
+    let (code, _, err) = run_master(&[
+        "simulate",
+        passthrough().to_str().unwrap(),
+        "--stop-time",
+        "1",
+        "--record",
+        "none",
+        "--output",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("nothing recorded (--record none)"), "{err}");
+    assert!(!csv.exists());
+}
