@@ -12,12 +12,17 @@ one go, printing microseconds per macro step and per FMU step and the ratio to t
 
 How to run (after `cargo xtask fmus`, which builds target/fmu-test/Passthrough.fmu and target/release/master):
 
-    target/venv/bin/python tests/bench/bench_masters.py            # 20000 steps per tool (fmpy: 2000)
+    target/venv/bin/python tests/bench/bench_masters.py            # 20000 steps per tool (fmpy: 2000, CLI: 10^6)
     target/venv/bin/python tests/bench/bench_masters.py --steps 200000 --python-steps 5000
     GOS_TARGET_DIR=/other/target python tests/bench/bench_masters.py --steps 50    # a quick smoke run
 
 It is not part of the test suite (timings are not assertions); tests/python/test_bench_smoke.py runs it with a
-few steps to keep it working. Needs cc, libtbb12 (ecospy) and the pinned Python tools.
+few steps to keep it working. Needs cc and the pinned Python tools (with target/venv/lib on LD_LIBRARY_PATH for
+ecospy's oneTBB, as the test command sets it).
+
+It also prints the figures of the command-line path: `master simulate` with `--record none` against the
+in-process loop, the recording cost per value and step with the default outputs and with `--record all`, and the
+wheeled framework system (7 FMUs) against the WheeledRobot alone (constant motor commands), both `--record none`.
 """
 
 import argparse
@@ -54,17 +59,47 @@ def ring(folder):
     return w.ssp_path(folder)
 
 
-def bench_master(sspf, steps, tmp):
+def _timed_master(args):
+    t = time.perf_counter()
+    xcheck.run_master(["simulate", *args, "-q"])
+    return time.perf_counter() - t
+
+
+def bench_master(sspf, steps, tmp, record="none"):
+    """µs per macro step of `master simulate` (wall time of a long run minus a short run, so loading, unzipping
+    and initialization cancel out), and the number of recorded values per row."""
+    out = tmp / f"m_{record}.csv"
+
     def run(n):
-        t = time.perf_counter()
-        xcheck.run_master(["simulate", sspf, "--record", "none", "-q", "--stop-time", repr(n * H),
-                           "--step-size", repr(H), "--algorithm", "jacobi", "--output", tmp / "m.csv"])
-        return time.perf_counter() - t
+        args = [sspf, "--stop-time", repr(n * H), "--step-size", repr(H), "--algorithm", "jacobi", "--output", out]
+        if record != "outputs":
+            args += ["--record", record]
+        return _timed_master(args)
 
     short = max(1, steps // 100)
     run(short)  # warm the page cache
     dt = min(run(steps) for _ in range(2)) - min(run(short) for _ in range(2))
-    return max(dt, 0.0) / (steps - short) * 1e6
+    columns = 0
+    if record != "none":
+        with open(out) as f:
+            columns = f.readline().count(",")
+    return max(dt, 0.0) / (steps - short) * 1e6, columns
+
+
+def bench_wheeled(seconds):
+    """µs per 0.01 s step through the CLI with --record none: the wheeled framework system (7 FMUs) and the
+    WheeledRobot alone, driven by constant motor commands so that its physics has contacts and motion too."""
+    ssp = xcheck.SSP_DIR / "wheeled_framework.ssp"
+    robot = xcheck.FMU_DIR / "WheeledRobot.fmu"
+    drive = [f"--start-value=motor[{k}]={v}" for k, v in enumerate((0.8, 0.8, 0.5, 0.5), start=1)]
+    n = round(seconds / 0.01)
+
+    def per_step(args):
+        long = min(_timed_master([*args, "--stop-time", repr(seconds), "--record", "none"]) for _ in range(2))
+        short = min(_timed_master([*args, "--stop-time", repr(seconds / 100), "--record", "none"]) for _ in range(2))
+        return max(long - short, 0.0) / (n - n // 100) * 1e6
+
+    return per_step([ssp]), per_step([robot, "--step-size", "0.01", *drive])
 
 
 def bench_ring_binary(steps):
@@ -144,6 +179,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description="µs per macro step of five masters on a ring of six Passthroughs")
     ap.add_argument("--steps", type=int, default=20000, help="macro steps for the native masters")
     ap.add_argument("--python-steps", type=int, default=None, help="macro steps for fmpy (default steps/10)")
+    ap.add_argument("--cli-steps", type=int, default=None, help="macro steps for `master simulate` (default 50 x steps)")
+    ap.add_argument("--wheeled-seconds", type=float, default=60.0, help="simulated seconds of the wheeled comparison")
     a = ap.parse_args(argv)
     steps = max(a.steps, 20)
     psteps = max(a.python_steps or steps // 10, 20)
@@ -152,7 +189,8 @@ def main(argv=None):
         sspf = ring(tmp / "ring")
         results = {}
         results["C floor (direct FMI calls)"] = bench_c(steps, tmp)
-        results["master simulate --record none"] = bench_master(sspf, steps, tmp)
+        cli = {rec: bench_master(sspf, a.cli_steps or steps * 50, tmp, rec) for rec in ("none", "outputs", "all")}
+        results["master simulate --record none"] = cli["none"][0]
         br = bench_ring_binary(steps)
         if isinstance(br, float):
             results["master bench_ring (in-process)"] = br
@@ -167,6 +205,18 @@ def main(argv=None):
     for name, us in results.items():
         ratio = us / floor if floor > 0 else float("inf")
         print(f"{name:<34} {us:>14.3f} {us / N_FMUS:>12.3f} {ratio:>10.1f}")
+    inproc = results.get("master bench_ring (in-process)")
+    if isinstance(inproc, float) and inproc > 0:
+        print(f"CLI --record none / in-process: {results['master simulate --record none'] / inproc:.2f}")
+    none = cli["none"][0]
+    for rec in ("outputs", "all"):
+        us, cols = cli[rec]
+        cost = (us - none) / cols * 1e3 if cols else float("nan")
+        print(f"recording {rec:<8} {cols:>3} values: {us:8.3f} µs/step, {cost:6.1f} ns per value per step")
+    if a.wheeled_seconds > 0:
+        fw, alone = bench_wheeled(a.wheeled_seconds)
+        print(f"wheeled framework system {fw:8.2f} µs/step, WheeledRobot alone {alone:8.2f} µs/step: "
+              f"{fw / alone if alone > 0 else float('inf'):.2f}x")
     return results
 
 

@@ -11,7 +11,8 @@ BENCH = pathlib.Path(__file__).resolve().parents[1] / "bench" / "bench_masters.p
 
 
 def test_bench_masters_smoke():
-    p = subprocess.run([sys.executable, str(BENCH), "--steps", "200", "--python-steps", "40"], capture_output=True,
+    p = subprocess.run([sys.executable, str(BENCH), "--steps", "200", "--python-steps", "40", "--cli-steps", "400",
+                        "--wheeled-seconds", "0.5"], capture_output=True,
                        text=True, timeout=600)
     assert p.returncode == 0, f"{p.stdout}\n{p.stderr}"
     for name in ("C floor", "master simulate", "libcosimpy", "ecospy", "fmpy"):
