@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{77f7055a-acf6-524b-ac4a-7155f6451f10}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{60278b59-0755-58f5-8905-29618beeb942}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"/>
@@ -15,7 +15,6 @@
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Everything"/>
-    <Category name="logEvents" description="Ball drops, placements and removals"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="600.0" stepSize="0.1"/>
   <ModelVariables>

@@ -7,6 +7,7 @@
 //! - [`ssp`]: SSD/SSP parser and loader ([`ssp::load`]).
 //! - [`system`]: [`SystemBuilder`], [`System`], [`Snapshot`].
 //! - [`results`]: [`Recorder`], [`Results`] (in memory), [`CsvWriter`].
+//! - [`validate`]: every problem of an FMU or a system (`master validate`).
 
 pub mod error;
 pub mod experiment;
@@ -16,6 +17,7 @@ pub mod md;
 pub mod results;
 pub mod ssp;
 pub mod system;
+pub mod validate;
 mod xmltree;
 
 pub use error::{Error, Result};

@@ -34,6 +34,12 @@ enum Command {
     },
     /// Simulate an FMU or an SSP system (.ssp archive or .ssd next to its FMUs).
     Simulate(SimArgs),
+    /// Check an FMU (model description and binary) or an SSP system: one line per problem,
+    /// exit status 0 when there is none.
+    Validate {
+        /// FILE.fmu (or an unpacked FMU folder), FILE.ssp or FILE.ssd.
+        file: PathBuf,
+    },
     /// Reproduce the paper's experiments (wheeled robot, hand).
     #[command(subcommand)]
     Experiment(master::experiment::ExperimentCommand),
@@ -266,6 +272,18 @@ fn main() -> ExitCode {
     let r = match &cli.command {
         Command::Info { file } => info(file),
         Command::Simulate(a) => simulate(a),
+        Command::Validate { file } => {
+            let problems = master::validate::validate(file);
+            for p in &problems {
+                println!("{}: {p}", file.display());
+            }
+            if problems.is_empty() {
+                eprintln!("{}: no problems found", file.display());
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("{}: {} problem(s)", file.display(), problems.len());
+            return ExitCode::FAILURE;
+        }
         Command::Experiment(c) => master::experiment::command(c),
     };
     match r {

@@ -248,7 +248,6 @@ fn build() -> (ModelSpec, HandVars) {
         )
         .range(limits::DROP_OFFSET.0, limits::DROP_OFFSET.1)
         .real_start(d.drop_offset);
-    b.log_category("logEvents", "Ball drops, placements and removals");
     let vars = HandVars {
         motor,
         angle,
