@@ -135,6 +135,8 @@ pub trait ErasedModel: Send {
         values: &Values,
         ctx: &Context,
     ) -> Result<(), ModelError>;
+    fn setup_experiment(&mut self, tolerance: Option<f64>);
+    fn step_commit(&mut self, no_set_prior: bool);
     /// A new model of the same type (`fmi2Reset`).
     fn fresh(&self, values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError>;
     fn clone_box(&self) -> Box<dyn ErasedModel>;
@@ -186,6 +188,12 @@ impl<T: Model> ErasedModel for ModelBox<T> {
         ctx: &Context,
     ) -> Result<(), ModelError> {
         self.0.on_call(call, time, values, ctx)
+    }
+    fn setup_experiment(&mut self, tolerance: Option<f64>) {
+        self.0.setup_experiment(tolerance)
+    }
+    fn step_commit(&mut self, no_set_prior: bool) {
+        self.0.step_commit(no_set_prior)
     }
     fn fresh(&self, values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError> {
         Ok(Box::new(ModelBox(T::instantiate(values, ctx)?)))
@@ -349,6 +357,9 @@ impl Log for Logger {
         self.warned.set(true);
         self.emit(Fmi2Status::Warning, "logStatusWarning", message);
     }
+    fn callbacks(&self) -> Option<Fmi2CallbackFunctions> {
+        Some(self.callbacks.0)
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -378,6 +389,8 @@ pub struct Instance {
     model: Box<dyn ErasedModel>,
     /// Strings handed out by the last `fmi2GetString`; kept alive until the next one.
     string_out: Vec<CString>,
+    /// The last discarded step was a [`Severity::Terminate`]: `fmi2Terminated` is true.
+    wants_termination: bool,
 }
 
 /// A saved FMU state, what an `fmi2FMUstate` points to.
@@ -456,7 +469,7 @@ impl Instance {
     fn model_failure(&mut self, call: &str, e: ModelError) -> Fmi2Status {
         let msg = format!("{call}: {}", e.message);
         match e.severity {
-            Severity::Discard => {
+            Severity::Discard | Severity::Terminate => {
                 self.log.discard(&msg);
                 Fmi2Status::Discard
             }
@@ -864,6 +877,7 @@ pub unsafe fn instantiate(
             values,
             model,
             string_out: Vec::new(),
+            wants_termination: false,
         });
         inst.log.event(&format!(
             "fmi2Instantiate: {} {}",
@@ -952,8 +966,8 @@ pub unsafe fn set_debug_logging(
 /// `fmi2SetupExperiment`: records start (and stop) time.
 pub fn setup_experiment(
     c: Fmi2Component,
-    _tol_defined: Fmi2Boolean,
-    _tol: Fmi2Real,
+    tol_defined: Fmi2Boolean,
+    tol: Fmi2Real,
     start: Fmi2Real,
     stop_defined: Fmi2Boolean,
     stop: Fmi2Real,
@@ -978,6 +992,8 @@ pub fn setup_experiment(
         inst.clock.time = start;
         inst.clock.last_successful_time = start;
         inst.clock.stop_time = stop_time;
+        let tolerance = (tol_defined != FMI2_FALSE).then_some(tol);
+        inst.model.setup_experiment(tolerance);
         Ok(Fmi2Status::Ok)
     })
 }
@@ -1047,6 +1063,7 @@ pub fn reset(c: Fmi2Component) -> RawStatus {
             last_successful_time: start,
         };
         inst.string_out.clear();
+        inst.wants_termination = false;
         inst.log.event(CALL);
         Ok(Fmi2Status::Ok)
     })
@@ -1316,12 +1333,7 @@ pub unsafe fn set_string(
 }
 
 /// `fmi2DoStep`: checks `h > 0` and the communication point, runs `Model::do_step`.
-pub fn do_step(
-    c: Fmi2Component,
-    t: Fmi2Real,
-    h: Fmi2Real,
-    _no_set_prior: Fmi2Boolean,
-) -> RawStatus {
+pub fn do_step(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real, no_set_prior: Fmi2Boolean) -> RawStatus {
     with_instance(c, "fmi2DoStep", |inst| {
         const CALL: &str = "fmi2DoStep";
         inst.require(CALL, &[S::StepComplete])?;
@@ -1351,7 +1363,10 @@ pub fn do_step(
         let r = inst
             .model
             .on_call(CALL, now, &inst.values, &ctx)
-            .and_then(|_| inst.model.do_step(t, h, &mut inst.values, &ctx));
+            .and_then(|_| {
+                inst.model.step_commit(no_set_prior != FMI2_FALSE);
+                inst.model.do_step(t, h, &mut inst.values, &ctx)
+            });
         match r {
             Ok(()) => {
                 inst.clock.time = t + h;
@@ -1359,7 +1374,8 @@ pub fn do_step(
                 Ok(inst.ok())
             }
             Err(e) => {
-                let discard = e.severity == Severity::Discard;
+                let discard = matches!(e.severity, Severity::Discard | Severity::Terminate);
+                inst.wants_termination = e.severity == Severity::Terminate;
                 let s = inst.model_failure(CALL, e);
                 if discard {
                     inst.clock.state = S::StepFailed;
@@ -1417,8 +1433,9 @@ pub unsafe fn get_integer_status(
     status_query(c, "fmi2GetIntegerStatus", kind, value, |_, _| None)
 }
 
-/// `fmi2GetBooleanStatus`: fmi2Terminated is true after a discarded step (the slave can not
-/// continue from there without a restored state).
+/// `fmi2GetBooleanStatus`: fmi2Terminated is true after a step the model discarded to end the
+/// simulation ([`Severity::Terminate`]); false after any other discard (the master may retry
+/// from a restored state with a smaller step, FMI 2.0 section 4.2.3).
 ///
 /// # Safety
 /// `value` NULL or writable.
@@ -1428,11 +1445,13 @@ pub unsafe fn get_boolean_status(
     value: *mut Fmi2Boolean,
 ) -> RawStatus {
     status_query(c, "fmi2GetBooleanStatus", kind, value, |inst, k| {
-        (k == FMI2_TERMINATED).then_some(if inst.clock.state == S::StepFailed {
-            FMI2_TRUE
-        } else {
-            FMI2_FALSE
-        })
+        (k == FMI2_TERMINATED).then_some(
+            if inst.clock.state == S::StepFailed && inst.wants_termination {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            },
+        )
     })
 }
 
@@ -1549,6 +1568,7 @@ pub unsafe fn set_fmu_state(c: Fmi2Component, state: Fmi2FmuState) -> RawStatus 
         inst.clock = s.clock;
         inst.values.clone_from(&s.values);
         inst.model = s.model.clone_box();
+        inst.wants_termination = false;
         Ok(Fmi2Status::Ok)
     })
 }

@@ -76,6 +76,8 @@ pub struct DefaultExperiment {
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
+    /// Relative tolerance for an inner solver (written only if set).
+    pub tolerance: Option<f64>,
 }
 
 /// Handle of a Real variable (its value reference).
@@ -197,6 +199,9 @@ pub enum Severity {
     Error,
     /// `fmi2Fatal`: all instances of this model are unusable.
     Fatal,
+    /// `fmi2Discard` with `fmi2GetBooleanStatus(fmi2Terminated)` true: the model ends the
+    /// simulation at the start of the step (FMI 2.0, 4.2.3); the master should stop there.
+    Terminate,
 }
 
 /// An error from a model hook: its severity and the message that is logged.
@@ -225,6 +230,13 @@ impl ModelError {
             message: message.into(),
         }
     }
+    /// From `do_step`: the model wants the simulation to end (see [`Severity::Terminate`]).
+    pub fn terminate(message: impl Into<String>) -> Self {
+        ModelError {
+            severity: Severity::Terminate,
+            message: message.into(),
+        }
+    }
 }
 
 impl From<String> for ModelError {
@@ -246,6 +258,11 @@ pub trait Log {
     fn log(&self, category: &str, message: &str);
     /// A warning (`fmi2Warning`, category `logStatusWarning`), always forwarded.
     fn warning(&self, message: &str);
+    /// The master's callbacks as given to `fmi2Instantiate` (test FMUs use them to call the
+    /// logger the wrong way on purpose). Default: none.
+    fn callbacks(&self) -> Option<crate::abi::Fmi2CallbackFunctions> {
+        None
+    }
 }
 
 /// What the export layer tells a model about its instance.
@@ -303,6 +320,19 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
+    /// Optional hook at `fmi2SetupExperiment`: the relative tolerance the master asked for
+    /// (`None` if `toleranceDefined` is false). Default: ignored (no inner solver).
+    fn setup_experiment(&mut self, tolerance: Option<f64>) {
+        let _ = tolerance;
+    }
+
+    /// Optional hook at `fmi2DoStep`, just before `do_step`: the master's
+    /// `noSetFMUStatePriorToCurrentPoint` (true: no earlier state will be restored, the step
+    /// may be committed). Default: ignored (our models never keep a step uncommitted).
+    fn step_commit(&mut self, no_set_prior: bool) {
+        let _ = no_set_prior;
+    }
+
     /// Optional hook, called after `fmi2DeSerializeFMUstate` decoded a state (header and
     /// checksum already verified): reject a state whose invariants do not hold (sizes,
     /// parameter ranges), so that a forged or foreign state is an `fmi2Error` and not a hang
@@ -349,6 +379,7 @@ impl SpecBuilder {
                     start_time: 0.0,
                     stop_time: 10.0,
                     step_size: 0.1,
+                    tolerance: None,
                 },
                 log_categories: Vec::new(),
                 guid: String::new(),
@@ -367,7 +398,14 @@ impl SpecBuilder {
             start_time,
             stop_time,
             step_size,
+            tolerance: self.spec.default_experiment.tolerance,
         };
+        self
+    }
+
+    /// The `tolerance` attribute of `DefaultExperiment`.
+    pub fn default_tolerance(&mut self, tolerance: f64) -> &mut Self {
+        self.spec.default_experiment.tolerance = Some(tolerance);
         self
     }
 

@@ -113,10 +113,13 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
     let _ = writeln!(x, "  </LogCategories>");
     let _ = writeln!(
         x,
-        r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"{}/>"#,
         real_text(d.start_time),
         real_text(d.stop_time),
-        real_text(d.step_size)
+        real_text(d.step_size),
+        d.tolerance
+            .map(|t| format!(r#" tolerance="{}""#, real_text(t)))
+            .unwrap_or_default()
     );
     let _ = writeln!(x, "  <ModelVariables>");
     for (i, v) in spec.variables.iter().enumerate() {

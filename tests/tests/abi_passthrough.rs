@@ -34,11 +34,16 @@ fn xml_of_zip_equals_binary_and_variables_read_back_their_start() {
     let c = Fmu::load("Counter");
     checks::xml_matches_binary(&c);
     checks::all_variables_readable(&c);
-    // The binary holds both models, in the order of export_fmus!.
+    let d = Fmu::load("Decay");
+    checks::xml_matches_binary(&d);
+    checks::all_variables_readable(&d);
+    // The binary holds the three models, in the order of export_fmus!.
     let xmls = f.binary_model_descriptions();
-    assert_eq!(xmls.len(), 2);
+    assert_eq!(xmls.len(), 3);
     assert_eq!(xmls[0], f.xml);
     assert_eq!(xmls[1], c.xml);
+    assert_eq!(xmls[2], d.xml);
+    assert!(d.xml.contains(r#"stepSize="0.1" tolerance="1e-6"/>"#), "{}", d.xml);
     // The string start with XML special characters and a '%' survives XML and ABI.
     let mut i = f.instantiate("s");
     i.setup(0.0, None);
@@ -685,7 +690,8 @@ fn injected_warning_discard_error_fatal() {
         status(unsafe { (i.fmu.f.get_boolean_status.unwrap())(i.c, FMI2_TERMINATED, &mut b) }),
         Fmi2Status::Ok
     );
-    assert_eq!(b, FMI2_TRUE);
+    // A plain Discard asks for a retry with a smaller step (FMI 2.0, 4.2.3): not terminated.
+    assert_eq!(b, FMI2_FALSE);
     let mut st = -1;
     assert_eq!(
         status(unsafe { (i.fmu.f.get_status.unwrap())(i.c, FMI2_DO_STEP_STATUS, &mut st) }),
@@ -699,6 +705,28 @@ fn injected_warning_discard_error_fatal() {
     assert_eq!(i.set_state(s), Fmi2Status::Ok);
     // The restored model has not fired yet: it fires again (the fault is part of the state).
     assert_eq!(i.do_step(0.1, 0.1), Fmi2Status::Discard);
+    assert_eq!(i.terminate(), Fmi2Status::Ok);
+
+    // Discard to end the simulation: fmi2Terminated true, at the last successful time.
+    let mut i = faulty(&f, "doStep", "terminate", 0.2);
+    i.init(0.0);
+    assert_eq!(i.do_step(0.0, 0.1), Fmi2Status::Ok);
+    assert_eq!(i.do_step(0.1, 0.1), Fmi2Status::Ok);
+    assert_eq!(i.do_step(0.2, 0.1), Fmi2Status::Discard);
+    let mut b = -1;
+    assert_eq!(
+        status(unsafe { (i.fmu.f.get_boolean_status.unwrap())(i.c, FMI2_TERMINATED, &mut b) }),
+        Fmi2Status::Ok
+    );
+    assert_eq!(b, FMI2_TRUE);
+    let mut t = -1.0;
+    assert_eq!(
+        status(unsafe {
+            (i.fmu.f.get_real_status.unwrap())(i.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
+        }),
+        Fmi2Status::Ok
+    );
+    assert_eq!(t, 0.2);
     assert_eq!(i.terminate(), Fmi2Status::Ok);
 
     // Error at exitInitializationMode: state error; Reset recovers.

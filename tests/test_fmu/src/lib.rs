@@ -5,13 +5,23 @@
 //!   `fault_call` names an FMI call (`"doStep"`, `"exitInitializationMode"`,
 //!   `"enterInitializationMode"`, `"getReal"`, `"setReal"`, or any other
 //!   `fmi2<Name>` that reaches [`fmi2::Model::on_call`]: `getInteger`, `setString`, ...),
-//!   `fault_status` what happens (`"warning"`, `"discard"`, `"error"`, `"fatal"`, `"panic"`,
-//!   or `"stall"`: the call sleeps 30 s, then succeeds),
+//!   `fault_status` what happens (`"warning"`, `"discard"` (`fmi2Terminated` false: retry with a
+//!   smaller step), `"terminate"` (discard with `fmi2Terminated` true: the model ends the run,
+//!   FMI 2.0 section 4.2.3), `"error"`, `"fatal"`, `"panic"`, `"stall"`: the call sleeps 30 s,
+//!   then succeeds, or `"foreign_env"`: the call logs a warning through the master's logger
+//!   with a `componentEnvironment` the master never gave, then succeeds),
 //!   `fault_time` from when: the fault fires once, on the first such call at or after that
 //!   time (the instance time: the start time before initialization, the communication point
 //!   of the step).
+//!   With `commit_when_told = true` it behaves like exporters that keep a step provisional
+//!   until `fmi2DoStep` says `noSetFMUStatePriorToCurrentPoint = true`: an uncommitted step is
+//!   redone from the last committed point, so `steps` and `time` stay at the first step.
 //! - [`Counter`]: a second model in the same binary (GUID dispatch): `n` counts doSteps from
 //!   the parameter `n0`.
+//! - [`Decay`]: `x' = -x` integrated inside each step by explicit Euler with substeps of
+//!   `sqrt(tolerance)`: its numbers depend on the tolerance of `fmi2SetupExperiment` (1e-2
+//!   when the master gives none; the DefaultExperiment says 1e-6), like an FMU with an inner
+//!   solver.
 
 use fmi2::{
     BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder,
@@ -38,6 +48,7 @@ pub struct PassthroughVars {
     pub fault_call: StrVar,
     pub fault_status: StrVar,
     pub label: StrVar,
+    pub commit_when_told: BoolVar,
 }
 
 fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
@@ -111,13 +122,20 @@ fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
             .string(
                 "fault_status",
                 p,
-                "warning, discard, error, fatal, panic or stall (30 s)",
+                "warning, discard, terminate, error, fatal, panic, stall (30 s) or foreign_env",
             )
             .str_start("error");
         let label = b
             .string("label", p, "a tunable string with a % sign")
             .tunable()
             .str_start("50% <test> & \"x\"");
+        let commit_when_told = b
+            .boolean(
+                "commit_when_told",
+                p,
+                "keep a step provisional unless noSetFMUStatePriorToCurrentPoint is true",
+            )
+            .bool_start(false);
         let vars = PassthroughVars {
             u,
             y,
@@ -134,6 +152,7 @@ fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
             fault_call,
             fault_status,
             label,
+            commit_when_told,
         };
         (b.finish(), vars)
     })
@@ -149,6 +168,10 @@ pub fn passthrough_vars() -> &'static PassthroughVars {
 pub struct Passthrough {
     /// Whether the injected fault already fired (it fires once).
     fired: bool,
+    /// The flag of the current `fmi2DoStep`.
+    commit: bool,
+    /// `steps` and `time` at the last committed step (for `commit_when_told`).
+    committed: (i32, f64),
 }
 
 /// `"doStep"` → `"fmi2DoStep"`.
@@ -160,7 +183,43 @@ fn fmi_name(call: &str) -> String {
     }
 }
 
-const FAULT_STATUSES: &[&str] = &["warning", "discard", "error", "fatal", "panic", "stall"];
+const FAULT_STATUSES: &[&str] = &[
+    "warning",
+    "discard",
+    "terminate",
+    "error",
+    "fatal",
+    "panic",
+    "stall",
+    "foreign_env",
+];
+
+/// A `componentEnvironment` that no master handed out: an address in the never-mapped first page.
+const FOREIGN_ENV: usize = 0x10;
+
+/// Logs `msg` as a warning through the master's logger with [`FOREIGN_ENV`] as environment.
+fn log_with_foreign_env(ctx: &Context, msg: &str) {
+    let Some(cb) = ctx.log.callbacks() else {
+        return;
+    };
+    let Some(logger) = cb.logger else {
+        return;
+    };
+    let name = std::ffi::CString::new(ctx.instance_name).unwrap_or_default();
+    let text = std::ffi::CString::new(msg).unwrap_or_default();
+    // SAFETY: a valid logger and valid strings; the environment is wrong on purpose (what a
+    // non-conforming FMU does), and the master must not dereference it.
+    unsafe {
+        logger(
+            FOREIGN_ENV as *mut std::ffi::c_void,
+            name.as_ptr(),
+            fmi2::abi::Fmi2Status::Warning as fmi2::abi::RawStatus,
+            c"logStatusWarning".as_ptr(),
+            c"%s".as_ptr(),
+            text.as_ptr(),
+        )
+    };
+}
 
 impl Model for Passthrough {
     fn spec() -> &'static ModelSpec {
@@ -169,7 +228,11 @@ impl Model for Passthrough {
 
     fn instantiate(_values: &Values, ctx: &Context) -> Result<Self, ModelError> {
         ctx.log.log("logPassthrough", "instantiated (100% fine)");
-        Ok(Passthrough { fired: false })
+        Ok(Passthrough {
+            fired: false,
+            commit: false,
+            committed: (0, 0.0),
+        })
     }
 
     fn initialize(
@@ -189,6 +252,7 @@ impl Model for Passthrough {
         values.set_real(v.gain2, 2.0 * g);
         values.set_real(v.y, g * values.real(v.u) + values.real(v.offset));
         values.set_real(v.time, start_time);
+        self.committed = (values.int(v.steps), start_time);
         ctx.log.log(
             "logPassthrough",
             &format!("initialized at t = {start_time}"),
@@ -206,11 +270,23 @@ impl Model for Passthrough {
         let v = passthrough_vars();
         let y = values.real(v.gain) * values.real(v.u) + values.real(v.offset);
         values.set_real(v.y, y);
-        values.set_real(v.time, t + h);
-        values.set_int(v.steps, values.int(v.steps).wrapping_add(1));
+        let (steps, time) = self.committed;
+        if values.bool(v.commit_when_told) && !self.commit {
+            // Provisional: the next step starts again from the committed point.
+            values.set_int(v.steps, steps.wrapping_add(1));
+            values.set_real(v.time, time + h);
+        } else {
+            values.set_real(v.time, t + h);
+            values.set_int(v.steps, values.int(v.steps).wrapping_add(1));
+            self.committed = (values.int(v.steps), t + h);
+        }
         values.set_int(v.k_out, values.int(v.k));
         values.set_bool(v.flag_out, !values.bool(v.flag));
         Ok(())
+    }
+
+    fn step_commit(&mut self, no_set_prior: bool) {
+        self.commit = no_set_prior;
     }
 
     fn on_call(
@@ -237,6 +313,11 @@ impl Model for Passthrough {
                 Ok(())
             }
             "discard" => Err(ModelError::discard(msg)),
+            "terminate" => Err(ModelError::terminate(msg)),
+            "foreign_env" => {
+                log_with_foreign_env(ctx, &msg);
+                Ok(())
+            }
             "fatal" => Err(ModelError::fatal(msg)),
             "panic" => panic!("{msg}"),
             // A call that takes long (a slow or stuck FMU): what an interrupt has to cope with.
@@ -307,4 +388,94 @@ impl Model for Counter {
     }
 }
 
-fmi2::export_fmus!(Passthrough, Counter);
+/// Value references of [`Decay`].
+#[derive(Debug)]
+pub struct DecayVars {
+    pub x: RealVar,
+    pub tolerance: RealVar,
+}
+
+fn decay() -> &'static (ModelSpec, DecayVars) {
+    static S: OnceLock<(ModelSpec, DecayVars)> = OnceLock::new();
+    S.get_or_init(|| {
+        let mut b = SpecBuilder::new(
+            "Decay",
+            "Test FMU: x' = -x with an inner Euler solver whose step follows the tolerance",
+        );
+        b.default_experiment(0.0, 1.0, 0.1).default_tolerance(1e-6);
+        let x = b
+            .real("x", Causality::Output, "x' = -x, x(0) = 1")
+            .real_start(1.0);
+        let tolerance = b
+            .real(
+                "tolerance",
+                Causality::Output,
+                "relative tolerance of fmi2SetupExperiment (-1: none given)",
+            )
+            .real_start(-1.0);
+        (b.finish(), DecayVars { x, tolerance })
+    })
+}
+
+/// The variables of [`Decay`].
+pub fn decay_vars() -> &'static DecayVars {
+    &decay().1
+}
+
+/// Tolerance of [`Decay`]'s solver when the master defines none.
+pub const DECAY_DEFAULT_TOLERANCE: f64 = 1e-2;
+
+/// A model with an inner solver (see the crate docs).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Decay {
+    tolerance: Option<f64>,
+}
+
+impl Model for Decay {
+    fn spec() -> &'static ModelSpec {
+        &decay().0
+    }
+    fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
+        Ok(Decay { tolerance: None })
+    }
+    fn setup_experiment(&mut self, tolerance: Option<f64>) {
+        self.tolerance = tolerance;
+    }
+    fn initialize(
+        &mut self,
+        _start_time: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        if let Some(t) = self.tolerance {
+            if !(t > 0.0 && t < 1.0) {
+                return Err(ModelError::error(format!(
+                    "tolerance {t} of fmi2SetupExperiment is not in (0, 1)"
+                )));
+            }
+        }
+        let v = decay_vars();
+        values.set_real(v.tolerance, self.tolerance.unwrap_or(-1.0));
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _t: f64,
+        h: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let v = decay_vars();
+        let tol = self.tolerance.unwrap_or(DECAY_DEFAULT_TOLERANCE);
+        let n = (h / tol.sqrt()).ceil().clamp(1.0, 1e6) as u32;
+        let dt = h / n as f64;
+        let mut x = values.real(v.x);
+        for _ in 0..n {
+            x -= dt * x;
+        }
+        values.set_real(v.x, x);
+        Ok(())
+    }
+}
+
+fmi2::export_fmus!(Passthrough, Counter, Decay);
