@@ -37,6 +37,16 @@ pub enum Error {
         /// Error-level messages the FMU logged during the failing call.
         messages: Vec<String>,
     },
+    /// An FMU ended the simulation: `fmi2DoStep` returned `fmi2Discard` and
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` is true (FMI 2.0, 4.2.3). Not a failure: the
+    /// run ends normally at `time` (`fmi2LastSuccessfulTime`).
+    #[error("{instance} ended the simulation at t = {time} (fmi2DoStep returned fmi2Discard, fmi2Terminated is true){}", detail(messages))]
+    Terminated {
+        instance: String,
+        time: f64,
+        /// What the FMU logged with the Discard.
+        messages: Vec<String>,
+    },
     /// The run was stopped by SIGINT/SIGTERM (see [`crate::interrupt`]).
     #[error("interrupted at t = {time}")]
     Interrupted { time: f64 },

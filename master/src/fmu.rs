@@ -3,9 +3,12 @@
 use crate::error::{Error, Result};
 use crate::md::ModelDescription;
 use fmi2::abi::*;
+use std::collections::BTreeSet;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::fs::File;
+use std::io::Read;
 use std::path::{Component, Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// How much of what FMUs log is printed to stderr.
@@ -32,27 +35,117 @@ pub fn preload_library(path: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Extracts a zip archive into `dest`, refusing entries that would land outside it.
+/// Default of [`unpack_limit`]: 1 GiB.
+pub const DEFAULT_UNPACK_LIMIT: u64 = 1 << 30;
+
+static UNPACK_LIMIT: AtomicU64 = AtomicU64::new(DEFAULT_UNPACK_LIMIT);
+
+/// The most bytes that unpacking one archive (an FMU, or an SSP with its FMUs packed inside)
+/// may write to disk. An archive is untrusted input: a small zip can expand to any size.
+pub fn unpack_limit() -> u64 {
+    UNPACK_LIMIT.load(Ordering::Relaxed)
+}
+
+/// Sets [`unpack_limit`] for every archive loaded from now on in this process.
+pub fn set_unpack_limit(bytes: u64) {
+    UNPACK_LIMIT.store(bytes, Ordering::Relaxed);
+}
+
+/// Parses a size such as `1073741824`, `500M`, `2G` or `64k` (binary units) for `--unpack-limit`.
+pub fn parse_size(text: &str) -> std::result::Result<u64, String> {
+    let t = text.trim();
+    let (num, mult) = match t.char_indices().last() {
+        Some((i, c)) if c.is_ascii_alphabetic() => {
+            let m: u64 = match c.to_ascii_lowercase() {
+                'k' => 1 << 10,
+                'm' => 1 << 20,
+                'g' => 1 << 30,
+                't' => 1 << 40,
+                _ => return Err(format!("\"{text}\": unknown unit '{c}' (use k, M, G or T)")),
+            };
+            (&t[..i], m)
+        }
+        _ => (t, 1),
+    };
+    let n: u64 = num
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a size (bytes, or a number with k, M, G, T)"))?;
+    n.checked_mul(mult)
+        .ok_or_else(|| format!("\"{text}\" is too large"))
+}
+
+/// `n` bytes as a short text (`3.0 GiB`).
+fn human(n: u64) -> String {
+    const UNITS: [&str; 4] = ["KiB", "MiB", "GiB", "TiB"];
+    if n < 1024 {
+        return format!("{n} bytes");
+    }
+    let mut x = n as f64 / 1024.0;
+    let mut u = 0;
+    while x >= 1024.0 && u + 1 < UNITS.len() {
+        x /= 1024.0;
+        u += 1;
+    }
+    format!("{x:.1} {}", UNITS[u])
+}
+
+/// The error of an archive that unpacks to more than the limit.
+fn too_large(archive: &Path, entry: &str, limit: u64) -> Error {
+    Error::archive(
+        archive,
+        format!(
+            "unpacking \"{entry}\" would exceed the unpack limit of {} ({limit} bytes); \
+             raise it with --unpack-limit SIZE if the archive is trusted",
+            human(limit)
+        ),
+    )
+}
+
+/// Extracts a zip archive into `dest`, refusing entries that would land outside it and
+/// stopping with an error once more than [`unpack_limit`] bytes were written.
 pub(crate) fn unzip(archive: &Path, dest: &Path) -> Result<()> {
+    unzip_filtered(archive, dest, |_| true).map(|_| ())
+}
+
+/// What of an FMU a run needs (FMI 2.0, section 2.3: the archive's layout): the model
+/// description, this platform's binaries (the FMU's own library and any library shipped next
+/// to it) and `resources/`. Documentation, sources, other platforms' binaries and model
+/// files stay in the zip.
+fn fmu_entry_needed(name: &str) -> bool {
+    name == "modelDescription.xml"
+        || name.starts_with("binaries/linux64/")
+        || name.starts_with("resources/")
+}
+
+/// Extracts the entries `keep` selects; returns the names of all entries.
+fn unzip_filtered(archive: &Path, dest: &Path, keep: impl Fn(&str) -> bool) -> Result<Vec<String>> {
     let file = File::open(archive).map_err(|e| Error::io(archive, e))?;
     let mut zip = zip::ZipArchive::new(file)
         .map_err(|e| Error::archive(archive, format!("not a zip archive ({e})")))?;
+    let limit = unpack_limit();
+    let mut written = 0u64;
+    let mut names = Vec::with_capacity(zip.len());
     for i in 0..zip.len() {
         let mut entry = zip
             .by_index(i)
             .map_err(|e| Error::archive(archive, format!("cannot read zip entry {i}: {e}")))?;
         let raw = entry.name().to_string();
+        names.push(raw.clone());
         let rel = PathBuf::from(&raw);
         let safe = !raw.contains('\\')
             && entry.enclosed_name().is_some()
             && rel
                 .components()
                 .all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
+        // Checked for every entry, extracted or not: such an archive is hostile.
         if !safe {
             return Err(Error::archive(
                 archive,
                 format!("refusing zip entry \"{raw}\": its path leaves the extraction folder"),
             ));
+        }
+        if !keep(&raw) {
+            continue;
         }
         let out = dest.join(&rel);
         if entry.is_dir() {
@@ -62,11 +155,23 @@ pub(crate) fn unzip(archive: &Path, dest: &Path) -> Result<()> {
         if let Some(parent) = out.parent() {
             std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
         }
+        // The declared size is checked first (cheap, before writing), the bytes really
+        // written after: a forged header can understate them.
+        if entry.size() > limit - written {
+            return Err(too_large(archive, &raw, limit));
+        }
         let mut f = File::create(&out).map_err(|e| Error::io(&out, e))?;
-        std::io::copy(&mut entry, &mut f)
+        let budget = limit - written;
+        let n = std::io::copy(&mut (&mut entry).take(budget + 1), &mut f)
             .map_err(|e| Error::archive(archive, format!("cannot extract \"{raw}\": {e}")))?;
+        if n > budget {
+            drop(f);
+            let _ = std::fs::remove_file(&out);
+            return Err(too_large(archive, &raw, limit));
+        }
+        written += n;
     }
-    Ok(())
+    Ok(names)
 }
 
 fn list_files(root: &Path, dir: &Path, out: &mut Vec<String>) {
@@ -90,6 +195,10 @@ pub struct Fmu {
     pub path: PathBuf,
     /// The parsed model description.
     pub md: ModelDescription,
+    /// FMI 2.0 CS functions the binary does not export (only ones the master can do
+    /// without: it warns once at the first instantiation, and a call is an error).
+    pub missing_functions: Vec<&'static str>,
+    warned_missing: AtomicBool,
     pub(crate) fns: Fmi2Functions,
     resource_uri: CString,
     // Field order matters: the library is unloaded before its folder is deleted.
@@ -114,6 +223,7 @@ impl Fmu {
         if !path.exists() {
             return Err(Error::archive(path, "no such file"));
         }
+        let mut entries = None;
         let (dir, root) = if path.is_dir() {
             (None, path.to_path_buf())
         } else {
@@ -121,7 +231,7 @@ impl Fmu {
                 .prefix("gos-fmu-")
                 .tempdir()
                 .map_err(|e| Error::io(std::env::temp_dir(), e))?;
-            unzip(path, dir.path())?;
+            entries = Some(unzip_filtered(path, dir.path(), fmu_entry_needed)?);
             let root = dir.path().to_path_buf();
             (Some(dir), root)
         };
@@ -136,8 +246,20 @@ impl Fmu {
         let bin_dir = root.join("binaries").join("linux64");
         let so = bin_dir.join(format!("{id}.so"));
         if !so.is_file() {
-            let mut found = Vec::new();
-            list_files(&root, &root.join("binaries"), &mut found);
+            // From the zip: other platforms' binaries are not unpacked.
+            let mut found: Vec<String> = match &entries {
+                Some(names) => names
+                    .iter()
+                    .filter(|n| n.starts_with("binaries/") && !n.ends_with('/'))
+                    .cloned()
+                    .collect(),
+                None => {
+                    let mut found = Vec::new();
+                    list_files(&root, &root.join("binaries"), &mut found);
+                    found
+                }
+            };
+            found.sort();
             let found = if found.is_empty() {
                 "no binaries at all".to_string()
             } else {
@@ -166,6 +288,35 @@ impl Fmu {
                 format!("cannot load binaries/linux64/{id}.so: {e}{reason}{hint}"),
             )
         })?;
+        let absent = missing_functions(&lib);
+        let cs = &md.co_simulation;
+        // Refused: what the master calls in every run, and the FMU-state functions the
+        // capability flags promise (the master relies on the flags).
+        let needed = |f: &str| {
+            REQUIRED_FUNCTIONS.contains(&f)
+                || (cs.can_get_and_set_fmu_state && STATE_FUNCTIONS.contains(&f))
+                || (cs.can_serialize_fmu_state && SERIALIZE_FUNCTIONS.contains(&f))
+        };
+        let refused: Vec<&str> = absent.iter().copied().filter(|f| needed(f)).collect();
+        if !refused.is_empty() {
+            return Err(Error::archive(
+                path,
+                format!(
+                    "binaries/linux64/{id}.so does not export the function {}{} (needed by the master{})",
+                    refused[0],
+                    if refused.len() > 1 {
+                        format!(" (nor {})", refused[1..].join(", "))
+                    } else {
+                        String::new()
+                    },
+                    if refused.iter().any(|f| !REQUIRED_FUNCTIONS.contains(f)) {
+                        "; the modelDescription declares canGetAndSetFMUstate/canSerializeFMUstate"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        }
         // SAFETY: the binary claims to be an FMI 2.0 FMU; symbols are typed by the standard.
         let fns = unsafe { Fmi2Functions::load(&lib) }
             .map_err(|e| Error::archive(path, format!("binaries/linux64/{id}.so: {e}")))?;
@@ -186,6 +337,8 @@ impl Fmu {
         Ok(Arc::new(Fmu {
             path: path.to_path_buf(),
             md,
+            missing_functions: absent,
+            warned_missing: AtomicBool::new(false),
             fns,
             resource_uri: CString::new(uri).expect("paths have no NUL"),
             _lib: lib,
@@ -210,6 +363,23 @@ impl Fmu {
         Instance::new(self.clone(), name, &self.md.guid.clone(), log_level)
     }
 
+    /// Warns once per loaded FMU about the functions its binary lacks.
+    fn warn_missing(&self, level: LogLevel) {
+        if self.missing_functions.is_empty()
+            || level == LogLevel::Quiet
+            || self.warned_missing.swap(true, Ordering::Relaxed)
+        {
+            return;
+        }
+        eprintln!(
+            "warning: {}: binaries/linux64/{}.so does not export {} (not conforming to FMI 2.0, \
+             whose fmi2Functions.h declares all of them; the master goes on without them)",
+            self.path.display(),
+            self.md.co_simulation.model_identifier,
+            self.missing_functions.join(", ")
+        );
+    }
+
     /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
     pub fn instantiate_with_guid(
         self: &Arc<Self>,
@@ -219,6 +389,48 @@ impl Fmu {
     ) -> Result<Instance> {
         Instance::new(self.clone(), name, guid, log_level)
     }
+}
+
+/// The functions every run calls (`fmi2Instantiate` to `fmi2FreeInstance`).
+const REQUIRED_FUNCTIONS: &[&str] = &[
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2DoStep",
+];
+const STATE_FUNCTIONS: &[&str] = &["fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate"];
+const SERIALIZE_FUNCTIONS: &[&str] = &[
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+];
+
+/// The FMI 2.0 Co-Simulation functions (all 34 of `fmi2Functions.h`) that `lib` lacks.
+fn missing_functions(lib: &libloading::Library) -> Vec<&'static str> {
+    Fmi2Functions::ALL_NAMES
+        .iter()
+        .copied()
+        .filter(|name| {
+            let sym = format!("{name}\0");
+            // SAFETY: only looked up, never called through this type.
+            unsafe { lib.get::<unsafe extern "C" fn()>(sym.as_bytes()) }.is_err()
+        })
+        .collect()
 }
 
 fn percent_encode(path: &str) -> String {
@@ -242,9 +454,33 @@ pub(crate) struct LogSink {
 }
 
 impl LogSink {
+    /// A boxed sink, registered as live until it is dropped.
+    fn new(name: &str, level: LogLevel) -> Box<LogSink> {
+        let sink = Box::new(LogSink {
+            name: name.to_string(),
+            level,
+            errors: Mutex::new(Vec::new()),
+        });
+        live_sinks().insert(&*sink as *const LogSink as usize);
+        sink
+    }
+
     fn take_errors(&self) -> Vec<String> {
         std::mem::take(&mut *self.errors.lock().unwrap_or_else(|p| p.into_inner()))
     }
+}
+
+impl Drop for LogSink {
+    fn drop(&mut self) {
+        live_sinks().remove(&(self as *const LogSink as usize));
+    }
+}
+
+/// Addresses of the sinks of the live instances: the only `componentEnvironment` values the
+/// logger dereferences. Held while a message is handled, so a sink cannot be freed meanwhile.
+fn live_sinks() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+    static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+    LIVE.lock().unwrap_or_else(|p| p.into_inner())
 }
 
 unsafe extern "C" {
@@ -269,6 +505,9 @@ fn lossy(p: *const c_char) -> String {
     }
 }
 
+/// Set once a foreign environment pointer was seen (warned about once per process).
+static FOREIGN_ENV_SEEN: AtomicBool = AtomicBool::new(false);
+
 /// Receives every formatted message from `logger.c`.
 #[unsafe(no_mangle)]
 extern "C" fn gos_master_log_sink(
@@ -283,13 +522,24 @@ extern "C" fn gos_master_log_sink(
         let status = Fmi2Status::from_raw(status).unwrap_or(Fmi2Status::Fatal);
         let text = lossy(text);
         let category = lossy(category);
-        if env.is_null() {
+        let live = live_sinks();
+        if !live.contains(&(env as usize)) {
+            // NULL, or a pointer the master never handed out (a non-conforming FMU): never
+            // dereferenced; the message is attributed by the instance name the FMU gave.
+            if !env.is_null() && !FOREIGN_ENV_SEEN.swap(true, Ordering::Relaxed) {
+                eprintln!(
+                    "warning: instance \"{}\" called the logger with a componentEnvironment \
+                     the master never gave ({env:p}); its messages are shown by instance name",
+                    lossy(instance)
+                );
+            }
             if status >= Fmi2Status::Warning {
                 eprintln!("[{}] {}: {text}", lossy(instance), status.name());
             }
             return;
         }
-        // SAFETY: env is the LogSink box of a live instance (set in Instance::new).
+        // SAFETY: env is the LogSink box of a live instance (registered in LogSink::new, and
+        // the registry's lock, held here, keeps it from being dropped meanwhile).
         let sink = unsafe { &*(env as *const LogSink) };
         let show = match sink.level {
             LogLevel::Quiet => false,
@@ -334,6 +584,11 @@ pub struct Instance {
     failed: bool,
     /// A call returned Fatal: the standard allows no further call, not even fmi2FreeInstance.
     fatal: bool,
+    /// Relative tolerance for `fmi2SetupExperiment` (the DefaultExperiment's unless set).
+    tolerance: Option<f64>,
+    /// An FMU state was taken or set: an earlier state may be restored, so steps must not be
+    /// committed (`noSetFMUStatePriorToCurrentPoint` false).
+    may_restore: bool,
     // Both must outlive the component: FMUs may keep the pointers (FMI 2.0 allows it).
     _callbacks: Box<Fmi2CallbackFunctions>,
     log: Box<LogSink>,
@@ -363,11 +618,8 @@ macro_rules! check {
 
 impl Instance {
     fn new(fmu: Arc<Fmu>, name: &str, guid: &str, level: LogLevel) -> Result<Instance> {
-        let log = Box::new(LogSink {
-            name: name.to_string(),
-            level,
-            errors: Mutex::new(Vec::new()),
-        });
+        fmu.warn_missing(level);
+        let log = LogSink::new(name, level);
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: Some(gos_master_logger),
             allocate_memory: Some(gos_master_calloc),
@@ -409,6 +661,7 @@ impl Instance {
             });
         }
         let mut inst = Instance {
+            tolerance: fmu.md.default_experiment.tolerance,
             fmu,
             c,
             name: name.to_string(),
@@ -417,6 +670,7 @@ impl Instance {
             terminated: false,
             failed: false,
             fatal: false,
+            may_restore: false,
             _callbacks: callbacks,
             log,
         };
@@ -480,15 +734,26 @@ impl Instance {
         self.time
     }
 
-    /// `fmi2SetupExperiment` (no tolerance).
+    /// The relative tolerance passed to `fmi2SetupExperiment` (`None`: toleranceDefined
+    /// false). Defaults to the DefaultExperiment's, as fmpy does.
+    pub fn set_tolerance(&mut self, tolerance: Option<f64>) {
+        self.tolerance = tolerance;
+    }
+
+    /// The tolerance [`Instance::setup_experiment`] passes.
+    pub fn tolerance(&self) -> Option<f64> {
+        self.tolerance
+    }
+
+    /// `fmi2SetupExperiment` with the instance's tolerance ([`Instance::set_tolerance`]).
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.time = start_time;
         // SAFETY: valid component.
         let s = unsafe {
             (self.fmu.fns.setup_experiment)(
                 self.c,
-                FMI2_FALSE,
-                0.0,
+                self.tolerance.is_some() as Fmi2Boolean,
+                self.tolerance.unwrap_or(0.0),
                 start_time,
                 stop_time.is_some() as Fmi2Boolean,
                 stop_time.unwrap_or(0.0),
@@ -622,16 +887,53 @@ impl Instance {
         Ok(())
     }
 
-    /// `fmi2DoStep` from `t` to `t + h`. `noSetFMUStatePriorToCurrentPoint` is false because
-    /// snapshots may be restored to earlier times.
+    /// `fmi2DoStep` from `t` to `t + h`. `noSetFMUStatePriorToCurrentPoint` (FMI 2.0,
+    /// 4.2.2) is true, so the FMU may commit the step (fmpy and libcosim pass true too; some
+    /// exporters keep a step provisional otherwise), unless an FMU state of this instance was
+    /// taken or set: then an earlier state may still be restored, and it is false.
+    ///
+    /// `fmi2Discard` with `fmi2GetBooleanStatus(fmi2Terminated)` true (4.2.3) is
+    /// [`Error::Terminated`] at `fmi2LastSuccessfulTime`; any other Discard is an error.
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         self.time = t;
+        let commit = if self.may_restore {
+            FMI2_FALSE
+        } else {
+            FMI2_TRUE
+        };
         // SAFETY: valid component.
-        let s = unsafe { (self.fmu.fns.do_step)(self.c, t, h, FMI2_FALSE) };
+        let s = unsafe { (self.fmu.fns.do_step)(self.c, t, h, commit) };
+        if s == Fmi2Status::Discard as RawStatus {
+            if let Some(t_end) = self.terminated_at() {
+                self.time = t_end;
+                return Err(Error::Terminated {
+                    instance: self.name.clone(),
+                    time: t_end,
+                    messages: self.log.take_errors(),
+                });
+            }
+        }
         check!(self, "fmi2DoStep", s);
         self.time = t + h;
         Ok(())
+    }
+
+    /// After a discarded step: `fmi2LastSuccessfulTime` if `fmi2Terminated` is true.
+    #[cold]
+    fn terminated_at(&mut self) -> Option<f64> {
+        let fns = &self.fmu.fns;
+        let (get_bool, get_real) = (fns.get_boolean_status?, fns.get_real_status?);
+        let mut terminated: Fmi2Boolean = FMI2_FALSE;
+        // SAFETY: valid component, out pointer.
+        let s = unsafe { get_bool(self.c, FMI2_TERMINATED, &mut terminated) };
+        if s != Fmi2Status::Ok as RawStatus || terminated == FMI2_FALSE {
+            return None;
+        }
+        let mut t = f64::NAN;
+        // SAFETY: valid component, out pointer.
+        let s = unsafe { get_real(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) };
+        (s == Fmi2Status::Ok as RawStatus && t.is_finite()).then_some(t)
     }
 
     /// `fmi2Terminate` (once; later calls do nothing).
@@ -685,6 +987,7 @@ impl Instance {
             .get_fmu_state
             .ok_or_else(|| self.missing("fmi2GetFMUstate"))?;
         let mut ptr: Fmi2FmuState = std::ptr::null_mut();
+        self.may_restore = true;
         // SAFETY: valid component, out pointer.
         let s = unsafe { f(self.c, &mut ptr) };
         check!(self, "fmi2GetFMUstate", s);
@@ -702,6 +1005,7 @@ impl Instance {
             .fns
             .set_fmu_state
             .ok_or_else(|| self.missing("fmi2SetFMUstate"))?;
+        self.may_restore = true;
         // SAFETY: a state of this instance.
         let s = unsafe { f(self.c, state.ptr) };
         check!(self, "fmi2SetFMUstate", s);
@@ -755,6 +1059,7 @@ impl Instance {
             .de_serialize_fmu_state
             .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
         let mut ptr: Fmi2FmuState = std::ptr::null_mut();
+        self.may_restore = true;
         // SAFETY: buffer and length match.
         let s = unsafe {
             f(

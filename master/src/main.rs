@@ -67,6 +67,13 @@ struct SimArgs {
     /// Result CSV file.
     #[arg(long, short, default_value = "results.csv")]
     output: PathBuf,
+    /// Relative tolerance for every FMU's fmi2SetupExperiment (default: each FMU's
+    /// DefaultExperiment tolerance; none if it has none).
+    #[arg(long, value_parser = parse_tolerance)]
+    tolerance: Option<f64>,
+    /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
+    #[arg(long, value_name = "SIZE", value_parser = master::fmu::parse_size)]
+    unpack_limit: Option<u64>,
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
@@ -76,6 +83,13 @@ struct SimArgs {
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+}
+
+fn parse_tolerance(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t > 0.0 && t.is_finite() => Ok(t),
+        _ => Err(format!("\"{s}\" is not a positive number")),
+    }
 }
 
 fn fmt_value(v: &Value) -> String {
@@ -169,6 +183,9 @@ fn info(file: &Path) -> master::Result<()> {
 }
 
 fn simulate(a: &SimArgs) -> master::Result<()> {
+    if let Some(n) = a.unpack_limit {
+        master::fmu::set_unpack_limit(n);
+    }
     for lib in &a.preload {
         master::preload_library(lib)?;
     }
@@ -189,6 +206,9 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     }
     if let Some(h) = a.step_size {
         b.step_size(h);
+    }
+    if let Some(t) = a.tolerance {
+        b.tolerance(t);
     }
     if let Some(alg) = &a.algorithm {
         b.algorithm(alg.parse::<Algorithm>()?);
@@ -230,6 +250,18 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     let r = sys.simulate(&mut out, Some(&mut progress));
     if let Some(b) = bar.take() {
         b.finish_and_clear();
+    }
+    if let Err(e @ master::Error::Terminated { .. }) = &r {
+        // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
+        sys.terminate()?;
+        if !a.quiet {
+            eprintln!(
+                "{}: {e}; results in {}",
+                a.file.display(),
+                a.output.display()
+            );
+        }
+        return Ok(());
     }
     r?;
     sys.terminate()?;

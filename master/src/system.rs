@@ -98,6 +98,7 @@ pub struct SystemBuilder {
     log_level: LogLevel,
     single: bool,
     define_stop_time: bool,
+    tolerance: Option<f64>,
 }
 
 impl Default for SystemBuilder {
@@ -122,6 +123,7 @@ impl SystemBuilder {
             log_level: LogLevel::Normal,
             single: false,
             define_stop_time: false,
+            tolerance: None,
         }
     }
 
@@ -207,6 +209,12 @@ impl SystemBuilder {
     /// library user may run past it; FMUs may then reject steps beyond it).
     pub fn define_stop_time(&mut self, yes: bool) -> &mut Self {
         self.define_stop_time = yes;
+        self
+    }
+    /// The relative tolerance every FMU gets in `fmi2SetupExperiment` (default: each FMU's
+    /// DefaultExperiment tolerance, toleranceDefined false if it has none).
+    pub fn tolerance(&mut self, tol: f64) -> &mut Self {
+        self.tolerance = Some(tol);
         self
     }
     /// What FMU log messages are printed.
@@ -570,7 +578,10 @@ impl SystemBuilder {
 
         // Instantiate.
         for (c, (name, fmu)) in self.components.iter().enumerate() {
-            let inst = fmu.instantiate(name, self.log_level)?;
+            let mut inst = fmu.instantiate(name, self.log_level)?;
+            if self.tolerance.is_some() {
+                inst.set_tolerance(self.tolerance);
+            }
             let mut comp = Comp {
                 name: name.clone(),
                 inst,
@@ -859,7 +870,7 @@ impl System {
                 for k in 0..self.order.len() {
                     let i = self.order[k];
                     self.set_inputs(i)?;
-                    self.comps[i].inst.do_step(t, h)?;
+                    self.do_step(i, t, h)?;
                     self.get_outputs(i)?;
                 }
             }
@@ -869,7 +880,7 @@ impl System {
                     self.set_inputs(i)?;
                 }
                 for i in 0..self.comps.len() {
-                    self.comps[i].inst.do_step(t, h)?;
+                    self.do_step(i, t, h)?;
                 }
                 for i in 0..self.comps.len() {
                     self.get_outputs(i)?;
@@ -879,6 +890,20 @@ impl System {
         self.time = next;
         self.steps += 1;
         Ok(())
+    }
+
+    /// `fmi2DoStep` of component `i`. When it ends the simulation ([`Error::Terminated`]),
+    /// the system's time becomes the FMU's `fmi2LastSuccessfulTime` and its outputs are read
+    /// there (the other components keep the values last exchanged), so that the caller can
+    /// record that last row.
+    #[inline]
+    fn do_step(&mut self, i: usize, t: f64, h: f64) -> Result<()> {
+        let r = self.comps[i].inst.do_step(t, h);
+        if let Err(Error::Terminated { time, .. }) = &r {
+            self.time = *time;
+            self.get_outputs(i)?;
+        }
+        r
     }
 
     /// One macro step of the system's step size.
@@ -916,11 +941,17 @@ impl System {
                 return Err(Error::Interrupted { time: self.time });
             }
             let rest = t_end - self.time;
-            if rest < h - eps && self.variable_step {
-                self.step_by(rest)?;
+            let r = if rest < h - eps && self.variable_step {
+                self.step_by(rest)
             } else {
-                self.step()?;
+                self.step()
+            };
+            if let Err(e @ Error::Terminated { .. }) = r {
+                // The row at fmi2LastSuccessfulTime, as fmpy records it.
+                self.record(rec)?;
+                return Err(e);
             }
+            r?;
             self.record(rec)?;
             if self.steps & 255 == 0 {
                 if let Some(p) = progress.as_mut() {
