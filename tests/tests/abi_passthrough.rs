@@ -43,7 +43,11 @@ fn xml_of_zip_equals_binary_and_variables_read_back_their_start() {
     assert_eq!(xmls[0], f.xml);
     assert_eq!(xmls[1], c.xml);
     assert_eq!(xmls[2], d.xml);
-    assert!(d.xml.contains(r#"stepSize="0.1" tolerance="1e-6"/>"#), "{}", d.xml);
+    assert!(
+        d.xml.contains(r#"stepSize="0.1" tolerance="1e-6"/>"#),
+        "{}",
+        d.xml
+    );
     // The string start with XML special characters and a '%' survives XML and ABI.
     let mut i = f.instantiate("s");
     i.setup(0.0, None);
