@@ -73,6 +73,13 @@ struct SimArgs {
     /// Result CSV file (default: <model or system name>_out.csv in the current folder).
     #[arg(long, short)]
     output: Option<PathBuf>,
+    /// Relative tolerance for every FMU's fmi2SetupExperiment (default: each FMU's
+    /// DefaultExperiment tolerance; none if it has none).
+    #[arg(long, value_parser = parse_tolerance)]
+    tolerance: Option<f64>,
+    /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
+    #[arg(long, value_name = "SIZE", value_parser = master::fmu::parse_size)]
+    unpack_limit: Option<u64>,
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
@@ -82,6 +89,13 @@ struct SimArgs {
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+}
+
+fn parse_tolerance(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t > 0.0 && t.is_finite() => Ok(t),
+        _ => Err(format!("\"{s}\" is not a positive number")),
+    }
 }
 
 fn fmt_value(v: &Value) -> String {
@@ -175,6 +189,9 @@ fn info(file: &Path) -> master::Result<()> {
 }
 
 fn simulate(a: &SimArgs) -> master::Result<()> {
+    if let Some(n) = a.unpack_limit {
+        master::fmu::set_unpack_limit(n);
+    }
     for lib in &a.preload {
         master::preload_library(lib)?;
     }
@@ -200,6 +217,9 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(h) = a.step_size {
         b.step_size(h);
     }
+    if let Some(t) = a.tolerance {
+        b.tolerance(t);
+    }
     if let Some(alg) = &a.algorithm {
         b.algorithm(alg.parse::<Algorithm>()?);
     }
@@ -218,6 +238,11 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         Box::new(NoRecorder)
     } else {
         Box::new(CsvWriter::create(&output)?)
+    };
+    let where_to = if record_nothing {
+        "nothing recorded (--record none)".to_string()
+    } else {
+        format!("results in {}", output.display())
     };
     let mut sys = b.build()?;
     let (t0, t1) = (sys.time(), sys.stop_time());
@@ -247,20 +272,23 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(b) = bar.take() {
         b.finish_and_clear();
     }
+    if let Err(e @ master::Error::Terminated { .. }) = &r {
+        // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
+        sys.terminate()?;
+        if !a.quiet {
+            eprintln!("{}: {e}; {where_to}", a.file.display());
+        }
+        return Ok(());
+    }
     r?;
     sys.terminate()?;
     if !a.quiet {
         eprintln!(
-            "simulated {} from {t0} to {} in {} steps ({:.3} s); {}",
+            "simulated {} from {t0} to {} in {} steps ({:.3} s); {where_to}",
             a.file.display(),
             sys.time(),
             sys.steps(),
             started.elapsed().as_secs_f64(),
-            if record_nothing {
-                "nothing recorded (--record none)".to_string()
-            } else {
-                format!("results in {}", output.display())
-            }
         );
     }
     Ok(())
