@@ -39,6 +39,9 @@ enum Command {
     Validate {
         /// FILE.fmu (or an unpacked FMU folder), FILE.ssp or FILE.ssd.
         file: PathBuf,
+        /// Shared library to load with RTLD_GLOBAL first (e.g. libpython3.11.so for pythonfmu FMUs).
+        #[arg(long)]
+        preload: Vec<PathBuf>,
     },
     /// Reproduce the paper's experiments (wheeled robot, hand).
     #[command(subcommand)]
@@ -300,7 +303,13 @@ fn main() -> ExitCode {
     let r = match &cli.command {
         Command::Info { file } => info(file),
         Command::Simulate(a) => simulate(a),
-        Command::Validate { file } => {
+        Command::Validate { file, preload } => {
+            for lib in preload {
+                if let Err(e) = master::preload_library(lib) {
+                    eprintln!("error: {e}");
+                    return ExitCode::FAILURE;
+                }
+            }
             let problems = master::validate::validate(file);
             for p in &problems {
                 println!("{}: {p}", file.display());

@@ -810,7 +810,14 @@ fn check_binary(so: &Path, p: &mut Vec<String>) -> bool {
             let reason = std::error::Error::source(&e)
                 .map(|s| format!(": {s}"))
                 .unwrap_or_default();
-            p.push(format!("the binary cannot be loaded: {e}{reason}"));
+            let hint = if reason.contains("undefined symbol: Py")
+                || reason.contains("undefined symbol: _Py")
+            {
+                " (the FMU needs libpython: pass --preload with the path of libpython3.x.so)"
+            } else {
+                ""
+            };
+            p.push(format!("the binary cannot be loaded: {e}{reason}{hint}"));
             return false;
         }
     };

@@ -1,0 +1,291 @@
+//! `master validate`: broken variants of a real FMU each give their line (FMI 2.0 section 2.2 for
+//! the model description, sections 2.1 and 4 for the binary), and every shipped FMU and system
+//! passes.
+
+mod common;
+use common::*;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+/// The entries of a zip archive, in order.
+fn entries(path: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    (0..z.len())
+        .map(|i| {
+            let mut f = z.by_index(i).unwrap();
+            let mut b = Vec::new();
+            f.read_to_end(&mut b).unwrap();
+            (f.name().to_string(), b)
+        })
+        .collect()
+}
+
+fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) {
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    let opts = zip::write::SimpleFileOptions::default().unix_permissions(0o755);
+    for (name, bytes) in entries {
+        if name.ends_with('/') {
+            z.add_directory(name.trim_end_matches('/'), opts).unwrap();
+        } else {
+            z.start_file(name, opts).unwrap();
+            z.write_all(bytes).unwrap();
+        }
+    }
+    z.finish().unwrap();
+}
+
+/// Passthrough.fmu with its model description and files changed by `edit`.
+fn variant(dir: &Path, name: &str, edit: impl Fn(&mut Vec<(String, Vec<u8>)>)) -> PathBuf {
+    let mut e = entries(&passthrough());
+    edit(&mut e);
+    let out = dir.join(format!("{name}.fmu"));
+    write_zip(&out, &e);
+    out
+}
+
+/// Replaces `from` (which must occur) in the model description.
+fn edit_xml(e: &mut [(String, Vec<u8>)], from: &str, to: &str) {
+    let (_, xml) = e
+        .iter_mut()
+        .find(|(n, _)| n == "modelDescription.xml")
+        .unwrap();
+    let text = String::from_utf8(xml.clone()).unwrap();
+    assert!(text.contains(from), "{from} not in the model description");
+    *xml = text.replacen(from, to, 1).into_bytes();
+}
+
+fn validate(path: &Path) -> (i32, String) {
+    let (code, out, err) = run_master(&["validate", path.to_str().unwrap()]);
+    (code, format!("{out}{err}"))
+}
+
+fn assert_problem(path: &Path, needle: &str) {
+    let (code, text) = validate(path);
+    assert_eq!(code, 1, "{text}");
+    assert!(
+        text.lines().any(|l| l.contains(needle)),
+        "no line with {needle:?}:\n{text}"
+    );
+}
+
+#[test]
+fn the_unchanged_fmu_passes() {
+    let dir = tempfile::tempdir().unwrap();
+    let same = variant(dir.path(), "same", |_| {});
+    let (code, text) = validate(&same);
+    assert_eq!(code, 0, "{text}");
+    assert!(text.contains("no problems found"), "{text}");
+}
+
+#[test]
+fn model_description_problems_each_give_their_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cases: Vec<(PathBuf, &str)> = vec![
+        (
+            variant(d, "no_output_entry", |e| {
+                edit_xml(e, r#"      <Unknown index="2" dependencies=""/>"#, "")
+            }),
+            "output \"y\" is missing from <ModelStructure><Outputs>",
+        ),
+        (
+            variant(d, "not_an_output", |e| {
+                edit_xml(e, r#"<Unknown index="2" dependencies=""/>"#, r#"<Unknown index="1"/><Unknown index="2" dependencies=""/>"#)
+            }),
+            "<Outputs> lists \"u\", which is not an output",
+        ),
+        (
+            variant(d, "calculated_with_start", |e| {
+                edit_xml(
+                    e,
+                    r#"initial="calculated">
+      <Real/>"#,
+                    r#"initial="calculated">
+      <Real start="2.0"/>"#,
+                )
+            }),
+            "variable \"gain2\" has initial=\"calculated\" but a start value",
+        ),
+        (
+            variant(d, "continuous_parameter", |e| {
+                edit_xml(
+                    e,
+                    r#"name="gain" valueReference="2" description="tunable gain" causality="parameter" variability="tunable""#,
+                    r#"name="gain" valueReference="2" description="tunable gain" causality="parameter" variability="continuous""#,
+                )
+            }),
+            "variable \"gain\": causality=\"parameter\" with variability=\"continuous\" is not allowed",
+        ),
+        (
+            variant(d, "no_initial_unknowns", |e| {
+                edit_xml(
+                    e,
+                    "    <InitialUnknowns>\n      <Unknown index=\"5\"/>\n    </InitialUnknowns>\n",
+                    "",
+                )
+            }),
+            "no <InitialUnknowns>, but these must be listed there: gain2",
+        ),
+        (
+            variant(d, "duplicate_name", |e| {
+                edit_xml(e, r#"name="offset""#, r#"name="gain""#)
+            }),
+            "the variable name \"gain\" is not unique",
+        ),
+        (
+            variant(d, "undefined_unit", |e| {
+                edit_xml(e, r#"<Real min="-100.0""#, r#"<Real unit="furlong" min="-100.0""#)
+            }),
+            "the unit \"furlong\" of variable \"gain\" is not defined",
+        ),
+        (
+            variant(d, "undefined_type", |e| {
+                edit_xml(e, r#"<Real min="-100.0""#, r#"<Real declaredType="Speed" min="-100.0""#)
+            }),
+            "the declared type \"Speed\" of variable \"gain\" is not defined",
+        ),
+        (
+            variant(d, "input_without_start", |e| {
+                edit_xml(e, r#"<Real min="-1000000.0" max="1000000.0" start="0.0"/>"#, r#"<Real min="-1000000.0" max="1000000.0"/>"#)
+            }),
+            "variable \"u\" has no start value",
+        ),
+        (
+            variant(d, "initial_on_input", |e| {
+                edit_xml(
+                    e,
+                    r#"description="input" causality="input" variability="continuous""#,
+                    r#"description="input" causality="input" variability="continuous" initial="exact""#,
+                )
+            }),
+            "variable \"u\" must not have an initial attribute",
+        ),
+        (
+            variant(d, "bad_index", |e| {
+                edit_xml(e, r#"<Unknown index="5"/>"#, r#"<Unknown index="99"/>"#)
+            }),
+            "<InitialUnknowns><Unknown index=\"99\"> is not the index of a variable",
+        ),
+    ];
+    for (fmu, needle) in cases {
+        assert_problem(&fmu, needle);
+    }
+}
+
+#[test]
+fn binary_problems_each_give_their_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // The model description claims another GUID than the binary was built for.
+    let wrong_guid = variant(d, "wrong_guid", |e| edit_xml(e, "guid=\"{", "guid=\"{0"));
+    assert_problem(
+        &wrong_guid,
+        "fmi2Instantiate with the model description's GUID failed",
+    );
+    let no_binary = variant(d, "no_binary", |e| {
+        e.retain(|(n, _)| !n.starts_with("binaries/"))
+    });
+    assert_problem(
+        &no_binary,
+        "no binary binaries/linux64/Passthrough.so for modelIdentifier \"Passthrough\" (the archive has no binaries)",
+    );
+    let wrong_id = variant(d, "wrong_id", |e| {
+        edit_xml(
+            e,
+            "modelIdentifier=\"Passthrough\"",
+            "modelIdentifier=\"Passthru\"",
+        )
+    });
+    assert_problem(
+        &wrong_id,
+        "no binary binaries/linux64/Passthru.so for modelIdentifier \"Passthru\" (binaries found: binaries/linux64/Passthrough.so)",
+    );
+    // A binary without fmi2GetStringStatus: its name in the dynamic symbol table is changed,
+    // so the loader cannot find it (a real ELF file, as a broken exporter would ship).
+    let missing_fn = variant(d, "missing_function", |e| {
+        let (_, so) = e
+            .iter_mut()
+            .find(|(n, _)| n.ends_with("Passthrough.so"))
+            .unwrap();
+        let (from, to) = (b"fmi2GetStringStatus", b"fmi2GetStringStatuX");
+        let mut hits = 0;
+        for i in 0..so.len() - from.len() {
+            if &so[i..i + from.len()] == from {
+                so[i..i + from.len()].copy_from_slice(to);
+                hits += 1;
+            }
+        }
+        assert!(hits > 0);
+    });
+    assert_problem(
+        &missing_fn,
+        "the binary does not export fmi2GetStringStatus",
+    );
+}
+
+#[test]
+fn every_shipped_fmu_and_system_passes() {
+    let mut files: Vec<PathBuf> = Vec::new();
+    let ssp = ssp_dir();
+    for dir in [ssp.parent().unwrap().join("fmu"), ssp] {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "fmu" || x == "ssp") {
+                files.push(p);
+            }
+        }
+    }
+    assert!(files.len() >= 14, "{files:?}");
+    for f in files {
+        let (code, text) = validate(&f);
+        assert_eq!(code, 0, "{}:\n{text}", f.display());
+    }
+}
+
+#[test]
+fn system_problems_each_give_their_line() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
+    let ssd = ring_ssd(2, true, 1.0, "Passthrough.fmu", "");
+    let write = |name: &str, text: String| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let ok = write("ok.ssd", ssd.clone());
+    let (code, text) = validate(&ok);
+    assert_eq!(code, 0, "{text}");
+    let bad_conn = write(
+        "bad_conn.ssd",
+        ssd.replacen(
+            r#"endElement="p2" endConnector="u""#,
+            r#"endElement="p3" endConnector="u""#,
+            1,
+        ),
+    );
+    assert_problem(&bad_conn, "connection end p3.u: no component p3");
+    let not_a_var = write(
+        "not_a_var.ssd",
+        ssd.replacen(
+            r#"<ssd:Connector name="u" kind="input">"#,
+            r#"<ssd:Connector name="uu" kind="input">"#,
+            1,
+        ),
+    );
+    assert_problem(
+        &not_a_var,
+        "component p1: connector uu is not a variable of its FMU",
+    );
+    let bad_binding = write(
+        "bad_binding.ssd",
+        ssd.replacen(
+            r#"<ssv:Parameter name="offset">"#,
+            r#"<ssv:Parameter name="ofset">"#,
+            1,
+        ),
+    );
+    assert_problem(
+        &bad_binding,
+        "component p1: parameter binding ofset is not a variable of its FMU",
+    );
+}
