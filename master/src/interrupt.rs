@@ -5,6 +5,15 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+static TIMED_OUT: AtomicBool = AtomicBool::new(false);
+
+/// Exit status after `--timeout` (the convention of coreutils' `timeout`).
+pub const EXIT_TIMEOUT: u8 = 124;
+
+/// How long a timed-out run may still wait for the step in progress before the process exits
+/// anyway (an FMU that hangs inside doStep); the CSV writer's background flush has written
+/// every completed row by then.
+pub const TIMEOUT_GRACE: std::time::Duration = std::time::Duration::from_secs(2);
 
 /// Exit status after an interrupt (128 + SIGINT, the shell's convention).
 pub const EXIT_INTERRUPTED: u8 = 130;
@@ -29,4 +38,25 @@ pub fn interrupted() -> bool {
 /// Requests a stop as a signal would (for library users and tests).
 pub fn request() {
     INTERRUPTED.store(true, Ordering::SeqCst);
+}
+
+/// After `limit` of wall time, requests a stop as SIGINT does; if the run is still inside a step
+/// [`TIMEOUT_GRACE`] later, exits the process with [`EXIT_TIMEOUT`].
+pub fn start_timeout(limit: std::time::Duration) {
+    std::thread::spawn(move || {
+        std::thread::sleep(limit);
+        TIMED_OUT.store(true, Ordering::SeqCst);
+        INTERRUPTED.store(true, Ordering::SeqCst);
+        std::thread::sleep(TIMEOUT_GRACE);
+        eprintln!(
+            "\ntimeout: {:.3} s of wall time passed and a step is still running: exiting now",
+            limit.as_secs_f64()
+        );
+        std::process::exit(EXIT_TIMEOUT as i32);
+    });
+}
+
+/// True once the `--timeout` limit has passed.
+pub fn timed_out() -> bool {
+    TIMED_OUT.load(Ordering::SeqCst)
 }

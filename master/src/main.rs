@@ -86,6 +86,9 @@ struct SimArgs {
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
+    /// Stop after this many seconds of wall time, as on SIGINT (rows kept, exit status 124).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_timeout)]
+    timeout: Option<f64>,
     /// Print everything the FMUs log (and switch on their debug logging).
     #[arg(short, long, conflicts_with = "quiet")]
     verbose: bool,
@@ -205,6 +208,9 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     } else {
         LogLevel::Normal
     };
+    if let Some(t) = a.timeout {
+        master::interrupt::start_timeout(std::time::Duration::from_secs_f64(t));
+    }
     let (mut b, name) = master::load_named(&a.file)?;
     let output = a
         .output
@@ -297,6 +303,13 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     Ok(())
 }
 
+fn parse_timeout(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t > 0.0 && t.is_finite() => Ok(t),
+        _ => Err(format!("{s} is not a positive number of seconds")),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     master::interrupt::install();
@@ -327,6 +340,10 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let msg = e.to_string().replace('\n', " ");
+            if master::interrupt::timed_out() {
+                eprintln!("error: --timeout: stopped, {msg}");
+                return ExitCode::from(master::interrupt::EXIT_TIMEOUT);
+            }
             eprintln!("error: {msg}");
             if matches!(e, master::Error::Interrupted { .. }) || master::interrupt::interrupted() {
                 ExitCode::from(master::interrupt::EXIT_INTERRUPTED)

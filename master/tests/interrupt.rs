@@ -197,3 +197,70 @@ fn interrupted_experiment_writes_the_finished_trials() {
     );
     assert!(dir.path().join("goals.csv").is_file());
 }
+
+/// `--timeout`: after that much wall time the run stops as on SIGINT, every completed row kept,
+/// exit status 124.
+#[test]
+fn timeout_stops_a_long_run_with_status_124() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r.csv");
+    let t0 = Instant::now();
+    let p = Command::new(env!("CARGO_BIN_EXE_master"))
+        .arg("simulate")
+        .arg(ssp_dir().join("wheeled_direct.ssp"))
+        .args(["--stop-time", "100000", "--timeout", "1.5"])
+        .args([
+            "--record",
+            "plant.x,plant.y,plant.goals_reached",
+            "--output",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let took = t0.elapsed();
+    let err = String::from_utf8_lossy(&p.stderr);
+    assert_eq!(p.status.code(), Some(124), "{err}");
+    assert!(
+        err.contains("--timeout: stopped, interrupted at t ="),
+        "{err}"
+    );
+    assert!(took >= Duration::from_millis(1500), "{took:?}");
+    assert!(check_csv(&out) > 10);
+}
+
+/// `--timeout` also ends a run whose FMU hangs inside doStep (the test FMU stalls 30 s at t = 1):
+/// the process exits 124 shortly after the grace period, with the rows before the stall.
+#[test]
+fn timeout_ends_a_hanging_fmu() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r.csv");
+    let t0 = Instant::now();
+    let p = Command::new(env!("CARGO_BIN_EXE_master"))
+        .arg("simulate")
+        .arg(common::passthrough())
+        .args(["--stop-time", "10", "--record", "y,steps", "--timeout", "1"])
+        .args(["--start-value", "fault_call=doStep"])
+        .args(["--start-value", "fault_status=stall"])
+        .args(["--start-value", "fault_time=1"])
+        .arg("--output")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let took = t0.elapsed();
+    let err = String::from_utf8_lossy(&p.stderr);
+    assert_eq!(p.status.code(), Some(124), "{err}");
+    assert!(
+        err.contains("a step is still running: exiting now"),
+        "{err}"
+    );
+    assert!(
+        took < Duration::from_secs(20),
+        "waited for the stalled step: {took:?}"
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        text.lines().count(),
+        12,
+        "header and the rows of t = 0 .. 1:\n{text}"
+    );
+}
