@@ -86,6 +86,14 @@ struct SimArgs {
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
+    /// Input signals: a CSV with `time` first, then columns named like unconnected inputs
+    /// (Real interpolated linearly, Integer and Boolean held).
+    #[arg(long, value_name = "FILE.csv")]
+    input: Option<PathBuf>,
+    /// Record only the communication points on multiples of DT (a multiple of the step size),
+    /// and the last one.
+    #[arg(long, value_name = "DT")]
+    output_interval: Option<f64>,
     /// Stop after this many seconds of wall time, as on SIGINT (rows kept, exit status 124).
     #[arg(long, value_name = "SECONDS", value_parser = parse_timeout)]
     timeout: Option<f64>,
@@ -238,6 +246,17 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(r) = &a.record {
         b.record(RecordSelection::parse(r));
     }
+    // The input file's values at the start time are start values; the start values given on
+    // the command line come after them and win.
+    let inputs = match &a.input {
+        Some(p) => {
+            let f = master::input::InputFile::read(p)?;
+            let t0 = a.start_time.or(b.get_start_time()).unwrap_or(0.0);
+            f.set_start_values(&mut b, t0)?;
+            Some(f)
+        }
+        None => None,
+    };
     for sv in &a.start_values {
         b.set_text(sv)?;
     }
@@ -254,6 +273,17 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         format!("results in {}", output.display())
     };
     let mut sys = b.build()?;
+    let mut inputs = inputs.map(|f| f.bind(&sys)).transpose()?;
+    if let Some(dt) = a.output_interval {
+        let h = sys.step_size();
+        let m = (dt / h).round();
+        if !(dt > 0.0) || m < 1.0 || (m * h - dt).abs() > 1e-9 * dt {
+            return Err(master::Error::system(format!(
+                "--output-interval {dt} is not a multiple of the step size {h}"
+            )));
+        }
+        out = Box::new(master::results::EveryNth::new(out, m as u64));
+    }
     let (t0, t1) = (sys.time(), sys.stop_time());
     let show_bar = !a.quiet && std::io::stderr().is_terminal();
     let started = std::time::Instant::now();
@@ -277,7 +307,11 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         b.set_position((frac.clamp(0.0, 1.0) * 1000.0) as u64);
         b.set_message(format!("{t:.3}"));
     };
-    let r = sys.simulate(out.as_mut(), Some(&mut progress));
+    let r = sys.simulate_with(
+        out.as_mut(),
+        Some(&mut progress),
+        inputs.as_mut().map(|i| i as &mut dyn master::Inputs),
+    );
     if let Some(b) = bar.take() {
         b.finish_and_clear();
     }

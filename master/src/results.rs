@@ -299,6 +299,72 @@ impl Recorder for CsvWriter {
     }
 }
 
+impl<R: Recorder + ?Sized> Recorder for Box<R> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
+        (**self).start(columns)
+    }
+    fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        (**self).row(time, values)
+    }
+    fn finish(&mut self) -> Result<()> {
+        (**self).finish()
+    }
+}
+
+/// Passes on every `n`-th row (the first one included) and the last row of the run, so that a
+/// run records the communication points on multiples of `n` steps (`--output-interval`).
+pub struct EveryNth<R: Recorder> {
+    inner: R,
+    n: u64,
+    seen: u64,
+    /// The last row, if it was not passed on (written at `finish`).
+    held: Option<(f64, Vec<f64>)>,
+}
+
+impl<R: Recorder> EveryNth<R> {
+    /// Wraps `inner`; `n` is at least 1.
+    pub fn new(inner: R, n: u64) -> Self {
+        EveryNth {
+            inner,
+            n: n.max(1),
+            seen: 0,
+            held: None,
+        }
+    }
+}
+
+impl<R: Recorder> Recorder for EveryNth<R> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
+        self.seen = 0;
+        self.held = None;
+        self.inner.start(columns)
+    }
+    fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        let pass = self.seen % self.n == 0;
+        self.seen += 1;
+        if pass {
+            self.held = None;
+            self.inner.row(time, values)
+        } else {
+            match &mut self.held {
+                Some((t, v)) => {
+                    *t = time;
+                    v.clear();
+                    v.extend_from_slice(values);
+                }
+                None => self.held = Some((time, values.to_vec())),
+            }
+            Ok(())
+        }
+    }
+    fn finish(&mut self) -> Result<()> {
+        if let Some((t, v)) = self.held.take() {
+            self.inner.row(t, &v)?;
+        }
+        self.inner.finish()
+    }
+}
+
 /// Sends every row to two recorders (e.g. a CSV file and memory).
 pub struct Tee<'a>(pub &'a mut dyn Recorder, pub &'a mut dyn Recorder);
 

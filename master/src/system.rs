@@ -286,6 +286,11 @@ impl SystemBuilder {
         )))
     }
 
+    /// The model-description entry of `component.variable` (or `variable` of the single FMU).
+    pub fn variable(&self, name: &str) -> Result<ScalarVariable> {
+        self.resolve(name).map(|(_, v)| v)
+    }
+
     fn full_name(&self, c: usize, var: &str) -> String {
         if self.single {
             var.to_string()
@@ -709,6 +714,12 @@ impl Snapshot {
     }
 }
 
+/// Values handed to a running system before each step (e.g. `master simulate --input`).
+pub trait Inputs {
+    /// Sets the inputs for the step that starts at `t`.
+    fn apply(&mut self, sys: &mut System, t: f64) -> Result<()>;
+}
+
 /// A reference to a variable of a system, resolved once, for fast repeated reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VarRef {
@@ -932,13 +943,28 @@ impl System {
         &mut self,
         t_end: f64,
         rec: &mut dyn Recorder,
+        progress: Option<&mut dyn FnMut(f64)>,
+    ) -> Result<()> {
+        self.advance_to_with(t_end, rec, progress, None)
+    }
+
+    /// [`System::advance_to`], handing `inputs` their values before every step.
+    pub fn advance_to_with(
+        &mut self,
+        t_end: f64,
+        rec: &mut dyn Recorder,
         mut progress: Option<&mut dyn FnMut(f64)>,
+        mut inputs: Option<&mut dyn Inputs>,
     ) -> Result<()> {
         let h = self.step_size;
         let eps = h * 1e-9;
         while self.time < t_end - eps {
             if crate::interrupt::interrupted() {
                 return Err(Error::Interrupted { time: self.time });
+            }
+            if let Some(i) = inputs.as_mut() {
+                let t = self.time;
+                i.apply(self, t)?;
             }
             let rest = t_end - self.time;
             let r = if rest < h - eps && self.variable_step {
@@ -977,10 +1003,21 @@ impl System {
         rec: &mut dyn Recorder,
         progress: Option<&mut dyn FnMut(f64)>,
     ) -> Result<()> {
+        self.simulate_with(rec, progress, None)
+    }
+
+    /// [`System::simulate`], handing `inputs` their values before every step.
+    pub fn simulate_with(
+        &mut self,
+        rec: &mut dyn Recorder,
+        progress: Option<&mut dyn FnMut(f64)>,
+        inputs: Option<&mut dyn Inputs>,
+    ) -> Result<()> {
         rec.start(&self.columns)?;
+        let stop = self.stop_time;
         let r = self
             .record(rec)
-            .and_then(|_| self.advance_to(self.stop_time, rec, progress));
+            .and_then(|_| self.advance_to_with(stop, rec, progress, inputs));
         let f = rec.finish();
         r.and(f)
     }
@@ -1053,6 +1090,11 @@ impl System {
 
     /// Resolves `component.variable` (or `variable` for a single FMU) once.
     pub fn var(&self, name: &str) -> Result<VarRef> {
+        self.variable(name).map(|(r, _)| r)
+    }
+
+    /// Like [`System::var`], with the variable's model-description entry.
+    pub fn variable(&self, name: &str) -> Result<(VarRef, &ScalarVariable)> {
         let (ci, v) = if self.single {
             let v = self.comps[0].inst.fmu().md.variable(name).ok_or_else(|| {
                 Error::system(format!(
@@ -1092,12 +1134,28 @@ impl System {
                 .position(|&x| x == v.value_reference)
                 .map(|j| c.out[k].start + j)
         });
-        Ok(VarRef {
-            comp: ci,
-            vr: v.value_reference,
-            ty: v.ty,
-            slot,
-        })
+        Ok((
+            VarRef {
+                comp: ci,
+                vr: v.value_reference,
+                ty: v.ty,
+                slot,
+            },
+            v,
+        ))
+    }
+
+    /// True if a connection feeds this variable (it is one of its component's connected inputs).
+    pub fn is_connected_input(&self, r: VarRef) -> bool {
+        let k = match r.ty {
+            VarType::Real => 0,
+            VarType::Integer => 1,
+            VarType::Boolean => 2,
+            VarType::String => {
+                return self.str_conns.iter().any(|c| c.to == (r.comp, r.vr));
+            }
+        };
+        self.comps[r.comp].in_vrs[k].contains(&r.vr)
     }
 
     /// Reads a variable: from the value buffers if it is read after every step (connected

@@ -221,3 +221,136 @@ fn record_none_writes_no_file() {
     assert!(err.contains("nothing recorded (--record none)"), "{err}");
     assert!(!csv.exists());
 }
+
+fn csv_rows(path: &std::path::Path) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect()
+}
+
+/// `--input` in fmpy's format: the Real input interpolated linearly, the Integer one held; the
+/// values of the step that starts at t are the file's at t (Passthrough: y(t + h) = gain u(t)).
+#[test]
+fn input_file_drives_the_inputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("in.csv");
+    std::fs::write(&input, "time,u,k\n0,0,1\n0.5,5,3\n1,10,3\n").unwrap();
+    let csv = dir.path().join("r.csv");
+    let (code, _, err) = run_master(&[
+        "simulate",
+        passthrough().to_str().unwrap(),
+        "--stop-time",
+        "1",
+        "--input",
+        input.to_str().unwrap(),
+        "--record",
+        "y,k_out",
+        "--output",
+        csv.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows = csv_rows(&csv);
+    assert_eq!(rows.len(), 11);
+    for r in &rows[1..] {
+        let t_prev = r[0] - 0.1;
+        assert!((r[1] - 10.0 * t_prev).abs() < 1e-9, "{r:?}");
+        let k = if t_prev < 0.5 - 1e-9 { 1.0 } else { 3.0 };
+        assert_eq!(r[2], k, "{r:?}");
+    }
+}
+
+#[test]
+fn bad_input_files_name_row_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "time,v\n0,1\n",
+            "row 1, column 2 (v): FMU Passthrough has no variable \"v\"",
+        ),
+        ("time,y\n0,1\n", "row 1, column 2 (y): not an input"),
+        (
+            "time,u\n0,1\n0.5,abc\n",
+            "row 3, column 2 (u): \"abc\" is not a number",
+        ),
+        (
+            "time,u\n1,1\n0.5,2\n",
+            "row 3, column 1 (time): 0.5 is before the previous row's 1",
+        ),
+        (
+            "time,k\n0,1.5\n",
+            "row 1, column 2 (k): row 2: not an Integer",
+        ),
+    ];
+    for (text, needle) in cases {
+        let input = dir.path().join("in.csv");
+        std::fs::write(&input, text).unwrap();
+        let csv = dir.path().join("r.csv");
+        let (code, _, err) = run_master(&[
+            "simulate",
+            passthrough().to_str().unwrap(),
+            "--stop-time",
+            "1",
+            "--input",
+            input.to_str().unwrap(),
+            "--output",
+            csv.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 1, "{text}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(needle), "{text}: {err}");
+    }
+    // In a system only unconnected inputs can be driven.
+    std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
+    let ssd = dir.path().join("ring.ssd");
+    std::fs::write(&ssd, ring_ssd(2, true, 1.0, "Passthrough.fmu", "")).unwrap();
+    let input = dir.path().join("in.csv");
+    std::fs::write(&input, "time,p2.u\n0,1\n").unwrap();
+    let (code, _, err) = run_master(&[
+        "simulate",
+        ssd.to_str().unwrap(),
+        "--input",
+        input.to_str().unwrap(),
+        "--output",
+        dir.path().join("r.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("row 1, column 2 (p2.u): a connected input"),
+        "{err}"
+    );
+}
+
+/// `--output-interval`: the communication points on multiples of DT, and the last one.
+#[test]
+fn output_interval_records_multiples_and_the_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("r.csv");
+    let run = |dt: &str| {
+        run_master(&[
+            "simulate",
+            passthrough().to_str().unwrap(),
+            "--stop-time",
+            "1",
+            "--output-interval",
+            dt,
+            "--record",
+            "steps",
+            "--output",
+            csv.to_str().unwrap(),
+        ])
+    };
+    let (code, _, err) = run("0.3");
+    assert_eq!(code, 0, "{err}");
+    let times: Vec<f64> = csv_rows(&csv).iter().map(|r| r[0]).collect();
+    assert_eq!(times, vec![0.0, 0.3, 0.6, 0.9, 1.0]);
+    let (code, _, err) = run("0.25");
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("--output-interval 0.25 is not a multiple of the step size 0.1"),
+        "{err}"
+    );
+}
