@@ -340,7 +340,7 @@ impl<R: Recorder> Recorder for EveryNth<R> {
         self.inner.start(columns)
     }
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
-        let pass = self.seen % self.n == 0;
+        let pass = self.seen.is_multiple_of(self.n);
         self.seen += 1;
         if pass {
             self.held = None;

@@ -225,7 +225,7 @@ pub fn check_model_description(text: &str) -> Vec<String> {
             }
         }
         for a in ["tolerance", "stepSize"] {
-            if vals.get(a).is_some_and(|x| !(*x > 0.0)) {
+            if vals.get(a).is_some_and(|x| x.is_nan() || *x <= 0.0) {
                 p.push(format!("{}: DefaultExperiment {a} must be > 0", at(de)));
             }
         }
@@ -633,11 +633,11 @@ pub fn check_model_description(text: &str) -> Vec<String> {
     }
     let (initial, initial_el) = list("InitialUnknowns");
     let got: BTreeSet<usize> = initial.iter().map(|(k, _)| *k).collect();
-    if initial_el.is_none() && !expected.is_empty() && ms.is_some() {
+    if let (None, Some(ms), false) = (initial_el, ms, expected.is_empty()) {
         let names: Vec<&str> = expected.iter().map(|k| vars[k - 1].name.as_str()).collect();
         p.push(format!(
             "{}: no <InitialUnknowns>, but these must be listed there: {}",
-            at(ms.unwrap()),
+            at(ms),
             names.join(", ")
         ));
     } else {
