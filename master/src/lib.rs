@@ -23,7 +23,7 @@ pub use fmi2::model::{Causality, Value, VarType, Variability};
 pub use fmu::{preload_library, Fmu, FmuState, Instance, LogLevel};
 pub use md::{ModelDescription, ScalarVariable};
 pub use results::{CsvWriter, NoRecorder, Recorder, Results, Tee};
-pub use system::{Algorithm, RecordSelection, Snapshot, System, SystemBuilder, VarRef};
+pub use system::{Algorithm, RecordSelection, Snapshot, System, SystemBuilder, Transform, VarRef};
 
 /// Loads what `path` names as a system builder: a `.ssp`/`.ssd` system or a single `.fmu`.
 pub fn load_any(path: &std::path::Path) -> Result<SystemBuilder> {

@@ -67,6 +67,9 @@ pub struct ModelDescription {
     /// Names of `<LogCategories><Category name=...>`.
     pub log_categories: Vec<String>,
     pub variables: Vec<ScalarVariable>,
+    /// `<TypeDefinitions><SimpleType name=...><Enumeration>`: type name and its items
+    /// (name, value), in file order (FMI 2.0 section 2.2.3).
+    pub enumerations: Vec<(String, Vec<(String, i32)>)>,
     /// Indices into `variables` (0-based) of `<ModelStructure><Outputs>`.
     pub outputs: Vec<usize>,
 }
@@ -90,6 +93,15 @@ impl ModelDescription {
     /// A variable by name.
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The items (name, value) of an Enumeration variable's declared type.
+    pub fn enumeration_items(&self, v: &ScalarVariable) -> Option<&[(String, i32)]> {
+        let t = v.declared_type.as_deref()?;
+        self.enumerations
+            .iter()
+            .find(|(n, _)| n == t)
+            .map(|(_, items)| items.as_slice())
     }
 
     /// All output variables, in declaration order.
@@ -268,6 +280,28 @@ impl Parser {
                 outputs.push(i - 1);
             }
         }
+        let mut enumerations = Vec::new();
+        if let Some(td) = root.child("TypeDefinitions") {
+            for st in td.children_named("SimpleType") {
+                let Some(en) = st.child("Enumeration") else {
+                    continue;
+                };
+                let name = self.required(st, "name")?.to_string();
+                let mut items = Vec::new();
+                for it in en.children_named("Item") {
+                    let iname = self.required(it, "name")?.to_string();
+                    let text = self.required(it, "value")?;
+                    let value = text.trim().parse::<i32>().map_err(|_| {
+                        self.err(
+                            it,
+                            format!("enumeration {name}: item {iname}: value=\"{text}\" is not an integer"),
+                        )
+                    })?;
+                    items.push((iname, value));
+                }
+                enumerations.push((name, items));
+            }
+        }
         Ok(ModelDescription {
             fmi_version: version,
             model_name: self.required(root, "modelName")?.to_string(),
@@ -279,6 +313,7 @@ impl Parser {
             units,
             log_categories,
             variables,
+            enumerations,
             outputs,
         })
     }

@@ -76,6 +76,99 @@ impl RecordSelection {
     }
 }
 
+/// A value transformation on a connection (SSP 1.0 ssc transformations, resolved to the FMI
+/// base type the values cross as): the end input receives `f(start output)`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Transform {
+    /// Real: `factor * x + offset` (ssc:LinearTransformation).
+    Linear { factor: f64, offset: f64 },
+    /// Integer (also Enumeration values): the target of the entry whose source is `x`
+    /// (ssc:IntegerMappingTransformation, ssc:EnumerationMappingTransformation).
+    IntegerMap(Vec<(i32, i32)>),
+    /// Boolean: the target of the entry whose source is `x` (ssc:BooleanMappingTransformation).
+    BooleanMap(Vec<(bool, bool)>),
+}
+
+impl Transform {
+    /// The base type the transformation applies to.
+    pub fn ty(&self) -> VarType {
+        match self {
+            Transform::Linear { .. } => VarType::Real,
+            Transform::IntegerMap(_) => VarType::Integer,
+            Transform::BooleanMap(_) => VarType::Boolean,
+        }
+    }
+
+    /// `self` after `first`: one transformation that does both (same type only).
+    pub fn after(&self, first: &Transform) -> Option<Transform> {
+        Some(match (first, self) {
+            (
+                Transform::Linear {
+                    factor: f1,
+                    offset: o1,
+                },
+                Transform::Linear {
+                    factor: f2,
+                    offset: o2,
+                },
+            ) => Transform::Linear {
+                factor: f2 * f1,
+                offset: f2 * o1 + o2,
+            },
+            (Transform::IntegerMap(a), Transform::IntegerMap(_)) => Transform::IntegerMap(
+                a.iter()
+                    .filter_map(|&(s, t)| self.map_int(t).map(|t| (s, t)))
+                    .collect(),
+            ),
+            (Transform::BooleanMap(a), Transform::BooleanMap(_)) => Transform::BooleanMap(
+                a.iter()
+                    .filter_map(|&(s, t)| self.map_bool(t).map(|t| (s, t)))
+                    .collect(),
+            ),
+            _ => return None,
+        })
+    }
+
+    #[inline]
+    fn map_int(&self, x: i32) -> Option<i32> {
+        match self {
+            Transform::IntegerMap(m) => m.iter().find(|e| e.0 == x).map(|e| e.1),
+            _ => None,
+        }
+    }
+
+    #[inline]
+    fn map_bool(&self, x: bool) -> Option<bool> {
+        match self {
+            Transform::BooleanMap(m) => m.iter().find(|e| e.0 == x).map(|e| e.1),
+            _ => None,
+        }
+    }
+
+    /// Applies the transformation to one value (parameters handed on before
+    /// initialization). A mapping without an entry for the value is an error: the standard
+    /// gives no default, and passing the value through unchanged would be a guess.
+    pub fn apply(&self, v: &Value) -> std::result::Result<Value, String> {
+        match (self, v) {
+            (Transform::Linear { factor, offset }, Value::Real(x)) => {
+                Ok(Value::Real(factor * x + offset))
+            }
+            (Transform::IntegerMap(_), Value::Integer(x)) => self
+                .map_int(*x)
+                .map(Value::Integer)
+                .ok_or_else(|| format!("the mapping has no entry for the value {x}")),
+            (Transform::BooleanMap(_), Value::Boolean(x)) => self
+                .map_bool(*x)
+                .map(Value::Boolean)
+                .ok_or_else(|| format!("the mapping has no entry for the value {x}")),
+            (t, v) => Err(format!(
+                "a {} transformation cannot transform the value {v:?}",
+                type_name(t.ty())
+            )),
+        }
+    }
+}
+
 /// A variable's value given as text (e.g. `--start-value`), parsed once its type is known.
 #[derive(Clone, Debug)]
 enum Setting {
@@ -87,7 +180,7 @@ enum Setting {
 #[derive(Clone, Debug)]
 pub struct SystemBuilder {
     components: Vec<(String, Arc<Fmu>)>,
-    connections: Vec<(String, String, String, String)>,
+    connections: Vec<(String, String, String, String, Option<Transform>)>,
     settings: Vec<(String, String, Setting)>,
     start_time: Option<f64>,
     stop_time: Option<f64>,
@@ -146,8 +239,32 @@ impl SystemBuilder {
 
     /// Connects output `start_var` of `start` to input `end_var` of `end`.
     pub fn connect(&mut self, start: &str, start_var: &str, end: &str, end_var: &str) -> &mut Self {
-        self.connections
-            .push((start.into(), start_var.into(), end.into(), end_var.into()));
+        self.connections.push((
+            start.into(),
+            start_var.into(),
+            end.into(),
+            end_var.into(),
+            None,
+        ));
+        self
+    }
+
+    /// Like [`SystemBuilder::connect`], with the input receiving `transform(output)`.
+    pub fn connect_with(
+        &mut self,
+        start: &str,
+        start_var: &str,
+        end: &str,
+        end_var: &str,
+        transform: Transform,
+    ) -> &mut Self {
+        self.connections.push((
+            start.into(),
+            start_var.into(),
+            end.into(),
+            end_var.into(),
+            Some(transform),
+        ));
         self
     }
 
@@ -319,11 +436,12 @@ impl SystemBuilder {
             from: (usize, u32),
             to: (usize, u32),
             ty: VarType,
+            xf: Option<(Transform, String)>,
         }
         let mut conns = Vec::new();
         // Keyed by base type too: value references are only unique per type.
         let mut sources: BTreeMap<(usize, u8, u32), String> = BTreeMap::new();
-        for (sc, sv, ec, ev) in &self.connections {
+        for (sc, sv, ec, ev, xf) in &self.connections {
             let label = format!("connection {sc}.{sv} -> {ec}.{ev}");
             let (si, svar) = self
                 .find(sc, sv)
@@ -360,10 +478,20 @@ impl SystemBuilder {
                 )));
             }
             sources.insert((ei, evar.ty as u8, evar.value_reference), from_name);
+            if let Some(t) = xf {
+                if t.ty() != svar.ty {
+                    return Err(Error::system(format!(
+                        "{label}: a {} transformation cannot apply to {} connectors",
+                        type_name(t.ty()),
+                        type_name(svar.ty)
+                    )));
+                }
+            }
             conns.push(Conn {
                 from: (si, svar.value_reference),
                 to: (ei, evar.value_reference),
                 ty: svar.ty,
+                xf: xf.clone().map(|t| (t, label)),
             });
         }
 
@@ -480,12 +608,14 @@ impl SystemBuilder {
             out_vrs: Vec<Vec<u32>>,
             in_vrs: Vec<Vec<u32>>,
             in_src: Vec<Vec<(usize, u32)>>,
+            in_xf: Vec<Vec<Option<(Transform, String)>>>,
         }
         let mut lay: [Layout; 3] = Default::default();
         for l in lay.iter_mut() {
             l.out_vrs = vec![Vec::new(); n];
             l.in_vrs = vec![Vec::new(); n];
             l.in_src = vec![Vec::new(); n];
+            l.in_xf = vec![Vec::new(); n];
         }
         let slot = |ty: VarType| match ty {
             VarType::Real => Some(0),
@@ -503,6 +633,7 @@ impl SystemBuilder {
                     }
                     l.in_vrs[c.to.0].push(c.to.1);
                     l.in_src[c.to.0].push(c.from);
+                    l.in_xf[c.to.0].push(c.xf.clone());
                 }
                 None => str_conns.push(StrConn {
                     from: c.from,
@@ -547,12 +678,25 @@ impl SystemBuilder {
                 .expect("source vr registered");
             ranges[c][k].0.start + j
         };
+        // Transformed inputs, grouped by component: `xf_ranges[c][k]` indexes `bufs[k].xf`.
+        let mut xf_ranges: Vec<[Range<usize>; 3]> = (0..n).map(|_| Default::default()).collect();
         for k in 0..3 {
             let mut src = Vec::new();
             for c in 0..n {
                 for &(sc, svr) in &lay[k].in_src[c] {
                     src.push(out_index(&lay, &ranges, k, sc, svr));
                 }
+                let start = bufs[k].xf.len();
+                for (j, xf) in lay[k].in_xf[c].iter().enumerate() {
+                    if let Some((t, label)) = xf {
+                        bufs[k].xf.push(XfSlot {
+                            slot: ranges[c][k].1.start + j,
+                            t: t.clone(),
+                            label: label.clone(),
+                        });
+                    }
+                }
+                xf_ranges[c][k] = start..bufs[k].xf.len();
             }
             bufs[k].in_src = src;
         }
@@ -578,6 +722,7 @@ impl SystemBuilder {
                 out: Default::default(),
                 in_vrs: Default::default(),
                 inp: Default::default(),
+                xf: xf_ranges[c].clone(),
             };
             for k in 0..3 {
                 comp.out_vrs[k] = lay[k].out_vrs[c].clone();
@@ -621,6 +766,32 @@ impl SystemBuilder {
 
 static NEXT_SYSTEM_ID: AtomicU64 = AtomicU64::new(1);
 
+/// Applies the Integer or Boolean mappings of `xf` to the copied input values. A value
+/// without a map entry stops the run with an error naming the connection.
+#[cold]
+fn map_inputs(b: &mut TypedBuffers, xf: Range<usize>, time: f64) -> Result<()> {
+    for x in &b.xf[xf] {
+        let v = b.in_vals[x.slot];
+        let mapped = match &x.t {
+            Transform::IntegerMap(_) => x.t.map_int(v),
+            Transform::BooleanMap(_) => x.t.map_bool(v != 0).map(i32::from),
+            Transform::Linear { .. } => Some(v),
+        };
+        b.in_vals[x.slot] = mapped.ok_or_else(|| {
+            Error::system(format!(
+                "{}: at t = {time} the output value {} has no entry in the connection's mapping transformation",
+                x.label,
+                if matches!(x.t, Transform::BooleanMap(_)) {
+                    (v != 0).to_string()
+                } else {
+                    v.to_string()
+                }
+            ))
+        })?;
+    }
+    Ok(())
+}
+
 /// Flat value buffers of one base type. Reals use `out_f`/`in_f`; Integers and Booleans use
 /// `out_vals`/`in_vals` (fmi2Boolean is an int).
 #[derive(Default, Clone, Debug)]
@@ -631,6 +802,16 @@ struct TypedBuffers {
     in_vals: Vec<i32>,
     /// For every input slot, the output slot it copies.
     in_src: Vec<usize>,
+    /// Inputs whose connection transforms the value (applied after the copy).
+    xf: Vec<XfSlot>,
+}
+
+/// A transformed input slot and its connection (named in errors).
+#[derive(Clone, Debug)]
+struct XfSlot {
+    slot: usize,
+    t: Transform,
+    label: String,
 }
 
 #[derive(Debug)]
@@ -648,6 +829,8 @@ struct Comp {
     out: [Range<usize>; 3],
     in_vrs: [Vec<u32>; 3],
     inp: [Range<usize>; 3],
+    /// Its transformed inputs: ranges into the buffers' `xf`.
+    xf: [Range<usize>; 3],
 }
 
 /// Saved state of a whole system: every instance's FMU state, the time and the last
@@ -784,6 +967,13 @@ impl System {
             for k in r.clone() {
                 b.in_f[k] = b.out_f[b.in_src[k]];
             }
+            if !c.xf[0].is_empty() {
+                for x in &b.xf[c.xf[0].clone()] {
+                    if let Transform::Linear { factor, offset } = x.t {
+                        b.in_f[x.slot] = factor * b.in_f[x.slot] + offset;
+                    }
+                }
+            }
             c.inst.set_real(&c.in_vrs[0], &b.in_f[r])?;
         }
         let r = c.inp[1].clone();
@@ -792,6 +982,9 @@ impl System {
             for k in r.clone() {
                 b.in_vals[k] = b.out_vals[b.in_src[k]];
             }
+            if !c.xf[1].is_empty() {
+                map_inputs(b, c.xf[1].clone(), self.time)?;
+            }
             c.inst.set_integer(&c.in_vrs[1], &b.in_vals[r])?;
         }
         let r = c.inp[2].clone();
@@ -799,6 +992,9 @@ impl System {
             let b = &mut self.boolean;
             for k in r.clone() {
                 b.in_vals[k] = b.out_vals[b.in_src[k]];
+            }
+            if !c.xf[2].is_empty() {
+                map_inputs(b, c.xf[2].clone(), self.time)?;
             }
             c.inst.set_boolean(&c.in_vrs[2], &b.in_vals[r])?;
         }

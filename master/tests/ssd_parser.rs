@@ -72,8 +72,13 @@ fn full_ssd_parses() {
     assert_eq!(a.connectors[0].ty, Some(VarType::Real));
     assert_eq!(a.connectors[1].ty, Some(VarType::Integer));
     assert_eq!(a.connectors[2].ty, None);
+    let params: Vec<(String, Value)> = a
+        .parameters
+        .iter()
+        .map(|p| (p.name.clone(), p.value.value.clone()))
+        .collect();
     assert_eq!(
-        a.parameters,
+        params,
         vec![
             ("k".to_string(), Value::Real(2.5)),
             ("n".to_string(), Value::Integer(-4)),
@@ -113,15 +118,19 @@ fn without_annotation_nothing_is_set() {
     assert_eq!(s.execution.step_size, None);
 }
 
+/// SSP 1.0 section 5.3.4: an empty startElement/endElement names the system's own
+/// connector, which must be declared in the system's `<ssd:Connectors>`.
 #[test]
-fn system_connector_connections_are_rejected_clearly() {
+fn undeclared_system_connectors_are_errors_naming_the_line() {
     let xml = SSD.replace(
         r#"startElement="a" startConnector="y""#,
         r#"startConnector="sysIn""#,
     );
     let e = parse(&xml).unwrap_err();
-    assert!(e.contains("system's own connectors"), "{e}");
-    assert!(e.contains("x/SystemStructure.ssd:"), "{e}");
+    assert!(
+        e.contains("x/SystemStructure.ssd:38:") && e.contains("no connector \"sysIn\""),
+        "{e}"
+    );
 }
 
 #[test]
@@ -152,10 +161,37 @@ fn bad_snippets_are_errors() {
     assert!(e.contains("no <ssd:System>"), "{e}");
     let nested = SSD.replace(
         "<ssd:Component name=\"b\"",
-        "<ssd:System name=\"inner\"/><ssd:Component name=\"b\"",
+        "<ssd:System name=\"inner\"><ssd:Connections><ssd:Connection startElement=\"q\" startConnector=\"y\" endElement=\"\" endConnector=\"o\"/></ssd:Connections></ssd:System><ssd:Component name=\"b\"",
     );
     let e = parse(&nested).unwrap_err();
-    assert!(e.contains("nested system \"inner\""), "{e}");
+    assert!(
+        e.contains("SystemStructure.ssd:30:") && e.contains("no element \"q\" in system inner"),
+        "{e}"
+    );
+    let e = parse(&SSD.replace(
+        "<ssd:Connections>",
+        "<ssd:Connections><ssd:Connection startElement=\"a\" startConnector=\"y\" endElement=\"b\" endConnector=\"u\"><ssc:LinearTransformation factor=\"x\"/></ssd:Connection>",
+    ))
+    .unwrap_err();
+    assert!(
+        e.contains("SystemStructure.ssd:37:") && e.contains("factor=\"x\" is not a number"),
+        "{e}"
+    );
+    let e = parse(&SSD.replace(
+        "<ssd:Connections>",
+        "<ssd:Connections><ssd:Connection startElement=\"a\" startConnector=\"y\" endElement=\"b\" endConnector=\"u\"><ssc:IntegerMappingTransformation><ssc:MapEntry source=\"1\" target=\"2\"/><ssc:MapEntry source=\"1\" target=\"3\"/></ssc:IntegerMappingTransformation></ssd:Connection>",
+    ))
+    .unwrap_err();
+    assert!(e.contains("two MapEntry elements"), "{e}");
+    let e = parse(&SSD.replace(
+        r#"<ssv:Real value="2.5"/>"#,
+        r#"<ssv:Binary value="00ff"/>"#,
+    ))
+    .unwrap_err();
+    assert!(
+        e.contains("SystemStructure.ssd:19:") && e.contains("ssv:Binary"),
+        "{e}"
+    );
 }
 
 #[test]
