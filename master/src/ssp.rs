@@ -14,7 +14,9 @@
 
 use crate::error::{Error, Result};
 use crate::fmu::{unzip, Fmu};
-use crate::md::{causality_name, parse_value, type_name, Causality, ScalarVariable, Value, VarType};
+use crate::md::{
+    causality_name, parse_value, type_name, Causality, ScalarVariable, Value, VarType,
+};
 use crate::system::{Algorithm, SystemBuilder, Transform};
 use crate::xmltree::{self, Element};
 use std::collections::BTreeMap;
@@ -84,7 +86,11 @@ impl Transformation {
     fn after(&self, first: &Transformation) -> Option<Transformation> {
         fn chain<T: PartialEq + Clone>(a: &[(T, T)], b: &[(T, T)]) -> Vec<(T, T)> {
             a.iter()
-                .filter_map(|(s, t)| b.iter().find(|e| &e.0 == t).map(|e| (s.clone(), e.1.clone())))
+                .filter_map(|(s, t)| {
+                    b.iter()
+                        .find(|e| &e.0 == t)
+                        .map(|e| (s.clone(), e.1.clone()))
+                })
                 .collect()
         }
         Some(match (first, self) {
@@ -125,20 +131,20 @@ impl Transformation {
                 enumeration: false,
             },
             (Transformation::Boolean(m), Value::Boolean(x), false) => ParamValue {
-                value: Value::Boolean(
-                    m.iter().find(|e| e.0 == *x).ok_or_else(|| none(x))?.1,
-                ),
+                value: Value::Boolean(m.iter().find(|e| e.0 == *x).ok_or_else(|| none(x))?.1),
                 enumeration: false,
             },
             (Transformation::Integer(m), Value::Integer(x), false) => ParamValue {
-                value: Value::Integer(
-                    m.iter().find(|e| e.0 == *x).ok_or_else(|| none(x))?.1,
-                ),
+                value: Value::Integer(m.iter().find(|e| e.0 == *x).ok_or_else(|| none(x))?.1),
                 enumeration: false,
             },
             (Transformation::Enumeration(m), Value::String(x), true) => ParamValue {
                 value: Value::String(
-                    m.iter().find(|e| &e.0 == x).ok_or_else(|| none(x))?.1.clone(),
+                    m.iter()
+                        .find(|e| &e.0 == x)
+                        .ok_or_else(|| none(x))?
+                        .1
+                        .clone(),
                 ),
                 enumeration: true,
             },
@@ -406,19 +412,20 @@ impl P<'_> {
             for el in &elements.children {
                 let local = match el.name.as_str() {
                     "Component" | "System" => self.req(el, "name")?.to_string(),
-                    "SignalDictionaryReference" => {
-                        return Err(self.err(
-                            el.line,
-                            "<ssd:SignalDictionaryReference>: signal dictionaries are not supported"
-                                .into(),
-                        ))
-                    }
+                    "SignalDictionaryReference" => return Err(self.err(
+                        el.line,
+                        "<ssd:SignalDictionaryReference>: signal dictionaries are not supported"
+                            .into(),
+                    )),
                     _ => continue,
                 };
                 if comps.contains_key(&local) || systems.contains(&local) {
                     return Err(self.err(
                         el.line,
-                        format!("element name \"{local}\" is used twice in system {}", prefix_name(prefix)),
+                        format!(
+                            "element name \"{local}\" is used twice in system {}",
+                            prefix_name(prefix)
+                        ),
                     ));
                 }
                 if el.name == "Component" {
@@ -459,10 +466,7 @@ impl P<'_> {
             } else {
                 Err(self.err(
                     line,
-                    format!(
-                        "no element \"{elem}\" in system {}",
-                        prefix_name(prefix)
-                    ),
+                    format!("no element \"{elem}\" in system {}", prefix_name(prefix)),
                 ))
             }
         };
@@ -514,14 +518,20 @@ impl P<'_> {
         // The longest element name that prefixes the binding's name.
         let name = prm.name.clone();
         for (elem, &i) in comps.iter().rev() {
-            if let Some(var) = name.strip_prefix(elem.as_str()).and_then(|r| r.strip_prefix('.')) {
+            if let Some(var) = name
+                .strip_prefix(elem.as_str())
+                .and_then(|r| r.strip_prefix('.'))
+            {
                 prm.name = var.to_string();
                 flat.components[i].parameters.push(prm);
                 return Ok(());
             }
         }
         for s in systems {
-            if let Some(rest) = name.strip_prefix(s.as_str()).and_then(|r| r.strip_prefix('.')) {
+            if let Some(rest) = name
+                .strip_prefix(s.as_str())
+                .and_then(|r| r.strip_prefix('.'))
+            {
                 // A binding of the nested system's connector (or deeper).
                 let inner = format!("{prefix}{s}.{rest}");
                 if flat.ports.contains_key(&inner) {
@@ -615,9 +625,9 @@ impl P<'_> {
                 // A value bound to a system connector, handed on through the connection.
                 Some(Err(mut prm)) => {
                     if let Some((t, line)) = &xf {
-                        prm.value = t.apply(&prm.value).map_err(|m| {
-                            self.err(*line, format!("parameter {}: {m}", prm.name))
-                        })?;
+                        prm.value = t
+                            .apply(&prm.value)
+                            .map_err(|m| self.err(*line, format!("parameter {}: {m}", prm.name)))?;
                     }
                     prm.name = conn.clone();
                     handed.push((*ci, prm));
@@ -664,12 +674,14 @@ impl P<'_> {
                     factor: self.f64_attr(t, "factor")?.unwrap_or(1.0),
                     offset: self.f64_attr(t, "offset")?.unwrap_or(0.0),
                 },
-                "BooleanMappingTransformation" => Transformation::Boolean(self.map_entries(t, |s| {
-                    crate::md::parse_bool(s).ok_or("not a Boolean")
-                })?),
-                "IntegerMappingTransformation" => Transformation::Integer(self.map_entries(t, |s| {
-                    s.trim().parse::<i32>().map_err(|_| "not an Integer")
-                })?),
+                "BooleanMappingTransformation" => Transformation::Boolean(
+                    self.map_entries(t, |s| crate::md::parse_bool(s).ok_or("not a Boolean"))?,
+                ),
+                "IntegerMappingTransformation" => {
+                    Transformation::Integer(self.map_entries(t, |s| {
+                        s.trim().parse::<i32>().map_err(|_| "not an Integer")
+                    })?)
+                }
                 "EnumerationMappingTransformation" => {
                     Transformation::Enumeration(self.map_entries(t, |s| Ok(s.to_string()))?)
                 }
@@ -685,7 +697,9 @@ impl P<'_> {
                 if !(factor.is_finite() && offset.is_finite()) {
                     return Err(self.err(
                         t.line,
-                        format!("LinearTransformation factor={factor} offset={offset} must be finite"),
+                        format!(
+                            "LinearTransformation factor={factor} offset={offset} must be finite"
+                        ),
                     ));
                 }
             }
@@ -704,7 +718,10 @@ impl P<'_> {
             let side = |name: &str| -> Result<T> {
                 let text = self.req(e, name)?;
                 parse(text).map_err(|m| {
-                    self.err(e.line, format!("{}: MapEntry {name}=\"{text}\" is {m}", t.name))
+                    self.err(
+                        e.line,
+                        format!("{}: MapEntry {name}=\"{text}\" is {m}", t.name),
+                    )
                 })
             };
             let (s, v) = (side("source")?, side("target")?);
@@ -1151,9 +1168,17 @@ fn resolve_transformation(
             if v.ty != ty || v.is_enumeration != enumeration {
                 return Err(format!(
                     "applies to {} connectors, but {} is {}",
-                    if enumeration { "Enumeration" } else { type_name(ty) },
+                    if enumeration {
+                        "Enumeration"
+                    } else {
+                        type_name(ty)
+                    },
                     v.name,
-                    if v.is_enumeration { "Enumeration" } else { type_name(v.ty) }
+                    if v.is_enumeration {
+                        "Enumeration"
+                    } else {
+                        type_name(v.ty)
+                    }
                 ));
             }
         }
