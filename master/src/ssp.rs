@@ -439,14 +439,22 @@ impl P<'_> {
                 }
             }
         }
-        let end = |elem: &str, conn: &str, line: usize| -> Result<End> {
+        let end = |elem: &str, conn: &str, c: &Element| -> Result<End> {
+            let line = c.line;
+            let label = format!(
+                "connection {}.{} -> {}.{}",
+                c.attr("startElement").unwrap_or(""),
+                c.attr("startConnector").unwrap_or(""),
+                c.attr("endElement").unwrap_or(""),
+                c.attr("endConnector").unwrap_or("")
+            );
             if elem.is_empty() {
                 let full = format!("{prefix}{conn}");
                 if !flat.ports.contains_key(&full) {
                     return Err(self.err(
                         line,
                         format!(
-                            "system {} has no connector \"{conn}\" (empty element names the system itself)",
+                            "{label}: system {} has no connector \"{conn}\" (an empty element names the system itself)",
                             prefix_name(prefix)
                         ),
                     ));
@@ -459,14 +467,17 @@ impl P<'_> {
                 if !flat.ports.contains_key(&full) {
                     return Err(self.err(
                         line,
-                        format!("system {prefix}{elem} has no connector \"{conn}\""),
+                        format!("{label}: system {prefix}{elem} has no connector \"{conn}\""),
                     ));
                 }
                 Ok(End::Port(full))
             } else {
                 Err(self.err(
                     line,
-                    format!("no element \"{elem}\" in system {}", prefix_name(prefix)),
+                    format!(
+                        "{label}: unknown element \"{elem}\" (no component or system of that name in system {})",
+                        prefix_name(prefix)
+                    ),
                 ))
             }
         };
@@ -475,12 +486,12 @@ impl P<'_> {
                 let from = end(
                     c.attr("startElement").unwrap_or(""),
                     self.req(c, "startConnector")?,
-                    c.line,
+                    c,
                 )?;
                 let to = end(
                     c.attr("endElement").unwrap_or(""),
                     self.req(c, "endConnector")?,
-                    c.line,
+                    c,
                 )?;
                 flat.edges.push(Edge {
                     from,

@@ -165,7 +165,9 @@ fn bad_snippets_are_errors() {
     );
     let e = parse(&nested).unwrap_err();
     assert!(
-        e.contains("SystemStructure.ssd:30:") && e.contains("no element \"q\" in system inner"),
+        e.contains("SystemStructure.ssd:30:")
+            && e.contains("unknown element \"q\"")
+            && e.contains("in system inner"),
         "{e}"
     );
     let e = parse(&SSD.replace(

@@ -389,8 +389,8 @@ fn connection_errors_name_component_and_variable() {
     let cases = [
         (
             r#"<ssd:Connection startElement="p9" startConnector="y" endElement="p1" endConnector="u"/>"#,
-            "connection p9.y -> p1.u (line",
-            "unknown component \"p9\"",
+            "c0.ssd:10: connection p9.y -> p1.u",
+            "unknown element \"p9\"",
         ),
         (
             r#"<ssd:Connection startElement="p2" startConnector="yy" endElement="p1" endConnector="u"/>"#,
@@ -462,8 +462,10 @@ fn connection_errors_name_component_and_variable() {
         "pb.ssd",
         &base.replace(r#"name="offset""#, r#"name="offsett""#),
     );
+    let e = err_of(&p);
     assert!(
-        err_of(&p).contains("component p1: parameter binding names unknown variable \"offsett\"")
+        e.contains("pb.ssd:5: component p1: parameter offsett: the FMU has no variable"),
+        "{e}"
     );
 }
 
