@@ -723,6 +723,7 @@ impl SystemBuilder {
                 in_vrs: Default::default(),
                 inp: Default::default(),
                 xf: xf_ranges[c].clone(),
+                has_xf: xf_ranges[c].iter().any(|r| !r.is_empty()),
             };
             for k in 0..3 {
                 comp.out_vrs[k] = lay[k].out_vrs[c].clone();
@@ -768,7 +769,6 @@ static NEXT_SYSTEM_ID: AtomicU64 = AtomicU64::new(1);
 
 /// Applies the Integer or Boolean mappings of `xf` to the copied input values. A value
 /// without a map entry stops the run with an error naming the connection.
-#[cold]
 fn map_inputs(b: &mut TypedBuffers, xf: Range<usize>, time: f64) -> Result<()> {
     for x in &b.xf[xf] {
         let v = b.in_vals[x.slot];
@@ -831,6 +831,8 @@ struct Comp {
     inp: [Range<usize>; 3],
     /// Its transformed inputs: ranges into the buffers' `xf`.
     xf: [Range<usize>; 3],
+    /// Whether any of its inputs is transformed.
+    has_xf: bool,
 }
 
 /// Saved state of a whole system: every instance's FMU state, the time and the last
@@ -961,17 +963,55 @@ impl System {
     #[inline]
     fn set_inputs(&mut self, i: usize) -> Result<()> {
         let c = &mut self.comps[i];
+        if c.has_xf {
+            return self.set_inputs_transformed(i);
+        }
         let r = c.inp[0].clone();
         if !r.is_empty() {
             let b = &mut self.real;
             for k in r.clone() {
                 b.in_f[k] = b.out_f[b.in_src[k]];
             }
-            if !c.xf[0].is_empty() {
-                for x in &b.xf[c.xf[0].clone()] {
-                    if let Transform::Linear { factor, offset } = x.t {
-                        b.in_f[x.slot] = factor * b.in_f[x.slot] + offset;
-                    }
+            c.inst.set_real(&c.in_vrs[0], &b.in_f[r])?;
+        }
+        let r = c.inp[1].clone();
+        if !r.is_empty() {
+            let b = &mut self.int;
+            for k in r.clone() {
+                b.in_vals[k] = b.out_vals[b.in_src[k]];
+            }
+            c.inst.set_integer(&c.in_vrs[1], &b.in_vals[r])?;
+        }
+        let r = c.inp[2].clone();
+        if !r.is_empty() {
+            let b = &mut self.boolean;
+            for k in r.clone() {
+                b.in_vals[k] = b.out_vals[b.in_src[k]];
+            }
+            c.inst.set_boolean(&c.in_vrs[2], &b.in_vals[r])?;
+        }
+        if !self.str_conns.is_empty() {
+            self.set_string_inputs(i)?;
+        }
+        Ok(())
+    }
+
+    /// [`System::set_inputs`] for an instance with at least one transformed input (SSP
+    /// connection transformations): copy, transform, set. Out of line, so that instances
+    /// without transformations pay one flag test.
+    #[cold]
+    #[inline(never)]
+    fn set_inputs_transformed(&mut self, i: usize) -> Result<()> {
+        let c = &mut self.comps[i];
+        let r = c.inp[0].clone();
+        if !r.is_empty() {
+            let b = &mut self.real;
+            for k in r.clone() {
+                b.in_f[k] = b.out_f[b.in_src[k]];
+            }
+            for x in &b.xf[c.xf[0].clone()] {
+                if let Transform::Linear { factor, offset } = x.t {
+                    b.in_f[x.slot] = factor * b.in_f[x.slot] + offset;
                 }
             }
             c.inst.set_real(&c.in_vrs[0], &b.in_f[r])?;
@@ -982,9 +1022,7 @@ impl System {
             for k in r.clone() {
                 b.in_vals[k] = b.out_vals[b.in_src[k]];
             }
-            if !c.xf[1].is_empty() {
-                map_inputs(b, c.xf[1].clone(), self.time)?;
-            }
+            map_inputs(b, c.xf[1].clone(), self.time)?;
             c.inst.set_integer(&c.in_vrs[1], &b.in_vals[r])?;
         }
         let r = c.inp[2].clone();
@@ -993,9 +1031,7 @@ impl System {
             for k in r.clone() {
                 b.in_vals[k] = b.out_vals[b.in_src[k]];
             }
-            if !c.xf[2].is_empty() {
-                map_inputs(b, c.xf[2].clone(), self.time)?;
-            }
+            map_inputs(b, c.xf[2].clone(), self.time)?;
             c.inst.set_boolean(&c.in_vrs[2], &b.in_vals[r])?;
         }
         if !self.str_conns.is_empty() {
