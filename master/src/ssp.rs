@@ -215,6 +215,8 @@ pub struct SsdConnection {
     /// The transformation (all transformations along the way, composed), and the line of
     /// its element.
     pub transformation: Option<(Transformation, usize)>,
+    /// `suppressUnitConversion="true"` on the connection (any of them along the way).
+    pub suppress_unit_conversion: bool,
 }
 
 /// The `org.gos.execution` annotation.
@@ -294,6 +296,7 @@ struct Edge {
     to: End,
     /// Transformation and the line of its element.
     xf: Option<(Transformation, usize)>,
+    suppress_units: bool,
     line: usize,
 }
 
@@ -493,10 +496,20 @@ impl P<'_> {
                     self.req(c, "endConnector")?,
                     c,
                 )?;
+                let suppress_units = match c.attr("suppressUnitConversion") {
+                    None => false,
+                    Some(v) => crate::md::parse_bool(v).ok_or_else(|| {
+                        self.err(
+                            c.line,
+                            format!("suppressUnitConversion=\"{v}\" is not a boolean"),
+                        )
+                    })?,
+                };
                 flat.edges.push(Edge {
                     from,
                     to,
                     xf: self.transformation(c)?,
+                    suppress_units,
                     line: c.line,
                 });
             }
@@ -600,6 +613,7 @@ impl P<'_> {
                 continue;
             };
             let mut xf = e.xf.clone();
+            let mut suppress = e.suppress_units;
             let mut from = e.from.clone();
             let mut hops = 0;
             let source = loop {
@@ -617,6 +631,7 @@ impl P<'_> {
                             Some(ks) => {
                                 let prev = &flat.edges[ks[0]];
                                 xf = self.compose(prev.xf.as_ref(), xf.as_ref())?;
+                                suppress |= prev.suppress_units;
                                 from = prev.from.clone();
                             }
                             None => break flat.port_values.get(&p).cloned().map(Err),
@@ -632,6 +647,7 @@ impl P<'_> {
                     end_connector: conn.clone(),
                     line: e.line,
                     transformation: xf,
+                    suppress_unit_conversion: suppress,
                 }),
                 // A value bound to a system connector, handed on through the connection.
                 Some(Err(mut prm)) => {
@@ -777,6 +793,15 @@ impl P<'_> {
                 ));
             }
         }
+        // SSP 1.0 section 5.3.2: this master runs FMUs as Co-Simulation.
+        if let Some(i) = el.attr("implementation") {
+            if i != "any" && i != "CoSimulation" {
+                return Err(self.err(
+                    el.line,
+                    format!("component {name}: implementation=\"{i}\" is not supported (only CoSimulation)"),
+                ));
+            }
+        }
         let mut connectors = Vec::new();
         if let Some(cs) = el.child("Connectors") {
             for c in cs.children_named("Connector") {
@@ -809,6 +834,24 @@ impl P<'_> {
         let mut out = Vec::new();
         for b in pb.children_named("ParameterBinding") {
             let prefix = b.attr("prefix").unwrap_or("");
+            // SSP 1.0 section 5.3.5: other formats, and sources inside the component's FMU,
+            // would change what is applied.
+            if let Some(t) = b.attr("type") {
+                if t != "application/x-ssp-parameter-set" {
+                    return Err(self.err(
+                        b.line,
+                        format!("<ssd:ParameterBinding> type=\"{t}\" is not supported (only application/x-ssp-parameter-set)"),
+                    ));
+                }
+            }
+            if let Some(sb) = b.attr("sourceBase") {
+                if sb != "SSD" {
+                    return Err(self.err(
+                        b.line,
+                        format!("<ssd:ParameterBinding> sourceBase=\"{sb}\" is not supported (only SSD)"),
+                    ));
+                }
+            }
             let mapping = match b.child("ParameterMapping") {
                 Some(m) => Some(self.mapping(m)?),
                 None => None,
@@ -864,6 +907,24 @@ impl P<'_> {
     /// `<ssd:ParameterMapping>`: inline `<ssm:ParameterMapping>` or an `.ssm` file named by
     /// `source` (SSP 1.0 sections 5.3.6 and 7).
     fn mapping(&self, m: &Element) -> Result<Vec<MappingEntry>> {
+        if let Some(t) = m.attr("type") {
+            if t != "application/x-ssp-parameter-mapping" {
+                return Err(self.err(
+                    m.line,
+                    format!("<ssd:ParameterMapping> type=\"{t}\" is not supported (only application/x-ssp-parameter-mapping)"),
+                ));
+            }
+        }
+        if let Some(sb) = m.attr("sourceBase") {
+            if sb != "SSD" {
+                return Err(self.err(
+                    m.line,
+                    format!(
+                        "<ssd:ParameterMapping> sourceBase=\"{sb}\" is not supported (only SSD)"
+                    ),
+                ));
+            }
+        }
         let owned;
         let file;
         let (sub, pm) = if let Some(src) = m.attr("source").filter(|s| !s.is_empty()) {
@@ -1112,6 +1173,32 @@ pub fn load(path: &Path) -> Result<LoadedSsp> {
                 return Err(Error::system(format!(
                     "{label}: component {el} has no variable \"{conn}\""
                 )));
+            }
+        }
+        // SSP 1.0 section 5.3.4: values between connectors of different units are converted
+        // unless suppressUnitConversion; this master does not convert, so it refuses.
+        {
+            let unit = |el: &str, conn: &str| {
+                let comp = ssd.components.iter().find(|c| c.name == el).unwrap();
+                fmus[&comp.source]
+                    .md
+                    .variable(conn)
+                    .and_then(|v| v.unit.clone())
+            };
+            let (su, eu) = (
+                unit(&con.start_element, &con.start_connector),
+                unit(&con.end_element, &con.end_connector),
+            );
+            if let (Some(a), Some(b)) = (&su, &eu) {
+                if a != b && !con.suppress_unit_conversion {
+                    return Err(Error::Xml {
+                        path: shown.clone(),
+                        line: Some(con.line),
+                        message: format!(
+                            "{label}: the units differ ({a} and {b}); unit conversion is not supported (with suppressUnitConversion=\"true\" the values pass unconverted, a LinearTransformation can convert them)"
+                        ),
+                    });
+                }
             }
         }
         match &con.transformation {

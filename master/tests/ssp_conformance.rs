@@ -449,3 +449,86 @@ fn nested_systems_are_flattened() {
         "{e}"
     );
 }
+
+/// Passthrough with u in "m" and y in "mm" (FMI 2.0 section 2.2.2 unit definitions).
+fn unit_fmu(dir: &Path) {
+    let xml = test_xml("Passthrough");
+    let u = r#"<Real min="-1000000.0" max="1000000.0" start="0.0"/>"#;
+    let y = "description=\"gain*u + offset\" causality=\"output\" variability=\"continuous\" initial=\"exact\">\n      <Real start=\"0.0\"/>";
+    assert!(xml.contains(u) && xml.contains(y), "{xml}");
+    let xml = xml
+        .replacen(u, &u.replace("<Real", r#"<Real unit="m""#), 1)
+        .replacen(y, &y.replace("<Real", r#"<Real unit="mm""#), 1)
+        .replace(
+            "<LogCategories>",
+            r#"<UnitDefinitions><Unit name="m"><BaseUnit m="1"/></Unit><Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit></UnitDefinitions>
+  <LogCategories>"#,
+        );
+    let (so, _) = test_fmu_lib();
+    write_zip(
+        &dir.join("Units.fmu"),
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            (
+                "binaries/linux64/Passthrough.so",
+                &std::fs::read(so).unwrap(),
+            ),
+        ],
+    );
+}
+
+/// SSP 1.0 section 5.3.4: a connection between connectors of different units (a.y in mm,
+/// b.u in m) implies a unit conversion unless suppressUnitConversion="true". The master
+/// does not convert, so it refuses rather than hand on a value 1000 times too large;
+/// with suppressUnitConversion the value passes unconverted (b.u = a.y = 1.5).
+#[test]
+fn differing_units_without_conversion_are_refused() {
+    let d = Dir::new();
+    unit_fmu(d.dir.path());
+    let body = |attr: &str| {
+        format!(
+            r#"<ssd:Elements>{}{}</ssd:Elements>
+<ssd:Connections><ssd:Connection startElement="a" startConnector="y" endElement="b" endConnector="u"{attr}/></ssd:Connections>{GS_AB}"#,
+            comp_src("a", "Units.fmu", &[("offset", &real(1.5))]),
+            comp_src("b", "Units.fmu", &[])
+        )
+    };
+    let e = err_of(&d.ssd(&body("")));
+    assert!(
+        e.contains("sys.ssd:9:") && e.contains("units differ (mm and m)"),
+        "{e}"
+    );
+    let r = run(&d.ssd(&body(r#" suppressUnitConversion="true""#)), "b.u");
+    assert_eq!(last(&r, "b.u"), 1.5);
+}
+
+/// SSP 1.0 sections 5.3.2 and 5.3.5: attributes that would change what is simulated or
+/// applied, and that the master does not implement, are refused with their line.
+#[test]
+fn unsupported_binding_and_component_attributes_are_refused() {
+    let d = Dir::new();
+    let body = format!(
+        "<ssd:Elements>{}</ssd:Elements>",
+        comp("a", &[("offset", &real(1.5))])
+    );
+    for (from, to, msg) in [
+        (
+            "<ssd:ParameterBinding>",
+            r#"<ssd:ParameterBinding type="application/x-other">"#,
+            "type=\"application/x-other\" is not supported",
+        ),
+        (
+            "<ssd:ParameterBinding>",
+            r#"<ssd:ParameterBinding sourceBase="component">"#,
+            "sourceBase=\"component\" is not supported",
+        ),
+        (
+            r#"source="Passthrough.fmu""#,
+            r#"source="Passthrough.fmu" implementation="ModelExchange""#,
+            "implementation=\"ModelExchange\" is not supported",
+        ),
+    ] {
+        let e = err_of(&d.ssd(&body.replace(from, to)));
+        assert!(e.contains("sys.ssd:8:") && e.contains(msg), "{e}");
+    }
+}
