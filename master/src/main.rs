@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use master::md::{causality_name, type_name, variability_name};
-use master::{Algorithm, CsvWriter, Fmu, LogLevel, RecordSelection, Value};
+use master::{Algorithm, CsvWriter, Fmu, LogLevel, NoRecorder, RecordSelection, Recorder, Value};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -34,6 +34,15 @@ enum Command {
     },
     /// Simulate an FMU or an SSP system (.ssp archive or .ssd next to its FMUs).
     Simulate(SimArgs),
+    /// Check an FMU (model description and binary) or an SSP system: one line per problem,
+    /// exit status 0 when there is none.
+    Validate {
+        /// FILE.fmu (or an unpacked FMU folder), FILE.ssp or FILE.ssd.
+        file: PathBuf,
+        /// Shared library to load with RTLD_GLOBAL first (e.g. libpython3.11.so for pythonfmu FMUs).
+        #[arg(long)]
+        preload: Vec<PathBuf>,
+    },
     /// Reproduce the paper's experiments (wheeled robot, hand).
     #[command(subcommand)]
     Experiment(master::experiment::ExperimentCommand),
@@ -64,9 +73,16 @@ struct SimArgs {
     /// Recorded variables: NAME,... | all | none | outputs (default: every output).
     #[arg(long)]
     record: Option<String>,
-    /// Result CSV file.
-    #[arg(long, short, default_value = "results.csv")]
-    output: PathBuf,
+    /// Result CSV file (default: <model or system name>_out.csv in the current folder).
+    #[arg(long, short)]
+    output: Option<PathBuf>,
+    /// Relative tolerance for every FMU's fmi2SetupExperiment (default: each FMU's
+    /// DefaultExperiment tolerance; none if it has none).
+    #[arg(long, value_parser = parse_tolerance)]
+    tolerance: Option<f64>,
+    /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
+    #[arg(long, value_name = "SIZE", value_parser = master::fmu::parse_size)]
+    unpack_limit: Option<u64>,
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
@@ -76,6 +92,13 @@ struct SimArgs {
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+}
+
+fn parse_tolerance(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t > 0.0 && t.is_finite() => Ok(t),
+        _ => Err(format!("\"{s}\" is not a positive number")),
+    }
 }
 
 fn fmt_value(v: &Value) -> String {
@@ -169,6 +192,9 @@ fn info(file: &Path) -> master::Result<()> {
 }
 
 fn simulate(a: &SimArgs) -> master::Result<()> {
+    if let Some(n) = a.unpack_limit {
+        master::fmu::set_unpack_limit(n);
+    }
     for lib in &a.preload {
         master::preload_library(lib)?;
     }
@@ -179,7 +205,11 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     } else {
         LogLevel::Normal
     };
-    let mut b = master::load_any(&a.file)?;
+    let (mut b, name) = master::load_named(&a.file)?;
+    let output = a
+        .output
+        .clone()
+        .unwrap_or_else(|| master::default_output(&a.file, &name));
     b.log_level(level).define_stop_time(true);
     if let Some(t) = a.start_time {
         b.start_time(t);
@@ -189,6 +219,9 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     }
     if let Some(h) = a.step_size {
         b.step_size(h);
+    }
+    if let Some(t) = a.tolerance {
+        b.tolerance(t);
     }
     if let Some(alg) = &a.algorithm {
         b.algorithm(alg.parse::<Algorithm>()?);
@@ -202,7 +235,18 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     for sv in &a.start_values {
         b.set_text(sv)?;
     }
-    let mut out = CsvWriter::create(&a.output)?;
+    // `--record none` writes no file at all: the run is for its side effects or timing.
+    let record_nothing = a.record.as_deref().map(str::trim) == Some("none");
+    let mut out: Box<dyn Recorder> = if record_nothing {
+        Box::new(NoRecorder)
+    } else {
+        Box::new(CsvWriter::create(&output)?)
+    };
+    let where_to = if record_nothing {
+        "nothing recorded (--record none)".to_string()
+    } else {
+        format!("results in {}", output.display())
+    };
     let mut sys = b.build()?;
     let (t0, t1) = (sys.time(), sys.stop_time());
     let show_bar = !a.quiet && std::io::stderr().is_terminal();
@@ -227,20 +271,27 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         b.set_position((frac.clamp(0.0, 1.0) * 1000.0) as u64);
         b.set_message(format!("{t:.3}"));
     };
-    let r = sys.simulate(&mut out, Some(&mut progress));
+    let r = sys.simulate(out.as_mut(), Some(&mut progress));
     if let Some(b) = bar.take() {
         b.finish_and_clear();
+    }
+    if let Err(e @ master::Error::Terminated { .. }) = &r {
+        // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
+        sys.terminate()?;
+        if !a.quiet {
+            eprintln!("{}: {e}; {where_to}", a.file.display());
+        }
+        return Ok(());
     }
     r?;
     sys.terminate()?;
     if !a.quiet {
         eprintln!(
-            "simulated {} from {t0} to {} in {} steps ({:.3} s); results in {}",
+            "simulated {} from {t0} to {} in {} steps ({:.3} s); {where_to}",
             a.file.display(),
             sys.time(),
             sys.steps(),
             started.elapsed().as_secs_f64(),
-            a.output.display()
         );
     }
     Ok(())
@@ -252,6 +303,24 @@ fn main() -> ExitCode {
     let r = match &cli.command {
         Command::Info { file } => info(file),
         Command::Simulate(a) => simulate(a),
+        Command::Validate { file, preload } => {
+            for lib in preload {
+                if let Err(e) = master::preload_library(lib) {
+                    eprintln!("error: {e}");
+                    return ExitCode::FAILURE;
+                }
+            }
+            let problems = master::validate::validate(file);
+            for p in &problems {
+                println!("{}: {p}", file.display());
+            }
+            if problems.is_empty() {
+                eprintln!("{}: no problems found", file.display());
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("{}: {} problem(s)", file.display(), problems.len());
+            return ExitCode::FAILURE;
+        }
         Command::Experiment(c) => master::experiment::command(c),
     };
     match r {
