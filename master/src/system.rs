@@ -99,36 +99,6 @@ impl Transform {
         }
     }
 
-    /// `self` after `first`: one transformation that does both (same type only).
-    pub fn after(&self, first: &Transform) -> Option<Transform> {
-        Some(match (first, self) {
-            (
-                Transform::Linear {
-                    factor: f1,
-                    offset: o1,
-                },
-                Transform::Linear {
-                    factor: f2,
-                    offset: o2,
-                },
-            ) => Transform::Linear {
-                factor: f2 * f1,
-                offset: f2 * o1 + o2,
-            },
-            (Transform::IntegerMap(a), Transform::IntegerMap(_)) => Transform::IntegerMap(
-                a.iter()
-                    .filter_map(|&(s, t)| self.map_int(t).map(|t| (s, t)))
-                    .collect(),
-            ),
-            (Transform::BooleanMap(a), Transform::BooleanMap(_)) => Transform::BooleanMap(
-                a.iter()
-                    .filter_map(|&(s, t)| self.map_bool(t).map(|t| (s, t)))
-                    .collect(),
-            ),
-            _ => return None,
-        })
-    }
-
     #[inline]
     fn map_int(&self, x: i32) -> Option<i32> {
         match self {
@@ -142,29 +112,6 @@ impl Transform {
         match self {
             Transform::BooleanMap(m) => m.iter().find(|e| e.0 == x).map(|e| e.1),
             _ => None,
-        }
-    }
-
-    /// Applies the transformation to one value (parameters handed on before
-    /// initialization). A mapping without an entry for the value is an error: the standard
-    /// gives no default, and passing the value through unchanged would be a guess.
-    pub fn apply(&self, v: &Value) -> std::result::Result<Value, String> {
-        match (self, v) {
-            (Transform::Linear { factor, offset }, Value::Real(x)) => {
-                Ok(Value::Real(factor * x + offset))
-            }
-            (Transform::IntegerMap(_), Value::Integer(x)) => self
-                .map_int(*x)
-                .map(Value::Integer)
-                .ok_or_else(|| format!("the mapping has no entry for the value {x}")),
-            (Transform::BooleanMap(_), Value::Boolean(x)) => self
-                .map_bool(*x)
-                .map(Value::Boolean)
-                .ok_or_else(|| format!("the mapping has no entry for the value {x}")),
-            (t, v) => Err(format!(
-                "a {} transformation cannot transform the value {v:?}",
-                type_name(t.ty())
-            )),
         }
     }
 }
