@@ -74,6 +74,9 @@ fn real(x: f64) -> String {
 const GS_AB: &str = r#"<ssc:Annotations><ssc:Annotation type="org.gos.execution"><gos:Execution algorithm="gauss-seidel" order="a,b" stepSize="0.1"/></ssc:Annotation></ssc:Annotations>"#;
 
 fn run(path: &Path, record: &str) -> Results {
+    // What simulate runs, `master validate` accepts.
+    let problems = master::validate::validate(path);
+    assert!(problems.is_empty(), "validate: {problems:#?}");
     let mut b = ssp::load(path).unwrap_or_else(|e| panic!("{e}")).builder;
     b.log_level(LogLevel::Quiet)
         .record(master::RecordSelection::parse(record));

@@ -263,7 +263,7 @@ fn system_problems_each_give_their_line() {
             1,
         ),
     );
-    assert_problem(&bad_conn, "connection end p3.u: no component p3");
+    assert_problem(&bad_conn, "connection end p3.u: no element p3");
     let not_a_var = write(
         "not_a_var.ssd",
         ssd.replacen(
