@@ -38,13 +38,21 @@ pub fn load_any(path: &std::path::Path) -> Result<SystemBuilder> {
 /// Like [`load_any`], with the name of what was loaded: the system's name (the SSD's `name`,
 /// else its `<System>`'s), or the FMU's `modelName`.
 pub fn load_named(path: &std::path::Path) -> Result<(SystemBuilder, String)> {
+    load_named_with(path, &[])
+}
+
+/// [`load_named`] with components replaced by other FMUs (only for systems).
+pub fn load_named_with(
+    path: &std::path::Path,
+    replacements: &[ssp::Replacement],
+) -> Result<(SystemBuilder, String)> {
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     match ext.as_str() {
         "ssp" | "ssd" => {
-            let loaded = ssp::load(path)?;
+            let loaded = ssp::load_with(path, replacements)?;
             let name = [&loaded.ssd.name, &loaded.ssd.system_name]
                 .into_iter()
                 .find(|n| !n.is_empty())
@@ -52,6 +60,10 @@ pub fn load_named(path: &std::path::Path) -> Result<(SystemBuilder, String)> {
                 .unwrap_or_default();
             Ok((loaded.builder, name))
         }
+        _ if !replacements.is_empty() => Err(Error::system(format!(
+            "--replace applies to the components of a system (.ssp, .ssd), not to {}",
+            path.display()
+        ))),
         _ => {
             let fmu = Fmu::load(path)?;
             let name = fmu.md.model_name.clone();

@@ -86,6 +86,11 @@ struct SimArgs {
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
+    /// COMPONENT=OTHER.fmu: run the system with that component's FMU replaced (repeatable).
+    /// Its connections are kept (each connected variable must exist in the replacement);
+    /// bindings and start values of variables it lacks are dropped with a warning.
+    #[arg(long, value_name = "COMP=FILE.fmu")]
+    replace: Vec<master::ssp::Replacement>,
     /// Input signals: a CSV with `time` first, then columns named like unconnected inputs
     /// (Real interpolated linearly, Integer and Boolean held).
     #[arg(long, value_name = "FILE.csv")]
@@ -219,7 +224,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(t) = a.timeout {
         master::interrupt::start_timeout(std::time::Duration::from_secs_f64(t));
     }
-    let (mut b, name) = master::load_named(&a.file)?;
+    let (mut b, name) = master::load_named_with(&a.file, &a.replace)?;
     let output = a
         .output
         .clone()
@@ -258,6 +263,23 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         None => None,
     };
     for sv in &a.start_values {
+        // A start value of a replaced component's variable that its new FMU lacks is dropped.
+        let name = sv.split_once('=').map_or(sv.as_str(), |(n, _)| n.trim());
+        if let Some(r) = a
+            .replace
+            .iter()
+            .find(|r| name.starts_with(&format!("{}.", r.component)))
+        {
+            if b.variable(name).is_err() {
+                eprintln!(
+                    "warning: --replace {}={}: start value {sv} dropped: the replacement has no variable {}",
+                    r.component,
+                    r.fmu.display(),
+                    &name[r.component.len() + 1..]
+                );
+                continue;
+            }
+        }
         b.set_text(sv)?;
     }
     // `--record none` writes no file at all: the run is for its side effects or timing.
@@ -277,7 +299,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(dt) = a.output_interval {
         let h = sys.step_size();
         let m = (dt / h).round();
-        if !(dt > 0.0) || m < 1.0 || (m * h - dt).abs() > 1e-9 * dt {
+        if dt.is_nan() || dt <= 0.0 || m < 1.0 || (m * h - dt).abs() > 1e-9 * dt {
             return Err(master::Error::system(format!(
                 "--output-interval {dt} is not a multiple of the step size {h}"
             )));

@@ -19,7 +19,7 @@ use crate::md::{
 };
 use crate::system::{Algorithm, SystemBuilder, Transform};
 use crate::xmltree::{self, Element};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -1057,6 +1057,36 @@ pub struct LoadedSsp {
 /// connections, and returns a [`SystemBuilder`] configured from it (default experiment,
 /// execution annotation, parameter bindings). Change the builder before building to override.
 pub fn load(path: &Path) -> Result<LoadedSsp> {
+    load_with(path, &[])
+}
+
+/// A component of a system run with another FMU than its SSD names (`--replace COMP=FILE.fmu`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Replacement {
+    /// The component's (flattened) name.
+    pub component: String,
+    /// The FMU that takes its place.
+    pub fmu: PathBuf,
+}
+
+impl std::str::FromStr for Replacement {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s.split_once('=') {
+            Some((c, f)) if !c.trim().is_empty() && !f.trim().is_empty() => Ok(Replacement {
+                component: c.trim().to_string(),
+                fmu: PathBuf::from(f.trim()),
+            }),
+            _ => Err(format!("{s}: expected COMPONENT=FILE.fmu")),
+        }
+    }
+}
+
+/// [`load`], with some components' FMUs replaced. A replacement keeps the component's
+/// connections (each connected variable must exist in the replacement: a missing one is an
+/// error naming it), its connectors that the replacement has, and the parameter bindings of
+/// variables it has; a binding of a variable it lacks is dropped with a warning line.
+pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp> {
     let is_ssp = path
         .extension()
         .map(|e| e.eq_ignore_ascii_case("ssp"))
@@ -1091,9 +1121,79 @@ pub fn load(path: &Path) -> Result<LoadedSsp> {
     };
     let text = std::fs::read_to_string(&ssd_path).map_err(|e| Error::io(&shown, e))?;
     let ssd = Ssd::parse(&text, &shown, &base)?;
+    for r in replacements {
+        if !ssd.components.iter().any(|c| c.name == r.component) {
+            return Err(Error::system(format!(
+                "--replace {}={}: the system has no component {} (components: {})",
+                r.component,
+                r.fmu.display(),
+                r.component,
+                ssd.components
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+    }
     let mut fmus: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
+    // Each component's FMU (a replaced component no longer shares its source's).
+    let mut comp_fmu: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
     let mut builder = SystemBuilder::new();
     for c in &ssd.components {
+        if let Some(r) = replacements.iter().find(|r| r.component == c.name) {
+            let label = format!("--replace {}={}", r.component, r.fmu.display());
+            let fmu = Fmu::load(&r.fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
+            let connected = |var: &str| {
+                ssd.connections.iter().any(|k| {
+                    (k.start_element == c.name && k.start_connector == var)
+                        || (k.end_element == c.name && k.end_connector == var)
+                })
+            };
+            let missing: Vec<&str> = c
+                .connectors
+                .iter()
+                .map(|k| k.name.as_str())
+                .chain(ssd.connections.iter().flat_map(|k| {
+                    [
+                        (k.start_element == c.name).then_some(k.start_connector.as_str()),
+                        (k.end_element == c.name).then_some(k.end_connector.as_str()),
+                    ]
+                    .into_iter()
+                    .flatten()
+                }))
+                .filter(|v| connected(v) && fmu.md.variable(v).is_none())
+                .collect::<BTreeSet<_>>()
+                .into_iter()
+                .collect();
+            if !missing.is_empty() {
+                return Err(Error::system(format!(
+                    "{label}: FMU {} lacks the connected variables {} of component {}",
+                    fmu.md.model_name,
+                    missing.join(", "),
+                    c.name
+                )));
+            }
+            let mut kept = c.clone();
+            kept.connectors
+                .retain(|k| fmu.md.variable(&k.name).is_some());
+            check_connectors(&kept, &fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
+            kept.parameters.retain(|prm| {
+                let has = fmu.md.variable(&prm.name).is_some();
+                if !has {
+                    eprintln!(
+                        "warning: {label}: parameter binding {}.{} dropped: FMU {} has no variable {}",
+                        c.name, prm.name, fmu.md.model_name, prm.name
+                    );
+                }
+                has
+            });
+            fmus.insert(r.fmu.display().to_string(), fmu.clone());
+            comp_fmu.insert(c.name.clone(), fmu.clone());
+            builder.component(&c.name, fmu.clone());
+            bind_parameters(&mut builder, &kept, &fmu)?;
+            continue;
+        }
         let fmu = match fmus.get(&c.source) {
             Some(f) => f.clone(),
             None => {
@@ -1114,46 +1214,11 @@ pub fn load(path: &Path) -> Result<LoadedSsp> {
             }
         };
         check_connectors(c, &fmu)?;
+        comp_fmu.insert(c.name.clone(), fmu.clone());
         builder.component(&c.name, fmu.clone());
-        for prm in &c.parameters {
-            let at = |m: String| Error::Xml {
-                path: prm.path.clone(),
-                line: Some(prm.line),
-                message: format!("component {}: parameter {}: {m}", c.name, prm.name),
-            };
-            let var = fmu
-                .md
-                .variable(&prm.name)
-                .ok_or_else(|| at("the FMU has no variable of that name".into()))?;
-            let value = if prm.value.enumeration {
-                let Value::String(item) = &prm.value.value else {
-                    unreachable!("enumeration values are item names")
-                };
-                let items = fmu
-                    .md
-                    .enumeration_items(var)
-                    .filter(|_| var.is_enumeration)
-                    .ok_or_else(|| {
-                        at("an ssv:Enumeration value needs an Enumeration variable".into())
-                    })?;
-                Value::Integer(
-                    items
-                        .iter()
-                        .find(|(n, _)| n == item)
-                        .ok_or_else(|| {
-                            at(format!(
-                                "\"{item}\" is not an item of enumeration {}",
-                                var.declared_type.as_deref().unwrap_or("")
-                            ))
-                        })?
-                        .1,
-                )
-            } else {
-                prm.value.value.clone()
-            };
-            builder.set(&c.name, &prm.name, value);
-        }
+        bind_parameters(&mut builder, c, &fmu)?;
     }
+    let fmu_of = |el: &str| comp_fmu.get(el);
     for con in &ssd.connections {
         let label = format!(
             "connection {}.{} -> {}.{} (line {})",
@@ -1163,12 +1228,8 @@ pub fn load(path: &Path) -> Result<LoadedSsp> {
             (&con.start_element, &con.start_connector),
             (&con.end_element, &con.end_connector),
         ] {
-            let comp = ssd
-                .components
-                .iter()
-                .find(|c| &c.name == el)
+            let fmu = fmu_of(el)
                 .ok_or_else(|| Error::system(format!("{label}: unknown component \"{el}\"")))?;
-            let fmu = &fmus[&comp.source];
             if fmu.md.variable(conn).is_none() {
                 return Err(Error::system(format!(
                     "{label}: component {el} has no variable \"{conn}\""
@@ -1179,8 +1240,8 @@ pub fn load(path: &Path) -> Result<LoadedSsp> {
         // unless suppressUnitConversion; this master does not convert, so it refuses.
         {
             let unit = |el: &str, conn: &str| {
-                let comp = ssd.components.iter().find(|c| c.name == el).unwrap();
-                fmus[&comp.source]
+                fmu_of(el)
+                    .unwrap()
                     .md
                     .variable(conn)
                     .and_then(|v| v.unit.clone())
@@ -1212,8 +1273,7 @@ pub fn load(path: &Path) -> Result<LoadedSsp> {
             }
             Some((t, line)) => {
                 let var = |el: &str, conn: &str| {
-                    let comp = ssd.components.iter().find(|c| c.name == el).unwrap();
-                    let fmu = &fmus[&comp.source];
+                    let fmu = fmu_of(el).unwrap();
                     (fmu.md.variable(conn).unwrap().clone(), fmu.clone())
                 };
                 let at = |m: String| Error::Xml {
@@ -1330,6 +1390,49 @@ fn resolve_transformation(
             Transform::IntegerMap(out)
         }
     })
+}
+
+/// Sets a component's parameter bindings on the builder (enumeration items by name).
+fn bind_parameters(builder: &mut SystemBuilder, c: &SsdComponent, fmu: &Fmu) -> Result<()> {
+    for prm in &c.parameters {
+        let at = |m: String| Error::Xml {
+            path: prm.path.clone(),
+            line: Some(prm.line),
+            message: format!("component {}: parameter {}: {m}", c.name, prm.name),
+        };
+        let var = fmu
+            .md
+            .variable(&prm.name)
+            .ok_or_else(|| at("the FMU has no variable of that name".into()))?;
+        let value = if prm.value.enumeration {
+            let Value::String(item) = &prm.value.value else {
+                unreachable!("enumeration values are item names")
+            };
+            let items = fmu
+                .md
+                .enumeration_items(var)
+                .filter(|_| var.is_enumeration)
+                .ok_or_else(|| {
+                    at("an ssv:Enumeration value needs an Enumeration variable".into())
+                })?;
+            Value::Integer(
+                items
+                    .iter()
+                    .find(|(n, _)| n == item)
+                    .ok_or_else(|| {
+                        at(format!(
+                            "\"{item}\" is not an item of enumeration {}",
+                            var.declared_type.as_deref().unwrap_or("")
+                        ))
+                    })?
+                    .1,
+            )
+        } else {
+            prm.value.value.clone()
+        };
+        builder.set(&c.name, &prm.name, value);
+    }
+    Ok(())
 }
 
 fn check_connectors(c: &SsdComponent, fmu: &Fmu) -> Result<()> {

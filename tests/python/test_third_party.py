@@ -115,12 +115,12 @@ def test_pythonfmu_without_preload_fails_clearly(linear_fmu, tmp_path):
         f"the message does not say why the binary failed to load: {err!r}"
 
 
-def _wheeled_with_linear_controller(tmp_path, linear_fmu, replaced="ctrl2"):
-    """master/systems/wheeled_framework.ssd with component `replaced` pointing at the pythonfmu FMU (its
+def _wheeled_with_linear_controller(tmp_path, linear_fmu, replaced="ctrl2", system="wheeled_framework"):
+    """master/systems/<system>.ssd with component `replaced` pointing at the pythonfmu FMU (its
     Homeokinesis parameter bindings and parameter connectors removed), FMUs copied into tmp_path/resources."""
     import shutil
 
-    src = pathlib.Path(__file__).resolve().parents[2] / "master" / "systems" / "wheeled_framework.ssd"
+    src = pathlib.Path(__file__).resolve().parents[2] / "master" / "systems" / f"{system}.ssd"
     tree = etree.parse(str(src))
     ns = {"ssd": pymaster.SSD}
     res = tmp_path / "resources"
@@ -202,3 +202,37 @@ def test_crane_exit_without_workaround(tmp_path):
     assert p.returncode in (0, -11), (p.returncode, p.stderr)
     assert len(xcheck.read_csv(out)["time"]) == 9
     print(f"master exit status without PYTHONMALLOC=malloc: {p.returncode}")
+
+
+def test_replace_swaps_a_controller_like_an_edited_ssd(linear_fmu, tmp_path):
+    """`--replace ctrl1=LinearController.fmu` on the shipped wheeled direct system runs exactly as the SSD
+    edited by hand to use that FMU (same rows, bit for bit); each dropped binding of a Homeokinesis parameter
+    the replacement lacks, and a start value of one, gets one warning line."""
+    edited = _wheeled_with_linear_controller(tmp_path, linear_fmu, replaced="ctrl1", system="wheeled_direct")
+    ref = xcheck.master_simulate(edited, tmp_path / "ref.csv", "--stop-time", "20", "--preload", libpython(), "-q",
+                                 env=python_env())
+    out = tmp_path / "m.csv"
+    p = xcheck.run_master(["simulate", xcheck.ssp("wheeled_direct"), "--replace", f"ctrl1={linear_fmu}",
+                           "--start-value", "ctrl1.eps=0.3", "--stop-time", "20", "--preload", libpython(),
+                           "--output", out], env=python_env())
+    warnings = [l for l in p.stderr.splitlines() if l.startswith("warning: --replace ctrl1=")]
+    assert any("parameter binding ctrl1.eps dropped" in w for w in warnings), p.stderr
+    assert any("start value ctrl1.eps=0.3 dropped" in w for w in warnings), p.stderr
+    assert len(warnings) == len(set(warnings)), warnings
+    ours = xcheck.read_csv(out)
+    assert len(ours["time"]) == 201
+    xcheck.assert_bit_identical(ours, ref, [c for c in ref if c != "time"], "--replace", "edited SSD")
+    assert len(set(ours["ctrl1.y[1]"])) > 10, "the replaced controller's command never changes"
+
+
+def test_replace_refuses_a_replacement_without_connected_variables(tmp_path):
+    """A replacement that lacks variables the system connects is refused, naming them."""
+    p = xcheck.run_master(["simulate", xcheck.ssp("wheeled_direct"), "--replace",
+                           f"ctrl1={xcheck.test_fmu('Passthrough')}", "--stop-time", "1", "--output",
+                           tmp_path / "m.csv"], check=False)
+    assert p.returncode == 1, p.stderr
+    assert "FMU Passthrough lacks the connected variables x[1], y[1] of component ctrl1" in p.stderr, p.stderr
+    assert not (tmp_path / "m.csv").exists() or (tmp_path / "m.csv").stat().st_size == 0
+    p = xcheck.run_master(["simulate", xcheck.ssp("wheeled_direct"), "--replace", "ctrl9=x.fmu", "--output",
+                           tmp_path / "m.csv"], check=False)
+    assert p.returncode == 1 and "the system has no component ctrl9" in p.stderr, p.stderr
