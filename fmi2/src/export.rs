@@ -378,6 +378,9 @@ pub struct Instance {
     model: Box<dyn ErasedModel>,
     /// Strings handed out by the last `fmi2GetString`; kept alive until the next one.
     string_out: Vec<CString>,
+    /// In Initialization Mode: a parameter, an input or the state changed since the outputs
+    /// were last computed (see [`Instance::refresh_initial_outputs`]).
+    initial_outputs_stale: bool,
 }
 
 /// A saved FMU state, what an `fmi2FMUstate` points to.
@@ -476,6 +479,43 @@ impl Instance {
         } else {
             Fmi2Status::Ok
         }
+    }
+
+    /// In Initialization Mode, outputs and calculated parameters are what
+    /// `fmi2ExitInitializationMode` would make them from the parameters and inputs set so far
+    /// (FMI 2.0 sections 2.2.7 and 4.2.4: a master may read them there and hand them over before
+    /// the exit). One mechanism for every model: `Model::initialize` runs on a copy of the model
+    /// and the values, and only those variables are taken over, so the instance itself is
+    /// untouched and its exit computes the same values again. Runs once per change.
+    fn refresh_initial_outputs(&mut self, call: &str) -> Result<(), Fmi2Status> {
+        if self.clock.state != S::InitializationMode || !self.initial_outputs_stale {
+            return Ok(());
+        }
+        let mut model = self.model.clone_box();
+        let mut values = self.values.clone();
+        let ctx = ctx!(self);
+        if let Err(e) = model.initialize(self.clock.start_time, &mut values, &ctx) {
+            return Err(self.model_failure(call, e));
+        }
+        for var in &self.spec.variables {
+            if !matches!(
+                var.causality,
+                Causality::Output | Causality::CalculatedParameter
+            ) {
+                continue;
+            }
+            let k = var.vr as usize;
+            match var.ty {
+                VarType::Real => self.values.reals[k] = values.reals[k],
+                VarType::Integer => self.values.integers[k] = values.integers[k],
+                VarType::Boolean => self.values.booleans[k] = values.booleans[k],
+                VarType::String => {
+                    std::mem::swap(&mut self.values.strings[k], &mut values.strings[k])
+                }
+            }
+        }
+        self.initial_outputs_stale = false;
+        Ok(())
     }
 
     /// Runs the model's `on_call` hook.
@@ -864,6 +904,7 @@ pub unsafe fn instantiate(
             values,
             model,
             string_out: Vec::new(),
+            initial_outputs_stale: true,
         });
         inst.log.event(&format!(
             "fmi2Instantiate: {} {}",
@@ -1038,6 +1079,7 @@ pub fn reset(c: Fmi2Component) -> RawStatus {
         };
         inst.model = model;
         inst.values = values;
+        inst.initial_outputs_stale = true;
         let start = inst.spec.default_experiment.start_time;
         inst.clock = Clock {
             state: S::Instantiated,
@@ -1073,6 +1115,7 @@ unsafe fn get_values<E>(
             }
         }
         inst.hook(call)?;
+        inst.refresh_initial_outputs(call)?;
         for (i, &r) in vrs.iter().enumerate() {
             out.add(i).write(read(inst, r as usize));
         }
@@ -1152,6 +1195,7 @@ pub unsafe fn get_string(
             }
         }
         inst.hook(CALL)?;
+        inst.refresh_initial_outputs(CALL)?;
         inst.string_out.clear();
         for &r in vrs {
             let s = to_cstring(&inst.values.strings[r as usize]);
@@ -1196,6 +1240,7 @@ unsafe fn set_values<E: Copy>(
         for (&r, &x) in vrs.iter().zip(xs) {
             write(&mut inst.values, r as usize, x);
         }
+        inst.initial_outputs_stale = true;
         Ok(inst.ok())
     })
 }
@@ -1549,6 +1594,7 @@ pub unsafe fn set_fmu_state(c: Fmi2Component, state: Fmi2FmuState) -> RawStatus 
         inst.clock = s.clock;
         inst.values.clone_from(&s.values);
         inst.model = s.model.clone_box();
+        inst.initial_outputs_stale = true;
         Ok(Fmi2Status::Ok)
     })
 }

@@ -68,6 +68,10 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub unit: Option<String>,
+    /// For an output or calculated parameter computed at initialization: the names of the
+    /// knowns (inputs, `initial="exact"` variables) it depends on in Initialization Mode
+    /// (`InitialUnknowns` dependencies, FMI 2.0 section 2.2.8). None: on all of them.
+    pub initial_dependencies: Option<Vec<String>>,
 }
 
 /// `DefaultExperiment` of the model description.
@@ -267,7 +271,9 @@ pub trait Model: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
 
     /// At `fmi2ExitInitializationMode`, after the master set parameters and inputs: check
     /// parameters (reject bad ones here, before the first step), set up, write the outputs
-    /// at the start time into `values`.
+    /// at the start time into `values`. Also run on a copy of the model and the values when
+    /// a master reads outputs in Initialization Mode (only outputs and calculated parameters
+    /// are taken from that run), so it must depend on nothing but `self` and `values`.
     fn initialize(
         &mut self,
         start_time: f64,
@@ -425,6 +431,7 @@ impl SpecBuilder {
                 min: None,
                 max: None,
                 unit: None,
+                initial_dependencies: None,
             },
         }
     }
@@ -472,6 +479,13 @@ impl<'b> VarDecl<'b> {
         self.var.initial = Some(Initial::Calculated);
         self.var.start = None;
         self
+    }
+    /// Like [`VarDecl::calculated`], from the named knowns only (its `InitialUnknowns`
+    /// dependencies; names of variables declared before or after it).
+    pub fn calculated_from<S: AsRef<str>>(self, knowns: &[S]) -> Self {
+        let mut d = self.calculated();
+        d.var.initial_dependencies = Some(knowns.iter().map(|s| s.as_ref().to_string()).collect());
+        d
     }
     pub fn min(mut self, m: f64) -> Self {
         self.var.min = Some(m);

@@ -207,8 +207,20 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
         .collect();
     if !initial_unknowns.is_empty() {
         let _ = writeln!(x, "    <InitialUnknowns>");
-        for i in &initial_unknowns {
-            let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
+        for &i in &initial_unknowns {
+            match initial_dependency_indices(spec, &spec.variables[i - 1]) {
+                Some(deps) => {
+                    let deps: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
+                    let _ = writeln!(
+                        x,
+                        r#"      <Unknown index="{i}" dependencies="{}"/>"#,
+                        deps.join(" ")
+                    );
+                }
+                None => {
+                    let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
+                }
+            }
         }
         let _ = writeln!(x, "    </InitialUnknowns>");
     }
@@ -217,8 +229,54 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
     x
 }
 
+/// The 1-based, ascending indices of the variable's declared `InitialUnknowns` dependencies.
+fn initial_dependency_indices(spec: &ModelSpec, v: &crate::model::Variable) -> Option<Vec<usize>> {
+    let names = v.initial_dependencies.as_ref()?;
+    let mut idx: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            spec.variables
+                .iter()
+                .position(|w| &w.name == n)
+                .unwrap_or_else(|| panic!("{}: dependency {n} is not a variable", v.name))
+                + 1
+        })
+        .collect();
+    idx.sort_unstable();
+    idx.dedup();
+    Some(idx)
+}
+
 fn check(spec: &ModelSpec) {
+    let mut categories: Vec<&str> = STANDARD_LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+    for (name, _) in &spec.log_categories {
+        assert!(
+            !categories.contains(&name.as_str()),
+            "log category {name} declared twice"
+        );
+        categories.push(name);
+    }
     for v in &spec.variables {
+        if let Some(deps) = &v.initial_dependencies {
+            assert!(
+                v.initial == Some(Initial::Calculated) || v.initial == Some(Initial::Approx),
+                "{}: dependencies need initial calculated or approx",
+                v.name
+            );
+            // FMI 2.0 section 2.2.8: InitialUnknowns depend on knowns only.
+            for d in deps {
+                let w = spec
+                    .by_name(d)
+                    .unwrap_or_else(|| panic!("{}: dependency {d} is not a variable", v.name));
+                assert!(
+                    w.causality == Causality::Input
+                        || w.causality == Causality::Independent
+                        || w.initial == Some(Initial::Exact),
+                    "{}: dependency {d} is not an input or an exact variable",
+                    v.name
+                );
+            }
+        }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
             assert!(lo <= hi, "{}: min > max", v.name);
         }
