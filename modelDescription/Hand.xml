@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{77f7055a-acf6-524b-ac4a-7155f6451f10}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{7562a4fe-e896-5d65-8c76-40da36ec2eb4}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"/>
@@ -15,7 +15,6 @@
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Everything"/>
-    <Category name="logEvents" description="Ball drops, placements and removals"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="600.0" stepSize="0.1"/>
   <ModelVariables>
@@ -80,64 +79,64 @@
       <Real start="-1.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="angle[1]" valueReference="15" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[1]" valueReference="15" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="angle[2]" valueReference="16" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[2]" valueReference="16" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="angle[3]" valueReference="17" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[3]" valueReference="17" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="angle[4]" valueReference="18" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[4]" valueReference="18" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="angle[5]" valueReference="19" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[5]" valueReference="19" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="angle[6]" valueReference="20" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[6]" valueReference="20" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="angle[7]" valueReference="21" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[7]" valueReference="21" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="angle[8]" valueReference="22" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[8]" valueReference="22" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="angle[9]" valueReference="23" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[9]" valueReference="23" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="angle[10]" valueReference="24" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[10]" valueReference="24" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="angle[11]" valueReference="25" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[11]" valueReference="25" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="angle[12]" valueReference="26" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[12]" valueReference="26" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="angle[13]" valueReference="27" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[13]" valueReference="27" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="angle[14]" valueReference="28" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[14]" valueReference="28" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="angle[15]" valueReference="29" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="exact">
-      <Real start="-1.0"/>
+    <ScalarVariable name="angle[15]" valueReference="29" description="Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="object_present" valueReference="0" description="A ball is inside the hand&apos;s volume (the framework&apos;s trigger)" causality="output" variability="discrete" initial="exact">
@@ -249,5 +248,22 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="16" dependencies="35 36"/>
+      <Unknown index="17" dependencies="35 36"/>
+      <Unknown index="18" dependencies="35 36"/>
+      <Unknown index="19" dependencies="35 36"/>
+      <Unknown index="20" dependencies="35 36"/>
+      <Unknown index="21" dependencies="35 36"/>
+      <Unknown index="22" dependencies="35 36"/>
+      <Unknown index="23" dependencies="35 36"/>
+      <Unknown index="24" dependencies="35 36"/>
+      <Unknown index="25" dependencies="35 36"/>
+      <Unknown index="26" dependencies="35 36"/>
+      <Unknown index="27" dependencies="35 36"/>
+      <Unknown index="28" dependencies="35 36"/>
+      <Unknown index="29" dependencies="35 36"/>
+      <Unknown index="30" dependencies="35 36"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Postprocessing15" guid="{edc46458-e48c-5616-a35c-8368934150a4}" description="Goal-orientation framework, post-processing M with 15 channels: y^R = p y^C + q (Eq. 1); p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | qlearning_motor, which replace the command)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Postprocessing15" guid="{4e5b2b91-3794-5b5e-a8a1-516a200e01a5}" description="Goal-orientation framework, post-processing M with 15 channels: y^R = p y^C + q (Eq. 1); p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | qlearning_motor, which replace the command)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Postprocessing15" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg"/>
@@ -268,188 +268,188 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="yR[1]" valueReference="61" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[1]" valueReference="61" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="yR[2]" valueReference="62" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[2]" valueReference="62" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="yR[3]" valueReference="63" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[3]" valueReference="63" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="yR[4]" valueReference="64" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[4]" valueReference="64" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="yR[5]" valueReference="65" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[5]" valueReference="65" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="yR[6]" valueReference="66" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[6]" valueReference="66" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="yR[7]" valueReference="67" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[7]" valueReference="67" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="yR[8]" valueReference="68" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[8]" valueReference="68" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="yR[9]" valueReference="69" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[9]" valueReference="69" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="yR[10]" valueReference="70" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[10]" valueReference="70" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="yR[11]" valueReference="71" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[11]" valueReference="71" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="yR[12]" valueReference="72" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[12]" valueReference="72" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="yR[13]" valueReference="73" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[13]" valueReference="73" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="yR[14]" valueReference="74" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[14]" valueReference="74" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="yR[15]" valueReference="75" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[15]" valueReference="75" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="p[1]" valueReference="76" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[1]" valueReference="76" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="p[2]" valueReference="77" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[2]" valueReference="77" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="p[3]" valueReference="78" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[3]" valueReference="78" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="p[4]" valueReference="79" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[4]" valueReference="79" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="p[5]" valueReference="80" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[5]" valueReference="80" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="p[6]" valueReference="81" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[6]" valueReference="81" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="p[7]" valueReference="82" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[7]" valueReference="82" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="p[8]" valueReference="83" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[8]" valueReference="83" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="p[9]" valueReference="84" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[9]" valueReference="84" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="p[10]" valueReference="85" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[10]" valueReference="85" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="p[11]" valueReference="86" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[11]" valueReference="86" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="p[12]" valueReference="87" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[12]" valueReference="87" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="p[13]" valueReference="88" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[13]" valueReference="88" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="p[14]" valueReference="89" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[14]" valueReference="89" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="p[15]" valueReference="90" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[15]" valueReference="90" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="q[1]" valueReference="91" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[1]" valueReference="91" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="q[2]" valueReference="92" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[2]" valueReference="92" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="q[3]" valueReference="93" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[3]" valueReference="93" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="q[4]" valueReference="94" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[4]" valueReference="94" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="q[5]" valueReference="95" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[5]" valueReference="95" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="q[6]" valueReference="96" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[6]" valueReference="96" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="q[7]" valueReference="97" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[7]" valueReference="97" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="q[8]" valueReference="98" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[8]" valueReference="98" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="q[9]" valueReference="99" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[9]" valueReference="99" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="q[10]" valueReference="100" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[10]" valueReference="100" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="q[11]" valueReference="101" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[11]" valueReference="101" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="q[12]" valueReference="102" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[12]" valueReference="102" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="q[13]" valueReference="103" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[13]" valueReference="103" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="q[14]" valueReference="104" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[14]" valueReference="104" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="q[15]" valueReference="105" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[15]" valueReference="105" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="state" valueReference="1" description="learner state (0-based as in the paper), -1 outside learning modes" causality="output" variability="discrete" initial="exact">
-      <Integer start="-1"/>
+    <ScalarVariable name="state" valueReference="1" description="learner state (0-based as in the paper), -1 outside learning modes" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="action" valueReference="2" description="action in force (0-based), -1 if none" causality="output" variability="discrete" initial="exact">
@@ -611,5 +611,53 @@
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Postprocessing4" guid="{65e80486-c8f1-56c5-9b2f-5dfd2a9acfc4}" description="Goal-orientation framework, post-processing M with 4 channels: y^R = p y^C + q (Eq. 1); p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | qlearning_motor, which replace the command)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Postprocessing4" guid="{6d6fe08d-80e9-5bb3-8ac2-a52a9656cb82}" description="Goal-orientation framework, post-processing M with 4 channels: y^R = p y^C + q (Eq. 1); p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | qlearning_motor, which replace the command)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Postprocessing4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg"/>
@@ -92,56 +92,56 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="yR[1]" valueReference="17" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[1]" valueReference="17" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="yR[2]" valueReference="18" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[2]" valueReference="18" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="yR[3]" valueReference="19" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[3]" valueReference="19" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="yR[4]" valueReference="20" description="motor command to the robot y^R" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="yR[4]" valueReference="20" description="motor command to the robot y^R" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="p[1]" valueReference="21" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[1]" valueReference="21" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="p[2]" valueReference="22" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[2]" valueReference="22" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="p[3]" valueReference="23" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[3]" valueReference="23" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="p[4]" valueReference="24" description="applied p" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="p[4]" valueReference="24" description="applied p" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="q[1]" valueReference="25" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[1]" valueReference="25" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="q[2]" valueReference="26" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[2]" valueReference="26" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="q[3]" valueReference="27" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[3]" valueReference="27" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="q[4]" valueReference="28" description="applied q" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="q[4]" valueReference="28" description="applied q" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="state" valueReference="1" description="learner state (0-based as in the paper), -1 outside learning modes" causality="output" variability="discrete" initial="exact">
-      <Integer start="-1"/>
+    <ScalarVariable name="state" valueReference="1" description="learner state (0-based as in the paper), -1 outside learning modes" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="action" valueReference="2" description="action in force (0-based), -1 if none" causality="output" variability="discrete" initial="exact">
@@ -822,5 +822,20 @@
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

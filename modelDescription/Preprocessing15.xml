@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing15" guid="{ee9b8b45-60b2-50c6-8073-e6606d589f72}" description="Goal-orientation framework, pre-processing N with 15 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing15" guid="{a1dad995-b0f0-5727-a96a-a285834cd728}" description="Goal-orientation framework, pre-processing N with 15 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Preprocessing15" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and mode changes"/>
@@ -252,124 +252,124 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="xC[1]" valueReference="60" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[1]" valueReference="60" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="xC[2]" valueReference="61" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[2]" valueReference="61" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="xC[3]" valueReference="62" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[3]" valueReference="62" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="xC[4]" valueReference="63" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[4]" valueReference="63" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="xC[5]" valueReference="64" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[5]" valueReference="64" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="xC[6]" valueReference="65" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[6]" valueReference="65" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="xC[7]" valueReference="66" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[7]" valueReference="66" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="xC[8]" valueReference="67" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[8]" valueReference="67" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="xC[9]" valueReference="68" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[9]" valueReference="68" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="xC[10]" valueReference="69" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[10]" valueReference="69" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="xC[11]" valueReference="70" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[11]" valueReference="70" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="xC[12]" valueReference="71" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[12]" valueReference="71" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="xC[13]" valueReference="72" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[13]" valueReference="72" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="xC[14]" valueReference="73" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[14]" valueReference="73" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="xC[15]" valueReference="74" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[15]" valueReference="74" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="b[1]" valueReference="75" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[1]" valueReference="75" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="b[2]" valueReference="76" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[2]" valueReference="76" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="b[3]" valueReference="77" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[3]" valueReference="77" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="b[4]" valueReference="78" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[4]" valueReference="78" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="b[5]" valueReference="79" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[5]" valueReference="79" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="b[6]" valueReference="80" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[6]" valueReference="80" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="b[7]" valueReference="81" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[7]" valueReference="81" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="b[8]" valueReference="82" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[8]" valueReference="82" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="b[9]" valueReference="83" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[9]" valueReference="83" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="b[10]" valueReference="84" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[10]" valueReference="84" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="b[11]" valueReference="85" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[11]" valueReference="85" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="b[12]" valueReference="86" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[12]" valueReference="86" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="b[13]" valueReference="87" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[13]" valueReference="87" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="b[14]" valueReference="88" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[14]" valueReference="88" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="b[15]" valueReference="89" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[15]" valueReference="89" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="eps_b" valueReference="90" description="learning rate of model G (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
@@ -1325,5 +1325,37 @@
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="61" dependencies="1 16 31 46 92 94"/>
+      <Unknown index="62" dependencies="2 17 32 47 92 94"/>
+      <Unknown index="63" dependencies="3 18 33 48 92 94"/>
+      <Unknown index="64" dependencies="4 19 34 49 92 94"/>
+      <Unknown index="65" dependencies="5 20 35 50 92 94"/>
+      <Unknown index="66" dependencies="6 21 36 51 92 94"/>
+      <Unknown index="67" dependencies="7 22 37 52 92 94"/>
+      <Unknown index="68" dependencies="8 23 38 53 92 94"/>
+      <Unknown index="69" dependencies="9 24 39 54 92 94"/>
+      <Unknown index="70" dependencies="10 25 40 55 92 94"/>
+      <Unknown index="71" dependencies="11 26 41 56 92 94"/>
+      <Unknown index="72" dependencies="12 27 42 57 92 94"/>
+      <Unknown index="73" dependencies="13 28 43 58 92 94"/>
+      <Unknown index="74" dependencies="14 29 44 59 92 94"/>
+      <Unknown index="75" dependencies="15 30 45 60 92 94"/>
+      <Unknown index="76" dependencies="92"/>
+      <Unknown index="77" dependencies="92"/>
+      <Unknown index="78" dependencies="92"/>
+      <Unknown index="79" dependencies="92"/>
+      <Unknown index="80" dependencies="92"/>
+      <Unknown index="81" dependencies="92"/>
+      <Unknown index="82" dependencies="92"/>
+      <Unknown index="83" dependencies="92"/>
+      <Unknown index="84" dependencies="92"/>
+      <Unknown index="85" dependencies="92"/>
+      <Unknown index="86" dependencies="92"/>
+      <Unknown index="87" dependencies="92"/>
+      <Unknown index="88" dependencies="92"/>
+      <Unknown index="89" dependencies="92"/>
+      <Unknown index="90" dependencies="92"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

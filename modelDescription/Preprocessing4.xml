@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing4" guid="{5f24e0ea-6f95-52ac-8b8e-534e3d5e9de0}" description="Goal-orientation framework, pre-processing N with 4 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing4" guid="{628c6482-0cef-5133-a391-961e8bc58ad5}" description="Goal-orientation framework, pre-processing N with 4 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Preprocessing4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and mode changes"/>
@@ -76,36 +76,36 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="xC[1]" valueReference="16" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[1]" valueReference="16" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="xC[2]" valueReference="17" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[2]" valueReference="17" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="xC[3]" valueReference="18" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[3]" valueReference="18" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="xC[4]" valueReference="19" description="controller sensor x^C" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="xC[4]" valueReference="19" description="controller sensor x^C" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="b[1]" valueReference="20" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[1]" valueReference="20" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="b[2]" valueReference="21" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[2]" valueReference="21" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="b[3]" valueReference="22" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[3]" valueReference="22" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="b[4]" valueReference="23" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="b[4]" valueReference="23" description="model G response strength b_i (B_ii)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="eps_b" valueReference="24" description="learning rate of model G (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
@@ -203,5 +203,15 @@
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="17" dependencies="1 5 9 13 26 28"/>
+      <Unknown index="18" dependencies="2 6 10 14 26 28"/>
+      <Unknown index="19" dependencies="3 7 11 15 26 28"/>
+      <Unknown index="20" dependencies="4 8 12 16 26 28"/>
+      <Unknown index="21" dependencies="26"/>
+      <Unknown index="22" dependencies="26"/>
+      <Unknown index="23" dependencies="26"/>
+      <Unknown index="24" dependencies="26"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{c0cc1c09-e837-5494-9e3b-fc1e978cbee2}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{73403f7f-5b17-5b8c-85c7-9ee31639f4ad}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WheeledRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -53,20 +53,20 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="goal_angle" valueReference="8" description="angle from the forward direction to the active goal, positive = goal on the right" causality="output" variability="continuous" initial="exact">
-      <Real unit="deg" start="0.0"/>
+    <ScalarVariable name="goal_angle" valueReference="8" description="angle from the forward direction to the active goal, positive = goal on the right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="x" valueReference="9" description="body centre x" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="x" valueReference="9" description="body centre x" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="y" valueReference="10" description="body centre y (x, y, up right-handed)" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="y" valueReference="10" description="body centre y (x, y, up right-handed)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="heading" valueReference="11" description="forward direction, counter-clockwise from +x" causality="output" variability="continuous" initial="exact">
-      <Real unit="deg" start="0.0"/>
+    <ScalarVariable name="heading" valueReference="11" description="forward direction, counter-clockwise from +x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="speed" valueReference="12" description="planar speed of the body centre" causality="output" variability="continuous" initial="exact">
@@ -222,5 +222,11 @@
       <Unknown index="42" dependencies=""/>
       <Unknown index="44" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="9" dependencies="29 34 35 36"/>
+      <Unknown index="10" dependencies="34"/>
+      <Unknown index="11" dependencies="35"/>
+      <Unknown index="12" dependencies="36"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -196,16 +196,25 @@ fn build(k: usize) -> PostTables {
         .bool_start(false);
     let p_in = reals(&mut sb, "p_in", Input, "external mode: p (> 0)", 1.0);
     let q_in = reals(&mut sb, "q_in", Input, "external mode: q", 0.0);
-    let y_r = reals(&mut sb, "yR", Output, "motor command to the robot y^R", 0.0);
-    let p = reals(&mut sb, "p", Output, "applied p", 1.0);
-    let q = reals(&mut sb, "q", Output, "applied q", 0.0);
+    // Computed at initialization from the inputs and the mode's parameters (which ones
+    // depends on the mode: declared as depending on every known, FMI 2.0 section 2.2.8).
+    let calculated = |sb: &mut SpecBuilder, base: &str, d: &str| -> Vec<RealVar> {
+        indexed(base, k)
+            .iter()
+            .map(|n| sb.real(n, Output, d).calculated().real())
+            .collect()
+    };
+    let y_r = calculated(&mut sb, "yR", "motor command to the robot y^R");
+    let p = calculated(&mut sb, "p", "applied p");
+    let q = calculated(&mut sb, "q", "applied q");
     let state = sb
         .integer(
             "state",
             Output,
             "learner state (0-based as in the paper), -1 outside learning modes",
         )
-        .int_start(-1);
+        .calculated()
+        .int();
     let action = sb
         .integer("action", Output, "action in force (0-based), -1 if none")
         .int_start(-1);

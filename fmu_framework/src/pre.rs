@@ -10,6 +10,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::pre_logic::{preprocess_general, preprocess_simplified, ModelG, DEFAULT_EPS_B};
 
+/// Start value of the inputs `p[i]` (Post's identity).
+const P_START: f64 = 1.0;
+
 /// Value references of one `Preprocessing<K>`.
 #[derive(Debug)]
 pub struct PreVars {
@@ -70,7 +73,7 @@ fn build(k: usize) -> PreTables {
         "p",
         Causality::Input,
         "p Post applied over the last step (> 0)",
-        1.0,
+        P_START,
     );
     let q = reals(
         &mut sb,
@@ -79,20 +82,35 @@ fn build(k: usize) -> PreTables {
         "q Post applied over the last step",
         0.0,
     );
-    let x_c = reals(
-        &mut sb,
-        "xC",
-        Causality::Output,
-        "controller sensor x^C",
-        0.0,
-    );
-    let b = reals(
-        &mut sb,
-        "b",
-        Causality::Output,
-        "model G response strength b_i (B_ii)",
-        1.0,
-    );
+    // Computed at initialization from the inputs (FMI 2.0 section 2.2.8): xC[i] from channel
+    // i (yR[i] only in the general form, where it decides Eq. 2's fallback), b[i] = b_init.
+    let x_c = (1..=k)
+        .map(|i| {
+            let deps = [
+                format!("xR[{i}]"),
+                format!("yR[{i}]"),
+                format!("p[{i}]"),
+                format!("q[{i}]"),
+                "b_init".into(),
+                "general".into(),
+            ];
+            sb.real(
+                &format!("xC[{i}]"),
+                Causality::Output,
+                "controller sensor x^C",
+            )
+            .calculated_from(&deps)
+            .real()
+        })
+        .collect();
+    let b = indexed("b", k)
+        .iter()
+        .map(|n| {
+            sb.real(n, Causality::Output, "model G response strength b_i (B_ii)")
+                .calculated_from(&["b_init"])
+                .real()
+        })
+        .collect();
     let eps_b = sb
         .real(
             "eps_b",
@@ -198,14 +216,19 @@ impl<const K: usize> Preprocessing<K> {
         &self.g
     }
 
-    /// Reads the inputs into the scratch buffers; rejects a non-positive `p[i]`.
-    fn read_inputs(&mut self, values: &Values) -> Result<(), ModelError> {
+    /// Reads the inputs into the scratch buffers; rejects a non-positive `p[i]` in a step.
+    /// At initialization a non-positive `p[i]` counts as its start value 1: masters that cut
+    /// the Pre/Post loop there feed 0 before Post's p arrives.
+    fn read_inputs(&mut self, values: &Values, initializing: bool) -> Result<(), ModelError> {
         let v = Self::vars();
         for i in 0..K {
             self.x_r[i] = values.real(v.x_r[i]);
             self.y_r[i] = values.real(v.y_r[i]);
             self.p[i] = values.real(v.p[i]);
             self.q[i] = values.real(v.q[i]);
+            if initializing && !(self.p[i] > 0.0) {
+                self.p[i] = P_START;
+            }
             if !(self.p[i] > 0.0) {
                 return Err(ModelError::error(format!(
                     "input p[{}] = {} must be > 0 (Eq. 1 needs p_i > 0; wire it to Post's p[{}])",
@@ -319,7 +342,7 @@ impl<const K: usize> Model for Preprocessing<K> {
             ModelG::diagonal(K, b_init)
         };
         self.fallbacks = 0;
-        self.read_inputs(values)?;
+        self.read_inputs(values, true)?;
         // The start time has no "previous step": no learning, only the outputs.
         self.write_outputs(values);
         Ok(())
@@ -333,7 +356,7 @@ impl<const K: usize> Model for Preprocessing<K> {
         _ctx: &Context,
     ) -> Result<(), ModelError> {
         let v = Self::vars();
-        self.read_inputs(values)?;
+        self.read_inputs(values, false)?;
         if values.bool(v.learn_b) {
             self.g.learn(&self.x_r, &self.y_r, self.eps_b);
         }

@@ -127,9 +127,14 @@ fn invalid_pre_parameters_and_inputs_are_rejected() {
     let mut s = Sim::<Preprocessing4>::new();
     s.set("eps_b", -0.01);
     rejected(s.init().map_err(|e| e.message), "eps_b");
+    // A non-positive p is accepted at initialization, where masters that cut the Pre/Post
+    // loop feed 0 (it counts as its start value 1), and rejected by the first step.
     let mut s = Sim::<Preprocessing4>::new();
-    s.set("p[2]", 0.0);
-    rejected(s.init().map_err(|e| e.message), "p[2]");
+    s.set("p[2]", 0.0).set("xR[2]", 0.5).set("q[2]", 0.25);
+    s.init().unwrap();
+    assert_eq!(s.r("xC[2]"), (0.5 - 0.25) / 1.0);
+    let e = s.step(0.1).unwrap_err();
+    assert!(e.message.contains("p[2]"), "{}", e.message);
     let mut s = Sim::<Preprocessing4>::new();
     s.init().unwrap();
     s.set("p[4]", -0.5);

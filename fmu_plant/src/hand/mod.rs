@@ -72,7 +72,9 @@ fn build() -> (ModelSpec, HandVars) {
                 Output,
                 "Normalized joint angle (-1 = straight/open, +1 = joint_range) plus colored noise",
             )
-            .real_start(-1.0)
+            // At the start time: straight (-1) plus the first noise sample.
+            .calculated_from(&["noise", "seed"])
+            .real()
         })
         .collect();
     let object_present = b
@@ -248,7 +250,6 @@ fn build() -> (ModelSpec, HandVars) {
         )
         .range(limits::DROP_OFFSET.0, limits::DROP_OFFSET.1)
         .real_start(d.drop_offset);
-    b.log_category("logEvents", "Ball drops, placements and removals");
     let vars = HandVars {
         motor,
         angle,

@@ -96,10 +96,16 @@ fn build() -> (ModelSpec, Vars) {
             "angle from the forward direction to the active goal, positive = goal on the right",
         )
         .unit("deg")
+        // The pose at the start time is the start pose (FMI 2.0 section 2.2.8).
+        .calculated_from(&["start_x", "start_y", "start_heading", "goal_square"])
         .real();
-    let x = b.real("x", Output, "body centre x").real();
+    let x = b
+        .real("x", Output, "body centre x")
+        .calculated_from(&["start_x"])
+        .real();
     let y = b
         .real("y", Output, "body centre y (x, y, up right-handed)")
+        .calculated_from(&["start_y"])
         .real();
     let heading = b
         .real(
@@ -108,6 +114,7 @@ fn build() -> (ModelSpec, Vars) {
             "forward direction, counter-clockwise from +x",
         )
         .unit("deg")
+        .calculated_from(&["start_heading"])
         .real();
     let speed = b
         .real("speed", Output, "planar speed of the body centre")

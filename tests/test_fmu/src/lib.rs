@@ -56,7 +56,8 @@ fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
             .real_start(0.0);
         let y = b
             .real("y", Causality::Output, "gain*u + offset")
-            .real_start(0.0);
+            .calculated_from(&["u", "gain", "offset"])
+            .real();
         let gain = b
             .real("gain", p, "tunable gain")
             .tunable()
@@ -72,7 +73,7 @@ fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
                 Causality::CalculatedParameter,
                 "2*gain at initialization",
             )
-            .calculated()
+            .calculated_from(&["gain"])
             .real();
         let time = b
             .real("time", Causality::Local, "end of the last step")
@@ -263,7 +264,10 @@ fn counter() -> &'static (ModelSpec, CounterVars) {
         let n0 = b
             .integer("n0", Causality::Parameter, "initial count")
             .int_start(0);
-        let n = b.integer("n", Causality::Output, "count").int_start(0);
+        let n = b
+            .integer("n", Causality::Output, "count")
+            .calculated_from(&["n0"])
+            .int();
         (b.finish(), CounterVars { n0, n })
     })
 }
