@@ -763,13 +763,44 @@ impl System {
                 Value::String(x) => inst.set_string(&[*vr], &[x.as_str()])?,
             }
         }
+        // Connected inputs equal their sources from the start (SSP 1.0 section 5.3.5, FMI 2.0
+        // section 4.4: inputs are set in Initialization Mode, where our FMUs compute their
+        // outputs from them). One round per instance, as libcosim and ecos do, so that a
+        // value crosses a chain of all instances; each round is one master step in the
+        // system's algorithm after every output was read once: Jacobi sets every input, then
+        // reads every output; Gauss-Seidel sets and reads instance by instance in its order.
+        let n = self.comps.len();
+        for i in 0..n {
+            self.get_outputs(i)?;
+        }
+        for _ in 0..n {
+            match self.algorithm {
+                Algorithm::Jacobi => {
+                    for i in 0..n {
+                        self.set_inputs(i)?;
+                    }
+                    for i in 0..n {
+                        self.get_outputs(i)?;
+                    }
+                }
+                Algorithm::GaussSeidel => {
+                    for k in 0..n {
+                        let i = self.order[k];
+                        self.set_inputs(i)?;
+                        self.get_outputs(i)?;
+                    }
+                }
+            }
+        }
         for c in &mut self.comps {
             c.inst.exit_initialization_mode()?;
         }
-        for i in 0..self.comps.len() {
+        // The values at the start time, as the exit computed them; handed over once more
+        // (the first step sets them again, from these buffers).
+        for i in 0..n {
             self.get_outputs(i)?;
         }
-        for i in 0..self.comps.len() {
+        for i in 0..n {
             self.set_inputs(i)?;
         }
         Ok(())

@@ -74,7 +74,8 @@ fn simulate_system_and_errors() {
     ]);
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert_eq!(text, "\"time\",\"p3.y\"\n0,0\n0.25,1\n0.5,2\n0.75,3\n1,4\n");
+    // Three Gauss–Seidel rounds of initialization around the ring give 3 at the start.
+    assert_eq!(text, "\"time\",\"p3.y\"\n0,3\n0.25,4\n0.5,5\n0.75,6\n1,7\n");
 
     // A fault mid-run: exit 1, one-line error, rows so far kept.
     let (code, _, err) = run_master(&[

@@ -69,11 +69,12 @@ fn ring_gauss_seidel_and_jacobi_match_closed_forms() {
     assert_eq!(gs.len(), steps + 1);
     for k in 1..=6 {
         let col = gs.column(&format!("p{k}.y")).unwrap();
-        // Initial outputs: y = gain*u + offset with u = 0.
-        assert_eq!(col[0], if k == 1 { 0.5 } else { 0.0 }, "p{k} at t0");
-        for (n, &v) in col.iter().enumerate().skip(1) {
-            // Gauss–Seidel: every component sees the latest value: y_k(n) = n * o.
-            assert_eq!(v, n as f64 * 0.5, "GS p{k}.y at step {n}");
+        for (n, &v) in col.iter().enumerate() {
+            // Initialization (FMI 2.0 section 4.4, SSP 1.0 section 5.3.5: connected inputs
+            // are set in Initialization Mode, where y = gain*u + offset): six rounds in the
+            // Gauss–Seidel order, each adding o to every y of the ring, so y_k(0) = 6 o. Then
+            // every component sees the latest value: y_k(n) = (6 + n) o.
+            assert_eq!(v, (6 + n) as f64 * 0.5, "GS p{k}.y at step {n}");
         }
     }
     let steps_col = gs.column("p3.steps").unwrap();
@@ -90,9 +91,11 @@ fn ring_gauss_seidel_and_jacobi_match_closed_forms() {
     for k in 1..=6 {
         let col = ja.column(&format!("p{k}.y")).unwrap();
         for (n, &v) in col.iter().enumerate() {
+            // The six Jacobi rounds of the initialization are six steps of the same
+            // recurrence (libcosim and ecos do one round per component too).
             assert_eq!(
                 v,
-                jacobi_closed_form(k, n, 6, 0.5),
+                jacobi_closed_form(k, n + 6, 6, 0.5),
                 "Jacobi p{k}.y at step {n}"
             );
         }
@@ -300,7 +303,11 @@ fn snapshot_restore_continues_identically() {
     }
     assert_eq!(sys.time(), t_end);
     assert_eq!(first, second);
-    assert_eq!(first.column("p1.y").unwrap()[99], (7 + 100) as f64 * 0.25);
+    // Six Gauss–Seidel rounds of initialization, then 107 steps, each adding the offset.
+    assert_eq!(
+        first.column("p1.y").unwrap()[99],
+        (6 + 7 + 100) as f64 * 0.25
+    );
 
     // The serialized snapshot restores into another system built from the same SSD, in
     // another thread.
@@ -488,8 +495,9 @@ fn ssp_archive_and_bad_parameter_value() {
     let mut r = Results::new();
     sys.simulate(&mut r, None).unwrap();
     assert_eq!(r.times(), vec![0.0, 0.5, 1.0]);
-    assert_eq!(r.column("p1.y").unwrap(), vec![2.0, 2.0, 2.0]);
-    assert_eq!(r.column("p2.y").unwrap(), vec![0.0, 2.0, 2.0]);
+    // Jacobi after three rounds of initialization: jacobi_closed_form(k, n + 3, 3, 2).
+    assert_eq!(r.column("p1.y").unwrap(), vec![4.0, 4.0, 4.0]);
+    assert_eq!(r.column("p2.y").unwrap(), vec![2.0, 4.0, 4.0]);
 
     let bad = d.dir.path().join("bad.ssp");
     write_zip(&bad, &[("resources/Passthrough.fmu", &fmu)]);
@@ -531,5 +539,6 @@ fn systems_run_in_parallel_threads() {
         })
         .collect();
     let ends: Vec<f64> = handles.into_iter().map(|h| h.join().unwrap()).collect();
-    assert_eq!(ends, vec![0.0, 100.0, 200.0, 300.0]);
+    // 6 Gauss–Seidel rounds of initialization and 100 steps, each adding the offset i.
+    assert_eq!(ends, vec![0.0, 106.0, 212.0, 318.0]);
 }
