@@ -7,6 +7,9 @@ resolved relative to it) with lxml, or runs a single `.fmu`, and executes it the
 
 1. instantiate every component, `setupExperiment(startTime, stopTime)` each,
 2. `enterInitializationMode` each, apply the SSD's inline parameter bindings (and extra start values),
+   read every instance's outputs, then one round per instance of handing the connected values over in
+   Initialization Mode (Jacobi: set every instance's inputs, then read every output; Gauss-Seidel: set and
+   read instance by instance in the order),
 3. `exitInitializationMode` each, read every instance's outputs (the values at the start time),
 4. every macro step of size h from t:
    - Gauss-Seidel in the annotated order (`org.gos.execution`): for each component, set its connected inputs
@@ -310,8 +313,6 @@ def simulate(path, stop_time=None, step_size=None, start_time=None, algorithm=No
             inst.slave.enterInitializationMode()
         for inst, ty, vr, val in settings:
             _set(inst.slave, ty, [vr], [val])
-        for inst in insts:
-            inst.slave.exitInitializationMode()
 
         def get_outputs(inst):
             for ty, (vrs, ks) in inst.out.items():
@@ -326,6 +327,22 @@ def simulate(path, stop_time=None, step_size=None, start_time=None, algorithm=No
             for vr, src, svr in inst.str_in:
                 inst.slave.setString([vr], src.slave.getString([svr]))
 
+        # Connected inputs are handed over in Initialization Mode: after one read of every output, one
+        # round per instance (as libcosim and ecos do), in the algorithm's pattern.
+        for inst in insts:
+            get_outputs(inst)
+        for _ in insts:
+            if alg == "gauss-seidel":
+                for inst in seq:
+                    set_inputs(inst)
+                    get_outputs(inst)
+            else:
+                for inst in insts:
+                    set_inputs(inst)
+                for inst in insts:
+                    get_outputs(inst)
+        for inst in insts:
+            inst.slave.exitInitializationMode()
         for inst in insts:
             get_outputs(inst)
 
