@@ -765,14 +765,23 @@ impl System {
         }
         // Connected inputs equal their sources from the start (SSP 1.0 section 5.3.5, FMI 2.0
         // section 4.4: inputs are set in Initialization Mode, where our FMUs compute their
-        // outputs from them). One round per instance, as libcosim and ecos do, so that a
-        // value crosses a chain of all instances; each round is one master step in the
+        // outputs from them). At most one round per instance, as libcosim and ecos do, so that
+        // a value crosses a chain of all instances; each round is one master step in the
         // system's algorithm after every output was read once: Jacobi sets every input, then
         // reads every output; Gauss-Seidel sets and reads instance by instance in its order.
         let n = self.comps.len();
         for i in 0..n {
             self.get_outputs(i)?;
         }
+        // A round that changes no output reached a fixed point: further rounds would set the
+        // same inputs again (String connections are not compared: then all rounds run).
+        let outputs = |s: &System| {
+            let mut v: Vec<u64> = s.real.out_f.iter().map(|x| x.to_bits()).collect();
+            v.extend(s.int.out_vals.iter().map(|&x| x as u64));
+            v.extend(s.boolean.out_vals.iter().map(|&x| x as u64));
+            v
+        };
+        let mut before = outputs(self);
         for _ in 0..n {
             match self.algorithm {
                 Algorithm::Jacobi => {
@@ -791,6 +800,11 @@ impl System {
                     }
                 }
             }
+            let after = outputs(self);
+            if after == before && self.str_conns.is_empty() {
+                break;
+            }
+            before = after;
         }
         for c in &mut self.comps {
             c.inst.exit_initialization_mode()?;
