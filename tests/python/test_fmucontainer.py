@@ -84,19 +84,9 @@ def run_fmpy(container, step, columns):
     return {"time": list(r["time"]), **{columns[c]: list(r[c]) for c in columns}}
 
 
-class PreRejectsZeroP(Exception):
-    """Preprocessing refuses p = 0 during initialization (issue 11 item 10): the container initializes the embedded
-    FMUs before any value flows through the loop links, so Pre sees Post's p at its start value 0."""
-
-
 def check_system(name, tmp_path):
     container, columns, step = build_container(name, tmp_path)
-    try:
-        return _compare(name, container, columns, step, tmp_path)
-    except Exception as e:  # noqa: BLE001 - only the one known cause is turned into PreRejectsZeroP
-        if "must be > 0" in str(e) and "ExitInitializationMode" in str(e):
-            raise PreRejectsZeroP(str(e)[-400:]) from e
-        raise
+    _compare(name, container, columns, step, tmp_path)
 
 
 def _compare(name, container, columns, step, tmp_path):
@@ -116,7 +106,8 @@ def test_direct_system_in_a_container(name, tmp_path):
     check_system(name, tmp_path)
 
 
-@pytest.mark.xfail(raises=PreRejectsZeroP, strict=True, reason="issue 11 item 10")
 @pytest.mark.parametrize("name", FRAMEWORK)
 def test_framework_system_in_a_container(name, tmp_path):
+    """The container initializes the embedded FMUs before any value flows through its links, so Pre sees Post's
+    p at 0 during initialization: Pre keeps its start value there (issue 11 item 10) and the run matches."""
     check_system(name, tmp_path)
