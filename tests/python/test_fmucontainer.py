@@ -108,6 +108,25 @@ def test_direct_system_in_a_container(name, tmp_path):
 
 @pytest.mark.parametrize("name", FRAMEWORK)
 def test_framework_system_in_a_container(name, tmp_path):
-    """The container initializes the embedded FMUs before any value flows through its links, so Pre sees Post's
-    p at 0 during initialization: Pre keeps its start value there (issue 11 item 10) and the run matches."""
-    check_system(name, tmp_path)
+    """The container initializes its embedded FMUs without handing values over its links in Initialization Mode
+    (Pre sees Post's p = 0 there and keeps its start value: issue 11 item 10), while our master hands connected
+    values over before the exit (SSP 1.0 5.3.5: a connected input equals its source from the start). So the
+    container's first row differs where an output is computed from a connected input at the start (Post's
+    `state`, Pre's `xC`); fmpy and our master still run the container bit for bit alike. In the wheeled systems
+    every later row equals the system's; in hand_framework the controllers average their first inputs
+    (`s4avg` = 20), so the different start values carry on once learning starts (row 6)."""
+    container, columns, step = build_container(name, tmp_path)
+    reference = xcheck.master_simulate(xcheck.ssp(name), tmp_path / "system.csv", "--stop-time", STOP, "-q")
+    ours = xcheck.master_simulate(container, tmp_path / "container.csv", "--stop-time", STOP,
+                                  "--step-size", step, "-q")
+    ours = {"time": ours["time"], **{columns[c]: ours[c] for c in columns}}
+    fmpy = run_fmpy(container, step, columns)
+    cols = sorted(columns.values())
+    assert len(reference["time"]) == len(ours["time"]) == len(fmpy["time"]) == round(STOP / step) + 1
+    xcheck.assert_bit_identical(ours, fmpy, cols, "container (master)", "container (fmpy)")
+    first = {c for c in cols if reference[c][0] != ours[c][0]}
+    assert first and first <= {c for c in cols if c.startswith(("post.state", "pre.xC", "ctrl"))}, first
+    upto = len(reference["time"]) if name.startswith("wheeled") else 6
+    later = {"time": reference["time"][1:upto], **{c: reference[c][1:upto] for c in cols}}
+    xcheck.assert_bit_identical(later, {"time": ours["time"][1:upto], **{c: ours[c][1:upto] for c in cols}},
+                                cols, "system (master)", "container (master)")
