@@ -136,8 +136,44 @@ pub struct CsvWriter {
     /// Dropping it stops the flusher thread.
     stop: Option<std::sync::mpsc::Sender<()>>,
     flusher: Option<std::thread::JoinHandle<()>>,
+    /// Per column, the last value and its text: a value that repeats (parameters, discrete
+    /// outputs, a state at rest) is copied instead of formatted again.
+    last: Vec<CachedNumber>,
+    /// One row's text, reused.
+    line: Vec<u8>,
     /// Flush after every row instead (default false).
     pub flush_each_row: bool,
+}
+
+/// A number and its CSV text (the longest shortest-digits f64 is 24 bytes).
+#[derive(Clone, Copy)]
+struct CachedNumber {
+    bits: u64,
+    len: u8,
+    text: [u8; 24],
+}
+
+impl CachedNumber {
+    const EMPTY: CachedNumber = CachedNumber {
+        bits: 0,
+        len: 0,
+        text: [0; 24],
+    };
+
+    /// Appends the text of `v` to `line`.
+    #[inline]
+    fn append(&mut self, v: f64, line: &mut Vec<u8>) {
+        if self.len == 0 || self.bits != v.to_bits() {
+            let mut cur = std::io::Cursor::new(&mut self.text[..]);
+            write_number(&mut cur, v).expect("an f64 fits in 24 bytes");
+            self.len = cur.position() as u8;
+            self.bits = v.to_bits();
+        }
+        // A copy of constant length (inlined as a few moves, no memcpy call), then cut.
+        let at = line.len();
+        line.extend_from_slice(&self.text);
+        line.truncate(at + self.len as usize);
+    }
 }
 
 impl CsvWriter {
@@ -172,6 +208,8 @@ impl CsvWriter {
             path: path.to_path_buf(),
             stop: Some(stop),
             flusher: Some(flusher),
+            last: Vec::new(),
+            line: Vec::with_capacity(1024),
             flush_each_row: false,
         })
     }
@@ -200,17 +238,18 @@ pub fn quote(name: &str) -> String {
 fn write_number(w: &mut impl Write, v: f64) -> std::io::Result<()> {
     // Whole numbers print without ".0" (integer and boolean columns), but -0.0 keeps its sign:
     // results must round-trip bit for bit.
-    if v == v.trunc() && v.abs() < 1e15 && !(v == 0.0 && v.is_sign_negative()) {
-        w.write_all(itoa::Buffer::new().format(v as i64).as_bytes())
+    let i = v as i64;
+    if i as f64 == v && v.abs() < 1e15 && !(v == 0.0 && v.is_sign_negative()) {
+        w.write_all(itoa::Buffer::new().format(i).as_bytes())
     } else if v.is_finite() {
-        // Shortest round-trip digits (Ryū), several times faster than `{:?}`.
-        w.write_all(ryu::Buffer::new().format_finite(v).as_bytes())
+        // Shortest round-trip digits (Żmij), several times faster than `{:?}`.
+        w.write_all(zmij::Buffer::new().format_finite(v).as_bytes())
     } else {
         write!(w, "{v:?}")
     }
 }
 
-/// Significant digits of a finite, non-zero ryu output ("1.2345e-7" → 5).
+/// Significant digits of a finite, non-zero shortest-digits output ("1.2345e-7" → 5).
 fn significant_digits(s: &str) -> usize {
     let mantissa = s.split(['e', 'E']).next().unwrap_or(s);
     let digits = mantissa.bytes().filter(u8::is_ascii_digit);
@@ -232,7 +271,7 @@ fn write_time(w: &mut impl Write, t: f64) -> std::io::Result<()> {
         if t == t.trunc() && t.abs() < 1e15 {
             return write_number(w, t);
         }
-        let mut b = ryu::Buffer::new();
+        let mut b = zmij::Buffer::new();
         let s = b.format_finite(t);
         if significant_digits(s) <= 15 {
             return w.write_all(s.as_bytes());
@@ -264,18 +303,25 @@ impl Recorder for CsvWriter {
     }
 
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        // The row's text is made before the lock is taken: the flusher never waits for it.
+        let line = &mut self.line;
+        line.clear();
+        write_time(line, time).expect("writing to memory");
+        if self.last.len() != values.len() {
+            self.last = vec![CachedNumber::EMPTY; values.len()];
+        }
+        for (&v, c) in values.iter().zip(self.last.iter_mut()) {
+            line.push(b',');
+            c.append(v, line);
+        }
+        line.push(b'\n');
         let mut guard = lock(&self.buf);
         let b = &mut *guard;
         let r = (|| -> std::io::Result<()> {
             if let Some(e) = b.error.take() {
                 return Err(e);
             }
-            write_time(&mut b.out, time)?;
-            for &v in values {
-                b.out.write_all(b",")?;
-                write_number(&mut b.out, v)?;
-            }
-            b.out.write_all(b"\n")?;
+            b.out.write_all(&self.line)?;
             if self.flush_each_row {
                 b.out.flush()?;
             } else {
@@ -444,6 +490,27 @@ mod tests {
         }
         assert_eq!(text(|w| write_time(w, 3.0 * 0.1).unwrap()), "0.3");
         assert_eq!(text(|w| write_time(w, 2.0).unwrap()), "2");
+    }
+
+    #[test]
+    fn repeated_values_are_written_as_the_same_text() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("r.csv");
+        let mut w = CsvWriter::create(&path).unwrap();
+        w.start(&["a".into(), "b".into()]).unwrap();
+        for (t, a, b) in [
+            (0.0, 0.1, 0.0),
+            (0.1, 0.1, -0.0),
+            (0.2, 0.25, -0.0),
+            (0.3, 0.1, f64::NAN),
+        ] {
+            w.row(t, &[a, b]).unwrap();
+        }
+        w.finish().unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "\"time\",\"a\",\"b\"\n0,0.1,0\n0.1,0.1,-0.0\n0.2,0.25,-0.0\n0.3,0.1,NaN\n"
+        );
     }
 
     #[test]
