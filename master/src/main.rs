@@ -37,6 +37,9 @@ enum Command {
     /// Reproduce the paper's experiments (wheeled robot, hand).
     #[command(subcommand)]
     Experiment(master::experiment::ExperimentCommand),
+    /// Run an experiment over a grid of settings (`--vary COMP.VAR=V1,V2,...`), same seeds at every point.
+    #[command(subcommand)]
+    Sweep(master::experiment::sweep::SweepCommand),
 }
 
 #[derive(clap::Args)]
@@ -257,6 +260,7 @@ fn main() -> ExitCode {
         Command::Info { file } => info(file),
         Command::Simulate(a) => simulate(a),
         Command::Experiment(c) => master::experiment::command(c),
+        Command::Sweep(c) => master::experiment::sweep::command(c),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

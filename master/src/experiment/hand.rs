@@ -7,6 +7,7 @@
 //! for `window` s after settling and active (schedule mode, hand empty ⇒ p 0.4, q −0.4) for the
 //! next `window` s; the controller's model entry `A[k,k]` is recorded throughout.
 
+use super::parts;
 use super::report::{self, Bar, Stat};
 use super::{apply_user, interrupted, load_system, out_dir, pool, progress};
 use crate::error::{Error, Result};
@@ -24,7 +25,9 @@ pub const PAPER: [(&str, f64); 2] = [("framework", 9.8), ("direct", 5.5)];
 /// Options of `master experiment hand`.
 #[derive(Clone, Debug)]
 pub struct HandOptions {
+    /// Placement trials `first_trial..first_trial + trials` run (`--trial-range`).
     pub trials: usize,
+    pub first_trial: usize,
     pub seed: u64,
     pub jobs: usize,
     pub out: PathBuf,
@@ -35,7 +38,7 @@ pub struct HandOptions {
     pub settle: f64,
     /// Transparency: length of the window before and after switching the framework on (s).
     pub window: f64,
-    /// Transparency: seeds (trials) over which it is measured.
+    /// Transparency: measured in trials `0..transparency_trials` (those of them that run).
     pub transparency_trials: usize,
     /// Transparency: the 1-based channel k of `A[k,k]` (6 = the index finger's distal joint).
     pub channel: usize,
@@ -47,6 +50,7 @@ impl Default for HandOptions {
     fn default() -> Self {
         HandOptions {
             trials: 10,
+            first_trial: 0,
             seed: 1,
             jobs: 0,
             out: PathBuf::from("results/hand"),
@@ -131,12 +135,27 @@ fn placement(
             break;
         }
     }
-    Ok(PlacementResult {
+    let p = PlacementResult {
         setup: setup.to_string(),
         trial,
         dropped: n_dropped,
         placed: sys.buffered(placed).unwrap_or(0.0),
-    })
+    };
+    let v = json!({"setup": p.setup, "trial": trial, "dropped": p.dropped, "placed": p.placed});
+    report::write_json(
+        &record_path(&o.out, &format!("placement_{setup}"), trial),
+        &v,
+    )?;
+    Ok(p)
+}
+
+fn record_path(out: &std::path::Path, what: &str, trial: usize) -> PathBuf {
+    out.join("trials")
+        .join(format!("{what}_trial{trial:02}.json"))
+}
+
+fn transparency_csv(out: &std::path::Path, trial: usize) -> PathBuf {
+    out.join(format!("transparency_trial{trial:02}.csv"))
 }
 
 /// The model entry before and after the framework is switched on.
@@ -194,19 +213,127 @@ fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<T
     };
     let sb = Stat::of(&before);
     let sa = Stat::of(&after);
-    Ok(TransparencyResult {
+    let t = TransparencyResult {
         trial,
         before: (sb.mean, sb.std),
         after: (sa.mean, sa.std),
         series,
+    };
+    let v = json!({"trial": trial, "before": [t.before.0, t.before.1], "after": [t.after.0, t.after.1]});
+    report::write_json(&record_path(&o.out, "transparency", trial), &v)?;
+    Ok(t)
+}
+
+/// Everything that decides a trial's numbers: parts merge only when these are equal.
+pub fn identity(o: &HandOptions) -> serde_json::Value {
+    json!({"experiment": "hand", "seed": o.seed, "objects": o.objects, "settle_s": o.settle,
+           "window_s": o.window, "transparency_trials": o.transparency_trials,
+           "channel": o.channel, "overrides": o.overrides})
+}
+
+fn from_identity(v: &serde_json::Value) -> Result<HandOptions> {
+    let bad = |k: &str| Error::system(format!("part.json: \"{k}\" missing or malformed"));
+    let u = |k: &str| v[k].as_u64().ok_or_else(|| bad(k));
+    let f = |k: &str| v[k].as_f64().ok_or_else(|| bad(k));
+    Ok(HandOptions {
+        seed: u("seed")?,
+        objects: u("objects")? as usize,
+        settle: f("settle_s")?,
+        window: f("window_s")?,
+        transparency_trials: u("transparency_trials")? as usize,
+        channel: u("channel")? as usize,
+        overrides: v["overrides"]
+            .as_array()
+            .and_then(|a| a.iter().map(|x| x.as_str().map(String::from)).collect())
+            .ok_or_else(|| bad("overrides"))?,
+        ..HandOptions::default()
     })
+}
+
+/// The transparency trials that a run of `o`'s placement trials includes.
+fn transparency_trials(o: &HandOptions) -> std::ops::Range<usize> {
+    o.first_trial
+        ..(o.first_trial + o.trials)
+            .min(o.transparency_trials)
+            .max(o.first_trial)
+}
+
+/// `master experiment merge` for hand parts: checks them and writes the files of one run of
+/// all their trials into `out`.
+pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
+    let started = Instant::now();
+    let (id, first, n, ps) = parts::check_parts(dirs, out)?;
+    let mut o = from_identity(&id)?;
+    o.first_trial = first;
+    o.trials = n;
+    o.out = out.to_path_buf();
+    let mut places = Vec::new();
+    let mut names = Vec::new();
+    for t in first..first + n {
+        let dir = &parts::part_of(&ps, t).dir;
+        for setup in ["framework", "direct"] {
+            let path = record_path(dir, &format!("placement_{setup}"), t);
+            let v = parts::read_record(&path)?;
+            if v["setup"] != setup || v["trial"] != t {
+                return Err(Error::system(format!(
+                    "{}: the record is of another setup or trial",
+                    path.display()
+                )));
+            }
+            places.push(PlacementResult {
+                setup: setup.to_string(),
+                trial: t,
+                dropped: parts::num(&v, "dropped", &path)?,
+                placed: parts::num(&v, "placed", &path)?,
+            });
+            names.push((dir.clone(), path));
+        }
+    }
+    let mut trans = Vec::new();
+    for t in transparency_trials(&o) {
+        let dir = &parts::part_of(&ps, t).dir;
+        let path = record_path(dir, "transparency", t);
+        let v = parts::read_record(&path)?;
+        let pair = |k: &str| -> Result<(f64, f64)> {
+            match v[k]
+                .as_array()
+                .map(|a| a.iter().filter_map(|x| x.as_f64()).collect::<Vec<_>>())
+            {
+                Some(a) if a.len() == 2 => Ok((a[0], a[1])),
+                _ => Err(Error::system(format!(
+                    "{}: \"{k}\" is not [mean, std]",
+                    path.display()
+                ))),
+            }
+        };
+        trans.push(TransparencyResult {
+            trial: t,
+            before: pair("before")?,
+            after: pair("after")?,
+            series: parts::read_columns(&transparency_csv(dir, t), [0, 1])?,
+        });
+        names.push((dir.clone(), path));
+    }
+    out_dir(&o.out.join("trials"))?;
+    for (dir, path) in &names {
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        parts::copy_trials(dir, &o.out, &[name])?;
+    }
+    parts::write_part(&o.out, &id, first, n)?;
+    write_summary(&o, &places, &trans)?;
+    let from: Vec<String> = ps.iter().map(|p| p.dir.display().to_string()).collect();
+    parts::write_run(
+        &o.out,
+        json!({"merged_from": from, "merge_wall_time_s": started.elapsed().as_secs_f64()}),
+    )
 }
 
 /// Runs the hand experiment and writes `summary.json`, `summary.md`, `fig1.svg/.png`,
 /// `placements.csv` and `transparency_trial<k>.csv` into `o.out`.
 pub fn run(o: &HandOptions) -> Result<()> {
     let started = Instant::now();
-    out_dir(&o.out)?;
+    out_dir(&o.out.join("trials"))?;
+    parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
     let framework = load_system(&o.systems, "hand_framework", &RECORD)?;
     let direct = load_system(&o.systems, "hand_direct", &RECORD)?;
     enum Job {
@@ -214,11 +341,11 @@ pub fn run(o: &HandOptions) -> Result<()> {
         Transparency(usize),
     }
     let mut jobs: Vec<Job> = Vec::new();
-    for t in 0..o.trials {
+    for t in o.first_trial..o.first_trial + o.trials {
         jobs.push(Job::Place("framework", t));
         jobs.push(Job::Place("direct", t));
     }
-    for t in 0..o.transparency_trials {
+    for t in transparency_trials(o) {
         jobs.push(Job::Transparency(t));
     }
     let pb = progress(jobs.len() as u64, "hand");
@@ -262,7 +389,25 @@ pub fn run(o: &HandOptions) -> Result<()> {
             }
         }
     }
-    let wall = started.elapsed().as_secs_f64();
+    write_summary(o, &places, &trans)?;
+    parts::write_run(
+        &o.out,
+        json!({"wall_time_s": started.elapsed().as_secs_f64(), "jobs": o.jobs,
+               "trial_range": [o.first_trial, o.first_trial + o.trials]}),
+    )?;
+    match first_error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
+/// Writes `summary.json`, `summary.md`, `placements.csv`, the transparency CSVs and `fig1`;
+/// nothing in them depends on how the trials were run (that is in `run.json`).
+fn write_summary(
+    o: &HandOptions,
+    places: &[PlacementResult],
+    trans: &[TransparencyResult],
+) -> Result<()> {
     let stat_of = |setup: &str| {
         Stat::of(
             &places
@@ -289,7 +434,7 @@ pub fn run(o: &HandOptions) -> Result<()> {
             "per_trial": tr_json,
         })
     };
-    let summary = json!({
+    let mut summary = json!({
         "experiment": "hand",
         "trials": o.trials,
         "seed": o.seed,
@@ -299,8 +444,10 @@ pub fn run(o: &HandOptions) -> Result<()> {
         "results": {"framework": {"placed": sf}, "direct": {"placed": sd}},
         "transparency": transparency_summary,
         "paper": {"framework": {"placed": PAPER[0].1}, "direct": {"placed": PAPER[1].1}},
-        "wall_time_s": wall,
     });
+    if o.first_trial != 0 {
+        summary["first_trial"] = json!(o.first_trial);
+    }
     report::write_json(&o.out.join("summary.json"), &summary)?;
 
     let mut csv = String::from("\"setup\",\"trial\",\"dropped\",\"placed\"\n");
@@ -311,8 +458,8 @@ pub fn run(o: &HandOptions) -> Result<()> {
     }
     let path = o.out.join("placements.csv");
     std::fs::write(&path, csv).map_err(|e| Error::io(&path, e))?;
-    for t in &trans {
-        let path = o.out.join(format!("transparency_trial{:02}.csv", t.trial));
+    for t in trans {
+        let path = transparency_csv(&o.out, t.trial);
         let mut f =
             std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?);
         let io = |e| Error::io(&path, e);
@@ -325,14 +472,18 @@ pub fn run(o: &HandOptions) -> Result<()> {
 
     let mut md = format!(
         "# Hand: objects placed of {} (mean ± std, standard error in brackets)\n\n\
-         {} trials per setup, seed {}, settle {} s before the first drop. Wall time {:.0} s.\n\n\
+         {} trials per setup{}, seed {}, settle {} s before the first drop.\n\n\
          | setup | placed | paper |\n|---|---|---|\n\
          | framework | {:.1} ± {:.1} ({:.2}) | {} |\n| direct | {:.1} ± {:.1} ({:.2}) | {} |\n",
         o.objects,
         o.trials,
+        if o.first_trial == 0 {
+            String::new()
+        } else {
+            format!(" (trials {}..{})", o.first_trial, o.first_trial + o.trials)
+        },
         o.seed,
         o.settle,
-        wall,
         sf.mean,
         sf.std,
         sf.sem,
@@ -345,7 +496,7 @@ pub fn run(o: &HandOptions) -> Result<()> {
     if !trans.is_empty() {
         md += &format!("\n## Transparency: ctrl.A[{k},{k}] over {w} s before and {w} s after the framework is switched on\n\n\
                         | trial | before (mean ± std) | after (mean ± std) |\n|---|---|---|\n", k = o.channel, w = o.window);
-        for t in &trans {
+        for t in trans {
             md += &format!(
                 "| {} | {:.4} ± {:.4} | {:.4} ± {:.4} |\n",
                 t.trial, t.before.0, t.before.1, t.after.0, t.after.1
@@ -391,8 +542,5 @@ pub fn run(o: &HandOptions) -> Result<()> {
             None => report::bar_chart(&o.out.join("fig1"), bars.0, bars.1, bars.2)?,
         }
     }
-    match first_error {
-        Some(e) => Err(e),
-        None => Ok(()),
-    }
+    Ok(())
 }

@@ -6,7 +6,9 @@
 //! `summary.md` and the figures.
 
 pub mod hand;
+pub mod parts;
 pub mod report;
+pub mod sweep;
 pub mod wheeled;
 
 use crate::error::{Error, Result};
@@ -109,14 +111,35 @@ pub enum ExperimentCommand {
     Wheeled(WheeledArgs),
     /// The hand: objects placed with and without the framework, and transparency (Fig. 1).
     Hand(HandArgs),
+    /// Merge the outputs of `--trial-range` runs into the files of one run of all their trials.
+    Merge(MergeArgs),
+}
+
+/// `master experiment merge DIR... --out DIR`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct MergeArgs {
+    /// Output folders of `master experiment ... --trial-range A..B` runs (or of earlier merges).
+    #[arg(required = true)]
+    pub parts: Vec<PathBuf>,
+    /// Where the merged summary, table, figures and trial files go.
+    #[arg(long)]
+    pub out: PathBuf,
 }
 
 /// Options shared by both experiments.
 #[derive(clap::Args, Debug, Clone)]
 pub struct CommonArgs {
     /// Trials per setup.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "trial_range")]
     pub trials: Option<usize>,
+    /// Run only trials A to B-1 (seeds as in the whole run) and write their records for
+    /// `master experiment merge`.
+    #[arg(long, value_name = "A..B")]
+    pub trial_range: Option<String>,
+    /// Print the work as JSON (output folder, trials, sweep points) and run nothing: for runners
+    /// that split it into trial jobs.
+    #[arg(long)]
+    pub plan: bool,
     /// Seed of trial 0 (trial k uses seed + k for the plant's noise and the Q-learner).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -171,24 +194,89 @@ pub struct HandArgs {
     pub window: f64,
 }
 
+impl CommonArgs {
+    /// The first trial and the count: `--trial-range A..B`, else `0` and `--trials` or `default`.
+    pub fn range(&self, default: usize) -> Result<(usize, usize)> {
+        match &self.trial_range {
+            Some(r) => parts::parse_range(r).map(|(a, b)| (a, b - a)),
+            None => Ok((0, self.trials.unwrap_or(default))),
+        }
+    }
+}
+
+/// Prints the `--plan` JSON of one experiment (one point, no settings of its own).
+fn print_plan(experiment: &str, out: &Path, first: usize, trials: usize) {
+    let plan = serde_json::json!({"kind": "experiment", "experiment": experiment,
+        "out": out, "first_trial": first, "trials": trials,
+        "points": [{"index": null, "dir": out, "set": []}]});
+    println!("{plan}");
+}
+
+/// The wheeled options of the command-line arguments.
+pub fn wheeled_options(a: &WheeledArgs) -> Result<wheeled::WheeledOptions> {
+    let d = wheeled::WheeledOptions::default();
+    let (first_trial, trials) = a.common.range(d.trials)?;
+    Ok(wheeled::WheeledOptions {
+        trials,
+        first_trial,
+        seed: a.common.seed,
+        jobs: a.common.jobs,
+        out: a.common.out.clone().unwrap_or(d.out),
+        systems: a.common.systems.clone().unwrap_or(d.systems),
+        setups: wheeled::parse_setups(&a.setups)?,
+        overrides: a.common.set.clone(),
+        adapt: a.adapt,
+        learn: a.learn,
+        task: a.task,
+        ..d
+    })
+}
+
+/// The hand options of the command-line arguments.
+pub fn hand_options(a: &HandArgs) -> Result<hand::HandOptions> {
+    let d = hand::HandOptions::default();
+    let (first_trial, trials) = a.common.range(d.trials)?;
+    Ok(hand::HandOptions {
+        trials,
+        first_trial,
+        seed: a.common.seed,
+        jobs: a.common.jobs,
+        out: a.common.out.clone().unwrap_or(d.out),
+        systems: a.common.systems.clone().unwrap_or(d.systems),
+        objects: a.objects,
+        settle: a.settle,
+        window: a.window,
+        overrides: a.common.set.clone(),
+        ..d
+    })
+}
+
 /// Runs `master experiment ...`; prints where the results are.
 pub fn command(cmd: &ExperimentCommand) -> Result<()> {
     match cmd {
-        ExperimentCommand::Wheeled(a) => {
-            let d = wheeled::WheeledOptions::default();
-            let o = wheeled::WheeledOptions {
-                trials: a.common.trials.unwrap_or(d.trials),
-                seed: a.common.seed,
-                jobs: a.common.jobs,
-                out: a.common.out.clone().unwrap_or(d.out),
-                systems: a.common.systems.clone().unwrap_or(d.systems),
-                setups: wheeled::parse_setups(&a.setups)?,
-                overrides: a.common.set.clone(),
-                adapt: a.adapt,
-                learn: a.learn,
-                task: a.task,
-                ..d
+        ExperimentCommand::Merge(m) => {
+            let id = parts::read_part(m.parts.first().expect("clap requires a part"))?;
+            let r = match id.identity["experiment"].as_str() {
+                Some("wheeled") => wheeled::merge(&m.parts, &m.out),
+                Some("hand") => hand::merge(&m.parts, &m.out),
+                _ => Err(Error::system(format!(
+                    "{}: not a part of a known experiment",
+                    m.parts[0].join(parts::PART_FILE).display()
+                ))),
             };
+            r?;
+            eprintln!("merged {} parts into {}", m.parts.len(), m.out.display());
+            if let Ok(md) = std::fs::read_to_string(m.out.join("summary.md")) {
+                println!("{md}");
+            }
+            Ok(())
+        }
+        ExperimentCommand::Wheeled(a) => {
+            let o = wheeled_options(a)?;
+            if a.common.plan {
+                print_plan("wheeled", &o.out, o.first_trial, o.trials);
+                return Ok(());
+            }
             let r = wheeled::run(&o);
             eprintln!("results in {}", o.out.display());
             if let Ok(md) = std::fs::read_to_string(o.out.join("summary.md")) {
@@ -197,19 +285,11 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
             r.map(|_| ())
         }
         ExperimentCommand::Hand(a) => {
-            let d = hand::HandOptions::default();
-            let o = hand::HandOptions {
-                trials: a.common.trials.unwrap_or(d.trials),
-                seed: a.common.seed,
-                jobs: a.common.jobs,
-                out: a.common.out.clone().unwrap_or(d.out),
-                systems: a.common.systems.clone().unwrap_or(d.systems),
-                objects: a.objects,
-                settle: a.settle,
-                window: a.window,
-                overrides: a.common.set.clone(),
-                ..d
-            };
+            let o = hand_options(a)?;
+            if a.common.plan {
+                print_plan("hand", &o.out, o.first_trial, o.trials);
+                return Ok(());
+            }
             let r = hand::run(&o);
             eprintln!("results in {}", o.out.display());
             if let Ok(md) = std::fs::read_to_string(o.out.join("summary.md")) {

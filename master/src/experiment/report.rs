@@ -432,6 +432,210 @@ where
     Ok(())
 }
 
+/// Lines over categorical x values (one per series: mean with a standard-error bar at each x) as
+/// `base.svg` and `base.png`; `x` is the axis name and the labels of its values.
+pub fn line_chart(
+    base: &Path,
+    title: &str,
+    x: (&str, &[String]),
+    y_label: &str,
+    lines: &[(String, Vec<(f64, f64)>)],
+) -> Result<()> {
+    both(
+        base,
+        (900, 520),
+        |r| draw_lines(r, base, title, x, y_label, lines),
+        |r| draw_lines(r, base, title, x, y_label, lines),
+    )
+}
+
+fn draw_lines<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    path: &Path,
+    title: &str,
+    x: (&str, &[String]),
+    y_label: &str,
+    lines: &[(String, Vec<(f64, f64)>)],
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        Error::system(format!("drawing {}: {e}", path.display()))
+    };
+    let labels = x.1;
+    let top = lines
+        .iter()
+        .flat_map(|(_, v)| v.iter())
+        .map(|(m, s)| m + s)
+        .filter(|v| v.is_finite())
+        .fold(1.0f64, f64::max)
+        * 1.15;
+    let n = labels.len().max(1);
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(-0.5f64..n as f64 - 0.5, 0f64..top)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(n)
+        .x_label_formatter(&|v| {
+            let i = v.round();
+            if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < labels.len() {
+                labels[i as usize].clone()
+            } else {
+                String::new()
+            }
+        })
+        .x_desc(x.0)
+        .y_desc(y_label)
+        .draw()
+        .map_err(err)?;
+    for (j, (name, pts)) in lines.iter().enumerate() {
+        let color = PALETTE[j % PALETTE.len()];
+        let xy: Vec<(f64, f64)> = pts
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.0.is_finite())
+            .map(|(i, p)| (i as f64, p.0))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(xy.clone(), color.stroke_width(2)))
+            .map_err(err)?
+            .label(name.as_str())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 14, y)], color.stroke_width(2))
+            });
+        chart
+            .draw_series(xy.iter().map(|&p| Circle::new(p, 4, color.filled())))
+            .map_err(err)?;
+        for (i, &(m, s)) in pts.iter().enumerate() {
+            if m.is_finite() && s.is_finite() && s > 0.0 {
+                let xc = i as f64;
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(xc, (m - s).max(0.0)), (xc, m + s)],
+                        color.stroke_width(1),
+                    )))
+                    .map_err(err)?;
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
+
+/// One heat map per panel (values `m[x][y]`, annotated with the numbers) over two categorical
+/// axes, side by side, as `base.svg` and `base.png`.
+pub fn heat_maps(
+    base: &Path,
+    title: &str,
+    x: (&str, &[String]),
+    y: (&str, &[String]),
+    panels: &[(String, Vec<Vec<f64>>)],
+) -> Result<()> {
+    let cols = panels.len().clamp(1, 3);
+    let rows = panels.len().div_ceil(cols).max(1);
+    let size = (cols as u32 * 380, rows as u32 * 340 + 40);
+    both(
+        base,
+        size,
+        |r| draw_heat(r, base, title, x, y, panels, cols),
+        |r| draw_heat(r, base, title, x, y, panels, cols),
+    )
+}
+
+fn draw_heat<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    path: &Path,
+    title: &str,
+    x: (&str, &[String]),
+    y: (&str, &[String]),
+    panels: &[(String, Vec<Vec<f64>>)],
+    cols: usize,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        Error::system(format!("drawing {}: {e}", path.display()))
+    };
+    let root = root.titled(title, ("sans-serif", 22)).map_err(err)?;
+    let rows = panels.len().div_ceil(cols).max(1);
+    let areas = root.split_evenly((rows, cols));
+    let (nx, ny) = (x.1.len().max(1), y.1.len().max(1));
+    for ((name, m), area) in panels.iter().zip(areas.iter()) {
+        let finite = m.iter().flatten().copied().filter(|v| v.is_finite());
+        let hi = finite.clone().fold(f64::NEG_INFINITY, f64::max);
+        let lo = finite.fold(f64::INFINITY, f64::min);
+        let span = if hi > lo { hi - lo } else { 1.0 };
+        let mut chart = ChartBuilder::on(area)
+            .caption(name, ("sans-serif", 16))
+            .margin(8)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0f64..nx as f64, 0f64..ny as f64)
+            .map_err(err)?;
+        let lab = |labels: &[String], v: f64| {
+            let i = (v - 0.5).round();
+            if (v - 0.5 - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < labels.len() {
+                labels[i as usize].clone()
+            } else {
+                String::new()
+            }
+        };
+        let (xl, yl) = (x.1, y.1);
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_labels(2 * nx + 1)
+            .y_labels(2 * ny + 1)
+            .x_label_formatter(&|v| lab(xl, *v))
+            .y_label_formatter(&|v| lab(yl, *v))
+            .x_desc(x.0)
+            .y_desc(y.0)
+            .draw()
+            .map_err(err)?;
+        for (i, col) in m.iter().enumerate() {
+            for (j, &v) in col.iter().enumerate() {
+                let t = if v.is_finite() { (v - lo) / span } else { 0.0 };
+                // White (low) to dark blue (high).
+                let c = RGBColor(
+                    (255.0 - 224.0 * t) as u8,
+                    (255.0 - 136.0 * t) as u8,
+                    (255.0 - 75.0 * t) as u8,
+                );
+                let (x0, y0) = (i as f64, j as f64);
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(x0, y0), (x0 + 1.0, y0 + 1.0)],
+                        c.filled(),
+                    )))
+                    .map_err(err)?;
+                let text_color = if t > 0.6 { WHITE } else { BLACK };
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{v:.1}"),
+                        (x0 + 0.38, y0 + 0.58),
+                        ("sans-serif", 15).into_font().color(&text_color),
+                    )))
+                    .map_err(err)?;
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Writes a JSON value, pretty-printed.
 pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
     let text = serde_json::to_string_pretty(value)

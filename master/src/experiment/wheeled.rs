@@ -5,6 +5,7 @@
 //! obstacle and defective tasks, each restored from that snapshot and run for `task` seconds
 //! with goals switching only when reached. Goals counted are `goals_reached` increments.
 
+use super::parts;
 use super::report::{self, Arena, Bar, Stat};
 use super::{apply, apply_user, interrupted, load_system, out_dir, pool, progress};
 use crate::error::{Error, Result};
@@ -37,7 +38,9 @@ pub const SETUPS: [&str; 5] = [
 /// Options of `master experiment wheeled`.
 #[derive(Clone, Debug)]
 pub struct WheeledOptions {
+    /// Trials `first_trial..first_trial + trials` run (`--trial-range`); trial k has seed `seed + k`.
     pub trials: usize,
+    pub first_trial: usize,
     pub seed: u64,
     /// Worker threads (0 = all cores).
     pub jobs: usize,
@@ -61,6 +64,7 @@ impl Default for WheeledOptions {
     fn default() -> Self {
         WheeledOptions {
             trials: 25,
+            first_trial: 0,
             seed: 1,
             jobs: 0,
             out: PathBuf::from("results/wheeled"),
@@ -112,6 +116,11 @@ fn setup(name: &str) -> Result<Setup> {
         framework,
         settings,
     })
+}
+
+/// The packaged system a setup runs (`wheeled_framework`, ...).
+pub fn system_of(name: &str) -> Result<&'static str> {
+    setup(name).map(|s| s.system)
 }
 
 /// What one task of one trial produced.
@@ -241,13 +250,137 @@ fn run_trial(
             trace,
         });
     }
-    Ok(TrialResult {
+    let t = TrialResult {
         setup: setup.name.clone(),
         trial,
         seed,
         defect_wheel,
         tasks,
+    };
+    write_record(o, &t)?;
+    Ok(t)
+}
+
+fn record_name(setup: &str, trial: usize) -> String {
+    format!("{setup}_trial{trial:02}")
+}
+
+/// The trial's numbers as `trials/<setup>_trial<NN>.json` (its traces are in the task CSVs).
+fn write_record(o: &WheeledOptions, t: &TrialResult) -> Result<()> {
+    let tasks: Vec<serde_json::Value> = TASKS
+        .iter()
+        .zip(&t.tasks)
+        .map(|(name, r)| {
+            json!({"task": name, "goals": r.goals, "start": r.start, "mean_speed": r.mean_speed})
+        })
+        .collect();
+    let v = json!({"setup": t.setup, "trial": t.trial, "seed": t.seed,
+                   "defect_wheel": t.defect_wheel, "tasks": tasks});
+    let name = record_name(&t.setup, t.trial);
+    report::write_json(&o.out.join("trials").join(format!("{name}.json")), &v)
+}
+
+fn read_trial(dir: &std::path::Path, setup: &str, trial: usize) -> Result<TrialResult> {
+    let name = record_name(setup, trial);
+    let path = dir.join("trials").join(format!("{name}.json"));
+    let v = parts::read_record(&path)?;
+    let bad = |what: &str| Error::system(format!("{}: {what}", path.display()));
+    if v["setup"] != setup || v["trial"] != trial {
+        return Err(bad("the record is of another setup or trial"));
+    }
+    let mut tasks = Vec::new();
+    for (k, task) in TASKS.iter().enumerate() {
+        let r = &v["tasks"][k];
+        if r["task"] != *task {
+            return Err(bad(&format!("task {k} is not \"{task}\"")));
+        }
+        let start: Vec<f64> = r["start"]
+            .as_array()
+            .map(|a| a.iter().filter_map(|x| x.as_f64()).collect())
+            .unwrap_or_default();
+        if start.len() != 4 {
+            return Err(bad("\"start\" is not four numbers"));
+        }
+        let csv = dir.join("trials").join(format!("{name}_{task}.csv"));
+        tasks.push(TaskResult {
+            goals: parts::num(r, "goals", &path)?,
+            start: [start[0], start[1], start[2], start[3]],
+            mean_speed: parts::num(r, "mean_speed", &path)?,
+            trace: parts::read_columns(&csv, [1, 2])?,
+        });
+    }
+    Ok(TrialResult {
+        setup: setup.to_string(),
+        trial,
+        seed: v["seed"].as_u64().ok_or_else(|| bad("\"seed\" missing"))?,
+        defect_wheel: v["defect_wheel"]
+            .as_i64()
+            .ok_or_else(|| bad("\"defect_wheel\" missing"))? as i32,
+        tasks,
     })
+}
+
+/// Everything that decides a trial's numbers: parts merge only when these are equal.
+pub fn identity(o: &WheeledOptions) -> serde_json::Value {
+    json!({"experiment": "wheeled", "seed": o.seed, "setups": o.setups,
+           "overrides": o.overrides, "adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
+           "learn_goal_timeout_s": o.learn_goal_timeout, "trace_every": o.trace_every})
+}
+
+fn from_identity(v: &serde_json::Value) -> Result<WheeledOptions> {
+    let bad = |k: &str| Error::system(format!("part.json: \"{k}\" missing or malformed"));
+    let f = |k: &str| v[k].as_f64().ok_or_else(|| bad(k));
+    let strings = |k: &str| -> Result<Vec<String>> {
+        v[k].as_array()
+            .and_then(|a| a.iter().map(|x| x.as_str().map(String::from)).collect())
+            .ok_or_else(|| bad(k))
+    };
+    Ok(WheeledOptions {
+        seed: v["seed"].as_u64().ok_or_else(|| bad("seed"))?,
+        setups: strings("setups")?,
+        overrides: strings("overrides")?,
+        adapt: f("adapt_s")?,
+        learn: f("learn_s")?,
+        task: f("task_s")?,
+        learn_goal_timeout: f("learn_goal_timeout_s")?,
+        trace_every: v["trace_every"]
+            .as_u64()
+            .ok_or_else(|| bad("trace_every"))?,
+        ..WheeledOptions::default()
+    })
+}
+
+/// `master experiment merge` for wheeled parts: checks them, copies their trial files into
+/// `out` and writes the summary, table and figures of all their trials.
+pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
+    let started = Instant::now();
+    let (id, first, n, ps) = parts::check_parts(dirs, out)?;
+    let mut o = from_identity(&id)?;
+    o.first_trial = first;
+    o.trials = n;
+    o.out = out.to_path_buf();
+    let setups: Vec<Setup> = o.setups.iter().map(|s| setup(s)).collect::<Result<_>>()?;
+    // Read everything before writing anything: a bad part leaves no half-merged folder.
+    let mut done = Vec::new();
+    for t in first..first + n {
+        for s in &setups {
+            done.push(read_trial(&parts::part_of(&ps, t).dir, &s.name, t)?);
+        }
+    }
+    out_dir(&o.out.join("trials"))?;
+    for t in &done {
+        let name = record_name(&t.setup, t.trial);
+        let mut files = vec![format!("{name}.json")];
+        files.extend(TASKS.iter().map(|task| format!("{name}_{task}.csv")));
+        parts::copy_trials(&parts::part_of(&ps, t.trial).dir, &o.out, &files)?;
+    }
+    parts::write_part(&o.out, &id, first, n)?;
+    write_summary(&o, &setups, &done)?;
+    let from: Vec<String> = ps.iter().map(|p| p.dir.display().to_string()).collect();
+    parts::write_run(
+        &o.out,
+        json!({"merged_from": from, "merge_wall_time_s": started.elapsed().as_secs_f64()}),
+    )
 }
 
 /// Runs the experiment and writes everything into `o.out`. Trials that finished before an
@@ -260,7 +393,8 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
     for s in &setups {
         builders.push(load_system(&o.systems, s.system, &RECORD)?);
     }
-    let jobs: Vec<(usize, usize)> = (0..o.trials)
+    parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
+    let jobs: Vec<(usize, usize)> = (o.first_trial..o.first_trial + o.trials)
         .flat_map(|t| (0..setups.len()).map(move |s| (s, t)))
         .collect();
     let pb = progress(jobs.len() as u64, "wheeled");
@@ -288,19 +422,21 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
             }
         }
     }
-    write_summary(o, &setups, &done, started.elapsed().as_secs_f64())?;
+    write_summary(o, &setups, &done)?;
+    parts::write_run(
+        &o.out,
+        json!({"wall_time_s": started.elapsed().as_secs_f64(), "jobs": o.jobs,
+               "trial_range": [o.first_trial, o.first_trial + o.trials]}),
+    )?;
     match first_error {
         Some(e) => Err(e),
         None => Ok(done),
     }
 }
 
-fn write_summary(
-    o: &WheeledOptions,
-    setups: &[Setup],
-    done: &[TrialResult],
-    wall: f64,
-) -> Result<()> {
+/// Writes `summary.json`, `summary.md`, `goals.csv` and the figures. Nothing in them depends
+/// on how the trials were run (threads, parts, wall time: those are in `run.json`).
+fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> Result<()> {
     let mut results = serde_json::Map::new();
     let mut stats: Vec<(String, Vec<Stat>)> = Vec::new();
     for s in setups {
@@ -329,7 +465,7 @@ fn write_summary(
             )
         })
         .collect();
-    let summary = json!({
+    let mut summary = json!({
         "experiment": "wheeled",
         "trials": o.trials,
         "seed": o.seed,
@@ -339,8 +475,10 @@ fn write_summary(
                      "defect_wheel": "1 + trial % 4 (reversed wheel)"},
         "results": results,
         "paper": paper,
-        "wall_time_s": wall,
     });
+    if o.first_trial != 0 {
+        summary["first_trial"] = json!(o.first_trial);
+    }
     report::write_json(&o.out.join("summary.json"), &summary)?;
 
     // Per-trial goals, one row per setup and trial.
@@ -366,13 +504,18 @@ fn write_summary(
 
     let paper_of =
         |setup: &str, k: usize| PAPER.iter().find(|(s, _)| *s == setup).map(|(_, v)| v[k]);
+    let range = if o.first_trial == 0 {
+        String::new()
+    } else {
+        format!(" (trials {}..{})", o.first_trial, o.first_trial + o.trials)
+    };
     let mut md = format!(
         "# Wheeled robot: goals visited in {} s (mean ± std, standard error in brackets)\n\n\
-         {} trials per setup, seed {}, protocol {} s adaptation + {} s learning, tasks from the state saved \
-         at the end of learning. Wall time {:.0} s.\n\n\
+         {} trials per setup{range}, seed {}, protocol {} s adaptation + {} s learning, tasks from the state saved \
+         at the end of learning.\n\n\
          | setup | normal | obstacle | defective | paper normal | paper obstacle | paper defective |\n\
          |---|---|---|---|---|---|---|\n",
-        o.task, o.trials, o.seed, o.adapt, o.learn, wall
+        o.task, o.trials, o.seed, o.adapt, o.learn
     );
     for (name, st) in &stats {
         let cell = |s: &Stat| format!("{:.1} ± {:.1} ({:.1})", s.mean, s.std, s.sem);

@@ -1,0 +1,216 @@
+//! Experiments split into trial ranges that run as independent jobs and are merged afterwards.
+//!
+//! Every experiment output folder is a *part*: `part.json` names the experiment, every setting
+//! that decides its numbers (the identity) and the trials it holds; `trials/` holds one JSON
+//! record per trial beside the trial CSVs. Merging checks that the parts are of one experiment
+//! and hold every trial once, then writes the summary from the records through the same code
+//! as a one-process run, so the files are the same byte for byte. What depends on how the work
+//! was split (wall time, threads) goes into `run.json`, which is not part of the result.
+
+use crate::error::{Error, Result};
+use serde_json::{json, Value as Json};
+use std::path::{Path, PathBuf};
+
+/// The part file of an experiment output folder.
+pub const PART_FILE: &str = "part.json";
+
+/// Parses `A..B` (trials A to B−1).
+pub fn parse_range(s: &str) -> Result<(usize, usize)> {
+    let bad = || {
+        Error::system(format!(
+            "--trial-range {s}: expected A..B with A < B (trials A to B-1)"
+        ))
+    };
+    let (a, b) = s.split_once("..").ok_or_else(bad)?;
+    let a: usize = a.trim().parse().map_err(|_| bad())?;
+    let b: usize = b.trim().parse().map_err(|_| bad())?;
+    if a >= b {
+        return Err(bad());
+    }
+    Ok((a, b))
+}
+
+/// Writes `part.json`: the experiment's identity and the trials `first..first + trials`.
+pub fn write_part(out: &Path, identity: &Json, first: usize, trials: usize) -> Result<()> {
+    let v = json!({"identity": identity, "first_trial": first, "trials": trials});
+    super::report::write_json(&out.join(PART_FILE), &v)
+}
+
+/// Writes `run.json`: how this folder was produced (not compared by merges).
+pub fn write_run(out: &Path, info: Json) -> Result<()> {
+    super::report::write_json(&out.join("run.json"), &info)
+}
+
+/// One part found on disk.
+#[derive(Debug, Clone)]
+pub struct Part {
+    pub dir: PathBuf,
+    pub identity: Json,
+    pub first: usize,
+    pub trials: usize,
+}
+
+/// Reads a part folder's `part.json`.
+pub fn read_part(dir: &Path) -> Result<Part> {
+    let path = dir.join(PART_FILE);
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    let v: Json = serde_json::from_str(&text)
+        .map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
+    let num = |k: &str| {
+        v[k].as_u64().map(|x| x as usize).ok_or_else(|| {
+            Error::system(format!(
+                "{}: \"{k}\" missing or not a count",
+                path.display()
+            ))
+        })
+    };
+    if !v["identity"].is_object() {
+        return Err(Error::system(format!(
+            "{}: \"identity\" missing",
+            path.display()
+        )));
+    }
+    Ok(Part {
+        dir: dir.to_path_buf(),
+        identity: v["identity"].clone(),
+        first: num("first_trial")?,
+        trials: num("trials")?,
+    })
+}
+
+/// Reads and checks parts for a merge: one experiment with the same settings, every trial of
+/// `first..first + trials` exactly once. Returns the identity, the first trial, the count and
+/// the parts ordered by their first trial.
+pub fn check_parts(dirs: &[PathBuf], out: &Path) -> Result<(Json, usize, usize, Vec<Part>)> {
+    if dirs.is_empty() {
+        return Err(Error::system("merge: no part folders given"));
+    }
+    let out_abs = std::fs::canonicalize(out).ok();
+    let mut parts = Vec::new();
+    for d in dirs {
+        if out_abs.is_some() && std::fs::canonicalize(d).ok() == out_abs {
+            return Err(Error::system(format!(
+                "merge: --out {} is one of the parts",
+                out.display()
+            )));
+        }
+        parts.push(read_part(d)?);
+    }
+    let first = parts[0].clone();
+    for p in &parts[1..] {
+        if p.identity != first.identity {
+            return Err(Error::system(format!(
+                "merge: {} and {} are parts of different experiments or settings ({})",
+                first.dir.display(),
+                p.dir.display(),
+                differences(&first.identity, &p.identity)
+            )));
+        }
+    }
+    parts.sort_by_key(|p| (p.first, p.trials));
+    for w in parts.windows(2) {
+        let end = w[0].first + w[0].trials;
+        if w[1].first < end {
+            return Err(Error::system(format!(
+                "merge: trial {} is in both {} and {}",
+                w[1].first,
+                w[0].dir.display(),
+                w[1].dir.display()
+            )));
+        }
+        if w[1].first > end {
+            return Err(Error::system(format!(
+                "merge: trials {end}..{} are missing (between {} and {})",
+                w[1].first,
+                w[0].dir.display(),
+                w[1].dir.display()
+            )));
+        }
+    }
+    let lo = parts[0].first;
+    let last = parts.last().unwrap();
+    let n = last.first + last.trials - lo;
+    Ok((first.identity.clone(), lo, n, parts))
+}
+
+/// Which top-level settings differ between two identities (for the error message).
+fn differences(a: &Json, b: &Json) -> String {
+    let (Some(a), Some(b)) = (a.as_object(), b.as_object()) else {
+        return "identity".into();
+    };
+    let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
+    keys.sort();
+    keys.dedup();
+    let diff: Vec<String> = keys
+        .into_iter()
+        .filter(|k| a.get(*k) != b.get(*k))
+        .map(|k| {
+            format!(
+                "{k}: {} vs {}",
+                a.get(k).unwrap_or(&Json::Null),
+                b.get(k).unwrap_or(&Json::Null)
+            )
+        })
+        .collect();
+    diff.join("; ")
+}
+
+/// The part that holds trial `t`.
+pub fn part_of(parts: &[Part], t: usize) -> &Part {
+    parts
+        .iter()
+        .find(|p| (p.first..p.first + p.trials).contains(&t))
+        .expect("checked parts cover every trial")
+}
+
+/// Reads a per-trial JSON record.
+pub fn read_record(path: &Path) -> Result<Json> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    serde_json::from_str(&text).map_err(|e| Error::system(format!("{}: {e}", path.display())))
+}
+
+/// A number of a record, or an error naming the file and field.
+pub fn num(v: &Json, key: &str, path: &Path) -> Result<f64> {
+    v[key].as_f64().ok_or_else(|| {
+        Error::system(format!(
+            "{}: \"{key}\" missing or not a number",
+            path.display()
+        ))
+    })
+}
+
+/// Reads columns `cols` of a CSV the experiments wrote (a header line, then numbers written with
+/// `{:?}`, which parse back to the same bits).
+pub fn read_columns(path: &Path, cols: [usize; 2]) -> Result<Vec<(f64, f64)>> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate().skip(1) {
+        let fields: Vec<&str> = line.split(',').collect();
+        let get = |c: usize| -> Result<f64> {
+            fields
+                .get(c)
+                .and_then(|f| f.parse::<f64>().ok())
+                .ok_or_else(|| {
+                    Error::system(format!(
+                        "{}:{}: column {} is not a number",
+                        path.display(),
+                        i + 1,
+                        c + 1
+                    ))
+                })
+        };
+        out.push((get(cols[0])?, get(cols[1])?));
+    }
+    Ok(out)
+}
+
+/// Copies every file of `from/trials` into `to/trials`.
+pub fn copy_trials(from: &Path, to: &Path, names: &[String]) -> Result<()> {
+    let dst = to.join("trials");
+    std::fs::create_dir_all(&dst).map_err(|e| Error::io(&dst, e))?;
+    for n in names {
+        let (s, d) = (from.join("trials").join(n), dst.join(n));
+        std::fs::copy(&s, &d).map_err(|e| Error::io(&s, e))?;
+    }
+    Ok(())
+}

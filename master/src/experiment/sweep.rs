@@ -1,0 +1,499 @@
+//! `master sweep wheeled|hand --vary COMP.VAR=V1,V2,...`: the experiment at every point of a
+//! grid of settings, every point with the same seeds (paired comparison).
+//!
+//! Point k of the grid is a whole experiment in `<out>/point<kk>/` (with the point's settings
+//! appended to `--set`); `sweep.csv`, `sweep.md` and `sweep.svg/.png` are written from the
+//! points' `summary.json`. A point's trials can run as separate jobs (`--point K
+//! --trial-range A..B --out PART`, then `master experiment merge`), which is how runners that
+//! distribute the work use it; `--collect` then writes the sweep's files from the point folders.
+
+use super::report::{self, Stat};
+use super::{hand, hand_options, load_system, wheeled, wheeled_options, HandArgs, WheeledArgs};
+use crate::error::{Error, Result};
+use crate::system::SystemBuilder;
+use serde_json::{json, Value as Json};
+use std::path::{Path, PathBuf};
+
+/// `master sweep ...`.
+#[derive(clap::Subcommand, Debug, Clone)]
+pub enum SweepCommand {
+    /// Sweep settings of the wheeled-robot experiment.
+    Wheeled(SweepWheeledArgs),
+    /// Sweep settings of the hand experiment.
+    Hand(SweepHandArgs),
+}
+
+/// `master sweep wheeled`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SweepWheeledArgs {
+    #[command(flatten)]
+    pub exp: WheeledArgs,
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+}
+
+/// `master sweep hand`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SweepHandArgs {
+    #[command(flatten)]
+    pub exp: HandArgs,
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+}
+
+/// The sweep's own options.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SweepArgs {
+    /// A varied setting and its values; repeated, the grid is every combination (the first
+    /// `--vary` changes slowest). Output folder default: results/sweep_<experiment>.
+    #[arg(long, value_name = "COMP.VAR=V1,V2,...", required = true)]
+    pub vary: Vec<String>,
+    /// Run only point K (0-based, in grid order) into --out, as a part of that point's
+    /// experiment (with --trial-range: a trial job; merge with `master experiment merge`).
+    #[arg(long, value_name = "K")]
+    pub point: Option<usize>,
+    /// Run nothing: write sweep.csv, sweep.md and the figure from the point folders in --out.
+    #[arg(long, conflicts_with = "point")]
+    pub collect: bool,
+}
+
+/// One varied setting.
+#[derive(Clone, Debug)]
+pub struct Axis {
+    pub name: String,
+    pub values: Vec<String>,
+}
+
+/// Parses `--vary COMP.VAR=V1,V2,...`.
+pub fn parse_axes(vary: &[String]) -> Result<Vec<Axis>> {
+    let mut axes: Vec<Axis> = Vec::new();
+    for v in vary {
+        let (name, values) = v
+            .split_once('=')
+            .ok_or_else(|| Error::system(format!("--vary {v}: expected COMP.VAR=V1,V2,...")))?;
+        let name = name.trim();
+        let ok = name
+            .split_once('.')
+            .is_some_and(|(c, var)| !c.is_empty() && !var.is_empty());
+        if !ok {
+            return Err(Error::system(format!(
+                "--vary {v}: expected COMP.VAR=V1,V2,... (a component and a variable)"
+            )));
+        }
+        let values: Vec<String> = values
+            .split(',')
+            .map(|x| x.trim().to_string())
+            .filter(|x| !x.is_empty())
+            .collect();
+        if values.is_empty() {
+            return Err(Error::system(format!("--vary {v}: empty value list")));
+        }
+        if axes.iter().any(|a| a.name == name) {
+            return Err(Error::system(format!("--vary {name}: given twice")));
+        }
+        axes.push(Axis {
+            name: name.to_string(),
+            values,
+        });
+    }
+    Ok(axes)
+}
+
+/// The grid's points in order (the first axis changes slowest): the value index per axis.
+pub fn points(axes: &[Axis]) -> Vec<Vec<usize>> {
+    let mut out = vec![Vec::new()];
+    for a in axes {
+        out = out
+            .into_iter()
+            .flat_map(|p| {
+                (0..a.values.len()).map(move |i| {
+                    let mut q = p.clone();
+                    q.push(i);
+                    q
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+fn settings_of(axes: &[Axis], point: &[usize]) -> Vec<String> {
+    axes.iter()
+        .zip(point)
+        .map(|(a, &i)| format!("{}={}", a.name, a.values[i]))
+        .collect()
+}
+
+/// Checks every value of every axis by building the setups' systems with it: an unknown
+/// component or variable, or a value the FMU rejects, is an error before anything runs.
+fn validate(axes: &[Axis], builders: &[(String, SystemBuilder)]) -> Result<()> {
+    for a in axes {
+        let comp = a.name.split_once('.').map(|(c, _)| c).unwrap_or("");
+        let with: Vec<&(String, SystemBuilder)> = builders
+            .iter()
+            .filter(|(_, b)| b.component_names().iter().any(|n| n == comp))
+            .collect();
+        if with.is_empty() {
+            let setups: Vec<&str> = builders.iter().map(|(s, _)| s.as_str()).collect();
+            return Err(Error::system(format!(
+                "--vary {}: no component \"{comp}\" in the systems of the setups ({})",
+                a.name,
+                setups.join(", ")
+            )));
+        }
+        for v in &a.values {
+            for (setup, b) in &with {
+                let mut b = b.clone();
+                b.set_text(&format!("{}={v}", a.name))?;
+                b.start_time(0.0).stop_time(1.0);
+                b.build().map_err(|e| {
+                    Error::system(format!("--vary {}={v} (setup {setup}): {e}", a.name))
+                })?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn point_dir(out: &Path, k: usize) -> PathBuf {
+    out.join(format!("point{k:02}"))
+}
+
+/// Runs `master sweep ...`.
+pub fn command(cmd: &SweepCommand) -> Result<()> {
+    let (sweep, common) = match cmd {
+        SweepCommand::Wheeled(a) => (&a.sweep, &a.exp.common),
+        SweepCommand::Hand(a) => (&a.sweep, &a.exp.common),
+    };
+    let axes = parse_axes(&sweep.vary)?;
+    let experiment = match cmd {
+        SweepCommand::Wheeled(_) => "wheeled",
+        SweepCommand::Hand(_) => "hand",
+    };
+    let systems = common
+        .systems
+        .clone()
+        .unwrap_or_else(super::default_systems_dir);
+    let (builders, setups, tasks): (Vec<(String, SystemBuilder)>, Vec<String>, Vec<String>) =
+        match cmd {
+            SweepCommand::Wheeled(a) => {
+                let setups = wheeled::parse_setups(&a.exp.setups)?;
+                let mut bs = Vec::new();
+                for s in &setups {
+                    bs.push((
+                        s.clone(),
+                        load_system(&systems, wheeled::system_of(s)?, &[])?,
+                    ));
+                }
+                let tasks = wheeled::TASKS.iter().map(|t| t.to_string()).collect();
+                (bs, setups, tasks)
+            }
+            SweepCommand::Hand(_) => {
+                let setups = vec!["framework".to_string(), "direct".to_string()];
+                let mut bs = Vec::new();
+                for s in &setups {
+                    bs.push((s.clone(), load_system(&systems, &format!("hand_{s}"), &[])?));
+                }
+                (bs, setups, vec!["placed".to_string()])
+            }
+        };
+    validate(&axes, &builders)?;
+    let out = common
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("results/sweep_{experiment}")));
+    let grid = points(&axes);
+    let (first, trials) = common.range(match cmd {
+        SweepCommand::Wheeled(_) => wheeled::WheeledOptions::default().trials,
+        SweepCommand::Hand(_) => hand::HandOptions::default().trials,
+    })?;
+    if common.plan {
+        let pts: Vec<Json> = grid
+            .iter()
+            .enumerate()
+            .map(|(k, p)| json!({"index": k, "dir": point_dir(&out, k), "set": settings_of(&axes, p)}))
+            .collect();
+        let plan = json!({"kind": "sweep", "experiment": experiment, "out": out,
+                          "first_trial": first, "trials": trials, "points": pts});
+        println!("{plan}");
+        return Ok(());
+    }
+    let run_point = |k: usize, dir: &Path| -> Result<()> {
+        let extra = settings_of(&axes, &grid[k]);
+        match cmd {
+            SweepCommand::Wheeled(a) => {
+                let mut o = wheeled_options(&a.exp)?;
+                o.out = dir.to_path_buf();
+                o.overrides.extend(extra);
+                wheeled::run(&o).map(|_| ())
+            }
+            SweepCommand::Hand(a) => {
+                let mut o = hand_options(&a.exp)?;
+                o.out = dir.to_path_buf();
+                o.overrides.extend(extra);
+                hand::run(&o)
+            }
+        }
+    };
+    if let Some(k) = sweep.point {
+        if k >= grid.len() {
+            return Err(Error::system(format!(
+                "--point {k}: the grid has {} points (0..{})",
+                grid.len(),
+                grid.len()
+            )));
+        }
+        run_point(k, &out)?;
+        eprintln!("point {k} in {}", out.display());
+        return Ok(());
+    }
+    if !sweep.collect {
+        for k in 0..grid.len() {
+            eprintln!(
+                "point {k} of {}: {}",
+                grid.len(),
+                settings_of(&axes, &grid[k]).join(" ")
+            );
+            run_point(k, &point_dir(&out, k))
+                .map_err(|e| Error::system(format!("point {k}: {e}")))?;
+        }
+    }
+    let base_overrides = common.set.clone();
+    collect(
+        &out,
+        &axes,
+        &grid,
+        &setups,
+        &tasks,
+        &base_overrides,
+        experiment,
+    )?;
+    eprintln!("sweep results in {}", out.display());
+    if let Ok(md) = std::fs::read_to_string(out.join("sweep.md")) {
+        println!("{md}");
+    }
+    Ok(())
+}
+
+/// One point's statistics per setup and task, read from its `summary.json`.
+fn read_point(
+    dir: &Path,
+    expected_overrides: &[String],
+    setups: &[String],
+    tasks: &[String],
+) -> Result<Vec<Vec<Stat>>> {
+    let path = dir.join("summary.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    let v: Json = serde_json::from_str(&text)
+        .map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
+    let overrides: Vec<String> = v["overrides"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .filter_map(|x| x.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    if overrides != expected_overrides {
+        return Err(Error::system(format!(
+            "{}: a run with the settings {overrides:?}, not this point's {expected_overrides:?}",
+            path.display()
+        )));
+    }
+    let f = |x: &Json| x.as_f64().unwrap_or(f64::NAN);
+    let mut out = Vec::new();
+    for s in setups {
+        let mut row = Vec::new();
+        for t in tasks {
+            let r = &v["results"][s][t];
+            if !r.is_object() {
+                return Err(Error::system(format!(
+                    "{}: no results for setup {s}, {t}",
+                    path.display()
+                )));
+            }
+            row.push(Stat {
+                mean: f(&r["mean"]),
+                std: f(&r["std"]),
+                sem: f(&r["sem"]),
+                per_trial: r["per_trial"]
+                    .as_array()
+                    .map(|a| a.iter().map(f).collect())
+                    .unwrap_or_default(),
+            });
+        }
+        out.push(row);
+    }
+    Ok(out)
+}
+
+/// Writes `sweep.csv`, `sweep.md` and `sweep.svg/.png` from the point folders.
+fn collect(
+    out: &Path,
+    axes: &[Axis],
+    grid: &[Vec<usize>],
+    setups: &[String],
+    tasks: &[String],
+    base_overrides: &[String],
+    experiment: &str,
+) -> Result<()> {
+    let mut stats = Vec::new();
+    for (k, p) in grid.iter().enumerate() {
+        let mut expected = base_overrides.to_vec();
+        expected.extend(settings_of(axes, p));
+        stats.push(read_point(&point_dir(out, k), &expected, setups, tasks)?);
+    }
+    let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
+    let mut csv = String::from("\"point\"");
+    for a in axes {
+        csv += &format!(",{}", quote(&a.name));
+    }
+    csv += ",\"setup\",\"task\",\"trials\",\"mean\",\"std\",\"sem\",\"per_trial\"\n";
+    for (k, p) in grid.iter().enumerate() {
+        for (si, s) in setups.iter().enumerate() {
+            for (ti, t) in tasks.iter().enumerate() {
+                let st = &stats[k][si][ti];
+                let vals: Vec<String> = st.per_trial.iter().map(|x| format!("{x}")).collect();
+                csv += &format!("{k}");
+                for (a, &i) in axes.iter().zip(p) {
+                    csv += &format!(",{}", quote(&a.values[i]));
+                }
+                csv += &format!(
+                    ",{s},{t},{},{},{},{},\"{}\"\n",
+                    st.per_trial.len(),
+                    st.mean,
+                    st.std,
+                    st.sem,
+                    vals.join(" ")
+                );
+            }
+        }
+    }
+    let path = out.join("sweep.csv");
+    std::fs::write(&path, csv).map_err(|e| Error::io(&path, e))?;
+
+    let what = if experiment == "wheeled" {
+        "goals visited"
+    } else {
+        "objects placed"
+    };
+    let n = stats
+        .first()
+        .and_then(|p| p.first())
+        .and_then(|r| r.first())
+        .map_or(0, |s| s.per_trial.len());
+    let names: Vec<&str> = axes.iter().map(|a| a.name.as_str()).collect();
+    let mut md = format!(
+        "# Sweep of the {experiment} experiment over {}: {what} (mean ± std, standard error in brackets)\n\n\
+         {n} trials per point, the same seeds at every point (paired).\n\n| point |",
+        names.join(" × ")
+    );
+    for a in axes {
+        md += &format!(" {} |", a.name);
+    }
+    let mut series = Vec::new();
+    for s in setups {
+        for t in tasks {
+            md += &format!(" {s} {t} |");
+            series.push(format!("{s} {t}"));
+        }
+    }
+    md += "\n|---|";
+    md += &"---|".repeat(axes.len() + series.len());
+    md += "\n";
+    for (k, p) in grid.iter().enumerate() {
+        md += &format!("| {k} |");
+        for (a, &i) in axes.iter().zip(p) {
+            md += &format!(" {} |", a.values[i]);
+        }
+        for row in &stats[k] {
+            for st in row {
+                md += &format!(" {:.1} ± {:.1} ({:.1}) |", st.mean, st.std, st.sem);
+            }
+        }
+        md += "\n";
+    }
+    let path = out.join("sweep.md");
+    std::fs::write(&path, md).map_err(|e| Error::io(&path, e))?;
+
+    // Per series (setup, task): the mean and standard error at every point.
+    let cell = |k: usize, j: usize| {
+        let (si, ti) = (j / tasks.len(), j % tasks.len());
+        let st = &stats[k][si][ti];
+        (st.mean, st.sem)
+    };
+    let base = out.join("sweep");
+    if axes.len() == 2 {
+        let (nx, ny) = (axes[0].values.len(), axes[1].values.len());
+        let panels: Vec<(String, Vec<Vec<f64>>)> = series
+            .iter()
+            .enumerate()
+            .map(|(j, name)| {
+                let m = (0..nx)
+                    .map(|x| (0..ny).map(|y| cell(x * ny + y, j).0).collect())
+                    .collect();
+                (name.clone(), m)
+            })
+            .collect();
+        report::heat_maps(
+            &base,
+            &format!("{what} (mean)"),
+            (&axes[0].name, &axes[0].values),
+            (&axes[1].name, &axes[1].values),
+            &panels,
+        )
+    } else {
+        let (x_name, labels): (String, Vec<String>) = if axes.len() == 1 {
+            (axes[0].name.clone(), axes[0].values.clone())
+        } else {
+            (
+                "point".into(),
+                (0..grid.len()).map(|k| k.to_string()).collect(),
+            )
+        };
+        let lines: Vec<(String, Vec<(f64, f64)>)> = series
+            .iter()
+            .enumerate()
+            .map(|(j, name)| (name.clone(), (0..grid.len()).map(|k| cell(k, j)).collect()))
+            .collect();
+        report::line_chart(
+            &base,
+            &format!("{what} (mean ± standard error)"),
+            (&x_name, &labels),
+            what,
+            &lines,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_is_every_combination_first_axis_slowest() {
+        let axes = parse_axes(&["a.x=1,2".into(), "b.y=p, q ,r".into()]).unwrap();
+        assert_eq!(axes[1].values, ["p", "q", "r"]);
+        let g = points(&axes);
+        assert_eq!(g.len(), 6);
+        assert_eq!(g[0], [0, 0]);
+        assert_eq!(g[1], [0, 1]);
+        assert_eq!(g[3], [1, 0]);
+        assert_eq!(settings_of(&axes, &g[5]), ["a.x=2", "b.y=r"]);
+    }
+
+    #[test]
+    fn bad_vary_texts_are_named() {
+        for (text, msg) in [
+            ("plant.obstacle_size=", "empty value list"),
+            ("plant.obstacle_size= , ", "empty value list"),
+            ("obstacle_size=1,2", "a component and a variable"),
+            ("plant.obstacle_size", "expected COMP.VAR"),
+        ] {
+            let e = parse_axes(&[text.to_string()]).unwrap_err().to_string();
+            assert!(e.contains(text) && e.contains(msg), "{text}: {e}");
+        }
+        let e = parse_axes(&["a.x=1".into(), "a.x=2".into()]).unwrap_err();
+        assert!(e.to_string().contains("given twice"));
+    }
+}
