@@ -333,7 +333,8 @@ pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
 pub fn run(o: &HandOptions) -> Result<()> {
     let started = Instant::now();
     out_dir(&o.out.join("trials"))?;
-    parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
+    // A part is only what finished: part.json is written after the last trial.
+    parts::remove_part(&o.out)?;
     let framework = load_system(&o.systems, "hand_framework", &RECORD)?;
     let direct = load_system(&o.systems, "hand_direct", &RECORD)?;
     enum Job {
@@ -390,6 +391,9 @@ pub fn run(o: &HandOptions) -> Result<()> {
         }
     }
     write_summary(o, &places, &trans)?;
+    if first_error.is_none() {
+        parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
+    }
     parts::write_run(
         &o.out,
         json!({"wall_time_s": started.elapsed().as_secs_f64(), "jobs": o.jobs,

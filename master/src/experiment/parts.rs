@@ -36,6 +36,15 @@ pub fn write_part(out: &Path, identity: &Json, first: usize, trials: usize) -> R
     super::report::write_json(&out.join(PART_FILE), &v)
 }
 
+/// Removes a `part.json` left by an earlier run into the same folder.
+pub fn remove_part(out: &Path) -> Result<()> {
+    let path = out.join(PART_FILE);
+    match std::fs::remove_file(&path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(&path, e)),
+        _ => Ok(()),
+    }
+}
+
 /// Writes `run.json`: how this folder was produced (not compared by merges).
 pub fn write_run(out: &Path, info: Json) -> Result<()> {
     super::report::write_json(&out.join("run.json"), &info)
@@ -53,6 +62,12 @@ pub struct Part {
 /// Reads a part folder's `part.json`.
 pub fn read_part(dir: &Path) -> Result<Part> {
     let path = dir.join(PART_FILE);
+    if !path.is_file() {
+        return Err(Error::system(format!(
+            "{}: no {PART_FILE}: not the output of a finished `master experiment` run",
+            dir.display()
+        )));
+    }
     let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
     let v: Json = serde_json::from_str(&text)
         .map_err(|e| Error::system(format!("{}: {e}", path.display())))?;

@@ -393,7 +393,8 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
     for s in &setups {
         builders.push(load_system(&o.systems, s.system, &RECORD)?);
     }
-    parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
+    // A part is only what finished: part.json is written after the last trial.
+    parts::remove_part(&o.out)?;
     let jobs: Vec<(usize, usize)> = (o.first_trial..o.first_trial + o.trials)
         .flat_map(|t| (0..setups.len()).map(move |s| (s, t)))
         .collect();
@@ -423,6 +424,9 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
         }
     }
     write_summary(o, &setups, &done)?;
+    if first_error.is_none() {
+        parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
+    }
     parts::write_run(
         &o.out,
         json!({"wall_time_s": started.elapsed().as_secs_f64(), "jobs": o.jobs,
