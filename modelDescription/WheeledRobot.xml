@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{c0cc1c09-e837-5494-9e3b-fc1e978cbee2}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{6d1991bf-6a44-5e68-bea7-e70c830bb563}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WheeledRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -199,6 +199,10 @@
     <!-- index 45 -->
     <ScalarVariable name="defect_mode" valueReference="0" description="reversed_wheel (actuator and sensor reversed) or motor_only" causality="parameter" variability="tunable" initial="exact">
       <String start="reversed_wheel"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="obstacle_offset" valueReference="36" description="shift of the obstacle boxes from the midpoints of the goal square&apos;s sides towards the arena centre (0 = on the straight paths)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

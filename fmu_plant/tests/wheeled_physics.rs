@@ -326,3 +326,43 @@ fn obstacles_switched_on_block_the_path() {
     let (hit, x) = run(false);
     assert!(!hit && x > 2.0, "without obstacles: hit {hit}, x {x}");
 }
+
+#[test]
+fn offset_obstacles_leave_the_straight_path_free() {
+    // obstacle_offset 2 moves obstacle 0 from (0, 8) to (0, 6): a robot driving along y = 8
+    // passes, one driving along y = 6 hits it.
+    let run = |y: f64, offset: f64| {
+        let p = WheeledParams {
+            start_x: -6.0,
+            start_y: y,
+            obstacles: true,
+            obstacle_offset: offset,
+            ..quiet()
+        };
+        assert_eq!(p.obstacle_centre(0), [0.0, 8.0 - offset]);
+        let mut sim = WheeledSim::new(p).unwrap();
+        sim.set_motors([1.0; 4]).unwrap();
+        let mut hit = false;
+        for _ in 0..50 {
+            sim.step(0.1).unwrap();
+            hit |= sim.outputs().collision;
+        }
+        (hit, sim.outputs().x)
+    };
+    let (hit, x) = run(8.0, 2.0);
+    assert!(
+        !hit && x > 2.0,
+        "path y = 8 with offset 2: hit {hit}, x {x}"
+    );
+    let (hit, x) = run(6.0, 2.0);
+    assert!(
+        hit && x < -1.0,
+        "path y = 6 with offset 2: hit {hit}, x {x}"
+    );
+    let far = WheeledParams {
+        obstacle_offset: -8.0,
+        ..quiet()
+    };
+    let e = WheeledSim::new(far).err().expect("outside the arena");
+    assert!(e.to_string().contains("obstacle_offset"), "{e}");
+}

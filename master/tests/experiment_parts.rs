@@ -268,3 +268,43 @@ fn sweep_points_are_the_separate_experiments() {
     }
     assert!(!bad.exists());
 }
+
+#[test]
+fn hand_parts_merge_into_the_one_process_run_byte_for_byte() {
+    // The transparency runs belong to trials 0..3, so the first two parts hold them.
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    let short = [
+        "--settle",
+        "5",
+        "--objects",
+        "1",
+        "--window",
+        "3",
+        "--jobs",
+        "1",
+    ];
+    let whole = t.join("whole");
+    let mut a = vec!["experiment", "hand", "--trials", "4"];
+    a.extend(short);
+    a.extend(["--out", s(&whole)]);
+    ok(&master(&a));
+    let mut parts = Vec::new();
+    for r in ["3..4", "0..1", "1..3"] {
+        let p = t.join(format!("part{r}"));
+        let mut a = vec!["experiment", "hand", "--trial-range", r];
+        a.extend(short);
+        a.extend(["--out", s(&p)]);
+        ok(&master(&a));
+        parts.push(p);
+    }
+    let merged = t.join("merged");
+    let mut m: Vec<&str> = vec!["experiment", "merge"];
+    m.extend(parts.iter().map(|p| s(p)));
+    m.extend(["--out", s(&merged)]);
+    ok(&master_plain(&m));
+    let (fw, fm) = (files(&whole), files(&merged));
+    assert!(fw.contains_key(Path::new("transparency_trial02.csv")));
+    assert!(fw.contains_key(Path::new("fig1.png")));
+    assert_eq!(fw, fm);
+}

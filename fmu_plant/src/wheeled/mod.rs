@@ -61,6 +61,7 @@ pub struct Vars {
     pub pgs_iterations: IntVar,
     pub obstacles: BoolVar,
     pub defect_mode: StrVar,
+    pub obstacle_offset: RealVar,
 }
 
 fn build() -> (ModelSpec, Vars) {
@@ -313,6 +314,15 @@ fn build() -> (ModelSpec, Vars) {
         )
         .tunable()
         .str_start(d.defect_mode.as_str());
+    // Declared last: the earlier variables keep their value references.
+    let obstacle_offset = b
+        .real(
+            "obstacle_offset",
+            Parameter,
+            "shift of the obstacle boxes from the midpoints of the goal square's sides towards the arena centre (0 = on the straight paths)",
+        )
+        .range(limits::OBSTACLE_OFFSET.0, limits::OBSTACLE_OFFSET.1)
+        .real_start(d.obstacle_offset);
     let vars = Vars {
         motor,
         wheel_velocity,
@@ -350,6 +360,7 @@ fn build() -> (ModelSpec, Vars) {
         pgs_iterations,
         obstacles,
         defect_mode,
+        obstacle_offset,
     };
     (b.finish(), vars)
 }
@@ -412,6 +423,7 @@ impl WheeledRobot {
             goal_timeout: values.real(v.goal_timeout),
             obstacles: values.bool(v.obstacles),
             obstacle_size: values.real(v.obstacle_size),
+            obstacle_offset: values.real(v.obstacle_offset),
             defect_wheel: int(v.defect_wheel, "defect_wheel", 0, 4)?,
             defect_mode,
             noise: values.real(v.noise),

@@ -112,6 +112,9 @@ pub struct WheeledParams {
     pub obstacles: bool,
     /// Side of the (square) obstacle boxes.
     pub obstacle_size: f64,
+    /// Shift of the boxes from the sides' midpoints towards the arena centre (0: on the straight
+    /// paths between the goals; negative: towards the walls).
+    pub obstacle_offset: f64,
     /// Defective wheel, 1..4; 0 = none.
     pub defect_wheel: u32,
     /// What the defect does.
@@ -147,6 +150,7 @@ impl Default for WheeledParams {
             goal_timeout: 0.0,
             obstacles: false,
             obstacle_size: 2.0,
+            obstacle_offset: 0.0,
             defect_wheel: 0,
             defect_mode: DefectMode::ReversedWheel,
             noise: 0.05,
@@ -178,6 +182,8 @@ pub mod limits {
     pub const GOAL_TIMEOUT: (f64, f64) = (0.0, 1e9);
     /// Also at most `arena_size / 4`.
     pub const OBSTACLE_SIZE: (f64, f64) = (0.01, 1e3);
+    /// Also keeps the boxes inside the arena.
+    pub const OBSTACLE_OFFSET: (f64, f64) = (-1e3, 1e3);
     pub const NOISE: (f64, f64) = (0.0, 10.0);
 }
 
@@ -236,6 +242,15 @@ impl WheeledParams {
                 self.arena_size / 4.0
             ));
         }
+        within("obstacle_offset", self.obstacle_offset, OBSTACLE_OFFSET)?;
+        let reach =
+            (self.goal_square / 2.0 - self.obstacle_offset).abs() + self.obstacle_size / 2.0;
+        if reach >= self.arena_size / 2.0 {
+            return Err(format!(
+                "parameter obstacle_offset ({}) puts the obstacles outside the arena",
+                self.obstacle_offset
+            ));
+        }
         if self.defect_wheel > WHEELS as u32 {
             return Err(format!(
                 "parameter defect_wheel must be in 0..4, got {}",
@@ -264,10 +279,13 @@ impl WheeledParams {
         [[s, s], [-s, s], [-s, -s], [s, -s]][i % 4]
     }
 
-    /// Centre of obstacle `i`: the midpoint of the side from goal `i` to goal `i+1`.
+    /// Centre of obstacle `i`: the midpoint of the side from goal `i` to goal `i+1`, moved
+    /// `obstacle_offset` towards the arena centre.
     pub fn obstacle_centre(&self, i: usize) -> [f64; 2] {
         let (a, b) = (self.goal(i), self.goal(i + 1));
-        [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]
+        let m = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+        let k = 1.0 - self.obstacle_offset / (self.goal_square / 2.0);
+        [m[0] * k, m[1] * k]
     }
 }
 

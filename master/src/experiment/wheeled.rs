@@ -578,7 +578,11 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
                 .then(a.trial.cmp(&b.trial))
         });
         let t = ts[ts.len() / 2];
-        let boxes = if k == 1 { obstacle_boxes() } else { Vec::new() };
+        let boxes = if k == 1 {
+            obstacle_boxes(&o.overrides)
+        } else {
+            Vec::new()
+        };
         let arena = Arena {
             half_side: 16.0,
             goals: &goals,
@@ -604,13 +608,26 @@ fn goal_positions() -> Vec<(f64, f64)> {
     vec![(8.0, 8.0), (-8.0, 8.0), (-8.0, -8.0), (8.0, -8.0)]
 }
 
-/// Obstacle boxes as drawn (the plant places them at the midpoints of the square's sides).
-fn obstacle_boxes() -> Vec<(f64, f64, f64, f64)> {
+/// Obstacle boxes as drawn: the plant places them at the midpoints of the square's sides,
+/// `obstacle_offset` towards the centre (size and offset as `--set` gives them, else defaults).
+fn obstacle_boxes(overrides: &[String]) -> Vec<(f64, f64, f64, f64)> {
+    let setting = |name: &str, default: f64| {
+        overrides
+            .iter()
+            .rev()
+            .find_map(|o| {
+                let (k, v) = o.split_once('=')?;
+                (k.trim() == name).then(|| v.trim().parse::<f64>().ok())?
+            })
+            .unwrap_or(default)
+    };
+    let half = setting("plant.obstacle_size", 2.0) / 2.0;
+    let c = 8.0 - setting("plant.obstacle_offset", 0.0);
     vec![
-        (0.0, 8.0, 1.0, 1.0),
-        (-8.0, 0.0, 1.0, 1.0),
-        (0.0, -8.0, 1.0, 1.0),
-        (8.0, 0.0, 1.0, 1.0),
+        (0.0, c, half, half),
+        (-c, 0.0, half, half),
+        (0.0, -c, half, half),
+        (c, 0.0, half, half),
     ]
 }
 
