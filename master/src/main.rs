@@ -46,6 +46,9 @@ enum Command {
     /// Reproduce the paper's experiments (wheeled robot, hand).
     #[command(subcommand)]
     Experiment(master::experiment::ExperimentCommand),
+    /// Run an experiment over a grid of settings (`--vary COMP.VAR=V1,V2,...`), same seeds at every point.
+    #[command(subcommand)]
+    Sweep(master::experiment::sweep::SweepCommand),
 }
 
 #[derive(clap::Args)]
@@ -391,6 +394,7 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
         Command::Experiment(c) => master::experiment::command(c),
+        Command::Sweep(c) => master::experiment::sweep::command(c),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
