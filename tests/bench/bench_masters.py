@@ -87,19 +87,23 @@ def bench_master(sspf, steps, tmp, record="none"):
 
 
 def bench_wheeled(seconds):
-    """µs per 0.01 s step through the CLI with --record none: the wheeled framework system (7 FMUs) and the
-    WheeledRobot alone, driven by constant motor commands so that its physics has contacts and motion too."""
+    """µs per 0.1 s macro step through the CLI with --record none: the wheeled framework system (7 FMUs) and the
+    WheeledRobot alone at the same step (10 physics steps each), driven by constant motor commands so that its
+    physics has contacts and motion too."""
     ssp = xcheck.SSP_DIR / "wheeled_framework.ssp"
     robot = xcheck.FMU_DIR / "WheeledRobot.fmu"
     drive = [f"--start-value=motor[{k}]={v}" for k, v in enumerate((0.8, 0.8, 0.5, 0.5), start=1)]
-    n = round(seconds / 0.01)
+    n = max(2, round(seconds / 0.1))
+    short = max(1, n // 100)
 
     def per_step(args):
-        long = min(_timed_master([*args, "--stop-time", repr(seconds), "--record", "none"]) for _ in range(2))
-        short = min(_timed_master([*args, "--stop-time", repr(seconds / 100), "--record", "none"]) for _ in range(2))
-        return max(long - short, 0.0) / (n - n // 100) * 1e6
+        run = lambda steps: _timed_master([*args, "--step-size", "0.1", "--stop-time", repr(steps * 0.1),
+                                           "--record", "none"])
+        long_t = min(run(n) for _ in range(2))
+        short_t = min(run(short) for _ in range(2))
+        return max(long_t - short_t, 0.0) / (n - short) * 1e6
 
-    return per_step([ssp]), per_step([robot, "--step-size", "0.01", *drive])
+    return per_step([ssp]), per_step([robot, *drive])
 
 
 def bench_ring_binary(steps):

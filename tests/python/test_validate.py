@@ -4,11 +4,11 @@ binary shows it (crane-fmu's MobileCraneStraight.fmu cannot be instantiated, in 
 reports it as well."""
 
 import pathlib
-import shutil
+import subprocess
+import sys
 import zipfile
 
 import pytest
-from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 import xcheck
@@ -39,9 +39,13 @@ def test_crane_fmus(name):
     assert validate_fmu(str(fmu)) == [], "fmpy's validator sees no model-description problem"
     code, lines = master_validate(fmu, preload=libpython(), env=python_env(site=True))
     if name == "MobileCraneStraight":
-        # fmpy cannot instantiate it either: a problem that only running the binary shows.
-        with pytest.raises(Exception, match="Failed to instantiate"):
-            simulate_fmu(str(fmu), stop_time=0.1)
+        # fmpy cannot instantiate it either, in a fresh interpreter: a problem that only running the binary
+        # shows. (In an interpreter that already ran MobileCrane.fmu it does instantiate: its Python module
+        # is then cached in sys.modules, so the FMU depends on what ran before it.)
+        script = f"from fmpy import simulate_fmu; simulate_fmu({str(fmu)!r}, stop_time=0.1)"
+        p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
+                           env=python_env())
+        assert p.returncode != 0 and "Failed to instantiate" in p.stderr, p.stderr[-2000:]
         assert code == 1 and len(lines) == 1 and "fmi2Instantiate with the model description's GUID failed" in lines[0]
     else:
         assert code == 0 and lines == [], lines
