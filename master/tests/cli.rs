@@ -355,3 +355,74 @@ fn output_interval_records_multiples_and_the_end() {
         "{err}"
     );
 }
+
+/// `master experiment --replace`: with the same FMU as the replacement the results are the same
+/// bytes (the path through the replacement changes nothing by itself); a replacement without the
+/// connected variables, or for a component no setup has, is one error line.
+#[test]
+fn experiment_replace() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = common::ssp_dir();
+    let ctrl = ssp.parent().unwrap().join("fmu").join("Homeokinesis1.fmu");
+    let run = |out: &str, extra: &[String]| {
+        let mut args: Vec<String> = [
+            "experiment",
+            "wheeled",
+            "--trials",
+            "1",
+            "--setups",
+            "direct",
+            "--adapt",
+            "2",
+            "--learn",
+            "2",
+            "--task",
+            "3",
+            "--jobs",
+            "1",
+            "--out",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        args.push(dir.path().join(out).display().to_string());
+        args.extend(extra.iter().cloned());
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        run_master(&refs)
+    };
+    let (code, _, err) = run("plain", &[]);
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = run(
+        "replaced",
+        &["--replace".into(), format!("ctrl1={}", ctrl.display())],
+    );
+    assert_eq!(code, 0, "{err}");
+    for f in ["summary.json", "goals.csv"] {
+        assert_eq!(
+            std::fs::read(dir.path().join("plain").join(f)).unwrap(),
+            std::fs::read(dir.path().join("replaced").join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    let (code, _, err) = run(
+        "bad",
+        &[
+            "--replace".into(),
+            format!("ctrl1={}", passthrough().display()),
+        ],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("FMU Passthrough lacks the connected variables x[1], y[1] of component ctrl1"),
+        "{err}"
+    );
+    let (code, _, err) = run(
+        "bad2",
+        &["--replace".into(), format!("ctrl9={}", ctrl.display())],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("no setup of this experiment has a component ctrl9"),
+        "{err}"
+    );
+}

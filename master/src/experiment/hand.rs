@@ -9,7 +9,7 @@
 
 use super::parts;
 use super::report::{self, Bar, Stat};
-use super::{apply_user, interrupted, load_system, out_dir, pool, progress};
+use super::{apply_user, interrupted, out_dir, pool, progress};
 use crate::error::{Error, Result};
 use crate::system::SystemBuilder;
 use crate::Value;
@@ -44,6 +44,8 @@ pub struct HandOptions {
     pub channel: usize,
     /// `component.variable=VALUE` settings for every setup with that component (`--set`).
     pub overrides: Vec<String>,
+    /// Components run with another FMU (`--replace`), in every setup that has them.
+    pub replace: Vec<crate::ssp::Replacement>,
 }
 
 impl Default for HandOptions {
@@ -61,6 +63,7 @@ impl Default for HandOptions {
             transparency_trials: 3,
             channel: 6,
             overrides: Vec::new(),
+            replace: Vec::new(),
         }
     }
 }
@@ -228,7 +231,8 @@ fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<T
 pub fn identity(o: &HandOptions) -> serde_json::Value {
     json!({"experiment": "hand", "seed": o.seed, "objects": o.objects, "settle_s": o.settle,
            "window_s": o.window, "transparency_trials": o.transparency_trials,
-           "channel": o.channel, "overrides": o.overrides})
+           "channel": o.channel, "overrides": o.overrides,
+           "replace": super::replace_identity(&o.replace)})
 }
 
 fn from_identity(v: &serde_json::Value) -> Result<HandOptions> {
@@ -335,8 +339,9 @@ pub fn run(o: &HandOptions) -> Result<()> {
     out_dir(&o.out.join("trials"))?;
     // A part is only what finished: part.json is written after the last trial.
     parts::remove_part(&o.out)?;
-    let framework = load_system(&o.systems, "hand_framework", &RECORD)?;
-    let direct = load_system(&o.systems, "hand_direct", &RECORD)?;
+    let framework = super::load_system_with(&o.systems, "hand_framework", &RECORD, &o.replace)?;
+    let direct = super::load_system_with(&o.systems, "hand_direct", &RECORD, &o.replace)?;
+    super::check_replacements(&o.replace, &[&framework, &direct])?;
     enum Job {
         Place(&'static str, usize),
         Transparency(usize),

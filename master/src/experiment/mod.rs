@@ -39,6 +39,16 @@ pub fn default_systems_dir() -> PathBuf {
 /// Loads `<dir>/<name>.ssp` once; trials clone the builder (the FMUs are shared, the instances
 /// are not).
 pub fn load_system(dir: &Path, name: &str, record: &[&str]) -> Result<SystemBuilder> {
+    load_system_with(dir, name, record, &[])
+}
+
+/// [`load_system`] with the `--replace` replacements whose component this system has.
+pub fn load_system_with(
+    dir: &Path,
+    name: &str,
+    record: &[&str],
+    replace: &[ssp::Replacement],
+) -> Result<SystemBuilder> {
     let path = dir.join(format!("{name}.ssp"));
     if !path.is_file() {
         return Err(Error::system(format!(
@@ -46,11 +56,53 @@ pub fn load_system(dir: &Path, name: &str, record: &[&str]) -> Result<SystemBuil
             path.display()
         )));
     }
-    let mut b = ssp::load(&path)?.builder;
+    let loaded = ssp::load(&path)?;
+    let here: Vec<ssp::Replacement> = replace
+        .iter()
+        .filter(|r| loaded.ssd.components.iter().any(|c| c.name == r.component))
+        .cloned()
+        .collect();
+    let mut b = if here.is_empty() {
+        loaded.builder
+    } else {
+        ssp::load_with(&path, &here)?.builder
+    };
     b.record(RecordSelection::Names(
         record.iter().map(|s| s.to_string()).collect(),
     ));
     Ok(b)
+}
+
+/// Refuses a `--replace` whose component none of the experiment's systems has.
+pub fn check_replacements(replace: &[ssp::Replacement], builders: &[&SystemBuilder]) -> Result<()> {
+    for r in replace {
+        if !builders
+            .iter()
+            .any(|b| b.component_names().contains(&r.component))
+        {
+            return Err(Error::system(format!(
+                "--replace {}={}: no setup of this experiment has a component {}",
+                r.component,
+                r.fmu.display(),
+                r.component
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// `--replace` as it enters a part's identity: component and FMU file name.
+pub fn replace_identity(replace: &[ssp::Replacement]) -> Vec<String> {
+    replace
+        .iter()
+        .map(|r| {
+            let file = r.fmu.file_name().map_or_else(
+                || r.fmu.display().to_string(),
+                |f| f.to_string_lossy().into_owned(),
+            );
+            format!("{}={file}", r.component)
+        })
+        .collect()
 }
 
 /// Applies `component.variable=value` overrides to a builder.
@@ -157,6 +209,10 @@ pub struct CommonArgs {
     /// settings (seeds, schedule times), which win.
     #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
     pub set: Vec<String>,
+    /// COMPONENT=OTHER.fmu: run every setup that has that component with its FMU replaced
+    /// (as `simulate --replace`); repeatable.
+    #[arg(long, value_name = "COMP=FILE.fmu")]
+    pub replace: Vec<ssp::Replacement>,
 }
 
 /// `master experiment wheeled`.
@@ -225,6 +281,7 @@ pub fn wheeled_options(a: &WheeledArgs) -> Result<wheeled::WheeledOptions> {
         systems: a.common.systems.clone().unwrap_or(d.systems),
         setups: wheeled::parse_setups(&a.setups)?,
         overrides: a.common.set.clone(),
+        replace: a.common.replace.clone(),
         adapt: a.adapt,
         learn: a.learn,
         task: a.task,
@@ -247,6 +304,7 @@ pub fn hand_options(a: &HandArgs) -> Result<hand::HandOptions> {
         settle: a.settle,
         window: a.window,
         overrides: a.common.set.clone(),
+        replace: a.common.replace.clone(),
         ..d
     })
 }

@@ -7,7 +7,7 @@
 
 use super::parts;
 use super::report::{self, Arena, Bar, Stat};
-use super::{apply, apply_user, interrupted, load_system, out_dir, pool, progress};
+use super::{apply, apply_user, interrupted, out_dir, pool, progress};
 use crate::error::{Error, Result};
 use crate::system::SystemBuilder;
 use crate::Value;
@@ -58,6 +58,8 @@ pub struct WheeledOptions {
     pub trace_every: u64,
     /// `component.variable=VALUE` settings for every setup with that component (`--set`).
     pub overrides: Vec<String>,
+    /// Components run with another FMU (`--replace`), in every setup that has them.
+    pub replace: Vec<crate::ssp::Replacement>,
 }
 
 impl Default for WheeledOptions {
@@ -76,6 +78,7 @@ impl Default for WheeledOptions {
             learn_goal_timeout: 50.0,
             trace_every: 5,
             overrides: Vec::new(),
+            replace: Vec::new(),
         }
     }
 }
@@ -323,7 +326,7 @@ fn read_trial(dir: &std::path::Path, setup: &str, trial: usize) -> Result<TrialR
 /// Everything that decides a trial's numbers: parts merge only when these are equal.
 pub fn identity(o: &WheeledOptions) -> serde_json::Value {
     json!({"experiment": "wheeled", "seed": o.seed, "setups": o.setups,
-           "overrides": o.overrides, "adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
+           "overrides": o.overrides, "replace": super::replace_identity(&o.replace), "adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
            "learn_goal_timeout_s": o.learn_goal_timeout, "trace_every": o.trace_every})
 }
 
@@ -391,8 +394,11 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
     out_dir(&o.out.join("trials"))?;
     let mut builders = Vec::new();
     for s in &setups {
-        builders.push(load_system(&o.systems, s.system, &RECORD)?);
+        builders.push(super::load_system_with(
+            &o.systems, s.system, &RECORD, &o.replace,
+        )?);
     }
+    super::check_replacements(&o.replace, &builders.iter().collect::<Vec<_>>())?;
     // A part is only what finished: part.json is written after the last trial.
     parts::remove_part(&o.out)?;
     let jobs: Vec<(usize, usize)> = (o.first_trial..o.first_trial + o.trials)
