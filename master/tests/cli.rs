@@ -426,3 +426,38 @@ fn experiment_replace() {
         "{err}"
     );
 }
+
+/// A `--set` naming a component no setup has is an error naming it (it used to change nothing).
+#[test]
+fn experiment_set_with_an_unknown_component_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("e");
+    let (code, stdout, err) = run_master(&[
+        "experiment",
+        "wheeled",
+        "--trials",
+        "1",
+        "--setups",
+        "direct",
+        "--adapt",
+        "1",
+        "--learn",
+        "1",
+        "--task",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "plnt.seed=3",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("--set plnt.seed=3: no setup of this experiment has a component plnt"),
+        "{err}"
+    );
+    assert!(
+        stdout.is_empty() && !out.join("summary.md").exists(),
+        "{stdout}"
+    );
+}

@@ -73,8 +73,28 @@ pub fn load_system_with(
     Ok(b)
 }
 
-/// Refuses a `--replace` whose component none of the experiment's systems has.
-pub fn check_replacements(replace: &[ssp::Replacement], builders: &[&SystemBuilder]) -> Result<()> {
+/// Refuses a `--set` or a `--replace` whose component none of the experiment's systems has
+/// (a misspelt `plnt.seed=3` would otherwise change nothing without a word).
+pub fn check_replacements(
+    replace: &[ssp::Replacement],
+    overrides: &[String],
+    builders: &[&SystemBuilder],
+) -> Result<()> {
+    for o in overrides {
+        let comp = o.split_once('.').map(|(c, _)| c.trim()).unwrap_or("");
+        if !builders
+            .iter()
+            .any(|b| b.component_names().iter().any(|n| n == comp))
+        {
+            let mut all: Vec<String> = builders.iter().flat_map(|b| b.component_names()).collect();
+            all.sort();
+            all.dedup();
+            return Err(Error::system(format!(
+                "--set {o}: no setup of this experiment has a component {comp} (components: {})",
+                all.join(", ")
+            )));
+        }
+    }
     for r in replace {
         if !builders
             .iter()
@@ -309,6 +329,22 @@ pub fn hand_options(a: &HandArgs) -> Result<hand::HandOptions> {
     })
 }
 
+/// Prints where the results are and the table, if this run wrote one (a run that failed before
+/// its first trial leaves an older `summary.md` of the folder unprinted).
+fn report_results(out: &Path, started: std::time::SystemTime) {
+    let md = out.join("summary.md");
+    let fresh = std::fs::metadata(&md)
+        .and_then(|m| m.modified())
+        .is_ok_and(|t| t >= started);
+    if !fresh {
+        return;
+    }
+    eprintln!("results in {}", out.display());
+    if let Ok(text) = std::fs::read_to_string(&md) {
+        println!("{text}");
+    }
+}
+
 /// Runs `master experiment ...`; prints where the results are.
 pub fn command(cmd: &ExperimentCommand) -> Result<()> {
     match cmd {
@@ -335,11 +371,9 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
                 print_plan("wheeled", &o.out, o.first_trial, o.trials);
                 return Ok(());
             }
+            let started = std::time::SystemTime::now();
             let r = wheeled::run(&o);
-            eprintln!("results in {}", o.out.display());
-            if let Ok(md) = std::fs::read_to_string(o.out.join("summary.md")) {
-                println!("{md}");
-            }
+            report_results(&o.out, started);
             r.map(|_| ())
         }
         ExperimentCommand::Hand(a) => {
@@ -348,11 +382,9 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
                 print_plan("hand", &o.out, o.first_trial, o.trials);
                 return Ok(());
             }
+            let started = std::time::SystemTime::now();
             let r = hand::run(&o);
-            eprintln!("results in {}", o.out.display());
-            if let Ok(md) = std::fs::read_to_string(o.out.join("summary.md")) {
-                println!("{md}");
-            }
+            report_results(&o.out, started);
             r
         }
     }

@@ -398,7 +398,11 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
             &o.systems, s.system, &RECORD, &o.replace,
         )?);
     }
-    super::check_replacements(&o.replace, &builders.iter().collect::<Vec<_>>())?;
+    super::check_replacements(
+        &o.replace,
+        &o.overrides,
+        &builders.iter().collect::<Vec<_>>(),
+    )?;
     // A part is only what finished: part.json is written after the last trial.
     parts::remove_part(&o.out)?;
     let jobs: Vec<(usize, usize)> = (o.first_trial..o.first_trial + o.trials)
