@@ -110,5 +110,9 @@ fn inf_fed_into_homeokinesis1_stops_the_run_naming_component_variable_and_time()
         "{text}"
     );
     assert!(times.iter().all(|&t| t <= 0.2 + 1e-12), "{text}");
-    assert_eq!(rows[1][1], "1.7e308", "post.yR[1] at 0.1: {text}");
+    assert_eq!(
+        rows[1][1].parse::<f64>().ok(),
+        Some(1.7e308),
+        "post.yR[1] at 0.1: {text}"
+    );
 }
