@@ -421,7 +421,8 @@ const SERIALIZE_FUNCTIONS: &[&str] = &[
 ];
 
 /// The FMI 2.0 Co-Simulation functions (all 34 of `fmi2Functions.h`) that `lib` lacks.
-fn missing_functions(lib: &libloading::Library) -> Vec<&'static str> {
+/// The FMI 2.0 CS functions (of all 34) the library does not export.
+pub(crate) fn missing_functions(lib: &libloading::Library) -> Vec<&'static str> {
     Fmi2Functions::ALL_NAMES
         .iter()
         .copied()

@@ -15,45 +15,6 @@ use std::ffi::{c_char, CStr};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-/// Every function an FMI 2.0 Co-Simulation binary must export (FMI 2.0 sections 2.1 and 4.2;
-/// unsupported ones must still exist and return fmi2Error).
-pub const CS_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
-
 /// The largest modelDescription.xml read (a hostile archive may claim anything).
 const MAX_XML_BYTES: u64 = 64 << 20;
 /// The largest binary extracted for the function checks.
@@ -821,14 +782,8 @@ fn check_binary(so: &Path, p: &mut Vec<String>) -> bool {
             return false;
         }
     };
-    let missing: Vec<&str> = CS_FUNCTIONS
-        .iter()
-        .copied()
-        .filter(|f| {
-            // SAFETY: only the symbol's presence is checked.
-            unsafe { lib.get::<*const ()>(format!("{f}\0").as_bytes()) }.is_err()
-        })
-        .collect();
+    // Every function must be exported, supported or not (FMI 2.0 sections 2.1 and 4.2).
+    let missing = crate::fmu::missing_functions(&lib);
     if !missing.is_empty() {
         p.push(format!(
             "the binary does not export {} (FMI 2.0 requires every function, supported or not)",
