@@ -98,9 +98,9 @@ fn model_description_problems_each_give_their_line() {
             variant(d, "calculated_with_start", |e| {
                 edit_xml(
                     e,
-                    r#"initial="calculated">
+                    r#"causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>"#,
-                    r#"initial="calculated">
+                    r#"causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real start="2.0"/>"#,
                 )
             }),
@@ -120,11 +120,11 @@ fn model_description_problems_each_give_their_line() {
             variant(d, "no_initial_unknowns", |e| {
                 edit_xml(
                     e,
-                    "    <InitialUnknowns>\n      <Unknown index=\"5\"/>\n    </InitialUnknowns>\n",
+                    "    <InitialUnknowns>\n      <Unknown index=\"2\" dependencies=\"1 3 4\"/>\n      <Unknown index=\"5\" dependencies=\"3\"/>\n    </InitialUnknowns>\n",
                     "",
                 )
             }),
-            "no <InitialUnknowns>, but these must be listed there: gain2",
+            "no <InitialUnknowns>, but these must be listed there: y, gain2",
         ),
         (
             variant(d, "duplicate_name", |e| {
@@ -161,8 +161,20 @@ fn model_description_problems_each_give_their_line() {
             "variable \"u\" must not have an initial attribute",
         ),
         (
+            variant(d, "missing_initial_unknown", |e| {
+                edit_xml(e, "      <Unknown index=\"2\" dependencies=\"1 3 4\"/>\n", "")
+            }),
+            "\"y\" (initial calculated) is missing from <InitialUnknowns>",
+        ),
+        (
+            variant(d, "bad_dependency", |e| {
+                edit_xml(e, r#"<Unknown index="5" dependencies="3"/>"#, r#"<Unknown index="5" dependencies="42"/>"#)
+            }),
+            "<InitialUnknowns> dependencies of \"gain2\" name a variable that does not exist",
+        ),
+        (
             variant(d, "bad_index", |e| {
-                edit_xml(e, r#"<Unknown index="5"/>"#, r#"<Unknown index="99"/>"#)
+                edit_xml(e, r#"<Unknown index="5" dependencies="3"/>"#, r#"<Unknown index="99" dependencies="3"/>"#)
             }),
             "<InitialUnknowns><Unknown index=\"99\"> is not the index of a variable",
         ),
