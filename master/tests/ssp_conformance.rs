@@ -457,7 +457,7 @@ fn nested_systems_are_flattened() {
 fn unit_fmu(dir: &Path) {
     let xml = test_xml("Passthrough");
     let u = r#"<Real min="-1000000.0" max="1000000.0" start="0.0"/>"#;
-    let y = "description=\"gain*u + offset\" causality=\"output\" variability=\"continuous\" initial=\"exact\">\n      <Real start=\"0.0\"/>";
+    let y = "description=\"gain*u + offset\" causality=\"output\" variability=\"continuous\" initial=\"calculated\">\n      <Real/>";
     assert!(xml.contains(u) && xml.contains(y), "{xml}");
     let xml = xml
         .replacen(u, &u.replace("<Real", r#"<Real unit="m""#), 1)
