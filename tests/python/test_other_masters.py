@@ -37,7 +37,8 @@ sources, and checked by the tests below):
   (`test_shipped_system_every_variable_equals_libcosim_and_ecos`).
   After each step ecos transfers and sets the inputs at once, so an input read after the step to t_k holds the
   value for the next step (the others set it at the start of the next step). Time is accumulated as t + h in
-  doubles (0.30000000000000004 after 3 steps of 0.1). Needs libtbb.so.12 on the host (Debian: libtbb12).
+  doubles (0.30000000000000004 after 3 steps of 0.1). Needs libtbb.so.12: the pinned `tbb` wheel puts it in the
+  venv, and the test command puts the venv's lib/ on LD_LIBRARY_PATH.
 """
 
 import math
