@@ -207,6 +207,41 @@ pub struct Fmu {
     root: PathBuf,
 }
 
+/// Folders of the FMUs this process unpacked and still holds. A process that exits without
+/// unwinding (a second interrupt, a step that outlives `--timeout`) runs no destructor, so the
+/// exit paths remove them with [`remove_unpacked`].
+static UNPACKED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn register_unpacked(dir: &Path) {
+    UNPACKED
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .push(dir.to_path_buf());
+}
+
+/// Removes the folders of every FMU still unpacked (before `std::process::exit`).
+pub fn remove_unpacked() {
+    let dirs = std::mem::take(
+        &mut *UNPACKED
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner),
+    );
+    for d in dirs {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        if self.dir.is_some() {
+            UNPACKED
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .retain(|d| *d != self.root);
+        }
+    }
+}
+
 impl std::fmt::Debug for Fmu {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Fmu")
@@ -231,6 +266,7 @@ impl Fmu {
                 .prefix("gos-fmu-")
                 .tempdir()
                 .map_err(|e| Error::io(std::env::temp_dir(), e))?;
+            register_unpacked(dir.path());
             entries = Some(unzip_filtered(path, dir.path(), fmu_entry_needed)?);
             let root = dir.path().to_path_buf();
             (Some(dir), root)

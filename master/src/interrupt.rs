@@ -23,6 +23,7 @@ pub fn install() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
             eprintln!("\nsecond interrupt: exiting now");
+            crate::fmu::remove_unpacked();
             std::process::exit(EXIT_INTERRUPTED as i32);
         }
         eprintln!("\ninterrupt: stopping after the current step (again to exit at once)");
@@ -52,6 +53,7 @@ pub fn start_timeout(limit: std::time::Duration) {
             "\ntimeout: {:.3} s of wall time passed and a step is still running: exiting now",
             limit.as_secs_f64()
         );
+        crate::fmu::remove_unpacked();
         std::process::exit(EXIT_TIMEOUT as i32);
     });
 }

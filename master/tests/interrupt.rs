@@ -229,13 +229,17 @@ fn timeout_stops_a_long_run_with_status_124() {
 }
 
 /// `--timeout` also ends a run whose FMU hangs inside doStep (the test FMU stalls 30 s at t = 1):
-/// the process exits 124 shortly after the grace period, with the rows before the stall.
+/// the process exits 124 shortly after the grace period, with the rows before the stall, and
+/// leaves no unpacked FMU behind (no destructor runs on that exit).
 #[test]
 fn timeout_ends_a_hanging_fmu() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r.csv");
+    let tmp = dir.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
     let t0 = Instant::now();
     let p = Command::new(env!("CARGO_BIN_EXE_master"))
+        .env("TMPDIR", &tmp)
         .arg("simulate")
         .arg(common::passthrough())
         .args(["--stop-time", "10", "--record", "y,steps", "--timeout", "1"])
@@ -263,4 +267,6 @@ fn timeout_ends_a_hanging_fmu() {
         12,
         "header and the rows of t = 0 .. 1:\n{text}"
     );
+    let left: Vec<_> = std::fs::read_dir(&tmp).unwrap().collect();
+    assert!(left.is_empty(), "left in TMPDIR: {left:?}");
 }
