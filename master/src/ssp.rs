@@ -1144,25 +1144,19 @@ pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp>
         if let Some(r) = replacements.iter().find(|r| r.component == c.name) {
             let label = format!("--replace {}={}", r.component, r.fmu.display());
             let fmu = Fmu::load(&r.fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
-            let connected = |var: &str| {
-                ssd.connections.iter().any(|k| {
-                    (k.start_element == c.name && k.start_connector == var)
-                        || (k.end_element == c.name && k.end_connector == var)
-                })
-            };
-            let missing: Vec<&str> = c
-                .connectors
+            // Every variable of this component that a connection names must exist in the
+            // replacement (SSP connections name connectors, but the master accepts variables).
+            let missing: Vec<&str> = ssd
+                .connections
                 .iter()
-                .map(|k| k.name.as_str())
-                .chain(ssd.connections.iter().flat_map(|k| {
+                .flat_map(|k| {
                     [
                         (k.start_element == c.name).then_some(k.start_connector.as_str()),
                         (k.end_element == c.name).then_some(k.end_connector.as_str()),
                     ]
-                    .into_iter()
-                    .flatten()
-                }))
-                .filter(|v| connected(v) && fmu.md.variable(v).is_none())
+                })
+                .flatten()
+                .filter(|v| fmu.md.variable(v).is_none())
                 .collect::<BTreeSet<_>>()
                 .into_iter()
                 .collect();

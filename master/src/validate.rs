@@ -120,6 +120,13 @@ fn initial_case(c: Caus, v: Vari) -> (&'static [&'static str], Option<&'static s
 
 const TYPES: [&str; 5] = ["Real", "Integer", "Boolean", "String", "Enumeration"];
 
+/// The type element (`<Real>`, `<Integer>`, ...) of a ScalarVariable, SimpleType or Connector.
+fn type_element(el: &Element) -> Option<&Element> {
+    el.children
+        .iter()
+        .find(|c| TYPES.contains(&c.name.as_str()))
+}
+
 /// The problems of a model description's text (FMI 2.0 section 2.2), each with its line.
 pub fn check_model_description(text: &str) -> Vec<String> {
     let mut p = Vec::new();
@@ -241,11 +248,7 @@ pub fn check_model_description(text: &str) -> Vec<String> {
                 p.push(format!("{}: <SimpleType> has no name", at(st)));
                 continue;
             };
-            let Some(ty) = st
-                .children
-                .iter()
-                .find(|c| TYPES.contains(&c.name.as_str()))
-            else {
+            let Some(ty) = type_element(st) else {
                 p.push(format!("{}: type \"{name}\" has no type element", at(st)));
                 continue;
             };
@@ -898,12 +901,7 @@ fn connectors_of(el: &Element) -> HashMap<String, Connector> {
         .map(|cs| {
             cs.children_named("Connector")
                 .map(|k| {
-                    let ty = k
-                        .children
-                        .iter()
-                        .find(|t| TYPES.contains(&t.name.as_str()))
-                        .map(|t| t.name.clone())
-                        .unwrap_or_default();
+                    let ty = type_element(k).map(|t| t.name.clone()).unwrap_or_default();
                     (
                         k.attr("name").unwrap_or("").to_string(),
                         Connector {
@@ -1030,12 +1028,7 @@ impl SystemCheck {
         {
             let cn = k.attr("name").unwrap_or("");
             let kind = k.attr("kind").unwrap_or("");
-            let ty = k
-                .children
-                .iter()
-                .find(|t| TYPES.contains(&t.name.as_str()))
-                .map(|t| t.name.as_str())
-                .unwrap_or("");
+            let ty = type_element(k).map(|t| t.name.as_str()).unwrap_or("");
             match vars.get(cn) {
                 None => self.problems.push(format!(
                     "{}: component {name}: connector {cn} is not a variable of its FMU",
@@ -1225,12 +1218,7 @@ fn fmu_variables(fmu: &Path) -> Option<HashMap<String, (String, String)>> {
         .child("ModelVariables")?
         .children_named("ScalarVariable")
     {
-        let ty = sv
-            .children
-            .iter()
-            .find(|c| TYPES.contains(&c.name.as_str()))
-            .map(|c| c.name.clone())
-            .unwrap_or_default();
+        let ty = type_element(sv).map(|c| c.name.clone()).unwrap_or_default();
         out.insert(
             sv.attr("name")?.to_string(),
             (ty, sv.attr("causality").unwrap_or("local").to_string()),

@@ -341,7 +341,7 @@ pub fn run(o: &HandOptions) -> Result<()> {
     parts::remove_part(&o.out)?;
     let framework = super::load_system_with(&o.systems, "hand_framework", &RECORD, &o.replace)?;
     let direct = super::load_system_with(&o.systems, "hand_direct", &RECORD, &o.replace)?;
-    super::check_replacements(&o.replace, &o.overrides, &[&framework, &direct])?;
+    super::check_components(&o.replace, &o.overrides, &[&framework, &direct])?;
     enum Job {
         Place(&'static str, usize),
         Transparency(usize),

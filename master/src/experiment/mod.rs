@@ -75,7 +75,7 @@ pub fn load_system_with(
 
 /// Refuses a `--set` or a `--replace` whose component none of the experiment's systems has
 /// (a misspelt `plnt.seed=3` would otherwise change nothing without a word).
-pub fn check_replacements(
+pub fn check_components(
     replace: &[ssp::Replacement],
     overrides: &[String],
     builders: &[&SystemBuilder],

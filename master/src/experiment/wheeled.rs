@@ -398,7 +398,7 @@ pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
             &o.systems, s.system, &RECORD, &o.replace,
         )?);
     }
-    super::check_replacements(
+    super::check_components(
         &o.replace,
         &o.overrides,
         &builders.iter().collect::<Vec<_>>(),
