@@ -730,8 +730,21 @@ impl SystemBuilder {
 
 static NEXT_SYSTEM_ID: AtomicU64 = AtomicU64::new(1);
 
+/// Applies the LinearTransformations of one instance's Real inputs in place.
+#[cold]
+#[inline(never)]
+fn linear_inputs(b: &mut TypedBuffers, xf: Range<usize>) {
+    for x in &b.xf[xf] {
+        if let Transform::Linear { factor, offset } = x.t {
+            b.in_f[x.slot] = factor * b.in_f[x.slot] + offset;
+        }
+    }
+}
+
 /// Applies the Integer or Boolean mappings of `xf` to the copied input values. A value
 /// without a map entry stops the run with an error naming the connection.
+#[cold]
+#[inline(never)]
 fn map_inputs(b: &mut TypedBuffers, xf: Range<usize>, time: f64) -> Result<()> {
     for x in &b.xf[xf] {
         let v = b.in_vals[x.slot];
@@ -974,17 +987,21 @@ impl System {
         Ok(())
     }
 
+    /// Copies an instance's connected inputs from their sources, applies the connections'
+    /// transformations (SSP 1.0 5.6.2) if it has any, and sets them. Instances without a
+    /// transformation pay one flag test per type.
     #[inline]
     fn set_inputs(&mut self, i: usize) -> Result<()> {
+        let time = self.time;
         let c = &mut self.comps[i];
-        if c.has_xf {
-            return self.set_inputs_transformed(i);
-        }
         let r = c.inp[0].clone();
         if !r.is_empty() {
             let b = &mut self.real;
             for k in r.clone() {
                 b.in_f[k] = b.out_f[b.in_src[k]];
+            }
+            if c.has_xf {
+                linear_inputs(b, c.xf[0].clone());
             }
             c.inst.set_real(&c.in_vrs[0], &b.in_f[r])?;
         }
@@ -994,6 +1011,9 @@ impl System {
             for k in r.clone() {
                 b.in_vals[k] = b.out_vals[b.in_src[k]];
             }
+            if c.has_xf {
+                map_inputs(b, c.xf[1].clone(), time)?;
+            }
             c.inst.set_integer(&c.in_vrs[1], &b.in_vals[r])?;
         }
         let r = c.inp[2].clone();
@@ -1002,50 +1022,9 @@ impl System {
             for k in r.clone() {
                 b.in_vals[k] = b.out_vals[b.in_src[k]];
             }
-            c.inst.set_boolean(&c.in_vrs[2], &b.in_vals[r])?;
-        }
-        if !self.str_conns.is_empty() {
-            self.set_string_inputs(i)?;
-        }
-        Ok(())
-    }
-
-    /// [`System::set_inputs`] for an instance with at least one transformed input (SSP
-    /// connection transformations): copy, transform, set. Out of line, so that instances
-    /// without transformations pay one flag test.
-    #[cold]
-    #[inline(never)]
-    fn set_inputs_transformed(&mut self, i: usize) -> Result<()> {
-        let c = &mut self.comps[i];
-        let r = c.inp[0].clone();
-        if !r.is_empty() {
-            let b = &mut self.real;
-            for k in r.clone() {
-                b.in_f[k] = b.out_f[b.in_src[k]];
+            if c.has_xf {
+                map_inputs(b, c.xf[2].clone(), time)?;
             }
-            for x in &b.xf[c.xf[0].clone()] {
-                if let Transform::Linear { factor, offset } = x.t {
-                    b.in_f[x.slot] = factor * b.in_f[x.slot] + offset;
-                }
-            }
-            c.inst.set_real(&c.in_vrs[0], &b.in_f[r])?;
-        }
-        let r = c.inp[1].clone();
-        if !r.is_empty() {
-            let b = &mut self.int;
-            for k in r.clone() {
-                b.in_vals[k] = b.out_vals[b.in_src[k]];
-            }
-            map_inputs(b, c.xf[1].clone(), self.time)?;
-            c.inst.set_integer(&c.in_vrs[1], &b.in_vals[r])?;
-        }
-        let r = c.inp[2].clone();
-        if !r.is_empty() {
-            let b = &mut self.boolean;
-            for k in r.clone() {
-                b.in_vals[k] = b.out_vals[b.in_src[k]];
-            }
-            map_inputs(b, c.xf[2].clone(), self.time)?;
             c.inst.set_boolean(&c.in_vrs[2], &b.in_vals[r])?;
         }
         if !self.str_conns.is_empty() {
