@@ -1,18 +1,16 @@
-//! FMI 2.0 Co-Simulation for this project's FMUs.
+//! FMI 2.0 Co-Simulation export for this project's FMUs (the FMU side; the importer is the
+//! master, and both share the ABI crate `fmi2_abi`).
 //!
 //! - [`model`]: what a model implements (variable table, [`Model`] trait).
 //! - [`xml`]: modelDescription.xml and GUID generation from the table.
-//! - [`abi`]: the C types of the FMI 2.0 headers and the function table of a loaded binary
-//!   (shared with the master).
+//! - [`abi`]: the C types of the FMI 2.0 headers and one function-pointer type per function
+//!   (the crate `fmi2_abi`, re-exported).
 //! - [`export`]: the 34 exported functions, the CS state machine, FMU states; stamped into a
 //!   cdylib by `export_fmus!`.
-//! - `state_mac`: the provenance tag of serialized FMU states (trusted only if this process
-//!   wrote them).
 
-pub mod abi;
+pub use fmi2_abi as abi;
 pub mod export;
 pub mod model;
-mod state_mac;
 pub mod xml;
 
 pub use model::*;

@@ -6,52 +6,8 @@
 
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
-/// FMI 2.0 base type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-/// FMI 2.0 causality.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-/// FMI 2.0 variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial` attribute.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
-
-/// A typed value (start values, generic access).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
+/// The attribute enums and the typed value are the ABI crate's, shared with the importer.
+pub use fmi2_abi::{Causality, Initial, Value, VarType, Variability};
 
 /// One scalar variable of the model description.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,6 +1,6 @@
 //! modelDescription.xml generation from a [`ModelSpec`], and the GUID derived from it.
 
-use crate::model::{Causality, Initial, ModelSpec, Value, VarType, Variability};
+use crate::model::{Causality, Initial, ModelSpec, Value, VarType};
 use std::fmt::Write;
 
 /// Namespace of the name-based (v5) GUIDs: the GUID changes whenever the XML does.
@@ -30,35 +30,6 @@ pub(crate) fn escape(s: &str) -> String {
         }
     }
     out
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
 
 /// Shortest text that reads back as the same f64.
@@ -137,18 +108,13 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
         let _ = write!(
             x,
             r#" causality="{}" variability="{}""#,
-            causality(v.causality),
-            variability(v.variability)
+            v.causality.name(),
+            v.variability.name()
         );
         if let Some(i) = v.initial {
-            let _ = write!(x, r#" initial="{}""#, initial(i));
+            let _ = write!(x, r#" initial="{}""#, i.name());
         }
-        let tag = match v.ty {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        };
+        let tag = v.ty.name();
         let _ = write!(x, ">\n      <{tag}");
         if let Some(u) = &v.unit {
             let _ = write!(x, r#" unit="{}""#, escape(u));
