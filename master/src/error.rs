@@ -1,7 +1,7 @@
 //! The master's error type. Every message names what failed: the file (and line), the
 //! component and variable, or the instance, FMI function and simulation time.
 
-use fmi2::abi::Fmi2Status;
+use fmi2_abi::Fmi2Status;
 use std::path::PathBuf;
 
 /// Result with the master's [`Error`].

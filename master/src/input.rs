@@ -6,7 +6,7 @@
 //! later row then counts from that time on.
 
 use crate::error::{Error, Result};
-use crate::md::{Causality, Value, VarType};
+use crate::import::model_description::{Causality, Value, VarType};
 use crate::system::{Inputs, System, SystemBuilder, VarRef};
 use std::path::{Path, PathBuf};
 

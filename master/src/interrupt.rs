@@ -23,7 +23,7 @@ pub fn install() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
             eprintln!("\nsecond interrupt: exiting now");
-            crate::fmu::remove_unpacked();
+            crate::import::remove_unpacked();
             std::process::exit(EXIT_INTERRUPTED as i32);
         }
         eprintln!("\ninterrupt: stopping after the current step (again to exit at once)");
@@ -53,7 +53,7 @@ pub fn start_timeout(limit: std::time::Duration) {
             "\ntimeout: {:.3} s of wall time passed and a step is still running: exiting now",
             limit.as_secs_f64()
         );
-        crate::fmu::remove_unpacked();
+        crate::import::remove_unpacked();
         std::process::exit(EXIT_TIMEOUT as i32);
     });
 }

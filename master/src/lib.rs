@@ -2,8 +2,8 @@
 //! SSP 1.0 systems with fixed-step Jacobi or Gauss–Seidel, records results, and saves and
 //! restores the state of a whole system.
 //!
-//! - [`md`]: modelDescription.xml parser.
-//! - [`fmu`]: loading ([`Fmu::load`], [`preload_library`]) and the instance API ([`Instance`]).
+//! - [`import`]: loading an FMU ([`Fmu::load`], [`preload_library`]), its modelDescription.xml
+//!   ([`import::model_description`]) and the instance API ([`Instance`]).
 //! - [`ssp`]: SSD/SSP parser and loader ([`ssp::load`]).
 //! - [`system`]: [`SystemBuilder`], [`System`], [`Snapshot`].
 //! - [`results`]: [`Recorder`], [`Results`] (in memory), [`CsvWriter`].
@@ -11,10 +11,9 @@
 
 pub mod error;
 pub mod experiment;
-pub mod fmu;
+pub mod import;
 pub mod input;
 pub mod interrupt;
-pub mod md;
 pub mod results;
 pub mod ssp;
 pub mod system;
@@ -22,9 +21,10 @@ pub mod validate;
 mod xmltree;
 
 pub use error::{Error, Result};
-pub use fmi2::model::{Causality, Value, VarType, Variability};
-pub use fmu::{preload_library, Fmu, FmuState, Instance, LogLevel};
-pub use md::{ModelDescription, ScalarVariable};
+pub use fmi2_abi::{Causality, Value, VarType, Variability};
+pub use import::{
+    preload_library, Fmu, FmuState, Instance, LogLevel, ModelDescription, ScalarVariable,
+};
 pub use results::{CsvWriter, NoRecorder, Recorder, Results, Tee};
 pub use system::{
     Algorithm, Inputs, RecordSelection, Snapshot, System, SystemBuilder, Transform, VarRef,

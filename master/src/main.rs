@@ -1,7 +1,7 @@
 //! `master`: inspect and simulate FMI 2.0 Co-Simulation FMUs and SSP systems.
 
 use clap::{Parser, Subcommand};
-use master::md::{causality_name, type_name, variability_name};
+use master::import::model_description::{causality_name, type_name, variability_name};
 use master::{Algorithm, CsvWriter, Fmu, LogLevel, NoRecorder, RecordSelection, Recorder, Value};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -84,7 +84,7 @@ struct SimArgs {
     #[arg(long, value_parser = parse_tolerance)]
     tolerance: Option<f64>,
     /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
-    #[arg(long, value_name = "SIZE", value_parser = master::fmu::parse_size)]
+    #[arg(long, value_name = "SIZE", value_parser = master::import::parse_size)]
     unpack_limit: Option<u64>,
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
@@ -212,7 +212,7 @@ fn info(file: &Path) -> master::Result<()> {
 
 fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(n) = a.unpack_limit {
-        master::fmu::set_unpack_limit(n);
+        master::import::set_unpack_limit(n);
     }
     for lib in &a.preload {
         master::preload_library(lib)?;

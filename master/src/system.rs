@@ -11,10 +11,10 @@
 //! hashing or locking (String connections are the exception: they copy strings).
 
 use crate::error::{Error, Result};
-use crate::fmu::{Fmu, FmuState, Instance, LogLevel};
-use crate::md::{
+use crate::import::model_description::{
     causality_name, parse_value, type_name, Causality, ScalarVariable, Value, VarType, Variability,
 };
+use crate::import::{Fmu, FmuState, Instance, LogLevel};
 use crate::results::Recorder;
 use std::collections::BTreeMap;
 use std::ops::Range;

@@ -8,7 +8,7 @@
 //! components' FMUs, connectors against the FMUs' variables, connections, parameter bindings
 //! and the execution-order annotation, then loads it as `simulate` would.
 
-use crate::fmu::{Fmu, LogLevel};
+use crate::import::{Fmu, LogLevel};
 use crate::xmltree::{self, Element};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::ffi::{c_char, CStr};
@@ -786,7 +786,7 @@ fn check_binary(so: &Path, p: &mut Vec<String>) -> bool {
         }
     };
     // Every function must be exported, supported or not (FMI 2.0 sections 2.1 and 4.2).
-    let missing = crate::fmu::missing_functions(&lib);
+    let missing = crate::import::missing_functions(&lib);
     if !missing.is_empty() {
         p.push(format!(
             "the binary does not export {} (FMI 2.0 requires every function, supported or not)",
@@ -830,7 +830,7 @@ pub fn validate_system(path: &Path) -> Vec<String> {
             Ok(t) => t,
             Err(e) => return vec![format!("cannot create a temporary folder: {e}")],
         };
-        if let Err(e) = crate::fmu::unzip(path, tmp.path()) {
+        if let Err(e) = crate::import::unzip(path, tmp.path()) {
             return vec![e.to_string()];
         }
         (

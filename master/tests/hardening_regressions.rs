@@ -32,7 +32,8 @@ fn big_md(n: usize) -> String {
 fn parsing_a_large_model_description_is_linear() {
     let s = big_md(16_000);
     let t = Instant::now();
-    let md = master::md::ModelDescription::parse(&s, Path::new("big.xml")).unwrap();
+    let md = master::import::model_description::ModelDescription::parse(&s, Path::new("big.xml"))
+        .unwrap();
     let dt = t.elapsed().as_secs_f64();
     assert_eq!(md.variables.len(), 16_000);
     assert!(dt < 10.0, "16,000 variables took {dt:.1} s");
@@ -79,7 +80,7 @@ fn deep_nesting_inner() {
         "<a>".repeat(d),
         "</a>".repeat(d)
     );
-    let r = master::md::ModelDescription::parse(&s, Path::new("deep.xml"));
+    let r = master::import::model_description::ModelDescription::parse(&s, Path::new("deep.xml"));
     assert!(r.is_err(), "100,000 nesting levels accepted");
     let r = master::ssp::Ssd::parse(&s, Path::new("deep.ssd"), Path::new("."));
     assert!(r.is_err());

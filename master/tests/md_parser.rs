@@ -1,6 +1,8 @@
 //! modelDescription.xml parser on hand-written snippets.
 
-use master::md::{Causality, Initial, ModelDescription, Value, VarType, Variability};
+use master::import::model_description::{
+    Causality, Initial, ModelDescription, Value, VarType, Variability,
+};
 use std::path::Path;
 
 fn parse(xml: &str) -> Result<ModelDescription, String> {

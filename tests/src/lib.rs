@@ -2,6 +2,15 @@
 //! binaries through the real C ABI, a recording logger, and a small reader of the
 //! modelDescription.xml inside the zip.
 //!
+//! This is a second FMU host, independent of the master's (`master::import`) on purpose: it is
+//! the referee of the export layer, so it must not share the master's assumptions. A host
+//! written separately finds what the master's host would hide (the master tolerates and
+//! works around non-conforming FMUs, skips calls it does not need, and keeps only the errors of
+//! the log). This one calls every function as the tests say, records every message, and reads
+//! the XML with its own parser. It shares with the master only what the standard fixes: the
+//! ABI types (`fmi2_abi`), the symbol table of a binary (`master::import::Fmi2Functions`, typed
+//! by that crate) and the C logger shim that formats printf-style messages.
+//!
 //! FMUs are built by `cargo xtask fmus`: shipped ones into `$GOS_FMU_DIR` (default
 //! `<workspace>/target/fmu`), test-only ones into `$GOS_FMU_TEST_DIR` (default the sibling
 //! `fmu-test` of the FMU directory).
@@ -11,6 +20,7 @@ pub mod fuzz_state;
 pub mod mutate;
 
 use fmi2::abi::*;
+pub use master::import::Fmi2Functions;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -214,18 +224,14 @@ pub struct LogMessage {
     pub message: String,
 }
 
-type SinkFn = extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
-
-/// The component environment handed to an FMU: the C shim calls `sink` (first field) with the
-/// formatted message; the messages are recorded.
-#[repr(C)]
+/// The component environment handed to an FMU: every message the FMU logs, formatted by the C
+/// shim and recorded by [`gos_test_log_sink`].
 pub struct Recorder {
-    sink: SinkFn,
     messages: Mutex<Vec<LogMessage>>,
 }
 
 unsafe extern "C" {
-    /// `fmi2CallbackLogger` implemented in csrc/logger.c.
+    /// `fmi2CallbackLogger`, the master's `logger.c` compiled with this host's names.
     fn gos_test_logger(
         env: *mut c_void,
         instance: *const c_char,
@@ -245,13 +251,18 @@ fn lossy(p: *const c_char) -> String {
     }
 }
 
-extern "C" fn record(
+/// Receives every formatted message from the C shim.
+#[unsafe(no_mangle)]
+extern "C" fn gos_test_log_sink(
     env: *mut c_void,
     instance: *const c_char,
     status: c_int,
     category: *const c_char,
     message: *const c_char,
 ) {
+    if env.is_null() {
+        return;
+    }
     // SAFETY: env is the `Recorder` we handed to fmi2Instantiate; it outlives the instance.
     let rec = unsafe { &*(env as *const Recorder) };
     let m = LogMessage {
@@ -273,7 +284,6 @@ impl Recorder {
     /// A new empty recorder (boxed: its address is the component environment).
     pub fn new() -> Box<Recorder> {
         Box::new(Recorder {
-            sink: record,
             messages: Mutex::new(Vec::new()),
         })
     }
@@ -366,12 +376,11 @@ impl Fmu {
 
     /// The model descriptions the binary itself exports (`gosFmuModelDescription(0..)`).
     pub fn binary_model_descriptions(&self) -> Vec<String> {
-        type Describe = unsafe extern "C" fn(usize) -> *const c_char;
         // SAFETY: exported by every binary of this workspace with this signature.
         unsafe {
             let d = self
                 .lib
-                .get::<Describe>(b"gosFmuModelDescription\0")
+                .get::<GosFmuModelDescriptionFn>(b"gosFmuModelDescription\0")
                 .expect("no gosFmuModelDescription");
             let mut out = Vec::new();
             for i in 0.. {

@@ -5,7 +5,7 @@
 use fmi2::abi::*;
 use std::ptr::{null, null_mut};
 use system_tests::checks::{self, legal};
-use system_tests::{status, Fmu, Instance};
+use system_tests::{status, Fmi2Functions, Fmu, Instance};
 
 fn fmu() -> Fmu {
     Fmu::load("Passthrough")

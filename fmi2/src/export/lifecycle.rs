@@ -4,8 +4,8 @@
 use super::erased_model::ModelEntry;
 use super::instance::{
     check_array, ctx, instance, panic_message, slice, type_index, with_instance, Clock, Instance,
-    ALL_BUT_FATAL, DEAD_MAGIC, INITIALIZATION_MODE, INSTANCE_MAGIC, INSTANTIATED, S,
-    STEP_COMPLETE, TERMINATE_STATES,
+    ALL_BUT_FATAL, DEAD_MAGIC, INITIALIZATION_MODE, INSTANCE_MAGIC, INSTANTIATED, S, STEP_COMPLETE,
+    TERMINATE_STATES,
 };
 use super::logging::{call_logger, to_cstring, Callbacks, Logger};
 use super::resource_uri::resource_path;

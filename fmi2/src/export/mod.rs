@@ -71,6 +71,5 @@ pub use status::{
     get_boolean_status, get_integer_status, get_real_status, get_status, get_string_status,
 };
 pub use values::{
-    get_boolean, get_integer, get_real, get_string, set_boolean, set_integer, set_real,
-    set_string,
+    get_boolean, get_integer, get_real, get_string, set_boolean, set_integer, set_real, set_string,
 };

@@ -42,11 +42,11 @@ fn judge_error(msg: &str, path: &str) -> Outcome {
     }
 }
 
-/// Target (a): `master::md::ModelDescription::parse`.
+/// Target (a): `master::import::model_description::ModelDescription::parse`.
 pub fn md(input: &[u8]) -> Outcome {
     let text = String::from_utf8_lossy(input);
     let path = Path::new("fuzz/modelDescription.xml");
-    match master::md::ModelDescription::parse(&text, path) {
+    match master::import::model_description::ModelDescription::parse(&text, path) {
         Ok(_) => Outcome::Accepted,
         Err(e) => judge_error(&e.to_string(), "fuzz/modelDescription.xml"),
     }

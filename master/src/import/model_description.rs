@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::xmltree::{self, Element};
-pub use fmi2::model::{Causality, Initial, Value, VarType, Variability};
+pub use fmi2_abi::{Causality, Initial, Value, VarType, Variability};
 use std::path::{Path, PathBuf};
 
 /// The `<CoSimulation>` element.
@@ -327,29 +327,18 @@ impl Parser {
                 "valueReference=\"{vr_text}\" is not an unsigned integer"
             ))
         })?;
-        let causality = match sv.attr("causality").unwrap_or("local") {
-            "parameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "local" => Causality::Local,
-            "independent" => Causality::Independent,
-            other => return Err(ctx(format!("unknown causality \"{other}\""))),
-        };
-        let variability = match sv.attr("variability").unwrap_or("continuous") {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            "continuous" => Variability::Continuous,
-            other => return Err(ctx(format!("unknown variability \"{other}\""))),
-        };
+        let text = sv.attr("causality").unwrap_or("local");
+        let causality = Causality::from_name(text)
+            .ok_or_else(|| ctx(format!("unknown causality \"{text}\"")))?;
+        let text = sv.attr("variability").unwrap_or("continuous");
+        let variability = Variability::from_name(text)
+            .ok_or_else(|| ctx(format!("unknown variability \"{text}\"")))?;
         let initial = match sv.attr("initial") {
             None => None,
-            Some("exact") => Some(Initial::Exact),
-            Some("approx") => Some(Initial::Approx),
-            Some("calculated") => Some(Initial::Calculated),
-            Some(other) => return Err(ctx(format!("unknown initial \"{other}\""))),
+            Some(text) => Some(
+                Initial::from_name(text)
+                    .ok_or_else(|| ctx(format!("unknown initial \"{text}\"")))?,
+            ),
         };
         let type_el = sv
             .children
@@ -432,35 +421,17 @@ pub fn parse_value(ty: VarType, s: &str) -> std::result::Result<Value, String> {
     }
 }
 
-/// The FMI name of a base type.
+/// The FMI name of a base type ([`VarType::name`]).
 pub fn type_name(ty: VarType) -> &'static str {
-    match ty {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
+    ty.name()
 }
 
-/// The FMI name of a causality.
+/// The FMI name of a causality ([`Causality::name`]).
 pub fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
+    c.name()
 }
 
-/// The FMI name of a variability.
+/// The FMI name of a variability ([`Variability::name`]).
 pub fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
+    v.name()
 }

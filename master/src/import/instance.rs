@@ -1,0 +1,564 @@
+//! One Co-Simulation instance of a loaded FMU: the safe API over its C functions, with the
+//! FMU's log messages in the errors of failing calls.
+
+use super::load::Fmu;
+use super::logger::{
+    gos_master_calloc, gos_master_free, gos_master_logger, lossy, LogLevel, LogSink,
+};
+use crate::error::{Error, Result};
+use fmi2_abi::*;
+use std::ffi::{c_void, CString};
+use std::sync::Arc;
+
+/// An FMU state held by the FMU (`fmi2GetFMUstate`); free it with [`Instance::free_fmu_state`].
+#[derive(Debug)]
+pub struct FmuState {
+    ptr: Fmi2FmuState,
+    owner: usize,
+}
+
+// SAFETY: an FMU state is an opaque token; it is only used through its owning instance.
+unsafe impl Send for FmuState {}
+
+/// One Co-Simulation instance. All calls take `&mut self`: an FMI component may be used from
+/// any thread, but never concurrently. Dropping it calls `fmi2Terminate` (if initialized)
+/// and `fmi2FreeInstance`.
+pub struct Instance {
+    fmu: Arc<Fmu>,
+    c: Fmi2Component,
+    name: String,
+    time: f64,
+    initialized: bool,
+    terminated: bool,
+    /// A call returned Error or Fatal: only fmi2FreeInstance is left to call.
+    failed: bool,
+    /// A call returned Fatal: the standard allows no further call, not even fmi2FreeInstance.
+    fatal: bool,
+    /// Relative tolerance for `fmi2SetupExperiment` (the DefaultExperiment's unless set).
+    tolerance: Option<f64>,
+    /// An FMU state was taken or set: an earlier state may be restored, so steps must not be
+    /// committed (`noSetFMUStatePriorToCurrentPoint` false).
+    may_restore: bool,
+    // Both must outlive the component: FMUs may keep the pointers (FMI 2.0 allows it).
+    _callbacks: Box<Fmi2CallbackFunctions>,
+    log: Box<LogSink>,
+}
+
+// SAFETY: FMI 2.0 allows calling a component from another thread than the one that created it;
+// `&mut self` on every call rules out concurrent use.
+unsafe impl Send for Instance {}
+
+impl std::fmt::Debug for Instance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name)
+            .field("time", &self.time)
+            .finish()
+    }
+}
+
+macro_rules! check {
+    ($self:ident, $name:literal, $raw:expr) => {{
+        let raw = $raw;
+        if raw != 0 {
+            $self.status(raw, $name)?;
+        }
+    }};
+}
+
+impl Instance {
+    pub(super) fn new(fmu: Arc<Fmu>, name: &str, guid: &str, level: LogLevel) -> Result<Instance> {
+        fmu.warn_missing(level);
+        let log = LogSink::new(name, level);
+        let callbacks = Box::new(Fmi2CallbackFunctions {
+            logger: Some(gos_master_logger),
+            allocate_memory: Some(gos_master_calloc),
+            free_memory: Some(gos_master_free),
+            step_finished: None,
+            component_environment: &*log as *const LogSink as *mut c_void,
+        });
+        let cname = CString::new(name).map_err(|_| Error::system("instance name contains NUL"))?;
+        let cguid = CString::new(guid).map_err(|_| Error::system("GUID contains NUL"))?;
+        // SAFETY: all strings are NUL-terminated and the callbacks outlive the component.
+        let c = unsafe {
+            (fmu.fns.instantiate)(
+                cname.as_ptr(),
+                FMI2_CO_SIMULATION,
+                cguid.as_ptr(),
+                fmu.resource_uri.as_ptr(),
+                &*callbacks,
+                FMI2_FALSE,
+                if level == LogLevel::Verbose {
+                    FMI2_TRUE
+                } else {
+                    FMI2_FALSE
+                },
+            )
+        };
+        if c.is_null() {
+            return Err(Error::Fmi {
+                instance: name.to_string(),
+                function: "fmi2Instantiate",
+                time: 0.0,
+                status: Fmi2Status::Error,
+                messages: {
+                    let mut m = log.take_errors();
+                    if m.is_empty() {
+                        m.push(format!("returned NULL (GUID {guid})"));
+                    }
+                    m
+                },
+            });
+        }
+        let mut inst = Instance {
+            tolerance: fmu.md.default_experiment.tolerance,
+            fmu,
+            c,
+            name: name.to_string(),
+            time: 0.0,
+            initialized: false,
+            terminated: false,
+            failed: false,
+            fatal: false,
+            may_restore: false,
+            _callbacks: callbacks,
+            log,
+        };
+        if level == LogLevel::Verbose {
+            // SAFETY: valid component; 0 categories means all.
+            let s =
+                unsafe { (inst.fmu.fns.set_debug_logging)(inst.c, FMI2_TRUE, 0, std::ptr::null()) };
+            check!(inst, "fmi2SetDebugLogging", s);
+        }
+        Ok(inst)
+    }
+
+    #[cold]
+    fn status(&mut self, raw: RawStatus, function: &'static str) -> Result<()> {
+        let status = Fmi2Status::from_raw(raw);
+        match status {
+            Some(Fmi2Status::Ok) => Ok(()),
+            Some(Fmi2Status::Warning) => {
+                if self.log.level > LogLevel::Quiet {
+                    eprintln!(
+                        "warning: {}: {function} returned fmi2Warning at t = {}",
+                        self.name, self.time
+                    );
+                }
+                Ok(())
+            }
+            _ => {
+                if matches!(
+                    status,
+                    Some(Fmi2Status::Error) | Some(Fmi2Status::Fatal) | None
+                ) {
+                    self.failed = true;
+                }
+                let mut messages = self.log.take_errors();
+                if status.is_none() {
+                    messages.push(format!("unknown status value {raw}"));
+                }
+                Err(Error::Fmi {
+                    instance: self.name.clone(),
+                    function,
+                    time: self.time,
+                    status: status.unwrap_or(Fmi2Status::Fatal),
+                    messages,
+                })
+            }
+        }
+    }
+
+    /// The instance name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The FMU this is an instance of.
+    pub fn fmu(&self) -> &Arc<Fmu> {
+        &self.fmu
+    }
+
+    /// The current communication point as the master knows it.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The relative tolerance passed to `fmi2SetupExperiment` (`None`: toleranceDefined
+    /// false). Defaults to the DefaultExperiment's, as fmpy does.
+    pub fn set_tolerance(&mut self, tolerance: Option<f64>) {
+        self.tolerance = tolerance;
+    }
+
+    /// The tolerance [`Instance::setup_experiment`] passes.
+    pub fn tolerance(&self) -> Option<f64> {
+        self.tolerance
+    }
+
+    /// `fmi2SetupExperiment` with the instance's tolerance ([`Instance::set_tolerance`]).
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
+        self.time = start_time;
+        // SAFETY: valid component.
+        let s = unsafe {
+            (self.fmu.fns.setup_experiment)(
+                self.c,
+                self.tolerance.is_some() as Fmi2Boolean,
+                self.tolerance.unwrap_or(0.0),
+                start_time,
+                stop_time.is_some() as Fmi2Boolean,
+                stop_time.unwrap_or(0.0),
+            )
+        };
+        check!(self, "fmi2SetupExperiment", s);
+        Ok(())
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Result<()> {
+        // SAFETY: valid component.
+        let s = unsafe { (self.fmu.fns.enter_initialization_mode)(self.c) };
+        check!(self, "fmi2EnterInitializationMode", s);
+        Ok(())
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        // SAFETY: valid component.
+        let s = unsafe { (self.fmu.fns.exit_initialization_mode)(self.c) };
+        self.initialized = true;
+        check!(self, "fmi2ExitInitializationMode", s);
+        Ok(())
+    }
+
+    fn lengths(&self, function: &str, n: usize, m: usize) -> Result<()> {
+        if n != m {
+            return Err(Error::system(format!(
+                "{}: {function}: {n} value references but {m} values",
+                self.name
+            )));
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetReal`.
+    #[inline]
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.lengths("fmi2GetReal", vrs.len(), out.len())?;
+        // SAFETY: slices of equal length.
+        let s =
+            unsafe { (self.fmu.fns.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        check!(self, "fmi2GetReal", s);
+        Ok(())
+    }
+
+    /// `fmi2SetReal`.
+    #[inline]
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        self.lengths("fmi2SetReal", vrs.len(), values.len())?;
+        // SAFETY: slices of equal length.
+        let s =
+            unsafe { (self.fmu.fns.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        check!(self, "fmi2SetReal", s);
+        Ok(())
+    }
+
+    /// `fmi2GetInteger`.
+    #[inline]
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.lengths("fmi2GetInteger", vrs.len(), out.len())?;
+        // SAFETY: slices of equal length.
+        let s = unsafe {
+            (self.fmu.fns.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        };
+        check!(self, "fmi2GetInteger", s);
+        Ok(())
+    }
+
+    /// `fmi2SetInteger`.
+    #[inline]
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        self.lengths("fmi2SetInteger", vrs.len(), values.len())?;
+        // SAFETY: slices of equal length.
+        let s =
+            unsafe { (self.fmu.fns.set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        check!(self, "fmi2SetInteger", s);
+        Ok(())
+    }
+
+    /// `fmi2GetBoolean`; values are fmi2Boolean ints (0 = false).
+    #[inline]
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.lengths("fmi2GetBoolean", vrs.len(), out.len())?;
+        // SAFETY: slices of equal length.
+        let s = unsafe {
+            (self.fmu.fns.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        };
+        check!(self, "fmi2GetBoolean", s);
+        Ok(())
+    }
+
+    /// `fmi2SetBoolean`; values are fmi2Boolean ints.
+    #[inline]
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        self.lengths("fmi2SetBoolean", vrs.len(), values.len())?;
+        // SAFETY: slices of equal length.
+        let s =
+            unsafe { (self.fmu.fns.set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        check!(self, "fmi2SetBoolean", s);
+        Ok(())
+    }
+
+    /// `fmi2GetString` (copies the strings; allocates).
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
+        let mut ptrs: Vec<Fmi2String> = vec![std::ptr::null(); vrs.len()];
+        // SAFETY: slices of equal length.
+        let s = unsafe {
+            (self.fmu.fns.get_string)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr())
+        };
+        check!(self, "fmi2GetString", s);
+        Ok(ptrs.into_iter().map(lossy).collect())
+    }
+
+    /// `fmi2SetString`.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
+        self.lengths("fmi2SetString", vrs.len(), values.len())?;
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|v| {
+                CString::new(*v)
+                    .map_err(|_| Error::system(format!("{}: string value contains NUL", self.name)))
+            })
+            .collect::<Result<_>>()?;
+        let ptrs: Vec<Fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: slices of equal length; the CStrings live across the call.
+        let s =
+            unsafe { (self.fmu.fns.set_string)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        check!(self, "fmi2SetString", s);
+        Ok(())
+    }
+
+    /// `fmi2DoStep` from `t` to `t + h`. `noSetFMUStatePriorToCurrentPoint` (FMI 2.0,
+    /// 4.2.2) is true, so the FMU may commit the step (fmpy and libcosim pass true too; some
+    /// exporters keep a step provisional otherwise), unless an FMU state of this instance was
+    /// taken or set: then an earlier state may still be restored, and it is false.
+    ///
+    /// `fmi2Discard` with `fmi2GetBooleanStatus(fmi2Terminated)` true (4.2.3) is
+    /// [`Error::Terminated`] at `fmi2LastSuccessfulTime`; any other Discard is an error.
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.time = t;
+        let commit = if self.may_restore {
+            FMI2_FALSE
+        } else {
+            FMI2_TRUE
+        };
+        // SAFETY: valid component.
+        let s = unsafe { (self.fmu.fns.do_step)(self.c, t, h, commit) };
+        if s == Fmi2Status::Discard as RawStatus {
+            if let Some(t_end) = self.terminated_at() {
+                self.time = t_end;
+                return Err(Error::Terminated {
+                    instance: self.name.clone(),
+                    time: t_end,
+                    messages: self.log.take_errors(),
+                });
+            }
+        }
+        check!(self, "fmi2DoStep", s);
+        self.time = t + h;
+        Ok(())
+    }
+
+    /// After a discarded step: `fmi2LastSuccessfulTime` if `fmi2Terminated` is true.
+    #[cold]
+    fn terminated_at(&mut self) -> Option<f64> {
+        let fns = &self.fmu.fns;
+        let (get_bool, get_real) = (fns.get_boolean_status?, fns.get_real_status?);
+        let mut terminated: Fmi2Boolean = FMI2_FALSE;
+        // SAFETY: valid component, out pointer.
+        let s = unsafe { get_bool(self.c, FMI2_TERMINATED, &mut terminated) };
+        if s != Fmi2Status::Ok as RawStatus || terminated == FMI2_FALSE {
+            return None;
+        }
+        let mut t = f64::NAN;
+        // SAFETY: valid component, out pointer.
+        let s = unsafe { get_real(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) };
+        (s == Fmi2Status::Ok as RawStatus && t.is_finite()).then_some(t)
+    }
+
+    /// `fmi2Terminate` (once; later calls do nothing).
+    pub fn terminate(&mut self) -> Result<()> {
+        if self.terminated {
+            return Ok(());
+        }
+        self.terminated = true;
+        // SAFETY: valid component.
+        let s = unsafe { (self.fmu.fns.terminate)(self.c) };
+        check!(self, "fmi2Terminate", s);
+        Ok(())
+    }
+
+    /// `fmi2Reset`: back to the instantiated state.
+    pub fn reset(&mut self) -> Result<()> {
+        // SAFETY: valid component.
+        let s = unsafe { (self.fmu.fns.reset)(self.c) };
+        check!(self, "fmi2Reset", s);
+        self.initialized = false;
+        self.terminated = false;
+        Ok(())
+    }
+
+    fn owner_id(&self) -> usize {
+        &*self.log as *const LogSink as usize
+    }
+
+    fn missing(&self, function: &'static str) -> Error {
+        Error::system(format!(
+            "{}: the FMU does not provide {function}",
+            self.name
+        ))
+    }
+
+    fn own(&self, state: &FmuState) -> Result<()> {
+        if state.owner != self.owner_id() {
+            return Err(Error::system(format!(
+                "{}: FMU state belongs to another instance",
+                self.name
+            )));
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetFMUstate`: a new state owned by the FMU.
+    pub fn get_fmu_state(&mut self) -> Result<FmuState> {
+        let f = self
+            .fmu
+            .fns
+            .get_fmu_state
+            .ok_or_else(|| self.missing("fmi2GetFMUstate"))?;
+        let mut ptr: Fmi2FmuState = std::ptr::null_mut();
+        self.may_restore = true;
+        // SAFETY: valid component, out pointer.
+        let s = unsafe { f(self.c, &mut ptr) };
+        check!(self, "fmi2GetFMUstate", s);
+        Ok(FmuState {
+            ptr,
+            owner: self.owner_id(),
+        })
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<()> {
+        self.own(state)?;
+        let f = self
+            .fmu
+            .fns
+            .set_fmu_state
+            .ok_or_else(|| self.missing("fmi2SetFMUstate"))?;
+        self.may_restore = true;
+        // SAFETY: a state of this instance.
+        let s = unsafe { f(self.c, state.ptr) };
+        check!(self, "fmi2SetFMUstate", s);
+        Ok(())
+    }
+
+    /// `fmi2FreeFMUstate`.
+    pub fn free_fmu_state(&mut self, state: FmuState) -> Result<()> {
+        self.own(&state)?;
+        let f = self
+            .fmu
+            .fns
+            .free_fmu_state
+            .ok_or_else(|| self.missing("fmi2FreeFMUstate"))?;
+        let mut ptr = state.ptr;
+        // SAFETY: a state of this instance, freed once (consumed).
+        let s = unsafe { f(self.c, &mut ptr) };
+        check!(self, "fmi2FreeFMUstate", s);
+        Ok(())
+    }
+
+    /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate`.
+    pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>> {
+        self.own(state)?;
+        let size_f = self
+            .fmu
+            .fns
+            .serialized_fmu_state_size
+            .ok_or_else(|| self.missing("fmi2SerializedFMUstateSize"))?;
+        let ser_f = self
+            .fmu
+            .fns
+            .serialize_fmu_state
+            .ok_or_else(|| self.missing("fmi2SerializeFMUstate"))?;
+        let mut size = 0usize;
+        // SAFETY: valid state, out pointer.
+        let s = unsafe { size_f(self.c, state.ptr, &mut size) };
+        check!(self, "fmi2SerializedFMUstateSize", s);
+        let mut buf = vec![0u8; size];
+        // SAFETY: buffer of the announced size.
+        let s = unsafe { ser_f(self.c, state.ptr, buf.as_mut_ptr() as *mut Fmi2Byte, size) };
+        check!(self, "fmi2SerializeFMUstate", s);
+        Ok(buf)
+    }
+
+    /// `fmi2DeSerializeFMUstate`: a new state owned by the FMU.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState> {
+        let f = self
+            .fmu
+            .fns
+            .de_serialize_fmu_state
+            .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
+        let mut ptr: Fmi2FmuState = std::ptr::null_mut();
+        self.may_restore = true;
+        // SAFETY: buffer and length match.
+        let s = unsafe {
+            f(
+                self.c,
+                bytes.as_ptr() as *const Fmi2Byte,
+                bytes.len(),
+                &mut ptr,
+            )
+        };
+        check!(self, "fmi2DeSerializeFMUstate", s);
+        Ok(FmuState {
+            ptr,
+            owner: self.owner_id(),
+        })
+    }
+
+    /// The whole state as bytes (get, serialize, free).
+    pub fn save_state_bytes(&mut self) -> Result<Vec<u8>> {
+        let st = self.get_fmu_state()?;
+        let bytes = self.serialize_fmu_state(&st);
+        self.free_fmu_state(st)?;
+        bytes
+    }
+
+    /// Restores a state saved with [`Instance::save_state_bytes`] (deserialize, set, free).
+    pub fn restore_state_bytes(&mut self, bytes: &[u8]) -> Result<()> {
+        let st = self.deserialize_fmu_state(bytes)?;
+        let r = self.set_fmu_state(&st);
+        self.free_fmu_state(st)?;
+        r
+    }
+
+    /// Sets the time the master reports in errors (after restoring a state).
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        if self.initialized && !self.terminated && !self.failed {
+            // SAFETY: valid component; errors at teardown are only logged by the FMU.
+            unsafe { (self.fmu.fns.terminate)(self.c) };
+        }
+        if self.fatal {
+            // Leaked on purpose (FMI 2.0, 2.1.3: after fmi2Fatal no function may be called).
+            return;
+        }
+        // SAFETY: freed exactly once; the callbacks box outlives this call.
+        unsafe { (self.fmu.fns.free_instance)(self.c) };
+    }
+}

@@ -1,0 +1,253 @@
+//! Loading an FMU: unpack, parse the model description, load the binary, resolve its
+//! functions and check what the master relies on.
+
+use super::archive::{
+    fmu_entry_needed, list_files, register_unpacked, unregister_unpacked, unzip_filtered,
+};
+use super::functions::{
+    missing_functions, Fmi2Functions, REQUIRED_FUNCTIONS, SERIALIZE_FUNCTIONS, STATE_FUNCTIONS,
+};
+use super::instance::Instance;
+use super::logger::LogLevel;
+use super::model_description::ModelDescription;
+use crate::error::{Error, Result};
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+/// Loads a shared library with `RTLD_GLOBAL` and keeps it loaded for the life of the process,
+/// so that FMUs loaded afterwards can resolve its symbols (pythonfmu FMUs need libpython).
+pub fn preload_library(path: &Path) -> Result<()> {
+    use libloading::os::unix::{Library, RTLD_GLOBAL, RTLD_NOW};
+    // SAFETY: running the library's initialisers is what the user asked for.
+    let lib = unsafe { Library::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }
+        .map_err(|e| Error::archive(path, format!("cannot preload the library: {e}")))?;
+    // Deliberately never unloaded: FMUs may hold pointers into it until the process ends.
+    std::mem::forget(lib);
+    Ok(())
+}
+
+/// A loaded FMU: its unpacked files, model description and binary. Shared (via `Arc`) by all
+/// its instances; the binary stays loaded while any instance lives.
+pub struct Fmu {
+    /// The `.fmu` file (or folder) it was loaded from.
+    pub path: PathBuf,
+    /// The parsed model description.
+    pub md: ModelDescription,
+    /// FMI 2.0 CS functions the binary does not export (only ones the master can do
+    /// without: it warns once at the first instantiation, and a call is an error).
+    pub missing_functions: Vec<&'static str>,
+    warned_missing: AtomicBool,
+    pub(super) fns: Fmi2Functions,
+    pub(super) resource_uri: CString,
+    // Field order matters: the library is unloaded before its folder is deleted.
+    _lib: libloading::Library,
+    dir: Option<tempfile::TempDir>,
+    root: PathBuf,
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        if self.dir.is_some() {
+            unregister_unpacked(&self.root);
+        }
+    }
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Fmu")
+            .field("path", &self.path)
+            .field("model", &self.md.model_name)
+            .finish()
+    }
+}
+
+impl Fmu {
+    /// Loads a `.fmu` archive (unzipped into a private temporary folder) or an already
+    /// unpacked FMU folder.
+    pub fn load(path: &Path) -> Result<Arc<Fmu>> {
+        if !path.exists() {
+            return Err(Error::archive(path, "no such file"));
+        }
+        let mut entries = None;
+        let (dir, root) = if path.is_dir() {
+            (None, path.to_path_buf())
+        } else {
+            let dir = tempfile::Builder::new()
+                .prefix("gos-fmu-")
+                .tempdir()
+                .map_err(|e| Error::io(std::env::temp_dir(), e))?;
+            register_unpacked(dir.path());
+            entries = Some(unzip_filtered(path, dir.path(), fmu_entry_needed)?);
+            let root = dir.path().to_path_buf();
+            (Some(dir), root)
+        };
+        let md_path = root.join("modelDescription.xml");
+        if !md_path.is_file() {
+            return Err(Error::archive(path, "no modelDescription.xml in the FMU"));
+        }
+        let text = std::fs::read_to_string(&md_path).map_err(|e| Error::io(&md_path, e))?;
+        // Errors name the FMU and the file inside it.
+        let md = ModelDescription::parse(&text, &path.join("modelDescription.xml"))?;
+        let id = &md.co_simulation.model_identifier;
+        let bin_dir = root.join("binaries").join("linux64");
+        let so = bin_dir.join(format!("{id}.so"));
+        if !so.is_file() {
+            // From the zip: other platforms' binaries are not unpacked.
+            let mut found: Vec<String> = match &entries {
+                Some(names) => names
+                    .iter()
+                    .filter(|n| n.starts_with("binaries/") && !n.ends_with('/'))
+                    .cloned()
+                    .collect(),
+                None => {
+                    let mut found = Vec::new();
+                    list_files(&root, &root.join("binaries"), &mut found);
+                    found
+                }
+            };
+            found.sort();
+            let found = if found.is_empty() {
+                "no binaries at all".to_string()
+            } else {
+                format!("binaries found: {}", found.join(", "))
+            };
+            return Err(Error::archive(
+                path,
+                format!(
+                    "no binary binaries/linux64/{id}.so for modelIdentifier \"{id}\" ({found})"
+                ),
+            ));
+        }
+        // SAFETY: loading an FMU binary runs its initialisers; that is the point of a master.
+        let lib = unsafe { libloading::Library::new(&so) }.map_err(|e| {
+            // libloading keeps the loader's reason (e.g. an undefined symbol) in the source.
+            let reason = std::error::Error::source(&e)
+                .map(|s| format!(": {s}"))
+                .unwrap_or_default();
+            let hint = if reason.contains("undefined symbol: Py") {
+                " (the FMU needs libpython: pass --preload with the path of libpython3.x.so)"
+            } else {
+                ""
+            };
+            Error::archive(
+                path,
+                format!("cannot load binaries/linux64/{id}.so: {e}{reason}{hint}"),
+            )
+        })?;
+        let absent = missing_functions(&lib);
+        let cs = &md.co_simulation;
+        // Refused: what the master calls in every run, and the FMU-state functions the
+        // capability flags promise (the master relies on the flags).
+        let needed = |f: &str| {
+            REQUIRED_FUNCTIONS.contains(&f)
+                || (cs.can_get_and_set_fmu_state && STATE_FUNCTIONS.contains(&f))
+                || (cs.can_serialize_fmu_state && SERIALIZE_FUNCTIONS.contains(&f))
+        };
+        let refused: Vec<&str> = absent.iter().copied().filter(|f| needed(f)).collect();
+        if !refused.is_empty() {
+            return Err(Error::archive(
+                path,
+                format!(
+                    "binaries/linux64/{id}.so does not export the function {}{} (needed by the master{})",
+                    refused[0],
+                    if refused.len() > 1 {
+                        format!(" (nor {})", refused[1..].join(", "))
+                    } else {
+                        String::new()
+                    },
+                    if refused.iter().any(|f| !REQUIRED_FUNCTIONS.contains(f)) {
+                        "; the modelDescription declares canGetAndSetFMUstate/canSerializeFMUstate"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        }
+        // SAFETY: the binary claims to be an FMI 2.0 FMU; symbols are typed by the standard.
+        let fns = unsafe { Fmi2Functions::load(&lib) }
+            .map_err(|e| Error::archive(path, format!("binaries/linux64/{id}.so: {e}")))?;
+        // SAFETY: fmi2GetVersion returns a static C string.
+        let version = unsafe { CStr::from_ptr((fns.get_version)()) }
+            .to_string_lossy()
+            .into_owned();
+        if !version.starts_with("2.") {
+            return Err(Error::archive(
+                path,
+                format!("binaries/linux64/{id}.so reports fmi2GetVersion() = \"{version}\", expected 2.0"),
+            ));
+        }
+        let abs = std::fs::canonicalize(&root)
+            .unwrap_or(root.clone())
+            .join("resources");
+        let uri = format!("file://{}", percent_encode(&abs.to_string_lossy()));
+        Ok(Arc::new(Fmu {
+            path: path.to_path_buf(),
+            md,
+            missing_functions: absent,
+            warned_missing: AtomicBool::new(false),
+            fns,
+            resource_uri: CString::new(uri).expect("paths have no NUL"),
+            _lib: lib,
+            dir,
+            root,
+        }))
+    }
+
+    /// The folder the FMU is unpacked in.
+    pub fn root(&self) -> &Path {
+        let _ = &self.dir;
+        &self.root
+    }
+
+    /// The resource location URI handed to `fmi2Instantiate` (`file:///abs/path/resources`).
+    pub fn resource_uri(&self) -> &str {
+        self.resource_uri.to_str().unwrap_or("")
+    }
+
+    /// Creates a Co-Simulation instance (GUID from the model description).
+    pub fn instantiate(self: &Arc<Self>, name: &str, log_level: LogLevel) -> Result<Instance> {
+        Instance::new(self.clone(), name, &self.md.guid.clone(), log_level)
+    }
+
+    /// Warns once per loaded FMU about the functions its binary lacks.
+    pub(super) fn warn_missing(&self, level: LogLevel) {
+        if self.missing_functions.is_empty()
+            || level == LogLevel::Quiet
+            || self.warned_missing.swap(true, Ordering::Relaxed)
+        {
+            return;
+        }
+        eprintln!(
+            "warning: {}: binaries/linux64/{}.so does not export {} (not conforming to FMI 2.0, \
+             whose fmi2Functions.h declares all of them; the master goes on without them)",
+            self.path.display(),
+            self.md.co_simulation.model_identifier,
+            self.missing_functions.join(", ")
+        );
+    }
+
+    /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
+    pub fn instantiate_with_guid(
+        self: &Arc<Self>,
+        name: &str,
+        guid: &str,
+        log_level: LogLevel,
+    ) -> Result<Instance> {
+        Instance::new(self.clone(), name, guid, log_level)
+    }
+}
+
+fn percent_encode(path: &str) -> String {
+    let mut out = String::with_capacity(path.len());
+    for b in path.bytes() {
+        if b.is_ascii_alphanumeric() || b"/-_.~".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
