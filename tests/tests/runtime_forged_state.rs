@@ -8,7 +8,7 @@
 //! times per step on a forged `params.s4avg`).
 //!
 //! Fixes: the models check what they can (`check_restored`), and a state whose provenance tag
-//! (keyed by this process, fmi2/src/state_mac.rs) does not verify never reaches rapier's
+//! (keyed by this process, fmi2/src/export/state_provenance.rs) does not verify never reaches rapier's
 //! internal bookkeeping: the plants rebuild their world from the checked poses and velocities
 //! (`adopt_foreign`, fmi2Warning). Each case runs in a child process so an abort cannot take
 //! the suite down.
@@ -183,7 +183,7 @@ fn forged_cases_survive(model: &str) {
 }
 
 /// Export-layer bug found by `gos_fuzz run state:Postprocessing4` (seed 23, iterations 154530,
-/// 290212, 468376, 1182537) and fixed in fmi2/src/export.rs: the machine state and the times
+/// 290212, 468376, 1182537) and fixed in fmi2/src/export/state_codec.rs: the machine state and the times
 /// of the clock are part of a serialized state and were restored unchecked, so a forged state
 /// claiming "fatal" was accepted and fmi2SetFMUstate locked the instance in fatal forever
 /// (every later call, SetFMUstate included, refused). Now such states, and states with a

@@ -1,4 +1,4 @@
-//! Serialized FMU states across processes (fmi2/src/state_mac.rs).
+//! Serialized FMU states across processes (fmi2/src/export/state_provenance.rs).
 //!
 //! A state serialized by this process and deserialized in it (also by another copy of the FMU,
 //! loaded from another folder, as fmpy does) restores bit-identically without a warning. A
