@@ -634,3 +634,45 @@ impl Instance<'_> {
         (st, s)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shim shared with the master: printf formatting, a long message through the heap, and
+    /// a NULL format (a bug of the FMU) logged as a placeholder instead of crashing the host.
+    #[test]
+    fn the_logger_shim_formats_and_survives_a_null_format() {
+        let rec = Recorder::new();
+        let cb = rec.callbacks();
+        let log = cb.logger.unwrap();
+        let env = cb.component_environment;
+        let long = "x".repeat(3000);
+        let long_c = CString::new(long.as_str()).unwrap();
+        // SAFETY: valid strings; the recorder outlives the calls.
+        unsafe {
+            log(
+                env,
+                c"i".as_ptr(),
+                0,
+                c"logAll".as_ptr(),
+                c"%d%%".as_ptr(),
+                42 as c_int,
+            );
+            log(
+                env,
+                c"i".as_ptr(),
+                1,
+                c"logAll".as_ptr(),
+                c"%s".as_ptr(),
+                long_c.as_ptr(),
+            );
+            log(env, c"i".as_ptr(), 3, c"logAll".as_ptr(), std::ptr::null());
+        }
+        let m = rec.messages();
+        assert_eq!(m[0].message, "42%");
+        assert_eq!(m[1].message, long);
+        assert_eq!(m[2].status, 3);
+        assert_eq!(m[2].message, "(the FMU logged a NULL message)");
+    }
+}
