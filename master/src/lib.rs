@@ -10,7 +10,6 @@
 //! - [`validate`]: every problem of an FMU or a system (`master validate`).
 
 pub mod error;
-pub mod experiment;
 pub mod fmu;
 pub mod input;
 pub mod interrupt;

@@ -8,10 +8,13 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
+/// The workspace root: the nearest folder above the package with the workspace's `Cargo.lock`
+/// (the tests of `master` and of `master/cli` share this file).
 pub fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
+        .ancestors()
+        .find(|d| d.join("Cargo.lock").is_file())
+        .expect("a workspace with Cargo.lock above the package")
         .to_path_buf()
 }
 
@@ -111,19 +114,6 @@ pub fn test_fmu(id: &str) -> PathBuf {
 
 pub fn passthrough() -> PathBuf {
     test_fmu("Passthrough")
-}
-
-/// Runs the `master` binary.
-pub fn run_master(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_master"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 /// A ring (or chain) SSD of Passthrough components p1..pn: p(i-1).y -> p(i).u, and pn.y -> p1.u

@@ -5,7 +5,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
-use crate::error::{Error, Result};
+use master::{Error, Result};
 
 /// Mean, sample standard deviation and standard error of per-trial values.
 #[derive(Clone, Debug, Serialize, PartialEq)]

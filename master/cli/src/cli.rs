@@ -1,4 +1,5 @@
-//! `master`: inspect and simulate FMI 2.0 Co-Simulation FMUs and SSP systems.
+//! The `master` command line: inspect (`info`), simulate and validate FMI 2.0 Co-Simulation
+//! FMUs and SSP systems, and run the paper's experiments (`experiment`, `sweep`).
 
 use clap::{Parser, Subcommand};
 use master::md::{causality_name, type_name, variability_name};
@@ -45,10 +46,10 @@ enum Command {
     },
     /// Reproduce the paper's experiments (wheeled robot, hand).
     #[command(subcommand)]
-    Experiment(master::experiment::ExperimentCommand),
+    Experiment(crate::experiment::ExperimentCommand),
     /// Run an experiment over a grid of settings (`--vary COMP.VAR=V1,V2,...`), same seeds at every point.
     #[command(subcommand)]
-    Sweep(master::experiment::sweep::SweepCommand),
+    Sweep(crate::experiment::sweep::SweepCommand),
 }
 
 #[derive(clap::Args)]
@@ -369,7 +370,8 @@ fn parse_timeout(s: &str) -> Result<f64, String> {
     }
 }
 
-fn main() -> ExitCode {
+/// Parses the command line, runs the command and returns its exit status.
+pub fn main() -> ExitCode {
     let cli = Cli::parse();
     master::interrupt::install();
     let r = match &cli.command {
@@ -393,8 +395,8 @@ fn main() -> ExitCode {
             eprintln!("{}: {} problem(s)", file.display(), problems.len());
             return ExitCode::FAILURE;
         }
-        Command::Experiment(c) => master::experiment::command(c),
-        Command::Sweep(c) => master::experiment::sweep::command(c),
+        Command::Experiment(c) => crate::experiment::command(c),
+        Command::Sweep(c) => crate::experiment::sweep::command(c),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

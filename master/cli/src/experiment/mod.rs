@@ -1,6 +1,6 @@
 //! The paper's experiments on top of the master library: `master experiment wheeled|hand`.
 //!
-//! Each trial builds its own [`System`](crate::System) from the shipped SSP systems
+//! Each trial builds its own [`System`](master::System) from the shipped SSP systems
 //! (`target/ssp/*.ssp`), runs the protocol, and branches tasks from saved states. Trials run in
 //! parallel (rayon), one system per thread; results are the per-trial CSVs, `summary.json`,
 //! `summary.md` and the figures.
@@ -11,16 +11,16 @@ pub mod report;
 pub mod sweep;
 pub mod wheeled;
 
-use crate::error::{Error, Result};
-use crate::ssp;
-use crate::system::{RecordSelection, SystemBuilder};
-use crate::Value;
+use master::{Error, Result};
+use master::ssp;
+use master::{RecordSelection, SystemBuilder};
+use master::Value;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 
 /// Running trials stop at their next macro step after SIGINT/SIGTERM; the experiment then
 /// writes what the finished trials produced.
-pub use crate::interrupt::interrupted;
+pub use master::interrupt::interrupted;
 
 /// Where the packaged systems are: `--systems DIR`, else `target/ssp` next to this executable
 /// (`target/release/master` → `target/ssp`), else `./target/ssp`.

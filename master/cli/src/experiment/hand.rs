@@ -10,9 +10,9 @@
 use super::parts;
 use super::report::{self, Bar, Stat};
 use super::{apply_user, interrupted, out_dir, pool, progress};
-use crate::error::{Error, Result};
-use crate::system::SystemBuilder;
-use crate::Value;
+use master::{Error, Result};
+use master::SystemBuilder;
+use master::Value;
 use rayon::prelude::*;
 use serde_json::json;
 use std::io::Write;
@@ -45,7 +45,7 @@ pub struct HandOptions {
     /// `component.variable=VALUE` settings for every setup with that component (`--set`).
     pub overrides: Vec<String>,
     /// Components run with another FMU (`--replace`), in every setup that has them.
-    pub replace: Vec<crate::ssp::Replacement>,
+    pub replace: Vec<master::ssp::Replacement>,
 }
 
 impl Default for HandOptions {

@@ -7,7 +7,7 @@
 //! as a one-process run, so the files are the same byte for byte. What depends on how the work
 //! was split (wall time, threads) goes into `run.json`, which is not part of the result.
 
-use crate::error::{Error, Result};
+use master::{Error, Result};
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
 

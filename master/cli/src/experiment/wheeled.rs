@@ -8,9 +8,9 @@
 use super::parts;
 use super::report::{self, Arena, Bar, Stat};
 use super::{apply, apply_user, interrupted, out_dir, pool, progress};
-use crate::error::{Error, Result};
-use crate::system::SystemBuilder;
-use crate::Value;
+use master::{Error, Result};
+use master::SystemBuilder;
+use master::Value;
 use rayon::prelude::*;
 use serde_json::json;
 use std::io::Write;
@@ -59,7 +59,7 @@ pub struct WheeledOptions {
     /// `component.variable=VALUE` settings for every setup with that component (`--set`).
     pub overrides: Vec<String>,
     /// Components run with another FMU (`--replace`), in every setup that has them.
-    pub replace: Vec<crate::ssp::Replacement>,
+    pub replace: Vec<master::ssp::Replacement>,
 }
 
 impl Default for WheeledOptions {
@@ -186,7 +186,7 @@ fn run_trial(
     let mut sys = b.build()?;
     let h = sys.step_size();
     let refs: Vec<_> = RECORD.iter().map(|n| sys.var(n)).collect::<Result<_>>()?;
-    let value = |sys: &crate::System, k: usize| sys.buffered(refs[k]).unwrap_or(f64::NAN);
+    let value = |sys: &master::System, k: usize| sys.buffered(refs[k]).unwrap_or(f64::NAN);
     let learn_steps = ((o.adapt + o.learn) / h).round() as u64;
     for _ in 0..learn_steps {
         if interrupted() {

@@ -2,7 +2,7 @@
 //! framework reaches clearly more goals than the direct wiring, the three tasks start from the
 //! same saved state, and `summary.json` has the documented shape.
 
-use master::experiment::wheeled::{run, WheeledOptions, TASKS};
+use master_cli::experiment::wheeled::{run, WheeledOptions, TASKS};
 mod common;
 
 #[test]

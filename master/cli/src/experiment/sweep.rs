@@ -9,8 +9,8 @@
 
 use super::report::{self, Stat};
 use super::{hand, hand_options, load_system, wheeled, wheeled_options, HandArgs, WheeledArgs};
-use crate::error::{Error, Result};
-use crate::system::SystemBuilder;
+use master::{Error, Result};
+use master::SystemBuilder;
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
 

@@ -1,0 +1,20 @@
+//! Helpers of the command line's tests: the library tests' helpers (FMUs, archives, the
+//! packaged systems) and running the `master` binary, which only this package builds.
+#![allow(dead_code)]
+
+#[path = "../../../tests/common/mod.rs"]
+mod shared;
+pub use shared::*;
+
+/// Runs the `master` binary.
+pub fn run_master(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_master"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
