@@ -461,3 +461,41 @@ fn experiment_set_with_an_unknown_component_is_refused() {
         "{stdout}"
     );
 }
+
+/// A `--set` naming a variable that the component does not have is an error naming it,
+/// before any trial runs.
+#[test]
+fn experiment_set_with_an_unknown_variable_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("e");
+    let (code, stdout, err) = run_master(&[
+        "experiment",
+        "wheeled",
+        "--trials",
+        "1",
+        "--setups",
+        "direct",
+        "--adapt",
+        "1",
+        "--learn",
+        "1",
+        "--task",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+        "--systems",
+        common::ssp_dir().to_str().unwrap(),
+        "--set",
+        "plant.obstacle_sise=1.5",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("--set plant.obstacle_sise=1.5: no variable obstacle_sise in component plant"),
+        "{err}"
+    );
+    assert!(
+        stdout.is_empty() && !out.join("summary.md").exists(),
+        "{stdout}"
+    );
+}

@@ -3,21 +3,27 @@
 //! same saved state, and `summary.json` has the documented shape.
 
 use master_cli::experiment::wheeled::{run, WheeledOptions, TASKS};
+use master_cli::experiment::CommonOptions;
 mod common;
 
 #[test]
 fn framework_beats_direct_and_tasks_share_their_start() {
     let out = tempfile::tempdir().unwrap();
     let o = WheeledOptions {
-        trials: 6,
-        seed: 1,
-        jobs: 2,
-        out: out.path().to_path_buf(),
-        systems: common::ssp_dir(),
+        common: CommonOptions {
+            trials: 6,
+            seed: 1,
+            jobs: 2,
+            out: out.path().to_path_buf(),
+            systems: common::ssp_dir(),
+            ..CommonOptions::defaults("wheeled", 6)
+        },
         setups: vec!["framework".into(), "direct".into()],
         ..WheeledOptions::default()
     };
-    let trials = run(&o).expect("experiment runs");
+    let trials = run(&o)
+        .and_then(|r| r.into_trials())
+        .expect("experiment runs");
     assert_eq!(trials.len(), 12);
     for t in &trials {
         assert_eq!(t.tasks.len(), 3);
@@ -74,4 +80,73 @@ fn framework_beats_direct_and_tasks_share_their_start() {
     let csv =
         std::fs::read_to_string(out.path().join("trials/framework_trial00_normal.csv")).unwrap();
     assert!(csv.lines().count() > 1000);
+}
+
+/// The number of `<rect>` elements of each (width, height) in an SVG.
+fn rect_sizes(svg: &str) -> std::collections::BTreeMap<(String, String), usize> {
+    let attr = |tag: &str, name: &str| {
+        let at = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(tag[at..].split('"').next()?.to_string())
+    };
+    let mut sizes = std::collections::BTreeMap::new();
+    for tag in svg.split("<rect").skip(1) {
+        let tag = tag.split('>').next().unwrap_or("");
+        if let (Some(w), Some(h)) = (attr(tag, "width"), attr(tag, "height")) {
+            *sizes.entry((w, h)).or_insert(0) += 1;
+        }
+    }
+    sizes
+}
+
+/// The trajectory figure draws the arena the plant ran in: `--set plant.obstacle_size=1.5`
+/// gives four boxes of side 1.5 (they used to be drawn 2 × 2 whatever the setting).
+#[test]
+fn fig3_draws_the_obstacles_of_the_set_size() {
+    let mut svgs = Vec::new();
+    for size in ["1.5", "3"] {
+        let out = tempfile::tempdir().unwrap();
+        let o = WheeledOptions {
+            common: CommonOptions {
+                out: out.path().to_path_buf(),
+                systems: common::ssp_dir(),
+                overrides: vec![format!("plant.obstacle_size={size}")],
+                ..CommonOptions::defaults("wheeled", 1)
+            },
+            setups: vec!["framework".into()],
+            adapt: 1.0,
+            learn: 1.0,
+            task: 1.0,
+            ..WheeledOptions::default()
+        };
+        let trials = run(&o)
+            .and_then(|r| r.into_trials())
+            .expect("experiment runs");
+        let side: f64 = size.parse().unwrap();
+        let arena = &trials[0].arena;
+        assert_eq!(arena.obstacle_size, side);
+        assert_eq!(arena.goal_square, 16.0);
+        let boxes = arena.obstacle_boxes();
+        assert_eq!(boxes.len(), 4);
+        for (x, y, hx, hy) in boxes {
+            assert_eq!((hx, hy), (side / 2.0, side / 2.0));
+            assert_eq!(x.abs().max(y.abs()), 8.0, "box at ({x}, {y})");
+        }
+        let svg = std::fs::read_to_string(out.path().join("fig3_framework_obstacle.svg")).unwrap();
+        svgs.push(rect_sizes(&svg));
+    }
+    // The four obstacle rectangles are the only ones whose size follows the setting, and
+    // they are twice as large at side 3 as at 1.5 (within a pixel of rounding).
+    let only_in = |a: &std::collections::BTreeMap<(String, String), usize>,
+                   b: &std::collections::BTreeMap<(String, String), usize>| {
+        a.iter()
+            .filter(|(k, n)| b.get(*k) != Some(*n))
+            .map(|((w, h), n)| (w.parse::<f64>().unwrap(), h.parse::<f64>().unwrap(), *n))
+            .collect::<Vec<_>>()
+    };
+    let (small, large) = (only_in(&svgs[0], &svgs[1]), only_in(&svgs[1], &svgs[0]));
+    assert_eq!(small.iter().map(|r| r.2).sum::<usize>(), 4, "{small:?}");
+    assert_eq!(large.iter().map(|r| r.2).sum::<usize>(), 4, "{large:?}");
+    for (s, l) in small.iter().zip(&large) {
+        assert!((l.0 - 2.0 * s.0).abs() <= 2.0 && (l.1 - 2.0 * s.1).abs() <= 2.0, "{s:?} {l:?}");
+    }
 }

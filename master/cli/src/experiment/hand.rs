@@ -7,31 +7,35 @@
 //! for `window` s after settling and active (schedule mode, hand empty ⇒ p 0.4, q −0.4) for the
 //! next `window` s; the controller's model entry `A[k,k]` is recorded throughout.
 
-use super::parts;
 use super::report::{self, Bar, Stat};
-use super::{apply_user, interrupted, out_dir, pool, progress};
-use master::{Error, Result};
-use master::SystemBuilder;
-use master::Value;
-use rayon::prelude::*;
+use super::trial::{self, Protocol};
+use super::{parts, CommonOptions, Outcome, Report};
+use master::results::{write_table, Cell};
+use master::{CsvWriter, Error, Recorder, Result, System, SystemBuilder, Value};
 use serde_json::json;
-use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The paper's means (Fig. 1): objects placed of 10.
 pub const PAPER: [(&str, f64); 2] = [("framework", 9.8), ("direct", 5.5)];
 
+/// The two setups, in the order of the packaged systems `hand_<setup>`.
+pub const SETUPS: [&str; 2] = ["framework", "direct"];
+
+/// Placement trials per setup unless `--trials` says otherwise.
+pub const TRIALS: usize = 10;
+/// Objects dropped per trial unless `--objects` says otherwise.
+pub const OBJECTS: usize = 10;
+/// Settling time before the first drop (s) unless `--settle` says otherwise.
+pub const SETTLE_S: f64 = 300.0;
+/// Transparency window (s) unless `--window` says otherwise.
+pub const WINDOW_S: f64 = 180.0;
+
 /// Options of `master experiment hand`.
 #[derive(Clone, Debug)]
 pub struct HandOptions {
-    /// Placement trials `first_trial..first_trial + trials` run (`--trial-range`).
-    pub trials: usize,
-    pub first_trial: usize,
-    pub seed: u64,
-    pub jobs: usize,
-    pub out: PathBuf,
-    pub systems: PathBuf,
+    /// Placement trials `first_trial..first_trial + trials` (`--trial-range`) and the rest.
+    pub common: CommonOptions,
     /// Objects dropped per trial.
     pub objects: usize,
     /// Settling time before the first drop (s).
@@ -42,28 +46,17 @@ pub struct HandOptions {
     pub transparency_trials: usize,
     /// Transparency: the 1-based channel k of `A[k,k]` (6 = the index finger's distal joint).
     pub channel: usize,
-    /// `component.variable=VALUE` settings for every setup with that component (`--set`).
-    pub overrides: Vec<String>,
-    /// Components run with another FMU (`--replace`), in every setup that has them.
-    pub replace: Vec<master::ssp::Replacement>,
 }
 
 impl Default for HandOptions {
     fn default() -> Self {
         HandOptions {
-            trials: 10,
-            first_trial: 0,
-            seed: 1,
-            jobs: 0,
-            out: PathBuf::from("results/hand"),
-            systems: super::default_systems_dir(),
-            objects: 10,
-            settle: 300.0,
-            window: 180.0,
+            common: CommonOptions::defaults("hand", TRIALS),
+            objects: OBJECTS,
+            settle: SETTLE_S,
+            window: WINDOW_S,
             transparency_trials: 3,
             channel: 6,
-            overrides: Vec::new(),
-            replace: Vec::new(),
         }
     }
 }
@@ -83,52 +76,131 @@ pub struct PlacementResult {
     pub placed: f64,
 }
 
-fn seed_of(o: &HandOptions, trial: usize) -> Value {
-    Value::Integer(((o.seed + trial as u64) % i32::MAX as u64) as i32)
+/// The model entry before and after the framework is switched on.
+#[derive(Clone, Debug)]
+pub struct TransparencyResult {
+    pub trial: usize,
+    pub before: (f64, f64),
+    pub after: (f64, f64),
+    pub series: Vec<(f64, f64)>,
 }
 
-fn placement(
-    base: &SystemBuilder,
-    setup: &str,
-    trial: usize,
-    o: &HandOptions,
-) -> Result<PlacementResult> {
-    let mut b = base.clone();
-    apply_user(&mut b, &o.overrides)?;
-    b.set("plant", "seed", seed_of(o, trial));
-    b.set("plant", "drop_start", Value::Real(o.settle));
-    b.set(
-        "plant",
-        "objects_per_trial",
-        Value::Integer(o.objects as i32),
-    );
-    b.set("plant", "drops_enabled", Value::Boolean(true));
-    b.start_time(0.0);
-    let mut sys = b.build()?;
+/// A job of the hand experiment: a placement trial of a setup (index into [`SETUPS`]), or a
+/// transparency run (on the framework's system).
+pub enum Job {
+    Place(usize, usize),
+    Transparency(usize),
+}
+
+/// What a job produced.
+pub enum HandTrial {
+    Place(PlacementResult),
+    Transparency(TransparencyResult),
+}
+
+/// The hand experiment as the trial skeleton runs it.
+struct Hand<'a> {
+    o: &'a HandOptions,
+}
+
+impl Protocol for Hand<'_> {
+    type Job = Job;
+    type Trial = HandTrial;
+
+    fn name(&self) -> &'static str {
+        "hand"
+    }
+    fn common(&self) -> &CommonOptions {
+        &self.o.common
+    }
+    fn systems(&self) -> Vec<&str> {
+        vec!["hand_framework", "hand_direct"]
+    }
+    fn recorded(&self) -> &[&str] {
+        &RECORD
+    }
+    fn jobs(&self) -> Vec<Job> {
+        let c = &self.o.common;
+        let mut jobs: Vec<Job> = (c.first_trial..c.first_trial + c.trials)
+            .flat_map(|t| (0..SETUPS.len()).map(move |s| Job::Place(s, t)))
+            .collect();
+        jobs.extend(transparency_trials(self.o).map(Job::Transparency));
+        jobs
+    }
+    fn system_of(&self, job: &Job) -> usize {
+        match job {
+            Job::Place(s, _) => *s,
+            Job::Transparency(_) => 0,
+        }
+    }
+    fn label(&self, job: &Job) -> String {
+        match job {
+            Job::Place(s, t) => format!("setup {}, trial {t}", SETUPS[*s]),
+            Job::Transparency(t) => format!("transparency, trial {t}"),
+        }
+    }
+    fn configure(&self, job: &Job, b: &mut SystemBuilder) {
+        let o = self.o;
+        match job {
+            Job::Place(_, t) => {
+                b.set("plant", "seed", seed_of(o, *t));
+                b.set("plant", "drop_start", Value::Real(o.settle));
+                b.set(
+                    "plant",
+                    "objects_per_trial",
+                    Value::Integer(o.objects as i32),
+                );
+                b.set("plant", "drops_enabled", Value::Boolean(true));
+            }
+            Job::Transparency(t) => {
+                b.set("plant", "seed", seed_of(o, *t));
+                b.set("plant", "drops_enabled", Value::Boolean(false));
+                b.set("post", "active_from", Value::Real(o.settle + o.window));
+            }
+        }
+        b.start_time(0.0);
+    }
+    fn run(&self, job: &Job, sys: System) -> Result<HandTrial> {
+        match job {
+            Job::Place(s, t) => placement(sys, SETUPS[*s], *t, self.o).map(HandTrial::Place),
+            Job::Transparency(t) => transparency(sys, *t, self.o).map(HandTrial::Transparency),
+        }
+    }
+    fn identity(&self) -> serde_json::Value {
+        identity(self.o)
+    }
+    fn summarize(&self, done: &[HandTrial]) -> Result<Report> {
+        let mut places = Vec::new();
+        let mut trans = Vec::new();
+        for d in done {
+            match d {
+                HandTrial::Place(p) => places.push(p.clone()),
+                HandTrial::Transparency(t) => trans.push(t.clone()),
+            }
+        }
+        write_summary(self.o, &places, &trans)
+    }
+}
+
+fn seed_of(o: &HandOptions, trial: usize) -> Value {
+    Value::Integer(trial::seed_of(o.common.seed, trial))
+}
+
+/// Settles, then drops the objects one after the other until the last one's place window is
+/// over; the placement constants are the plant's own.
+fn placement(mut sys: System, setup: &str, trial: usize, o: &HandOptions) -> Result<PlacementResult> {
     let dropped = sys.var(RECORD[0])?;
     let placed = sys.var(RECORD[1])?;
     let h = sys.step_size();
-    let window = match sys.value("plant.place_window")? {
-        Value::Real(x) => x,
-        _ => 5.0,
-    };
-    let hold = match sys.value("plant.hold_time")? {
-        Value::Real(x) => x,
-        _ => 10.0,
-    };
-    let delay = match sys.value("plant.drop_delay")? {
-        Value::Real(x) => x,
-        _ => 3.0,
-    };
+    let window = sys.real("plant.place_window")?;
+    let hold = sys.real("plant.hold_time")?;
+    let delay = sys.real("plant.drop_delay")?;
     // Upper bound: every ball held for the whole hold time; normally it ends much earlier.
     let t_max = o.settle + o.objects as f64 * (delay + hold + window + 1.0) + 10.0;
     let mut last_drop_time = f64::NAN;
     let mut n_dropped = 0.0;
     while sys.time() < t_max {
-        if interrupted() {
-            return Err(Error::Interrupted { time: sys.time() });
-        }
-        sys.step()?;
+        trial::step(&mut sys)?;
         let d = sys.buffered(dropped).unwrap_or(0.0);
         if d > n_dropped {
             n_dropped = d;
@@ -146,55 +218,33 @@ fn placement(
     };
     let v = json!({"setup": p.setup, "trial": trial, "dropped": p.dropped, "placed": p.placed});
     report::write_json(
-        &record_path(&o.out, &format!("placement_{setup}"), trial),
+        &record_path(&o.common.out, &format!("placement_{setup}"), trial),
         &v,
     )?;
     Ok(p)
 }
 
-fn record_path(out: &std::path::Path, what: &str, trial: usize) -> PathBuf {
+fn record_path(out: &Path, what: &str, trial: usize) -> PathBuf {
     out.join("trials")
         .join(format!("{what}_trial{trial:02}.json"))
 }
 
-fn transparency_csv(out: &std::path::Path, trial: usize) -> PathBuf {
+fn transparency_csv(out: &Path, trial: usize) -> PathBuf {
     out.join(format!("transparency_trial{trial:02}.csv"))
 }
 
-/// The model entry before and after the framework is switched on.
-#[derive(Clone, Debug)]
-pub struct TransparencyResult {
-    pub trial: usize,
-    pub before: (f64, f64),
-    pub after: (f64, f64),
-    pub series: Vec<(f64, f64)>,
-}
-
-fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<TransparencyResult> {
-    let mut b = base.clone();
-    apply_user(&mut b, &o.overrides)?;
+/// The controller's model entry through the settling time and the two windows around the
+/// moment the framework is switched on.
+fn transparency(mut sys: System, trial: usize, o: &HandOptions) -> Result<TransparencyResult> {
     let on = o.settle + o.window;
-    b.set("plant", "seed", seed_of(o, trial));
-    b.set("plant", "drops_enabled", Value::Boolean(false));
-    b.set("post", "active_from", Value::Real(on));
-    b.start_time(0.0);
-    let mut sys = b.build()?;
-    let a = sys.var(&format!("ctrl.A[{k},{k}]", k = o.channel))?;
+    let a = sys.var(&model_entry(o))?;
     let h = sys.step_size();
     let settle_steps = (o.settle / h).round() as u64;
     let window_steps = (o.window / h).round() as u64;
-    for _ in 0..settle_steps {
-        if interrupted() {
-            return Err(Error::Interrupted { time: sys.time() });
-        }
-        sys.step()?;
-    }
+    trial::steps(&mut sys, settle_steps)?;
     let mut series = Vec::with_capacity(2 * window_steps as usize);
     for _ in 0..2 * window_steps {
-        if interrupted() {
-            return Err(Error::Interrupted { time: sys.time() });
-        }
-        sys.step()?;
+        trial::step(&mut sys)?;
         let v = match sys.get(a)? {
             Value::Real(x) => x,
             _ => f64::NAN,
@@ -223,59 +273,64 @@ fn transparency(base: &SystemBuilder, trial: usize, o: &HandOptions) -> Result<T
         series,
     };
     let v = json!({"trial": trial, "before": [t.before.0, t.before.1], "after": [t.after.0, t.after.1]});
-    report::write_json(&record_path(&o.out, "transparency", trial), &v)?;
+    report::write_json(&record_path(&o.common.out, "transparency", trial), &v)?;
     Ok(t)
+}
+
+/// The controller's model entry the transparency check follows: `ctrl.A[k,k]`.
+fn model_entry(o: &HandOptions) -> String {
+    format!("ctrl.A[{k},{k}]", k = o.channel)
 }
 
 /// Everything that decides a trial's numbers: parts merge only when these are equal.
 pub fn identity(o: &HandOptions) -> serde_json::Value {
-    json!({"experiment": "hand", "seed": o.seed, "objects": o.objects, "settle_s": o.settle,
+    let c = &o.common;
+    json!({"experiment": "hand", "seed": c.seed, "objects": o.objects, "settle_s": o.settle,
            "window_s": o.window, "transparency_trials": o.transparency_trials,
-           "channel": o.channel, "overrides": o.overrides,
-           "replace": super::replace_identity(&o.replace)})
+           "channel": o.channel, "overrides": c.overrides,
+           "replace": super::replace_identity(&c.replace)})
 }
 
 fn from_identity(v: &serde_json::Value) -> Result<HandOptions> {
     let bad = |k: &str| Error::system(format!("part.json: \"{k}\" missing or malformed"));
     let u = |k: &str| v[k].as_u64().ok_or_else(|| bad(k));
     let f = |k: &str| v[k].as_f64().ok_or_else(|| bad(k));
-    Ok(HandOptions {
-        seed: u("seed")?,
+    let mut o = HandOptions {
         objects: u("objects")? as usize,
         settle: f("settle_s")?,
         window: f("window_s")?,
         transparency_trials: u("transparency_trials")? as usize,
         channel: u("channel")? as usize,
-        overrides: v["overrides"]
-            .as_array()
-            .and_then(|a| a.iter().map(|x| x.as_str().map(String::from)).collect())
-            .ok_or_else(|| bad("overrides"))?,
         ..HandOptions::default()
-    })
+    };
+    o.common.seed = u("seed")?;
+    o.common.overrides = parts::strings(v, "overrides")?;
+    Ok(o)
 }
 
 /// The transparency trials that a run of `o`'s placement trials includes.
 fn transparency_trials(o: &HandOptions) -> std::ops::Range<usize> {
-    o.first_trial
-        ..(o.first_trial + o.trials)
+    let c = &o.common;
+    c.first_trial
+        ..(c.first_trial + c.trials)
             .min(o.transparency_trials)
-            .max(o.first_trial)
+            .max(c.first_trial)
 }
 
 /// `master experiment merge` for hand parts: checks them and writes the files of one run of
 /// all their trials into `out`.
-pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
     let started = Instant::now();
     let (id, first, n, ps) = parts::check_parts(dirs, out)?;
     let mut o = from_identity(&id)?;
-    o.first_trial = first;
-    o.trials = n;
-    o.out = out.to_path_buf();
+    o.common.first_trial = first;
+    o.common.trials = n;
+    o.common.out = out.to_path_buf();
     let mut places = Vec::new();
-    let mut names = Vec::new();
+    let mut files = Vec::new();
     for t in first..first + n {
         let dir = &parts::part_of(&ps, t).dir;
-        for setup in ["framework", "direct"] {
+        for setup in SETUPS {
             let path = record_path(dir, &format!("placement_{setup}"), t);
             let v = parts::read_record(&path)?;
             if v["setup"] != setup || v["trial"] != t {
@@ -290,7 +345,7 @@ pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
                 dropped: parts::num(&v, "dropped", &path)?,
                 placed: parts::num(&v, "placed", &path)?,
             });
-            names.push((dir.clone(), path));
+            files.push((dir.clone(), file_name(&path)));
         }
     }
     let mut trans = Vec::new();
@@ -316,98 +371,24 @@ pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
             after: pair("after")?,
             series: parts::read_columns(&transparency_csv(dir, t), [0, 1])?,
         });
-        names.push((dir.clone(), path));
+        files.push((dir.clone(), file_name(&path)));
     }
-    out_dir(&o.out.join("trials"))?;
-    for (dir, path) in &names {
-        let name = path.file_name().unwrap().to_string_lossy().to_string();
-        parts::copy_trials(dir, &o.out, &[name])?;
-    }
-    parts::write_part(&o.out, &id, first, n)?;
-    write_summary(&o, &places, &trans)?;
-    let from: Vec<String> = ps.iter().map(|p| p.dir.display().to_string()).collect();
-    parts::write_run(
-        &o.out,
-        json!({"merged_from": from, "merge_wall_time_s": started.elapsed().as_secs_f64()}),
-    )
+    parts::finish_merge(&ps, &id, &o.common, &files, started, || {
+        write_summary(&o, &places, &trans)
+    })
+}
+
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 /// Runs the hand experiment and writes `summary.json`, `summary.md`, `fig1.svg/.png`,
-/// `placements.csv` and `transparency_trial<k>.csv` into `o.out`.
-pub fn run(o: &HandOptions) -> Result<()> {
-    let started = Instant::now();
-    out_dir(&o.out.join("trials"))?;
-    // A part is only what finished: part.json is written after the last trial.
-    parts::remove_part(&o.out)?;
-    let framework = super::load_system_with(&o.systems, "hand_framework", &RECORD, &o.replace)?;
-    let direct = super::load_system_with(&o.systems, "hand_direct", &RECORD, &o.replace)?;
-    super::check_components(&o.replace, &o.overrides, &[&framework, &direct])?;
-    enum Job {
-        Place(&'static str, usize),
-        Transparency(usize),
-    }
-    let mut jobs: Vec<Job> = Vec::new();
-    for t in o.first_trial..o.first_trial + o.trials {
-        jobs.push(Job::Place("framework", t));
-        jobs.push(Job::Place("direct", t));
-    }
-    for t in transparency_trials(o) {
-        jobs.push(Job::Transparency(t));
-    }
-    let pb = progress(jobs.len() as u64, "hand");
-    enum Out {
-        Place(PlacementResult),
-        Transparency(TransparencyResult),
-    }
-    let outcomes: Vec<Result<Out>> = pool(o.jobs)?.install(|| {
-        jobs.par_iter()
-            .map(|j| {
-                let r = match j {
-                    Job::Place(setup, t) => {
-                        let b = if *setup == "framework" {
-                            &framework
-                        } else {
-                            &direct
-                        };
-                        placement(b, setup, *t, o)
-                            .map(Out::Place)
-                            .map_err(|e| Error::system(format!("setup {setup}, trial {t}: {e}")))
-                    }
-                    Job::Transparency(t) => transparency(&framework, *t, o)
-                        .map(Out::Transparency)
-                        .map_err(|e| Error::system(format!("transparency, trial {t}: {e}"))),
-                };
-                pb.inc(1);
-                r
-            })
-            .collect()
-    });
-    pb.finish_and_clear();
-    let mut places = Vec::new();
-    let mut trans = Vec::new();
-    let mut first_error = None;
-    for r in outcomes {
-        match r {
-            Ok(Out::Place(p)) => places.push(p),
-            Ok(Out::Transparency(t)) => trans.push(t),
-            Err(e) => {
-                first_error.get_or_insert(e);
-            }
-        }
-    }
-    write_summary(o, &places, &trans)?;
-    if first_error.is_none() {
-        parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
-    }
-    parts::write_run(
-        &o.out,
-        json!({"wall_time_s": started.elapsed().as_secs_f64(), "jobs": o.jobs,
-               "trial_range": [o.first_trial, o.first_trial + o.trials]}),
-    )?;
-    match first_error {
-        Some(e) => Err(e),
-        None => Ok(()),
-    }
+/// `placements.csv` and `transparency_trial<k>.csv` into `o.common.out`. Trials that finished
+/// before an error or an interrupt are summarized; the error is in the outcome.
+pub fn run(o: &HandOptions) -> Result<Outcome<HandTrial>> {
+    trial::run(&Hand { o })
 }
 
 /// Writes `summary.json`, `summary.md`, `placements.csv`, the transparency CSVs and `fig1`;
@@ -416,7 +397,8 @@ fn write_summary(
     o: &HandOptions,
     places: &[PlacementResult],
     trans: &[TransparencyResult],
-) -> Result<()> {
+) -> Result<Report> {
+    let c = &o.common;
     let stat_of = |setup: &str| {
         Stat::of(
             &places
@@ -436,7 +418,7 @@ fn write_summary(
         json!(null)
     } else {
         json!({
-            "variable": format!("ctrl.A[{k},{k}]", k = o.channel),
+            "variable": model_entry(o),
             "window_s": o.window,
             "before": {"mean": mean_of(trans.iter().map(|t| t.before.0).collect()), "std": mean_of(trans.iter().map(|t| t.before.1).collect())},
             "after": {"mean": mean_of(trans.iter().map(|t| t.after.0).collect()), "std": mean_of(trans.iter().map(|t| t.after.1).collect())},
@@ -445,38 +427,46 @@ fn write_summary(
     };
     let mut summary = json!({
         "experiment": "hand",
-        "trials": o.trials,
-        "seed": o.seed,
+        "trials": c.trials,
+        "seed": c.seed,
         "objects": o.objects,
-        "overrides": o.overrides,
+        "overrides": c.overrides,
         "protocol": {"settle_s": o.settle, "transparency_window_s": o.window},
         "results": {"framework": {"placed": sf}, "direct": {"placed": sd}},
         "transparency": transparency_summary,
         "paper": {"framework": {"placed": PAPER[0].1}, "direct": {"placed": PAPER[1].1}},
     });
-    if o.first_trial != 0 {
-        summary["first_trial"] = json!(o.first_trial);
+    if c.first_trial != 0 {
+        summary["first_trial"] = json!(c.first_trial);
     }
-    report::write_json(&o.out.join("summary.json"), &summary)?;
+    report::write_json(&c.out.join("summary.json"), &summary)?;
 
-    let mut csv = String::from("\"setup\",\"trial\",\"dropped\",\"placed\"\n");
     let mut sorted: Vec<&PlacementResult> = places.iter().collect();
     sorted.sort_by(|a, b| (a.setup.as_str(), a.trial).cmp(&(b.setup.as_str(), b.trial)));
-    for p in sorted {
-        csv += &format!("{},{},{},{}\n", p.setup, p.trial, p.dropped, p.placed);
-    }
-    let path = o.out.join("placements.csv");
-    std::fs::write(&path, csv).map_err(|e| Error::io(&path, e))?;
+    let rows: Vec<Vec<Cell>> = sorted
+        .iter()
+        .map(|p| {
+            vec![
+                Cell::Text(&p.setup),
+                Cell::Number(p.trial as f64),
+                Cell::Number(p.dropped),
+                Cell::Number(p.placed),
+            ]
+        })
+        .collect();
+    write_table(
+        &c.out.join("placements.csv"),
+        &["setup", "trial", "dropped", "placed"],
+        &rows,
+    )?;
+    let columns = [model_entry(o)];
     for t in trans {
-        let path = transparency_csv(&o.out, t.trial);
-        let mut f =
-            std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?);
-        let io = |e| Error::io(&path, e);
-        writeln!(f, "\"time\",\"ctrl.A[{k},{k}]\"", k = o.channel).map_err(io)?;
-        for (time, v) in &t.series {
-            writeln!(f, "{time:?},{v:?}").map_err(io)?;
+        let mut csv = CsvWriter::create(&transparency_csv(&c.out, t.trial))?;
+        csv.start(&columns)?;
+        for &(time, v) in &t.series {
+            csv.row(time, &[v])?;
         }
-        f.flush().map_err(io)?;
+        csv.finish()?;
     }
 
     let mut md = format!(
@@ -485,13 +475,9 @@ fn write_summary(
          | setup | placed | paper |\n|---|---|---|\n\
          | framework | {:.1} ± {:.1} ({:.2}) | {} |\n| direct | {:.1} ± {:.1} ({:.2}) | {} |\n",
         o.objects,
-        o.trials,
-        if o.first_trial == 0 {
-            String::new()
-        } else {
-            format!(" (trials {}..{})", o.first_trial, o.first_trial + o.trials)
-        },
-        o.seed,
+        c.trials,
+        c.range_note(),
+        c.seed,
         o.settle,
         sf.mean,
         sf.std,
@@ -512,8 +498,7 @@ fn write_summary(
             );
         }
     }
-    let path = o.out.join("summary.md");
-    std::fs::write(&path, md).map_err(|e| Error::io(&path, e))?;
+    let report = super::write_report(&c.out, md)?;
 
     if !places.is_empty() {
         let groups = vec![(
@@ -539,7 +524,7 @@ fn write_summary(
         );
         match trans.first() {
             Some(t) => report::bars_and_series(
-                &o.out.join("fig1"),
+                &c.out.join("fig1"),
                 bars,
                 (
                     var.as_str(),
@@ -548,8 +533,8 @@ fn write_summary(
                     Some(o.settle + o.window),
                 ),
             )?,
-            None => report::bar_chart(&o.out.join("fig1"), bars.0, bars.1, bars.2)?,
+            None => report::bar_chart(&c.out.join("fig1"), bars.0, bars.1, bars.2)?,
         }
     }
-    Ok(())
+    Ok(report)
 }

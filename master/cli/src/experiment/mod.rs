@@ -1,26 +1,104 @@
 //! The paper's experiments on top of the master library: `master experiment wheeled|hand`.
 //!
-//! Each trial builds its own [`System`](master::System) from the shipped SSP systems
-//! (`target/ssp/*.ssp`), runs the protocol, and branches tasks from saved states. Trials run in
-//! parallel (rayon), one system per thread; results are the per-trial CSVs, `summary.json`,
-//! `summary.md` and the figures.
+//! Both run on one skeleton ([`trial`]): each trial builds its own [`System`](master::System)
+//! from the shipped SSP systems (`target/ssp/*.ssp`), runs the protocol, and branches tasks
+//! from saved states. Results are the per-trial CSVs (written by the library's recorder),
+//! `summary.json`, `summary.md` and the figures; the run returns a [`Report`] that the command
+//! line prints. Geometry and protocol constants are read from the FMUs' own variables.
 
+pub mod command;
 pub mod hand;
 pub mod parts;
 pub mod report;
 pub mod sweep;
+pub mod trial;
 pub mod wheeled;
 
-use master::{Error, Result};
-use master::ssp;
-use master::{RecordSelection, SystemBuilder};
-use master::Value;
+pub use command::{command, CommonArgs, ExperimentCommand, HandArgs, MergeArgs, WheeledArgs};
+
 use indicatif::{ProgressBar, ProgressStyle};
+use master::{ssp, Error, RecordSelection, Result, SystemBuilder};
 use std::path::{Path, PathBuf};
 
-/// Running trials stop at their next macro step after SIGINT/SIGTERM; the experiment then
-/// writes what the finished trials produced.
-pub use master::interrupt::interrupted;
+/// Seed of trial 0 unless `--seed` says otherwise (trial k uses seed + k).
+pub const DEFAULT_SEED: u64 = 1;
+/// Worker threads unless `--jobs` says otherwise (0 = all cores).
+pub const DEFAULT_JOBS: usize = 0;
+
+/// The options every experiment has.
+#[derive(Clone, Debug)]
+pub struct CommonOptions {
+    /// Trials `first_trial..first_trial + trials` run (`--trial-range`); trial k has seed
+    /// `seed + k`.
+    pub trials: usize,
+    pub first_trial: usize,
+    pub seed: u64,
+    /// Worker threads (0 = all cores).
+    pub jobs: usize,
+    pub out: PathBuf,
+    /// Folder of the packaged systems (`*.ssp`).
+    pub systems: PathBuf,
+    /// `component.variable=VALUE` settings for every setup with that component (`--set`).
+    pub overrides: Vec<String>,
+    /// Components run with another FMU (`--replace`), in every setup that has them.
+    pub replace: Vec<ssp::Replacement>,
+}
+
+impl CommonOptions {
+    /// The defaults of experiment `name` with `trials` trials: output into
+    /// `results/<name>`, the systems next to this program.
+    pub fn defaults(name: &str, trials: usize) -> CommonOptions {
+        CommonOptions {
+            trials,
+            first_trial: 0,
+            seed: DEFAULT_SEED,
+            jobs: DEFAULT_JOBS,
+            out: PathBuf::from("results").join(name),
+            systems: default_systems_dir(),
+            overrides: Vec::new(),
+            replace: Vec::new(),
+        }
+    }
+
+    /// `" (trials A..B)"` for a part that does not start at trial 0, else nothing.
+    pub fn range_note(&self) -> String {
+        if self.first_trial == 0 {
+            String::new()
+        } else {
+            format!(
+                " (trials {}..{})",
+                self.first_trial,
+                self.first_trial + self.trials
+            )
+        }
+    }
+}
+
+/// What a run or a merge leaves: where its files are and its table (the text of `summary.md`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    pub out: PathBuf,
+    pub table: String,
+}
+
+/// A finished run: the results of the trials that completed, the report of them, and the
+/// first error of the others (an interrupt, a failing FMU).
+#[derive(Debug)]
+pub struct Outcome<T> {
+    pub trials: Vec<T>,
+    pub report: Report,
+    pub error: Option<Error>,
+}
+
+impl<T> Outcome<T> {
+    /// The trials if every one finished, else the first error.
+    pub fn into_trials(self) -> Result<Vec<T>> {
+        match self.error {
+            Some(e) => Err(e),
+            None => Ok(self.trials),
+        }
+    }
+}
 
 /// Where the packaged systems are: `--systems DIR`, else `target/ssp` next to this executable
 /// (`target/release/master` → `target/ssp`), else `./target/ssp`.
@@ -36,14 +114,9 @@ pub fn default_systems_dir() -> PathBuf {
     PathBuf::from("target").join("ssp")
 }
 
-/// Loads `<dir>/<name>.ssp` once; trials clone the builder (the FMUs are shared, the instances
-/// are not).
-pub fn load_system(dir: &Path, name: &str, record: &[&str]) -> Result<SystemBuilder> {
-    load_system_with(dir, name, record, &[])
-}
-
-/// [`load_system`] with the `--replace` replacements whose component this system has.
-pub fn load_system_with(
+/// Loads `<dir>/<name>.ssp` once, with the `--replace` replacements whose component it has;
+/// trials clone the builder (the FMUs are shared, the instances are not).
+pub fn load_system(
     dir: &Path,
     name: &str,
     record: &[&str],
@@ -73,25 +146,35 @@ pub fn load_system_with(
     Ok(b)
 }
 
-/// Refuses a `--set` or a `--replace` whose component none of the experiment's systems has
-/// (a misspelt `plnt.seed=3` would otherwise change nothing without a word).
-pub fn check_components(
+/// Refuses a `--set` whose component none of the experiment's systems has, or whose variable
+/// no system with that component has (a misspelt `plnt.seed=3` or `plant.sead=3` would
+/// otherwise change nothing or fail in every trial), and a `--replace` of an unknown component.
+pub fn check_settings(
     replace: &[ssp::Replacement],
     overrides: &[String],
-    builders: &[&SystemBuilder],
+    builders: &[SystemBuilder],
 ) -> Result<()> {
     for o in overrides {
-        let comp = o.split_once('.').map(|(c, _)| c.trim()).unwrap_or("");
-        if !builders
+        let (name, _) = o
+            .split_once('=')
+            .ok_or_else(|| Error::system(format!("--set {o}: expected component.variable=VALUE")))?;
+        let (comp, var) = name.trim().split_once('.').unwrap_or(("", name.trim()));
+        let with: Vec<&SystemBuilder> = builders
             .iter()
-            .any(|b| b.component_names().iter().any(|n| n == comp))
-        {
+            .filter(|b| b.component_names().iter().any(|n| n == comp))
+            .collect();
+        if with.is_empty() {
             let mut all: Vec<String> = builders.iter().flat_map(|b| b.component_names()).collect();
             all.sort();
             all.dedup();
             return Err(Error::system(format!(
                 "--set {o}: no setup of this experiment has a component {comp} (components: {})",
                 all.join(", ")
+            )));
+        }
+        if let Some(e) = with.iter().map(|b| b.variable(name.trim())).find_map(|r| r.err()) {
+            return Err(Error::system(format!(
+                "--set {o}: no variable {var} in component {comp} ({e})"
             )));
         }
     }
@@ -123,14 +206,6 @@ pub fn replace_identity(replace: &[ssp::Replacement]) -> Vec<String> {
             format!("{}={file}", r.component)
         })
         .collect()
-}
-
-/// Applies `component.variable=value` overrides to a builder.
-pub fn apply(b: &mut SystemBuilder, settings: &[(String, Value)]) {
-    for (name, v) in settings {
-        let (c, var) = name.split_once('.').expect("component.variable");
-        b.set(c, var, v.clone());
-    }
 }
 
 /// Applies the user's `--set comp.var=VALUE` texts to the components this system has.
@@ -176,216 +251,12 @@ pub fn out_dir(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))
 }
 
-/// `master experiment ...`: the paper's experiments.
-#[derive(clap::Subcommand, Debug, Clone)]
-pub enum ExperimentCommand {
-    /// The wheeled robot: goals visited with and without the framework (Fig. 2, Fig. 3).
-    Wheeled(WheeledArgs),
-    /// The hand: objects placed with and without the framework, and transparency (Fig. 1).
-    Hand(HandArgs),
-    /// Merge the outputs of `--trial-range` runs into the files of one run of all their trials.
-    Merge(MergeArgs),
-}
-
-/// `master experiment merge DIR... --out DIR`.
-#[derive(clap::Args, Debug, Clone)]
-pub struct MergeArgs {
-    /// Output folders of `master experiment ... --trial-range A..B` runs (or of earlier merges).
-    #[arg(required = true)]
-    pub parts: Vec<PathBuf>,
-    /// Where the merged summary, table, figures and trial files go.
-    #[arg(long)]
-    pub out: PathBuf,
-}
-
-/// Options shared by both experiments.
-#[derive(clap::Args, Debug, Clone)]
-pub struct CommonArgs {
-    /// Trials per setup.
-    #[arg(long, conflicts_with = "trial_range")]
-    pub trials: Option<usize>,
-    /// Run only trials A to B-1 (seeds as in the whole run) and write their records for
-    /// `master experiment merge`.
-    #[arg(long, value_name = "A..B")]
-    pub trial_range: Option<String>,
-    /// Print the work as JSON (output folder, trials, sweep points) and run nothing: for runners
-    /// that split it into trial jobs.
-    #[arg(long)]
-    pub plan: bool,
-    /// Seed of trial 0 (trial k uses seed + k for the plant's noise and the Q-learner).
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Worker threads (default: all cores).
-    #[arg(long, default_value_t = 0)]
-    pub jobs: usize,
-    /// Output folder (default: results/<experiment>).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-    /// Folder with the packaged systems (default: target/ssp next to this program).
-    #[arg(long)]
-    pub systems: Option<PathBuf>,
-    /// component.variable=VALUE for every setup that has that component (e.g.
-    /// `plant.obstacle_size=1.5`, `ctrl1.eps=0.2`); repeatable. Applied before the protocol's own
-    /// settings (seeds, schedule times), which win.
-    #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
-    pub set: Vec<String>,
-    /// COMPONENT=OTHER.fmu: run every setup that has that component with its FMU replaced
-    /// (as `simulate --replace`); repeatable.
-    #[arg(long, value_name = "COMP=FILE.fmu")]
-    pub replace: Vec<ssp::Replacement>,
-}
-
-/// `master experiment wheeled`.
-#[derive(clap::Args, Debug, Clone)]
-pub struct WheeledArgs {
-    #[command(flatten)]
-    pub common: CommonArgs,
-    /// Setups, comma-separated, or `all`: framework, direct, primitives, qlearning_primitives, qlearning_motor.
-    #[arg(long, default_value = "framework,direct,primitives")]
-    pub setups: String,
-    /// Adaptation phase (s): homeokinesis only, framework passive.
-    #[arg(long, default_value_t = 60.0)]
-    pub adapt: f64,
-    /// Learning phase (s): Q-learning, goals switch every `goal_timeout`.
-    #[arg(long, default_value_t = 300.0)]
-    pub learn: f64,
-    /// Each task (s).
-    #[arg(long, default_value_t = 600.0)]
-    pub task: f64,
-}
-
-/// `master experiment hand`.
-#[derive(clap::Args, Debug, Clone)]
-pub struct HandArgs {
-    #[command(flatten)]
-    pub common: CommonArgs,
-    /// Objects dropped per trial.
-    #[arg(long, default_value_t = 10)]
-    pub objects: usize,
-    /// Settling time before the first drop (s).
-    #[arg(long, default_value_t = 300.0)]
-    pub settle: f64,
-    /// Transparency window before and after switching the framework on (s).
-    #[arg(long, default_value_t = 180.0)]
-    pub window: f64,
-}
-
-impl CommonArgs {
-    /// The first trial and the count: `--trial-range A..B`, else `0` and `--trials` or `default`.
-    pub fn range(&self, default: usize) -> Result<(usize, usize)> {
-        match &self.trial_range {
-            Some(r) => parts::parse_range(r).map(|(a, b)| (a, b - a)),
-            None => Ok((0, self.trials.unwrap_or(default))),
-        }
-    }
-}
-
-/// Prints the `--plan` JSON of one experiment (one point, no settings of its own).
-fn print_plan(experiment: &str, out: &Path, first: usize, trials: usize) {
-    let plan = serde_json::json!({"kind": "experiment", "experiment": experiment,
-        "out": out, "first_trial": first, "trials": trials,
-        "points": [{"index": null, "dir": out, "set": []}]});
-    println!("{plan}");
-}
-
-/// The wheeled options of the command-line arguments.
-pub fn wheeled_options(a: &WheeledArgs) -> Result<wheeled::WheeledOptions> {
-    let d = wheeled::WheeledOptions::default();
-    let (first_trial, trials) = a.common.range(d.trials)?;
-    Ok(wheeled::WheeledOptions {
-        trials,
-        first_trial,
-        seed: a.common.seed,
-        jobs: a.common.jobs,
-        out: a.common.out.clone().unwrap_or(d.out),
-        systems: a.common.systems.clone().unwrap_or(d.systems),
-        setups: wheeled::parse_setups(&a.setups)?,
-        overrides: a.common.set.clone(),
-        replace: a.common.replace.clone(),
-        adapt: a.adapt,
-        learn: a.learn,
-        task: a.task,
-        ..d
+/// Writes `summary.md` and returns the report of it.
+pub fn write_report(out: &Path, table: String) -> Result<Report> {
+    let path = out.join("summary.md");
+    std::fs::write(&path, &table).map_err(|e| Error::io(&path, e))?;
+    Ok(Report {
+        out: out.to_path_buf(),
+        table,
     })
-}
-
-/// The hand options of the command-line arguments.
-pub fn hand_options(a: &HandArgs) -> Result<hand::HandOptions> {
-    let d = hand::HandOptions::default();
-    let (first_trial, trials) = a.common.range(d.trials)?;
-    Ok(hand::HandOptions {
-        trials,
-        first_trial,
-        seed: a.common.seed,
-        jobs: a.common.jobs,
-        out: a.common.out.clone().unwrap_or(d.out),
-        systems: a.common.systems.clone().unwrap_or(d.systems),
-        objects: a.objects,
-        settle: a.settle,
-        window: a.window,
-        overrides: a.common.set.clone(),
-        replace: a.common.replace.clone(),
-        ..d
-    })
-}
-
-/// Prints where the results are and the table, if this run wrote one (a run that failed before
-/// its first trial leaves an older `summary.md` of the folder unprinted).
-fn report_results(out: &Path, started: std::time::SystemTime) {
-    let md = out.join("summary.md");
-    let fresh = std::fs::metadata(&md)
-        .and_then(|m| m.modified())
-        .is_ok_and(|t| t >= started);
-    if !fresh {
-        return;
-    }
-    eprintln!("results in {}", out.display());
-    if let Ok(text) = std::fs::read_to_string(&md) {
-        println!("{text}");
-    }
-}
-
-/// Runs `master experiment ...`; prints where the results are.
-pub fn command(cmd: &ExperimentCommand) -> Result<()> {
-    match cmd {
-        ExperimentCommand::Merge(m) => {
-            let id = parts::read_part(m.parts.first().expect("clap requires a part"))?;
-            let r = match id.identity["experiment"].as_str() {
-                Some("wheeled") => wheeled::merge(&m.parts, &m.out),
-                Some("hand") => hand::merge(&m.parts, &m.out),
-                _ => Err(Error::system(format!(
-                    "{}: not a part of a known experiment",
-                    m.parts[0].join(parts::PART_FILE).display()
-                ))),
-            };
-            r?;
-            eprintln!("merged {} parts into {}", m.parts.len(), m.out.display());
-            if let Ok(md) = std::fs::read_to_string(m.out.join("summary.md")) {
-                println!("{md}");
-            }
-            Ok(())
-        }
-        ExperimentCommand::Wheeled(a) => {
-            let o = wheeled_options(a)?;
-            if a.common.plan {
-                print_plan("wheeled", &o.out, o.first_trial, o.trials);
-                return Ok(());
-            }
-            let started = std::time::SystemTime::now();
-            let r = wheeled::run(&o);
-            report_results(&o.out, started);
-            r.map(|_| ())
-        }
-        ExperimentCommand::Hand(a) => {
-            let o = hand_options(a)?;
-            if a.common.plan {
-                print_plan("hand", &o.out, o.first_trial, o.trials);
-                return Ok(());
-            }
-            let started = std::time::SystemTime::now();
-            let r = hand::run(&o);
-            report_results(&o.out, started);
-            r
-        }
-    }
 }

@@ -7,6 +7,7 @@
 //! as a one-process run, so the files are the same byte for byte. What depends on how the work
 //! was split (wall time, threads) goes into `run.json`, which is not part of the result.
 
+use super::{CommonOptions, Report};
 use master::{Error, Result};
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
@@ -194,8 +195,9 @@ pub fn num(v: &Json, key: &str, path: &Path) -> Result<f64> {
     })
 }
 
-/// Reads columns `cols` of a CSV the experiments wrote (a header line, then numbers written with
-/// `{:?}`, which parse back to the same bits).
+/// Reads columns `cols` of a CSV the experiments wrote through the recorder (a header line,
+/// then values in shortest round-trip digits, which parse back to the same bits; the time
+/// column is rounded to 15 significant digits).
 pub fn read_columns(path: &Path, cols: [usize; 2]) -> Result<Vec<(f64, f64)>> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let mut out = Vec::new();
@@ -219,13 +221,37 @@ pub fn read_columns(path: &Path, cols: [usize; 2]) -> Result<Vec<(f64, f64)>> {
     Ok(out)
 }
 
-/// Copies every file of `from/trials` into `to/trials`.
-pub fn copy_trials(from: &Path, to: &Path, names: &[String]) -> Result<()> {
-    let dst = to.join("trials");
+/// A list of strings of a record or an identity, or an error naming the field.
+pub fn strings(v: &Json, key: &str) -> Result<Vec<String>> {
+    v[key]
+        .as_array()
+        .and_then(|a| a.iter().map(|x| x.as_str().map(String::from)).collect())
+        .ok_or_else(|| Error::system(format!("part.json: \"{key}\" missing or malformed")))
+}
+
+/// The end of every merge, once all parts were read: copies the trial files (`(part folder,
+/// file name)` under `trials/`) into `c.out`, writes the part file of the whole, the summary
+/// (`summarize`) and `run.json`.
+pub fn finish_merge(
+    parts: &[Part],
+    identity: &Json,
+    c: &CommonOptions,
+    files: &[(PathBuf, String)],
+    started: std::time::Instant,
+    summarize: impl FnOnce() -> Result<Report>,
+) -> Result<Report> {
+    let dst = c.out.join("trials");
     std::fs::create_dir_all(&dst).map_err(|e| Error::io(&dst, e))?;
-    for n in names {
-        let (s, d) = (from.join("trials").join(n), dst.join(n));
-        std::fs::copy(&s, &d).map_err(|e| Error::io(&s, e))?;
+    for (dir, name) in files {
+        let src = dir.join("trials").join(name);
+        std::fs::copy(&src, dst.join(name)).map_err(|e| Error::io(&src, e))?;
     }
-    Ok(())
+    write_part(&c.out, identity, c.first_trial, c.trials)?;
+    let report = summarize()?;
+    let from: Vec<String> = parts.iter().map(|p| p.dir.display().to_string()).collect();
+    write_run(
+        &c.out,
+        json!({"merged_from": from, "merge_wall_time_s": started.elapsed().as_secs_f64()}),
+    )?;
+    Ok(report)
 }

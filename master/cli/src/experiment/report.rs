@@ -251,7 +251,7 @@ pub fn bar_chart(
 }
 
 /// What a trace plot shows of the arena.
-pub struct Arena<'a> {
+pub struct ArenaPlot<'a> {
     pub half_side: f64,
     pub goals: &'a [(f64, f64)],
     pub goal_radius: f64,
@@ -263,7 +263,7 @@ fn draw_trace<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     path: &Path,
     title: &str,
-    arena: &Arena,
+    arena: &ArenaPlot,
     trace: &[(f64, f64)],
 ) -> Result<()>
 where
@@ -329,7 +329,7 @@ where
 }
 
 /// Robot trace in the arena with the goals (as the paper's Fig. 3) as `base.svg` and `base.png`.
-pub fn trace_plot(base: &Path, title: &str, arena: &Arena, trace: &[(f64, f64)]) -> Result<()> {
+pub fn trace_plot(base: &Path, title: &str, arena: &ArenaPlot, trace: &[(f64, f64)]) -> Result<()> {
     both(
         base,
         (560, 560),
@@ -711,7 +711,7 @@ mod tests {
         assert!(svg.contains("framework") && svg.contains("paper"));
         assert!(std::fs::metadata(base.with_extension("png")).unwrap().len() > 1000);
         let goals = [(8.0, 8.0), (-8.0, 8.0)];
-        let arena = Arena {
+        let arena = ArenaPlot {
             half_side: 16.0,
             goals: &goals,
             goal_radius: 1.0,

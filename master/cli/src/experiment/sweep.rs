@@ -8,8 +8,10 @@
 //! distribute the work use it; `--collect` then writes the sweep's files from the point folders.
 
 use super::report::{self, Stat};
-use super::{hand, hand_options, load_system, wheeled, wheeled_options, HandArgs, WheeledArgs};
+use super::command::{hand_options, wheeled_options};
+use super::{hand, load_system, wheeled, HandArgs, WheeledArgs};
 use master::{Error, Result};
+use master::results::{write_table, Cell};
 use master::SystemBuilder;
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
@@ -182,17 +184,20 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
                 for s in &setups {
                     bs.push((
                         s.clone(),
-                        load_system(&systems, wheeled::system_of(s)?, &[])?,
+                        load_system(&systems, wheeled::system_of(s)?, &[], &[])?,
                     ));
                 }
                 let tasks = wheeled::TASKS.iter().map(|t| t.to_string()).collect();
                 (bs, setups, tasks)
             }
             SweepCommand::Hand(_) => {
-                let setups = vec!["framework".to_string(), "direct".to_string()];
+                let setups: Vec<String> = hand::SETUPS.iter().map(|s| s.to_string()).collect();
                 let mut bs = Vec::new();
                 for s in &setups {
-                    bs.push((s.clone(), load_system(&systems, &format!("hand_{s}"), &[])?));
+                    bs.push((
+                        s.clone(),
+                        load_system(&systems, &format!("hand_{s}"), &[], &[])?,
+                    ));
                 }
                 (bs, setups, vec!["placed".to_string()])
             }
@@ -204,8 +209,8 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
         .unwrap_or_else(|| PathBuf::from(format!("results/sweep_{experiment}")));
     let grid = points(&axes);
     let (first, trials) = common.range(match cmd {
-        SweepCommand::Wheeled(_) => wheeled::WheeledOptions::default().trials,
-        SweepCommand::Hand(_) => hand::HandOptions::default().trials,
+        SweepCommand::Wheeled(_) => wheeled::TRIALS,
+        SweepCommand::Hand(_) => hand::TRIALS,
     })?;
     if common.plan {
         let pts: Vec<Json> = grid
@@ -223,15 +228,15 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
         match cmd {
             SweepCommand::Wheeled(a) => {
                 let mut o = wheeled_options(&a.exp)?;
-                o.out = dir.to_path_buf();
-                o.overrides.extend(extra);
-                wheeled::run(&o).map(|_| ())
+                o.common.out = dir.to_path_buf();
+                o.common.overrides.extend(extra);
+                wheeled::run(&o)?.into_trials().map(|_| ())
             }
             SweepCommand::Hand(a) => {
                 let mut o = hand_options(&a.exp)?;
-                o.out = dir.to_path_buf();
-                o.overrides.extend(extra);
-                hand::run(&o)
+                o.common.out = dir.to_path_buf();
+                o.common.overrides.extend(extra);
+                hand::run(&o)?.into_trials().map(|_| ())
             }
         }
     };
@@ -259,7 +264,7 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
         }
     }
     let base_overrides = common.set.clone();
-    collect(
+    let table = collect(
         &out,
         &axes,
         &grid,
@@ -269,9 +274,7 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
         experiment,
     )?;
     eprintln!("sweep results in {}", out.display());
-    if let Ok(md) = std::fs::read_to_string(out.join("sweep.md")) {
-        println!("{md}");
-    }
+    println!("{table}");
     Ok(())
 }
 
@@ -327,7 +330,8 @@ fn read_point(
     Ok(out)
 }
 
-/// Writes `sweep.csv`, `sweep.md` and `sweep.svg/.png` from the point folders.
+/// Writes `sweep.csv`, `sweep.md` and `sweep.svg/.png` from the point folders; returns the
+/// table of `sweep.md`.
 fn collect(
     out: &Path,
     axes: &[Axis],
@@ -336,41 +340,54 @@ fn collect(
     tasks: &[String],
     base_overrides: &[String],
     experiment: &str,
-) -> Result<()> {
+) -> Result<String> {
     let mut stats = Vec::new();
     for (k, p) in grid.iter().enumerate() {
         let mut expected = base_overrides.to_vec();
         expected.extend(settings_of(axes, p));
         stats.push(read_point(&point_dir(out, k), &expected, setups, tasks)?);
     }
-    let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
-    let mut csv = String::from("\"point\"");
-    for a in axes {
-        csv += &format!(",{}", quote(&a.name));
-    }
-    csv += ",\"setup\",\"task\",\"trials\",\"mean\",\"std\",\"sem\",\"per_trial\"\n";
+    let mut columns = vec!["point"];
+    columns.extend(axes.iter().map(|a| a.name.as_str()));
+    columns.extend(["setup", "task", "trials", "mean", "std", "sem", "per_trial"]);
+    let mut rows = Vec::new();
+    let per_trial: Vec<Vec<Vec<String>>> = stats
+        .iter()
+        .map(|point| {
+            point
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .map(|st| {
+                            let v: Vec<String> =
+                                st.per_trial.iter().map(|x| format!("{x}")).collect();
+                            v.join(" ")
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
     for (k, p) in grid.iter().enumerate() {
         for (si, s) in setups.iter().enumerate() {
             for (ti, t) in tasks.iter().enumerate() {
                 let st = &stats[k][si][ti];
-                let vals: Vec<String> = st.per_trial.iter().map(|x| format!("{x}")).collect();
-                csv += &format!("{k}");
-                for (a, &i) in axes.iter().zip(p) {
-                    csv += &format!(",{}", quote(&a.values[i]));
-                }
-                csv += &format!(
-                    ",{s},{t},{},{},{},{},\"{}\"\n",
-                    st.per_trial.len(),
-                    st.mean,
-                    st.std,
-                    st.sem,
-                    vals.join(" ")
-                );
+                let mut row = vec![Cell::Number(k as f64)];
+                row.extend(axes.iter().zip(p).map(|(a, &i)| Cell::Text(&a.values[i])));
+                row.extend([
+                    Cell::Text(s),
+                    Cell::Text(t),
+                    Cell::Number(st.per_trial.len() as f64),
+                    Cell::Number(st.mean),
+                    Cell::Number(st.std),
+                    Cell::Number(st.sem),
+                    Cell::Text(&per_trial[k][si][ti]),
+                ]);
+                rows.push(row);
             }
         }
     }
-    let path = out.join("sweep.csv");
-    std::fs::write(&path, csv).map_err(|e| Error::io(&path, e))?;
+    write_table(&out.join("sweep.csv"), &columns, &rows)?;
 
     let what = if experiment == "wheeled" {
         "goals visited"
@@ -414,7 +431,7 @@ fn collect(
         md += "\n";
     }
     let path = out.join("sweep.md");
-    std::fs::write(&path, md).map_err(|e| Error::io(&path, e))?;
+    std::fs::write(&path, &md).map_err(|e| Error::io(&path, e))?;
 
     // Per series (setup, task): the mean and standard error at every point.
     let cell = |k: usize, j: usize| {
@@ -441,7 +458,7 @@ fn collect(
             (&axes[0].name, &axes[0].values),
             (&axes[1].name, &axes[1].values),
             &panels,
-        )
+        )?;
     } else {
         let (x_name, labels): (String, Vec<String>) = if axes.len() == 1 {
             (axes[0].name.clone(), axes[0].values.clone())
@@ -462,8 +479,9 @@ fn collect(
             (&x_name, &labels),
             what,
             &lines,
-        )
+        )?;
     }
+    Ok(md)
 }
 
 #[cfg(test)]

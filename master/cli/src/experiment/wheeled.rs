@@ -5,16 +5,13 @@
 //! obstacle and defective tasks, each restored from that snapshot and run for `task` seconds
 //! with goals switching only when reached. Goals counted are `goals_reached` increments.
 
-use super::parts;
-use super::report::{self, Arena, Bar, Stat};
-use super::{apply, apply_user, interrupted, out_dir, pool, progress};
-use master::{Error, Result};
-use master::SystemBuilder;
-use master::Value;
-use rayon::prelude::*;
+use super::report::{self, ArenaPlot, Bar, Stat};
+use super::trial::{self, Protocol};
+use super::{parts, CommonOptions, Outcome, Report};
+use master::results::{write_table, Cell};
+use master::{CsvWriter, Error, Recorder, Result, System, SystemBuilder, Value};
 use serde_json::json;
-use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The three tasks, in the order they are run from the saved state.
@@ -35,18 +32,24 @@ pub const SETUPS: [&str; 5] = [
     "qlearning_motor",
 ];
 
+/// Trials per setup unless `--trials` says otherwise (the paper: 25).
+pub const TRIALS: usize = 25;
+/// Adaptation phase (s) unless `--adapt` says otherwise.
+pub const ADAPT_S: f64 = 60.0;
+/// Learning phase (s) unless `--learn` says otherwise.
+pub const LEARN_S: f64 = 300.0;
+/// Each task (s) unless `--task` says otherwise.
+pub const TASK_S: f64 = 600.0;
+
+/// The setups run unless `--setups` says otherwise.
+pub fn default_setups() -> Vec<String> {
+    SETUPS[..3].iter().map(|s| s.to_string()).collect()
+}
+
 /// Options of `master experiment wheeled`.
 #[derive(Clone, Debug)]
 pub struct WheeledOptions {
-    /// Trials `first_trial..first_trial + trials` run (`--trial-range`); trial k has seed `seed + k`.
-    pub trials: usize,
-    pub first_trial: usize,
-    pub seed: u64,
-    /// Worker threads (0 = all cores).
-    pub jobs: usize,
-    pub out: PathBuf,
-    /// Folder of the packaged systems (`wheeled_*.ssp`).
-    pub systems: PathBuf,
+    pub common: CommonOptions,
     pub setups: Vec<String>,
     /// Adaptation (framework passive), learning and task durations in seconds.
     pub adapt: f64,
@@ -56,29 +59,18 @@ pub struct WheeledOptions {
     pub learn_goal_timeout: f64,
     /// Trace sampling: one CSV row every this many macro steps.
     pub trace_every: u64,
-    /// `component.variable=VALUE` settings for every setup with that component (`--set`).
-    pub overrides: Vec<String>,
-    /// Components run with another FMU (`--replace`), in every setup that has them.
-    pub replace: Vec<master::ssp::Replacement>,
 }
 
 impl Default for WheeledOptions {
     fn default() -> Self {
         WheeledOptions {
-            trials: 25,
-            first_trial: 0,
-            seed: 1,
-            jobs: 0,
-            out: PathBuf::from("results/wheeled"),
-            systems: super::default_systems_dir(),
-            setups: SETUPS[..3].iter().map(|s| s.to_string()).collect(),
-            adapt: 60.0,
-            learn: 300.0,
-            task: 600.0,
+            common: CommonOptions::defaults("wheeled", TRIALS),
+            setups: default_setups(),
+            adapt: ADAPT_S,
+            learn: LEARN_S,
+            task: TASK_S,
             learn_goal_timeout: 50.0,
             trace_every: 5,
-            overrides: Vec::new(),
-            replace: Vec::new(),
         }
     }
 }
@@ -87,7 +79,7 @@ struct Setup {
     name: String,
     system: &'static str,
     framework: bool,
-    settings: Vec<(String, Value)>,
+    settings: Vec<(&'static str, &'static str, Value)>,
 }
 
 fn setup(name: &str) -> Result<Setup> {
@@ -99,12 +91,12 @@ fn setup(name: &str) -> Result<Setup> {
         "qlearning_primitives" => (
             "wheeled_framework",
             true,
-            vec![("post.mode".to_string(), s("qlearning_primitives"))],
+            vec![("post", "mode", s("qlearning_primitives"))],
         ),
         "qlearning_motor" => (
             "wheeled_framework",
             true,
-            vec![("post.mode".to_string(), s("qlearning_motor"))],
+            vec![("post", "mode", s("qlearning_motor"))],
         ),
         other => {
             return Err(Error::system(format!(
@@ -126,6 +118,97 @@ pub fn system_of(name: &str) -> Result<&'static str> {
     setup(name).map(|s| s.system)
 }
 
+/// The arena a trial ran in, as the plant's own parameters gave it (start values, the
+/// system's parameter bindings, `--set`): what the trajectory figure draws.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Arena {
+    /// Inner side of the square arena.
+    pub arena_size: f64,
+    /// Side of the centred square whose corners are the goals.
+    pub goal_square: f64,
+    pub goal_radius: f64,
+    /// Side of the square obstacle boxes.
+    pub obstacle_size: f64,
+    /// Shift of the boxes from the goal square's side midpoints towards the centre.
+    pub obstacle_offset: f64,
+}
+
+impl Arena {
+    /// The plant's parameters of the arena, in the order of the fields.
+    const VARIABLES: [&'static str; 5] = [
+        "arena_size",
+        "goal_square",
+        "goal_radius",
+        "obstacle_size",
+        "obstacle_offset",
+    ];
+
+    /// Reads the arena from the plant of a built system.
+    pub fn read(sys: &mut System) -> Result<Arena> {
+        let mut v = [0.0; 5];
+        for (x, name) in v.iter_mut().zip(Self::VARIABLES) {
+            *x = sys.real(&format!("plant.{name}"))?;
+        }
+        Ok(Arena {
+            arena_size: v[0],
+            goal_square: v[1],
+            goal_radius: v[2],
+            obstacle_size: v[3],
+            obstacle_offset: v[4],
+        })
+    }
+
+    fn to_json(&self) -> serde_json::Value {
+        let v = [
+            self.arena_size,
+            self.goal_square,
+            self.goal_radius,
+            self.obstacle_size,
+            self.obstacle_offset,
+        ];
+        let m: serde_json::Map<String, serde_json::Value> = Self::VARIABLES
+            .iter()
+            .zip(v)
+            .map(|(k, x)| (k.to_string(), json!(x)))
+            .collect();
+        serde_json::Value::Object(m)
+    }
+
+    fn from_json(v: &serde_json::Value, path: &Path) -> Result<Arena> {
+        let mut x = [0.0; 5];
+        for (x, k) in x.iter_mut().zip(Self::VARIABLES) {
+            *x = parts::num(v, k, path)?;
+        }
+        Ok(Arena {
+            arena_size: x[0],
+            goal_square: x[1],
+            goal_radius: x[2],
+            obstacle_size: x[3],
+            obstacle_offset: x[4],
+        })
+    }
+
+    /// The goals: the corners of the goal square, counter-clockwise from (+, +), as the plant
+    /// numbers them.
+    pub fn goals(&self) -> Vec<(f64, f64)> {
+        let s = self.goal_square / 2.0;
+        vec![(s, s), (-s, s), (-s, -s), (s, -s)]
+    }
+
+    /// The obstacle boxes (centre x, centre y, half x, half y): at the midpoints of the goal
+    /// square's sides, `obstacle_offset` towards the centre.
+    pub fn obstacle_boxes(&self) -> Vec<(f64, f64, f64, f64)> {
+        let half = self.obstacle_size / 2.0;
+        let c = self.goal_square / 2.0 - self.obstacle_offset;
+        vec![
+            (0.0, c, half, half),
+            (-c, 0.0, half, half),
+            (0.0, -c, half, half),
+            (c, 0.0, half, half),
+        ]
+    }
+}
+
 /// What one task of one trial produced.
 #[derive(Clone, Debug)]
 pub struct TaskResult {
@@ -143,6 +226,8 @@ pub struct TrialResult {
     pub trial: usize,
     pub seed: u64,
     pub defect_wheel: i32,
+    /// The arena the trial ran in.
+    pub arena: Arena,
     pub tasks: Vec<TaskResult>,
 }
 
@@ -156,47 +241,100 @@ const RECORD: [&str; 7] = [
     "plant.collision",
 ];
 
-fn run_trial(
-    base: &SystemBuilder,
-    setup: &Setup,
-    trial: usize,
-    o: &WheeledOptions,
-) -> Result<TrialResult> {
-    let seed = o.seed + trial as u64;
+/// The columns of a task's trace CSV: time since the task started, then the pose, the goal
+/// and the goals reached in this task.
+const TRACE_COLUMNS: [&str; 7] = [
+    "x",
+    "y",
+    "heading",
+    "speed",
+    "goal_index",
+    "goals",
+    "collision",
+];
+
+/// The wheeled experiment as the trial skeleton runs it.
+struct Wheeled<'a> {
+    o: &'a WheeledOptions,
+    setups: Vec<Setup>,
+}
+
+impl Protocol for Wheeled<'_> {
+    /// (setup index, trial)
+    type Job = (usize, usize);
+    type Trial = TrialResult;
+
+    fn name(&self) -> &'static str {
+        "wheeled"
+    }
+    fn common(&self) -> &CommonOptions {
+        &self.o.common
+    }
+    fn systems(&self) -> Vec<&str> {
+        self.setups.iter().map(|s| s.system).collect()
+    }
+    fn recorded(&self) -> &[&str] {
+        &RECORD
+    }
+    fn jobs(&self) -> Vec<(usize, usize)> {
+        let c = &self.o.common;
+        (c.first_trial..c.first_trial + c.trials)
+            .flat_map(|t| (0..self.setups.len()).map(move |s| (s, t)))
+            .collect()
+    }
+    fn system_of(&self, job: &(usize, usize)) -> usize {
+        job.0
+    }
+    fn label(&self, &(s, t): &(usize, usize)) -> String {
+        format!("setup {}, trial {t}", self.setups[s].name)
+    }
+    fn configure(&self, &(s, trial): &(usize, usize), b: &mut SystemBuilder) {
+        let (o, setup) = (self.o, &self.setups[s]);
+        for (c, var, v) in &setup.settings {
+            b.set(c, var, v.clone());
+        }
+        let seed = Value::Integer(trial::seed_of(o.common.seed, trial));
+        b.set("plant", "seed", seed.clone());
+        b.set("plant", "goal_timeout", Value::Real(o.learn_goal_timeout));
+        if setup.framework {
+            b.set("post", "seed", seed);
+            b.set("post", "t_passive_end", Value::Real(o.adapt));
+            b.set(
+                "post",
+                "t_decay_start",
+                Value::Real(o.adapt + o.learn / 2.0),
+            );
+            b.set("post", "t_learn_end", Value::Real(o.adapt + o.learn));
+        }
+        b.start_time(0.0);
+        b.stop_time(o.adapt + o.learn + o.task);
+    }
+    fn run(&self, &(s, trial): &(usize, usize), sys: System) -> Result<TrialResult> {
+        let t = run_trial(sys, &self.setups[s], trial, self.o)?;
+        write_record(self.o, &t)?;
+        Ok(t)
+    }
+    fn identity(&self) -> serde_json::Value {
+        identity(self.o)
+    }
+    fn summarize(&self, done: &[TrialResult]) -> Result<Report> {
+        write_summary(self.o, &self.setups, done)
+    }
+}
+
+/// Adaptation and learning, a snapshot, then each task from it with its trace CSV.
+fn run_trial(mut sys: System, setup: &Setup, trial: usize, o: &WheeledOptions) -> Result<TrialResult> {
     // Every wheel is the defective one in a quarter of the trials.
     let defect_wheel = 1 + (trial % 4) as i32;
-    let mut b = base.clone();
-    apply_user(&mut b, &o.overrides)?;
-    apply(&mut b, &setup.settings);
-    let int = |x: u64| Value::Integer((x % i32::MAX as u64) as i32);
-    b.set("plant", "seed", int(seed));
-    b.set("plant", "goal_timeout", Value::Real(o.learn_goal_timeout));
-    if setup.framework {
-        b.set("post", "seed", int(seed));
-        b.set("post", "t_passive_end", Value::Real(o.adapt));
-        b.set(
-            "post",
-            "t_decay_start",
-            Value::Real(o.adapt + o.learn / 2.0),
-        );
-        b.set("post", "t_learn_end", Value::Real(o.adapt + o.learn));
-    }
-    b.start_time(0.0);
-    b.stop_time(o.adapt + o.learn + o.task);
-    let mut sys = b.build()?;
+    let arena = Arena::read(&mut sys)?;
     let h = sys.step_size();
     let refs: Vec<_> = RECORD.iter().map(|n| sys.var(n)).collect::<Result<_>>()?;
-    let value = |sys: &master::System, k: usize| sys.buffered(refs[k]).unwrap_or(f64::NAN);
-    let learn_steps = ((o.adapt + o.learn) / h).round() as u64;
-    for _ in 0..learn_steps {
-        if interrupted() {
-            return Err(Error::Interrupted { time: sys.time() });
-        }
-        sys.step()?;
-    }
+    let value = |sys: &System, k: usize| sys.buffered(refs[k]).unwrap_or(f64::NAN);
+    trial::steps(&mut sys, ((o.adapt + o.learn) / h).round() as u64)?;
     let snapshot = sys.save_state()?;
     let task_steps = (o.task / h).round() as u64;
-    let dir = o.out.join("trials");
+    let dir = o.common.out.join("trials");
+    let columns: Vec<String> = TRACE_COLUMNS.iter().map(|c| c.to_string()).collect();
     let mut tasks = Vec::with_capacity(TASKS.len());
     for task in TASKS {
         sys.restore_state(&snapshot)?;
@@ -209,43 +347,31 @@ fn run_trial(
         let start = [value(&sys, 0), value(&sys, 1), value(&sys, 2), sys.time()];
         let g0 = value(&sys, 5);
         let path = dir.join(format!("{}_trial{:02}_{task}.csv", setup.name, trial));
-        let file = std::fs::File::create(&path).map_err(|e| Error::io(&path, e))?;
-        let mut csv = std::io::BufWriter::new(file);
-        let io = |e| Error::io(&path, e);
-        writeln!(
-            csv,
-            "\"time\",\"x\",\"y\",\"heading\",\"speed\",\"goal_index\",\"goals\",\"collision\""
-        )
-        .map_err(io)?;
+        let mut csv = CsvWriter::create(&path)?;
+        csv.start(&columns)?;
         let mut trace = Vec::with_capacity((task_steps / o.trace_every + 2) as usize);
         let mut speed_sum = 0.0;
         for k in 0..=task_steps {
             if k > 0 {
-                if interrupted() {
-                    return Err(Error::Interrupted { time: sys.time() });
-                }
-                sys.step()?;
+                trial::step(&mut sys)?;
                 speed_sum += value(&sys, 3).abs();
             }
             if k % o.trace_every == 0 || k == task_steps {
                 let (x, y) = (value(&sys, 0), value(&sys, 1));
                 trace.push((x, y));
-                writeln!(
-                    csv,
-                    "{:?},{:?},{:?},{:?},{:?},{},{},{}",
-                    sys.time() - start[3],
+                let row = [
                     x,
                     y,
                     value(&sys, 2),
                     value(&sys, 3),
                     value(&sys, 4),
                     value(&sys, 5) - g0,
-                    value(&sys, 6)
-                )
-                .map_err(io)?;
+                    value(&sys, 6),
+                ];
+                csv.row(sys.time() - start[3], &row)?;
             }
         }
-        csv.flush().map_err(io)?;
+        csv.finish()?;
         tasks.push(TaskResult {
             goals: value(&sys, 5) - g0,
             start,
@@ -253,15 +379,14 @@ fn run_trial(
             trace,
         });
     }
-    let t = TrialResult {
+    Ok(TrialResult {
         setup: setup.name.clone(),
         trial,
-        seed,
+        seed: o.common.seed + trial as u64,
         defect_wheel,
+        arena,
         tasks,
-    };
-    write_record(o, &t)?;
-    Ok(t)
+    })
 }
 
 fn record_name(setup: &str, trial: usize) -> String {
@@ -278,12 +403,15 @@ fn write_record(o: &WheeledOptions, t: &TrialResult) -> Result<()> {
         })
         .collect();
     let v = json!({"setup": t.setup, "trial": t.trial, "seed": t.seed,
-                   "defect_wheel": t.defect_wheel, "tasks": tasks});
+                   "defect_wheel": t.defect_wheel, "arena": t.arena.to_json(), "tasks": tasks});
     let name = record_name(&t.setup, t.trial);
-    report::write_json(&o.out.join("trials").join(format!("{name}.json")), &v)
+    report::write_json(
+        &o.common.out.join("trials").join(format!("{name}.json")),
+        &v,
+    )
 }
 
-fn read_trial(dir: &std::path::Path, setup: &str, trial: usize) -> Result<TrialResult> {
+fn read_trial(dir: &Path, setup: &str, trial: usize) -> Result<TrialResult> {
     let name = record_name(setup, trial);
     let path = dir.join("trials").join(format!("{name}.json"));
     let v = parts::read_record(&path)?;
@@ -319,29 +447,25 @@ fn read_trial(dir: &std::path::Path, setup: &str, trial: usize) -> Result<TrialR
         defect_wheel: v["defect_wheel"]
             .as_i64()
             .ok_or_else(|| bad("\"defect_wheel\" missing"))? as i32,
+        arena: Arena::from_json(&v["arena"], &path)?,
         tasks,
     })
 }
 
 /// Everything that decides a trial's numbers: parts merge only when these are equal.
 pub fn identity(o: &WheeledOptions) -> serde_json::Value {
-    json!({"experiment": "wheeled", "seed": o.seed, "setups": o.setups,
-           "overrides": o.overrides, "replace": super::replace_identity(&o.replace), "adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
+    let c = &o.common;
+    json!({"experiment": "wheeled", "seed": c.seed, "setups": o.setups,
+           "overrides": c.overrides, "replace": super::replace_identity(&c.replace),
+           "adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
            "learn_goal_timeout_s": o.learn_goal_timeout, "trace_every": o.trace_every})
 }
 
 fn from_identity(v: &serde_json::Value) -> Result<WheeledOptions> {
     let bad = |k: &str| Error::system(format!("part.json: \"{k}\" missing or malformed"));
     let f = |k: &str| v[k].as_f64().ok_or_else(|| bad(k));
-    let strings = |k: &str| -> Result<Vec<String>> {
-        v[k].as_array()
-            .and_then(|a| a.iter().map(|x| x.as_str().map(String::from)).collect())
-            .ok_or_else(|| bad(k))
-    };
-    Ok(WheeledOptions {
-        seed: v["seed"].as_u64().ok_or_else(|| bad("seed"))?,
-        setups: strings("setups")?,
-        overrides: strings("overrides")?,
+    let mut o = WheeledOptions {
+        setups: parts::strings(v, "setups")?,
         adapt: f("adapt_s")?,
         learn: f("learn_s")?,
         task: f("task_s")?,
@@ -350,107 +474,50 @@ fn from_identity(v: &serde_json::Value) -> Result<WheeledOptions> {
             .as_u64()
             .ok_or_else(|| bad("trace_every"))?,
         ..WheeledOptions::default()
-    })
+    };
+    o.common.seed = v["seed"].as_u64().ok_or_else(|| bad("seed"))?;
+    o.common.overrides = parts::strings(v, "overrides")?;
+    Ok(o)
 }
 
 /// `master experiment merge` for wheeled parts: checks them, copies their trial files into
 /// `out` and writes the summary, table and figures of all their trials.
-pub fn merge(dirs: &[PathBuf], out: &std::path::Path) -> Result<()> {
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
     let started = Instant::now();
     let (id, first, n, ps) = parts::check_parts(dirs, out)?;
     let mut o = from_identity(&id)?;
-    o.first_trial = first;
-    o.trials = n;
-    o.out = out.to_path_buf();
+    o.common.first_trial = first;
+    o.common.trials = n;
+    o.common.out = out.to_path_buf();
     let setups: Vec<Setup> = o.setups.iter().map(|s| setup(s)).collect::<Result<_>>()?;
     // Read everything before writing anything: a bad part leaves no half-merged folder.
     let mut done = Vec::new();
+    let mut files = Vec::new();
     for t in first..first + n {
+        let dir = &parts::part_of(&ps, t).dir;
         for s in &setups {
-            done.push(read_trial(&parts::part_of(&ps, t).dir, &s.name, t)?);
+            done.push(read_trial(dir, &s.name, t)?);
+            let name = record_name(&s.name, t);
+            files.push((dir.clone(), format!("{name}.json")));
+            files.extend(TASKS.iter().map(|task| (dir.clone(), format!("{name}_{task}.csv"))));
         }
     }
-    out_dir(&o.out.join("trials"))?;
-    for t in &done {
-        let name = record_name(&t.setup, t.trial);
-        let mut files = vec![format!("{name}.json")];
-        files.extend(TASKS.iter().map(|task| format!("{name}_{task}.csv")));
-        parts::copy_trials(&parts::part_of(&ps, t.trial).dir, &o.out, &files)?;
-    }
-    parts::write_part(&o.out, &id, first, n)?;
-    write_summary(&o, &setups, &done)?;
-    let from: Vec<String> = ps.iter().map(|p| p.dir.display().to_string()).collect();
-    parts::write_run(
-        &o.out,
-        json!({"merged_from": from, "merge_wall_time_s": started.elapsed().as_secs_f64()}),
-    )
+    parts::finish_merge(&ps, &id, &o.common, &files, started, || {
+        write_summary(&o, &setups, &done)
+    })
 }
 
-/// Runs the experiment and writes everything into `o.out`. Trials that finished before an
-/// error or an interrupt are written; the error is returned afterwards.
-pub fn run(o: &WheeledOptions) -> Result<Vec<TrialResult>> {
-    let started = Instant::now();
+/// Runs the experiment and writes everything into `o.common.out`. Trials that finished before
+/// an error or an interrupt are summarized; the error is in the outcome.
+pub fn run(o: &WheeledOptions) -> Result<Outcome<TrialResult>> {
     let setups: Vec<Setup> = o.setups.iter().map(|s| setup(s)).collect::<Result<_>>()?;
-    out_dir(&o.out.join("trials"))?;
-    let mut builders = Vec::new();
-    for s in &setups {
-        builders.push(super::load_system_with(
-            &o.systems, s.system, &RECORD, &o.replace,
-        )?);
-    }
-    super::check_components(
-        &o.replace,
-        &o.overrides,
-        &builders.iter().collect::<Vec<_>>(),
-    )?;
-    // A part is only what finished: part.json is written after the last trial.
-    parts::remove_part(&o.out)?;
-    let jobs: Vec<(usize, usize)> = (o.first_trial..o.first_trial + o.trials)
-        .flat_map(|t| (0..setups.len()).map(move |s| (s, t)))
-        .collect();
-    let pb = progress(jobs.len() as u64, "wheeled");
-    let outcomes: Vec<Result<TrialResult>> = pool(o.jobs)?.install(|| {
-        jobs.par_iter()
-            .map(|&(s, t)| {
-                let r = run_trial(&builders[s], &setups[s], t, o).map_err(|e| {
-                    Error::system(format!("setup {}, trial {t}: {e}", setups[s].name))
-                });
-                pb.inc(1);
-                r
-            })
-            .collect()
-    });
-    pb.finish_and_clear();
-    let mut done = Vec::new();
-    let mut first_error = None;
-    for r in outcomes {
-        match r {
-            Ok(t) => done.push(t),
-            Err(e) => {
-                if first_error.is_none() {
-                    first_error = Some(e);
-                }
-            }
-        }
-    }
-    write_summary(o, &setups, &done)?;
-    if first_error.is_none() {
-        parts::write_part(&o.out, &identity(o), o.first_trial, o.trials)?;
-    }
-    parts::write_run(
-        &o.out,
-        json!({"wall_time_s": started.elapsed().as_secs_f64(), "jobs": o.jobs,
-               "trial_range": [o.first_trial, o.first_trial + o.trials]}),
-    )?;
-    match first_error {
-        Some(e) => Err(e),
-        None => Ok(done),
-    }
+    trial::run(&Wheeled { o, setups })
 }
 
 /// Writes `summary.json`, `summary.md`, `goals.csv` and the figures. Nothing in them depends
 /// on how the trials were run (threads, parts, wall time: those are in `run.json`).
-fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> Result<()> {
+fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> Result<Report> {
+    let c = &o.common;
     let mut results = serde_json::Map::new();
     let mut stats: Vec<(String, Vec<Stat>)> = Vec::new();
     for s in setups {
@@ -481,55 +548,50 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
         .collect();
     let mut summary = json!({
         "experiment": "wheeled",
-        "trials": o.trials,
-        "seed": o.seed,
-        "overrides": o.overrides,
+        "trials": c.trials,
+        "seed": c.seed,
+        "overrides": c.overrides,
         "protocol": {"adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
                      "learn_goal_timeout_s": o.learn_goal_timeout,
                      "defect_wheel": "1 + trial % 4 (reversed wheel)"},
         "results": results,
         "paper": paper,
     });
-    if o.first_trial != 0 {
-        summary["first_trial"] = json!(o.first_trial);
+    if c.first_trial != 0 {
+        summary["first_trial"] = json!(c.first_trial);
     }
-    report::write_json(&o.out.join("summary.json"), &summary)?;
+    report::write_json(&c.out.join("summary.json"), &summary)?;
 
     // Per-trial goals, one row per setup and trial.
-    let mut rows = String::from(
-        "\"setup\",\"trial\",\"seed\",\"defect_wheel\",\"normal\",\"obstacle\",\"defective\"\n",
-    );
     let mut sorted: Vec<&TrialResult> = done.iter().collect();
     sorted.sort_by(|a, b| (a.setup.as_str(), a.trial).cmp(&(b.setup.as_str(), b.trial)));
-    for t in &sorted {
-        rows += &format!(
-            "{},{},{},{},{},{},{}\n",
-            t.setup,
-            t.trial,
-            t.seed,
-            t.defect_wheel,
-            t.tasks[0].goals,
-            t.tasks[1].goals,
-            t.tasks[2].goals
-        );
-    }
-    let goals_csv = o.out.join("goals.csv");
-    std::fs::write(&goals_csv, rows).map_err(|e| Error::io(&goals_csv, e))?;
+    let rows: Vec<Vec<Cell>> = sorted
+        .iter()
+        .map(|t| {
+            let mut row = vec![
+                Cell::Text(&t.setup),
+                Cell::Number(t.trial as f64),
+                Cell::Number(t.seed as f64),
+                Cell::Number(t.defect_wheel as f64),
+            ];
+            row.extend(t.tasks.iter().map(|r| Cell::Number(r.goals)));
+            row
+        })
+        .collect();
+    let mut columns = vec!["setup", "trial", "seed", "defect_wheel"];
+    columns.extend(TASKS);
+    write_table(&c.out.join("goals.csv"), &columns, &rows)?;
 
     let paper_of =
         |setup: &str, k: usize| PAPER.iter().find(|(s, _)| *s == setup).map(|(_, v)| v[k]);
-    let range = if o.first_trial == 0 {
-        String::new()
-    } else {
-        format!(" (trials {}..{})", o.first_trial, o.first_trial + o.trials)
-    };
+    let range = c.range_note();
     let mut md = format!(
         "# Wheeled robot: goals visited in {} s (mean ± std, standard error in brackets)\n\n\
          {} trials per setup{range}, seed {}, protocol {} s adaptation + {} s learning, tasks from the state saved \
          at the end of learning.\n\n\
          | setup | normal | obstacle | defective | paper normal | paper obstacle | paper defective |\n\
          |---|---|---|---|---|---|---|\n",
-        o.task, o.trials, o.seed, o.adapt, o.learn
+        o.task, c.trials, c.seed, o.adapt, o.learn
     );
     for (name, st) in &stats {
         let cell = |s: &Stat| format!("{:.1} ± {:.1} ({:.1})", s.mean, s.std, s.sem);
@@ -544,11 +606,10 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
             p(2)
         );
     }
-    let summary_md = o.out.join("summary.md");
-    std::fs::write(&summary_md, md).map_err(|e| Error::io(&summary_md, e))?;
+    let report = super::write_report(&c.out, md)?;
 
     if done.is_empty() {
-        return Ok(());
+        return Ok(report);
     }
     let groups: Vec<(&str, Vec<Bar>)> = TASKS
         .iter()
@@ -568,13 +629,12 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
         })
         .collect();
     report::bar_chart(
-        &o.out.join("fig2"),
+        &c.out.join("fig2"),
         "Goals visited in 10 min (mean ± std; red: paper)",
         "goals",
         &groups,
     )?;
 
-    let goals = goal_positions();
     for (setup, k) in [("direct", 0), ("framework", 0), ("framework", 1)] {
         let mut ts: Vec<&TrialResult> = done.iter().filter(|t| t.setup == setup).collect();
         if ts.is_empty() {
@@ -588,15 +648,17 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
                 .then(a.trial.cmp(&b.trial))
         });
         let t = ts[ts.len() / 2];
-        let boxes = if k == 1 {
-            obstacle_boxes(&o.overrides)
+        let goals = t.arena.goals();
+        // Only the obstacle task has the boxes in the arena.
+        let boxes = if TASKS[k] == "obstacle" {
+            t.arena.obstacle_boxes()
         } else {
             Vec::new()
         };
-        let arena = Arena {
-            half_side: 16.0,
+        let arena = ArenaPlot {
+            half_side: t.arena.arena_size / 2.0,
             goals: &goals,
-            goal_radius: 1.0,
+            goal_radius: t.arena.goal_radius,
             boxes: &boxes,
         };
         let title = format!(
@@ -604,41 +666,13 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
             TASKS[k], t.trial, t.tasks[k].goals
         );
         report::trace_plot(
-            &o.out.join(format!("fig3_{setup}_{}", TASKS[k])),
+            &c.out.join(format!("fig3_{setup}_{}", TASKS[k])),
             &title,
             &arena,
             &t.tasks[k].trace,
         )?;
     }
-    Ok(())
-}
-
-/// The goals of the WheeledRobot's default arena (corners of the centred square of side 16).
-fn goal_positions() -> Vec<(f64, f64)> {
-    vec![(8.0, 8.0), (-8.0, 8.0), (-8.0, -8.0), (8.0, -8.0)]
-}
-
-/// Obstacle boxes as drawn: the plant places them at the midpoints of the square's sides,
-/// `obstacle_offset` towards the centre (size and offset as `--set` gives them, else defaults).
-fn obstacle_boxes(overrides: &[String]) -> Vec<(f64, f64, f64, f64)> {
-    let setting = |name: &str, default: f64| {
-        overrides
-            .iter()
-            .rev()
-            .find_map(|o| {
-                let (k, v) = o.split_once('=')?;
-                (k.trim() == name).then(|| v.trim().parse::<f64>().ok())?
-            })
-            .unwrap_or(default)
-    };
-    let half = setting("plant.obstacle_size", 2.0) / 2.0;
-    let c = 8.0 - setting("plant.obstacle_offset", 0.0);
-    vec![
-        (0.0, c, half, half),
-        (-c, 0.0, half, half),
-        (0.0, -c, half, half),
-        (c, 0.0, half, half),
-    ]
+    Ok(report)
 }
 
 /// Parses the `--setups` list (`all` = every setup).
