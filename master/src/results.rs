@@ -532,7 +532,11 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.csv");
         let rows = [
-            vec![Cell::Text("framework"), Cell::Number(3.0), Cell::Number(0.5)],
+            vec![
+                Cell::Text("framework"),
+                Cell::Number(3.0),
+                Cell::Number(0.5),
+            ],
             vec![Cell::Text("a,b"), Cell::Number(-0.0), Cell::Number(1e-7)],
         ];
         write_table(&path, &["setup", "n", "x"], &rows).unwrap();
