@@ -1,0 +1,438 @@
+//! Loading an SSP: its FMUs (with `--replace` replacements), connectors checked against
+//! them, connections and parameter bindings turned into a [`SystemBuilder`].
+
+use super::*;
+use crate::error::{Error, Result};
+use crate::fmu::{unzip, Fmu};
+use crate::md::{causality_name, type_name, Causality, ScalarVariable, Value, VarType};
+use crate::system::{SystemBuilder, Transform};
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// A loaded SSP: the description, its FMUs (one [`Fmu`] per distinct source, shared by the
+/// components that use it) and a builder ready to build the system.
+#[derive(Debug)]
+pub struct LoadedSsp {
+    pub ssd: Ssd,
+    pub fmus: BTreeMap<String, Arc<Fmu>>,
+    pub builder: SystemBuilder,
+}
+
+/// Loads a `.ssp` archive or a bare `.ssd` file, loads its FMUs, checks connectors and
+/// connections, and returns a [`SystemBuilder`] configured from it (default experiment,
+/// execution annotation, parameter bindings). Change the builder before building to override.
+pub fn load(path: &Path) -> Result<LoadedSsp> {
+    load_with(path, &[])
+}
+
+/// A component of a system run with another FMU than its SSD names (`--replace COMP=FILE.fmu`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Replacement {
+    /// The component's (flattened) name.
+    pub component: String,
+    /// The FMU that takes its place.
+    pub fmu: PathBuf,
+}
+
+impl std::str::FromStr for Replacement {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s.split_once('=') {
+            Some((c, f)) if !c.trim().is_empty() && !f.trim().is_empty() => Ok(Replacement {
+                component: c.trim().to_string(),
+                fmu: PathBuf::from(f.trim()),
+            }),
+            _ => Err(format!("{s}: expected COMPONENT=FILE.fmu")),
+        }
+    }
+}
+
+/// [`load`], with some components' FMUs replaced. A replacement keeps the component's
+/// connections (each connected variable must exist in the replacement: a missing one is an
+/// error naming it), its connectors that the replacement has, and the parameter bindings of
+/// variables it has; a binding of a variable it lacks is dropped with a warning line.
+pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp> {
+    let is_ssp = path
+        .extension()
+        .map(|e| e.eq_ignore_ascii_case("ssp"))
+        .unwrap_or(false);
+    let tmp;
+    let (ssd_path, base, shown): (PathBuf, PathBuf, PathBuf) = if is_ssp {
+        tmp = tempfile::Builder::new()
+            .prefix("gos-ssp-")
+            .tempdir()
+            .map_err(|e| Error::io(std::env::temp_dir(), e))?;
+        unzip(path, tmp.path())?;
+        let ssd = tmp.path().join("SystemStructure.ssd");
+        if !ssd.is_file() {
+            return Err(Error::archive(
+                path,
+                "no SystemStructure.ssd in the SSP archive",
+            ));
+        }
+        (
+            ssd,
+            tmp.path().to_path_buf(),
+            path.join("SystemStructure.ssd"),
+        )
+    } else {
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let base = if base.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            base
+        };
+        (path.to_path_buf(), base, path.to_path_buf())
+    };
+    let text = std::fs::read_to_string(&ssd_path).map_err(|e| Error::io(&shown, e))?;
+    let ssd = Ssd::parse(&text, &shown, &base)?;
+    for r in replacements {
+        if !ssd.components.iter().any(|c| c.name == r.component) {
+            return Err(Error::system(format!(
+                "--replace {}={}: the system has no component {} (components: {})",
+                r.component,
+                r.fmu.display(),
+                r.component,
+                ssd.components
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+    }
+    let mut fmus: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
+    // Each component's FMU (a replaced component no longer shares its source's).
+    let mut comp_fmu: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
+    let mut builder = SystemBuilder::new();
+    for c in &ssd.components {
+        if let Some(r) = replacements.iter().find(|r| r.component == c.name) {
+            let label = format!("--replace {}={}", r.component, r.fmu.display());
+            let fmu = Fmu::load(&r.fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
+            // Every variable of this component that a connection names must exist in the
+            // replacement (SSP connections name connectors, but the master accepts variables).
+            let missing: Vec<&str> = ssd
+                .connections
+                .iter()
+                .flat_map(|k| {
+                    [
+                        (k.start_element == c.name).then_some(k.start_connector.as_str()),
+                        (k.end_element == c.name).then_some(k.end_connector.as_str()),
+                    ]
+                })
+                .flatten()
+                .filter(|v| fmu.md.variable(v).is_none())
+                .collect::<BTreeSet<_>>()
+                .into_iter()
+                .collect();
+            if !missing.is_empty() {
+                return Err(Error::system(format!(
+                    "{label}: FMU {} lacks the connected variables {} of component {}",
+                    fmu.md.model_name,
+                    missing.join(", "),
+                    c.name
+                )));
+            }
+            let mut kept = c.clone();
+            kept.connectors
+                .retain(|k| fmu.md.variable(&k.name).is_some());
+            check_connectors(&kept, &fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
+            kept.parameters.retain(|prm| {
+                let has = fmu.md.variable(&prm.name).is_some();
+                if !has {
+                    eprintln!(
+                        "warning: {label}: parameter binding {}.{} dropped: FMU {} has no variable {}",
+                        c.name, prm.name, fmu.md.model_name, prm.name
+                    );
+                }
+                has
+            });
+            fmus.insert(r.fmu.display().to_string(), fmu.clone());
+            comp_fmu.insert(c.name.clone(), fmu.clone());
+            builder.component(&c.name, fmu.clone());
+            bind_parameters(&mut builder, &kept, &fmu)?;
+            continue;
+        }
+        let fmu = match fmus.get(&c.source) {
+            Some(f) => f.clone(),
+            None => {
+                let src = c.source.strip_prefix("file:").unwrap_or(&c.source);
+                let file = base.join(src);
+                if !file.exists() {
+                    return Err(Error::system(format!(
+                        "component {}: source \"{}\" not found ({})",
+                        c.name,
+                        c.source,
+                        file.display()
+                    )));
+                }
+                let f = Fmu::load(&file)
+                    .map_err(|e| Error::system(format!("component {}: {e}", c.name)))?;
+                fmus.insert(c.source.clone(), f.clone());
+                f
+            }
+        };
+        check_connectors(c, &fmu)?;
+        comp_fmu.insert(c.name.clone(), fmu.clone());
+        builder.component(&c.name, fmu.clone());
+        bind_parameters(&mut builder, c, &fmu)?;
+    }
+    let fmu_of = |el: &str| comp_fmu.get(el);
+    for con in &ssd.connections {
+        let label = format!(
+            "connection {}.{} -> {}.{} (line {})",
+            con.start_element, con.start_connector, con.end_element, con.end_connector, con.line
+        );
+        for (el, conn) in [
+            (&con.start_element, &con.start_connector),
+            (&con.end_element, &con.end_connector),
+        ] {
+            let fmu = fmu_of(el)
+                .ok_or_else(|| Error::system(format!("{label}: unknown component \"{el}\"")))?;
+            if fmu.md.variable(conn).is_none() {
+                return Err(Error::system(format!(
+                    "{label}: component {el} has no variable \"{conn}\""
+                )));
+            }
+        }
+        // SSP 1.0 section 5.3.4: values between connectors of different units are converted
+        // unless suppressUnitConversion; this master does not convert, so it refuses.
+        {
+            let unit = |el: &str, conn: &str| {
+                fmu_of(el)
+                    .unwrap()
+                    .md
+                    .variable(conn)
+                    .and_then(|v| v.unit.clone())
+            };
+            let (su, eu) = (
+                unit(&con.start_element, &con.start_connector),
+                unit(&con.end_element, &con.end_connector),
+            );
+            if let (Some(a), Some(b)) = (&su, &eu) {
+                if a != b && !con.suppress_unit_conversion {
+                    return Err(Error::Xml {
+                        path: shown.clone(),
+                        line: Some(con.line),
+                        message: format!(
+                            "{label}: the units differ ({a} and {b}); unit conversion is not supported (with suppressUnitConversion=\"true\" the values pass unconverted, a LinearTransformation can convert them)"
+                        ),
+                    });
+                }
+            }
+        }
+        match &con.transformation {
+            None => {
+                builder.connect(
+                    &con.start_element,
+                    &con.start_connector,
+                    &con.end_element,
+                    &con.end_connector,
+                );
+            }
+            Some((t, line)) => {
+                let var = |el: &str, conn: &str| {
+                    let fmu = fmu_of(el).unwrap();
+                    (fmu.md.variable(conn).unwrap().clone(), fmu.clone())
+                };
+                let at = |m: String| Error::Xml {
+                    path: shown.clone(),
+                    line: Some(*line),
+                    message: format!("{label}: {}: {m}", t.element()),
+                };
+                let (sv, sf) = var(&con.start_element, &con.start_connector);
+                let (ev, ef) = var(&con.end_element, &con.end_connector);
+                let resolved = resolve_transformation(t, (&sv, &sf), (&ev, &ef)).map_err(at)?;
+                builder.connect_with(
+                    &con.start_element,
+                    &con.start_connector,
+                    &con.end_element,
+                    &con.end_connector,
+                    resolved,
+                );
+            }
+        }
+    }
+    if let Some(t) = ssd.start_time {
+        builder.start_time(t);
+    }
+    if let Some(t) = ssd.stop_time {
+        builder.stop_time(t);
+    }
+    if let Some(h) = ssd.execution.step_size {
+        builder.step_size(h);
+    }
+    if let Some(a) = &ssd.execution.algorithm {
+        builder.algorithm(a.clone());
+    }
+    if let Some(o) = &ssd.execution.order {
+        builder.order(o.clone());
+    }
+    Ok(LoadedSsp { ssd, fmus, builder })
+}
+
+/// The engine's form of a connection's transformation, checked against the types of the
+/// variables it connects (SSP 1.0 section 5.6.2: LinearTransformation for Real connectors,
+/// each mapping for its own type; Enumeration items are looked up by name in each FMU's
+/// enumeration type).
+fn resolve_transformation(
+    t: &Transformation,
+    (sv, sf): (&ScalarVariable, &Fmu),
+    (ev, ef): (&ScalarVariable, &Fmu),
+) -> std::result::Result<Transform, String> {
+    let need = |ty: VarType, enumeration: bool| -> std::result::Result<(), String> {
+        for v in [sv, ev] {
+            if v.ty != ty || v.is_enumeration != enumeration {
+                return Err(format!(
+                    "applies to {} connectors, but {} is {}",
+                    if enumeration {
+                        "Enumeration"
+                    } else {
+                        type_name(ty)
+                    },
+                    v.name,
+                    if v.is_enumeration {
+                        "Enumeration"
+                    } else {
+                        type_name(v.ty)
+                    }
+                ));
+            }
+        }
+        Ok(())
+    };
+    Ok(match t {
+        Transformation::Linear { factor, offset } => {
+            need(VarType::Real, false)?;
+            Transform::Linear {
+                factor: *factor,
+                offset: *offset,
+            }
+        }
+        Transformation::Boolean(m) => {
+            need(VarType::Boolean, false)?;
+            Transform::BooleanMap(m.clone())
+        }
+        Transformation::Integer(m) => {
+            need(VarType::Integer, false)?;
+            Transform::IntegerMap(m.clone())
+        }
+        Transformation::Enumeration(m) => {
+            need(VarType::Integer, true)?;
+            let items = |v: &ScalarVariable, f: &Fmu| {
+                f.md.enumeration_items(v).map(<[_]>::to_vec).ok_or_else(|| {
+                    format!(
+                        "{} has no enumeration type \"{}\" in its model description",
+                        v.name,
+                        v.declared_type.as_deref().unwrap_or("")
+                    )
+                })
+            };
+            let (si, ei) = (items(sv, sf)?, items(ev, ef)?);
+            let value = |items: &[(String, i32)], v: &ScalarVariable, name: &str| {
+                items
+                    .iter()
+                    .find(|(n, _)| n == name)
+                    .map(|x| x.1)
+                    .ok_or_else(|| {
+                        format!(
+                            "\"{name}\" is not an item of {}'s enumeration {}",
+                            v.name,
+                            v.declared_type.as_deref().unwrap_or("")
+                        )
+                    })
+            };
+            let mut out = Vec::new();
+            for (a, b) in m {
+                out.push((value(&si, sv, a)?, value(&ei, ev, b)?));
+            }
+            Transform::IntegerMap(out)
+        }
+    })
+}
+
+/// Sets a component's parameter bindings on the builder (enumeration items by name).
+fn bind_parameters(builder: &mut SystemBuilder, c: &SsdComponent, fmu: &Fmu) -> Result<()> {
+    for prm in &c.parameters {
+        let at = |m: String| Error::Xml {
+            path: prm.path.clone(),
+            line: Some(prm.line),
+            message: format!("component {}: parameter {}: {m}", c.name, prm.name),
+        };
+        let var = fmu
+            .md
+            .variable(&prm.name)
+            .ok_or_else(|| at("the FMU has no variable of that name".into()))?;
+        let value = if prm.value.enumeration {
+            let Value::String(item) = &prm.value.value else {
+                unreachable!("enumeration values are item names")
+            };
+            let items = fmu
+                .md
+                .enumeration_items(var)
+                .filter(|_| var.is_enumeration)
+                .ok_or_else(|| {
+                    at("an ssv:Enumeration value needs an Enumeration variable".into())
+                })?;
+            Value::Integer(
+                items
+                    .iter()
+                    .find(|(n, _)| n == item)
+                    .ok_or_else(|| {
+                        at(format!(
+                            "\"{item}\" is not an item of enumeration {}",
+                            var.declared_type.as_deref().unwrap_or("")
+                        ))
+                    })?
+                    .1,
+            )
+        } else {
+            prm.value.value.clone()
+        };
+        builder.set(&c.name, &prm.name, value);
+    }
+    Ok(())
+}
+
+fn check_connectors(c: &SsdComponent, fmu: &Fmu) -> Result<()> {
+    for con in &c.connectors {
+        let v = fmu.md.variable(&con.name).ok_or_else(|| {
+            Error::system(format!(
+                "component {}: connector {} is not a variable of FMU {}",
+                c.name, con.name, fmu.md.model_name
+            ))
+        })?;
+        let ok = matches!(
+            (con.kind, v.causality),
+            (ConnectorKind::Input, Causality::Input)
+                | (ConnectorKind::Output, Causality::Output)
+                | (ConnectorKind::Parameter, Causality::Parameter)
+                | (
+                    ConnectorKind::CalculatedParameter,
+                    Causality::CalculatedParameter
+                )
+        );
+        if !ok {
+            return Err(Error::system(format!(
+                "component {}: connector {} has kind {} but the FMU variable has causality {}",
+                c.name,
+                con.name,
+                con.kind.name(),
+                causality_name(v.causality)
+            )));
+        }
+        if let Some(t) = con.ty {
+            if t != v.ty {
+                return Err(Error::system(format!(
+                    "component {}: connector {} has type {} but the FMU variable is {}",
+                    c.name,
+                    con.name,
+                    type_name(t),
+                    type_name(v.ty)
+                )));
+            }
+        }
+    }
+    Ok(())
+}
