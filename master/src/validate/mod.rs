@@ -1,0 +1,41 @@
+//! `master validate FILE.fmu|.ssp|.ssd`: every problem of an FMU or a system, one line each.
+//!
+//! For an FMU it checks what a model-description validator checks (FMI 2.0 section 2.2: unique
+//! names, causality / variability / initial combinations, start values, ModelStructure, types
+//! and units) and what only running the binary shows (a binary for this platform named after
+//! the modelIdentifier, every FMI 2.0 CS function exported, `fmi2GetVersion`,
+//! `fmi2GetTypesPlatform`, instantiation with the GUID). For a system (SSP 1.0) it checks the
+//! components' FMUs, connectors against the FMUs' variables, connections, parameter bindings
+//! and the execution-order annotation, then loads it as `simulate` would.
+
+mod binary;
+mod model_description;
+mod system;
+
+pub use binary::validate_fmu;
+pub use model_description::check_model_description;
+pub use system::validate_system;
+
+use crate::fmu::{Fmu, LogLevel};
+use crate::xmltree::{self, Element};
+use std::collections::{BTreeSet, HashMap};
+use std::ffi::{c_char, CStr};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// The largest modelDescription.xml read (a hostile archive may claim anything).
+const MAX_XML_BYTES: u64 = 64 << 20;
+/// The largest binary extracted for the function checks.
+const MAX_BINARY_BYTES: u64 = 1 << 30;
+
+/// Validates an FMU or a system; returns the problems, each a line without the file name.
+pub fn validate(path: &Path) -> Vec<String> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    match ext.as_str() {
+        "ssp" | "ssd" => validate_system(path),
+        _ => validate_fmu(path),
+    }
+}
