@@ -30,7 +30,7 @@ pub struct MergeArgs {
 /// Options shared by both experiments.
 #[derive(clap::Args, Debug, Clone)]
 pub struct CommonArgs {
-    /// Trials per setup (default: 25 wheeled, 10 hand).
+    /// Trials per setup (default: the experiment's own, the paper's count).
     #[arg(long, conflicts_with = "trial_range")]
     pub trials: Option<usize>,
     /// Run only trials A to B-1 (seeds as in the whole run) and write their records for
