@@ -133,19 +133,19 @@ fn check_root(root: &Element, p: &mut Vec<String>) {
         Some("2.0") => {}
         Some(v) => p.push(format!(
             "{}: fmiVersion=\"{v}\", expected \"2.0\"",
-            at(&root)
+            at(root)
         )),
-        None => p.push(format!("{}: no fmiVersion attribute", at(&root))),
+        None => p.push(format!("{}: no fmiVersion attribute", at(root))),
     }
     for a in ["modelName", "guid"] {
         if root.attr(a).is_none_or(|v| v.trim().is_empty()) {
-            p.push(format!("{}: no {a} attribute", at(&root)));
+            p.push(format!("{}: no {a} attribute", at(root)));
         }
     }
     match root.child("CoSimulation") {
         None => p.push(format!(
             "{}: no <CoSimulation> element: not a Co-Simulation FMU",
-            at(&root)
+            at(root)
         )),
         Some(cs) => match cs.attr("modelIdentifier") {
             None => p.push(format!("{}: <CoSimulation> has no modelIdentifier", at(cs))),
@@ -514,7 +514,7 @@ fn check_model_structure(root: &Element, vars: &[Var], p: &mut Vec<String>) {
     // ModelStructure (FMI 2.0 section 2.2.8).
     let ms = root.child("ModelStructure");
     if ms.is_none() {
-        p.push(format!("{}: no <ModelStructure>", at(&root)));
+        p.push(format!("{}: no <ModelStructure>", at(root)));
     }
     let list = |name: &str| -> (Vec<(usize, &Element)>, Option<&Element>) {
         let Some(el) = ms.and_then(|m| m.child(name)) else {
