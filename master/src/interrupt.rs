@@ -1,6 +1,6 @@
 //! SIGINT / SIGTERM handling for long runs: the first signal asks the run to stop at its next
-//! macro step (every row computed so far stays in the result file, finished trials of an
-//! experiment are written), a second one exits at once.
+//! macro step (every row computed so far stays in the result file; a caller that runs many
+//! systems keeps what finished), a second one exits at once.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
