@@ -146,7 +146,10 @@ fn fig3_draws_the_obstacles_of_the_set_size() {
     let (small, large) = (only_in(&svgs[0], &svgs[1]), only_in(&svgs[1], &svgs[0]));
     assert_eq!(small.iter().map(|r| r.2).sum::<usize>(), 4, "{small:?}");
     assert_eq!(large.iter().map(|r| r.2).sum::<usize>(), 4, "{large:?}");
-    for (s, l) in small.iter().zip(&large) {
-        assert!((l.0 - 2.0 * s.0).abs() <= 2.0 && (l.1 - 2.0 * s.1).abs() <= 2.0, "{s:?} {l:?}");
+    for s in &small {
+        for l in &large {
+            let (rw, rh) = (l.0 / s.0, l.1 / s.1);
+            assert!((1.8..=2.2).contains(&rw) && (1.8..=2.2).contains(&rh), "{s:?} {l:?}");
+        }
     }
 }
