@@ -435,6 +435,9 @@ impl Recorder for Tee<'_> {
 pub enum Cell<'a> {
     /// Written as it is, quoted only where CSV needs it (a comma, a quote or a line break).
     Text(&'a str),
+    /// Written between quotes whatever it holds: text that must not read as a number (a
+    /// setting's value such as `1`) or that holds separators of its own.
+    Quoted(&'a str),
     /// Written as [`CsvWriter`] writes values: shortest round-trip digits, whole numbers
     /// without ".0".
     Number(f64),
@@ -457,6 +460,7 @@ pub fn write_table(path: &Path, columns: &[&str], rows: &[Vec<Cell>]) -> Result<
                     text.extend_from_slice(quote(t).as_bytes())
                 }
                 Cell::Text(t) => text.extend_from_slice(t.as_bytes()),
+                Cell::Quoted(t) => text.extend_from_slice(quote(t).as_bytes()),
                 Cell::Number(v) => write_number(&mut text, *v).expect("writing to memory"),
             }
         }
@@ -537,12 +541,12 @@ mod tests {
                 Cell::Number(3.0),
                 Cell::Number(0.5),
             ],
-            vec![Cell::Text("a,b"), Cell::Number(-0.0), Cell::Number(1e-7)],
+            vec![Cell::Text("a,b"), Cell::Number(-0.0), Cell::Quoted("1")],
         ];
         write_table(&path, &["setup", "n", "x"], &rows).unwrap();
         assert_eq!(
             std::fs::read_to_string(&path).unwrap(),
-            "\"setup\",\"n\",\"x\"\nframework,3,0.5\n\"a,b\",-0.0,1e-7\n"
+            "\"setup\",\"n\",\"x\"\nframework,3,0.5\n\"a,b\",-0.0,\"1\"\n"
         );
     }
 

@@ -373,7 +373,7 @@ fn collect(
             for (ti, t) in tasks.iter().enumerate() {
                 let st = &stats[k][si][ti];
                 let mut row = vec![Cell::Number(k as f64)];
-                row.extend(axes.iter().zip(p).map(|(a, &i)| Cell::Text(&a.values[i])));
+                row.extend(axes.iter().zip(p).map(|(a, &i)| Cell::Quoted(&a.values[i])));
                 row.extend([
                     Cell::Text(s),
                     Cell::Text(t),
@@ -381,7 +381,7 @@ fn collect(
                     Cell::Number(st.mean),
                     Cell::Number(st.std),
                     Cell::Number(st.sem),
-                    Cell::Text(&per_trial[k][si][ti]),
+                    Cell::Quoted(&per_trial[k][si][ti]),
                 ]);
                 rows.push(row);
             }
