@@ -149,7 +149,10 @@ fn fig3_draws_the_obstacles_of_the_set_size() {
     for s in &small {
         for l in &large {
             let (rw, rh) = (l.0 / s.0, l.1 / s.1);
-            assert!((1.8..=2.2).contains(&rw) && (1.8..=2.2).contains(&rh), "{s:?} {l:?}");
+            assert!(
+                (1.8..=2.2).contains(&rw) && (1.8..=2.2).contains(&rh),
+                "{s:?} {l:?}"
+            );
         }
     }
 }

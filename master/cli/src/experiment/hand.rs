@@ -188,7 +188,12 @@ fn seed_of(o: &HandOptions, trial: usize) -> Value {
 
 /// Settles, then drops the objects one after the other until the last one's place window is
 /// over; the placement constants are the plant's own.
-fn placement(mut sys: System, setup: &str, trial: usize, o: &HandOptions) -> Result<PlacementResult> {
+fn placement(
+    mut sys: System,
+    setup: &str,
+    trial: usize,
+    o: &HandOptions,
+) -> Result<PlacementResult> {
     let dropped = sys.var(RECORD[0])?;
     let placed = sys.var(RECORD[1])?;
     let h = sys.step_size();

@@ -155,9 +155,9 @@ pub fn check_settings(
     builders: &[SystemBuilder],
 ) -> Result<()> {
     for o in overrides {
-        let (name, _) = o
-            .split_once('=')
-            .ok_or_else(|| Error::system(format!("--set {o}: expected component.variable=VALUE")))?;
+        let (name, _) = o.split_once('=').ok_or_else(|| {
+            Error::system(format!("--set {o}: expected component.variable=VALUE"))
+        })?;
         let (comp, var) = name.trim().split_once('.').unwrap_or(("", name.trim()));
         let with: Vec<&SystemBuilder> = builders
             .iter()
@@ -172,7 +172,11 @@ pub fn check_settings(
                 all.join(", ")
             )));
         }
-        if let Some(e) = with.iter().map(|b| b.variable(name.trim())).find_map(|r| r.err()) {
+        if let Some(e) = with
+            .iter()
+            .map(|b| b.variable(name.trim()))
+            .find_map(|r| r.err())
+        {
             return Err(Error::system(format!(
                 "--set {o}: no variable {var} in component {comp} ({e})"
             )));

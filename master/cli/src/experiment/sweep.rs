@@ -7,12 +7,12 @@
 //! --trial-range A..B --out PART`, then `master experiment merge`), which is how runners that
 //! distribute the work use it; `--collect` then writes the sweep's files from the point folders.
 
-use super::report::{self, Stat};
 use super::command::{hand_options, wheeled_options};
+use super::report::{self, Stat};
 use super::{hand, load_system, wheeled, HandArgs, WheeledArgs};
-use master::{Error, Result};
 use master::results::{write_table, Cell};
 use master::SystemBuilder;
+use master::{Error, Result};
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
 

@@ -323,7 +323,12 @@ impl Protocol for Wheeled<'_> {
 }
 
 /// Adaptation and learning, a snapshot, then each task from it with its trace CSV.
-fn run_trial(mut sys: System, setup: &Setup, trial: usize, o: &WheeledOptions) -> Result<TrialResult> {
+fn run_trial(
+    mut sys: System,
+    setup: &Setup,
+    trial: usize,
+    o: &WheeledOptions,
+) -> Result<TrialResult> {
     // Every wheel is the defective one in a quarter of the trials.
     let defect_wheel = 1 + (trial % 4) as i32;
     let arena = Arena::read(&mut sys)?;
@@ -499,7 +504,11 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
             done.push(read_trial(dir, &s.name, t)?);
             let name = record_name(&s.name, t);
             files.push((dir.clone(), format!("{name}.json")));
-            files.extend(TASKS.iter().map(|task| (dir.clone(), format!("{name}_{task}.csv"))));
+            files.extend(
+                TASKS
+                    .iter()
+                    .map(|task| (dir.clone(), format!("{name}_{task}.csv"))),
+            );
         }
     }
     parts::finish_merge(&ps, &id, &o.common, &files, started, || {
