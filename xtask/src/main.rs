@@ -98,7 +98,11 @@ fn fmus(check: bool) -> Result<Vec<PathBuf>> {
     let mut build = cargo();
     build.args(["build", "--release"]);
     // The master comes along: the main command and the Python cross-checks run its release build.
-    for p in SHIPPED.iter().chain(TEST_ONLY).chain(&["master", "master_cli"]) {
+    for p in SHIPPED
+        .iter()
+        .chain(TEST_ONLY)
+        .chain(&["master", "master_cli"])
+    {
         build.args(["-p", p]);
     }
     run(&mut build)?;
