@@ -72,6 +72,25 @@ pub struct Variable {
     /// knowns (inputs, `initial="exact"` variables) it depends on in Initialization Mode
     /// (`InitialUnknowns` dependencies, FMI 2.0 section 2.2.8). None: on all of them.
     pub initial_dependencies: Option<Vec<String>>,
+    /// For a String variable that holds an enum ([`crate::StringEnum`]): the values it may
+    /// take; the export layer refuses any other at set time ([`Variable::check_string`]).
+    pub allowed: Option<Vec<String>>,
+}
+
+impl Variable {
+    /// Whether `s` may be set: one of [`Variable::allowed`], if that is given. The message
+    /// names the variable and lists the allowed values.
+    pub fn check_string(&self, call: &str, s: &str) -> Result<(), String> {
+        match &self.allowed {
+            Some(list) if !list.iter().any(|a| a == s) => Err(format!(
+                "{call}: value \"{s}\" of '{}' (vr {}) is not allowed; allowed values: {}",
+                self.name,
+                self.vr,
+                list.join(", ")
+            )),
+            _ => Ok(()),
+        }
+    }
 }
 
 /// `DefaultExperiment` of the model description.
@@ -470,6 +489,7 @@ impl SpecBuilder {
                 max: None,
                 unit: None,
                 initial_dependencies: None,
+                allowed: None,
             },
         }
     }
@@ -538,6 +558,11 @@ impl<'b> VarDecl<'b> {
     }
     pub fn unit(mut self, u: &str) -> Self {
         self.var.unit = Some(u.to_string());
+        self
+    }
+    /// The only values a String variable may take (see [`Variable::allowed`]).
+    pub fn allowed<S: AsRef<str>>(mut self, values: &[S]) -> Self {
+        self.var.allowed = Some(values.iter().map(|s| s.as_ref().to_string()).collect());
         self
     }
 
