@@ -60,6 +60,10 @@ pub trait Variables: Sized {
     /// type (a String that is none of an enum's values, a negative unsigned).
     fn try_read(values: &Values, vars: &Self::Vars) -> Result<Self, String>;
 
+    /// Like [`Variables::try_read`], into `self`: no allocation when `self` already has the
+    /// sizes of `vars` (what a model's per-step input buffers need).
+    fn try_read_into(&mut self, values: &Values, vars: &Self::Vars) -> Result<(), String>;
+
     /// Reads the fields. Panics where [`Variables::try_read`] fails, which the export layer's
     /// set-time checks rule out for values that came through FMI.
     fn read(values: &Values, vars: &Self::Vars) -> Self {
@@ -105,6 +109,12 @@ pub trait Scalar: Sized + Clone {
     fn open<'b>(b: &'b mut SpecBuilder, name: &str, a: &Attrs) -> VarDecl<'b>;
     /// Reads the value (see [`Variables::try_read`]).
     fn read(values: &Values, h: Self::Handle) -> Result<Self, String>;
+    /// Reads the value into `self` (without allocating where the type allows).
+    #[inline]
+    fn read_into(&mut self, values: &Values, h: Self::Handle) -> Result<(), String> {
+        *self = Self::read(values, h)?;
+        Ok(())
+    }
     /// Writes the value.
     fn write(&self, values: &mut Values, h: Self::Handle);
     /// The start value when none is declared (what the model description then says).
@@ -250,6 +260,10 @@ impl Scalar for String {
     }
     fn read(values: &Values, h: StrVar) -> Result<String, String> {
         Ok(values.str(h).to_string())
+    }
+    fn read_into(&mut self, values: &Values, h: StrVar) -> Result<(), String> {
+        values.str(h).clone_into(self);
+        Ok(())
     }
     fn write(&self, values: &mut Values, h: StrVar) {
         values.set_str(h, self);

@@ -373,3 +373,34 @@ fn check_tests_every_range() {
     .unwrap_err();
     assert!(e.contains("gains[2]"), "{e}");
 }
+
+#[test]
+fn read_into_overwrites_in_place() {
+    let (spec, p, o) = table(2);
+    let mut values = Values::from_spec(&spec);
+    values.set_real(o.y[1], 9.0);
+    values.set_str(p.label, "new");
+    let mut outs = Outputs {
+        velocity: [0.0; 2],
+        angle: 0.0,
+        q: vec![0.0; 6],
+        y: vec![0.0; 2],
+        c: vec![0.0; 4],
+        state: 0,
+        u: vec![0.0; 2],
+        trigger: false,
+    };
+    let y_ptr = outs.y.as_ptr();
+    outs.try_read_into(&values, &o).unwrap();
+    assert_eq!(outs, Outputs::read(&values, &o));
+    assert_eq!(outs.y[1], 9.0);
+    assert_eq!(outs.y.as_ptr(), y_ptr, "reallocated");
+    let mut params = Params::default();
+    params.try_read_into(&values, &p).unwrap();
+    assert_eq!(params.label, "new");
+    values.set_str(p.flavour, "mild");
+    assert!(params
+        .try_read_into(&values, &p)
+        .unwrap_err()
+        .contains("flavour"));
+}

@@ -258,6 +258,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
     let mut declares = Vec::new();
     let mut var_idents = Vec::new();
     let mut reads = Vec::new();
+    let mut reads_into = Vec::new();
     let mut writes = Vec::new();
     let mut defaults = Vec::new();
     let mut checks = Vec::new();
@@ -356,6 +357,10 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                     #ident: ::fmi2::variables::Scalar::read(values, vars.#ident)
                         .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
                 });
+                reads_into.push(quote! {
+                    ::fmi2::variables::Scalar::read_into(&mut self.#ident, values, vars.#ident)
+                        .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+                });
                 writes.push(
                     quote!(::fmi2::variables::Scalar::write(&self.#ident, values, vars.#ident);),
                 );
@@ -388,6 +393,12 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                         });
                         __r?;
                         __v
+                    }
+                });
+                reads_into.push(quote! {
+                    for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+                        ::fmi2::variables::Scalar::read_into(x, values, *h)
+                            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
                     }
                 });
                 writes.push(quote! {
@@ -432,6 +443,16 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                         .map(|h| ::fmi2::variables::Scalar::read(values, *h))
                         .collect::<::core::result::Result<::std::vec::Vec<_>, _>>()
                         .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
+                });
+                reads_into.push(quote! {
+                    self.#ident.resize(
+                        vars.#ident.len(),
+                        <#elem_ty as ::fmi2::variables::Scalar>::default_start(),
+                    );
+                    for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+                        ::fmi2::variables::Scalar::read_into(x, values, *h)
+                            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+                    }
                 });
                 writes.push(quote! {
                     for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
@@ -491,6 +512,13 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             fn try_read(values: &::fmi2::Values, vars: &#vars_name)
                 -> ::core::result::Result<Self, ::std::string::String> {
                 ::core::result::Result::Ok(#name { #(#reads),* })
+            }
+
+            #[allow(unused_variables)]
+            fn try_read_into(&mut self, values: &::fmi2::Values, vars: &#vars_name)
+                -> ::core::result::Result<(), ::std::string::String> {
+                #(#reads_into)*
+                ::core::result::Result::Ok(())
             }
 
             #[allow(unused_variables)]
