@@ -19,56 +19,55 @@ pub const MAX_WINDOW: i32 = 10_000;
 /// overflow to infinity), while the ridge solution stays below `|ξ|/(2√λ)`.
 pub const SINGULAR_FACTOR: f64 = 10.0;
 
-/// Parameters of the controller (SPEC 4.1). `eps`, `factor_a` and `learning` may be changed
-/// between steps ([`Homeokinetic::params_mut`]); the others are fixed at construction.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Parameters of the controller (SPEC 4.1), declared once for the plain API and the FMUs (the
+/// doc comments are the model description's). `eps`, `factor_a` and `learning` may be changed
+/// between steps ([`Homeokinetic::set_tunables`]); the others are fixed at construction.
+///
+/// Details: `warmup_steps` lets the history fill before learning starts. `average_outputs`
+/// false (default, LpzRobots) averages the inputs over `s4avg` before the controller; true
+/// computes `tanh(C x_t + h)` from the raw input and emits the average of the last `s4avg` such
+/// values (the paper's literal "outputs averaged"); the emitted (averaged) output is what acts
+/// on the world, so it is the y' the model learns from. `ridge` is the λ of the pseudo-inverse
+/// used when L is near singular ([`SINGULAR_FACTOR`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "parameter", default)]
 pub struct HomeokineticParams {
-    /// Learning rate ε of C and h (tunable).
+    /// learning rate of C and h
+    #[fmi(start = 0.1, min = 0.0, tunable)]
     pub eps: f64,
-    /// The model A learns with ε·`factor_a` (tunable).
+    /// the model A learns with eps*factor_a
+    #[fmi(start = 1.0, min = 0.0, tunable)]
     pub factor_a: f64,
-    /// Learn the bias h; when false h stays at 0 (the paper's wheel setting).
+    /// learn the bias h (else h = 0)
+    #[fmi(start = true)]
     pub learn_bias: bool,
-    /// Learning on/off (tunable); off freezes C, h and A.
+    /// learning of C, h and A on/off
+    #[fmi(start = true, tunable)]
     pub learning: bool,
-    /// Averaging window (steps) of the inputs (or of the outputs, see `average_outputs`).
+    /// averaging window in steps (inputs, or outputs with average_outputs)
+    #[fmi(start = 1, min = 1, max = MAX_WINDOW)]
     pub s4avg: i32,
-    /// Delay d of the learning rule: x' = x_{t−d}, y' = y_{t−d}.
+    /// delay d of the learning rule: x' = x(t-d), y' = y(t-d)
+    #[fmi(start = 1, min = 1, max = MAX_WINDOW)]
     pub s4delay: i32,
-    /// Number of steps without learning at the start (history must fill first).
+    /// steps without learning at the start
+    #[fmi(start = 10, min = 0)]
     pub warmup_steps: i32,
-    /// Initial C = c_init·I.
+    /// initial C = c_init*I
+    #[fmi(start = 1.0)]
     pub c_init: f64,
-    /// Initial A = a_init·I.
+    /// initial A = a_init*I
+    #[fmi(start = 1.0)]
     pub a_init: f64,
-    /// Every element of ΔC, Δh, ΔA is clipped to ±update_clip.
+    /// every element of dC, dh, dA is clipped to +-update_clip
+    #[fmi(start = 0.1)]
     pub update_clip: f64,
-    /// Ridge λ of the pseudo-inverse used when L is near singular.
+    /// ridge of the pseudo-inverse (L^T L + ridge I)^-1 L^T when L is near singular
+    #[fmi(start = 1e-6)]
     pub ridge: f64,
-    /// false (default, LpzRobots): average the inputs over `s4avg` before the controller;
-    /// true: compute `tanh(C x_t + h)` from the raw input and emit the average of the last
-    /// `s4avg` such values (the paper's literal "outputs averaged"). The emitted (averaged)
-    /// output is what acts on the world, so it is the y' the model learns from.
+    /// false: average the inputs over s4avg (LpzRobots); true: average the outputs
+    #[fmi(start = false)]
     pub average_outputs: bool,
-}
-
-impl Default for HomeokineticParams {
-    fn default() -> Self {
-        HomeokineticParams {
-            eps: 0.1,
-            factor_a: 1.0,
-            learn_bias: true,
-            learning: true,
-            s4avg: 1,
-            s4delay: 1,
-            warmup_steps: 10,
-            c_init: 1.0,
-            a_init: 1.0,
-            update_clip: 0.1,
-            ridge: 1e-6,
-            average_outputs: false,
-        }
-    }
 }
 
 impl HomeokineticParams {
@@ -88,25 +87,10 @@ impl HomeokineticParams {
 
     /// Checks every parameter; the message names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
+        // The declared ranges (eps, factor_a, s4avg, s4delay, warmup_steps), then what a range
+        // cannot say: finite, strictly positive.
+        self.check()?;
         self.validate_tunable()?;
-        if !(1..=MAX_WINDOW).contains(&self.s4avg) {
-            return Err(format!(
-                "s4avg must be in 1..={MAX_WINDOW}, got {}",
-                self.s4avg
-            ));
-        }
-        if !(1..=MAX_WINDOW).contains(&self.s4delay) {
-            return Err(format!(
-                "s4delay must be in 1..={MAX_WINDOW}, got {}",
-                self.s4delay
-            ));
-        }
-        if self.warmup_steps < 0 {
-            return Err(format!(
-                "warmup_steps must be >= 0, got {}",
-                self.warmup_steps
-            ));
-        }
         if !self.c_init.is_finite() {
             return Err(format!("c_init must be finite, got {}", self.c_init));
         }

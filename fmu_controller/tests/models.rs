@@ -102,18 +102,18 @@ fn run15(inst: &mut Inst<Homeokinesis15>, rng: &mut Pcg64, steps: usize) -> (f64
     let (mut sum_abs_y, mut max_e) = (0.0, 0.0f64);
     for k in 0..steps {
         for i in 0..15 {
-            inst.values.set_real(v.x[i], x[i]);
+            inst.values.set_real(v.inputs.x[i], x[i]);
         }
         inst.step(0.1);
         for i in 0..15 {
-            y[i] = inst.values.real(v.y[i]);
+            y[i] = inst.values.real(v.outputs.y[i]);
             assert!(
                 y[i].is_finite() && y[i].abs() <= 1.0,
                 "step {k} y[{i}] = {}",
                 y[i]
             );
         }
-        let e = inst.values.real(v.e);
+        let e = inst.values.real(v.locals.e);
         assert!(e.is_finite(), "step {k}: E {e}");
         max_e = max_e.max(e);
         if k >= steps - 500 {
@@ -121,7 +121,7 @@ fn run15(inst: &mut Inst<Homeokinesis15>, rng: &mut Pcg64, steps: usize) -> (f64
         }
         hand_world(&mut x, &y, rng);
     }
-    for r in v.c.iter().chain(&v.a).chain(&v.h) {
+    for r in v.locals.c.iter().chain(&v.locals.a).chain(&v.locals.h) {
         assert!(inst.values.real(*r).is_finite());
     }
     (sum_abs_y / 500.0, max_e)
@@ -135,16 +135,16 @@ fn homeokinesis15_runs_with_finite_outputs() {
     let settings: [(f64, i32, bool); 3] = [(0.01, 20, false), (0.01, 20, true), (0.5, 1, false)];
     for (eps, s4avg, avg_out) in settings {
         let mut inst = Inst::<Homeokinesis15>::new(|vals| {
-            vals.set_real(v.eps, eps);
-            vals.set_int(v.s4avg, s4avg);
-            vals.set_bool(v.average_outputs, avg_out);
+            vals.set_real(v.params.eps, eps);
+            vals.set_int(v.params.s4avg, s4avg);
+            vals.set_bool(v.params.average_outputs, avg_out);
         })
         .unwrap();
         let mut rng = Pcg64::seed_from_u64(5);
         let (mean_abs_y, max_e) = run15(&mut inst, &mut rng, 3000);
         eprintln!("eps {eps} s4avg {s4avg} average_outputs {avg_out}: mean|y| {mean_abs_y:.3} max E {max_e:.3e}");
         // Something was learned and the loop is not dead.
-        let c11 = inst.values.real(v.c[0]);
+        let c11 = inst.values.real(v.locals.c[0]);
         assert!(c11 != 1.0, "C did not change");
         assert!(mean_abs_y > 0.01);
     }
@@ -156,32 +156,32 @@ fn output_averaging_smooths_the_output() {
     // tanh(c·x) with zeros before the start.
     let v = Homeokinesis1::vars();
     let mut inst = Inst::<Homeokinesis1>::new(|vals| {
-        vals.set_int(v.s4avg, 4);
-        vals.set_bool(v.average_outputs, true);
-        vals.set_bool(v.learning, false);
+        vals.set_int(v.params.s4avg, 4);
+        vals.set_bool(v.params.average_outputs, true);
+        vals.set_bool(v.params.learning, false);
     })
     .unwrap();
     let xs = [0.5, -0.2, 0.9, 0.1, 0.3];
     let raw: Vec<f64> = xs.iter().map(|x: &f64| x.tanh()).collect();
     for (k, &x) in xs.iter().enumerate() {
-        inst.values.set_real(v.x[0], x);
+        inst.values.set_real(v.inputs.x[0], x);
         inst.step(0.1);
         let lo = k.saturating_sub(3);
         let want = raw[lo..=k].iter().sum::<f64>() / 4.0;
-        assert!((inst.values.real(v.y[0]) - want).abs() < 1e-15, "k {k}");
+        assert!((inst.values.real(v.outputs.y[0]) - want).abs() < 1e-15, "k {k}");
     }
     // Input averaging (default): y = tanh(mean of the last 4 inputs).
     let mut inst = Inst::<Homeokinesis1>::new(|vals| {
-        vals.set_int(v.s4avg, 4);
-        vals.set_bool(v.learning, false);
+        vals.set_int(v.params.s4avg, 4);
+        vals.set_bool(v.params.learning, false);
     })
     .unwrap();
     for (k, &x) in xs.iter().enumerate() {
-        inst.values.set_real(v.x[0], x);
+        inst.values.set_real(v.inputs.x[0], x);
         inst.step(0.1);
         let lo = k.saturating_sub(3);
         let want = (xs[lo..=k].iter().sum::<f64>() / 4.0).tanh();
-        assert!((inst.values.real(v.y[0]) - want).abs() < 1e-15, "k {k}");
+        assert!((inst.values.real(v.outputs.y[0]) - want).abs() < 1e-15, "k {k}");
     }
 }
 
@@ -192,8 +192,8 @@ fn step_size_does_not_matter() {
     let mut b = Inst::<Homeokinesis1>::new(|_| {}).unwrap();
     for k in 0..50 {
         let x = (k as f64 * 0.3).sin() * 0.5;
-        a.values.set_real(v.x[0], x);
-        b.values.set_real(v.x[0], x);
+        a.values.set_real(v.inputs.x[0], x);
+        b.values.set_real(v.inputs.x[0], x);
         a.step(0.1);
         b.step(0.37);
     }
@@ -206,32 +206,32 @@ fn tunable_parameters_take_effect_between_steps() {
     let mut inst = Inst::<Homeokinesis1>::new(|_| {}).unwrap();
     let mut rng = Pcg64::seed_from_u64(1);
     for _ in 0..30 {
-        inst.values.set_real(v.x[0], rng.random_range(-0.5..0.5));
+        inst.values.set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
         inst.step(0.1);
     }
-    inst.values.set_bool(v.learning, false);
-    let c = inst.values.real(v.c[0]);
-    let a = inst.values.real(v.a[0]);
+    inst.values.set_bool(v.params.learning, false);
+    let c = inst.values.real(v.locals.c[0]);
+    let a = inst.values.real(v.locals.a[0]);
     for _ in 0..30 {
-        inst.values.set_real(v.x[0], rng.random_range(-0.5..0.5));
+        inst.values.set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
         inst.step(0.1);
     }
-    assert_eq!((inst.values.real(v.c[0]), inst.values.real(v.a[0])), (c, a));
+    assert_eq!((inst.values.real(v.locals.c[0]), inst.values.real(v.locals.a[0])), (c, a));
     // eps = 0 freezes C and h but A still learns with factor_a·eps = 0 too; factor_a alone
     // cannot move A without eps.
-    inst.values.set_bool(v.learning, true);
-    inst.values.set_real(v.eps, 0.0);
+    inst.values.set_bool(v.params.learning, true);
+    inst.values.set_real(v.params.eps, 0.0);
     for _ in 0..10 {
-        inst.values.set_real(v.x[0], rng.random_range(-0.5..0.5));
+        inst.values.set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
         inst.step(0.1);
     }
-    assert_eq!(inst.values.real(v.c[0]), c);
-    inst.values.set_real(v.eps, 0.1);
-    inst.values.set_real(v.x[0], 0.3);
+    assert_eq!(inst.values.real(v.locals.c[0]), c);
+    inst.values.set_real(v.params.eps, 0.1);
+    inst.values.set_real(v.inputs.x[0], 0.3);
     inst.step(0.1);
-    assert_ne!(inst.values.real(v.c[0]), c);
+    assert_ne!(inst.values.real(v.locals.c[0]), c);
     // A negative eps between steps is an error, not silent unlearning.
-    inst.values.set_real(v.eps, -0.1);
+    inst.values.set_real(v.params.eps, -0.1);
     let err = inst
         .model
         .do_step(inst.t, 0.1, &mut inst.values, &ctx())
@@ -270,33 +270,33 @@ fn state_clone_and_serialization_continue_bit_identically() {
     // Homeokinesis15 with input averaging and a delay: the ring buffers are part of the state.
     let v15 = Homeokinesis15::vars();
     let inst = Inst::<Homeokinesis15>::new(|vals| {
-        vals.set_int(v15.s4avg, 7);
-        vals.set_int(v15.s4delay, 3);
+        vals.set_int(v15.params.s4avg, 7);
+        vals.set_int(v15.params.s4delay, 3);
     })
     .unwrap();
     continue_identically(inst, |inst, k| {
         for i in 0..15 {
-            let x = ((k * 15 + i) as f64 * 0.731).sin() * 0.6 + 0.5 * inst.values.real(v15.y[i]);
-            inst.values.set_real(v15.x[i], x);
+            let x = ((k * 15 + i) as f64 * 0.731).sin() * 0.6 + 0.5 * inst.values.real(v15.outputs.y[i]);
+            inst.values.set_real(v15.inputs.x[i], x);
         }
         inst.step(0.1);
     });
     let v1 = Homeokinesis1::vars();
-    let inst = Inst::<Homeokinesis1>::new(|vals| vals.set_bool(v1.average_outputs, true)).unwrap();
+    let inst = Inst::<Homeokinesis1>::new(|vals| vals.set_bool(v1.params.average_outputs, true)).unwrap();
     continue_identically(inst, |inst, k| {
-        let x = 0.8 * inst.values.real(v1.y[0]) + ((k as f64) * 1.37).sin() * 0.1;
-        inst.values.set_real(v1.x[0], x);
+        let x = 0.8 * inst.values.real(v1.outputs.y[0]) + ((k as f64) * 1.37).sin() * 0.1;
+        inst.values.set_real(v1.inputs.x[0], x);
         inst.step(0.1);
     });
     let vp = Primitives4::vars();
     let inst = Inst::<Primitives4>::new(|_| {}).unwrap();
     continue_identically(inst, |inst, k| {
         // Drives freely, hits a wall every 60 steps.
-        let y = inst.values.real(vp.y[0]);
+        let y = inst.values.real(vp.outputs.y[0]);
         let wall = k % 60 > 40;
         for i in 0..4 {
             let x = if wall && i >= 2 { 0.07 * y } else { y };
-            inst.values.set_real(vp.x[i], x);
+            inst.values.set_real(vp.inputs.x[i], x);
         }
         inst.step(0.1);
     });
@@ -307,18 +307,18 @@ fn bad_parameters_are_rejected_at_initialize() {
     let v = Homeokinesis1::vars();
     type Setter = Box<dyn Fn(&mut Values)>;
     let cases: Vec<(&str, Setter)> = vec![
-        ("eps", Box::new(|x| x.set_real(v.eps, -0.01))),
-        ("factor_a", Box::new(|x| x.set_real(v.factor_a, -1.0))),
-        ("s4avg", Box::new(|x| x.set_int(v.s4avg, 0))),
-        ("s4avg", Box::new(|x| x.set_int(v.s4avg, 1_000_000))),
-        ("s4delay", Box::new(|x| x.set_int(v.s4delay, 0))),
-        ("s4delay", Box::new(|x| x.set_int(v.s4delay, -3))),
-        ("warmup_steps", Box::new(|x| x.set_int(v.warmup_steps, -1))),
-        ("ridge", Box::new(|x| x.set_real(v.ridge, 0.0))),
-        ("ridge", Box::new(|x| x.set_real(v.ridge, -1e-6))),
-        ("update_clip", Box::new(|x| x.set_real(v.update_clip, 0.0))),
-        ("c_init", Box::new(|x| x.set_real(v.c_init, f64::NAN))),
-        ("a_init", Box::new(|x| x.set_real(v.a_init, f64::INFINITY))),
+        ("eps", Box::new(|x| x.set_real(v.params.eps, -0.01))),
+        ("factor_a", Box::new(|x| x.set_real(v.params.factor_a, -1.0))),
+        ("s4avg", Box::new(|x| x.set_int(v.params.s4avg, 0))),
+        ("s4avg", Box::new(|x| x.set_int(v.params.s4avg, 1_000_000))),
+        ("s4delay", Box::new(|x| x.set_int(v.params.s4delay, 0))),
+        ("s4delay", Box::new(|x| x.set_int(v.params.s4delay, -3))),
+        ("warmup_steps", Box::new(|x| x.set_int(v.params.warmup_steps, -1))),
+        ("ridge", Box::new(|x| x.set_real(v.params.ridge, 0.0))),
+        ("ridge", Box::new(|x| x.set_real(v.params.ridge, -1e-6))),
+        ("update_clip", Box::new(|x| x.set_real(v.params.update_clip, 0.0))),
+        ("c_init", Box::new(|x| x.set_real(v.params.c_init, f64::NAN))),
+        ("a_init", Box::new(|x| x.set_real(v.params.a_init, f64::INFINITY))),
     ];
     for (name, set) in &cases {
         let err = Inst::<Homeokinesis1>::new(|x| set(x))
@@ -331,35 +331,35 @@ fn bad_parameters_are_rejected_at_initialize() {
         );
     }
     let v15 = Homeokinesis15::vars();
-    let err = Inst::<Homeokinesis15>::new(|x| x.set_int(v15.s4avg, 0))
+    let err = Inst::<Homeokinesis15>::new(|x| x.set_int(v15.params.s4avg, 0))
         .err()
         .expect("s4avg 0 accepted");
     assert!(err.message.contains("s4avg"), "{}", err.message);
-    let err = Inst::<Homeokinesis15>::new(|x| x.set_real(v15.ridge, 0.0))
+    let err = Inst::<Homeokinesis15>::new(|x| x.set_real(v15.params.ridge, 0.0))
         .err()
         .expect("ridge 0 accepted");
     assert!(err.message.contains("ridge"), "{}", err.message);
     // Good but unusual values are accepted.
     assert!(Inst::<Homeokinesis1>::new(|x| {
-        x.set_real(v.eps, 0.0);
-        x.set_int(v.warmup_steps, 0);
-        x.set_int(v.s4delay, 5);
-        x.set_real(v.a_init, 0.0);
+        x.set_real(v.params.eps, 0.0);
+        x.set_int(v.params.warmup_steps, 0);
+        x.set_int(v.params.s4delay, 5);
+        x.set_real(v.params.a_init, 0.0);
     })
     .is_ok());
 
     let p = Primitives4::vars();
     let cases: Vec<(&str, Setter)> = vec![
-        ("speed", Box::new(|x| x.set_real(p.speed, -0.5))),
-        ("speed", Box::new(|x| x.set_real(p.speed, 1.5))),
+        ("speed", Box::new(|x| x.set_real(p.params.speed, -0.5))),
+        ("speed", Box::new(|x| x.set_real(p.params.speed, 1.5))),
         (
             "stall_threshold",
-            Box::new(|x| x.set_real(p.stall_threshold, 2.0)),
+            Box::new(|x| x.set_real(p.params.stall_threshold, 2.0)),
         ),
-        ("stall_time", Box::new(|x| x.set_real(p.stall_time, -1.0))),
+        ("stall_time", Box::new(|x| x.set_real(p.params.stall_time, -1.0))),
         (
             "reverse_hold",
-            Box::new(|x| x.set_real(p.reverse_hold, f64::NAN)),
+            Box::new(|x| x.set_real(p.params.reverse_hold, f64::NAN)),
         ),
     ];
     for (name, set) in &cases {

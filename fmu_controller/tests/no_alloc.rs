@@ -78,8 +78,8 @@ fn steps_do_not_allocate() {
     let before = ALLOCS.load(Ordering::SeqCst);
     for k in 0..200 {
         for i in 0..15 {
-            let x = 0.7 * inst.values.real(v.y[i]) + ((k * 15 + i) as f64).sin() * 0.1;
-            inst.values.set_real(v.x[i], x);
+            let x = 0.7 * inst.values.real(v.outputs.y[i]) + ((k * 15 + i) as f64).sin() * 0.1;
+            inst.values.set_real(v.inputs.x[i], x);
         }
         inst.step(0.1);
     }

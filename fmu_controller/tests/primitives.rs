@@ -29,12 +29,12 @@ fn drives_straight_and_reverses_only_at_a_wall() {
     let mut inst = Inst::<Primitives4>::new(|_| {}).unwrap();
     let mut rng = Pcg64::seed_from_u64(3);
     let y = |inst: &Inst<Primitives4>| -> [f64; 4] {
-        std::array::from_fn(|i| inst.values.real(vars.y[i]))
+        std::array::from_fn(|i| inst.values.real(vars.outputs.y[i]))
     };
     // At rest at the start (readings 0): the start hold keeps it from reversing at once.
     for _ in 0..10 {
         for i in 0..4 {
-            inst.values.set_real(vars.x[i], 0.0);
+            inst.values.set_real(vars.inputs.x[i], 0.0);
         }
         inst.step(0.1);
         assert_eq!(y(&inst), [1.0; 4]);
@@ -43,18 +43,18 @@ fn drives_straight_and_reverses_only_at_a_wall() {
     for _ in 0..600 {
         let x = readings(y(&inst)[0], false, &mut rng);
         for i in 0..4 {
-            inst.values.set_real(vars.x[i], x[i]);
+            inst.values.set_real(vars.inputs.x[i], x[i]);
         }
         inst.step(0.1);
     }
     assert_eq!(y(&inst), [1.0; 4]);
-    assert_eq!(inst.values.int(vars.reversals), 0);
+    assert_eq!(inst.values.int(vars.locals.reversals), 0);
     // Hits a wall: reverses within stall_time (0.3 s = 3 steps), all four outputs at once.
     let mut steps_to_reverse = None;
     for k in 0..20 {
         let x = readings(1.0, true, &mut rng);
         for i in 0..4 {
-            inst.values.set_real(vars.x[i], x[i]);
+            inst.values.set_real(vars.inputs.x[i], x[i]);
         }
         inst.step(0.1);
         if y(&inst) == [-1.0; 4] {
@@ -64,13 +64,13 @@ fn drives_straight_and_reverses_only_at_a_wall() {
         assert_eq!(y(&inst), [1.0; 4]);
     }
     assert_eq!(steps_to_reverse, Some(3));
-    assert_eq!(inst.values.int(vars.direction), -1);
-    assert_eq!(inst.values.int(vars.reversals), 1);
+    assert_eq!(inst.values.int(vars.locals.direction), -1);
+    assert_eq!(inst.values.int(vars.locals.reversals), 1);
     // Decelerating and driving back: readings pass through zero during the hold, no flip-flop.
     for k in 0..15 {
         let r = 1.0 - 2.0 * (k as f64 / 8.0).min(1.0);
         for i in 0..4 {
-            inst.values.set_real(vars.x[i], r);
+            inst.values.set_real(vars.inputs.x[i], r);
         }
         inst.step(0.1);
         assert_eq!(y(&inst), [-1.0; 4], "k {k}");
@@ -78,11 +78,11 @@ fn drives_straight_and_reverses_only_at_a_wall() {
     for _ in 0..300 {
         let x = readings(-1.0, false, &mut rng);
         for i in 0..4 {
-            inst.values.set_real(vars.x[i], x[i]);
+            inst.values.set_real(vars.inputs.x[i], x[i]);
         }
         inst.step(0.1);
     }
-    assert_eq!(inst.values.int(vars.reversals), 1);
+    assert_eq!(inst.values.int(vars.locals.reversals), 1);
     assert_eq!(y(&inst), [-1.0; 4]);
 }
 

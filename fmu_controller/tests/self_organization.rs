@@ -54,8 +54,8 @@ fn run(seed: u64, steps: usize, setup: impl FnOnce(&mut Values)) -> Run {
         mean_abs_y: sy / WINDOW as f64,
         mean_abs_x: sx / WINDOW as f64,
         max_e: emax,
-        c: inst.values.real(vars.c[0]),
-        a: inst.values.real(vars.a[0]),
+        c: inst.values.real(vars.locals.c[0]),
+        a: inst.values.real(vars.locals.a[0]),
     }
 }
 
@@ -63,7 +63,7 @@ fn run(seed: u64, steps: usize, setup: impl FnOnce(&mut Values)) -> Run {
 fn learning_drives_the_loop_away_from_zero() {
     for seed in 0..5 {
         let on = run(seed, STEPS, |_| {});
-        let learning = Homeokinesis1::vars().learning;
+        let learning = Homeokinesis1::vars().params.learning;
         let off = run(seed, STEPS, |v| v.set_bool(learning, false));
         eprintln!(
             "seed {seed}: learning mean|y| {:.3} mean|x| {:.3} c {:.3} a {:.3} | off mean|y| {:.3}",
@@ -96,23 +96,23 @@ fn learning_drives_the_loop_away_from_zero() {
 #[test]
 fn without_learning_small_noise_stays_near_zero() {
     // The brief's literal setting: ±0.01 noise, learning off, 1000 steps.
-    let learning = Homeokinesis1::vars().learning;
+    let learning = Homeokinesis1::vars().params.learning;
     for seed in 0..5 {
         let mut inst = Inst::<Homeokinesis1>::new(|v| v.set_bool(learning, false)).unwrap();
         let vars = Homeokinesis1::vars();
         let mut rng = Pcg64::seed_from_u64(seed);
         let (mut x, mut sy) = (0.0, 0.0);
         for k in 0..1000 {
-            inst.values.set_real(vars.x[0], x);
+            inst.values.set_real(vars.inputs.x[0], x);
             inst.step(0.1);
-            let y = inst.values.real(vars.y[0]);
+            let y = inst.values.real(vars.outputs.y[0]);
             if k >= 800 {
                 sy += y.abs();
             }
             x = 0.8 * y + rng.random_range(-0.01..0.01);
         }
         assert!(sy / 200.0 < 0.1, "seed {seed}: mean |y| {}", sy / 200.0);
-        assert_eq!(inst.values.real(vars.c[0]), 1.0, "C must stay frozen");
+        assert_eq!(inst.values.real(vars.locals.c[0]), 1.0, "C must stay frozen");
     }
 }
 
@@ -128,8 +128,8 @@ fn error_stays_finite_when_the_loop_is_singular() {
         (1e-200, 1e-200),
     ] {
         let r = run(7, 500, |v| {
-            v.set_real(vars.a_init, a);
-            v.set_real(vars.c_init, c);
+            v.set_real(vars.params.a_init, a);
+            v.set_real(vars.params.c_init, c);
         });
         eprintln!(
             "a_init {a:e} c_init {c:e}: mean|y| {:.3} max E {:e} c {:.3} a {:.3}",
