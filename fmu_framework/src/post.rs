@@ -1,20 +1,440 @@
-//! The post-processing FMU M (`Postprocessing4`, `Postprocessing15`): `y^R = p y^C + q` with
-//! the p, q source chosen by the String parameter `mode`.
+//! Pure post-processing logic (no FMI): the hand's ramp, the wheeled robot's Q-learner, its
+//! states, reward, learning schedule, decision clock and action tables.
 
-use crate::per_k::PerK;
-
-use fmi2::{
-    indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
-    SpecBuilder, StrVar, Values,
-};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 
-use crate::post_logic::{
-    brake_p, goal_reward, goal_state, goal_state7, motor_command, primitive_command, wrap_deg,
-    DecisionClock, LearningSchedule, Phase, QLearner, Ramp, N_BRAKE_ACTIONS, N_MOTOR_ACTIONS,
-    N_PRIMITIVES, N_STATES6, N_STATES7,
-};
-use crate::pre_logic::postprocess;
+/// Half-width of the "goal in front" sector, degrees (paper, Sec. 5.1).
+pub const FRONT_DEG: f64 = 5.0;
+/// Border of the "goal behind" sector, degrees (paper, Sec. 5.1).
+pub const BEHIND_DEG: f64 = 175.0;
+/// Dead band of the reward: the goal only "moves to a side" beyond ±6° (paper, Sec. 5.1).
+pub const REWARD_DEAD_BAND_DEG: f64 = 6.0;
+
+/// Number of states of the framework's learner (`qlearning`).
+pub const N_STATES6: usize = 6;
+/// Number of states of the thought-experiment learners (six plus "stalled").
+pub const N_STATES7: usize = 7;
+/// Brake actions of `qlearning`: bit i set ⇒ wheel i (0-based) braked.
+pub const N_BRAKE_ACTIONS: usize = 16;
+/// Predefined primitives of `qlearning_primitives`.
+pub const N_PRIMITIVES: usize = 6;
+/// Direct motor actions of `qlearning_motor`: four levels per wheel, four wheels.
+pub const N_MOTOR_ACTIONS: usize = 256;
+/// The four per-wheel levels of `qlearning_motor`, indexed by the wheel's two action bits.
+pub const MOTOR_LEVELS: [f64; 4] = [-1.0, -0.5, 0.5, 1.0];
+/// Index of the "stalled" state in the seven-state set.
+pub const STATE_STALLED: usize = 6;
+
+/// Wraps an angle into (−180°, 180°].
+pub fn wrap_deg(a: f64) -> f64 {
+    let mut w = a % 360.0;
+    if w > 180.0 {
+        w -= 360.0;
+    } else if w <= -180.0 {
+        w += 360.0;
+    }
+    w
+}
+
+/// The paper's six states from the goal angle `alpha` (deg, positive = goal on the right) and
+/// `direction_sum` (sum of the measured wheel velocities):
+///
+/// | state | α (after wrapping into (−180, 180]) | direction |
+/// |---|---|---|
+/// | 0 goal left | −175 < α ≤ −5 | any |
+/// | 1 front, forward | −5 < α < 5 | sum ≥ 0 |
+/// | 2 front, backward | −5 < α < 5 | sum < 0 |
+/// | 3 goal right | 5 ≤ α < 175 | any |
+/// | 4 behind, forward | α ≥ 175 or α ≤ −175 | sum ≥ 0 |
+/// | 5 behind, backward | α ≥ 175 or α ≤ −175 | sum < 0 |
+///
+/// Borders (every value belongs to exactly one state, mirror-symmetric): ±5° belong to the side
+/// states (the goal is no longer "directly" in front), ±175° to the behind states, and a
+/// direction sum of exactly 0 counts as forward.
+pub fn goal_state(alpha: f64, direction_sum: f64) -> usize {
+    let a = wrap_deg(alpha);
+    let forward = direction_sum >= 0.0;
+    if a.abs() >= BEHIND_DEG {
+        if forward {
+            4
+        } else {
+            5
+        }
+    } else if a <= -FRONT_DEG {
+        0
+    } else if a >= FRONT_DEG {
+        3
+    } else if forward {
+        1
+    } else {
+        2
+    }
+}
+
+/// The seven states of the thought experiments: [`goal_state`] plus state 6 "stalled" (mean
+/// `|x^R|` strictly below `stall_threshold`), which takes precedence.
+pub fn goal_state7(alpha: f64, x_r: &[f64], stall_threshold: f64) -> usize {
+    let n = x_r.len().max(1) as f64;
+    let mean_abs = x_r.iter().map(|x| x.abs()).sum::<f64>() / n;
+    if mean_abs < stall_threshold {
+        STATE_STALLED
+    } else {
+        goal_state(alpha, x_r.iter().sum())
+    }
+}
+
+/// The goal part of the reward of one control step: −1 if the goal moved to a side
+/// (α < −6° and α < α_prev, or α > 6° and α > α_prev), else 0. `α < α_prev` is evaluated on
+/// the wrapped difference `wrap(α − α_prev) < 0`, which equals the paper's rule except when the
+/// goal crosses the ±180° seam behind the robot (there the literal rule sees a 358° jump).
+/// With `ignore` (a goal switch in this step) the angle jump is not judged: 0.
+pub fn goal_reward(alpha: f64, alpha_prev: f64, ignore: bool) -> f64 {
+    if ignore {
+        return 0.0;
+    }
+    let a = wrap_deg(alpha);
+    let d = wrap_deg(alpha - alpha_prev);
+    if (a < -REWARD_DEAD_BAND_DEG && d < 0.0) || (a > REWARD_DEAD_BAND_DEG && d > 0.0) {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The full reward of one control step: [`goal_reward`] minus `brake_penalty` if any brake was
+/// applied during the step.
+pub fn step_reward(
+    alpha: f64,
+    alpha_prev: f64,
+    ignore: bool,
+    braked: bool,
+    brake_penalty: f64,
+) -> f64 {
+    goal_reward(alpha, alpha_prev, ignore) - if braked { brake_penalty } else { 0.0 }
+}
+
+/// `p` of wheel `i` under brake action `a` (bit i set ⇒ braked at `p_brake`, else 1).
+#[inline]
+pub fn brake_p(action: usize, wheel: usize, p_brake: f64) -> f64 {
+    if action >> wheel & 1 == 1 {
+        p_brake
+    } else {
+        1.0
+    }
+}
+
+/// The command of primitive `a` (wheels front-left, front-right, rear-left, rear-right);
+/// the slower side of a turn runs at `turn_ratio` of the faster one:
+///
+/// | a | primitive | command |
+/// |---|---|---|
+/// | 0 | straight ahead | ( 1,  1,  1,  1) |
+/// | 1 | straight back | (−1, −1, −1, −1) |
+/// | 2 | forwards, turn left | ( r,  1,  r,  1) |
+/// | 3 | forwards, turn right | ( 1,  r,  1,  r) |
+/// | 4 | backwards, turn left | (−1, −r, −1, −r) |
+/// | 5 | backwards, turn right | (−r, −1, −r, −1) |
+///
+/// "Turn left" means the heading rotates to the left (counter-clockwise seen from above) in
+/// both directions of travel: skid steering yaws towards the slower side when driving forwards
+/// and towards the faster side when driving backwards.
+pub fn primitive_command(a: usize, turn_ratio: f64) -> [f64; 4] {
+    let r = turn_ratio;
+    match a {
+        0 => [1.0, 1.0, 1.0, 1.0],
+        1 => [-1.0, -1.0, -1.0, -1.0],
+        2 => [r, 1.0, r, 1.0],
+        3 => [1.0, r, 1.0, r],
+        4 => [-1.0, -r, -1.0, -r],
+        5 => [-r, -1.0, -r, -1.0],
+        _ => panic!("primitive {a} out of range"),
+    }
+}
+
+/// The command of direct motor action `a` (0..256): wheel i gets
+/// `MOTOR_LEVELS[(a >> 2i) & 3]`, i.e. −1, −0.5, 0.5, 1.
+pub fn motor_command(a: usize) -> [f64; 4] {
+    assert!(a < N_MOTOR_ACTIONS, "motor action {a} out of range");
+    let mut c = [0.0; 4];
+    for (i, ci) in c.iter_mut().enumerate() {
+        *ci = MOTOR_LEVELS[(a >> (2 * i)) & 3];
+    }
+    c
+}
+
+/// The learning schedule of Sec. 5.1, in the FMU's own time τ (seconds since its start time):
+/// passive before `t_passive_end`; learning at `beta0`, `exploration0` until `t_decay_start`;
+/// both fall linearly to 0 at `t_learn_end`; afterwards greedy, no learning.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LearningSchedule {
+    pub t_passive_end: f64,
+    pub t_decay_start: f64,
+    pub t_learn_end: f64,
+    pub beta0: f64,
+    pub exploration0: f64,
+}
+
+/// Phase of the [`LearningSchedule`] at some time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Framework passive (p = 1), no decisions.
+    Passive,
+    /// Deciding and learning.
+    Learning,
+    /// Deciding greedily, no learning.
+    Greedy,
+}
+
+impl LearningSchedule {
+    /// The phase at τ. `tol` absorbs float drift of accumulated communication points: a time
+    /// within `tol` below a border counts as having reached it.
+    pub fn phase(&self, tau: f64, tol: f64) -> Phase {
+        if tau + tol < self.t_passive_end {
+            Phase::Passive
+        } else if tau + tol < self.t_learn_end {
+            Phase::Learning
+        } else {
+            Phase::Greedy
+        }
+    }
+
+    /// `(β, exploration)` at τ (0, 0 when passive or greedy).
+    pub fn rates(&self, tau: f64, tol: f64) -> (f64, f64) {
+        match self.phase(tau, tol) {
+            Phase::Passive | Phase::Greedy => (0.0, 0.0),
+            Phase::Learning => {
+                if tau <= self.t_decay_start {
+                    (self.beta0, self.exploration0)
+                } else {
+                    // t_decay_start < τ < t_learn_end here, so the span is > 0.
+                    let f = ((self.t_learn_end - tau) / (self.t_learn_end - self.t_decay_start))
+                        .clamp(0.0, 1.0);
+                    (self.beta0 * f, self.exploration0 * f)
+                }
+            }
+        }
+    }
+}
+
+/// Decides when decisions are due: at `anchor + n · interval`, n = 0, 1, ... The due times are
+/// products, never sums, so no drift accumulates; a step that jumps over several due times
+/// decides once and skips the missed ones.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DecisionClock {
+    pub anchor: f64,
+    pub interval: f64,
+    /// Index of the next due time.
+    pub next: u64,
+}
+
+impl DecisionClock {
+    /// A clock whose first decision is due at `anchor`.
+    pub fn new(anchor: f64, interval: f64) -> Self {
+        DecisionClock {
+            anchor,
+            interval,
+            next: 0,
+        }
+    }
+
+    /// The next due time.
+    pub fn next_time(&self) -> f64 {
+        self.anchor + self.next as f64 * self.interval
+    }
+
+    /// True (and advances) if a decision is due at τ; `tol` as in [`LearningSchedule::phase`].
+    pub fn due(&mut self, tau: f64, tol: f64) -> bool {
+        if tau + tol >= self.next_time() {
+            let n = ((tau + tol - self.anchor) / self.interval).floor();
+            self.next = (n.max(0.0) as u64 + 1).max(self.next + 1);
+            true
+        } else {
+            false
+        }
+    }
+}
+
+/// One-step Q-learning with an ε-greedy policy and random tie break.
+///
+/// `Q(s,a) += β (r + γ max_a' Q(s',a') − Q(s,a))`; Q starts at 0. [`QLearner::decide`] does the
+/// update for the previous decision and picks the next action in one call, which is how the
+/// framework uses it (one call per decision, with the reward summed since the last one).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct QLearner {
+    n_states: usize,
+    n_actions: usize,
+    q: Vec<f64>,
+    rng: Pcg64,
+    last: Option<(usize, usize)>,
+}
+
+impl QLearner {
+    /// A learner with all-zero Q table; the RNG is `Pcg64::seed_from_u64(seed)`.
+    pub fn new(n_states: usize, n_actions: usize, seed: u64) -> Self {
+        QLearner {
+            n_states,
+            n_actions,
+            q: vec![0.0; n_states * n_actions],
+            rng: Pcg64::seed_from_u64(seed),
+            last: None,
+        }
+    }
+
+    /// Checks a learner decoded from untrusted bytes against its table shape: table size,
+    /// finite values, the last (state, action) inside the table.
+    pub fn check(&self, n_states: usize, n_actions: usize) -> Result<(), String> {
+        if self.n_states != n_states
+            || self.n_actions != n_actions
+            || self.q.len() != n_states * n_actions
+        {
+            return Err("the Q table has the wrong shape".into());
+        }
+        if !self.q.iter().all(|q| q.is_finite()) {
+            return Err("the Q table holds a non-finite value".into());
+        }
+        if self
+            .last
+            .is_some_and(|(s, a)| s >= n_states || a >= n_actions)
+        {
+            return Err("the last state or action is outside the Q table".into());
+        }
+        Ok(())
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.n_states
+    }
+
+    pub fn n_actions(&self) -> usize {
+        self.n_actions
+    }
+
+    /// `Q(s, a)`.
+    pub fn q(&self, s: usize, a: usize) -> f64 {
+        self.q[s * self.n_actions + a]
+    }
+
+    /// The whole table, row-major by state.
+    pub fn table(&self) -> &[f64] {
+        &self.q
+    }
+
+    /// The previous decision `(s, a)`, if any.
+    pub fn last(&self) -> Option<(usize, usize)> {
+        self.last
+    }
+
+    /// `max_a Q(s, a)`.
+    pub fn max_q(&self, s: usize) -> f64 {
+        self.q[s * self.n_actions..(s + 1) * self.n_actions]
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The one-step Q-learning update of `(s, a)` with reward `r` and successor `s_next`.
+    pub fn update(&mut self, s: usize, a: usize, r: f64, s_next: usize, beta: f64, gamma: f64) {
+        let target = r + gamma * self.max_q(s_next);
+        let i = s * self.n_actions + a;
+        self.q[i] += beta * (target - self.q[i]);
+    }
+
+    /// ε-greedy choice in state `s`: with probability `exploration` a uniformly random action,
+    /// else a greedy one, ties broken uniformly at random. Always draws the exploration number
+    /// first, so the random stream does not depend on the table's contents.
+    pub fn select(&mut self, s: usize, exploration: f64) -> usize {
+        let u: f64 = self.rng.random();
+        if u < exploration {
+            return self.rng.random_range(0..self.n_actions);
+        }
+        let row = &self.q[s * self.n_actions..(s + 1) * self.n_actions];
+        let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let ties = row.iter().filter(|&&v| v == best).count();
+        let mut pick = if ties > 1 {
+            self.rng.random_range(0..ties)
+        } else {
+            0
+        };
+        for (a, &v) in row.iter().enumerate() {
+            if v == best {
+                if pick == 0 {
+                    return a;
+                }
+                pick -= 1;
+            }
+        }
+        unreachable!("the maximum is in the row")
+    }
+
+    /// One decision in state `s`: if `learn` and there is a previous decision, update it with
+    /// the reward `r` collected since then (successor `s`); then select and remember the next
+    /// action.
+    pub fn decide(
+        &mut self,
+        s: usize,
+        r: f64,
+        beta: f64,
+        gamma: f64,
+        exploration: f64,
+        learn: bool,
+    ) -> usize {
+        if learn {
+            if let Some((ps, pa)) = self.last {
+                self.update(ps, pa, r, s, beta, gamma);
+            }
+        }
+        let a = self.select(s, exploration);
+        self.last = Some((s, a));
+        a
+    }
+}
+
+/// The hand's opening ramp: a level λ ∈ [0, 1] that moves at `1 / ramp_time` per second
+/// towards 1 while the hand should be open and towards 0 otherwise; the applied shape is the
+/// smoothstep `S(λ) = 3λ² − 2λ³` (the paper's "smooth ramp function"), so
+/// `p = (1 − S(λ)) + S(λ) p_open`, `q = S(λ) q_open`, and a reversal mid-ramp stays continuous.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ramp {
+    /// λ.
+    pub level: f64,
+}
+
+impl Ramp {
+    /// Advances λ by a step of `h` seconds towards `open` (1) or closed (0).
+    /// `ramp_time = 0` jumps. Values within 1e-9 of an end snap to it, so the ends are reached
+    /// exactly after `ramp_time / h` steps despite rounding.
+    pub fn advance(&mut self, open: bool, h: f64, ramp_time: f64) {
+        let target = if open { 1.0 } else { 0.0 };
+        if ramp_time <= 0.0 {
+            self.level = target;
+            return;
+        }
+        let d = h / ramp_time;
+        let l = if open { self.level + d } else { self.level - d };
+        self.level = if l >= 1.0 - 1e-9 {
+            1.0
+        } else if l <= 1e-9 {
+            0.0
+        } else {
+            l
+        };
+    }
+
+    /// `S(λ)`.
+    pub fn shape(&self) -> f64 {
+        let l = self.level;
+        l * l * (3.0 - 2.0 * l)
+    }
+
+    /// `(p, q)` for the current level.
+    pub fn pq(&self, p_open: f64, q_open: f64) -> (f64, f64) {
+        let s = self.shape();
+        // Written as a convex combination so the ends are exact: S = 1 gives p_open itself.
+        ((1.0 - s) + s * p_open, s * q_open)
+    }
+}
 
 /// The values of the String parameter `mode`.
 pub const MODES: [&str; 7] = [
@@ -46,9 +466,10 @@ pub enum Mode {
     QLearningMotor,
 }
 
-impl Mode {
-    /// Parses a `mode` value.
-    pub fn parse(s: &str) -> Option<Mode> {
+impl fmi2::StringEnum for Mode {
+    const VALUES: &'static [&'static str] = &MODES;
+
+    fn parse(s: &str) -> Option<Mode> {
         Some(match s {
             "identity" => Mode::Identity,
             "fixed" => Mode::Fixed,
@@ -61,8 +482,7 @@ impl Mode {
         })
     }
 
-    /// The `mode` value that parses to this mode.
-    pub fn as_str(self) -> &'static str {
+    fn as_str(&self) -> &'static str {
         match self {
             Mode::Identity => "identity",
             Mode::Fixed => "fixed",
@@ -72,6 +492,18 @@ impl Mode {
             Mode::QLearningPrimitives => "qlearning_primitives",
             Mode::QLearningMotor => "qlearning_motor",
         }
+    }
+}
+
+impl Mode {
+    /// Parses a `mode` value.
+    pub fn parse(s: &str) -> Option<Mode> {
+        <Mode as fmi2::StringEnum>::parse(s)
+    }
+
+    /// The `mode` value that parses to this mode.
+    pub fn as_str(self) -> &'static str {
+        <Mode as fmi2::StringEnum>::as_str(&self)
     }
 
     /// One of the three Q-learning modes.
@@ -93,409 +525,87 @@ impl Mode {
     }
 }
 
-/// Value references of one `Postprocessing<K>`.
-#[derive(Debug)]
-pub struct PostVars {
-    // Inputs.
-    pub y_c: Vec<RealVar>,
-    pub x_r: Vec<RealVar>,
-    pub goal_angle: RealVar,
-    pub goal_index: IntVar,
-    pub trigger: BoolVar,
-    pub p_in: Vec<RealVar>,
-    pub q_in: Vec<RealVar>,
-    // Outputs.
-    pub y_r: Vec<RealVar>,
-    pub p: Vec<RealVar>,
-    pub q: Vec<RealVar>,
-    pub state: IntVar,
-    pub action: IntVar,
-    pub reward: RealVar,
-    // Parameters.
-    pub mode: StrVar,
-    pub p0: RealVar,
-    pub q0: RealVar,
-    pub active_from: RealVar,
-    pub ramp_time: RealVar,
-    pub p_open: RealVar,
-    pub q_open: RealVar,
-    pub p_brake: RealVar,
-    pub brake_penalty: RealVar,
-    pub ignore_goal_switch: BoolVar,
-    pub seed: IntVar,
-    pub beta0: RealVar,
-    pub gamma: RealVar,
-    pub exploration0: RealVar,
-    pub decision_interval: RealVar,
-    pub t_passive_end: RealVar,
-    pub t_decay_start: RealVar,
-    pub t_learn_end: RealVar,
-    pub learning_enabled: BoolVar,
-    pub stall_threshold: RealVar,
-    pub turn_ratio: RealVar,
-    // Locals.
-    pub beta: RealVar,
-    pub exploration: RealVar,
-    pub decisions: IntVar,
-    pub ramp_level: RealVar,
-    /// `Q[s,a]` (K = 4 only), row-major 6 × 16.
-    pub q_table: Vec<RealVar>,
-    /// `Qprim[s,a]` (K = 4 only), row-major 7 × 6.
-    pub q_prim: Vec<RealVar>,
-}
-
-/// The static tables of one `K`.
-pub struct PostTables {
-    pub spec: ModelSpec,
-    pub vars: PostVars,
-}
-
-fn build(k: usize) -> PostTables {
-    use Causality::{Input, Local, Output, Parameter};
-    let mut sb = SpecBuilder::new(
-        &format!("Postprocessing{k}"),
-        &format!(
-            "Goal-orientation framework, post-processing M with {k} channels: y^R = p y^C + q (Eq. 1); \
-             p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | \
-             qlearning_motor, which replace the command)"
-        ),
-    );
-    sb.default_experiment(0.0, 10.0, 0.1);
-    let reals =
-        |sb: &mut SpecBuilder, base: &str, c: Causality, d: &str, start: f64| -> Vec<RealVar> {
-            indexed(base, k)
-                .iter()
-                .map(|n| sb.real(n, c, d).real_start(start))
-                .collect()
-        };
-    let y_c = reals(&mut sb, "yC", Input, "controller command y^C", 0.0);
-    let x_r = reals(
-        &mut sb,
-        "xR",
-        Input,
-        "robot sensor (wheel velocity: direction of motion)",
-        0.0,
-    );
-    let goal_angle = sb
-        .real(
-            "goal_angle",
-            Input,
-            "angle to the goal, deg, positive = goal on the right",
-        )
-        .unit("deg")
-        .real_start(0.0);
-    let goal_index = sb
-        .integer("goal_index", Input, "index of the active goal")
-        .int_start(0);
-    let trigger = sb
-        .boolean(
-            "trigger",
-            Input,
-            "schedule mode: true = closed (p=1, q=0), false = open",
-        )
-        .bool_start(false);
-    let p_in = reals(&mut sb, "p_in", Input, "external mode: p (> 0)", 1.0);
-    let q_in = reals(&mut sb, "q_in", Input, "external mode: q", 0.0);
-    // Computed at initialization from the inputs and the mode's parameters (which ones
-    // depends on the mode: declared as depending on every known, FMI 2.0 section 2.2.8).
-    let calculated = |sb: &mut SpecBuilder, base: &str, d: &str| -> Vec<RealVar> {
-        indexed(base, k)
-            .iter()
-            .map(|n| sb.real(n, Output, d).calculated().real())
-            .collect()
-    };
-    let y_r = calculated(&mut sb, "yR", "motor command to the robot y^R");
-    let p = calculated(&mut sb, "p", "applied p");
-    let q = calculated(&mut sb, "q", "applied q");
-    let state = sb
-        .integer(
-            "state",
-            Output,
-            "learner state (0-based as in the paper), -1 outside learning modes",
-        )
-        .calculated()
-        .int();
-    let action = sb
-        .integer("action", Output, "action in force (0-based), -1 if none")
-        .int_start(-1);
-    let reward = sb
-        .real("reward", Output, "summed reward of the last decision")
-        .real_start(0.0);
-
-    let mode = sb
-        .string("mode", Parameter, "p, q source: identity, fixed, external, schedule, qlearning, qlearning_primitives, qlearning_motor")
-        .str_start("identity");
-    let p0 = sb
-        .real("p0", Parameter, "fixed mode: p (> 0)")
-        .real_start(1.0);
-    let q0 = sb.real("q0", Parameter, "fixed mode: q").real_start(0.0);
-    let active_from = sb
-        .real(
-            "active_from",
-            Parameter,
-            "fixed/schedule: passive (p=1, q=0) before this time since start",
-        )
-        .unit("s")
-        .real_start(0.0);
-    let ramp_time = sb
-        .real("ramp_time", Parameter, "schedule: ramp duration (>= 0)")
-        .unit("s")
-        .real_start(2.0);
-    let p_open = sb
-        .real("p_open", Parameter, "schedule: p while open (> 0)")
-        .real_start(0.4);
-    let q_open = sb
-        .real("q_open", Parameter, "schedule: q while open")
-        .real_start(-0.4);
-    let p_brake = sb
-        .real("p_brake", Parameter, "qlearning: p of a braked wheel (> 0)")
-        .real_start(0.5);
-    let brake_penalty = sb
-        .real(
-            "brake_penalty",
-            Parameter,
-            "qlearning: magnitude subtracted from the reward in a step with a brake (>= 0)",
-        )
-        .real_start(0.3);
-    let ignore_goal_switch = sb
-        .boolean(
-            "ignore_goal_switch",
-            Parameter,
-            "ignore the angle jump in a step where goal_index changes",
-        )
-        .bool_start(true);
-    let seed = sb
-        .integer("seed", Parameter, "seed of the learner's Pcg64")
-        .int_start(1);
-    let beta0 = sb
-        .real(
-            "beta0",
-            Parameter,
-            "Q-learning rate beta before the decay, in [0, 1]",
-        )
-        .real_start(0.1);
-    let gamma = sb
-        .real("gamma", Parameter, "discount factor, in [0, 1)")
-        .real_start(0.9);
-    let exploration0 = sb
-        .real(
-            "exploration0",
-            Parameter,
-            "exploration rate before the decay, in [0, 1]",
-        )
-        .real_start(0.5);
-    let decision_interval = sb
-        .real(
-            "decision_interval",
-            Parameter,
-            "time between decisions (> 0)",
-        )
-        .unit("s")
-        .real_start(0.2);
-    let t_passive_end = sb
-        .real(
-            "t_passive_end",
-            Parameter,
-            "end of the passive phase (time since start)",
-        )
-        .unit("s")
-        .real_start(60.0);
-    let t_decay_start = sb
-        .real(
-            "t_decay_start",
-            Parameter,
-            "beta and exploration start to fall (time since start)",
-        )
-        .unit("s")
-        .real_start(210.0);
-    let t_learn_end = sb
-        .real(
-            "t_learn_end",
-            Parameter,
-            "beta and exploration reach 0; greedy afterwards (time since start)",
-        )
-        .unit("s")
-        .real_start(360.0);
-    let learning_enabled = sb
-        .boolean(
-            "learning_enabled",
-            Parameter,
-            "false freezes the learner: greedy, no updates (tunable)",
-        )
-        .tunable()
-        .bool_start(true);
-    let stall_threshold = sb
-        .real(
-            "stall_threshold",
-            Parameter,
-            "qlearning_primitives/motor: stalled if mean |xR| is below (>= 0)",
-        )
-        .real_start(0.1);
-    let turn_ratio = sb
-        .real(
-            "turn_ratio",
-            Parameter,
-            "qlearning_primitives: inner side's command relative to the outer side, in [-1, 1)",
-        )
-        .real_start(0.2);
-
-    let beta = sb
-        .real("beta", Local, "effective learning rate now")
-        .real_start(0.0);
-    let exploration = sb
-        .real("exploration", Local, "effective exploration rate now")
-        .real_start(0.0);
-    let decisions = sb
-        .integer("decisions", Local, "decisions made since the start")
-        .int_start(0);
-    let ramp_level = sb
-        .real(
-            "ramp_level",
-            Local,
-            "schedule: ramp progress (0 closed, 1 open) before smoothing",
-        )
-        .real_start(0.0);
-    let mut q_table = Vec::new();
-    let mut q_prim = Vec::new();
-    if k == 4 {
-        for s in 1..=N_STATES6 {
-            for a in 1..=N_BRAKE_ACTIONS {
-                q_table.push(
-                    sb.real(
-                        &format!("Q[{s},{a}]"),
-                        Local,
-                        "qlearning: Q(state s-1, action a-1)",
-                    )
-                    .real_start(0.0),
-                );
-            }
-        }
-        for s in 1..=N_STATES7 {
-            for a in 1..=N_PRIMITIVES {
-                q_prim.push(
-                    sb.real(
-                        &format!("Qprim[{s},{a}]"),
-                        Local,
-                        "qlearning_primitives: Q(state s-1, primitive a-1)",
-                    )
-                    .real_start(0.0),
-                );
-            }
-        }
-    }
-    PostTables {
-        spec: sb.finish(),
-        vars: PostVars {
-            y_c,
-            x_r,
-            goal_angle,
-            goal_index,
-            trigger,
-            p_in,
-            q_in,
-            y_r,
-            p,
-            q,
-            state,
-            action,
-            reward,
-            mode,
-            p0,
-            q0,
-            active_from,
-            ramp_time,
-            p_open,
-            q_open,
-            p_brake,
-            brake_penalty,
-            ignore_goal_switch,
-            seed,
-            beta0,
-            gamma,
-            exploration0,
-            decision_interval,
-            t_passive_end,
-            t_decay_start,
-            t_learn_end,
-            learning_enabled,
-            stall_threshold,
-            turn_ratio,
-            beta,
-            exploration,
-            decisions,
-            ramp_level,
-            q_table,
-            q_prim,
-        },
-    }
-}
-
-/// The tables for `K`, built once (see [`crate::pre::pre_tables`]).
-pub fn post_tables<const K: usize>() -> &'static PostTables {
-    static TABLES: PerK<PostTables> = PerK::new();
-    TABLES.get(K, build)
-}
-
-/// The validated fixed parameters.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PostConfig {
+/// Parameters of Post (M), declared once for the plain API and the FMUs (the doc comments are
+/// the model description's; the defaults are those of the paper's wheeled robot, Sec. 5.1, and
+/// of the hand's ramp). Read at initialization; `learning_enabled` is tunable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "parameter", default)]
+pub struct PostParams {
+    /// p, q source: identity, fixed, external, schedule, qlearning, qlearning_primitives, qlearning_motor
+    #[fmi(start = Mode::Identity)]
     pub mode: Mode,
+    /// fixed mode: p (> 0)
+    #[fmi(start = 1.0)]
     pub p0: f64,
+    /// fixed mode: q
+    #[fmi(start = 0.0)]
     pub q0: f64,
+    /// fixed/schedule: passive (p=1, q=0) before this time since start
+    #[fmi(start = 0.0, unit = "s")]
     pub active_from: f64,
+    /// schedule: ramp duration (>= 0)
+    #[fmi(start = 2.0, unit = "s")]
     pub ramp_time: f64,
+    /// schedule: p while open (> 0)
+    #[fmi(start = 0.4)]
     pub p_open: f64,
+    /// schedule: q while open
+    #[fmi(start = -0.4)]
     pub q_open: f64,
+    /// qlearning: p of a braked wheel (> 0)
+    #[fmi(start = 0.5)]
     pub p_brake: f64,
+    /// qlearning: magnitude subtracted from the reward in a step with a brake (>= 0)
+    #[fmi(start = 0.3)]
     pub brake_penalty: f64,
+    /// ignore the angle jump in a step where goal_index changes
+    #[fmi(start = true)]
     pub ignore_goal_switch: bool,
+    /// seed of the learner's Pcg64
+    #[fmi(start = 1)]
+    pub seed: i32,
+    /// Q-learning rate beta before the decay, in [0, 1]
+    #[fmi(start = 0.1)]
+    pub beta0: f64,
+    /// discount factor, in [0, 1)
+    #[fmi(start = 0.9)]
     pub gamma: f64,
-    pub schedule: LearningSchedule,
+    /// exploration rate before the decay, in [0, 1]
+    #[fmi(start = 0.5)]
+    pub exploration0: f64,
+    /// time between decisions (> 0)
+    #[fmi(start = 0.2, unit = "s")]
     pub decision_interval: f64,
+    /// end of the passive phase (time since start)
+    #[fmi(start = 60.0, unit = "s")]
+    pub t_passive_end: f64,
+    /// beta and exploration start to fall (time since start)
+    #[fmi(start = 210.0, unit = "s")]
+    pub t_decay_start: f64,
+    /// beta and exploration reach 0; greedy afterwards (time since start)
+    #[fmi(start = 360.0, unit = "s")]
+    pub t_learn_end: f64,
+    /// false freezes the learner: greedy, no updates (tunable)
+    #[fmi(start = true, tunable)]
+    pub learning_enabled: bool,
+    /// qlearning_primitives/motor: stalled if mean |xR| is below (>= 0)
+    #[fmi(start = 0.1)]
     pub stall_threshold: f64,
+    /// qlearning_primitives: inner side's command relative to the outer side, in [-1, 1)
+    #[fmi(start = 0.2)]
     pub turn_ratio: f64,
 }
 
-fn err(msg: String) -> ModelError {
-    ModelError::error(msg)
-}
-
-impl PostConfig {
-    /// Reads and validates the parameters for `k` channels; the message names the parameter.
-    pub fn from_values(v: &PostVars, values: &Values, k: usize) -> Result<PostConfig, ModelError> {
-        let mode_s = values.str(v.mode);
-        let mode = Mode::parse(mode_s).ok_or_else(|| {
-            err(format!(
-                "parameter mode = \"{mode_s}\" is unknown; valid modes: {}",
-                MODES.join(", ")
-            ))
-        })?;
-        let r = |h: RealVar| values.real(h);
-        let cfg = PostConfig {
-            mode,
-            p0: r(v.p0),
-            q0: r(v.q0),
-            active_from: r(v.active_from),
-            ramp_time: r(v.ramp_time),
-            p_open: r(v.p_open),
-            q_open: r(v.q_open),
-            p_brake: r(v.p_brake),
-            brake_penalty: r(v.brake_penalty),
-            ignore_goal_switch: values.bool(v.ignore_goal_switch),
-            gamma: r(v.gamma),
-            schedule: LearningSchedule {
-                t_passive_end: r(v.t_passive_end),
-                t_decay_start: r(v.t_decay_start),
-                t_learn_end: r(v.t_learn_end),
-                beta0: r(v.beta0),
-                exploration0: r(v.exploration0),
-            },
-            decision_interval: r(v.decision_interval),
-            stall_threshold: r(v.stall_threshold),
-            turn_ratio: r(v.turn_ratio),
-        };
-        cfg.validate(k).map_err(err)?;
-        Ok(cfg)
+impl PostParams {
+    /// The learning schedule of these parameters.
+    pub fn schedule(&self) -> LearningSchedule {
+        LearningSchedule {
+            t_passive_end: self.t_passive_end,
+            t_decay_start: self.t_decay_start,
+            t_learn_end: self.t_learn_end,
+            beta0: self.beta0,
+            exploration0: self.exploration0,
+        }
     }
 
     /// Checks every parameter for `k` channels (at initialization, and of a restored state);
@@ -537,12 +647,12 @@ impl PostConfig {
             " (it is the magnitude subtracted: 0.3 gives -0.3)",
         )?;
         in_range("gamma", self.gamma, 0.0, 1.0, true)?;
-        in_range("beta0", self.schedule.beta0, 0.0, 1.0, false)?;
-        in_range("exploration0", self.schedule.exploration0, 0.0, 1.0, false)?;
+        in_range("beta0", self.beta0, 0.0, 1.0, false)?;
+        in_range("exploration0", self.exploration0, 0.0, 1.0, false)?;
         positive("decision_interval", self.decision_interval)?;
         nonneg("stall_threshold", self.stall_threshold, "")?;
         in_range("turn_ratio", self.turn_ratio, -1.0, 1.0, true)?;
-        let s = &self.schedule;
+        let s = self;
         if !(s.t_passive_end <= s.t_decay_start) {
             return Err(format!(
                 "parameters t_passive_end = {} and t_decay_start = {} are out of order \
@@ -564,400 +674,6 @@ impl PostConfig {
                 self.mode.as_str()
             ));
         }
-        Ok(())
-    }
-}
-
-impl Default for PostConfig {
-    fn default() -> Self {
-        PostConfig {
-            mode: Mode::Identity,
-            p0: 1.0,
-            q0: 0.0,
-            active_from: 0.0,
-            ramp_time: 2.0,
-            p_open: 0.4,
-            q_open: -0.4,
-            p_brake: 0.5,
-            brake_penalty: 0.3,
-            ignore_goal_switch: true,
-            gamma: 0.9,
-            schedule: LearningSchedule {
-                t_passive_end: 60.0,
-                t_decay_start: 210.0,
-                t_learn_end: 360.0,
-                beta0: 0.1,
-                exploration0: 0.5,
-            },
-            decision_interval: 0.2,
-            stall_threshold: 0.1,
-            turn_ratio: 0.2,
-        }
-    }
-}
-
-/// Post-processing M with `K` channels. See the crate documentation for the modes.
-///
-/// Timing: a step at communication point t reads y^C(t) and the context sensors at t and
-/// writes the y^R (and p, q) that the plant holds over [t, t + h]. The FMU's own time is
-/// τ = t − start time; every schedule time (`active_from`, `t_passive_end`, ...) is in τ.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Postprocessing<const K: usize> {
-    cfg: PostConfig,
-    start_time: f64,
-    ramp: Ramp,
-    learner: Option<QLearner>,
-    clock: DecisionClock,
-    alpha_prev: f64,
-    goal_prev: i32,
-    /// A brake was applied over the step that just ended (brake penalty of the next reward).
-    braked_prev: bool,
-    /// Reward summed over the control steps since the last decision.
-    r_acc: f64,
-    /// The action in force (decided by the learner), if any.
-    action: Option<usize>,
-    last_reward: f64,
-    decisions: i32,
-    state: i32,
-    beta: f64,
-    exploration: f64,
-    // Per-step scratch.
-    y_c: Vec<f64>,
-    x_r: Vec<f64>,
-    p: Vec<f64>,
-    q: Vec<f64>,
-}
-
-/// Post-processing for the wheeled robot (4 wheels; all modes).
-pub type Postprocessing4 = Postprocessing<4>;
-/// Post-processing for the hand (15 joints; every mode but the Q-learning ones).
-pub type Postprocessing15 = Postprocessing<15>;
-
-impl<const K: usize> Postprocessing<K> {
-    fn vars() -> &'static PostVars {
-        &post_tables::<K>().vars
-    }
-
-    /// The validated configuration (after initialize).
-    pub fn config(&self) -> &PostConfig {
-        &self.cfg
-    }
-
-    /// The Q-learner of the learning modes (after initialize).
-    pub fn learner(&self) -> Option<&QLearner> {
-        self.learner.as_ref()
-    }
-
-    fn read_inputs(&mut self, values: &Values) {
-        let v = Self::vars();
-        for i in 0..K {
-            self.y_c[i] = values.real(v.y_c[i]);
-            self.x_r[i] = values.real(v.x_r[i]);
-        }
-    }
-
-    /// Tolerance for comparing τ with schedule times: absorbs the rounding drift of
-    /// accumulated communication points, far below any step size.
-    fn tol(&self, h: f64) -> f64 {
-        1e-6 * h.min(self.cfg.decision_interval)
-    }
-
-    fn learner_state(&self, values: &Values) -> usize {
-        let v = Self::vars();
-        let alpha = values.real(v.goal_angle);
-        match self.cfg.mode {
-            Mode::QLearning => goal_state(alpha, self.x_r.iter().sum()),
-            _ => goal_state7(alpha, &self.x_r, self.cfg.stall_threshold),
-        }
-    }
-
-    /// Sets `self.p`, `self.q` for the non-learning modes at τ; `advance` moves the ramp by `h`.
-    fn plain_pq(
-        &mut self,
-        values: &Values,
-        tau: f64,
-        h: f64,
-        advance: bool,
-    ) -> Result<(), ModelError> {
-        let v = Self::vars();
-        let tol = self.tol(h.max(f64::MIN_POSITIVE));
-        let active = tau + tol >= self.cfg.active_from;
-        match self.cfg.mode {
-            Mode::Identity => self.set_all(1.0, 0.0),
-            Mode::Fixed => {
-                if active {
-                    self.set_all(self.cfg.p0, self.cfg.q0)
-                } else {
-                    self.set_all(1.0, 0.0)
-                }
-            }
-            Mode::External => {
-                for i in 0..K {
-                    let p = values.real(v.p_in[i]);
-                    if !(p > 0.0) {
-                        return Err(ModelError::error(format!(
-                            "input p_in[{}] = {p} must be > 0 (Eq. 1 needs p_i > 0)",
-                            i + 1
-                        )));
-                    }
-                    self.p[i] = p;
-                    self.q[i] = values.real(v.q_in[i]);
-                }
-            }
-            Mode::Schedule => {
-                if advance && active {
-                    let open = !values.bool(v.trigger);
-                    self.ramp.advance(open, h, self.cfg.ramp_time);
-                }
-                let (p, q) = self.ramp.pq(self.cfg.p_open, self.cfg.q_open);
-                self.set_all(p, q);
-            }
-            _ => unreachable!("learning modes are handled in learning_step"),
-        }
-        Ok(())
-    }
-
-    fn set_all(&mut self, p: f64, q: f64) {
-        self.p.iter_mut().for_each(|x| *x = p);
-        self.q.iter_mut().for_each(|x| *x = q);
-    }
-
-    /// One control step of a learning mode; writes yR itself.
-    fn learning_step(&mut self, values: &mut Values, tau: f64, h: f64) {
-        let v = Self::vars();
-        let tol = self.tol(h);
-        let alpha = wrap_deg(values.real(v.goal_angle));
-        let goal = values.int(v.goal_index);
-        let phase = self.cfg.schedule.phase(tau, tol);
-        let s = self.learner_state(values);
-        self.state = s as i32;
-
-        // Reward of the control step that just ended, credited to the decision in force.
-        if phase != Phase::Passive && self.action.is_some() {
-            let ignore = self.cfg.ignore_goal_switch && goal != self.goal_prev;
-            let mut r = goal_reward(alpha, self.alpha_prev, ignore);
-            if self.braked_prev {
-                r -= self.cfg.brake_penalty;
-            }
-            self.r_acc += r;
-        }
-
-        let enabled = values.bool(v.learning_enabled);
-        let (beta, expl) = if enabled {
-            self.cfg.schedule.rates(tau, tol)
-        } else {
-            (0.0, 0.0)
-        };
-        self.beta = beta;
-        self.exploration = expl;
-
-        if phase != Phase::Passive && self.clock.due(tau, tol) {
-            let learn = enabled && phase == Phase::Learning;
-            let learner = self
-                .learner
-                .as_mut()
-                .expect("learning modes have a learner");
-            let a = learner.decide(s, self.r_acc, beta, self.cfg.gamma, expl, learn);
-            self.action = Some(a);
-            self.last_reward = self.r_acc;
-            self.r_acc = 0.0;
-            self.decisions = self.decisions.saturating_add(1);
-        }
-
-        self.braked_prev = false;
-        match (phase, self.action) {
-            (Phase::Passive, _) | (_, None) => {
-                self.set_all(1.0, 0.0);
-                for i in 0..K {
-                    values.set_real(v.y_r[i], self.y_c[i]);
-                }
-            }
-            (_, Some(a)) => match self.cfg.mode {
-                Mode::QLearning => {
-                    for i in 0..K {
-                        self.p[i] = brake_p(a, i, self.cfg.p_brake);
-                        self.q[i] = 0.0;
-                        values.set_real(v.y_r[i], postprocess(self.y_c[i], self.p[i], 0.0));
-                    }
-                    self.braked_prev = a != 0;
-                }
-                Mode::QLearningPrimitives | Mode::QLearningMotor => {
-                    let cmd = if self.cfg.mode == Mode::QLearningPrimitives {
-                        primitive_command(a, self.cfg.turn_ratio)
-                    } else {
-                        motor_command(a)
-                    };
-                    self.set_all(1.0, 0.0);
-                    for i in 0..K {
-                        values.set_real(v.y_r[i], cmd[i]);
-                    }
-                }
-                _ => unreachable!(),
-            },
-        }
-        self.alpha_prev = alpha;
-        self.goal_prev = goal;
-    }
-
-    fn write_common(&self, values: &mut Values) {
-        let v = Self::vars();
-        for i in 0..K {
-            values.set_real(v.p[i], self.p[i]);
-            values.set_real(v.q[i], self.q[i]);
-        }
-        values.set_int(v.state, self.state);
-        values.set_int(v.action, self.action.map_or(-1, |a| a as i32));
-        values.set_real(v.reward, self.last_reward);
-        values.set_real(v.beta, self.beta);
-        values.set_real(v.exploration, self.exploration);
-        values.set_int(v.decisions, self.decisions);
-        values.set_real(v.ramp_level, self.ramp.level);
-        if let Some(l) = &self.learner {
-            let dst = match self.cfg.mode {
-                Mode::QLearning => &v.q_table,
-                Mode::QLearningPrimitives => &v.q_prim,
-                _ => return,
-            };
-            for (h, &x) in dst.iter().zip(l.table()) {
-                values.set_real(*h, x);
-            }
-        }
-    }
-
-    fn write_plain_yr(&self, values: &mut Values) {
-        let v = Self::vars();
-        for i in 0..K {
-            values.set_real(v.y_r[i], postprocess(self.y_c[i], self.p[i], self.q[i]));
-        }
-    }
-}
-
-impl<const K: usize> Model for Postprocessing<K> {
-    fn spec() -> &'static ModelSpec {
-        &post_tables::<K>().spec
-    }
-
-    fn check_restored(&self, _values: &Values) -> Result<(), String> {
-        self.cfg.validate(K)?;
-        match (self.cfg.mode.table_shape(), &self.learner) {
-            (Some((ns, na)), Some(l)) => {
-                l.check(ns, na)?;
-                if self.action.is_some_and(|a| a >= na) || !(-1..ns as i32).contains(&self.state) {
-                    return Err("the current state or action is outside the Q table".into());
-                }
-            }
-            (None, None) => {}
-            _ => return Err("the Q-learner does not match the mode".into()),
-        }
-        let c = &self.clock;
-        if c.anchor != self.cfg.schedule.t_passive_end || c.interval != self.cfg.decision_interval {
-            return Err("the decision clock does not match the schedule".into());
-        }
-        let vectors = [&self.y_c, &self.x_r, &self.p, &self.q];
-        if !vectors
-            .iter()
-            .all(|v| v.len() == K && v.iter().all(|x| x.is_finite()))
-        {
-            return Err("a channel buffer has the wrong length or a non-finite entry".into());
-        }
-        let scalars = [
-            self.start_time,
-            self.alpha_prev,
-            self.r_acc,
-            self.last_reward,
-            self.beta,
-            self.exploration,
-        ];
-        if !(scalars.iter().all(|x| x.is_finite())
-            && (0.0..=1.0).contains(&self.ramp.level)
-            && self.decisions >= 0)
-        {
-            return Err("times, rates, rewards or the ramp level are out of range".into());
-        }
-        Ok(())
-    }
-
-    fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
-        let cfg = PostConfig::default();
-        Ok(Postprocessing {
-            clock: DecisionClock::new(cfg.schedule.t_passive_end, cfg.decision_interval),
-            cfg,
-            start_time: 0.0,
-            ramp: Ramp { level: 0.0 },
-            learner: None,
-            alpha_prev: 0.0,
-            goal_prev: 0,
-            braked_prev: false,
-            r_acc: 0.0,
-            action: None,
-            last_reward: 0.0,
-            decisions: 0,
-            state: -1,
-            beta: 0.0,
-            exploration: 0.0,
-            y_c: vec![0.0; K],
-            x_r: vec![0.0; K],
-            p: vec![1.0; K],
-            q: vec![0.0; K],
-        })
-    }
-
-    fn initialize(
-        &mut self,
-        start_time: f64,
-        values: &mut Values,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
-        let v = Self::vars();
-        self.cfg = PostConfig::from_values(v, values, K)?;
-        self.start_time = start_time;
-        self.ramp = Ramp { level: 0.0 };
-        self.clock =
-            DecisionClock::new(self.cfg.schedule.t_passive_end, self.cfg.decision_interval);
-        self.learner = self.cfg.mode.table_shape().map(|(ns, na)| {
-            // Sign-extending the i32 keeps distinct seeds distinct.
-            QLearner::new(ns, na, values.int(v.seed) as i64 as u64)
-        });
-        self.alpha_prev = wrap_deg(values.real(v.goal_angle));
-        self.goal_prev = values.int(v.goal_index);
-        self.braked_prev = false;
-        self.r_acc = 0.0;
-        self.action = None;
-        self.last_reward = 0.0;
-        self.decisions = 0;
-        self.beta = 0.0;
-        self.exploration = 0.0;
-        self.read_inputs(values);
-        if self.cfg.mode.is_learning() {
-            // Outputs at the start time: passive (no decision is made before the first step).
-            self.state = self.learner_state(values) as i32;
-            self.set_all(1.0, 0.0);
-            self.write_plain_yr(values);
-        } else {
-            self.state = -1;
-            self.plain_pq(values, 0.0, 0.0, false)?;
-            self.write_plain_yr(values);
-        }
-        self.write_common(values);
-        Ok(())
-    }
-
-    fn do_step(
-        &mut self,
-        t: f64,
-        h: f64,
-        values: &mut Values,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
-        let tau = t - self.start_time;
-        self.read_inputs(values);
-        if self.cfg.mode.is_learning() {
-            self.learning_step(values, tau, h);
-        } else {
-            self.plain_pq(values, tau, h, true)?;
-            self.write_plain_yr(values);
-        }
-        self.write_common(values);
         Ok(())
     }
 }

@@ -1,366 +1,240 @@
-//! The pre-processing FMU N (`Preprocessing4`, `Preprocessing15`).
+//! Pure pre-processing logic (no FMI): model G and the compensation of Eqs. 2 and 3.
+//!
+//! Notation as in the paper: the robot's sensors `x^R` and motors `y^R`, the controller's sensors
+//! `x^C` and commands `y^C`, Post's mapping `y^R = p y^C + q` (Eq. 1).
 
-use crate::per_k::PerK;
-
-use fmi2::{
-    indexed, BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar,
-    SpecBuilder, Values,
-};
 use serde::{Deserialize, Serialize};
 
-use crate::pre_logic::{preprocess_general, preprocess_simplified, ModelG, DEFAULT_EPS_B};
+/// Default learning rate of model G (`eps_b`). Not given in the paper. With commands of
+/// magnitude ~0.5 the estimate relaxes with a time constant of about `1 / (eps_b E[y²]) ≈ 400`
+/// control steps (40 s at 0.1 s), i.e. within the wheeled robot's 60 s adaptation phase, while
+/// sensor noise of 0.05 leaves a stationary spread of only ~0.003 on `b`.
+pub const DEFAULT_EPS_B: f64 = 0.01;
 
-/// Start value of the inputs `p[i]` (Post's identity).
-const P_START: f64 = 1.0;
-
-/// Value references of one `Preprocessing<K>`.
-#[derive(Debug)]
-pub struct PreVars {
-    /// Inputs `xR[i]`: the robot's sensors x^R(t).
-    pub x_r: Vec<RealVar>,
-    /// Inputs `yR[i]`: the command Post applied over the last step (it produced x^R(t)).
-    pub y_r: Vec<RealVar>,
-    /// Inputs `p[i]`, `q[i]`: the p, q Post applied over the last step.
-    pub p: Vec<RealVar>,
-    pub q: Vec<RealVar>,
-    /// Outputs `xC[i]`: the controller's sensors.
-    pub x_c: Vec<RealVar>,
-    /// Outputs `b[i]`: model G's response strengths (the diagonal `B[i,i]` in the general form).
-    pub b: Vec<RealVar>,
-    /// Parameters.
-    pub eps_b: RealVar,
-    pub b_init: RealVar,
-    pub learn_b: BoolVar,
-    pub general: BoolVar,
-    /// Locals `B[i,j]`, row-major (k × k).
-    pub b_mat: Vec<RealVar>,
-    /// Local `fallbacks`: how often Eq. 2 fell back to Eq. 3 (summed over channels).
-    pub fallbacks: IntVar,
+/// Parameters of Pre (N), declared once for the plain API and the FMUs (the doc comments are
+/// the model description's).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "parameter", default)]
+pub struct PreParams {
+    /// learning rate of model G (>= 0)
+    #[fmi(start = DEFAULT_EPS_B)]
+    pub eps_b: f64,
+    /// initial response strength (B = b_init I)
+    #[fmi(start = 1.0)]
+    pub b_init: f64,
+    /// model G learns (tunable)
+    #[fmi(start = true, tunable)]
+    pub learn_b: bool,
+    /// general Eq. 2 with a full matrix B instead of the simplified Eq. 3
+    #[fmi(start = false)]
+    pub general: bool,
 }
 
-/// The static tables of one `K`: model description and handles.
-pub struct PreTables {
-    pub spec: ModelSpec,
-    pub vars: PreVars,
-}
-
-fn build(k: usize) -> PreTables {
-    let mut sb = SpecBuilder::new(
-        &format!("Preprocessing{k}"),
-        &format!(
-            "Goal-orientation framework, pre-processing N with {k} channels: x^C = (x^R - b q) / p (Eq. 3) \
-             or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online"
-        ),
-    );
-    sb.default_experiment(0.0, 10.0, 0.1);
-    let reals =
-        |sb: &mut SpecBuilder, base: &str, c: Causality, d: &str, start: f64| -> Vec<RealVar> {
-            indexed(base, k)
-                .iter()
-                .map(|n| sb.real(n, c, d).real_start(start))
-                .collect()
-        };
-    let x_r = reals(&mut sb, "xR", Causality::Input, "robot sensor x^R(t)", 0.0);
-    let y_r = reals(
-        &mut sb,
-        "yR",
-        Causality::Input,
-        "motor command Post applied over the last step (it produced xR)",
-        0.0,
-    );
-    let p = reals(
-        &mut sb,
-        "p",
-        Causality::Input,
-        "p Post applied over the last step (> 0)",
-        P_START,
-    );
-    let q = reals(
-        &mut sb,
-        "q",
-        Causality::Input,
-        "q Post applied over the last step",
-        0.0,
-    );
-    // Computed at initialization from the inputs (FMI 2.0 section 2.2.8): xC[i] from channel
-    // i (yR[i] only in the general form, where it decides Eq. 2's fallback), b[i] = b_init.
-    let x_c = (1..=k)
-        .map(|i| {
-            let deps = [
-                format!("xR[{i}]"),
-                format!("yR[{i}]"),
-                format!("p[{i}]"),
-                format!("q[{i}]"),
-                "b_init".into(),
-                "general".into(),
-            ];
-            sb.real(
-                &format!("xC[{i}]"),
-                Causality::Output,
-                "controller sensor x^C",
-            )
-            .calculated_from(&deps)
-            .real()
-        })
-        .collect();
-    let b = indexed("b", k)
-        .iter()
-        .map(|n| {
-            sb.real(n, Causality::Output, "model G response strength b_i (B_ii)")
-                .calculated_from(&["b_init"])
-                .real()
-        })
-        .collect();
-    let eps_b = sb
-        .real(
-            "eps_b",
-            Causality::Parameter,
-            "learning rate of model G (>= 0)",
-        )
-        .real_start(DEFAULT_EPS_B);
-    let b_init = sb
-        .real(
-            "b_init",
-            Causality::Parameter,
-            "initial response strength (B = b_init I)",
-        )
-        .real_start(1.0);
-    let learn_b = sb
-        .boolean("learn_b", Causality::Parameter, "model G learns (tunable)")
-        .tunable()
-        .bool_start(true);
-    let general = sb
-        .boolean(
-            "general",
-            Causality::Parameter,
-            "general Eq. 2 with a full matrix B instead of the simplified Eq. 3",
-        )
-        .bool_start(false);
-    let mut b_mat = Vec::with_capacity(k * k);
-    for i in 1..=k {
-        for j in 1..=k {
-            b_mat.push(
-                sb.real(
-                    &format!("B[{i},{j}]"),
-                    Causality::Local,
-                    "model G matrix entry B_ij",
-                )
-                .real_start(0.0),
-            );
-        }
-    }
-    let fallbacks = sb
-        .integer(
-            "fallbacks",
-            Causality::Local,
-            "Eq. 2 evaluations that fell back to Eq. 3",
-        )
-        .int_start(0);
-    PreTables {
-        spec: sb.finish(),
-        vars: PreVars {
-            x_r,
-            y_r,
-            p,
-            q,
-            x_c,
-            b,
-            eps_b,
-            b_init,
-            learn_b,
-            general,
-            b_mat,
-            fallbacks,
-        },
-    }
-}
-
-/// The tables for `K`, built once.
-pub fn pre_tables<const K: usize>() -> &'static PreTables {
-    static TABLES: PerK<PreTables> = PerK::new();
-    TABLES.get(K, build)
-}
-
-/// Pre-processing N with `K` paired channels. Each step (inputs x^R(t) and the y^R, p, q that
-/// produced it):
-/// 1. model G learns from (x^R(t), y^R) if `learn_b` (so it learns from the start, also while
-///    the framework is passive);
-/// 2. `xC[i] = (xR[i] − b_i q_i) / p_i` (Eq. 3), or with `general` the full Eq. 2 with the
-///    previous commands `y^C = (yR − q) / p` as weights (Eq. 3 when its denominator is tiny).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Preprocessing<const K: usize> {
-    g: ModelG,
-    eps_b: f64,
-    general: bool,
-    fallbacks: i32,
-    // Per-step scratch (overwritten every step; kept in the state for simplicity).
-    x_r: Vec<f64>,
-    y_r: Vec<f64>,
-    p: Vec<f64>,
-    q: Vec<f64>,
-    y_c_prev: Vec<f64>,
-}
-
-/// Pre-processing for the wheeled robot (4 wheels).
-pub type Preprocessing4 = Preprocessing<4>;
-/// Pre-processing for the hand (15 joints).
-pub type Preprocessing15 = Preprocessing<15>;
-
-impl<const K: usize> Preprocessing<K> {
-    fn vars() -> &'static PreVars {
-        &pre_tables::<K>().vars
-    }
-
-    /// Model G (read-only; for tests and diagnostics).
-    pub fn model_g(&self) -> &ModelG {
-        &self.g
-    }
-
-    /// Reads the inputs into the scratch buffers; rejects a non-positive `p[i]` in a step.
-    /// At initialization a non-positive `p[i]` counts as its start value 1: masters that cut
-    /// the Pre/Post loop there feed 0 before Post's p arrives.
-    fn read_inputs(&mut self, values: &Values, initializing: bool) -> Result<(), ModelError> {
-        let v = Self::vars();
-        for i in 0..K {
-            self.x_r[i] = values.real(v.x_r[i]);
-            self.y_r[i] = values.real(v.y_r[i]);
-            self.p[i] = values.real(v.p[i]);
-            self.q[i] = values.real(v.q[i]);
-            if initializing && !(self.p[i] > 0.0) {
-                self.p[i] = P_START;
-            }
-            if !(self.p[i] > 0.0) {
-                return Err(ModelError::error(format!(
-                    "input p[{}] = {} must be > 0 (Eq. 1 needs p_i > 0; wire it to Post's p[{}])",
-                    i + 1,
-                    self.p[i],
-                    i + 1
-                )));
-            }
-        }
-        Ok(())
-    }
-
-    /// Computes `xC` and writes the outputs and locals.
-    fn write_outputs(&mut self, values: &mut Values) {
-        let v = Self::vars();
-        if self.general {
-            for j in 0..K {
-                self.y_c_prev[j] = (self.y_r[j] - self.q[j]) / self.p[j];
-            }
-            for i in 0..K {
-                let r = preprocess_general(
-                    i,
-                    self.x_r[i],
-                    self.g.row(i),
-                    &self.p,
-                    &self.q,
-                    &self.y_c_prev,
-                );
-                if r.fell_back {
-                    self.fallbacks = self.fallbacks.saturating_add(1);
-                }
-                values.set_real(v.x_c[i], r.x_c);
-            }
-        } else {
-            for i in 0..K {
-                values.set_real(
-                    v.x_c[i],
-                    preprocess_simplified(self.x_r[i], self.g.b(i), self.p[i], self.q[i]),
-                );
-            }
-        }
-        for i in 0..K {
-            values.set_real(v.b[i], self.g.b(i));
-            for j in 0..K {
-                values.set_real(v.b_mat[i * K + j], self.g.b_ij(i, j));
-            }
-        }
-        values.set_int(v.fallbacks, self.fallbacks);
-    }
-}
-
-impl<const K: usize> Model for Preprocessing<K> {
-    fn spec() -> &'static ModelSpec {
-        &pre_tables::<K>().spec
-    }
-
-    fn check_restored(&self, _values: &Values) -> Result<(), String> {
-        self.g.check(K, self.general)?;
-        let vectors = [&self.x_r, &self.y_r, &self.p, &self.q, &self.y_c_prev];
-        if !vectors
-            .iter()
-            .all(|v| v.len() == K && v.iter().all(|x| x.is_finite()))
-        {
-            return Err("an input buffer has the wrong length or a non-finite entry".into());
-        }
-        if !(self.eps_b >= 0.0 && self.eps_b.is_finite() && self.fallbacks >= 0) {
-            return Err("eps_b or the fallback count is out of range".into());
-        }
-        Ok(())
-    }
-
-    fn instantiate(values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
-        let v = Self::vars();
-        Ok(Preprocessing {
-            g: ModelG::diagonal(K, values.real(v.b_init)),
-            eps_b: values.real(v.eps_b),
-            general: values.bool(v.general),
-            fallbacks: 0,
-            x_r: vec![0.0; K],
-            y_r: vec![0.0; K],
-            p: vec![1.0; K],
-            q: vec![0.0; K],
-            y_c_prev: vec![0.0; K],
-        })
-    }
-
-    fn initialize(
-        &mut self,
-        _start_time: f64,
-        values: &mut Values,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
-        let v = Self::vars();
-        let eps_b = values.real(v.eps_b);
+impl PreParams {
+    /// Checks the parameters; the message names the offending one.
+    pub fn validate(&self) -> Result<(), String> {
+        let eps_b = self.eps_b;
         if !(eps_b >= 0.0 && eps_b.is_finite()) {
-            return Err(ModelError::error(format!(
+            return Err(format!(
                 "parameter eps_b = {eps_b} must be a finite value >= 0 (model G's learning rate)"
-            )));
+            ));
         }
-        let b_init = values.real(v.b_init);
-        if !b_init.is_finite() {
-            return Err(ModelError::error(format!(
-                "parameter b_init = {b_init} must be finite"
-            )));
+        if !self.b_init.is_finite() {
+            return Err(format!("parameter b_init = {} must be finite", self.b_init));
         }
-        self.eps_b = eps_b;
-        self.general = values.bool(v.general);
-        self.g = if self.general {
-            ModelG::full(K, b_init)
-        } else {
-            ModelG::diagonal(K, b_init)
-        };
-        self.fallbacks = 0;
-        self.read_inputs(values, true)?;
-        // The start time has no "previous step": no learning, only the outputs.
-        self.write_outputs(values);
+        Ok(())
+    }
+}
+
+/// The general form (Eq. 2) falls back to Eq. 3 when `|Σ_j y^C_j p_j b_ij|` is below
+/// `GENERAL_DEN_ABS + GENERAL_DEN_REL · Σ_j |y^C_j p_j b_ij|`: the weights `v_is` are then
+/// undefined (all commands ~0) or dominated by cancellation (they would amplify noise without bound).
+pub const GENERAL_DEN_ABS: f64 = 1e-9;
+/// Relative part of the Eq. 2 denominator guard, see [`GENERAL_DEN_ABS`].
+pub const GENERAL_DEN_REL: f64 = 1e-6;
+
+/// Model G, the linear predictor `x^R_{t+1} ≈ B y^R_t` learned online by gradient descent on the
+/// squared prediction error.
+///
+/// Diagonal form (the paper's simplified wiring, sensor i measures what motor i drives):
+/// `b_i += eps (x^R_i − b_i y^R_i) y^R_i`. Full form (for Eq. 2): the k × k matrix `B`,
+/// `B_ij += eps (x^R_i − Σ_l B_il y^R_l) y^R_j`, starting at `b_init · I`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModelG {
+    k: usize,
+    full: bool,
+    /// `k` entries (diagonal form) or `k*k` entries row-major (full form).
+    b: Vec<f64>,
+}
+
+impl ModelG {
+    /// Diagonal model with every `b_i = b_init`.
+    pub fn diagonal(k: usize, b_init: f64) -> Self {
+        ModelG {
+            k,
+            full: false,
+            b: vec![b_init; k],
+        }
+    }
+
+    /// Full-matrix model `B = b_init · I`.
+    pub fn full(k: usize, b_init: f64) -> Self {
+        let mut b = vec![0.0; k * k];
+        for i in 0..k {
+            b[i * k + i] = b_init;
+        }
+        ModelG { k, full: true, b }
+    }
+
+    /// Checks a model decoded from untrusted bytes: `k` channels, the form's number of finite
+    /// entries.
+    pub fn check(&self, k: usize, full: bool) -> Result<(), String> {
+        let n = if full { k * k } else { k };
+        if self.k != k || self.full != full || self.b.len() != n {
+            return Err(format!("model G has the wrong shape for {k} channels"));
+        }
+        if !self.b.iter().all(|b| b.is_finite()) {
+            return Err("model G holds a non-finite entry".into());
+        }
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        _t: f64,
-        _h: f64,
-        values: &mut Values,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
-        let v = Self::vars();
-        self.read_inputs(values, false)?;
-        if values.bool(v.learn_b) {
-            self.g.learn(&self.x_r, &self.y_r, self.eps_b);
+    /// Number of channels.
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// Whether this is the full-matrix form.
+    pub fn is_full(&self) -> bool {
+        self.full
+    }
+
+    /// The response strength of sensor `i` to its own motor (`b_i`, or `B_ii` in the full form).
+    pub fn b(&self, i: usize) -> f64 {
+        if self.full {
+            self.b[i * self.k + i]
+        } else {
+            self.b[i]
         }
-        self.write_outputs(values);
-        Ok(())
+    }
+
+    /// Matrix entry `B_ij` (0 off the diagonal in the diagonal form).
+    pub fn b_ij(&self, i: usize, j: usize) -> f64 {
+        if self.full {
+            self.b[i * self.k + j]
+        } else if i == j {
+            self.b[i]
+        } else {
+            0.0
+        }
+    }
+
+    /// Row `i` of `B` (full form only).
+    pub fn row(&self, i: usize) -> &[f64] {
+        assert!(self.full, "row() needs the full form");
+        &self.b[i * self.k..(i + 1) * self.k]
+    }
+
+    /// Sets `B_ij` (tests and initialisation); in the diagonal form only `i == j` is allowed.
+    pub fn set_b_ij(&mut self, i: usize, j: usize, value: f64) {
+        if self.full {
+            self.b[i * self.k + j] = value;
+        } else {
+            assert_eq!(i, j, "the diagonal model has no off-diagonal entries");
+            self.b[i] = value;
+        }
+    }
+
+    /// The prediction `Σ_j B_ij y_j` of sensor `i`.
+    pub fn predict(&self, i: usize, y_r: &[f64]) -> f64 {
+        if self.full {
+            self.row(i).iter().zip(y_r).map(|(b, y)| b * y).sum()
+        } else {
+            self.b[i] * y_r[i]
+        }
+    }
+
+    /// One gradient step on the pair (`x_r` = x^R_{t+1}, `y_r` = y^R_t, the command that
+    /// produced it) with learning rate `eps`.
+    pub fn learn(&mut self, x_r: &[f64], y_r: &[f64], eps: f64) {
+        let k = self.k;
+        assert!(
+            x_r.len() == k && y_r.len() == k,
+            "ModelG::learn: length mismatch"
+        );
+        if self.full {
+            for i in 0..k {
+                // The error uses the row before its own update (a true gradient step).
+                let err = x_r[i] - self.predict(i, y_r);
+                for j in 0..k {
+                    self.b[i * k + j] += eps * err * y_r[j];
+                }
+            }
+        } else {
+            for i in 0..k {
+                let err = x_r[i] - self.b[i] * y_r[i];
+                self.b[i] += eps * err * y_r[i];
+            }
+        }
+    }
+}
+
+/// Eq. 1, Post's mapping for one channel: `y^R = p y^C + q`.
+#[inline]
+pub fn postprocess(y_c: f64, p: f64, q: f64) -> f64 {
+    p * y_c + q
+}
+
+/// Eq. 3, the simplified pre-processing of one channel: `x^C = (x^R − b q) / p`.
+#[inline]
+pub fn preprocess_simplified(x_r: f64, b: f64, p: f64, q: f64) -> f64 {
+    (x_r - b * q) / p
+}
+
+/// Result of the general pre-processing of one channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GeneralResult {
+    /// `x^C_i`.
+    pub x_c: f64,
+    /// True when the denominator guard fell back to Eq. 3.
+    pub fell_back: bool,
+}
+
+/// Eq. 2 for sensor `i`:
+/// `x^C_i = Σ_s v_is (x^R_i − Σ_j B_ij q_j) / p_s` with
+/// `v_is = y^C_s p_s B_is / Σ_j y^C_j p_j B_ij`, where `y_c_prev` holds the previous commands
+/// `y^C_{t−1} = (y^R − q) / p` that produced `x_r_i`.
+///
+/// Since `Σ_s v_is / p_s = Σ_s y^C_s B_is / Σ_j y^C_j p_j B_ij` this is evaluated as one ratio.
+/// When the denominator is tiny (see [`GENERAL_DEN_ABS`]) it falls back to Eq. 3 with `b_i = B_ii`.
+pub fn preprocess_general(
+    i: usize,
+    x_r_i: f64,
+    b_row: &[f64],
+    p: &[f64],
+    q: &[f64],
+    y_c_prev: &[f64],
+) -> GeneralResult {
+    let mut offset = 0.0;
+    let mut num = 0.0;
+    let mut den = 0.0;
+    let mut den_abs = 0.0;
+    for j in 0..b_row.len() {
+        offset += b_row[j] * q[j];
+        num += y_c_prev[j] * b_row[j];
+        let term = y_c_prev[j] * p[j] * b_row[j];
+        den += term;
+        den_abs += term.abs();
+    }
+    if den.abs() <= GENERAL_DEN_ABS + GENERAL_DEN_REL * den_abs {
+        GeneralResult {
+            x_c: preprocess_simplified(x_r_i, b_row[i], p[i], q[i]),
+            fell_back: true,
+        }
+    } else {
+        GeneralResult {
+            x_c: (x_r_i - offset) * num / den,
+            fell_back: false,
+        }
     }
 }

@@ -4,7 +4,7 @@
 
 mod common;
 use common::Sim;
-use fmu_framework::pre_logic::ModelG;
+use fmu_framework::pre::ModelG;
 use fmu_framework::Preprocessing4;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

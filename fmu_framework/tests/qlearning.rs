@@ -2,7 +2,7 @@
 
 mod common;
 use common::Sim;
-use fmu_framework::post_logic::{
+use fmu_framework::post::{
     goal_reward, goal_state, goal_state7, motor_command, primitive_command, step_reward,
     LearningSchedule, QLearner, STATE_STALLED,
 };

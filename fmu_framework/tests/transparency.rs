@@ -5,7 +5,7 @@
 
 mod common;
 use common::Sim;
-use fmu_framework::pre_logic::{postprocess, preprocess_general, preprocess_simplified, ModelG};
+use fmu_framework::pre::{postprocess, preprocess_general, preprocess_simplified, ModelG};
 use fmu_framework::{Postprocessing, Preprocessing};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
