@@ -18,7 +18,10 @@ fn main() {
             _ => panic!("GOS_FMU_CHANNELS: {c:?} is not a channel count in 1..=1000"),
         }
     }
-    let mut models: Vec<String> = counts.iter().map(|k| format!("Homeokinesis<{k}>")).collect();
+    let mut models: Vec<String> = counts
+        .iter()
+        .map(|k| format!("Homeokinesis<{k}>"))
+        .collect();
     models.push("Primitives4".into());
     let out = Path::new(&env::var("OUT_DIR").unwrap()).join("exported_fmus.rs");
     fs::write(out, format!("fmi2::export_fmus!({});\n", models.join(", "))).unwrap();

@@ -45,7 +45,10 @@ impl PrimitivesParams {
     /// parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.check()?;
-        for (name, x) in [("stall_time", self.stall_time), ("reverse_hold", self.reverse_hold)] {
+        for (name, x) in [
+            ("stall_time", self.stall_time),
+            ("reverse_hold", self.reverse_hold),
+        ] {
             if !x.is_finite() {
                 return Err(format!("{name} must be finite and >= 0, got {x}"));
             }

@@ -168,7 +168,10 @@ fn output_averaging_smooths_the_output() {
         inst.step(0.1);
         let lo = k.saturating_sub(3);
         let want = raw[lo..=k].iter().sum::<f64>() / 4.0;
-        assert!((inst.values.real(v.outputs.y[0]) - want).abs() < 1e-15, "k {k}");
+        assert!(
+            (inst.values.real(v.outputs.y[0]) - want).abs() < 1e-15,
+            "k {k}"
+        );
     }
     // Input averaging (default): y = tanh(mean of the last 4 inputs).
     let mut inst = Inst::<Homeokinesis1>::new(|vals| {
@@ -181,7 +184,10 @@ fn output_averaging_smooths_the_output() {
         inst.step(0.1);
         let lo = k.saturating_sub(3);
         let want = (xs[lo..=k].iter().sum::<f64>() / 4.0).tanh();
-        assert!((inst.values.real(v.outputs.y[0]) - want).abs() < 1e-15, "k {k}");
+        assert!(
+            (inst.values.real(v.outputs.y[0]) - want).abs() < 1e-15,
+            "k {k}"
+        );
     }
 }
 
@@ -206,23 +212,32 @@ fn tunable_parameters_take_effect_between_steps() {
     let mut inst = Inst::<Homeokinesis1>::new(|_| {}).unwrap();
     let mut rng = Pcg64::seed_from_u64(1);
     for _ in 0..30 {
-        inst.values.set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
+        inst.values
+            .set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
         inst.step(0.1);
     }
     inst.values.set_bool(v.params.learning, false);
     let c = inst.values.real(v.locals.c[0]);
     let a = inst.values.real(v.locals.a[0]);
     for _ in 0..30 {
-        inst.values.set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
+        inst.values
+            .set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
         inst.step(0.1);
     }
-    assert_eq!((inst.values.real(v.locals.c[0]), inst.values.real(v.locals.a[0])), (c, a));
+    assert_eq!(
+        (
+            inst.values.real(v.locals.c[0]),
+            inst.values.real(v.locals.a[0])
+        ),
+        (c, a)
+    );
     // eps = 0 freezes C and h but A still learns with factor_a·eps = 0 too; factor_a alone
     // cannot move A without eps.
     inst.values.set_bool(v.params.learning, true);
     inst.values.set_real(v.params.eps, 0.0);
     for _ in 0..10 {
-        inst.values.set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
+        inst.values
+            .set_real(v.inputs.x[0], rng.random_range(-0.5..0.5));
         inst.step(0.1);
     }
     assert_eq!(inst.values.real(v.locals.c[0]), c);
@@ -276,13 +291,15 @@ fn state_clone_and_serialization_continue_bit_identically() {
     .unwrap();
     continue_identically(inst, |inst, k| {
         for i in 0..15 {
-            let x = ((k * 15 + i) as f64 * 0.731).sin() * 0.6 + 0.5 * inst.values.real(v15.outputs.y[i]);
+            let x = ((k * 15 + i) as f64 * 0.731).sin() * 0.6
+                + 0.5 * inst.values.real(v15.outputs.y[i]);
             inst.values.set_real(v15.inputs.x[i], x);
         }
         inst.step(0.1);
     });
     let v1 = Homeokinesis1::vars();
-    let inst = Inst::<Homeokinesis1>::new(|vals| vals.set_bool(v1.params.average_outputs, true)).unwrap();
+    let inst =
+        Inst::<Homeokinesis1>::new(|vals| vals.set_bool(v1.params.average_outputs, true)).unwrap();
     continue_identically(inst, |inst, k| {
         let x = 0.8 * inst.values.real(v1.outputs.y[0]) + ((k as f64) * 1.37).sin() * 0.1;
         inst.values.set_real(v1.inputs.x[0], x);
@@ -308,17 +325,32 @@ fn bad_parameters_are_rejected_at_initialize() {
     type Setter = Box<dyn Fn(&mut Values)>;
     let cases: Vec<(&str, Setter)> = vec![
         ("eps", Box::new(|x| x.set_real(v.params.eps, -0.01))),
-        ("factor_a", Box::new(|x| x.set_real(v.params.factor_a, -1.0))),
+        (
+            "factor_a",
+            Box::new(|x| x.set_real(v.params.factor_a, -1.0)),
+        ),
         ("s4avg", Box::new(|x| x.set_int(v.params.s4avg, 0))),
         ("s4avg", Box::new(|x| x.set_int(v.params.s4avg, 1_000_000))),
         ("s4delay", Box::new(|x| x.set_int(v.params.s4delay, 0))),
         ("s4delay", Box::new(|x| x.set_int(v.params.s4delay, -3))),
-        ("warmup_steps", Box::new(|x| x.set_int(v.params.warmup_steps, -1))),
+        (
+            "warmup_steps",
+            Box::new(|x| x.set_int(v.params.warmup_steps, -1)),
+        ),
         ("ridge", Box::new(|x| x.set_real(v.params.ridge, 0.0))),
         ("ridge", Box::new(|x| x.set_real(v.params.ridge, -1e-6))),
-        ("update_clip", Box::new(|x| x.set_real(v.params.update_clip, 0.0))),
-        ("c_init", Box::new(|x| x.set_real(v.params.c_init, f64::NAN))),
-        ("a_init", Box::new(|x| x.set_real(v.params.a_init, f64::INFINITY))),
+        (
+            "update_clip",
+            Box::new(|x| x.set_real(v.params.update_clip, 0.0)),
+        ),
+        (
+            "c_init",
+            Box::new(|x| x.set_real(v.params.c_init, f64::NAN)),
+        ),
+        (
+            "a_init",
+            Box::new(|x| x.set_real(v.params.a_init, f64::INFINITY)),
+        ),
     ];
     for (name, set) in &cases {
         let err = Inst::<Homeokinesis1>::new(|x| set(x))
@@ -356,7 +388,10 @@ fn bad_parameters_are_rejected_at_initialize() {
             "stall_threshold",
             Box::new(|x| x.set_real(p.params.stall_threshold, 2.0)),
         ),
-        ("stall_time", Box::new(|x| x.set_real(p.params.stall_time, -1.0))),
+        (
+            "stall_time",
+            Box::new(|x| x.set_real(p.params.stall_time, -1.0)),
+        ),
         (
             "reverse_hold",
             Box::new(|x| x.set_real(p.params.reverse_hold, f64::NAN)),

@@ -112,7 +112,11 @@ fn without_learning_small_noise_stays_near_zero() {
             x = 0.8 * y + rng.random_range(-0.01..0.01);
         }
         assert!(sy / 200.0 < 0.1, "seed {seed}: mean |y| {}", sy / 200.0);
-        assert_eq!(inst.values.real(vars.locals.c[0]), 1.0, "C must stay frozen");
+        assert_eq!(
+            inst.values.real(vars.locals.c[0]),
+            1.0,
+            "C must stay frozen"
+        );
     }
 }
 
