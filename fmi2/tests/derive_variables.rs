@@ -78,6 +78,9 @@ struct Outputs {
     u: Vec<f64>,
     #[fmi(causality = "input")]
     trigger: bool,
+    /// a field named like the channel count does not hide it
+    #[fmi(causality = "local", start = 5)]
+    n: i32,
 }
 
 fn table(n: usize) -> (fmi2::ModelSpec, ParamsVars, OutputsVars) {
@@ -123,7 +126,8 @@ fn declares_every_field_kind_in_order() {
             "state",
             "u[1]",
             "u[2]",
-            "trigger"
+            "trigger",
+            "n"
         ]
     );
     let v = |name: &str| spec.by_name(name).unwrap();
@@ -315,6 +319,7 @@ fn read_write_round_trip() {
         state: -1,
         u: vec![7.0, 8.0],
         trigger: true,
+        n: 3,
     };
     outs.write(&mut values, &o);
     assert_eq!(Outputs::read(&values, &o), outs);
@@ -389,6 +394,7 @@ fn read_into_overwrites_in_place() {
         state: 0,
         u: vec![0.0; 2],
         trigger: false,
+        n: 0,
     };
     let y_ptr = outs.y.as_ptr();
     outs.try_read_into(&values, &o).unwrap();

@@ -273,6 +273,8 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             continue;
         }
         let fvis = &f.vis;
+        // Not the field's name: a field called `n` would hide the channel count.
+        let local = format_ident!("__fmi_{}", ident);
         let sh = shape(ty, &fa, f.span())?;
         let caus_lit = fa
             .causality
@@ -350,7 +352,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             Shape::Scalar(_) => {
                 vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: #handle));
                 declares.push(quote! {
-                    let #ident = ::fmi2::variables::declare_scalar::<#elem_ty>(
+                    let #local = ::fmi2::variables::declare_scalar::<#elem_ty>(
                         b, #fmi_name, #start.as_ref(), &#attrs);
                 });
                 reads.push(quote! {
@@ -374,7 +376,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             Shape::Array(_, len) => {
                 vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: [#handle; #len]));
                 declares.push(quote! {
-                    let #ident = {
+                    let #local = {
                         let __start = #start;
                         let __names = ::fmi2::indexed(#fmi_name, #len);
                         // `from_fn` calls in index order: value references follow the names.
@@ -427,7 +429,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                 };
                 vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: ::std::vec::Vec<#handle>));
                 declares.push(quote! {
-                    let #ident = {
+                    let #local = {
                         let __start = #start;
                         #names
                             .iter()
@@ -477,7 +479,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                 }
             }
         }
-        var_idents.push(ident.clone());
+        var_idents.push(quote!(#ident: #local));
     }
 
     let vars_doc =
