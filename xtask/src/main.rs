@@ -94,9 +94,16 @@ fn write_fmu(out: &Path, id: &str, xml: &str, so: &Path) -> Result<()> {
 
 /// Builds every FMU crate in release mode and packages `target/fmu/<id>.fmu`.
 /// With `check`, a stale `modelDescription/<id>.xml` is an error instead of being rewritten.
-fn fmus(check: bool) -> Result<Vec<PathBuf>> {
+/// `channels` (e.g. `"3,7"`) adds the controller and framework models for those channel counts
+/// (`Homeokinesis7`, `Preprocessing7`, `Postprocessing7`; the crates' build scripts read
+/// `GOS_FMU_CHANNELS`); they are packaged but have no committed model description.
+fn fmus(check: bool, channels: Option<&str>) -> Result<Vec<PathBuf>> {
     let mut build = cargo();
     build.args(["build", "--release"]);
+    match channels {
+        Some(list) => build.env("GOS_FMU_CHANNELS", list),
+        None => build.env_remove("GOS_FMU_CHANNELS"),
+    };
     // The master comes along: the main command and the Python cross-checks run its release build.
     for p in SHIPPED.iter().chain(TEST_ONLY).chain(&["master"]) {
         build.args(["-p", p]);
@@ -112,22 +119,32 @@ fn fmus(check: bool) -> Result<Vec<PathBuf>> {
             let so = release.join(format!("lib{krate}.so"));
             for xml in model_descriptions(&so)? {
                 let id = attribute(&xml, "modelIdentifier")?.to_owned();
-                if shipped {
-                    let committed = root().join("modelDescription").join(format!("{id}.xml"));
-                    if fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
-                        if check {
-                            stale.push(committed.display().to_string());
-                        } else {
-                            fs::create_dir_all(committed.parent().unwrap())?;
-                            fs::write(&committed, &xml)?;
-                            eprintln!("xtask: updated {} (commit it)", committed.display());
-                        }
+                let committed = root().join("modelDescription").join(format!("{id}.xml"));
+                let extra = channels.is_some() && !committed.exists();
+                let stale_xml =
+                    fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str());
+                if shipped && !extra && stale_xml {
+                    if check {
+                        stale.push(committed.display().to_string());
+                    } else {
+                        fs::create_dir_all(committed.parent().unwrap())?;
+                        fs::write(&committed, &xml)?;
+                        eprintln!("xtask: updated {} (commit it)", committed.display());
                     }
                 }
                 let fmu = out_dir.join(format!("{id}.fmu"));
                 write_fmu(&fmu, &id, &xml, &so)?;
                 eprintln!("xtask: wrote {}", fmu.display());
                 written.push(fmu);
+            }
+        }
+        // The shipped folder holds what this build made: no FMU of an earlier `--channels`
+        // stays (the tests compare it with modelDescription/).
+        for entry in fs::read_dir(&out_dir)? {
+            let path = entry?.path();
+            if shipped && path.extension().is_some_and(|e| e == "fmu") && !written.contains(&path) {
+                fs::remove_file(&path)?;
+                eprintln!("xtask: removed {}", path.display());
             }
         }
     }
@@ -224,7 +241,7 @@ fn venv() -> Result<PathBuf> {
 /// The README's test command: FMUs, venv, `cargo test --workspace`, pytest.
 fn test(extra: &[String]) -> Result<()> {
     let ci = std::env::var_os("CI").is_some();
-    fmus(ci)?;
+    fmus(ci, None)?;
     let python = venv()?;
     let fmu_dir = target_dir().join("fmu");
     // --release: the tests share the FMUs' release build (rapier is compiled once, not twice),
@@ -276,7 +293,7 @@ fn leaks(args: &[String]) -> Result<()> {
     if !valgrind_ok {
         bail!("valgrind is not installed (Debian: apt-get install valgrind); .ci/run installs it");
     }
-    let shipped = fmus(false)?;
+    let shipped = fmus(false, None)?;
     let ids: Vec<String> = if ids.is_empty() {
         shipped
             .iter()
@@ -370,13 +387,29 @@ fn leaks(args: &[String]) -> Result<()> {
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
-        Some("fmus") => fmus(args.iter().any(|a| a == "--check")).map(|_| ()),
+        Some("fmus") => {
+            let mut check = false;
+            let mut channels = None;
+            let mut rest = args[1..].iter();
+            while let Some(a) = rest.next() {
+                match a.as_str() {
+                    "--check" => check = true,
+                    "--channels" => {
+                        channels = Some(rest.next().context("--channels needs a list, e.g. 3,7")?)
+                    }
+                    _ => bail!(
+                        "fmus: unknown argument {a} (usage: fmus [--check] [--channels K,...])"
+                    ),
+                }
+            }
+            fmus(check, channels.map(String::as_str)).map(|_| ())
+        }
         Some("ssp") => ssp(),
         Some("venv") => venv().map(|p| println!("{}", p.display())),
         Some("test") => test(&args[1..]),
         Some("leaks") => leaks(&args[1..]),
         Some("experiment") => {
-            fmus(false)?;
+            fmus(false, None)?;
             let master = target_dir().join("release").join("master");
             run(Command::new(master)
                 .arg("experiment")
@@ -386,7 +419,7 @@ fn main() -> Result<()> {
         _ => {
             eprintln!(
                 "usage: cargo xtask <command>\n\
-                 \n  fmus [--check]  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/\n  \
+                 \n  fmus [--check] [--channels K,...]\n                  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/;\n                  --channels 3,7 also builds Homeokinesis3, Preprocessing3, Postprocessing3, ... 7\n  \
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
                  test [ARGS]     fmus + venv + cargo test --workspace --release [ARGS] + pytest tests/python\n  \
