@@ -202,7 +202,7 @@ impl<const K: usize> Postprocessing<K> {
         }
     }
 
-    /// Sets `self.p`, `self.q` for the non-learning modes at τ; `advance` moves the ramp by `h`.
+    /// Sets the outputs p, q for the non-learning modes at τ; `advance` moves the ramp by `h`.
     fn plain_pq(&mut self, tau: f64, h: f64, advance: bool) -> Result<(), ModelError> {
         let tol = self.tol(h.max(f64::MIN_POSITIVE));
         let active = tau + tol >= self.cfg.active_from;
@@ -246,7 +246,7 @@ impl<const K: usize> Postprocessing<K> {
         self.out.q.iter_mut().for_each(|x| *x = q);
     }
 
-    /// One control step of a learning mode; writes yR itself.
+    /// One control step of a learning mode; sets yR itself.
     fn learning_step(&mut self, values: &Values, tau: f64, h: f64) {
         let v = Self::vars();
         let tol = self.tol(h);

@@ -14,7 +14,7 @@ use std::process::Command;
 /// FMU crates whose models are shipped (→ `target/fmu`).
 const SHIPPED: &[&str] = &["fmu_controller", "fmu_framework", "fmu_plant"];
 /// FMU crates used only by tests and benchmarks (→ `target/fmu-test`).
-const TEST_ONLY: &[&str] = &["test_fmu"];
+const TEST_ONLY: &[&str] = &["test_fmu", "test_plant"];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -22,8 +22,6 @@
 //!   `sqrt(tolerance)`: its numbers depend on the tolerance of `fmi2SetupExperiment` (1e-2
 //!   when the master gives none; the DefaultExperiment says 1e-6), like an FMU with an inner
 //!   solver.
-//! - [`NoisyLoop3`]: a 3-channel plant `x = gain · u + noise` for a controller and framework
-//!   built for three channels (`cargo xtask fmus --channels 3`).
 
 use fmi2::{
     BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder,
@@ -484,7 +482,4 @@ impl Model for Decay {
     }
 }
 
-mod noisy_loop;
-pub use noisy_loop::NoisyLoop3;
-
-fmi2::export_fmus!(Passthrough, Counter, Decay, NoisyLoop3);
+fmi2::export_fmus!(Passthrough, Counter, Decay);

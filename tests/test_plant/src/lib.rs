@@ -1,6 +1,9 @@
-//! [`NoisyLoop3`]: a 3-channel test plant, `x[i] = gain · u[i] + noise` per step, on which a
-//! homeokinetic controller self-organizes (the world of the controller's own closed-loop test,
-//! three times). The noise is what drives the learning: without it nothing moves.
+//! [`NoisyLoop3`], not shipped: a 3-channel test plant, `x[i] = gain · u[i] + noise` per step,
+//! on which a homeokinetic controller self-organizes (the world of the controller's own
+//! closed-loop test, three times). The noise is what drives the learning: without it nothing moves.
+//!
+//! A binary of its own (`target/fmu-test/NoisyLoop3.fmu`), so that the test FMUs' binary keeps
+//! the models its tests count.
 
 use fmi2::{Context, Model, ModelError, ModelSpec, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
@@ -121,3 +124,5 @@ impl Model for NoisyLoop3 {
         Ok(())
     }
 }
+
+fmi2::export_fmus!(NoisyLoop3);
