@@ -2,15 +2,26 @@
 //! master, and both share the ABI crate `fmi2_abi`).
 //!
 //! - [`model`]: what a model implements (variable table, [`Model`] trait).
+//! - [`variables`]: `#[derive(Variables)]`, one declaration per variable, and the layout every
+//!   model follows.
+//! - [`channels`]: [`PerCount`], the tables of a model generic in its channel count.
 //! - [`xml`]: modelDescription.xml and GUID generation from the table.
 //! - [`abi`]: the C types of the FMI 2.0 headers and one function-pointer type per function
 //!   (the crate `fmi2_abi`, re-exported).
 //! - [`export`]: the 34 exported functions, the CS state machine, FMU states; stamped into a
 //!   cdylib by `export_fmus!`.
 
+// The derive names paths `::fmi2::...`; this makes them resolve inside this crate too.
+extern crate self as fmi2;
+
 pub use fmi2_abi as abi;
+pub mod channels;
 pub mod export;
 pub mod model;
+pub mod variables;
 pub mod xml;
 
+pub use channels::PerCount;
+pub use fmi2_derive::Variables;
 pub use model::*;
+pub use variables::{StringEnum, Variables};

@@ -277,12 +277,15 @@ pub unsafe fn set_string(
                     var.name, var.vr
                 ));
             }
-            CStr::from_ptr(s).to_str().map(|_| ()).map_err(|_| {
+            let text = CStr::from_ptr(s).to_str().map_err(|_| {
                 format!(
                     "{CALL}: value of '{}' (vr {}) is not valid UTF-8",
                     var.name, var.vr
                 )
-            })
+            })?;
+            // A String enum (Post's `mode`, the plant's `defect_mode`) is refused here, once,
+            // naming the allowed values, instead of at initialization or in a later step.
+            var.check_string(CALL, text)
         },
         |v, k, s| {
             let text = CStr::from_ptr(s).to_str().unwrap_or_default();
