@@ -276,3 +276,22 @@ fn two_models_in_one_binary_and_guid_dispatch() {
     assert_eq!(res.column("n").unwrap(), vec![40.0, 41.0, 42.0, 43.0, 44.0]);
     assert_eq!(res.times(), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
 }
+
+/// A String parameter with a fixed set of values (Post's `mode`) refuses any other value in
+/// `fmi2SetString` itself, naming the allowed ones (FMI 2.0 section 2.1.7:
+/// a set call may return fmi2Error for a value it cannot take).
+#[test]
+fn a_string_enum_refuses_other_values_at_set_time() {
+    let dir = std::env::var_os("GOS_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace().join("target/fmu"));
+    let fmu = Fmu::load(&dir.join("Postprocessing4.fmu")).unwrap();
+    let vr = fmu.md.variable("mode").unwrap().value_reference;
+    let mut inst = fmu.instantiate("post", LogLevel::Quiet).unwrap();
+    inst.set_string(&[vr], &["qlearning"]).unwrap();
+    let e = inst.set_string(&[vr], &["qlearn"]).unwrap_err().to_string();
+    assert!(e.contains("fmi2SetString") && e.contains("qlearn"), "{e}");
+    for allowed in ["identity", "fixed", "external", "schedule", "qlearning"] {
+        assert!(e.contains(allowed), "{e}");
+    }
+}
