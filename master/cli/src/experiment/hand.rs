@@ -88,13 +88,17 @@ pub struct TransparencyResult {
 /// A job of the hand experiment: a placement trial of a setup (index into [`SETUPS`]), or a
 /// transparency run (on the framework's system).
 pub enum Job {
+    /// (setup index, trial)
     Place(usize, usize),
+    /// trial
     Transparency(usize),
 }
 
 /// What a job produced.
 pub enum HandTrial {
+    /// Objects dropped and placed.
     Place(PlacementResult),
+    /// The model entry around the switch.
     Transparency(TransparencyResult),
 }
 
