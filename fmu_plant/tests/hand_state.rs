@@ -2,7 +2,8 @@
 //! parameter rejection in initialize, the variable names of the contract.
 
 use fmi2::{Context, Log, Model, Values};
-use fmu_plant::hand::{vars, Hand, N_JOINTS};
+use fmu_plant::hand::N_JOINTS;
+use fmu_plant::hand_fmi::{vars, Hand};
 
 struct NoLog;
 impl Log for NoLog {
@@ -22,10 +23,10 @@ fn ctx() -> Context<'static> {
 fn setup(seed: i32) -> (Hand, Values) {
     let v = vars();
     let mut values = Values::from_spec(Hand::spec());
-    values.set_int(v.seed, seed);
-    values.set_real(v.drop_start, 1.0);
-    values.set_real(v.drop_delay, 1.0);
-    values.set_real(v.hold_time, 3.0);
+    values.set_int(v.params.seed, seed);
+    values.set_real(v.params.drop_start, 1.0);
+    values.set_real(v.params.drop_delay, 1.0);
+    values.set_real(v.params.hold_time, 3.0);
     let mut m = Hand::instantiate(&values, &ctx()).unwrap();
     m.initialize(0.0, &mut values, &ctx()).unwrap();
     (m, values)
@@ -35,7 +36,10 @@ fn setup(seed: i32) -> (Hand, Values) {
 fn motors(t: f64, values: &mut Values) {
     let v = vars();
     for i in 0..N_JOINTS {
-        values.set_real(v.motor[i], (t * (0.5 + 0.13 * i as f64) + i as f64).sin());
+        values.set_real(
+            v.inputs.motor[i],
+            (t * (0.5 + 0.13 * i as f64) + i as f64).sin(),
+        );
     }
 }
 
@@ -47,10 +51,10 @@ fn run(m: &mut Hand, values: &mut Values, k0: usize, n: usize) -> Vec<u64> {
         let t = k as f64 * 0.1;
         motors(t, values);
         m.do_step(t, 0.1, values, &ctx()).unwrap();
-        out.extend(v.angle.iter().map(|&a| values.real(a).to_bits()));
-        out.push(values.bool(v.object_present) as u64);
-        out.push(values.int(v.objects_dropped) as u64);
-        out.push(values.int(v.objects_placed) as u64);
+        out.extend(v.outputs.angle.iter().map(|&a| values.real(a).to_bits()));
+        out.push(values.bool(v.outputs.object_present) as u64);
+        out.push(values.int(v.outputs.objects_dropped) as u64);
+        out.push(values.int(v.outputs.objects_placed) as u64);
         if let Some(c) = m.sim().unwrap().ball_position() {
             out.extend(c.map(f64::to_bits));
         }
@@ -108,7 +112,7 @@ fn restored_state_continues_bit_identically_clone_and_bincode() {
     let (mut m, mut values) = setup(11);
     // Snapshot while a ball is in the hand among the moving fingers: contacts are live.
     let mut k = 0;
-    while !values.bool(vars().object_present) {
+    while !values.bool(vars().outputs.object_present) {
         run(&mut m, &mut values, k, 1);
         k += 1;
         assert!(k < 300, "no ball reached the hand");
@@ -137,20 +141,20 @@ fn initialize_rejects_bad_parameters_naming_them() {
     for (name, set) in [
         (
             "objects_per_trial",
-            Box::new(|x: &mut Values| x.set_int(v.objects_per_trial, -1))
+            Box::new(|x: &mut Values| x.set_int(v.params.objects_per_trial, -1))
                 as Box<dyn Fn(&mut Values)>,
         ),
         (
             "drop_delay",
-            Box::new(|x: &mut Values| x.set_real(v.drop_delay, -3.0)),
+            Box::new(|x: &mut Values| x.set_real(v.params.drop_delay, -3.0)),
         ),
         (
             "hold_time",
-            Box::new(|x: &mut Values| x.set_real(v.hold_time, -1.0)),
+            Box::new(|x: &mut Values| x.set_real(v.params.hold_time, -1.0)),
         ),
         (
             "drop_start",
-            Box::new(|x: &mut Values| x.set_real(v.drop_start, -1.0)),
+            Box::new(|x: &mut Values| x.set_real(v.params.drop_start, -1.0)),
         ),
     ] {
         let mut values = Values::from_spec(Hand::spec());
@@ -185,7 +189,7 @@ fn outputs_carry_noise_and_track_the_joints() {
         motors(t, &mut values);
         m.do_step(t, 0.1, &mut values, &ctx()).unwrap();
         let truth = m.sim().unwrap().normalized_angles();
-        for (&a, &x) in v.angle.iter().zip(&truth) {
+        for (&a, &x) in v.outputs.angle.iter().zip(&truth) {
             let d = (values.real(a) - x).abs();
             max_dev = max_dev.max(d);
             any_dev |= d > 1e-6;
@@ -224,7 +228,7 @@ fn rebuilt_world_continues_the_same_motion() {
             mid = Some(m.clone());
             mid_v = Some(values.clone());
         }
-        for a in &v.angle {
+        for a in &v.outputs.angle {
             max_angle = max_angle.max((values.real(*a) - rv.real(*a)).abs());
         }
         let (a, b) = (m.sim().unwrap(), r.sim().unwrap());
@@ -253,14 +257,14 @@ fn rebuilt_world_continues_the_same_motion() {
     run(&mut r, &mut rv, 14, 20);
     let b = r.sim().unwrap();
     assert_eq!(b.objects_dropped(), dropped.max(b.objects_dropped()));
-    assert!(v.angle.iter().all(|a| rv.real(*a).is_finite()));
+    assert!(v.outputs.angle.iter().all(|a| rv.real(*a).is_finite()));
 }
 
-/// Parameters beyond `hand::limits` are rejected with a message naming them, and the
+/// Parameters beyond their declared ranges are rejected with a message naming them, and the
 /// modelDescription declares the same ranges.
 #[test]
 fn absurd_parameters_are_rejected_and_declared() {
-    use fmu_plant::hand::{limits, HandParams, HandSim};
+    use fmu_plant::hand::{HandParams, HandSim};
     let ok = HandParams::default();
     ok.validate().unwrap();
     let cases: [(&str, HandParams); 5] = [
@@ -306,8 +310,5 @@ fn absurd_parameters_are_rejected_and_declared() {
         assert!(HandSim::new(p, 0.0).is_err());
     }
     let mass = Hand::spec().by_name("ball_mass").unwrap();
-    assert_eq!(
-        (mass.min, mass.max),
-        (Some(limits::BALL_MASS.0), Some(limits::BALL_MASS.1))
-    );
+    assert_eq!((mass.min, mass.max), (Some(1e-6), Some(1e3)));
 }

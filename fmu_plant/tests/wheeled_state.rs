@@ -1,7 +1,8 @@
 //! Determinism and FMU state of the wheeled plant, through the plain type and the Model hooks.
 
 use fmi2::model::{Context, Log, Model, Values};
-use fmu_plant::wheeled::{vars, WheeledOutputs, WheeledParams, WheeledRobot, WheeledSim};
+use fmu_plant::wheeled::{WheeledOutputs, WheeledParams, WheeledSim};
+use fmu_plant::wheeled_fmi::{vars, WheeledRobot};
 
 struct NullLog;
 impl Log for NullLog {
@@ -151,13 +152,13 @@ fn init_model(values: &mut Values) -> WheeledRobot {
 fn model_hooks_state_round_trip_and_tunables() {
     let v = vars();
     let mut values = Values::from_spec(WheeledRobot::spec());
-    values.set_real(v.noise, 0.05);
+    values.set_real(v.params.noise, 0.05);
     let mut model = init_model(&mut values);
     let c = ctx();
     let mut t = 0.0;
     for k in 0..200 {
         for (i, x) in pattern(k as f64 * 0.1).iter().enumerate() {
-            values.set_real(v.motor[i], *x);
+            values.set_real(v.inputs.motor[i], *x);
         }
         model.do_step(t, 0.1, &mut values, &c).unwrap();
         t += 0.1;
@@ -175,11 +176,11 @@ fn model_hooks_state_round_trip_and_tunables() {
             (&mut m3, &mut v3),
         ] {
             for (i, x) in pattern(k as f64 * 0.1).iter().enumerate() {
-                vals.set_real(v.motor[i], *x);
+                vals.set_real(v.inputs.motor[i], *x);
             }
             if k == 300 {
-                vals.set_bool(v.obstacles, true);
-                vals.set_int(v.defect_wheel, 1);
+                vals.set_bool(v.params.obstacles, true);
+                vals.set_int(v.params.defect_wheel, 1);
             }
             m.do_step(tk, 0.1, vals, &c).unwrap();
         }
@@ -199,8 +200,8 @@ fn model_hooks_reject_bad_steps_inputs_and_parameters() {
     let mut values = Values::from_spec(WheeledRobot::spec());
     let mut model = init_model(&mut values);
     // Outputs at the start: at the arena centre, goal 0 at (8, 8) 45° to the left.
-    assert!((values.real(v.goal_angle) + 45.0).abs() < 0.5);
-    assert_eq!(values.int(v.goal_index), 0);
+    assert!((values.real(v.outputs.goal_angle) + 45.0).abs() < 0.5);
+    assert_eq!(values.int(v.outputs.goal_index), 0);
     // h must be a whole multiple of physics_step.
     let e = model.do_step(0.0, 0.105, &mut values, &c).unwrap_err();
     assert!(e.message.contains("physics_step"), "{}", e.message);
@@ -208,19 +209,19 @@ fn model_hooks_reject_bad_steps_inputs_and_parameters() {
     model.do_step(0.3, 0.1 + 1e-13, &mut values, &c).unwrap();
     assert_eq!(model.sim().unwrap().physics_steps(), 40);
     // NaN input named.
-    values.set_real(v.motor[2], f64::NAN);
+    values.set_real(v.inputs.motor[2], f64::NAN);
     let e = model.do_step(0.4, 0.1, &mut values, &c).unwrap_err();
     assert!(e.message.contains("motor[3]"), "{}", e.message);
-    values.set_real(v.motor[2], 0.0);
+    values.set_real(v.inputs.motor[2], 0.0);
     // Bad tunable string.
-    values.set_str(v.defect_mode, "broken");
+    values.set_str(v.params.defect_mode, "broken");
     let e = model.do_step(0.4, 0.1, &mut values, &c).unwrap_err();
     assert!(e.message.contains("defect_mode"), "{}", e.message);
-    values.set_str(v.defect_mode, "motor_only");
+    values.set_str(v.params.defect_mode, "motor_only");
     model.do_step(0.4, 0.1, &mut values, &c).unwrap();
     // Bad fixed parameter at initialization.
     let mut values = Values::from_spec(WheeledRobot::spec());
-    values.set_real(v.start_x, 40.0);
+    values.set_real(v.params.start_x, 40.0);
     let e = WheeledRobot::instantiate(&values, &c)
         .unwrap()
         .initialize(0.0, &mut values, &c)
@@ -371,8 +372,5 @@ fn absurd_parameters_are_rejected_and_declared() {
     }
     let spec = WheeledRobot::spec();
     let arena = spec.by_name("arena_size").unwrap();
-    assert_eq!(
-        (arena.min, arena.max),
-        (Some(fmu_plant::wheeled::limits::ARENA_SIZE.0), Some(1e3))
-    );
+    assert_eq!((arena.min, arena.max), (Some(2.0), Some(1e3)));
 }

@@ -1,191 +1,129 @@
-//! The hand's parameters: what `HandSim::new` is built from and what the FMU declares, with
-//! the rules a range alone cannot say.
+//! The hand's parameters: what [`super::HandSim::new`] is built from and, field by field, what
+//! the `Hand` FMU declares (start value, range, unit, description), with the rules a closed
+//! range alone cannot say.
+//!
+//! The upper bounds keep the f32 physics finite and a step's cost bounded (as the wheeled
+//! robot's).
 
 use serde::{Deserialize, Serialize};
 
-use crate::param_range::check_range;
-
 /// Parameters of the hand and its environment (the FMU parameters of the same names).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "parameter", default)]
 pub struct HandParams {
-    /// Internal physics step (s).
+    /// Internal physics step; h must be a whole multiple
+    #[fmi(start = 0.01, unit = "s", min = 1e-4, max = 0.1)]
     pub physics_step: f64,
-    /// Colored sensor noise amplitude σ (SPEC 4.3).
+    /// Colored sensor noise amplitude sigma (tau = 0.1)
+    // SPEC 4.3.
+    #[fmi(start = 0.05, min = 0.0, max = 10.0, tunable)]
     pub noise: f64,
-    /// Seed of all randomness (sensor noise, drop offsets).
-    pub seed: i64,
-    /// Joint range (deg), 0 = straight.
+    /// Seed of the sensor noise and the drop offsets
+    #[fmi(start = 0)]
+    pub seed: i32,
+    /// Joint range from straight (0) to fully curled
+    // 0 itself is excluded (see `validate`).
+    #[fmi(
+        name = "joint_range",
+        start = 72.0,
+        unit = "deg",
+        min = 0.0,
+        max = 180.0
+    )]
     pub joint_range_deg: f64,
-    /// Position servo gain: target joint velocity = gain · (target − angle) (1/s).
+    /// Position servo: target joint velocity = gain * angle error
+    // 0 itself is excluded.
+    #[fmi(start = 20.0, unit = "1/s", min = 0.0, max = 1e4)]
     pub servo_gain: f64,
-    /// Largest joint velocity the servo commands (rad/s).
+    /// Largest joint velocity the servo commands
+    // 0 itself is excluded.
+    #[fmi(start = 5.0, unit = "rad/s", min = 0.0, max = 1e3)]
     pub servo_max_speed: f64,
-    /// Torque limit of each joint motor (N·m).
+    /// Torque limit of each joint motor
+    // 0 itself is excluded.
+    #[fmi(start = 5.0, unit = "N.m", min = 0.0, max = 1e4)]
     pub servo_torque: f64,
-    /// Density of the finger segments (a proximal segment of 0.7 weighs 0.03 at 0.25). Light
-    /// enough that the torque-limited servos reach their targets within 0.5 s (SPEC 9.3);
-    /// at density 1 the proximal joints overshoot by up to 0.4 of the range and need 1 s.
+    /// Density of the finger segments (palm fixed)
+    // A proximal segment of 0.7 weighs 0.03 at 0.25: light enough that the torque-limited
+    // servos reach their targets within 0.5 s (SPEC 9.3); at density 1 the proximal joints
+    // overshoot by up to 0.4 of the range and need 1 s.
+    #[fmi(start = 0.25, min = 1e-3, max = 1e3)]
     pub segment_density: f64,
-    /// rapier solver substeps per physics step (`num_solver_iterations`). One holds the servo
-    /// targets to within 0.05 of the normalized range against gravity at ~50 µs per step.
+    /// rapier solver substeps per physics step
+    // rapier's `num_solver_iterations`. One holds the servo targets to within 0.05 of the
+    // normalized range against gravity at ~50 µs per step.
+    #[fmi(start = 1, min = 1, max = 16)]
     pub solver_substeps: i32,
-    /// Drops begin at this time (s); the experiments use it as the settle time.
+    /// Drops begin at this time (the experiments' settle time)
+    #[fmi(start = 300.0, unit = "s", min = 0.0, max = 1e9, tunable)]
     pub drop_start: f64,
-    /// Whether objects are dropped at all.
+    /// Whether balls are dropped
+    #[fmi(start = true, tunable)]
     pub drops_enabled: bool,
-    /// Time the hand must have been empty before the next drop (s).
+    /// Time the hand must be empty before the next drop
+    #[fmi(start = 3.0, unit = "s", min = 0.0, max = 1e9)]
     pub drop_delay: f64,
-    /// Number of drops in a trial (one simulation run).
+    /// Number of drops in a trial (one run)
+    #[fmi(start = 10, min = 0, max = 1_000_000)]
     pub objects_per_trial: i32,
-    /// A ball is removed this long after its drop (s).
+    /// A ball is removed this long after its drop
+    // 0 itself is excluded.
+    #[fmi(start = 10.0, unit = "s", min = 0.0, max = 1e9)]
     pub hold_time: f64,
-    /// A ball counts as placed only if it comes to rest on the palm within this time of its drop (s).
+    /// A ball counts as placed if at rest on the palm within this time of its drop
+    // 0 itself is excluded.
+    #[fmi(start = 5.0, unit = "s", min = 0.0, max = 1e9)]
     pub place_window: f64,
-    /// Radius of the dropped sphere.
+    /// Radius of the dropped sphere
+    // 0 itself is excluded; the upper bound is the palm's half width.
+    #[fmi(start = 0.5, min = 0.0, max = 0.9)]
     pub ball_radius: f64,
-    /// Mass of the dropped sphere.
+    /// Mass of the dropped sphere
+    #[fmi(start = 0.3, min = 1e-6, max = 1e3)]
     pub ball_mass: f64,
-    /// Height of the ball's centre above the palm's top face at the drop.
+    /// Height of the ball's centre above the palm's top face at the drop
+    // Also at least `ball_radius`: the ball starts above the palm.
+    #[fmi(start = 2.5, min = 0.0, max = 1e3)]
     pub drop_height: f64,
-    /// Largest horizontal offset (x and z, uniform) of the drop from the palm's centre.
+    /// Largest horizontal drop offset from the palm's centre (uniform, x and z)
+    // The upper bound keeps the drop over the palm.
+    #[fmi(start = 0.2, min = 0.0, max = 0.9)]
     pub drop_offset: f64,
 }
 
-impl Default for HandParams {
-    fn default() -> Self {
-        HandParams {
-            physics_step: 0.01,
-            noise: 0.05,
-            seed: 0,
-            joint_range_deg: 72.0,
-            servo_gain: 20.0,
-            servo_max_speed: 5.0,
-            servo_torque: 5.0,
-            solver_substeps: 1,
-            segment_density: 0.25,
-            drop_start: 300.0,
-            drops_enabled: true,
-            drop_delay: 3.0,
-            objects_per_trial: 10,
-            hold_time: 10.0,
-            place_window: 5.0,
-            ball_radius: 0.5,
-            ball_mass: 0.3,
-            drop_height: 2.5,
-            drop_offset: 0.2,
-        }
-    }
-}
-
-fn check(ok: bool, name: &str, value: impl std::fmt::Display, rule: &str) -> Result<(), String> {
-    if ok {
+/// `Ok` if `v > 0`, else a message naming the parameter.
+fn positive(name: &str, v: f64) -> Result<(), String> {
+    if v > 0.0 {
         Ok(())
     } else {
-        Err(format!("parameter {name} = {value} is invalid: {rule}"))
+        Err(format!("parameter {name} = {v} is invalid: must be > 0"))
     }
-}
-
-/// Allowed ranges (inclusive) of the bounded parameters: the modelDescription's min/max and
-/// [`HandParams::validate`] use these. The upper bounds keep the f32 physics finite and a
-/// step's cost bounded (as the wheeled robot's `limits`).
-pub mod limits {
-    pub const PHYSICS_STEP: (f64, f64) = (1e-4, 0.1);
-    pub const NOISE: (f64, f64) = (0.0, 10.0);
-    /// Degrees; 0 itself is excluded.
-    pub const JOINT_RANGE: (f64, f64) = (0.0, 180.0);
-    /// 0 itself is excluded.
-    pub const SERVO_GAIN: (f64, f64) = (0.0, 1e4);
-    /// rad/s; 0 itself is excluded.
-    pub const SERVO_MAX_SPEED: (f64, f64) = (0.0, 1e3);
-    /// N·m; 0 itself is excluded.
-    pub const SERVO_TORQUE: (f64, f64) = (0.0, 1e4);
-    pub const SEGMENT_DENSITY: (f64, f64) = (1e-3, 1e3);
-    pub const SOLVER_SUBSTEPS: (i32, i32) = (1, 16);
-    /// Seconds, also for `drop_start`, `hold_time` (0 excluded) and `place_window` (0 excluded).
-    pub const TIMES: (f64, f64) = (0.0, 1e9);
-    pub const OBJECTS_PER_TRIAL: (i32, i32) = (0, 1_000_000);
-    /// 0 itself is excluded; at most the palm's half width.
-    pub const BALL_RADIUS: (f64, f64) = (0.0, 0.9);
-    pub const BALL_MASS: (f64, f64) = (1e-6, 1e3);
-    /// Also at least `ball_radius` (the ball starts above the palm).
-    pub const DROP_HEIGHT: (f64, f64) = (0.0, 1e3);
-    /// Over the palm.
-    pub const DROP_OFFSET: (f64, f64) = (0.0, 0.9);
 }
 
 impl HandParams {
-    /// Checks every parameter against [`limits`]; the error names the first bad one.
+    /// Checks every parameter: the declared ranges, then what they cannot say (a lower bound
+    /// of 0 that is excluded, the drop above the palm); the error names the first bad one.
     pub fn validate(&self) -> Result<(), String> {
-        use limits::*;
         let p = self;
-        check_range("physics_step", p.physics_step, PHYSICS_STEP, false, " s")?;
-        check_range("joint_range", p.joint_range_deg, JOINT_RANGE, true, " deg")?;
-        check_range("servo_gain", p.servo_gain, SERVO_GAIN, true, "")?;
-        check_range(
-            "servo_max_speed",
-            p.servo_max_speed,
-            SERVO_MAX_SPEED,
-            true,
-            " rad/s",
-        )?;
-        check_range("servo_torque", p.servo_torque, SERVO_TORQUE, true, " N.m")?;
-        check_range(
-            "segment_density",
-            p.segment_density,
-            SEGMENT_DENSITY,
-            false,
-            "",
-        )?;
-        check(
-            (SOLVER_SUBSTEPS.0..=SOLVER_SUBSTEPS.1).contains(&p.solver_substeps),
-            "solver_substeps",
-            p.solver_substeps,
-            &format!("must be in {}..={}", SOLVER_SUBSTEPS.0, SOLVER_SUBSTEPS.1),
-        )?;
-        self.validate_tunable()?;
-        check_range("drop_delay", p.drop_delay, TIMES, false, " s")?;
-        check(
-            (OBJECTS_PER_TRIAL.0..=OBJECTS_PER_TRIAL.1).contains(&p.objects_per_trial),
-            "objects_per_trial",
-            p.objects_per_trial,
-            &format!(
-                "must be in {}..={}",
-                OBJECTS_PER_TRIAL.0, OBJECTS_PER_TRIAL.1
-            ),
-        )?;
-        check_range("hold_time", p.hold_time, TIMES, true, " s")?;
-        check_range("place_window", p.place_window, TIMES, true, " s")?;
-        check_range(
-            "ball_radius",
-            p.ball_radius,
-            BALL_RADIUS,
-            true,
-            " (the palm's half width)",
-        )?;
-        check_range("ball_mass", p.ball_mass, BALL_MASS, false, "")?;
-        check_range("drop_height", p.drop_height, DROP_HEIGHT, false, "")?;
-        check(
-            p.drop_height >= p.ball_radius,
-            "drop_height",
-            p.drop_height,
-            "must be >= ball_radius (the ball starts above the palm)",
-        )?;
-        check_range(
-            "drop_offset",
-            p.drop_offset,
-            DROP_OFFSET,
-            false,
-            " (over the palm)",
-        )?;
+        p.check().map_err(|e| format!("parameter {e}"))?;
+        positive("joint_range", p.joint_range_deg)?;
+        positive("servo_gain", p.servo_gain)?;
+        positive("servo_max_speed", p.servo_max_speed)?;
+        positive("servo_torque", p.servo_torque)?;
+        positive("hold_time", p.hold_time)?;
+        positive("place_window", p.place_window)?;
+        positive("ball_radius", p.ball_radius)?;
+        if p.drop_height < p.ball_radius {
+            return Err(format!(
+                "parameter drop_height = {} is invalid: must be >= ball_radius (the ball starts \
+                 above the palm)",
+                p.drop_height
+            ));
+        }
         Ok(())
     }
 
-    /// Checks the parameters that may change during a run (`noise`, `drop_start`).
-    pub fn validate_tunable(&self) -> Result<(), String> {
-        check_range("noise", self.noise, limits::NOISE, false, "")?;
-        check_range("drop_start", self.drop_start, limits::TIMES, false, " s")
-    }
-
+    /// Joint range in radians.
     pub(super) fn joint_range(&self) -> f64 {
         self.joint_range_deg.to_radians()
     }

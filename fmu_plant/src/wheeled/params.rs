@@ -1,10 +1,15 @@
-//! The wheeled robot's parameters: what `WheeledSim::new` is built from and what the FMU
-//! declares, with the rules between parameters that a range alone cannot say.
+//! The wheeled robot's parameters: what [`super::WheeledSim::new`] is built from and, field by
+//! field, what the `WheeledRobot` FMU declares (start value, range, unit, description), with
+//! the rules between parameters that a range alone cannot say.
+//!
+//! The upper bounds keep the f32 physics finite and the cost of a step bounded (a 1e20 m
+//! arena, from a forged state, made parry's EPA panic; a 1e-300 s physics step would never
+//! finish a communication step).
 
+use fmi2::StringEnum;
 use serde::{Deserialize, Serialize};
 
-use super::sim::WHEELS;
-use crate::param_range::check_range;
+use super::WHEELS;
 
 /// How a defective wheel is broken (SPEC 4.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -16,183 +21,123 @@ pub enum DefectMode {
     MotorOnly,
 }
 
-impl DefectMode {
-    /// Parses the FMU string parameter (`reversed_wheel`, `motor_only`).
-    pub fn parse(s: &str) -> Option<Self> {
+impl StringEnum for DefectMode {
+    const VALUES: &'static [&'static str] = &["reversed_wheel", "motor_only"];
+
+    fn as_str(&self) -> &'static str {
+        match self {
+            DefectMode::ReversedWheel => "reversed_wheel",
+            DefectMode::MotorOnly => "motor_only",
+        }
+    }
+
+    fn parse(s: &str) -> Option<Self> {
         match s {
             "reversed_wheel" => Some(DefectMode::ReversedWheel),
             "motor_only" => Some(DefectMode::MotorOnly),
             _ => None,
         }
     }
-
-    /// The string form used by the FMU parameter.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            DefectMode::ReversedWheel => "reversed_wheel",
-            DefectMode::MotorOnly => "motor_only",
-        }
-    }
 }
 
-/// All parameters of the wheeled plant; `Default` gives the FMU's start values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// All parameters of the wheeled plant; `Default` gives the FMU's start values. Planar
+/// coordinates and headings as in the [module docs](super).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "parameter", default)]
 pub struct WheeledParams {
-    /// Internal physics step (s).
+    /// internal physics step; h must be a whole multiple
+    #[fmi(start = 0.01, unit = "s", min = 1e-4, max = 0.1)]
     pub physics_step: f64,
-    /// Wheel–ground friction coefficient μ (cap of the tangential force per axis, μN).
+    /// wheel-ground friction coefficient (tangential force cap mu*N per axis)
+    #[fmi(start = 2.4, min = 0.0, max = 100.0)]
     pub mu: f64,
-    /// Force-dependent slip (m/s per N): the tyre is viscous with damping 1/slip.
+    /// force-dependent slip of the tyres (m/s per N)
+    // The tyre is viscous with damping 1/slip.
+    #[fmi(start = 0.01, min = 1e-6, max = 10.0)]
     pub slip: f64,
-    /// Wheel servo torque limit (N·m).
+    /// wheel servo torque limit
+    #[fmi(start = 3.0, unit = "N.m", min = 0.0, max = 1e4)]
     pub motor_torque: f64,
-    /// Wheel angular velocity at command 1 (rad/s); also the sensor scale.
+    /// wheel angular velocity at command 1 and sensor scale
+    #[fmi(start = 15.0, unit = "rad/s", min = 1e-3, max = 1e3)]
     pub max_wheel_speed: f64,
-    /// Velocity-servo gain of the wheel motors (rapier motor factor).
+    /// gain of the wheel velocity servos (rapier motor factor)
+    #[fmi(start = 1.0e4, min = 1e-6, max = 1e6)]
     pub motor_factor: f64,
-    /// Softness of contacts with fixed bodies: natural frequency (Hz).
+    /// natural frequency of contacts with fixed bodies (softness)
+    #[fmi(start = 10.0, unit = "Hz", min = 1e-3, max = 1e4)]
     pub contact_frequency: f64,
-    /// Softness of contacts with fixed bodies: damping ratio.
+    /// damping ratio of contacts with fixed bodies
+    #[fmi(start = 10.0, min = 0.0, max = 1e3)]
     pub contact_damping_ratio: f64,
-    /// Solver substeps per physics step.
+    /// rapier solver substeps per physics step
+    #[fmi(start = 4, min = 1, max = 64)]
     pub solver_substeps: u32,
-    /// Internal PGS iterations per substep.
+    /// rapier internal PGS iterations per substep
+    #[fmi(start = 2, min = 1, max = 64)]
     pub pgs_iterations: u32,
-    /// Inner side of the square arena.
+    /// inner side of the square arena
+    #[fmi(start = 32.0, min = 2.0, max = 1e3)]
     pub arena_size: f64,
-    /// Side of the centred square whose corners are the goals.
+    /// side of the centred square whose corners are the goals
+    // Also below `arena_size` (see `validate`).
+    #[fmi(start = 16.0, min = 0.1, max = 1e3)]
     pub goal_square: f64,
-    /// Distance from the body centre within which a goal counts as reached.
+    /// a goal is reached within this distance of the body centre
+    #[fmi(start = 1.0, min = 1e-3, max = 1e3)]
     pub goal_radius: f64,
-    /// After this many seconds without reaching it the goal switches to the next (0 = never).
+    /// switch to the next goal after this time without reaching it (0 = never)
+    #[fmi(start = 0.0, unit = "s", min = 0.0, max = 1e9, tunable)]
     pub goal_timeout: f64,
-    /// Obstacle boxes at the midpoints of the goal square's sides.
+    /// boxes at the midpoints of the goal square's sides
+    #[fmi(start = false, tunable)]
     pub obstacles: bool,
-    /// Side of the (square) obstacle boxes.
+    /// side of the square obstacle boxes (height 1)
+    // Also at most `arena_size / 4` (see `validate`).
+    #[fmi(start = 2.0, min = 0.01, max = 1e3)]
     pub obstacle_size: f64,
-    /// Shift of the boxes from the sides' midpoints towards the arena centre (0: on the straight
-    /// paths between the goals; negative: towards the walls).
+    /// shift of the obstacle boxes from the midpoints of the goal square's sides towards the
+    /// arena centre (0 = on the straight paths)
+    // Negative: towards the walls; `validate` keeps the boxes inside the arena.
+    #[fmi(start = 0.0, min = -1e3, max = 1e3)]
     pub obstacle_offset: f64,
-    /// Defective wheel, 1..4; 0 = none.
+    /// defective wheel 1..4 (0 = none)
+    #[fmi(start = 0, min = 0, max = WHEELS, tunable)]
     pub defect_wheel: u32,
-    /// What the defect does.
+    /// reversed_wheel (actuator and sensor reversed) or motor_only
+    #[fmi(start = DefectMode::ReversedWheel, tunable)]
     pub defect_mode: DefectMode,
-    /// Colored sensor-noise amplitude σ.
+    /// amplitude of the colored sensor noise
+    #[fmi(start = 0.05, min = 0.0, max = 10.0, tunable)]
     pub noise: f64,
-    /// Seed of the sensor noise.
-    pub seed: u64,
-    /// Start position x (planar, see module docs).
+    /// seed of the sensor noise
+    // Used as the bit pattern of the Integer ([`WheeledParams::noise_seed`]), so that negative
+    // seeds are distinct seeds too.
+    #[fmi(start = 1)]
+    pub seed: i32,
+    /// start position x
+    // Also inside the arena (see `validate`).
+    #[fmi(start = 0.0)]
     pub start_x: f64,
-    /// Start position y.
+    /// start position y
+    #[fmi(start = 0.0)]
     pub start_y: f64,
-    /// Start heading (deg, counter-clockwise from +x).
+    /// start heading, counter-clockwise from +x
+    #[fmi(start = 0.0, unit = "deg")]
     pub start_heading: f64,
 }
 
-impl Default for WheeledParams {
-    fn default() -> Self {
-        WheeledParams {
-            physics_step: 0.01,
-            mu: 2.4,
-            slip: 0.01,
-            motor_torque: 3.0,
-            max_wheel_speed: 15.0,
-            motor_factor: 1.0e4,
-            contact_frequency: 10.0,
-            contact_damping_ratio: 10.0,
-            solver_substeps: 4,
-            pgs_iterations: 2,
-            arena_size: 32.0,
-            goal_square: 16.0,
-            goal_radius: 1.0,
-            goal_timeout: 0.0,
-            obstacles: false,
-            obstacle_size: 2.0,
-            obstacle_offset: 0.0,
-            defect_wheel: 0,
-            defect_mode: DefectMode::ReversedWheel,
-            noise: 0.05,
-            seed: 1,
-            start_x: 0.0,
-            start_y: 0.0,
-            start_heading: 0.0,
-        }
-    }
-}
-
-/// Allowed ranges (inclusive) of the bounded parameters: the modelDescription's min/max and
-/// [`WheeledParams::validate`] use these. The upper bounds keep the f32 physics finite and the
-/// cost of a step bounded (a 1e20 m arena, from a forged state, made parry's EPA panic; a
-/// 1e-300 s physics step would never finish a communication step).
-pub mod limits {
-    pub const PHYSICS_STEP: (f64, f64) = (1e-4, 0.1);
-    pub const MU: (f64, f64) = (0.0, 100.0);
-    pub const SLIP: (f64, f64) = (1e-6, 10.0);
-    pub const MOTOR_TORQUE: (f64, f64) = (0.0, 1e4);
-    pub const MAX_WHEEL_SPEED: (f64, f64) = (1e-3, 1e3);
-    pub const MOTOR_FACTOR: (f64, f64) = (1e-6, 1e6);
-    pub const CONTACT_FREQUENCY: (f64, f64) = (1e-3, 1e4);
-    pub const CONTACT_DAMPING_RATIO: (f64, f64) = (0.0, 1e3);
-    pub const ARENA_SIZE: (f64, f64) = (2.0, 1e3);
-    /// Also below `arena_size`.
-    pub const GOAL_SQUARE: (f64, f64) = (0.1, 1e3);
-    pub const GOAL_RADIUS: (f64, f64) = (1e-3, 1e3);
-    pub const GOAL_TIMEOUT: (f64, f64) = (0.0, 1e9);
-    /// Also at most `arena_size / 4`.
-    pub const OBSTACLE_SIZE: (f64, f64) = (0.01, 1e3);
-    /// Also keeps the boxes inside the arena.
-    pub const OBSTACLE_OFFSET: (f64, f64) = (-1e3, 1e3);
-    pub const NOISE: (f64, f64) = (0.0, 10.0);
-}
-
-/// [`check_range`] over a closed range, as every wheeled parameter has.
-pub(super) fn within(name: &str, v: f64, range: (f64, f64)) -> Result<(), String> {
-    check_range(name, v, range, false, "")
-}
-
 impl WheeledParams {
-    /// Checks every parameter; the message names the offending one.
+    /// Checks every parameter: the declared ranges, then the rules between parameters; the
+    /// message names the offending one.
     pub fn validate(&self) -> Result<(), String> {
-        use limits::*;
-        within("physics_step", self.physics_step, PHYSICS_STEP)?;
-        within("mu", self.mu, MU)?;
-        within("slip", self.slip, SLIP)?;
-        within("motor_torque", self.motor_torque, MOTOR_TORQUE)?;
-        within("max_wheel_speed", self.max_wheel_speed, MAX_WHEEL_SPEED)?;
-        within("motor_factor", self.motor_factor, MOTOR_FACTOR)?;
-        within(
-            "contact_frequency",
-            self.contact_frequency,
-            CONTACT_FREQUENCY,
-        )?;
-        within(
-            "contact_damping_ratio",
-            self.contact_damping_ratio,
-            CONTACT_DAMPING_RATIO,
-        )?;
-        if !(1..=64).contains(&self.solver_substeps) {
-            return Err(format!(
-                "parameter solver_substeps must be in 1..64, got {}",
-                self.solver_substeps
-            ));
-        }
-        if !(1..=64).contains(&self.pgs_iterations) {
-            return Err(format!(
-                "parameter pgs_iterations must be in 1..64, got {}",
-                self.pgs_iterations
-            ));
-        }
-        within("arena_size", self.arena_size, ARENA_SIZE)?;
-        within("goal_square", self.goal_square, GOAL_SQUARE)?;
+        self.check().map_err(|e| format!("parameter {e}"))?;
         if self.goal_square >= self.arena_size {
             return Err(format!(
                 "parameter goal_square ({}) must be smaller than arena_size ({})",
                 self.goal_square, self.arena_size
             ));
         }
-        within("goal_radius", self.goal_radius, GOAL_RADIUS)?;
-        within("goal_timeout", self.goal_timeout, GOAL_TIMEOUT)?;
-        within("obstacle_size", self.obstacle_size, OBSTACLE_SIZE)?;
         if self.obstacle_size > self.arena_size / 4.0 {
             return Err(format!(
                 "parameter obstacle_size ({}) must be at most arena_size / 4 ({})",
@@ -200,7 +145,6 @@ impl WheeledParams {
                 self.arena_size / 4.0
             ));
         }
-        within("obstacle_offset", self.obstacle_offset, OBSTACLE_OFFSET)?;
         let reach =
             (self.goal_square / 2.0 - self.obstacle_offset).abs() + self.obstacle_size / 2.0;
         if reach >= self.arena_size / 2.0 {
@@ -209,13 +153,6 @@ impl WheeledParams {
                 self.obstacle_offset
             ));
         }
-        if self.defect_wheel > WHEELS as u32 {
-            return Err(format!(
-                "parameter defect_wheel must be in 0..4, got {}",
-                self.defect_wheel
-            ));
-        }
-        within("noise", self.noise, NOISE)?;
         let half = self.arena_size / 2.0 - 0.5;
         for (name, v) in [("start_x", self.start_x), ("start_y", self.start_y)] {
             if !v.is_finite() || v.abs() > half {
@@ -228,6 +165,11 @@ impl WheeledParams {
             return Err("parameter start_heading must be finite".into());
         }
         Ok(())
+    }
+
+    /// The seed of the noise generator: the Integer `seed`'s bit pattern.
+    pub fn noise_seed(&self) -> u64 {
+        self.seed as u32 as u64
     }
 
     /// Goal `i` (0..3) in planar coordinates: corners of the goal square, counter-clockwise from

@@ -1,5 +1,7 @@
-//! The hand as a plain Rust simulation: rapier3d world, position servos, sensors, and the
-//! object-dropping environment. [`super::Hand`] wraps it as an FMU.
+//! The 15-joint hand (SPEC 4.3, 9.3; paper section 4) as a plain Rust simulation: rapier3d
+//! world, position servos, sensors, and the object-dropping environment. `crate::hand_fmi` is
+//! its FMI face (the `Hand` FMU). Joint order: thumb (proximal, middle, distal), then index,
+//! middle, ring and little finger, each proximal to distal.
 //!
 //! Geometry (y up, units of LpzRobots' hand scene): a fixed palm box 1.8 × 0.3 × 1.8 centred at
 //! the origin (top face at y = 0.15); four fingers leave the palm's front edge (z = +0.9) along
@@ -18,12 +20,15 @@
 //! lowest point within [`ON_PALM_TOLERANCE`] of its top) within `place_window` of the drop; it
 //! is removed `hold_time` after the drop, or as soon as its centre is below the palm's bottom.
 
+mod params;
+
+pub use params::{HandParams, HandParamsVars};
+
 use rand_pcg::rand_core::{RngCore, SeedableRng};
 use rand_pcg::Pcg64;
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::params::HandParams;
 use crate::noise::ColoredNoise;
 use crate::world::{World, MAX_ANGULAR_SPEED};
 
@@ -336,10 +341,19 @@ impl HandSim {
         p.noise = noise;
         p.drop_start = drop_start;
         p.drops_enabled = drops_enabled;
-        p.validate_tunable()?;
-        self.params = p;
-        self.noise.set_sigma(noise);
+        p.check().map_err(|e| format!("parameter {e}"))?;
+        self.apply_tunables(&p);
         Ok(())
+    }
+
+    /// Applies the tunable parameters of `p` (`noise`, `drop_start`, `drops_enabled`).
+    /// Unchecked: the FMU's export layer checked their ranges when they were set, and
+    /// [`HandSim::set_tunable`] checks before it gets here.
+    pub(crate) fn apply_tunables(&mut self, p: &HandParams) {
+        self.params.noise = p.noise;
+        self.params.drop_start = p.drop_start;
+        self.params.drops_enabled = p.drops_enabled;
+        self.noise.set_sigma(p.noise);
     }
 
     /// Sets the motor commands, saturated to [−1, 1] (−1 = open / straight, +1 = fully curled).

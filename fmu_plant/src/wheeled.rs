@@ -1,5 +1,7 @@
-//! The plain (FMI-free) simulation of the four-wheeled robot: LpzRobots' Nimm4 in a walled arena
-//! with four goals, on rapier3d with the wheel–ground model of SPEC 9.1.
+//! The four-wheeled robot (LpzRobots' Nimm4) as a plain (FMI-free) simulation: the robot in a
+//! walled arena with four goals, on rapier3d with the wheel–ground model of SPEC 9.1.
+//! [`WheeledSim`] is what tests and benches use without FMI; `crate::wheeled_fmi` is its FMI
+//! face (the `WheeledRobot` FMU).
 //!
 //! World frame: rapier's Y is up, the arena lies in the X–Z plane. The planar coordinates reported
 //! as `x`, `y` are `x = X`, `y = −Z`, so `(x, y, up)` is right-handed and headings are counter-
@@ -8,10 +10,13 @@
 // Per-wheel parallel arrays read clearer indexed.
 #![allow(clippy::needless_range_loop)]
 
+mod params;
+
+pub use params::{DefectMode, WheeledParams, WheeledParamsVars};
+
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::params::{limits, within, DefectMode, WheeledParams};
 use crate::noise::ColoredNoise;
 use crate::world::World;
 
@@ -48,36 +53,51 @@ const OBSTACLE_HEIGHT: f32 = 1.0;
 /// is 0.02; a resting contact sits at about −0.005).
 const TOUCH_DISTANCE: f32 = 0.005;
 
-/// What the plant reports after a step (SPEC names in the comments).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// What the plant reports after a step; the fields not skipped are the FMU's outputs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "output")]
 pub struct WheeledOutputs {
-    /// `wheel_velocity[i]`: wheel angular velocity relative to the body about its (possibly
-    /// reversed) axle / `max_wheel_speed`, plus colored noise.
+    /// wheel angular velocity relative to the body / max_wheel_speed, plus colored noise
+    // About the wheel's (possibly reversed) axle.
     pub wheel_velocity: [f64; WHEELS],
     /// The same without noise.
+    #[fmi(skip)]
     pub wheel_velocity_true: [f64; WHEELS],
-    /// `goal_angle` (deg, (−180, 180], positive when the active goal is on the right).
+    /// angle from the forward direction to the active goal, positive = goal on the right
+    // In (−180, 180]. The pose at the start time is the start pose (FMI 2.0 section 2.2.8).
+    #[fmi(
+        unit = "deg",
+        calculated_from = ["start_x", "start_y", "start_heading", "goal_square"]
+    )]
     pub goal_angle: f64,
-    /// `x`, `y`: planar body-centre position.
+    /// body centre x
+    #[fmi(calculated_from = ["start_x"])]
     pub x: f64,
+    /// body centre y (x, y, up right-handed)
+    #[fmi(calculated_from = ["start_y"])]
     pub y: f64,
-    /// `heading` (deg, counter-clockwise from +x, in (−180, 180]).
+    /// forward direction, counter-clockwise from +x
+    // In (−180, 180].
+    #[fmi(unit = "deg", calculated_from = ["start_heading"])]
     pub heading: f64,
-    /// `speed`: magnitude of the planar body-centre velocity.
+    /// planar speed of the body centre
     pub speed: f64,
-    /// `forward_speed`: planar velocity along the heading (negative when reversing).
+    /// planar velocity along the heading (negative when reversing)
     pub forward_speed: f64,
-    /// `yaw_rate` (deg/s, positive counter-clockwise = turning left).
+    /// rate of heading, positive = turning left
+    #[fmi(unit = "deg/s")]
     pub yaw_rate: f64,
-    /// `goal_index` (0..3).
+    /// active goal 0..3
     pub goal_index: i32,
-    /// `goals_reached` (cumulative, in order).
+    /// goals reached in order (cumulative)
     pub goals_reached: i32,
-    /// `collision`: body or a wheel touched a wall or obstacle during the last step.
+    /// the body or a wheel touched a wall or obstacle during the last step
     pub collision: bool,
-    /// `wheel_load[i]` (N): normal force of each wheel on the ground.
+    /// normal force of the wheel on the ground
+    #[fmi(unit = "N")]
     pub wheel_load: [f64; WHEELS],
     /// Vertical component of the body's up axis (1 = upright).
+    #[fmi(skip)]
     pub uprightness: f64,
 }
 
@@ -129,6 +149,21 @@ fn planar(v: Vector) -> [f64; 2] {
 
 fn world_point(x: f64, y: f64, height: f32) -> Vector {
     Vector::new(x as f32, height, -(y as f32))
+}
+
+/// The wheel axles in the body frame as mounted and the command signs, for the defective
+/// `wheel` (0 = none, 1..4) in `mode`.
+fn defect_axles(wheel: u32, mode: DefectMode) -> ([Vector; WHEELS], [f32; WHEELS]) {
+    let mut axles = [AXLE; WHEELS];
+    let mut sign = [1.0f32; WHEELS];
+    if wheel > 0 {
+        let k = wheel as usize - 1;
+        match mode {
+            DefectMode::ReversedWheel => axles[k] = -AXLE,
+            DefectMode::MotorOnly => sign[k] = -1.0,
+        }
+    }
+    (axles, sign)
 }
 
 /// Wraps an angle in degrees into (−180, 180].
@@ -328,15 +363,7 @@ impl WheeledSim {
         // The fixed body the wheel–ground "tyre" joints pull against; no collider.
         let ground_anchor = bodies.insert(RigidBodyBuilder::fixed());
 
-        let mut axles = [AXLE; WHEELS];
-        let mut command_sign = [1.0f32; WHEELS];
-        if params.defect_wheel > 0 {
-            let k = params.defect_wheel as usize - 1;
-            match params.defect_mode {
-                DefectMode::ReversedWheel => axles[k] = -AXLE,
-                DefectMode::MotorOnly => command_sign[k] = -1.0,
-            }
-        }
+        let (axles, command_sign) = defect_axles(params.defect_wheel, params.defect_mode);
 
         let mut wheels = [body; WHEELS];
         let mut wheel_colliders = [body_collider; WHEELS];
@@ -395,7 +422,7 @@ impl WheeledSim {
             walls,
             obstacles,
         };
-        let noise = ColoredNoise::new(WHEELS, params.noise, params.seed);
+        let noise = ColoredNoise::new(WHEELS, params.noise, params.noise_seed());
         let mut sim = WheeledSim {
             applied_defect: (params.defect_wheel, params.defect_mode),
             applied_obstacles: params.obstacles,
@@ -467,23 +494,55 @@ impl WheeledSim {
     /// Sets the defective wheel (0 = none, 1..4) and the defect mode; the world is updated at
     /// once (a reversed wheel gets its joint axis flipped).
     pub fn set_defect(&mut self, wheel: u32, mode: DefectMode) -> Result<(), String> {
-        if wheel > WHEELS as u32 {
-            return Err(format!(
-                "parameter defect_wheel must be in 0..4, got {wheel}"
-            ));
-        }
+        self.checked(|p| {
+            p.defect_wheel = wheel;
+            p.defect_mode = mode;
+        })?;
+        self.apply_defect(wheel, mode);
+        Ok(())
+    }
+
+    /// Goal timeout (s, 0 = never); tunable.
+    pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
+        self.checked(|p| p.goal_timeout = t)?;
+        self.params.goal_timeout = t;
+        Ok(())
+    }
+
+    /// Noise amplitude σ; tunable.
+    pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
+        self.checked(|p| p.noise = sigma)?;
+        self.apply_noise(sigma);
+        Ok(())
+    }
+
+    /// Applies the tunable parameters of `p` (obstacles, defect, goal timeout, noise) to the
+    /// world. Unchecked: the FMU's export layer checked their ranges when they were set, and
+    /// the plain API's setters check before they get here.
+    pub(crate) fn apply_tunables(&mut self, p: &WheeledParams) {
+        self.set_obstacles(p.obstacles);
+        self.apply_defect(p.defect_wheel, p.defect_mode);
+        self.params.goal_timeout = p.goal_timeout;
+        self.apply_noise(p.noise);
+    }
+
+    /// Whether the parameters with `change` applied still pass [`WheeledParams::check`].
+    fn checked(&self, change: impl FnOnce(&mut WheeledParams)) -> Result<(), String> {
+        let mut p = self.params.clone();
+        change(&mut p);
+        p.check().map_err(|e| format!("parameter {e}"))
+    }
+
+    fn apply_noise(&mut self, sigma: f64) {
+        self.params.noise = sigma;
+        self.noise.set_sigma(sigma);
+    }
+
+    fn apply_defect(&mut self, wheel: u32, mode: DefectMode) {
         if (wheel, mode) == self.applied_defect {
-            return Ok(());
+            return;
         }
-        let mut axles = [AXLE; WHEELS];
-        let mut sign = [1.0f32; WHEELS];
-        if wheel > 0 {
-            let k = wheel as usize - 1;
-            match mode {
-                DefectMode::ReversedWheel => axles[k] = -AXLE,
-                DefectMode::MotorOnly => sign[k] = -1.0,
-            }
-        }
+        let (axles, sign) = defect_axles(wheel, mode);
         for i in 0..WHEELS {
             if axles[i] != self.axles[i] {
                 // The wheel's own frame turns only about the axle, so the axle is the same
@@ -503,22 +562,6 @@ impl WheeledSim {
         self.applied_defect = (wheel, mode);
         self.params.defect_wheel = wheel;
         self.params.defect_mode = mode;
-        Ok(())
-    }
-
-    /// Goal timeout (s, 0 = never); tunable.
-    pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
-        within("goal_timeout", t, limits::GOAL_TIMEOUT)?;
-        self.params.goal_timeout = t;
-        Ok(())
-    }
-
-    /// Noise amplitude σ; tunable.
-    pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
-        within("noise", sigma, limits::NOISE)?;
-        self.params.noise = sigma;
-        self.noise.set_sigma(sigma);
-        Ok(())
     }
 
     /// Number of whole physics steps in a communication step `h`, or an error if `h` is not a
