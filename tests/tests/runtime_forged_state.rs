@@ -32,7 +32,7 @@ const CASES: &[Case] = &[
     ("WheeledRobot", "hang", 0, &[(715, 8), (3296, 77)]),
     // `gos_fuzz run state:WheeledRobot` (seed 36, iteration 1174594): arena_size forged to
     // 5.9e20 — finite and positive, so valid then; the rebuilt world's 1e20 m ground made
-    // parry's EPA panic in the next step (fmi2Fatal). Now bounded (`wheeled::limits`).
+    // parry's EPA panic in the next step (fmi2Fatal). Now bounded (the declared range of `arena_size`).
     ("WheeledRobot", "huge-arena", 7, &[(485, 68)]),
     // `gos_fuzz run state:Hand` (seed 32, iteration 165203): a joint velocity forged to
     // 1.7e38 — finite, so it passed, and the rebuilt world's solver overflowed and panicked

@@ -23,36 +23,70 @@
 //!   when the master gives none; the DefaultExperiment says 1e-6), like an FMU with an inner
 //!   solver.
 
-use fmi2::{
-    BoolVar, Causality, Context, IntVar, Model, ModelError, ModelSpec, RealVar, SpecBuilder,
-    StrVar, Values,
-};
+use fmi2::{Context, Model, ModelError, ModelSpec, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
-/// Value references of [`Passthrough`].
-#[derive(Debug)]
-pub struct PassthroughVars {
-    pub u: RealVar,
-    pub y: RealVar,
-    pub gain: RealVar,
-    pub offset: RealVar,
-    pub gain2: RealVar,
-    pub time: RealVar,
-    pub fault_time: RealVar,
-    pub steps: IntVar,
-    pub k: IntVar,
-    pub k_out: IntVar,
-    pub flag: BoolVar,
-    pub flag_out: BoolVar,
-    pub fault_call: StrVar,
-    pub fault_status: StrVar,
-    pub label: StrVar,
-    pub commit_when_told: BoolVar,
+/// The variables of [`Passthrough`]: one table, as the model's point is one variable of every
+/// type and causality the export layer treats differently (the model reads and writes them
+/// one by one through [`PassthroughVariablesVars`]).
+#[derive(Clone, Debug, PartialEq, fmi2::Variables)]
+#[fmi(causality = "parameter")]
+pub struct PassthroughVariables {
+    /// input
+    #[fmi(causality = "input", start = 0.0, min = -1e6, max = 1e6)]
+    pub u: f64,
+    /// gain*u + offset
+    #[fmi(causality = "output", calculated_from = ["u", "gain", "offset"])]
+    pub y: f64,
+    /// tunable gain
+    #[fmi(start = 1.0, min = -100.0, max = 100.0, tunable)]
+    pub gain: f64,
+    /// tunable offset
+    #[fmi(start = 0.0, tunable)]
+    pub offset: f64,
+    /// 2*gain at initialization
+    #[fmi(causality = "calculated_parameter", calculated_from = ["gain"])]
+    pub gain2: f64,
+    /// end of the last step
+    #[fmi(causality = "local", start = 0.0)]
+    pub time: f64,
+    /// fault fires at the first call at/after this time
+    #[fmi(start = 0.0)]
+    pub fault_time: f64,
+    /// number of doSteps
+    #[fmi(causality = "output", start = 0)]
+    pub steps: i32,
+    /// integer input
+    #[fmi(causality = "input", start = 1, min = -5, max = 5)]
+    pub k: i32,
+    /// k from the last step
+    #[fmi(causality = "output", start = 1)]
+    pub k_out: i32,
+    /// boolean input
+    #[fmi(causality = "input", start = true)]
+    pub flag: bool,
+    /// not flag, from the last step
+    #[fmi(causality = "output", start = false)]
+    pub flag_out: bool,
+    /// call to fault: '', doStep, getReal, ...
+    #[fmi(start = "")]
+    pub fault_call: String,
+    /// warning, discard, terminate, error, fatal, panic, stall (30 s) or foreign_env
+    // A String, not an enum: a bad value is refused at initialization, and only when a fault
+    // is asked for (a test sets a bad one on purpose).
+    #[fmi(start = "error")]
+    pub fault_status: String,
+    /// a tunable string with a % sign
+    #[fmi(start = "50% <test> & \"x\"", tunable)]
+    pub label: String,
+    /// keep a step provisional unless noSetFMUStatePriorToCurrentPoint is true
+    #[fmi(start = false)]
+    pub commit_when_told: bool,
 }
 
-fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
-    static S: OnceLock<(ModelSpec, PassthroughVars)> = OnceLock::new();
+fn passthrough() -> &'static (ModelSpec, PassthroughVariablesVars) {
+    static S: OnceLock<(ModelSpec, PassthroughVariablesVars)> = OnceLock::new();
     S.get_or_init(|| {
         let mut b = SpecBuilder::new(
             "Passthrough",
@@ -60,107 +94,13 @@ fn passthrough() -> &'static (ModelSpec, PassthroughVars) {
         );
         b.default_experiment(0.0, 10.0, 0.1);
         b.log_category("logPassthrough", "Messages of the Passthrough model");
-        let p = Causality::Parameter;
-        let u = b
-            .real("u", Causality::Input, "input")
-            .range(-1e6, 1e6)
-            .real_start(0.0);
-        let y = b
-            .real("y", Causality::Output, "gain*u + offset")
-            .calculated_from(&["u", "gain", "offset"])
-            .real();
-        let gain = b
-            .real("gain", p, "tunable gain")
-            .tunable()
-            .range(-100.0, 100.0)
-            .real_start(1.0);
-        let offset = b
-            .real("offset", p, "tunable offset")
-            .tunable()
-            .real_start(0.0);
-        let gain2 = b
-            .real(
-                "gain2",
-                Causality::CalculatedParameter,
-                "2*gain at initialization",
-            )
-            .calculated_from(&["gain"])
-            .real();
-        let time = b
-            .real("time", Causality::Local, "end of the last step")
-            .real_start(0.0);
-        let fault_time = b
-            .real(
-                "fault_time",
-                p,
-                "fault fires at the first call at/after this time",
-            )
-            .real_start(0.0);
-        let steps = b
-            .integer("steps", Causality::Output, "number of doSteps")
-            .int_start(0);
-        let k = b
-            .integer("k", Causality::Input, "integer input")
-            .range(-5.0, 5.0)
-            .int_start(1);
-        let k_out = b
-            .integer("k_out", Causality::Output, "k from the last step")
-            .int_start(1);
-        let flag = b
-            .boolean("flag", Causality::Input, "boolean input")
-            .bool_start(true);
-        let flag_out = b
-            .boolean(
-                "flag_out",
-                Causality::Output,
-                "not flag, from the last step",
-            )
-            .bool_start(false);
-        let fault_call = b
-            .string("fault_call", p, "call to fault: '', doStep, getReal, ...")
-            .str_start("");
-        let fault_status = b
-            .string(
-                "fault_status",
-                p,
-                "warning, discard, terminate, error, fatal, panic, stall (30 s) or foreign_env",
-            )
-            .str_start("error");
-        let label = b
-            .string("label", p, "a tunable string with a % sign")
-            .tunable()
-            .str_start("50% <test> & \"x\"");
-        let commit_when_told = b
-            .boolean(
-                "commit_when_told",
-                p,
-                "keep a step provisional unless noSetFMUStatePriorToCurrentPoint is true",
-            )
-            .bool_start(false);
-        let vars = PassthroughVars {
-            u,
-            y,
-            gain,
-            offset,
-            gain2,
-            time,
-            fault_time,
-            steps,
-            k,
-            k_out,
-            flag,
-            flag_out,
-            fault_call,
-            fault_status,
-            label,
-            commit_when_told,
-        };
+        let vars = PassthroughVariables::declare(&mut b, 1);
         (b.finish(), vars)
     })
 }
 
 /// The variables of [`Passthrough`].
-pub fn passthrough_vars() -> &'static PassthroughVars {
+pub fn passthrough_vars() -> &'static PassthroughVariablesVars {
     &passthrough().1
 }
 
@@ -331,30 +271,28 @@ impl Model for Passthrough {
     }
 }
 
-/// Value references of [`Counter`].
-#[derive(Debug)]
-pub struct CounterVars {
-    pub n0: IntVar,
-    pub n: IntVar,
+/// The variables of [`Counter`].
+#[derive(Clone, Debug, PartialEq, fmi2::Variables)]
+pub struct CounterVariables {
+    /// initial count
+    #[fmi(causality = "parameter", start = 0)]
+    pub n0: i32,
+    /// count
+    #[fmi(causality = "output", calculated_from = ["n0"])]
+    pub n: i32,
 }
 
-fn counter() -> &'static (ModelSpec, CounterVars) {
-    static S: OnceLock<(ModelSpec, CounterVars)> = OnceLock::new();
+fn counter() -> &'static (ModelSpec, CounterVariablesVars) {
+    static S: OnceLock<(ModelSpec, CounterVariablesVars)> = OnceLock::new();
     S.get_or_init(|| {
         let mut b = SpecBuilder::new("Counter", "Test FMU: counts doSteps");
-        let n0 = b
-            .integer("n0", Causality::Parameter, "initial count")
-            .int_start(0);
-        let n = b
-            .integer("n", Causality::Output, "count")
-            .calculated_from(&["n0"])
-            .int();
-        (b.finish(), CounterVars { n0, n })
+        let vars = CounterVariables::declare(&mut b, 1);
+        (b.finish(), vars)
     })
 }
 
 /// The variables of [`Counter`].
-pub fn counter_vars() -> &'static CounterVars {
+pub fn counter_vars() -> &'static CounterVariablesVars {
     &counter().1
 }
 
@@ -392,37 +330,33 @@ impl Model for Counter {
     }
 }
 
-/// Value references of [`Decay`].
-#[derive(Debug)]
-pub struct DecayVars {
-    pub x: RealVar,
-    pub tolerance: RealVar,
+/// The variables of [`Decay`].
+#[derive(Clone, Debug, PartialEq, fmi2::Variables)]
+#[fmi(causality = "output")]
+pub struct DecayOutputs {
+    /// x' = -x, x(0) = 1
+    #[fmi(start = 1.0)]
+    pub x: f64,
+    /// relative tolerance of fmi2SetupExperiment (-1: none given)
+    #[fmi(start = -1.0)]
+    pub tolerance: f64,
 }
 
-fn decay() -> &'static (ModelSpec, DecayVars) {
-    static S: OnceLock<(ModelSpec, DecayVars)> = OnceLock::new();
+fn decay() -> &'static (ModelSpec, DecayOutputsVars) {
+    static S: OnceLock<(ModelSpec, DecayOutputsVars)> = OnceLock::new();
     S.get_or_init(|| {
         let mut b = SpecBuilder::new(
             "Decay",
             "Test FMU: x' = -x with an inner Euler solver whose step follows the tolerance",
         );
         b.default_experiment(0.0, 1.0, 0.1).default_tolerance(1e-6);
-        let x = b
-            .real("x", Causality::Output, "x' = -x, x(0) = 1")
-            .real_start(1.0);
-        let tolerance = b
-            .real(
-                "tolerance",
-                Causality::Output,
-                "relative tolerance of fmi2SetupExperiment (-1: none given)",
-            )
-            .real_start(-1.0);
-        (b.finish(), DecayVars { x, tolerance })
+        let vars = DecayOutputs::declare(&mut b, 1);
+        (b.finish(), vars)
     })
 }
 
 /// The variables of [`Decay`].
-pub fn decay_vars() -> &'static DecayVars {
+pub fn decay_vars() -> &'static DecayOutputsVars {
     &decay().1
 }
 
