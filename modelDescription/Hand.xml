@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{7562a4fe-e896-5d65-8c76-40da36ec2eb4}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{4b1c249c-8781-5ece-ba5c-9adccaec948c}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"/>
@@ -179,12 +179,12 @@
       <Real unit="N.m" min="0.0" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="solver_substeps" valueReference="3" description="rapier solver substeps per physics step" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="16" start="1"/>
-    </ScalarVariable>
-    <!-- index 42 -->
     <ScalarVariable name="segment_density" valueReference="36" description="Density of the finger segments (palm fixed)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.001" max="1000.0" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="solver_substeps" valueReference="3" description="rapier solver substeps per physics step" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="16" start="1"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="drop_start" valueReference="37" description="Drops begin at this time (the experiments&apos; settle time)" causality="parameter" variability="tunable" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{62fbccd2-82cb-5f1c-a848-806ac9e874b5}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{75f7dbe4-2d7a-5b6e-a0ff-7cd4408880b9}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WheeledRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -81,128 +81,128 @@
       <Real unit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
+    <ScalarVariable name="goal_index" valueReference="0" description="active goal 0..3" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="goals_reached" valueReference="1" description="goals reached in order (cumulative)" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="collision" valueReference="0" description="the body or a wheel touched a wall or obstacle during the last step" causality="output" variability="discrete" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 19 -->
     <ScalarVariable name="wheel_load[1]" valueReference="15" description="normal force of the wheel on the ground" causality="output" variability="continuous" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 20 -->
     <ScalarVariable name="wheel_load[2]" valueReference="16" description="normal force of the wheel on the ground" causality="output" variability="continuous" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 21 -->
     <ScalarVariable name="wheel_load[3]" valueReference="17" description="normal force of the wheel on the ground" causality="output" variability="continuous" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 22 -->
     <ScalarVariable name="wheel_load[4]" valueReference="18" description="normal force of the wheel on the ground" causality="output" variability="continuous" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 23 -->
     <ScalarVariable name="physics_step" valueReference="19" description="internal physics step; h must be a whole multiple" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.01"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 24 -->
     <ScalarVariable name="mu" valueReference="20" description="wheel-ground friction coefficient (tangential force cap mu*N per axis)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="100.0" start="2.4"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 25 -->
     <ScalarVariable name="slip" valueReference="21" description="force-dependent slip of the tyres (m/s per N)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-6" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 26 -->
     <ScalarVariable name="motor_torque" valueReference="22" description="wheel servo torque limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="10000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 27 -->
     <ScalarVariable name="max_wheel_speed" valueReference="23" description="wheel angular velocity at command 1 and sensor scale" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.001" max="1000.0" start="15.0"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 28 -->
     <ScalarVariable name="motor_factor" valueReference="24" description="gain of the wheel velocity servos (rapier motor factor)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-6" max="1000000.0" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 29 -->
     <ScalarVariable name="contact_frequency" valueReference="25" description="natural frequency of contacts with fixed bodies (softness)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="10000.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 30 -->
     <ScalarVariable name="contact_damping_ratio" valueReference="26" description="damping ratio of contacts with fixed bodies" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="arena_size" valueReference="27" description="inner side of the square arena" causality="parameter" variability="fixed" initial="exact">
-      <Real min="2.0" max="1000.0" start="32.0"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="goal_square" valueReference="28" description="side of the centred square whose corners are the goals" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="1000.0" start="16.0"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="goal_radius" valueReference="29" description="a goal is reached within this distance of the body centre" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="1000.0" start="1.0"/>
-    </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="goal_timeout" valueReference="30" description="switch to the next goal after this time without reaching it (0 = never)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.0" max="1000000000.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="obstacle_size" valueReference="31" description="side of the square obstacle boxes (height 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="1000.0" start="2.0"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="noise" valueReference="32" description="amplitude of the colored sensor noise" causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="10.0" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="start_x" valueReference="33" description="start position x" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="start_y" valueReference="34" description="start position y" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="start_heading" valueReference="35" description="start heading, counter-clockwise from +x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="deg" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="seed" valueReference="0" description="seed of the sensor noise" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="defect_wheel" valueReference="1" description="defective wheel 1..4 (0 = none)" causality="parameter" variability="tunable" initial="exact">
-      <Integer min="0" max="4" start="0"/>
-    </ScalarVariable>
-    <!-- index 39 -->
     <ScalarVariable name="solver_substeps" valueReference="2" description="rapier solver substeps per physics step" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 32 -->
     <ScalarVariable name="pgs_iterations" valueReference="3" description="rapier internal PGS iterations per substep" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="64" start="2"/>
     </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="arena_size" valueReference="27" description="inner side of the square arena" causality="parameter" variability="fixed" initial="exact">
+      <Real min="2.0" max="1000.0" start="32.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="goal_square" valueReference="28" description="side of the centred square whose corners are the goals" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="1000.0" start="16.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="goal_radius" valueReference="29" description="a goal is reached within this distance of the body centre" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="goal_timeout" valueReference="30" description="switch to the next goal after this time without reaching it (0 = never)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="obstacles" valueReference="1" description="boxes at the midpoints of the goal square&apos;s sides" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="obstacle_size" valueReference="31" description="side of the square obstacle boxes (height 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.01" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="obstacle_offset" valueReference="32" description="shift of the obstacle boxes from the midpoints of the goal square&apos;s sides towards the arena centre (0 = on the straight paths)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="defect_wheel" valueReference="4" description="defective wheel 1..4 (0 = none)" causality="parameter" variability="tunable" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="goal_index" valueReference="4" description="active goal 0..3" causality="output" variability="discrete" initial="exact">
-      <Integer start="0"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="goals_reached" valueReference="5" description="goals reached in order (cumulative)" causality="output" variability="discrete" initial="exact">
-      <Integer start="0"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="obstacles" valueReference="0" description="boxes at the midpoints of the goal square&apos;s sides" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="collision" valueReference="1" description="the body or a wheel touched a wall or obstacle during the last step" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 45 -->
     <ScalarVariable name="defect_mode" valueReference="0" description="reversed_wheel (actuator and sensor reversed) or motor_only" causality="parameter" variability="tunable" initial="exact">
       <String start="reversed_wheel"/>
     </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="noise" valueReference="33" description="amplitude of the colored sensor noise" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="10.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="seed" valueReference="5" description="seed of the sensor noise" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="start_x" valueReference="34" description="start position x" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="start_y" valueReference="35" description="start position y" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="obstacle_offset" valueReference="36" description="shift of the obstacle boxes from the midpoints of the goal square&apos;s sides towards the arena centre (0 = on the straight paths)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="-1000.0" max="1000.0" start="0.0"/>
+    <ScalarVariable name="start_heading" valueReference="36" description="start heading, counter-clockwise from +x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -222,15 +222,15 @@
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="9" dependencies="29 34 35 36"/>
-      <Unknown index="10" dependencies="34"/>
-      <Unknown index="11" dependencies="35"/>
-      <Unknown index="12" dependencies="36"/>
+      <Unknown index="9" dependencies="34 44 45 46"/>
+      <Unknown index="10" dependencies="44"/>
+      <Unknown index="11" dependencies="45"/>
+      <Unknown index="12" dependencies="46"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
