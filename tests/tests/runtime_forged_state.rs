@@ -26,13 +26,16 @@ use system_tests::Fmu;
 /// (FMU, name, steps before the state was taken, (payload offset, new byte) edits).
 type Case = (&'static str, &'static str, usize, &'static [(usize, u8)]);
 
+// The plants' offsets past their `seed` are 4 less than where the fuzzer found them: the seed
+// became an FMI Integer (i32) in the parameter struct the state holds, and the bytes after it
+// moved down by 4 (the same bytes, compared with states of the older FMUs).
 const CASES: &[Case] = &[
-    ("WheeledRobot", "alloc-abort-1", 0, &[(11963, 1)]),
-    ("WheeledRobot", "alloc-abort-2", 7, &[(9318, 255)]),
-    ("WheeledRobot", "hang", 0, &[(715, 8), (3296, 77)]),
+    ("WheeledRobot", "alloc-abort-1", 0, &[(11959, 1)]),
+    ("WheeledRobot", "alloc-abort-2", 7, &[(9314, 255)]),
+    ("WheeledRobot", "hang", 0, &[(711, 8), (3292, 77)]),
     // `gos_fuzz run state:WheeledRobot` (seed 36, iteration 1174594): arena_size forged to
     // 5.9e20 — finite and positive, so valid then; the rebuilt world's 1e20 m ground made
-    // parry's EPA panic in the next step (fmi2Fatal). Now bounded (the declared range of `arena_size`).
+    // parry's EPA panic in the next step (fmi2Fatal). Now bounded (its declared range).
     ("WheeledRobot", "huge-arena", 7, &[(485, 68)]),
     // `gos_fuzz run state:Hand` (seed 32, iteration 165203): a joint velocity forged to
     // 1.7e38 — finite, so it passed, and the rebuilt world's solver overflowed and panicked
@@ -41,7 +44,7 @@ const CASES: &[Case] = &[
         "Hand",
         "huge-joint-velocity",
         0,
-        &[(15435, 39), (21850, 127)],
+        &[(15431, 39), (21846, 127)],
     ),
     // `gos_fuzz run state:Postprocessing4` (seed 35, iteration 1233606): a channel buffer
     // forged to length 0 — index out of bounds in the next step (fmi2Fatal). Now rejected by
