@@ -258,6 +258,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
     let mut declares = Vec::new();
     let mut var_idents = Vec::new();
     let mut reads = Vec::new();
+    let mut reads_into = Vec::new();
     let mut writes = Vec::new();
     let mut defaults = Vec::new();
     let mut checks = Vec::new();
@@ -272,6 +273,8 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             continue;
         }
         let fvis = &f.vis;
+        // Not the field's name: a field called `n` would hide the channel count.
+        let local = format_ident!("__fmi_{}", ident);
         let sh = shape(ty, &fa, f.span())?;
         let caus_lit = fa
             .causality
@@ -349,12 +352,16 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             Shape::Scalar(_) => {
                 vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: #handle));
                 declares.push(quote! {
-                    let #ident = ::fmi2::variables::declare_scalar::<#elem_ty>(
+                    let #local = ::fmi2::variables::declare_scalar::<#elem_ty>(
                         b, #fmi_name, #start.as_ref(), &#attrs);
                 });
                 reads.push(quote! {
                     #ident: ::fmi2::variables::Scalar::read(values, vars.#ident)
                         .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
+                });
+                reads_into.push(quote! {
+                    ::fmi2::variables::Scalar::read_into(&mut self.#ident, values, vars.#ident)
+                        .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
                 });
                 writes.push(
                     quote!(::fmi2::variables::Scalar::write(&self.#ident, values, vars.#ident);),
@@ -369,7 +376,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             Shape::Array(_, len) => {
                 vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: [#handle; #len]));
                 declares.push(quote! {
-                    let #ident = {
+                    let #local = {
                         let __start = #start;
                         let __names = ::fmi2::indexed(#fmi_name, #len);
                         // `from_fn` calls in index order: value references follow the names.
@@ -388,6 +395,12 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                         });
                         __r?;
                         __v
+                    }
+                });
+                reads_into.push(quote! {
+                    for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+                        ::fmi2::variables::Scalar::read_into(x, values, *h)
+                            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
                     }
                 });
                 writes.push(quote! {
@@ -416,7 +429,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                 };
                 vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: ::std::vec::Vec<#handle>));
                 declares.push(quote! {
-                    let #ident = {
+                    let #local = {
                         let __start = #start;
                         #names
                             .iter()
@@ -432,6 +445,16 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                         .map(|h| ::fmi2::variables::Scalar::read(values, *h))
                         .collect::<::core::result::Result<::std::vec::Vec<_>, _>>()
                         .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
+                });
+                reads_into.push(quote! {
+                    self.#ident.resize(
+                        vars.#ident.len(),
+                        <#elem_ty as ::fmi2::variables::Scalar>::default_start(),
+                    );
+                    for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+                        ::fmi2::variables::Scalar::read_into(x, values, *h)
+                            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+                    }
                 });
                 writes.push(quote! {
                     for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
@@ -456,7 +479,7 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
                 }
             }
         }
-        var_idents.push(ident.clone());
+        var_idents.push(quote!(#ident: #local));
     }
 
     let vars_doc =
@@ -491,6 +514,13 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
             fn try_read(values: &::fmi2::Values, vars: &#vars_name)
                 -> ::core::result::Result<Self, ::std::string::String> {
                 ::core::result::Result::Ok(#name { #(#reads),* })
+            }
+
+            #[allow(unused_variables)]
+            fn try_read_into(&mut self, values: &::fmi2::Values, vars: &#vars_name)
+                -> ::core::result::Result<(), ::std::string::String> {
+                #(#reads_into)*
+                ::core::result::Result::Ok(())
             }
 
             #[allow(unused_variables)]
