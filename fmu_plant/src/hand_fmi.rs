@@ -54,8 +54,11 @@ impl HandOutputs {
 /// Typed handles of the `Hand` variables (static, not part of the FMU state), one group per
 /// struct.
 pub struct HandVars {
+    /// [`HandInputs`].
     pub inputs: HandInputsVars,
+    /// [`HandOutputs`].
     pub outputs: HandOutputsVars,
+    /// [`HandParams`].
     pub params: HandParamsVars,
 }
 

@@ -25,8 +25,11 @@ pub struct WheeledInputs {
 
 /// Typed handles of every variable of `WheeledRobot`, one group per struct.
 pub struct Vars {
+    /// [`WheeledInputs`].
     pub inputs: WheeledInputsVars,
+    /// [`WheeledOutputs`].
     pub outputs: WheeledOutputsVars,
+    /// [`WheeledParams`].
     pub params: WheeledParamsVars,
 }
 
