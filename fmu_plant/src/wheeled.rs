@@ -1,5 +1,7 @@
-//! The plain (FMI-free) simulation of the four-wheeled robot: LpzRobots' Nimm4 in a walled arena
-//! with four goals, on rapier3d with the wheel–ground model of SPEC 9.1.
+//! The four-wheeled robot (LpzRobots' Nimm4) as a plain (FMI-free) simulation: the robot in a
+//! walled arena with four goals, on rapier3d with the wheel–ground model of SPEC 9.1.
+//! [`WheeledSim`] is what tests and benches use without FMI; `crate::wheeled_fmi` is its FMI
+//! face (the `WheeledRobot` FMU).
 //!
 //! World frame: rapier's Y is up, the arena lies in the X–Z plane. The planar coordinates reported
 //! as `x`, `y` are `x = X`, `y = −Z`, so `(x, y, up)` is right-handed and headings are counter-
@@ -8,11 +10,14 @@
 // Per-wheel parallel arrays read clearer indexed.
 #![allow(clippy::needless_range_loop)]
 
+mod params;
+
+pub use params::{DefectMode, WheeledParams, WheeledParamsVars};
+
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::noise::ColoredNoise;
-use crate::param_range::check_range;
 use crate::world::World;
 
 /// Number of wheels, ordered front-left, front-right, rear-left, rear-right.
@@ -48,277 +53,51 @@ const OBSTACLE_HEIGHT: f32 = 1.0;
 /// is 0.02; a resting contact sits at about −0.005).
 const TOUCH_DISTANCE: f32 = 0.005;
 
-/// How a defective wheel is broken (SPEC 4.3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum DefectMode {
-    /// The wheel is mounted reversed: its joint axis is flipped, so actuator and rotation sensor
-    /// both see the opposite sense (the paper's setup).
-    ReversedWheel,
-    /// Only the command's sign flips; the sensor measures the true rotation.
-    MotorOnly,
-}
-
-impl DefectMode {
-    /// Parses the FMU string parameter (`reversed_wheel`, `motor_only`).
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "reversed_wheel" => Some(DefectMode::ReversedWheel),
-            "motor_only" => Some(DefectMode::MotorOnly),
-            _ => None,
-        }
-    }
-
-    /// The string form used by the FMU parameter.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            DefectMode::ReversedWheel => "reversed_wheel",
-            DefectMode::MotorOnly => "motor_only",
-        }
-    }
-}
-
-/// All parameters of the wheeled plant; `Default` gives the FMU's start values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct WheeledParams {
-    /// Internal physics step (s).
-    pub physics_step: f64,
-    /// Wheel–ground friction coefficient μ (cap of the tangential force per axis, μN).
-    pub mu: f64,
-    /// Force-dependent slip (m/s per N): the tyre is viscous with damping 1/slip.
-    pub slip: f64,
-    /// Wheel servo torque limit (N·m).
-    pub motor_torque: f64,
-    /// Wheel angular velocity at command 1 (rad/s); also the sensor scale.
-    pub max_wheel_speed: f64,
-    /// Velocity-servo gain of the wheel motors (rapier motor factor).
-    pub motor_factor: f64,
-    /// Softness of contacts with fixed bodies: natural frequency (Hz).
-    pub contact_frequency: f64,
-    /// Softness of contacts with fixed bodies: damping ratio.
-    pub contact_damping_ratio: f64,
-    /// Solver substeps per physics step.
-    pub solver_substeps: u32,
-    /// Internal PGS iterations per substep.
-    pub pgs_iterations: u32,
-    /// Inner side of the square arena.
-    pub arena_size: f64,
-    /// Side of the centred square whose corners are the goals.
-    pub goal_square: f64,
-    /// Distance from the body centre within which a goal counts as reached.
-    pub goal_radius: f64,
-    /// After this many seconds without reaching it the goal switches to the next (0 = never).
-    pub goal_timeout: f64,
-    /// Obstacle boxes at the midpoints of the goal square's sides.
-    pub obstacles: bool,
-    /// Side of the (square) obstacle boxes.
-    pub obstacle_size: f64,
-    /// Shift of the boxes from the sides' midpoints towards the arena centre (0: on the straight
-    /// paths between the goals; negative: towards the walls).
-    pub obstacle_offset: f64,
-    /// Defective wheel, 1..4; 0 = none.
-    pub defect_wheel: u32,
-    /// What the defect does.
-    pub defect_mode: DefectMode,
-    /// Colored sensor-noise amplitude σ.
-    pub noise: f64,
-    /// Seed of the sensor noise.
-    pub seed: u64,
-    /// Start position x (planar, see module docs).
-    pub start_x: f64,
-    /// Start position y.
-    pub start_y: f64,
-    /// Start heading (deg, counter-clockwise from +x).
-    pub start_heading: f64,
-}
-
-impl Default for WheeledParams {
-    fn default() -> Self {
-        WheeledParams {
-            physics_step: 0.01,
-            mu: 2.4,
-            slip: 0.01,
-            motor_torque: 3.0,
-            max_wheel_speed: 15.0,
-            motor_factor: 1.0e4,
-            contact_frequency: 10.0,
-            contact_damping_ratio: 10.0,
-            solver_substeps: 4,
-            pgs_iterations: 2,
-            arena_size: 32.0,
-            goal_square: 16.0,
-            goal_radius: 1.0,
-            goal_timeout: 0.0,
-            obstacles: false,
-            obstacle_size: 2.0,
-            obstacle_offset: 0.0,
-            defect_wheel: 0,
-            defect_mode: DefectMode::ReversedWheel,
-            noise: 0.05,
-            seed: 1,
-            start_x: 0.0,
-            start_y: 0.0,
-            start_heading: 0.0,
-        }
-    }
-}
-
-/// Allowed ranges (inclusive) of the bounded parameters: the modelDescription's min/max and
-/// [`WheeledParams::validate`] use these. The upper bounds keep the f32 physics finite and the
-/// cost of a step bounded (a 1e20 m arena, from a forged state, made parry's EPA panic; a
-/// 1e-300 s physics step would never finish a communication step).
-pub mod limits {
-    pub const PHYSICS_STEP: (f64, f64) = (1e-4, 0.1);
-    pub const MU: (f64, f64) = (0.0, 100.0);
-    pub const SLIP: (f64, f64) = (1e-6, 10.0);
-    pub const MOTOR_TORQUE: (f64, f64) = (0.0, 1e4);
-    pub const MAX_WHEEL_SPEED: (f64, f64) = (1e-3, 1e3);
-    pub const MOTOR_FACTOR: (f64, f64) = (1e-6, 1e6);
-    pub const CONTACT_FREQUENCY: (f64, f64) = (1e-3, 1e4);
-    pub const CONTACT_DAMPING_RATIO: (f64, f64) = (0.0, 1e3);
-    pub const ARENA_SIZE: (f64, f64) = (2.0, 1e3);
-    /// Also below `arena_size`.
-    pub const GOAL_SQUARE: (f64, f64) = (0.1, 1e3);
-    pub const GOAL_RADIUS: (f64, f64) = (1e-3, 1e3);
-    pub const GOAL_TIMEOUT: (f64, f64) = (0.0, 1e9);
-    /// Also at most `arena_size / 4`.
-    pub const OBSTACLE_SIZE: (f64, f64) = (0.01, 1e3);
-    /// Also keeps the boxes inside the arena.
-    pub const OBSTACLE_OFFSET: (f64, f64) = (-1e3, 1e3);
-    pub const NOISE: (f64, f64) = (0.0, 10.0);
-}
-
-/// [`check_range`] over a closed range, as every wheeled parameter has.
-fn within(name: &str, v: f64, range: (f64, f64)) -> Result<(), String> {
-    check_range(name, v, range, false, "")
-}
-
-impl WheeledParams {
-    /// Checks every parameter; the message names the offending one.
-    pub fn validate(&self) -> Result<(), String> {
-        use limits::*;
-        within("physics_step", self.physics_step, PHYSICS_STEP)?;
-        within("mu", self.mu, MU)?;
-        within("slip", self.slip, SLIP)?;
-        within("motor_torque", self.motor_torque, MOTOR_TORQUE)?;
-        within("max_wheel_speed", self.max_wheel_speed, MAX_WHEEL_SPEED)?;
-        within("motor_factor", self.motor_factor, MOTOR_FACTOR)?;
-        within(
-            "contact_frequency",
-            self.contact_frequency,
-            CONTACT_FREQUENCY,
-        )?;
-        within(
-            "contact_damping_ratio",
-            self.contact_damping_ratio,
-            CONTACT_DAMPING_RATIO,
-        )?;
-        if !(1..=64).contains(&self.solver_substeps) {
-            return Err(format!(
-                "parameter solver_substeps must be in 1..64, got {}",
-                self.solver_substeps
-            ));
-        }
-        if !(1..=64).contains(&self.pgs_iterations) {
-            return Err(format!(
-                "parameter pgs_iterations must be in 1..64, got {}",
-                self.pgs_iterations
-            ));
-        }
-        within("arena_size", self.arena_size, ARENA_SIZE)?;
-        within("goal_square", self.goal_square, GOAL_SQUARE)?;
-        if self.goal_square >= self.arena_size {
-            return Err(format!(
-                "parameter goal_square ({}) must be smaller than arena_size ({})",
-                self.goal_square, self.arena_size
-            ));
-        }
-        within("goal_radius", self.goal_radius, GOAL_RADIUS)?;
-        within("goal_timeout", self.goal_timeout, GOAL_TIMEOUT)?;
-        within("obstacle_size", self.obstacle_size, OBSTACLE_SIZE)?;
-        if self.obstacle_size > self.arena_size / 4.0 {
-            return Err(format!(
-                "parameter obstacle_size ({}) must be at most arena_size / 4 ({})",
-                self.obstacle_size,
-                self.arena_size / 4.0
-            ));
-        }
-        within("obstacle_offset", self.obstacle_offset, OBSTACLE_OFFSET)?;
-        let reach =
-            (self.goal_square / 2.0 - self.obstacle_offset).abs() + self.obstacle_size / 2.0;
-        if reach >= self.arena_size / 2.0 {
-            return Err(format!(
-                "parameter obstacle_offset ({}) puts the obstacles outside the arena",
-                self.obstacle_offset
-            ));
-        }
-        if self.defect_wheel > WHEELS as u32 {
-            return Err(format!(
-                "parameter defect_wheel must be in 0..4, got {}",
-                self.defect_wheel
-            ));
-        }
-        within("noise", self.noise, NOISE)?;
-        let half = self.arena_size / 2.0 - 0.5;
-        for (name, v) in [("start_x", self.start_x), ("start_y", self.start_y)] {
-            if !v.is_finite() || v.abs() > half {
-                return Err(format!(
-                    "parameter {name} must lie inside the arena (|{name}| <= {half}), got {v}"
-                ));
-            }
-        }
-        if !self.start_heading.is_finite() {
-            return Err("parameter start_heading must be finite".into());
-        }
-        Ok(())
-    }
-
-    /// Goal `i` (0..3) in planar coordinates: corners of the goal square, counter-clockwise from
-    /// the upper right (+x, +y).
-    pub fn goal(&self, i: usize) -> [f64; 2] {
-        let s = self.goal_square / 2.0;
-        [[s, s], [-s, s], [-s, -s], [s, -s]][i % 4]
-    }
-
-    /// Centre of obstacle `i`: the midpoint of the side from goal `i` to goal `i+1`, moved
-    /// `obstacle_offset` towards the arena centre.
-    pub fn obstacle_centre(&self, i: usize) -> [f64; 2] {
-        let (a, b) = (self.goal(i), self.goal(i + 1));
-        let m = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
-        let k = 1.0 - self.obstacle_offset / (self.goal_square / 2.0);
-        [m[0] * k, m[1] * k]
-    }
-}
-
-/// What the plant reports after a step (SPEC names in the comments).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// What the plant reports after a step; the fields not skipped are the FMU's outputs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, fmi2::Variables)]
+#[fmi(causality = "output")]
 pub struct WheeledOutputs {
-    /// `wheel_velocity[i]`: wheel angular velocity relative to the body about its (possibly
-    /// reversed) axle / `max_wheel_speed`, plus colored noise.
+    /// wheel angular velocity relative to the body / max_wheel_speed, plus colored noise
+    // About the wheel's (possibly reversed) axle.
     pub wheel_velocity: [f64; WHEELS],
     /// The same without noise.
+    #[fmi(skip)]
     pub wheel_velocity_true: [f64; WHEELS],
-    /// `goal_angle` (deg, (−180, 180], positive when the active goal is on the right).
+    /// angle from the forward direction to the active goal, positive = goal on the right
+    // In (−180, 180]. The pose at the start time is the start pose (FMI 2.0 section 2.2.8).
+    #[fmi(
+        unit = "deg",
+        calculated_from = ["start_x", "start_y", "start_heading", "goal_square"]
+    )]
     pub goal_angle: f64,
-    /// `x`, `y`: planar body-centre position.
+    /// body centre x
+    #[fmi(calculated_from = ["start_x"])]
     pub x: f64,
+    /// body centre y (x, y, up right-handed)
+    #[fmi(calculated_from = ["start_y"])]
     pub y: f64,
-    /// `heading` (deg, counter-clockwise from +x, in (−180, 180]).
+    /// forward direction, counter-clockwise from +x
+    // In (−180, 180].
+    #[fmi(unit = "deg", calculated_from = ["start_heading"])]
     pub heading: f64,
-    /// `speed`: magnitude of the planar body-centre velocity.
+    /// planar speed of the body centre
     pub speed: f64,
-    /// `forward_speed`: planar velocity along the heading (negative when reversing).
+    /// planar velocity along the heading (negative when reversing)
     pub forward_speed: f64,
-    /// `yaw_rate` (deg/s, positive counter-clockwise = turning left).
+    /// rate of heading, positive = turning left
+    #[fmi(unit = "deg/s")]
     pub yaw_rate: f64,
-    /// `goal_index` (0..3).
+    /// active goal 0..3
     pub goal_index: i32,
-    /// `goals_reached` (cumulative, in order).
+    /// goals reached in order (cumulative)
     pub goals_reached: i32,
-    /// `collision`: body or a wheel touched a wall or obstacle during the last step.
+    /// the body or a wheel touched a wall or obstacle during the last step
     pub collision: bool,
-    /// `wheel_load[i]` (N): normal force of each wheel on the ground.
+    /// normal force of the wheel on the ground
+    #[fmi(unit = "N")]
     pub wheel_load: [f64; WHEELS],
     /// Vertical component of the body's up axis (1 = upright).
+    #[fmi(skip)]
     pub uprightness: f64,
 }
 
@@ -370,6 +149,21 @@ fn planar(v: Vector) -> [f64; 2] {
 
 fn world_point(x: f64, y: f64, height: f32) -> Vector {
     Vector::new(x as f32, height, -(y as f32))
+}
+
+/// The wheel axles in the body frame as mounted and the command signs, for the defective
+/// `wheel` (0 = none, 1..4) in `mode`.
+fn defect_axles(wheel: u32, mode: DefectMode) -> ([Vector; WHEELS], [f32; WHEELS]) {
+    let mut axles = [AXLE; WHEELS];
+    let mut sign = [1.0f32; WHEELS];
+    if wheel > 0 {
+        let k = wheel as usize - 1;
+        match mode {
+            DefectMode::ReversedWheel => axles[k] = -AXLE,
+            DefectMode::MotorOnly => sign[k] = -1.0,
+        }
+    }
+    (axles, sign)
 }
 
 /// Wraps an angle in degrees into (−180, 180].
@@ -569,15 +363,7 @@ impl WheeledSim {
         // The fixed body the wheel–ground "tyre" joints pull against; no collider.
         let ground_anchor = bodies.insert(RigidBodyBuilder::fixed());
 
-        let mut axles = [AXLE; WHEELS];
-        let mut command_sign = [1.0f32; WHEELS];
-        if params.defect_wheel > 0 {
-            let k = params.defect_wheel as usize - 1;
-            match params.defect_mode {
-                DefectMode::ReversedWheel => axles[k] = -AXLE,
-                DefectMode::MotorOnly => command_sign[k] = -1.0,
-            }
-        }
+        let (axles, command_sign) = defect_axles(params.defect_wheel, params.defect_mode);
 
         let mut wheels = [body; WHEELS];
         let mut wheel_colliders = [body_collider; WHEELS];
@@ -636,7 +422,7 @@ impl WheeledSim {
             walls,
             obstacles,
         };
-        let noise = ColoredNoise::new(WHEELS, params.noise, params.seed);
+        let noise = ColoredNoise::new(WHEELS, params.noise, params.noise_seed());
         let mut sim = WheeledSim {
             applied_defect: (params.defect_wheel, params.defect_mode),
             applied_obstacles: params.obstacles,
@@ -708,23 +494,55 @@ impl WheeledSim {
     /// Sets the defective wheel (0 = none, 1..4) and the defect mode; the world is updated at
     /// once (a reversed wheel gets its joint axis flipped).
     pub fn set_defect(&mut self, wheel: u32, mode: DefectMode) -> Result<(), String> {
-        if wheel > WHEELS as u32 {
-            return Err(format!(
-                "parameter defect_wheel must be in 0..4, got {wheel}"
-            ));
-        }
+        self.checked(|p| {
+            p.defect_wheel = wheel;
+            p.defect_mode = mode;
+        })?;
+        self.apply_defect(wheel, mode);
+        Ok(())
+    }
+
+    /// Goal timeout (s, 0 = never); tunable.
+    pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
+        self.checked(|p| p.goal_timeout = t)?;
+        self.params.goal_timeout = t;
+        Ok(())
+    }
+
+    /// Noise amplitude σ; tunable.
+    pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
+        self.checked(|p| p.noise = sigma)?;
+        self.apply_noise(sigma);
+        Ok(())
+    }
+
+    /// Applies the tunable parameters of `p` (obstacles, defect, goal timeout, noise) to the
+    /// world. Unchecked: the FMU's export layer checked their ranges when they were set, and
+    /// the plain API's setters check before they get here.
+    pub(crate) fn apply_tunables(&mut self, p: &WheeledParams) {
+        self.set_obstacles(p.obstacles);
+        self.apply_defect(p.defect_wheel, p.defect_mode);
+        self.params.goal_timeout = p.goal_timeout;
+        self.apply_noise(p.noise);
+    }
+
+    /// Whether the parameters with `change` applied still pass [`WheeledParams::check`].
+    fn checked(&self, change: impl FnOnce(&mut WheeledParams)) -> Result<(), String> {
+        let mut p = self.params.clone();
+        change(&mut p);
+        p.check().map_err(|e| format!("parameter {e}"))
+    }
+
+    fn apply_noise(&mut self, sigma: f64) {
+        self.params.noise = sigma;
+        self.noise.set_sigma(sigma);
+    }
+
+    fn apply_defect(&mut self, wheel: u32, mode: DefectMode) {
         if (wheel, mode) == self.applied_defect {
-            return Ok(());
+            return;
         }
-        let mut axles = [AXLE; WHEELS];
-        let mut sign = [1.0f32; WHEELS];
-        if wheel > 0 {
-            let k = wheel as usize - 1;
-            match mode {
-                DefectMode::ReversedWheel => axles[k] = -AXLE,
-                DefectMode::MotorOnly => sign[k] = -1.0,
-            }
-        }
+        let (axles, sign) = defect_axles(wheel, mode);
         for i in 0..WHEELS {
             if axles[i] != self.axles[i] {
                 // The wheel's own frame turns only about the axle, so the axle is the same
@@ -744,22 +562,6 @@ impl WheeledSim {
         self.applied_defect = (wheel, mode);
         self.params.defect_wheel = wheel;
         self.params.defect_mode = mode;
-        Ok(())
-    }
-
-    /// Goal timeout (s, 0 = never); tunable.
-    pub fn set_goal_timeout(&mut self, t: f64) -> Result<(), String> {
-        within("goal_timeout", t, limits::GOAL_TIMEOUT)?;
-        self.params.goal_timeout = t;
-        Ok(())
-    }
-
-    /// Noise amplitude σ; tunable.
-    pub fn set_noise(&mut self, sigma: f64) -> Result<(), String> {
-        within("noise", sigma, limits::NOISE)?;
-        self.params.noise = sigma;
-        self.noise.set_sigma(sigma);
-        Ok(())
     }
 
     /// Number of whole physics steps in a communication step `h`, or an error if `h` is not a
