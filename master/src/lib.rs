@@ -104,8 +104,8 @@ mod tests {
     fn default_output_is_name_out_csv_and_file_safe() {
         let p = Path::new("dir/x.fmu");
         assert_eq!(
-            default_output(p, "Homeokinesis4"),
-            PathBuf::from("Homeokinesis4_out.csv")
+            default_output(p, "Controller4"),
+            PathBuf::from("Controller4_out.csv")
         );
         assert_eq!(default_output(p, "a/b c"), PathBuf::from("a_b_c_out.csv"));
         assert_eq!(default_output(p, " "), PathBuf::from("x_out.csv"));
