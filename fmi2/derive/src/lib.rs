@@ -236,6 +236,341 @@ fn opt_f64(e: &Option<Expr>) -> TokenStream2 {
     }
 }
 
+/// The generated pieces of every field, in field order.
+#[derive(Default)]
+struct Generated {
+    vars_fields: Vec<TokenStream2>,
+    declares: Vec<TokenStream2>,
+    var_idents: Vec<TokenStream2>,
+    reads: Vec<TokenStream2>,
+    reads_into: Vec<TokenStream2>,
+    writes: Vec<TokenStream2>,
+    defaults: Vec<TokenStream2>,
+    checks: Vec<TokenStream2>,
+}
+
+/// What the code of one declared field is made of, whatever its shape.
+struct FieldParts<'f> {
+    ident: &'f Ident,
+    fvis: &'f syn::Visibility,
+    local: Ident,
+    fmi_name: String,
+    elem_ty: Type,
+    start: TokenStream2,
+    attrs: TokenStream2,
+    handle: TokenStream2,
+    default_elem: TokenStream2,
+    min: TokenStream2,
+    max: TokenStream2,
+    has_range: bool,
+    fdoc: String,
+}
+
+/// Adds the code of field `f` to `g`.
+fn field(f: &syn::Field, sa: &StructAttrs, g: &mut Generated) -> syn::Result<()> {
+    let ident: &Ident = f.ident.as_ref().expect("named field");
+    let fa = parse_field_attrs(&f.attrs)?;
+    if fa.skip {
+        g.reads
+            .push(quote!(#ident: ::core::default::Default::default()));
+        g.defaults
+            .push(quote!(#ident: ::core::default::Default::default()));
+        return Ok(());
+    }
+    let sh = shape(&f.ty, &fa, f.span())?;
+    let parts = field_parts(f, ident, &fa, sa, &sh)?;
+    match &sh {
+        Shape::Scalar(_) => scalar_code(&parts, g),
+        Shape::Array(_, len) => array_code(&parts, len, g),
+        Shape::Vec(_, l) => {
+            let fmi_name = &parts.fmi_name;
+            let names = quote!(::fmi2::indexed(#fmi_name, #l));
+            vec_code(&parts, names, quote!((#l)), g)
+        }
+        Shape::Matrix(_, r, c) => {
+            let fmi_name = &parts.fmi_name;
+            let names = quote!(::fmi2::variables::matrix_names(#fmi_name, #r, #c));
+            vec_code(&parts, names, quote!((#r) * (#c)), g)
+        }
+    }
+    let local = &parts.local;
+    g.var_idents.push(quote!(#ident: #local));
+    Ok(())
+}
+
+/// The attributes of a declared field as tokens.
+fn field_parts<'f>(
+    f: &'f syn::Field,
+    ident: &'f Ident,
+    fa: &FieldAttrs,
+    sa: &StructAttrs,
+    sh: &Shape,
+) -> syn::Result<FieldParts<'f>> {
+    // Not the field's name: a field called `n` would hide the channel count.
+    let local = format_ident!("__fmi_{}", ident);
+    let caus_lit = fa
+        .causality
+        .clone()
+        .or_else(|| sa.causality.clone())
+        .ok_or_else(|| {
+            Error::new(
+                f.span(),
+                "no causality: give #[fmi(causality = \"...\")] on the struct or the field",
+            )
+        })?;
+    let causality = causality_path(&caus_lit)?;
+    let fmi_name = fa
+        .name
+        .as_ref()
+        .map(|l| l.value())
+        .unwrap_or_else(|| ident.to_string());
+    let desc = description(&f.attrs);
+    let unit = match &fa.unit {
+        Some(u) => quote!(::core::option::Option::Some(#u)),
+        None => quote!(::core::option::Option::None),
+    };
+    let min = opt_f64(&fa.min);
+    let max = opt_f64(&fa.max);
+    let variability = match (&fa.variability, fa.tunable) {
+        (Some(v), false) => {
+            let p = variability_path(v)?;
+            quote!(::core::option::Option::Some(#p))
+        }
+        (None, true) => quote!(::core::option::Option::Some(::fmi2::Variability::Tunable)),
+        (None, false) => quote!(::core::option::Option::None),
+        (Some(v), true) => {
+            return Err(Error::new(
+                v.span(),
+                "`tunable` and `variability` exclude each other",
+            ))
+        }
+    };
+    let calculated = fa.calculated || fa.calculated_from.is_some();
+    let calc_from = match &fa.calculated_from {
+        Some(list) => quote!(::core::option::Option::Some(&[#(#list),*][..])),
+        None => quote!(::core::option::Option::None),
+    };
+    let elem_ty = match sh {
+        Shape::Scalar(t) | Shape::Array(t, _) | Shape::Vec(t, _) | Shape::Matrix(t, _, _) => {
+            t.clone()
+        }
+    };
+    let start = match &fa.start {
+        Some(e) => {
+            let v = start_value(e);
+            quote!(::core::option::Option::Some::<#elem_ty>(#v))
+        }
+        None => quote!(::core::option::Option::None::<#elem_ty>),
+    };
+    let attrs = quote! {
+        ::fmi2::variables::Attrs {
+            causality: #causality,
+            description: #desc,
+            unit: #unit,
+            min: #min,
+            max: #max,
+            variability: #variability,
+            calculated: #calculated,
+            calculated_from: #calc_from,
+        }
+    };
+    let handle = quote!(<#elem_ty as ::fmi2::variables::Scalar>::Handle);
+    let default_elem = match &fa.start {
+        Some(e) => start_value(e),
+        None => quote!(<#elem_ty as ::fmi2::variables::Scalar>::default_start()),
+    };
+    let fdoc = format!("Handle(s) of `{fmi_name}`.");
+    Ok(FieldParts {
+        ident,
+        fvis: &f.vis,
+        local,
+        fmi_name,
+        elem_ty,
+        start,
+        attrs,
+        handle,
+        default_elem,
+        min,
+        max,
+        has_range: fa.min.is_some() || fa.max.is_some(),
+        fdoc,
+    })
+}
+
+/// A scalar field: one variable.
+fn scalar_code(p: &FieldParts, g: &mut Generated) {
+    let FieldParts {
+        ident,
+        fvis,
+        local,
+        fmi_name,
+        elem_ty,
+        start,
+        attrs,
+        handle,
+        default_elem,
+        min,
+        max,
+        fdoc,
+        ..
+    } = p;
+    g.vars_fields
+        .push(quote!(#[doc = #fdoc] #fvis #ident: #handle));
+    g.declares.push(quote! {
+        let #local = ::fmi2::variables::declare_scalar::<#elem_ty>(
+            b, #fmi_name, #start.as_ref(), &#attrs);
+    });
+    g.reads.push(quote! {
+        #ident: ::fmi2::variables::Scalar::read(values, vars.#ident)
+            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
+    });
+    g.reads_into.push(quote! {
+        ::fmi2::variables::Scalar::read_into(&mut self.#ident, values, vars.#ident)
+            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+    });
+    g.writes
+        .push(quote!(::fmi2::variables::Scalar::write(&self.#ident, values, vars.#ident);));
+    g.defaults.push(quote!(#ident: #default_elem));
+    if p.has_range {
+        g.checks.push(quote! {
+            ::fmi2::variables::check_range(#fmi_name, &self.#ident, #min, #max)?;
+        });
+    }
+}
+
+/// `[T; N]`: `name[1]` .. `name[N]`.
+fn array_code(p: &FieldParts, len: &Expr, g: &mut Generated) {
+    let FieldParts {
+        ident,
+        fvis,
+        local,
+        fmi_name,
+        elem_ty,
+        start,
+        attrs,
+        handle,
+        default_elem,
+        min,
+        max,
+        fdoc,
+        ..
+    } = p;
+    g.vars_fields
+        .push(quote!(#[doc = #fdoc] #fvis #ident: [#handle; #len]));
+    g.declares.push(quote! {
+        let #local = {
+            let __start = #start;
+            let __names = ::fmi2::indexed(#fmi_name, #len);
+            // `from_fn` calls in index order: value references follow the names.
+            ::core::array::from_fn(|i| ::fmi2::variables::declare_element::<#elem_ty>(
+                b, &__names[i], i + 1, __start.as_ref(), &#attrs))
+        };
+    });
+    g.reads.push(quote! {
+        #ident: {
+            let mut __r = ::core::result::Result::Ok(());
+            let __v = vars.#ident.map(|h| {
+                ::fmi2::variables::Scalar::read(values, h).unwrap_or_else(|e| {
+                    __r = ::core::result::Result::Err(::std::format!("{} {e}", #fmi_name));
+                    <#elem_ty as ::fmi2::variables::Scalar>::default_start()
+                })
+            });
+            __r?;
+            __v
+        }
+    });
+    g.reads_into.push(quote! {
+        for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+            ::fmi2::variables::Scalar::read_into(x, values, *h)
+                .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+        }
+    });
+    g.writes.push(quote! {
+        for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
+            ::fmi2::variables::Scalar::write(x, values, *h);
+        }
+    });
+    g.defaults
+        .push(quote!(#ident: ::core::array::from_fn(|_| #default_elem)));
+    if p.has_range {
+        g.checks.push(quote! {
+            for (i, x) in self.#ident.iter().enumerate() {
+                ::fmi2::variables::check_range(
+                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
+            }
+        });
+    }
+}
+
+/// A `Vec<T>` of `count` elements named `names` (a list or a row-major matrix).
+fn vec_code(p: &FieldParts, names: TokenStream2, count: TokenStream2, g: &mut Generated) {
+    let FieldParts {
+        ident,
+        fvis,
+        local,
+        fmi_name,
+        elem_ty,
+        start,
+        attrs,
+        handle,
+        default_elem,
+        min,
+        max,
+        fdoc,
+        ..
+    } = p;
+    g.vars_fields
+        .push(quote!(#[doc = #fdoc] #fvis #ident: ::std::vec::Vec<#handle>));
+    g.declares.push(quote! {
+        let #local = {
+            let __start = #start;
+            #names
+                .iter()
+                .enumerate()
+                .map(|(i, nm)| ::fmi2::variables::declare_element::<#elem_ty>(
+                    b, nm, i + 1, __start.as_ref(), &#attrs))
+                .collect::<::std::vec::Vec<_>>()
+        };
+    });
+    g.reads.push(quote! {
+        #ident: vars.#ident
+            .iter()
+            .map(|h| ::fmi2::variables::Scalar::read(values, *h))
+            .collect::<::core::result::Result<::std::vec::Vec<_>, _>>()
+            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
+    });
+    g.reads_into.push(quote! {
+        self.#ident.resize(
+            vars.#ident.len(),
+            <#elem_ty as ::fmi2::variables::Scalar>::default_start(),
+        );
+        for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+            ::fmi2::variables::Scalar::read_into(x, values, *h)
+                .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+        }
+    });
+    g.writes.push(quote! {
+        for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
+            ::fmi2::variables::Scalar::write(x, values, *h);
+        }
+    });
+    // Default knows no channel count: `n`-sized groups start empty.
+    g.defaults.push(quote! {
+        #ident: {
+            #[allow(unused_variables)]
+            let n: usize = 0;
+            (0..#count).map(|_| #default_elem).collect()
+        }
+    });
+    if p.has_range {
+        g.checks.push(quote! {
+            for (i, x) in self.#ident.iter().enumerate() {
+                ::fmi2::variables::check_range(
+                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
+            }
+        });
+    }
+}
 fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
     let name = &input.ident;
     let vis = &input.vis;
@@ -254,233 +589,20 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
         return Err(Error::new(input.span(), "Variables: only named fields"));
     };
 
-    let mut vars_fields = Vec::new();
-    let mut declares = Vec::new();
-    let mut var_idents = Vec::new();
-    let mut reads = Vec::new();
-    let mut reads_into = Vec::new();
-    let mut writes = Vec::new();
-    let mut defaults = Vec::new();
-    let mut checks = Vec::new();
-
+    let mut g = Generated::default();
     for f in &fields.named {
-        let ident: &Ident = f.ident.as_ref().expect("named field");
-        let fa = parse_field_attrs(&f.attrs)?;
-        let ty = &f.ty;
-        if fa.skip {
-            reads.push(quote!(#ident: ::core::default::Default::default()));
-            defaults.push(quote!(#ident: ::core::default::Default::default()));
-            continue;
-        }
-        let fvis = &f.vis;
-        // Not the field's name: a field called `n` would hide the channel count.
-        let local = format_ident!("__fmi_{}", ident);
-        let sh = shape(ty, &fa, f.span())?;
-        let caus_lit = fa
-            .causality
-            .clone()
-            .or_else(|| sa.causality.clone())
-            .ok_or_else(|| {
-                Error::new(
-                    f.span(),
-                    "no causality: give #[fmi(causality = \"...\")] on the struct or the field",
-                )
-            })?;
-        let causality = causality_path(&caus_lit)?;
-        let fmi_name = fa
-            .name
-            .as_ref()
-            .map(|l| l.value())
-            .unwrap_or_else(|| ident.to_string());
-        let desc = description(&f.attrs);
-        let unit = match &fa.unit {
-            Some(u) => quote!(::core::option::Option::Some(#u)),
-            None => quote!(::core::option::Option::None),
-        };
-        let min = opt_f64(&fa.min);
-        let max = opt_f64(&fa.max);
-        let variability = match (&fa.variability, fa.tunable) {
-            (Some(v), false) => {
-                let p = variability_path(v)?;
-                quote!(::core::option::Option::Some(#p))
-            }
-            (None, true) => quote!(::core::option::Option::Some(::fmi2::Variability::Tunable)),
-            (None, false) => quote!(::core::option::Option::None),
-            (Some(v), true) => {
-                return Err(Error::new(
-                    v.span(),
-                    "`tunable` and `variability` exclude each other",
-                ))
-            }
-        };
-        let calculated = fa.calculated || fa.calculated_from.is_some();
-        let calc_from = match &fa.calculated_from {
-            Some(list) => quote!(::core::option::Option::Some(&[#(#list),*][..])),
-            None => quote!(::core::option::Option::None),
-        };
-        let elem_ty = match &sh {
-            Shape::Scalar(t) | Shape::Array(t, _) | Shape::Vec(t, _) | Shape::Matrix(t, _, _) => {
-                t.clone()
-            }
-        };
-        let start = match &fa.start {
-            Some(e) => {
-                let v = start_value(e);
-                quote!(::core::option::Option::Some::<#elem_ty>(#v))
-            }
-            None => quote!(::core::option::Option::None::<#elem_ty>),
-        };
-        let attrs = quote! {
-            ::fmi2::variables::Attrs {
-                causality: #causality,
-                description: #desc,
-                unit: #unit,
-                min: #min,
-                max: #max,
-                variability: #variability,
-                calculated: #calculated,
-                calculated_from: #calc_from,
-            }
-        };
-        let handle = quote!(<#elem_ty as ::fmi2::variables::Scalar>::Handle);
-        let default_elem = match &fa.start {
-            Some(e) => start_value(e),
-            None => quote!(<#elem_ty as ::fmi2::variables::Scalar>::default_start()),
-        };
-        let fdoc = format!("Handle(s) of `{fmi_name}`.");
-        match &sh {
-            Shape::Scalar(_) => {
-                vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: #handle));
-                declares.push(quote! {
-                    let #local = ::fmi2::variables::declare_scalar::<#elem_ty>(
-                        b, #fmi_name, #start.as_ref(), &#attrs);
-                });
-                reads.push(quote! {
-                    #ident: ::fmi2::variables::Scalar::read(values, vars.#ident)
-                        .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
-                });
-                reads_into.push(quote! {
-                    ::fmi2::variables::Scalar::read_into(&mut self.#ident, values, vars.#ident)
-                        .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
-                });
-                writes.push(
-                    quote!(::fmi2::variables::Scalar::write(&self.#ident, values, vars.#ident);),
-                );
-                defaults.push(quote!(#ident: #default_elem));
-                if fa.min.is_some() || fa.max.is_some() {
-                    checks.push(quote! {
-                        ::fmi2::variables::check_range(#fmi_name, &self.#ident, #min, #max)?;
-                    });
-                }
-            }
-            Shape::Array(_, len) => {
-                vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: [#handle; #len]));
-                declares.push(quote! {
-                    let #local = {
-                        let __start = #start;
-                        let __names = ::fmi2::indexed(#fmi_name, #len);
-                        // `from_fn` calls in index order: value references follow the names.
-                        ::core::array::from_fn(|i| ::fmi2::variables::declare_element::<#elem_ty>(
-                            b, &__names[i], i + 1, __start.as_ref(), &#attrs))
-                    };
-                });
-                reads.push(quote! {
-                    #ident: {
-                        let mut __r = ::core::result::Result::Ok(());
-                        let __v = vars.#ident.map(|h| {
-                            ::fmi2::variables::Scalar::read(values, h).unwrap_or_else(|e| {
-                                __r = ::core::result::Result::Err(::std::format!("{} {e}", #fmi_name));
-                                <#elem_ty as ::fmi2::variables::Scalar>::default_start()
-                            })
-                        });
-                        __r?;
-                        __v
-                    }
-                });
-                reads_into.push(quote! {
-                    for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
-                        ::fmi2::variables::Scalar::read_into(x, values, *h)
-                            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
-                    }
-                });
-                writes.push(quote! {
-                    for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
-                        ::fmi2::variables::Scalar::write(x, values, *h);
-                    }
-                });
-                defaults.push(quote!(#ident: ::core::array::from_fn(|_| #default_elem)));
-                if fa.min.is_some() || fa.max.is_some() {
-                    checks.push(quote! {
-                        for (i, x) in self.#ident.iter().enumerate() {
-                            ::fmi2::variables::check_range(
-                                &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
-                        }
-                    });
-                }
-            }
-            Shape::Vec(_, _) | Shape::Matrix(_, _, _) => {
-                let (names, count) = match &sh {
-                    Shape::Vec(_, l) => (quote!(::fmi2::indexed(#fmi_name, #l)), quote!((#l))),
-                    Shape::Matrix(_, r, c) => (
-                        quote!(::fmi2::variables::matrix_names(#fmi_name, #r, #c)),
-                        quote!((#r) * (#c)),
-                    ),
-                    _ => unreachable!(),
-                };
-                vars_fields.push(quote!(#[doc = #fdoc] #fvis #ident: ::std::vec::Vec<#handle>));
-                declares.push(quote! {
-                    let #local = {
-                        let __start = #start;
-                        #names
-                            .iter()
-                            .enumerate()
-                            .map(|(i, nm)| ::fmi2::variables::declare_element::<#elem_ty>(
-                                b, nm, i + 1, __start.as_ref(), &#attrs))
-                            .collect::<::std::vec::Vec<_>>()
-                    };
-                });
-                reads.push(quote! {
-                    #ident: vars.#ident
-                        .iter()
-                        .map(|h| ::fmi2::variables::Scalar::read(values, *h))
-                        .collect::<::core::result::Result<::std::vec::Vec<_>, _>>()
-                        .map_err(|e| ::std::format!("{} {e}", #fmi_name))?
-                });
-                reads_into.push(quote! {
-                    self.#ident.resize(
-                        vars.#ident.len(),
-                        <#elem_ty as ::fmi2::variables::Scalar>::default_start(),
-                    );
-                    for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
-                        ::fmi2::variables::Scalar::read_into(x, values, *h)
-                            .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
-                    }
-                });
-                writes.push(quote! {
-                    for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
-                        ::fmi2::variables::Scalar::write(x, values, *h);
-                    }
-                });
-                // Default knows no channel count: `n`-sized groups start empty.
-                defaults.push(quote! {
-                    #ident: {
-                        #[allow(unused_variables)]
-                        let n: usize = 0;
-                        (0..#count).map(|_| #default_elem).collect()
-                    }
-                });
-                if fa.min.is_some() || fa.max.is_some() {
-                    checks.push(quote! {
-                        for (i, x) in self.#ident.iter().enumerate() {
-                            ::fmi2::variables::check_range(
-                                &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
-                        }
-                    });
-                }
-            }
-        }
-        var_idents.push(quote!(#ident: #local));
+        field(f, &sa, &mut g)?;
     }
+    let Generated {
+        vars_fields,
+        declares,
+        var_idents,
+        reads,
+        reads_into,
+        writes,
+        defaults,
+        checks,
+    } = g;
 
     let vars_doc =
         format!("Value references of the variables of [`{name}`], in declaration order.");
