@@ -397,6 +397,36 @@ fn field_parts<'f>(
     })
 }
 
+/// What an array and a `Vec` share: reading into, writing and checking element by element.
+fn elementwise_code(p: &FieldParts, g: &mut Generated) {
+    let FieldParts {
+        ident,
+        fmi_name,
+        min,
+        max,
+        ..
+    } = p;
+    g.reads_into.push(quote! {
+        for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
+            ::fmi2::variables::Scalar::read_into(x, values, *h)
+                .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
+        }
+    });
+    g.writes.push(quote! {
+        for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
+            ::fmi2::variables::Scalar::write(x, values, *h);
+        }
+    });
+    if p.has_range {
+        g.checks.push(quote! {
+            for (i, x) in self.#ident.iter().enumerate() {
+                ::fmi2::variables::check_range(
+                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
+            }
+        });
+    }
+}
+
 /// A scalar field: one variable.
 fn scalar_code(p: &FieldParts, g: &mut Generated) {
     let FieldParts {
@@ -450,8 +480,6 @@ fn array_code(p: &FieldParts, len: &Expr, g: &mut Generated) {
         attrs,
         handle,
         default_elem,
-        min,
-        max,
         fdoc,
         ..
     } = p;
@@ -479,27 +507,9 @@ fn array_code(p: &FieldParts, len: &Expr, g: &mut Generated) {
             __v
         }
     });
-    g.reads_into.push(quote! {
-        for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
-            ::fmi2::variables::Scalar::read_into(x, values, *h)
-                .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
-        }
-    });
-    g.writes.push(quote! {
-        for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
-            ::fmi2::variables::Scalar::write(x, values, *h);
-        }
-    });
+    elementwise_code(p, g);
     g.defaults
         .push(quote!(#ident: ::core::array::from_fn(|_| #default_elem)));
-    if p.has_range {
-        g.checks.push(quote! {
-            for (i, x) in self.#ident.iter().enumerate() {
-                ::fmi2::variables::check_range(
-                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
-            }
-        });
-    }
 }
 
 /// A `Vec<T>` of `count` elements named `names` (a list or a row-major matrix).
@@ -514,8 +524,6 @@ fn vec_code(p: &FieldParts, names: TokenStream2, count: TokenStream2, g: &mut Ge
         attrs,
         handle,
         default_elem,
-        min,
-        max,
         fdoc,
         ..
     } = p;
@@ -544,16 +552,8 @@ fn vec_code(p: &FieldParts, names: TokenStream2, count: TokenStream2, g: &mut Ge
             vars.#ident.len(),
             <#elem_ty as ::fmi2::variables::Scalar>::default_start(),
         );
-        for (x, h) in self.#ident.iter_mut().zip(vars.#ident.iter()) {
-            ::fmi2::variables::Scalar::read_into(x, values, *h)
-                .map_err(|e| ::std::format!("{} {e}", #fmi_name))?;
-        }
     });
-    g.writes.push(quote! {
-        for (x, h) in self.#ident.iter().zip(vars.#ident.iter()) {
-            ::fmi2::variables::Scalar::write(x, values, *h);
-        }
-    });
+    elementwise_code(p, g);
     // Default knows no channel count: `n`-sized groups start empty.
     g.defaults.push(quote! {
         #ident: {
@@ -562,14 +562,6 @@ fn vec_code(p: &FieldParts, names: TokenStream2, count: TokenStream2, g: &mut Ge
             (0..#count).map(|_| #default_elem).collect()
         }
     });
-    if p.has_range {
-        g.checks.push(quote! {
-            for (i, x) in self.#ident.iter().enumerate() {
-                ::fmi2::variables::check_range(
-                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
-            }
-        });
-    }
 }
 fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
     let name = &input.ident;
