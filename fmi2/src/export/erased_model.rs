@@ -30,8 +30,6 @@ pub trait ErasedModel: Send {
     ) -> Result<(), ModelError>;
     fn setup_experiment(&mut self, tolerance: Option<f64>);
     fn step_commit(&mut self, no_set_prior: bool);
-    /// A new model of the same type (`fmi2Reset`).
-    fn fresh(&self, values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError>;
     fn clone_box(&self) -> Box<dyn ErasedModel>;
     fn serialize(&self) -> Result<Vec<u8>, String>;
     /// A model of the same type read from `bytes` (never panics on garbage).
@@ -76,9 +74,6 @@ impl<T: Model> ErasedModel for ModelBox<T> {
     }
     fn step_commit(&mut self, no_set_prior: bool) {
         self.0.step_commit(no_set_prior)
-    }
-    fn fresh(&self, values: &Values, ctx: &Context) -> Result<Box<dyn ErasedModel>, ModelError> {
-        create_model::<T>(values, ctx)
     }
     fn clone_box(&self) -> Box<dyn ErasedModel> {
         Box::new(ModelBox(self.0.clone()))

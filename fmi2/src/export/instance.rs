@@ -1,7 +1,7 @@
 //! One FMU instance (what an `fmi2Component` points to), the Co-Simulation state machine, and
 //! the frame every exported function runs in: pointer check, `catch_unwind`, status mapping.
 
-use super::erased_model::ErasedModel;
+use super::erased_model::{CreateFn, ErasedModel};
 use super::logging::Logger;
 use crate::abi::*;
 use crate::model::{
@@ -119,6 +119,8 @@ impl Clock {
 pub struct Instance {
     pub(super) magic: u64,
     pub(super) spec: &'static ModelSpec,
+    /// How the model was created at `fmi2Instantiate`; `fmi2Reset` creates it again so.
+    pub(super) create: CreateFn,
     /// Variables per base type (Real, Integer, Boolean, String), indexed by value reference.
     pub(super) by_type: [Vec<&'static Variable>; 4],
     pub(super) log: Logger,

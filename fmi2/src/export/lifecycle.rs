@@ -147,6 +147,7 @@ pub unsafe fn instantiate(
         let inst = Box::new(Instance {
             magic: INSTANCE_MAGIC,
             spec,
+            create: entry.create,
             by_type,
             log,
             resource_dir,
@@ -328,7 +329,7 @@ pub fn reset(c: Fmi2Component) -> RawStatus {
         inst.require(CALL, ALL_BUT_FATAL)?;
         let values = Values::from_spec(inst.spec);
         let ctx = ctx!(inst);
-        let model = match inst.model.fresh(&values, &ctx) {
+        let model = match (inst.create)(&values, &ctx) {
             Ok(m) => m,
             Err(e) => return Err(inst.model_failure(CALL, e)),
         };
