@@ -3,8 +3,10 @@
 
 use super::*;
 use crate::error::{Error, Result};
+use crate::import::model_description::{
+    causality_name, type_name, Causality, ScalarVariable, Value, VarType,
+};
 use crate::import::{unzip, Fmu};
-use crate::import::model_description::{causality_name, type_name, Causality, ScalarVariable, Value, VarType};
 use crate::system::{SystemBuilder, Transform};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};

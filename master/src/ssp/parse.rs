@@ -274,12 +274,14 @@ impl P<'_> {
                 )?;
                 let suppress_units = match c.attr("suppressUnitConversion") {
                     None => false,
-                    Some(v) => crate::import::model_description::parse_bool(v).ok_or_else(|| {
-                        self.err(
-                            c.line,
-                            format!("suppressUnitConversion=\"{v}\" is not a boolean"),
-                        )
-                    })?,
+                    Some(v) => {
+                        crate::import::model_description::parse_bool(v).ok_or_else(|| {
+                            self.err(
+                                c.line,
+                                format!("suppressUnitConversion=\"{v}\" is not a boolean"),
+                            )
+                        })?
+                    }
                 };
                 flat.edges.push(Edge {
                     from,
@@ -309,9 +311,11 @@ impl P<'_> {
                     factor: self.f64_attr(t, "factor")?.unwrap_or(1.0),
                     offset: self.f64_attr(t, "offset")?.unwrap_or(0.0),
                 },
-                "BooleanMappingTransformation" => Transformation::Boolean(
-                    self.map_entries(t, |s| crate::import::model_description::parse_bool(s).ok_or("not a Boolean"))?,
-                ),
+                "BooleanMappingTransformation" => {
+                    Transformation::Boolean(self.map_entries(t, |s| {
+                        crate::import::model_description::parse_bool(s).ok_or("not a Boolean")
+                    })?)
+                }
                 "IntegerMappingTransformation" => {
                     Transformation::Integer(self.map_entries(t, |s| {
                         s.trim().parse::<i32>().map_err(|_| "not an Integer")

@@ -3,8 +3,8 @@
 
 use super::{Algorithm, RecordSelection, Transform};
 use crate::error::{Error, Result};
-use crate::import::{Fmu, LogLevel};
 use crate::import::model_description::{ScalarVariable, Value};
+use crate::import::{Fmu, LogLevel};
 use std::sync::Arc;
 
 /// A variable's value given as text (e.g. `--start-value`), parsed once its type is known.

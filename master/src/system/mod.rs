@@ -20,8 +20,8 @@ pub use builder::SystemBuilder;
 pub use snapshot::Snapshot;
 
 use crate::error::{Error, Result};
-use crate::import::{FmuState, Instance};
 use crate::import::model_description::VarType;
+use crate::import::{FmuState, Instance};
 use std::ops::Range;
 
 /// The master algorithm of a macro step.
