@@ -224,13 +224,15 @@ def _run(a) -> int:
                    desc=f"{a.command} {a.args[0]}")
         for f in as_completed(futures):
             point, lo, hi = futures[f]
-            if f.status != "finished":
-                err = f.exception()
+            # `result()`, not the status: a chunk that finished on a worker killed before its
+            # result was fetched is "lost" and computed again, and `result()` waits for that.
+            try:
+                r = f.result()
+            except Exception as err:
                 for g in futures:
                     g.cancel()
                 raise RunnerError(f"chunk trials {lo}..{hi}"
-                                  f"{'' if point is None else f' of point {point}'}: {err}")
-            r = f.result()
+                                  f"{'' if point is None else f' of point {point}'}: {err}") from err
             d = staging / f"p{'e' if point is None else point}_{lo:04}_{hi:04}"
             d.mkdir()
             with tarfile.open(fileobj=io.BytesIO(r["tar"]), mode="r:gz") as tar:
