@@ -2,7 +2,6 @@
 //! FMUs and SSP systems, and run the paper's experiments (`experiment`, `sweep`).
 
 use clap::{Parser, Subcommand};
-use master::import::model_description::{causality_name, type_name, variability_name};
 use master::{Algorithm, CsvWriter, Fmu, LogLevel, NoRecorder, RecordSelection, Recorder, Value};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -193,10 +192,10 @@ fn info(file: &Path) -> master::Result<()> {
             if v.is_enumeration {
                 "Enum"
             } else {
-                type_name(v.ty)
+                v.ty.name()
             },
-            causality_name(v.causality),
-            variability_name(v.variability),
+            v.causality.name(),
+            v.variability.name(),
             start,
             v.description,
             unit

@@ -420,18 +420,3 @@ pub fn parse_value(ty: VarType, s: &str) -> std::result::Result<Value, String> {
         VarType::String => Ok(Value::String(s.to_string())),
     }
 }
-
-/// The FMI name of a base type ([`VarType::name`]).
-pub fn type_name(ty: VarType) -> &'static str {
-    ty.name()
-}
-
-/// The FMI name of a causality ([`Causality::name`]).
-pub fn causality_name(c: Causality) -> &'static str {
-    c.name()
-}
-
-/// The FMI name of a variability ([`Variability::name`]).
-pub fn variability_name(v: Variability) -> &'static str {
-    v.name()
-}

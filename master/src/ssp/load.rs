@@ -3,9 +3,7 @@
 
 use super::*;
 use crate::error::{Error, Result};
-use crate::import::model_description::{
-    causality_name, type_name, Causality, ScalarVariable, Value, VarType,
-};
+use crate::import::model_description::{Causality, ScalarVariable, Value, VarType};
 use crate::import::{unzip, Fmu};
 use crate::system::{SystemBuilder, Transform};
 use std::collections::{BTreeMap, BTreeSet};
@@ -291,13 +289,13 @@ fn resolve_transformation(
                     if enumeration {
                         "Enumeration"
                     } else {
-                        type_name(ty)
+                        ty.name()
                     },
                     v.name,
                     if v.is_enumeration {
                         "Enumeration"
                     } else {
-                        type_name(v.ty)
+                        v.ty.name()
                     }
                 ));
             }
@@ -421,7 +419,7 @@ fn check_connectors(c: &SsdComponent, fmu: &Fmu) -> Result<()> {
                 c.name,
                 con.name,
                 con.kind.name(),
-                causality_name(v.causality)
+                v.causality.name()
             )));
         }
         if let Some(t) = con.ty {
@@ -430,8 +428,8 @@ fn check_connectors(c: &SsdComponent, fmu: &Fmu) -> Result<()> {
                     "component {}: connector {} has type {} but the FMU variable is {}",
                     c.name,
                     con.name,
-                    type_name(t),
-                    type_name(v.ty)
+                    t.name(),
+                    v.ty.name()
                 )));
             }
         }

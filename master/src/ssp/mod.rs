@@ -19,7 +19,7 @@ mod parse;
 
 pub use load::{load, load_with, LoadedSsp, Replacement};
 
-use crate::import::model_description::{type_name, Value, VarType};
+use crate::import::model_description::{Value, VarType};
 use crate::system::Algorithm;
 use std::path::PathBuf;
 
@@ -151,20 +151,11 @@ impl Transformation {
                 return Err(format!(
                     "{} cannot transform the {} value {:?}",
                     t.element(),
-                    if e { "Enumeration" } else { type_name(v_ty(v)) },
+                    if e { "Enumeration" } else { v.ty().name() },
                     v
                 ))
             }
         })
-    }
-}
-
-fn v_ty(v: &Value) -> VarType {
-    match v {
-        Value::Real(_) => VarType::Real,
-        Value::Integer(_) => VarType::Integer,
-        Value::Boolean(_) => VarType::Boolean,
-        Value::String(_) => VarType::String,
     }
 }
 

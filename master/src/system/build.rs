@@ -9,7 +9,7 @@ use super::{
 };
 use crate::error::{Error, Result};
 use crate::import::model_description::{
-    causality_name, parse_value, type_name, Causality, ScalarVariable, Value, VarType, Variability,
+    parse_value, Causality, ScalarVariable, Value, VarType, Variability,
 };
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -136,20 +136,20 @@ impl SystemBuilder {
             ) {
                 return Err(Error::system(format!(
                     "{label}: {sc}.{sv} has causality {}, a connection must start at an output",
-                    causality_name(svar.causality)
+                    svar.causality.name()
                 )));
             }
             if evar.causality != Causality::Input {
                 return Err(Error::system(format!(
                     "{label}: {ec}.{ev} has causality {}, a connection must end at an input",
-                    causality_name(evar.causality)
+                    evar.causality.name()
                 )));
             }
             if svar.ty != evar.ty {
                 return Err(Error::system(format!(
                     "{label}: type mismatch: {sc}.{sv} is {} but {ec}.{ev} is {}",
-                    type_name(svar.ty),
-                    type_name(evar.ty)
+                    svar.ty.name(),
+                    evar.ty.name()
                 )));
             }
             let from_name = format!("{sc}.{sv}");
@@ -163,8 +163,8 @@ impl SystemBuilder {
                 if t.ty() != svar.ty {
                     return Err(Error::system(format!(
                         "{label}: a {} transformation cannot apply to {} connectors",
-                        type_name(t.ty()),
-                        type_name(svar.ty)
+                        t.ty().name(),
+                        svar.ty.name()
                     )));
                 }
             }
@@ -282,7 +282,7 @@ impl SystemBuilder {
                         _ => {
                             return Err(Error::system(format!(
                                 "{full} is {} but the value {val:?} is not",
-                                type_name(v.ty)
+                                v.ty.name()
                             )))
                         }
                     }

@@ -2,7 +2,7 @@
 
 use super::{Algorithm, System, VarRef};
 use crate::error::{Error, Result};
-use crate::import::model_description::{type_name, ScalarVariable, Value, VarType};
+use crate::import::model_description::{ScalarVariable, Value, VarType};
 
 impl System {
     /// Names of the recorded columns (without `time`).
@@ -202,7 +202,7 @@ impl System {
             (VarType::String, Value::String(x)) => inst.set_string(&[r.vr], &[x.as_str()]),
             (ty, v) => Err(Error::system(format!(
                 "value {v:?} does not fit a {} variable",
-                type_name(ty)
+                ty.name()
             ))),
         }
     }
