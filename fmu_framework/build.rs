@@ -2,25 +2,11 @@
 //! shipped counts 4 and 15 and for every count in `GOS_FMU_CHANNELS` (set by
 //! `cargo xtask fmus --channels 3,7`).
 
-use std::{env, fs, path::Path};
+include!("../fmi2/build_support/exported_counts.rs");
 
 fn main() {
-    println!("cargo:rerun-if-env-changed=GOS_FMU_CHANNELS");
-    let mut counts = vec![4, 15];
-    for c in env::var("GOS_FMU_CHANNELS").unwrap_or_default().split(',') {
-        let c = c.trim();
-        if c.is_empty() {
-            continue;
-        }
-        match c.parse::<usize>() {
-            Ok(k @ 1..=1000) if !counts.contains(&k) => counts.push(k),
-            Ok(1..=1000) => {}
-            _ => panic!("GOS_FMU_CHANNELS: {c:?} is not a channel count in 1..=1000"),
-        }
-    }
+    let counts = exported_counts(&[4, 15]);
     let pre = counts.iter().map(|k| format!("Preprocessing<{k}>"));
     let post = counts.iter().map(|k| format!("Postprocessing<{k}>"));
-    let models: Vec<String> = pre.chain(post).collect();
-    let out = Path::new(&env::var("OUT_DIR").unwrap()).join("exported_fmus.rs");
-    fs::write(out, format!("fmi2::export_fmus!({});\n", models.join(", "))).unwrap();
+    write_exported_fmus(&pre.chain(post).collect::<Vec<_>>());
 }
