@@ -434,7 +434,7 @@ fn write_summary(
             "per_trial": tr_json,
         })
     };
-    let mut summary = json!({
+    let summary = json!({
         "experiment": "hand",
         "trials": c.trials,
         "seed": c.seed,
@@ -445,10 +445,7 @@ fn write_summary(
         "transparency": transparency_summary,
         "paper": {"framework": {"placed": PAPER[0].1}, "direct": {"placed": PAPER[1].1}},
     });
-    if c.first_trial != 0 {
-        summary["first_trial"] = json!(c.first_trial);
-    }
-    report::write_json(&c.out.join("summary.json"), &summary)?;
+    c.write_summary_json(summary)?;
 
     let mut sorted: Vec<&PlacementResult> = places.iter().collect();
     sorted.sort_by(|a, b| (a.setup.as_str(), a.trial).cmp(&(b.setup.as_str(), b.trial)));

@@ -45,6 +45,15 @@ pub struct CommonOptions {
 }
 
 impl CommonOptions {
+    /// Writes `summary.json` into the output folder, noting the first trial of a part
+    /// (`--trial-range` not starting at 0), so that parts are told apart when merged.
+    pub fn write_summary_json(&self, mut summary: serde_json::Value) -> Result<()> {
+        if self.first_trial != 0 {
+            summary["first_trial"] = serde_json::json!(self.first_trial);
+        }
+        report::write_json(&self.out.join("summary.json"), &summary)
+    }
+
     /// The defaults of experiment `name` with `trials` trials: output into
     /// `results/<name>`, the systems next to this program.
     pub fn defaults(name: &str, trials: usize) -> CommonOptions {

@@ -555,7 +555,7 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
             )
         })
         .collect();
-    let mut summary = json!({
+    let summary = json!({
         "experiment": "wheeled",
         "trials": c.trials,
         "seed": c.seed,
@@ -566,10 +566,7 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
         "results": results,
         "paper": paper,
     });
-    if c.first_trial != 0 {
-        summary["first_trial"] = json!(c.first_trial);
-    }
-    report::write_json(&c.out.join("summary.json"), &summary)?;
+    c.write_summary_json(summary)?;
 
     // Per-trial goals, one row per setup and trial.
     let mut sorted: Vec<&TrialResult> = done.iter().collect();
