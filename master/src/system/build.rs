@@ -5,7 +5,8 @@
 
 use super::builder::Setting;
 use super::{
-    Comp, RecordSelection, StrConn, System, SystemBuilder, Transform, TypedBuffers, XfSlot,
+    Comp, RecordSelection, RecordSources, StrConn, System, SystemBuilder, Transform, TypedBuffers,
+    XfSlot,
 };
 use crate::error::{Error, Result};
 use crate::import::model_description::{
@@ -57,7 +58,7 @@ struct Layout {
     xf_ranges: Vec<[Range<usize>; 3]>,
     str_conns: Vec<StrConn>,
     columns: Vec<String>,
-    record_src: Vec<(u8, usize)>,
+    record_src: RecordSources,
 }
 
 /// The buffer index of a base type (Strings have no buffer).
@@ -388,14 +389,11 @@ impl SystemBuilder {
             .iter()
             .map(|(c, v)| self.full_name(*c, &v.name))
             .collect();
-        let record_src: Vec<(u8, usize)> = r
-            .recorded
-            .iter()
-            .map(|(c, v)| {
-                let k = slot(v.ty).unwrap();
-                (k as u8, out_index(&lay, &ranges, k, *c, v.value_reference))
-            })
-            .collect();
+        let mut record_src = RecordSources::default();
+        for (j, (c, v)) in r.recorded.iter().enumerate() {
+            let k = slot(v.ty).unwrap();
+            record_src[k].push((j, out_index(&lay, &ranges, k, *c, v.value_reference)));
+        }
         Layout {
             lay,
             bufs,

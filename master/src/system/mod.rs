@@ -205,7 +205,7 @@ pub struct System {
     steps: u64,
     variable_step: bool,
     columns: Vec<String>,
-    record_src: Vec<(u8, usize)>,
+    record_src: RecordSources,
     row: Vec<f64>,
     /// FMU states held by the FMUs for handle snapshots: (component, state); freed on drop.
     handles: Vec<Option<(usize, FmuState)>>,
@@ -213,6 +213,10 @@ pub struct System {
     /// (time, steps) where the current step-size grid starts.
     origin: (f64, u64),
 }
+
+/// Per buffer (Real, Integer, Boolean): the recorded variables as (column, index in that
+/// buffer's outputs). One loop per type, so that recording a row does not branch per value.
+pub(crate) type RecordSources = [Vec<(usize, usize)>; 3];
 
 impl Drop for System {
     fn drop(&mut self) {

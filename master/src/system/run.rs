@@ -226,12 +226,15 @@ impl System {
 
     /// Fills the row buffer from the value buffers and hands it to `rec`.
     pub fn record(&mut self, rec: &mut dyn Recorder) -> Result<()> {
-        for (j, &(k, s)) in self.record_src.iter().enumerate() {
-            self.row[j] = match k {
-                0 => self.real.out_f[s],
-                1 => self.int.out_vals[s] as f64,
-                _ => (self.boolean.out_vals[s] != 0) as i32 as f64,
-            };
+        let [real, int, boolean] = &self.record_src;
+        for &(j, s) in real {
+            self.row[j] = self.real.out_f[s];
+        }
+        for &(j, s) in int {
+            self.row[j] = self.int.out_vals[s] as f64;
+        }
+        for &(j, s) in boolean {
+            self.row[j] = (self.boolean.out_vals[s] != 0) as i32 as f64;
         }
         rec.row(self.time, &self.row)
     }
