@@ -146,9 +146,9 @@ struct Handover {
     /// The first write error: rows after it are dropped, and every later `row` and `finish`
     /// returns it.
     error: Option<std::io::Error>,
-    /// Set when the writer is dropped (the writer thread writes what is left and ends) and by
-    /// the writer thread when it ends.
+    /// Set when the [`CsvWriter`] is dropped: the writer thread writes what is left and ends.
     closing: bool,
+    /// Set by the writer thread as it ends (also by a panic), so that nobody waits for it.
     writer_gone: bool,
 }
 
