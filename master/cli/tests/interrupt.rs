@@ -1,5 +1,6 @@
 //! SIGINT/SIGTERM during `master simulate` and `master experiment`: a clean stop with every
-//! completed row kept (valid CSV), finished trials written, and a second signal exits at once.
+//! completed row kept (valid CSV), finished trials written, and a second signal exits at once;
+//! after SIGKILL the rows the writer thread wrote before it are whole.
 
 mod common;
 
@@ -269,4 +270,44 @@ fn timeout_ends_a_hanging_fmu() {
     );
     let left: Vec<_> = std::fs::read_dir(&tmp).unwrap().collect();
     assert!(left.is_empty(), "left in TMPDIR: {left:?}");
+}
+
+/// SIGKILL runs no handler and no destructor: what is in the file then is what the writer
+/// thread wrote on its own. The test FMU's doStep at t = 1 stalls for 30 s; the rows of
+/// t = 0 .. 1 must reach the file during the stall (well before it ends) and survive the kill
+/// whole, as the README promises for an abrupt kill.
+#[test]
+fn a_killed_run_keeps_the_rows_written_before_the_kill() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r.csv");
+    let t0 = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
+        .arg("simulate")
+        .arg(common::passthrough())
+        .args(["--stop-time", "10", "--record", "y,steps"])
+        .args(["--start-value", "fault_call=doStep"])
+        .args(["--start-value", "fault_status=stall"])
+        .args(["--start-value", "fault_time=1"])
+        .arg("--output")
+        .arg(&out)
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    wait_for_rows(&out, 12);
+    assert!(
+        t0.elapsed() < Duration::from_secs(25),
+        "the rows came only when the 30 s stall ended"
+    );
+    signal(&child, "-KILL");
+    let status = wait(&mut child, Duration::from_secs(10));
+    assert_eq!(status.code(), None, "killed by a signal");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 11, "{text}");
+    assert!(text.ends_with('\n'), "{text}");
+    for (i, row) in rows.iter().enumerate() {
+        let cells: Vec<f64> = row.split(',').map(|c| c.parse().unwrap()).collect();
+        assert_eq!(cells.len(), 3, "{row}");
+        assert!((cells[0] - 0.1 * i as f64).abs() < 1e-9, "{row}");
+    }
 }
