@@ -65,6 +65,22 @@ fn simulate(out: &std::path::Path) -> Child {
         .unwrap()
 }
 
+/// `master simulate` of the test FMU whose doStep at t = 1 stalls for 30 s (fault injection),
+/// recording y and steps to `out`; `extra` goes before the output option.
+fn stalling_run(out: &std::path::Path, extra: &[&str]) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_master"));
+    c.arg("simulate")
+        .arg(common::passthrough())
+        .args(["--stop-time", "10", "--record", "y,steps"])
+        .args(extra)
+        .args(["--start-value", "fault_call=doStep"])
+        .args(["--start-value", "fault_status=stall"])
+        .args(["--start-value", "fault_time=1"])
+        .arg("--output")
+        .arg(out);
+    c
+}
+
 fn check_csv(path: &std::path::Path) -> usize {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
@@ -112,15 +128,7 @@ fn second_signal_exits_at_once_without_waiting_for_the_step() {
     for second in ["-INT", "-TERM"] {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("r.csv");
-        let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
-            .arg("simulate")
-            .arg(common::passthrough())
-            .args(["--stop-time", "10", "--record", "y,steps"])
-            .args(["--start-value", "fault_call=doStep"])
-            .args(["--start-value", "fault_status=stall"])
-            .args(["--start-value", "fault_time=1"])
-            .arg("--output")
-            .arg(&out)
+        let mut child = stalling_run(&out, &[])
             .stderr(Stdio::piped())
             .spawn()
             .unwrap();
@@ -239,16 +247,8 @@ fn timeout_ends_a_hanging_fmu() {
     let tmp = dir.path().join("tmp");
     std::fs::create_dir(&tmp).unwrap();
     let t0 = Instant::now();
-    let p = Command::new(env!("CARGO_BIN_EXE_master"))
+    let p = stalling_run(&out, &["--timeout", "1"])
         .env("TMPDIR", &tmp)
-        .arg("simulate")
-        .arg(common::passthrough())
-        .args(["--stop-time", "10", "--record", "y,steps", "--timeout", "1"])
-        .args(["--start-value", "fault_call=doStep"])
-        .args(["--start-value", "fault_status=stall"])
-        .args(["--start-value", "fault_time=1"])
-        .arg("--output")
-        .arg(&out)
         .output()
         .unwrap();
     let took = t0.elapsed();
@@ -281,15 +281,7 @@ fn a_killed_run_keeps_the_rows_written_before_the_kill() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r.csv");
     let t0 = Instant::now();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_master"))
-        .arg("simulate")
-        .arg(common::passthrough())
-        .args(["--stop-time", "10", "--record", "y,steps"])
-        .args(["--start-value", "fault_call=doStep"])
-        .args(["--start-value", "fault_status=stall"])
-        .args(["--start-value", "fault_time=1"])
-        .arg("--output")
-        .arg(&out)
+    let mut child = stalling_run(&out, &[])
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
