@@ -427,45 +427,9 @@ fn experiment_replace() {
     );
 }
 
-/// A `--set` naming a component no setup has is an error naming it (it used to change nothing).
-#[test]
-fn experiment_set_with_an_unknown_component_is_refused() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("e");
-    let (code, stdout, err) = run_master(&[
-        "experiment",
-        "wheeled",
-        "--trials",
-        "1",
-        "--setups",
-        "direct",
-        "--adapt",
-        "1",
-        "--learn",
-        "1",
-        "--task",
-        "1",
-        "--out",
-        out.to_str().unwrap(),
-        "--set",
-        "plnt.seed=3",
-    ]);
-    assert_eq!(code, 1, "{err}");
-    assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(
-        err.contains("--set plnt.seed=3: no setup of this experiment has a component plnt"),
-        "{err}"
-    );
-    assert!(
-        stdout.is_empty() && !out.join("summary.md").exists(),
-        "{stdout}"
-    );
-}
-
-/// A `--set` naming a variable that the component does not have is an error naming it,
-/// before any trial runs.
-#[test]
-fn experiment_set_with_an_unknown_variable_is_refused() {
+/// Runs a one-trial direct wheeled experiment with `--set SET` and checks that it is refused
+/// with one error line holding `message`, before any trial runs.
+fn experiment_set_is_refused(set: &str, message: &str) {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("e");
     let (code, stdout, err) = run_master(&[
@@ -486,16 +450,32 @@ fn experiment_set_with_an_unknown_variable_is_refused() {
         "--systems",
         common::ssp_dir().to_str().unwrap(),
         "--set",
-        "plant.obstacle_sise=1.5",
+        set,
     ]);
     assert_eq!(code, 1, "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(
-        err.contains("--set plant.obstacle_sise=1.5: no variable obstacle_sise in component plant"),
-        "{err}"
-    );
+    assert!(err.contains(message), "{err}");
     assert!(
         stdout.is_empty() && !out.join("summary.md").exists(),
         "{stdout}"
+    );
+}
+
+/// A `--set` naming a component no setup has is an error naming it (it used to change nothing).
+#[test]
+fn experiment_set_with_an_unknown_component_is_refused() {
+    experiment_set_is_refused(
+        "plnt.seed=3",
+        "--set plnt.seed=3: no setup of this experiment has a component plnt",
+    );
+}
+
+/// A `--set` naming a variable that the component does not have is an error naming it,
+/// before any trial runs.
+#[test]
+fn experiment_set_with_an_unknown_variable_is_refused() {
+    experiment_set_is_refused(
+        "plant.obstacle_sise=1.5",
+        "--set plant.obstacle_sise=1.5: no variable obstacle_sise in component plant",
     );
 }
