@@ -78,6 +78,31 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
+/// Runs `experiment` once per (trial range, jobs) into `t/part<range>`, in the order given, and
+/// merges the parts into `t/merged`; returns the part folders and the merged one.
+fn run_parts_and_merge(
+    t: &Path,
+    experiment: &str,
+    parts: &[(&str, &str)],
+    extra: &[&str],
+) -> (Vec<PathBuf>, PathBuf) {
+    let mut dirs = Vec::new();
+    for &(r, jobs) in parts {
+        let p = t.join(format!("part{r}"));
+        let mut a: Vec<&str> = vec!["experiment", experiment, "--trial-range", r, "--jobs", jobs];
+        a.extend(extra);
+        a.extend(["--out", s(&p)]);
+        ok(&master(&a));
+        dirs.push(p);
+    }
+    let merged = t.join("merged");
+    let mut m: Vec<&str> = vec!["experiment", "merge"];
+    m.extend(dirs.iter().map(|p| s(p)));
+    m.extend(["--out", s(&merged)]);
+    ok(&master_plain(&m));
+    (dirs, merged)
+}
+
 #[test]
 fn three_parts_merge_into_the_one_process_run_byte_for_byte() {
     let tmp = tempfile::tempdir().unwrap();
@@ -87,21 +112,13 @@ fn three_parts_merge_into_the_one_process_run_byte_for_byte() {
     a.extend(SHORT);
     a.extend(["--out", s(&whole)]);
     ok(&master(&a));
-    let mut parts = Vec::new();
     // Parts in another order than the trials, with another thread count: neither may matter.
-    for (r, jobs) in [("4..6", "1"), ("0..2", "2"), ("2..4", "1")] {
-        let p = t.join(format!("part{r}"));
-        let mut a: Vec<&str> = vec!["experiment", "wheeled", "--trial-range", r, "--jobs", jobs];
-        a.extend(SHORT);
-        a.extend(["--out", s(&p)]);
-        ok(&master(&a));
-        parts.push(p);
-    }
-    let merged = t.join("merged");
-    let mut m: Vec<&str> = vec!["experiment", "merge"];
-    m.extend(parts.iter().map(|p| s(p)));
-    m.extend(["--out", s(&merged)]);
-    ok(&master_plain(&m));
+    let (parts, merged) = run_parts_and_merge(
+        t,
+        "wheeled",
+        &[("4..6", "1"), ("0..2", "2"), ("2..4", "1")],
+        &SHORT,
+    );
 
     let (fw, fm) = (files(&whole), files(&merged));
     for name in [
@@ -274,35 +291,18 @@ fn hand_parts_merge_into_the_one_process_run_byte_for_byte() {
     // The transparency runs belong to trials 0..3, so the first two parts hold them.
     let tmp = tempfile::tempdir().unwrap();
     let t = tmp.path();
-    let short = [
-        "--settle",
-        "5",
-        "--objects",
-        "1",
-        "--window",
-        "3",
-        "--jobs",
-        "1",
-    ];
+    let short = ["--settle", "5", "--objects", "1", "--window", "3"];
     let whole = t.join("whole");
-    let mut a = vec!["experiment", "hand", "--trials", "4"];
+    let mut a = vec!["experiment", "hand", "--trials", "4", "--jobs", "1"];
     a.extend(short);
     a.extend(["--out", s(&whole)]);
     ok(&master(&a));
-    let mut parts = Vec::new();
-    for r in ["3..4", "0..1", "1..3"] {
-        let p = t.join(format!("part{r}"));
-        let mut a = vec!["experiment", "hand", "--trial-range", r];
-        a.extend(short);
-        a.extend(["--out", s(&p)]);
-        ok(&master(&a));
-        parts.push(p);
-    }
-    let merged = t.join("merged");
-    let mut m: Vec<&str> = vec!["experiment", "merge"];
-    m.extend(parts.iter().map(|p| s(p)));
-    m.extend(["--out", s(&merged)]);
-    ok(&master_plain(&m));
+    let (_, merged) = run_parts_and_merge(
+        t,
+        "hand",
+        &[("3..4", "1"), ("0..1", "1"), ("1..3", "1")],
+        &short,
+    );
     let (fw, fm) = (files(&whole), files(&merged));
     assert!(fw.contains_key(Path::new("transparency_trial02.csv")));
     assert!(fw.contains_key(Path::new("fig1.png")));
