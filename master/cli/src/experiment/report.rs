@@ -216,13 +216,7 @@ where
         .map_err(err)?
         .label("paper")
         .legend(|(x, y)| TriangleMarker::new((x + 6, y), 6, RED.filled()));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(err)?;
+    draw_legend(&mut chart).map_err(err)?;
     for (g, (name, _)) in groups.iter().enumerate() {
         let (px, py) = chart.backend_coord(&(g as f64 + 0.5, 0.0));
         root.draw(&Text::new(
@@ -525,14 +519,20 @@ where
             }
         }
     }
+    draw_legend(&mut chart).map_err(err)?;
+    Ok(())
+}
+
+/// The series' legend: upper right, on a translucent white box.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .position(SeriesLabelPosition::UpperRight)
         .draw()
-        .map_err(err)?;
-    Ok(())
 }
 
 /// One heat map per panel (values `m[x][y]`, annotated with the numbers) over two categorical
