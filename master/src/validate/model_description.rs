@@ -3,33 +3,15 @@
 //! ModelStructure. Problems come in document order, one line each.
 
 use crate::xmltree::{self, Element};
+use fmi2_abi::{Causality, Variability};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::Path;
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Caus {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Vari {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
 
 /// One ScalarVariable as far as the checks need it.
 struct Var {
     name: String,
     vr: Option<u32>,
-    caus: Caus,
+    caus: Causality,
     /// The initial attribute as written, or the default of its (causality, variability) case.
     initial: Option<&'static str>,
     ty: String,
@@ -38,32 +20,9 @@ struct Var {
     line: usize,
 }
 
-fn causality(s: &str) -> Option<Caus> {
-    Some(match s {
-        "parameter" => Caus::Parameter,
-        "calculatedParameter" => Caus::CalculatedParameter,
-        "input" => Caus::Input,
-        "output" => Caus::Output,
-        "local" => Caus::Local,
-        "independent" => Caus::Independent,
-        _ => return None,
-    })
-}
-
-fn variability(s: &str) -> Option<Vari> {
-    Some(match s {
-        "constant" => Vari::Constant,
-        "fixed" => Vari::Fixed,
-        "tunable" => Vari::Tunable,
-        "discrete" => Vari::Discrete,
-        "continuous" => Vari::Continuous,
-        _ => return None,
-    })
-}
-
 /// FMI 2.0 section 2.2.7, the table of causality × variability: is the pair allowed?
-fn legal_pair(c: Caus, v: Vari) -> bool {
-    use {Caus::*, Vari::*};
+fn legal_pair(c: Causality, v: Variability) -> bool {
+    use {Causality::*, Variability::*};
     matches!(
         (c, v),
         (Parameter | CalculatedParameter, Fixed | Tunable)
@@ -76,8 +35,8 @@ fn legal_pair(c: Caus, v: Vari) -> bool {
 
 /// FMI 2.0 section 2.2.7, the table of initial: the allowed values and the default of the
 /// (causality, variability) case (cases A to E of the standard); `None` allowed = must be absent.
-fn initial_case(c: Caus, v: Vari) -> (&'static [&'static str], Option<&'static str>) {
-    use {Caus::*, Vari::*};
+fn initial_case(c: Causality, v: Variability) -> (&'static [&'static str], Option<&'static str>) {
+    use {Causality::*, Variability::*};
     match (c, v) {
         (Output | Local, Constant) => (&["exact"], Some("exact")),
         (Parameter, Fixed | Tunable) => (&["exact"], Some("exact")),
@@ -365,28 +324,28 @@ fn scalar_variable(
     };
     let ty = ty_el.map(|e| e.name.clone()).unwrap_or_default();
     let caus = match sv.attr("causality") {
-        None => Caus::Local,
-        Some(s) => causality(s).unwrap_or_else(|| {
+        None => Causality::Local,
+        Some(s) => Causality::from_name(s).unwrap_or_else(|| {
             p.push(format!(
                 "{}: {what} has an unknown causality \"{s}\"",
                 at(sv)
             ));
-            Caus::Local
+            Causality::Local
         }),
     };
     let vari = match sv.attr("variability") {
         // The standard's default is continuous, which only Real variables can be.
-        None if ty == "Real" || ty.is_empty() => Vari::Continuous,
-        None => Vari::Discrete,
-        Some(s) => variability(s).unwrap_or_else(|| {
+        None if ty == "Real" || ty.is_empty() => Variability::Continuous,
+        None => Variability::Discrete,
+        Some(s) => Variability::from_name(s).unwrap_or_else(|| {
             p.push(format!(
                 "{}: {what} has an unknown variability \"{s}\"",
                 at(sv)
             ));
-            Vari::Continuous
+            Variability::Continuous
         }),
     };
-    if vari == Vari::Continuous && !ty.is_empty() && ty != "Real" {
+    if vari == Variability::Continuous && !ty.is_empty() && ty != "Real" {
         p.push(format!(
             "{}: {what} is of type {ty} and cannot be continuous (only Real variables can)",
             at(sv)
@@ -424,7 +383,7 @@ fn scalar_variable(
         }
     };
     let has_start = ty_el.is_some_and(|e| e.attr("start").is_some());
-    let needs_start = matches!(initial, Some("exact" | "approx")) || caus == Caus::Input;
+    let needs_start = matches!(initial, Some("exact" | "approx")) || caus == Causality::Input;
     if needs_start && !has_start && ty_el.is_some() {
         p.push(format!("{}: {what} has no start value", at(sv)));
     }
@@ -434,7 +393,7 @@ fn scalar_variable(
             at(sv)
         ));
     }
-    if has_start && caus == Caus::Independent {
+    if has_start && caus == Causality::Independent {
         p.push(format!(
             "{}: {what} is independent but has a start value",
             at(sv)
@@ -590,7 +549,7 @@ fn check_model_structure(root: &Element, vars: &[Var], p: &mut Vec<String>) {
     let (outputs, _) = list("Outputs");
     let listed: BTreeSet<usize> = outputs.iter().map(|(k, _)| *k).collect();
     for (i, v) in vars.iter().enumerate() {
-        if v.caus == Caus::Output && !listed.contains(&(i + 1)) {
+        if v.caus == Causality::Output && !listed.contains(&(i + 1)) {
             p.push(format!(
                 "modelDescription.xml:{}: output \"{}\" is missing from <ModelStructure><Outputs>",
                 v.line, v.name
@@ -598,7 +557,7 @@ fn check_model_structure(root: &Element, vars: &[Var], p: &mut Vec<String>) {
         }
     }
     for (k, u) in &outputs {
-        if vars[k - 1].caus != Caus::Output {
+        if vars[k - 1].caus != Causality::Output {
             p.push(format!(
                 "{}: <Outputs> lists \"{}\", which is not an output",
                 at(u),
@@ -621,7 +580,9 @@ fn check_model_structure(root: &Element, vars: &[Var], p: &mut Vec<String>) {
     let approx_or_calc = |v: &Var| matches!(v.initial, Some("approx" | "calculated"));
     let mut expected = BTreeSet::new();
     for (i, v) in vars.iter().enumerate() {
-        if (v.caus == Caus::Output && approx_or_calc(v)) || v.caus == Caus::CalculatedParameter {
+        if (v.caus == Causality::Output && approx_or_calc(v))
+            || v.caus == Causality::CalculatedParameter
+        {
             expected.insert(i + 1);
         }
     }
