@@ -369,9 +369,19 @@ fn parse_timeout(s: &str) -> Result<f64, String> {
     }
 }
 
-/// Parses the command line, runs the command and returns its exit status.
+/// Parses the process's command line, runs the command and returns its exit status.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    ExitCode::from(run(std::env::args_os()))
+}
+
+/// Parses `args` (the first is the program's name), runs the command and returns its exit status
+/// (the `gos-master` console script of the Python package calls this).
+pub fn run<I, T>(args: I) -> u8
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = Cli::parse_from(args);
     master::interrupt::install();
     let r = match &cli.command {
         Command::Info { file } => info(file),
@@ -380,7 +390,7 @@ pub fn main() -> ExitCode {
             for lib in preload {
                 if let Err(e) = master::preload_library(lib) {
                     eprintln!("error: {e}");
-                    return ExitCode::FAILURE;
+                    return 1;
                 }
             }
             let problems = master::validate::validate(file);
@@ -389,27 +399,27 @@ pub fn main() -> ExitCode {
             }
             if problems.is_empty() {
                 eprintln!("{}: no problems found", file.display());
-                return ExitCode::SUCCESS;
+                return 0;
             }
             eprintln!("{}: {} problem(s)", file.display(), problems.len());
-            return ExitCode::FAILURE;
+            return 1;
         }
         Command::Experiment(c) => crate::experiment::command(c),
         Command::Sweep(c) => crate::experiment::sweep::command(c),
     };
     match r {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => 0,
         Err(e) => {
             let msg = e.to_string().replace('\n', " ");
             if master::interrupt::timed_out() {
                 eprintln!("error: --timeout: stopped, {msg}");
-                return ExitCode::from(master::interrupt::EXIT_TIMEOUT);
+                return master::interrupt::EXIT_TIMEOUT;
             }
             eprintln!("error: {msg}");
             if matches!(e, master::Error::Interrupted { .. }) || master::interrupt::interrupted() {
-                ExitCode::from(master::interrupt::EXIT_INTERRUPTED)
+                master::interrupt::EXIT_INTERRUPTED
             } else {
-                ExitCode::FAILURE
+                1
             }
         }
     }
