@@ -109,9 +109,14 @@ impl<T> Outcome<T> {
     }
 }
 
-/// Where the packaged systems are: `--systems DIR`, else `target/ssp` next to this executable
-/// (`target/release/master` → `target/ssp`), else `./target/ssp`.
+/// Where the packaged systems are: `--systems DIR`, else `$GOS_SYSTEMS` (the `gos-master`
+/// console script of the Python package sets it to the package's systems), else `ssp` beside
+/// this executable's folder (`target/release/master` → `target/ssp`, `target/dist/bin/master` →
+/// `target/dist/ssp`), else `./target/ssp`.
 pub fn default_systems_dir() -> PathBuf {
+    if let Some(d) = std::env::var_os("GOS_SYSTEMS").filter(|d| !d.is_empty()) {
+        return PathBuf::from(d);
+    }
     if let Ok(exe) = std::env::current_exe() {
         if let Some(target) = exe.parent().and_then(Path::parent) {
             let d = target.join("ssp");

@@ -43,3 +43,8 @@ def fmu(name: str) -> str:
 def ssp(name: str) -> str:
     """The path of the paper's system `name` as a self-contained ``.ssp``."""
     return _named("ssp", ".ssp", name)
+
+
+from gos_fmi._run import MasterError, State, System, simulate  # noqa: E402
+
+__all__ = ["MasterError", "State", "System", "simulate", "fmu", "fmus", "ssp", "systems"]

@@ -1,0 +1,222 @@
+//! `simulate`: one run of an FMU or a system, as `master simulate` does it, recorded in memory.
+
+use crate::convert::dtype_code;
+use crate::{master_err, SIGNAL_POLL};
+use master::simulation::{RunEnd, SimulateOptions, Simulation};
+use master::{Algorithm, RecordSelection, Results, StopToken, VarType};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyBytes;
+use std::path::PathBuf;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+/// What a run gives back to the Python side.
+struct Table {
+    columns: Vec<String>,
+    dtypes: Vec<&'static str>,
+    /// Row-major, `1 + columns` values per row, the time first.
+    data: Vec<f64>,
+    /// Why the run ended early: an FMU terminated it (`fmi2Terminated`), or the timeout.
+    ended: Option<String>,
+}
+
+/// Orders the columns of a single FMU as fmpy's recorder does: Real, then Integer and
+/// Enumeration, then Boolean, each in model-description order.
+fn fmpy_order(sys: &master::System) -> Vec<usize> {
+    let group = |t: VarType| match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    };
+    let mut keys: Vec<(usize, usize, usize)> = sys
+        .columns()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| match sys.variable(c) {
+            Ok((r, v)) => (group(r.ty()), v.line, i),
+            Err(_) => (4, 0, i),
+        })
+        .collect();
+    keys.sort_unstable();
+    keys.into_iter().map(|k| k.2).collect()
+}
+
+fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
+    let mut sim = Simulation::prepare(&path, &opts)?;
+    let mut results = Results::new();
+    let end = sim.run(&mut results, None);
+    let ended = match end {
+        Ok(RunEnd::Completed) => None,
+        Ok(RunEnd::Terminated(message)) => Some(message),
+        // A timeout keeps what was computed, as fmpy's `timeout` does.
+        Err(master::Error::Interrupted { time }) if opts.stop.is_some() => {
+            Some(format!("stopped at t = {time}"))
+        }
+        Err(e) => return Err(e),
+    };
+    let sys = &sim.system;
+    let single = sys.component_names().len() == 1 && path_is_fmu(&path);
+    let order: Vec<usize> = if single {
+        fmpy_order(sys)
+    } else {
+        (0..sys.columns().len()).collect()
+    };
+    let columns: Vec<String> = order.iter().map(|&i| results.columns[i].clone()).collect();
+    let dtypes = columns
+        .iter()
+        .map(|c| sys.variable(c).map(|(r, _)| dtype_code(r.ty())).unwrap_or("d"))
+        .collect();
+    let width = results.columns.len() + 1;
+    let mut data = Vec::with_capacity(results.data.len());
+    for row in results.data.chunks_exact(width) {
+        data.push(row[0]);
+        data.extend(order.iter().map(|&i| row[1 + i]));
+    }
+    Ok(Table {
+        columns,
+        dtypes,
+        data,
+        ended,
+    })
+}
+
+fn path_is_fmu(path: &std::path::Path) -> bool {
+    !matches!(
+        path.extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase())
+            .as_deref(),
+        Some("ssp") | Some("ssd")
+    )
+}
+
+/// Runs an FMU or a system and returns `(columns, dtypes, data, ended)`: the recorded variables
+/// (without `time`), their dtype codes, the rows as little-endian float64 bytes (time first),
+/// and why the run ended before the stop time (None when it did not). The Python function
+/// `gos_fmi.simulate` documents the arguments.
+#[pyfunction]
+#[pyo3(signature = (path, *, start_time=None, stop_time=None, step_size=None,
+    output_interval=None, start_values=Vec::new(), input_csv=None, input_table=None,
+    output=None, algorithm=None, order=None, tolerance=None, replace=Vec::new(), timeout=None,
+    quiet=false))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub fn simulate<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    start_time: Option<f64>,
+    stop_time: Option<f64>,
+    step_size: Option<f64>,
+    output_interval: Option<f64>,
+    start_values: Vec<String>,
+    input_csv: Option<PathBuf>,
+    input_table: Option<(Vec<String>, Vec<f64>, Vec<Vec<f64>>)>,
+    output: Option<Vec<String>>,
+    algorithm: Option<String>,
+    order: Option<Vec<String>>,
+    tolerance: Option<f64>,
+    replace: Vec<(String, PathBuf)>,
+    timeout: Option<f64>,
+    quiet: bool,
+) -> PyResult<(Vec<String>, Vec<&'static str>, Bound<'py, PyBytes>, Option<String>)> {
+    crate::log_bridge::install();
+    let positive = |name: &str, v: Option<f64>| match v {
+        Some(x) if !(x > 0.0 && x.is_finite()) => Err(PyValueError::new_err(format!(
+            "{name} must be a positive number, got {x}"
+        ))),
+        _ => Ok(()),
+    };
+    positive("step_size", step_size)?;
+    positive("output_interval", output_interval)?;
+    positive("tolerance", tolerance)?;
+    positive("timeout", timeout)?;
+    let algorithm = algorithm
+        .map(|a| {
+            a.parse::<Algorithm>().map_err(|_| {
+                PyValueError::new_err(format!(
+                    "algorithm must be 'jacobi' or 'gauss-seidel', got {a:?}"
+                ))
+            })
+        })
+        .transpose()?;
+    let input = match (input_csv, input_table) {
+        (Some(p), _) => Some(master::input::InputFile::read(&p).map_err(master_err)?),
+        (None, Some((names, times, columns))) => Some(
+            master::input::InputFile::from_columns(names, times, columns).map_err(master_err)?,
+        ),
+        (None, None) => None,
+    };
+    let stop = StopToken::new();
+    let opts = SimulateOptions {
+        start_time,
+        stop_time,
+        step_size,
+        start_values,
+        algorithm,
+        order,
+        record: output.map(RecordSelection::Names),
+        tolerance,
+        replace: replace
+            .into_iter()
+            .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
+            .collect(),
+        input,
+        output_interval,
+        log_level: if quiet {
+            master::LogLevel::Quiet
+        } else {
+            master::LogLevel::Normal
+        },
+        stop: Some(stop.clone()),
+        ..SimulateOptions::default()
+    };
+    let (done_tx, done_rx) = mpsc::channel::<()>();
+    let worker = std::thread::Builder::new()
+        .name("gos_fmi simulate".into())
+        .spawn(move || {
+            let r = run(path, opts);
+            let _ = done_tx.send(());
+            r
+        })
+        .map_err(|e| {
+            crate::MasterError::new_err(format!("cannot start the simulation thread: {e}"))
+        })?;
+    let started = Instant::now();
+    let limit = timeout.map(Duration::from_secs_f64);
+    loop {
+        match py.detach(|| done_rx.recv_timeout(SIGNAL_POLL)) {
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+            _ => break,
+        }
+        if let Err(e) = py.check_signals() {
+            // Ctrl-C (or another signal whose handler raised): stop after the current step and
+            // wait for the worker, which drops the system and removes its unpacked folders.
+            stop.request();
+            let _ = py.detach(|| worker.join());
+            return Err(e);
+        }
+        if limit.is_some_and(|l| started.elapsed() >= l) {
+            stop.request();
+        }
+    }
+    let table = match py.detach(|| worker.join()) {
+        Ok(r) => r.map_err(master_err)?,
+        Err(_) => {
+            return Err(crate::MasterError::new_err(
+                "the simulation thread panicked",
+            ))
+        }
+    };
+    let mut bytes = Vec::with_capacity(table.data.len() * 8);
+    for x in &table.data {
+        bytes.extend_from_slice(&x.to_le_bytes());
+    }
+    let ended = match (&table.ended, limit) {
+        (Some(m), Some(l)) if stop.is_requested() && started.elapsed() >= l => Some(format!(
+            "timeout: {:.3} s of wall time passed, {m}",
+            l.as_secs_f64()
+        )),
+        (m, _) => m.clone(),
+    };
+    Ok((table.columns, table.dtypes, PyBytes::new(py, &bytes), ended))
+}

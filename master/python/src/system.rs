@@ -1,0 +1,292 @@
+//! `System`: an FMU or a system stepped from Python. Values set before the first step (or
+//! [`System::initialize`]) are start values and parameters; after it they are set on the
+//! running instances. The GIL is released while the master loads and steps.
+
+use crate::convert::{from_value, to_value};
+use crate::master_err;
+use master::{Algorithm, SystemBuilder, VarType};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict};
+use std::path::PathBuf;
+use std::sync::{Mutex, MutexGuard};
+
+enum Phase {
+    /// Loaded, not yet initialized: sets go to the builder.
+    Configuring(Box<SystemBuilder>),
+    Running(Box<master::System>),
+    Closed,
+}
+
+/// An FMU (`.fmu`) or a system (`.ssp`, `.ssd`) loaded into the master.
+#[pyclass(module = "gos_fmi._native")]
+pub struct System {
+    phase: Mutex<Phase>,
+}
+
+/// A saved state of every instance of a `System` (`System.save_state()`).
+#[pyclass(module = "gos_fmi._native")]
+pub struct State {
+    snapshot: master::Snapshot,
+}
+
+#[pymethods]
+impl State {
+    /// The time the state was saved at.
+    #[getter]
+    fn time(&self) -> f64 {
+        self.snapshot.time()
+    }
+}
+
+fn closed() -> PyErr {
+    crate::MasterError::new_err("the System is closed")
+}
+
+impl System {
+    fn lock(&self) -> MutexGuard<'_, Phase> {
+        // A panic inside the master poisons nothing we rely on: the phase is still whole.
+        self.phase.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// The running system, initializing it first if it is still being configured.
+    fn running<'a>(
+        py: Python<'_>,
+        phase: &'a mut MutexGuard<'_, Phase>,
+    ) -> PyResult<&'a mut master::System> {
+        if let Phase::Configuring(b) = &mut **phase {
+            let built = py.detach(|| b.build()).map_err(master_err)?;
+            **phase = Phase::Running(Box::new(built));
+        }
+        match &mut **phase {
+            Phase::Running(s) => Ok(s),
+            _ => Err(closed()),
+        }
+    }
+}
+
+#[pymethods]
+impl System {
+    /// Loads `path`; the other arguments are those of `gos_fmi.simulate`.
+    #[new]
+    #[pyo3(signature = (path, *, start_time=None, stop_time=None, step_size=None,
+        algorithm=None, tolerance=None, replace=Vec::new(), start_values=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        path: PathBuf,
+        start_time: Option<f64>,
+        stop_time: Option<f64>,
+        step_size: Option<f64>,
+        algorithm: Option<String>,
+        tolerance: Option<f64>,
+        replace: Vec<(String, PathBuf)>,
+        start_values: Option<Bound<'_, PyDict>>,
+    ) -> PyResult<System> {
+        crate::log_bridge::install();
+        if let Some(h) = step_size.filter(|h| !(*h > 0.0 && h.is_finite())) {
+            return Err(PyValueError::new_err(format!(
+                "step_size must be a positive number, got {h}"
+            )));
+        }
+        let algorithm = algorithm
+            .map(|a| {
+                a.parse::<Algorithm>().map_err(|_| {
+                    PyValueError::new_err(format!(
+                        "algorithm must be 'jacobi' or 'gauss-seidel', got {a:?}"
+                    ))
+                })
+            })
+            .transpose()?;
+        let replacements: Vec<master::ssp::Replacement> = replace
+            .into_iter()
+            .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
+            .collect();
+        let (mut b, _) = py
+            .detach(|| master::load_named_with(&path, &replacements))
+            .map_err(master_err)?;
+        // As `master simulate` and fmpy (set_stop_time=True) set up the experiment.
+        b.define_stop_time(true);
+        if let Some(t) = start_time {
+            b.start_time(t);
+        }
+        if let Some(t) = stop_time {
+            b.stop_time(t);
+        }
+        if let Some(h) = step_size {
+            b.step_size(h);
+        }
+        if let Some(a) = algorithm {
+            b.algorithm(a);
+        }
+        if let Some(t) = tolerance {
+            b.tolerance(t);
+        }
+        let sys = System {
+            phase: Mutex::new(Phase::Configuring(Box::new(b))),
+        };
+        if let Some(values) = start_values {
+            for (k, v) in values.iter() {
+                let name: String = k.extract().map_err(|_| {
+                    PyTypeError::new_err("start_values: the keys must be variable names (str)")
+                })?;
+                sys.set(py, &name, &v)?;
+            }
+        }
+        Ok(sys)
+    }
+
+    /// Sets a variable by name (`component.variable` in a system): a start value or parameter
+    /// before initialization, an input or tunable parameter after it.
+    fn set(&self, py: Python<'_>, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mut phase = self.lock();
+        match &mut *phase {
+            Phase::Configuring(b) => {
+                let v = b.variable(name).map_err(master_err)?;
+                let value = to_value(name, v.ty, value)?;
+                b.set("", name, value);
+                Ok(())
+            }
+            Phase::Running(s) => {
+                let (r, _) = s.variable(name).map_err(master_err)?;
+                let value = to_value(name, r.ty(), value)?;
+                py.detach(|| s.set_value(name, value)).map_err(master_err)
+            }
+            Phase::Closed => Err(closed()),
+        }
+    }
+
+    /// Ends initialization (`fmi2ExitInitializationMode` of every instance). The first `step`
+    /// or read does it by itself.
+    fn initialize(&self, py: Python<'_>) -> PyResult<()> {
+        let mut phase = self.lock();
+        System::running(py, &mut phase).map(|_| ())
+    }
+
+    /// Does `n` macro steps (default 1).
+    #[pyo3(signature = (n=1))]
+    fn step(&self, py: Python<'_>, n: u64) -> PyResult<()> {
+        let mut phase = self.lock();
+        let sys = System::running(py, &mut phase)?;
+        py.detach(|| {
+            for _ in 0..n {
+                sys.step()?;
+            }
+            Ok(())
+        })
+        .map_err(master_err)
+    }
+
+    /// Steps until `time` (the last step shortened if the FMUs allow it).
+    fn advance_to(&self, py: Python<'_>, time: f64) -> PyResult<()> {
+        let mut phase = self.lock();
+        let sys = System::running(py, &mut phase)?;
+        py.detach(|| sys.advance_to(time, &mut master::NoRecorder, None))
+            .map_err(master_err)
+    }
+
+    /// The value of one variable (float, int, bool or str).
+    fn get(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        let mut phase = self.lock();
+        let sys = System::running(py, &mut phase)?;
+        let v = sys.value(name).map_err(master_err)?;
+        from_value(py, v)
+    }
+
+    /// The values of `names` as float64, little-endian bytes (the Python side makes the array).
+    fn get_reals<'py>(&self, py: Python<'py>, names: Vec<String>) -> PyResult<Bound<'py, PyBytes>> {
+        let mut phase = self.lock();
+        let sys = System::running(py, &mut phase)?;
+        let mut bytes = Vec::with_capacity(names.len() * 8);
+        for n in &names {
+            let (r, _) = sys.variable(n).map_err(master_err)?;
+            if r.ty() == VarType::String {
+                return Err(PyTypeError::new_err(format!(
+                    "{n} is a String variable: read it with get()"
+                )));
+            }
+            let x = match sys.get(r).map_err(master_err)? {
+                master::Value::Real(x) => x,
+                master::Value::Integer(i) => i as f64,
+                master::Value::Boolean(b) => b as i32 as f64,
+                master::Value::String(_) => unreachable!(),
+            };
+            bytes.extend_from_slice(&x.to_le_bytes());
+        }
+        Ok(PyBytes::new(py, &bytes))
+    }
+
+    /// Saves the state of every instance (`fmi2GetFMUstate`), the time and the exchanged values.
+    fn save_state(&self, py: Python<'_>) -> PyResult<State> {
+        let mut phase = self.lock();
+        let sys = System::running(py, &mut phase)?;
+        let snapshot = py.detach(|| sys.save_state()).map_err(master_err)?;
+        Ok(State { snapshot })
+    }
+
+    /// Returns every instance to a state saved by this system.
+    fn restore_state(&self, py: Python<'_>, state: &State) -> PyResult<()> {
+        let mut phase = self.lock();
+        let sys = System::running(py, &mut phase)?;
+        py.detach(|| sys.restore_state(&state.snapshot))
+            .map_err(master_err)
+    }
+
+    /// Terminates and frees every instance and removes the unpacked files. Idempotent.
+    fn close(&self, py: Python<'_>) -> PyResult<()> {
+        let old = std::mem::replace(&mut *self.lock(), Phase::Closed);
+        py.detach(move || match old {
+            Phase::Running(mut s) => {
+                let r = s.terminate();
+                drop(s);
+                r
+            }
+            _ => Ok(()),
+        })
+        .map_err(master_err)
+    }
+
+    /// The simulation time.
+    #[getter]
+    fn time(&self, py: Python<'_>) -> PyResult<f64> {
+        let mut phase = self.lock();
+        Ok(System::running(py, &mut phase)?.time())
+    }
+
+    /// The macro step size.
+    #[getter]
+    fn step_size(&self, py: Python<'_>) -> PyResult<f64> {
+        let mut phase = self.lock();
+        Ok(System::running(py, &mut phase)?.step_size())
+    }
+
+    /// The stop time of the experiment.
+    #[getter]
+    fn stop_time(&self, py: Python<'_>) -> PyResult<f64> {
+        let mut phase = self.lock();
+        Ok(System::running(py, &mut phase)?.stop_time())
+    }
+
+    /// The macro steps done.
+    #[getter]
+    fn steps(&self, py: Python<'_>) -> PyResult<u64> {
+        let mut phase = self.lock();
+        Ok(System::running(py, &mut phase)?.steps())
+    }
+
+    /// The component names (one, the model's, for a single FMU).
+    #[getter]
+    fn components(&self) -> PyResult<Vec<String>> {
+        match &*self.lock() {
+            Phase::Configuring(b) => Ok(b.component_names()),
+            Phase::Running(s) => Ok(s.component_names().iter().map(|c| c.to_string()).collect()),
+            Phase::Closed => Err(closed()),
+        }
+    }
+
+    /// True once `close()` ran.
+    #[getter]
+    fn closed(&self) -> bool {
+        matches!(&*self.lock(), Phase::Closed)
+    }
+}

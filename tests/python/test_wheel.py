@@ -1,0 +1,380 @@
+"""The Python package as a user installs it: `pip install target/dist/gos_fmi-*.whl` into a fresh venv that has
+nothing but the wheel, NumPy and fmpy (pinned by tests/python/requirements.txt), every check run by that venv's
+python from an empty folder with no PYTHONPATH and no LD_LIBRARY_PATH, so nothing of the source tree can be
+imported. The referee for `simulate` is fmpy.simulate_fmu (bit for bit, also the field names and dtypes); for the
+systems it is the CSV of the native `master simulate`."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+
+import xcheck
+from conftest import MASTER, ROOT, TARGET
+
+DIST = TARGET / "dist"
+REQUIREMENTS = ROOT / "tests" / "python" / "requirements.txt"
+SHIPPED = sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml"))
+SYSTEMS = sorted(p.stem for p in (ROOT / "master" / "systems").glob("*.ssd"))
+
+
+def wheel() -> pathlib.Path:
+    wheels = sorted(DIST.glob("gos_fmi-*.whl"))
+    assert wheels, f"no wheel in {DIST}: `cargo xtask dist` builds it (`cargo xtask test` runs it)"
+    assert len(wheels) == 1, f"more than one wheel in {DIST}: {[w.name for w in wheels]}"
+    return wheels[0]
+
+
+def clean_env(**extra) -> dict:
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("PYTHONPATH", "LD_LIBRARY_PATH", "PYTHONHOME", "VIRTUAL_ENV")}
+    env.update(extra)
+    return env
+
+
+@pytest.fixture(scope="session")
+def venv(tmp_path_factory) -> pathlib.Path:
+    """A venv with only the wheel, numpy and fmpy (and their pinned dependencies), made anew whenever the wheel
+    or the pins change."""
+    whl = wheel()
+    key = hashlib.sha256(whl.read_bytes() + REQUIREMENTS.read_bytes()).hexdigest()
+    root = TARGET / "wheel-venv"
+    stamp = root / "installed.sha256"
+    if not (stamp.is_file() and stamp.read_text() == key):
+        shutil.rmtree(root, ignore_errors=True)
+        subprocess.run([sys.executable, "-m", "venv", str(root)], check=True, env=clean_env())
+        subprocess.run([str(root / "bin" / "python"), "-m", "pip", "install", "--quiet",
+                        "--disable-pip-version-check", str(whl), "numpy", "FMPy", "plotly",
+                        "-c", str(REQUIREMENTS)], check=True, env=clean_env(), cwd=tmp_path_factory.mktemp("pip"))
+        stamp.write_text(key)
+    return root
+
+
+def run_py(venv: pathlib.Path, code: str, *args, cwd: pathlib.Path, timeout=600, check=True, **env):
+    """Runs `code` in the venv's python from `cwd`; returns the CompletedProcess."""
+    p = subprocess.run([str(venv / "bin" / "python"), "-c", textwrap.dedent(code), *map(str, args)],
+                       cwd=cwd, env=clean_env(**env), capture_output=True, text=True, timeout=timeout)
+    if check and p.returncode != 0:
+        raise AssertionError(f"exit {p.returncode}\nstdout:\n{p.stdout[-4000:]}\nstderr:\n{p.stderr[-4000:]}")
+    return p
+
+
+def json_py(venv, code, *args, cwd, **kw):
+    """`run_py` whose last stdout line is JSON."""
+    return json.loads(run_py(venv, code, *args, cwd=cwd, **kw).stdout.strip().splitlines()[-1])
+
+
+def test_the_package_comes_from_the_venv_with_every_fmu_and_system(venv, tmp_path):
+    r = json_py(venv, """
+        import json, os, gos_fmi, fmpy
+        print(json.dumps({"file": gos_fmi.__file__, "fmus": gos_fmi.fmus(), "systems": gos_fmi.systems(),
+                          "paths": [gos_fmi.fmu(n) for n in gos_fmi.fmus()] + [gos_fmi.ssp(n) for n in gos_fmi.systems()]}))
+    """, cwd=tmp_path)
+    assert pathlib.Path(r["file"]).is_relative_to(venv), r["file"]
+    assert not pathlib.Path(r["file"]).is_relative_to(ROOT / "master"), r["file"]
+    assert r["fmus"] == SHIPPED
+    assert r["systems"] == SYSTEMS
+    assert all(pathlib.Path(p).is_file() for p in r["paths"])
+    err = run_py(venv, "import gos_fmi; gos_fmi.fmu('NoSuchRobot')", cwd=tmp_path, check=False)
+    assert err.returncode == 1 and "ValueError: no FMU named 'NoSuchRobot'" in err.stderr, err.stderr
+
+
+def test_every_bundled_fmu_passes_fmpy_validate_and_runs_in_fmpy(venv, tmp_path):
+    fmpy_cli = venv / "bin" / "fmpy"
+    r = json_py(venv, """
+        import json, gos_fmi
+        print(json.dumps([gos_fmi.fmu(n) for n in gos_fmi.fmus()]))
+    """, cwd=tmp_path)
+    for path in r:
+        p = subprocess.run([str(fmpy_cli), "validate", path], capture_output=True, text=True, env=clean_env(),
+                           cwd=tmp_path, timeout=120)
+        assert p.returncode == 0 and "problems" not in p.stdout.lower().replace("no problems", ""), \
+            f"{path}: {p.stdout}{p.stderr}"
+    rows = json_py(venv, """
+        import json, gos_fmi
+        from fmpy import simulate_fmu
+        out = {}
+        for n in gos_fmi.fmus():
+            r = simulate_fmu(gos_fmi.fmu(n), stop_time=0.5, output_interval=0.125)
+            out[n] = len(r)
+        print(json.dumps(out))
+    """, cwd=tmp_path)
+    assert rows == {n: 5 for n in SHIPPED}
+
+
+# The inputs that make each FMU do more than pass constants through (as tests/python/test_master_vs_fmpy.py).
+COMPARE = """
+    import json, sys
+    import numpy as np
+    import gos_fmi
+    from fmpy import read_model_description, simulate_fmu
+    EXTRA = {"Postprocessing4": {"mode": "qlearning", "t_passive_end": 1.0},
+             "Postprocessing15": {"mode": "schedule", "trigger": False}}
+    h = 0.125
+    report = {}
+    for path in sys.argv[1:]:
+        md = read_model_description(path)
+        names = {v.name for v in md.modelVariables}
+        stop = 3.0 if md.modelName in ("WheeledRobot", "Hand") else 10.0
+        starts, k = {}, 0
+        for v in md.modelVariables:
+            if v.causality == "input" and v.type == "Real":
+                x = (0.3 + 0.05 * (k // 2)) * (-1) ** k
+                if v.start is not None and float(v.start) > 0:
+                    x = abs(x)
+                x = max(x, float(v.min)) if v.min is not None else x
+                x = min(x, float(v.max)) if v.max is not None else x
+                starts[v.name] = x
+                k += 1
+        starts.update(EXTRA.get(md.modelName, {}))
+        if "physics_step" in names:
+            starts["physics_step"] = h / 8
+        outputs = [v.name for v in md.modelVariables if v.causality == "output" and v.type != "String"]
+        for output in (None, outputs[::-1]):
+            ref = simulate_fmu(path, fmi_type="CoSimulation", stop_time=stop, step_size=h, output_interval=h,
+                               start_values=starts, output=output)
+            ours = gos_fmi.simulate(path, stop_time=stop, step_size=h, start_values=starts, output=output)
+            moving = [n for n in ref.dtype.names[1:] if len(set(ref[n].tolist())) > 1]
+            report[f"{md.modelName} {'default' if output is None else 'listed'}"] = {
+                "ref_dtype": str(ref.dtype.descr), "our_dtype": str(ours.dtype.descr),
+                "rows": [len(ref), len(ours)], "same_bytes": ref.tobytes() == ours.tobytes(),
+                "type": type(ours).__name__, "moving": moving}
+    print(json.dumps(report))
+"""
+
+
+def test_simulate_equals_fmpy_simulate_fmu_bit_for_bit_on_every_fmu(venv, tmp_path):
+    """Our FMUs (from the package) and the test FMUs: the same field names in the same order, the same dtypes,
+    the same bytes; with the default outputs and with a list of outputs in another order (fmpy records in
+    model-description order, grouped Real, Integer, Boolean, whatever the list's order)."""
+    test_fmus = sorted((DIST / "fmu-test").glob("*.fmu"))
+    assert {p.stem for p in test_fmus} >= {"Passthrough"}, test_fmus
+    paths = json_py(venv, "import json, gos_fmi; print(json.dumps([gos_fmi.fmu(n) for n in gos_fmi.fmus()]))",
+                    cwd=tmp_path) + [str(p) for p in test_fmus]
+    report = json_py(venv, COMPARE, *paths, cwd=tmp_path)
+    assert len(report) == 2 * len(paths)
+    for case, r in report.items():
+        assert r["ref_dtype"] == r["our_dtype"], (case, r)
+        assert r["rows"][0] == r["rows"][1] and r["rows"][0] > 1, (case, r)
+        assert r["same_bytes"], (case, r)
+        assert r["type"] == "ndarray"
+    # Not vacuous: the shipped FMUs' outputs move.
+    for n in SHIPPED:
+        assert report[f"{n} default"]["moving"], (n, report[f"{n} default"])
+
+
+def test_simulate_on_each_bundled_system_equals_the_native_masters_csv(venv, tmp_path):
+    """Every packaged system, recorded outputs, 2 s: the package's in-process master against the CSV of
+    `master simulate` (native build) on the same system (target/ssp), every value's bits."""
+    arrays = tmp_path / "arrays"
+    arrays.mkdir()
+    run_py(venv, """
+        import sys, pathlib, numpy as np, gos_fmi
+        for n in gos_fmi.systems():
+            np.save(pathlib.Path(sys.argv[1]) / f"{n}.npy", gos_fmi.simulate(gos_fmi.ssp(n), stop_time=2.0))
+    """, arrays, cwd=tmp_path)
+    for name in SYSTEMS:
+        ours = np.load(arrays / f"{name}.npy")
+        csv = xcheck.master_simulate(xcheck.ssp(name), tmp_path / f"{name}.csv", "--stop-time", "2", "-q")
+        assert list(ours.dtype.names) == list(csv), name
+        assert len(ours) == len(csv["time"]) > 10, name
+        for col in csv:
+            a = [float(x) for x in ours[col]]
+            assert [xcheck.bits(x) for x in a] == [xcheck.bits(x) for x in csv[col]], (name, col)
+
+
+def test_a_stepped_system_equals_simulate_and_a_restored_state_repeats_the_same_bits(venv, tmp_path):
+    r = json_py(venv, """
+        import json, numpy as np, gos_fmi
+        path = gos_fmi.ssp("wheeled_framework")
+        ref = gos_fmi.simulate(path, stop_time=4.0)
+        cols = list(ref.dtype.names[1:])
+        rows = []
+        with gos_fmi.System(path, stop_time=4.0) as sys_:
+            sys_.initialize()
+            rows.append([sys_.time, *sys_.get_values(cols)])
+            while sys_.time < 4.0 - 1e-9:
+                sys_.step()
+                rows.append([sys_.time, *sys_.get_values(cols)])
+                if len(rows) == 21:
+                    state = sys_.save_state()
+                    t_saved = sys_.time
+            end = sys_.get_values(cols)
+            sys_.restore_state(state)
+            back = sys_.time
+            while sys_.time < 4.0 - 1e-9:
+                sys_.step()
+            again = sys_.get_values(cols)
+            one = sys_.get(cols[0])
+        flat = np.array([[float(x) for x in r] for r in ref.tolist()])
+        print(json.dumps({"same": np.array(rows).tobytes() == flat.tobytes(), "rows": [len(rows), len(ref)],
+                          "restored_at": [t_saved, back], "repeat": end.tobytes() == again.tobytes(),
+                          "one": [one, float(end[0])], "closed": sys_.closed,
+                          "moved": bool(np.ptp(flat[:, 1:], axis=0).max() > 0)}))
+    """, cwd=tmp_path)
+    assert r["rows"][0] == r["rows"][1] > 40, r
+    assert r["same"], r
+    assert r["moved"], r
+    assert r["restored_at"][0] == r["restored_at"][1] > 0, r
+    assert r["repeat"], r
+    assert r["one"][0] == r["one"][1], r
+    assert r["closed"], r
+
+
+def test_values_set_before_and_after_initialization_reach_the_fmu(venv, tmp_path):
+    passthrough = DIST / "fmu-test" / "Passthrough.fmu"
+    r = json_py(venv, """
+        import json, sys, gos_fmi
+        with gos_fmi.System(sys.argv[1], step_size=0.1, start_values={"gain": 2.0}) as s:
+            s.set("u", 1.5)
+            s.step()
+            before = s.get("y")
+            s.set("u", -1.0)
+            s.step()
+            after = s.get("y")
+            errors = []
+            for bad in (("u", "text"), ("nosuch", 1.0)):
+                try:
+                    s.set(*bad)
+                except Exception as e:
+                    errors.append(f"{type(e).__name__}: {e}")
+        print(json.dumps({"before": before, "after": after, "errors": errors}))
+    """, passthrough, cwd=tmp_path)
+    assert r["before"] == 3.0 and r["after"] == -2.0, r
+    assert r["errors"][0].startswith("TypeError: u is a Real variable"), r
+    assert r["errors"][1].startswith("MasterError:") and "nosuch" in r["errors"][1], r
+
+
+def test_a_failing_fmu_raises_master_error_with_the_command_lines_message(venv, tmp_path):
+    passthrough = DIST / "fmu-test" / "Passthrough.fmu"
+    starts = ["fault_call=doStep", "fault_status=error", "fault_time=0.5"]
+    cli = subprocess.run([str(MASTER), "simulate", str(passthrough), "--stop-time", "1", "--step-size", "0.1",
+                          "--output", str(tmp_path / "cli.csv"), *[a for s in starts for a in ("--start-value", s)]],
+                         capture_output=True, text=True, timeout=60)
+    assert cli.returncode == 1, cli.stderr
+    line = [l for l in cli.stderr.splitlines() if l.startswith("error: ")][-1][len("error: "):]
+    r = json_py(venv, """
+        import json, sys, gos_fmi
+        try:
+            gos_fmi.simulate(sys.argv[1], stop_time=1.0, step_size=0.1,
+                             start_values={"fault_call": "doStep", "fault_status": "error", "fault_time": 0.5})
+            print(json.dumps(None))
+        except gos_fmi.MasterError as e:
+            print(json.dumps({"type": type(e).__mro__[1].__name__, "message": str(e)}))
+    """, passthrough, cwd=tmp_path)
+    assert r == {"type": "RuntimeError", "message": line}, (r, line)
+    assert "fmi2DoStep" in line and "t = 0.5" in line, line
+
+
+def test_wrong_arguments_are_type_and_value_errors_naming_the_argument(venv, tmp_path):
+    r = json_py(venv, """
+        import json, gos_fmi
+        path = gos_fmi.fmu("Homeokinesis1")
+        out = []
+        for kw in ({"stop_time": "soon"}, {"step_size": -1.0}, {"algorithm": "euler"}, {"start_values": [1]},
+                   {"output": "y[1]"}, {"input": 3}, {"start_values": {"x[1]": object()}}, {"stepsize": 0.1}):
+            try:
+                gos_fmi.simulate(path, **kw)
+                out.append("no error")
+            except (TypeError, ValueError) as e:
+                out.append(f"{type(e).__name__}: {e}")
+        print(json.dumps(out))
+    """, cwd=tmp_path)
+    expect = [("TypeError", "stop_time"), ("ValueError", "step_size"), ("ValueError", "algorithm"),
+              ("TypeError", "start_values"), ("TypeError", "output"), ("TypeError", "input"),
+              ("TypeError", "x[1]"), ("TypeError", "stepsize")]
+    assert len(r) == len(expect), r
+    for got, (kind, name) in zip(r, expect):
+        assert got.startswith(kind) and name in got, (got, kind, name)
+
+
+def test_sigint_during_a_long_simulate_raises_keyboard_interrupt_fast_and_leaves_nothing(venv, tmp_path):
+    """SIGINT 1 s into a run that would take minutes: KeyboardInterrupt within 0.5 s of the signal, no unpacked
+    folder left in TMPDIR, and a second simulate in the same interpreter works."""
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    code = """
+        import sys, time, gos_fmi
+        path = gos_fmi.ssp("wheeled_framework")
+        print("running", flush=True)
+        try:
+            gos_fmi.simulate(path, stop_time=1e6, output=[])
+            print("finished?", flush=True)
+        except KeyboardInterrupt:
+            print(f"interrupted {time.time()!r}", flush=True)
+        r = gos_fmi.simulate(gos_fmi.fmu("Homeokinesis1"), stop_time=1.0)
+        print(f"second {len(r)}", flush=True)
+    """
+    p = subprocess.Popen([str(venv / "bin" / "python"), "-c", textwrap.dedent(code)], cwd=tmp_path,
+                         env=clean_env(TMPDIR=str(tmp)), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "running"
+        time.sleep(1.5)
+        assert any(tmp.iterdir()), "no unpacked folder while the system runs: TMPDIR is not where it unpacks"
+        sent = time.time()
+        p.send_signal(signal.SIGINT)
+        line = p.stdout.readline().split()
+        assert line[0] == "interrupted", (line, p.stderr.read())
+        assert float(line[1]) - sent < 0.5, f"KeyboardInterrupt {float(line[1]) - sent:.3f} s after SIGINT"
+        assert p.stdout.readline().split() == ["second", "11"]
+        assert p.wait(timeout=60) == 0, p.stderr.read()
+    finally:
+        p.kill()
+    assert not list(tmp.iterdir()), f"left behind: {list(tmp.iterdir())}"
+
+
+def test_two_threads_step_their_own_systems_at_the_same_time(venv, tmp_path):
+    """Thread A makes one long native call (step(n)); thread B steps its own system one step at a time meanwhile.
+    With the GIL held during A's call, B could not run a single Python line inside it."""
+    r = json_py(venv, """
+        import json, threading, time, gos_fmi
+        path = gos_fmi.ssp("wheeled_framework")
+        a, b = gos_fmi.System(path, stop_time=1e6), gos_fmi.System(path, stop_time=1e6)
+        a.initialize(); b.initialize()
+        t0 = time.perf_counter(); a.step(50); per_step = (time.perf_counter() - t0) / 50
+        n = max(200, int(1.5 / per_step))
+        span, b_times, started = {}, [], threading.Event()
+        def run_a():
+            started.set()
+            span["start"] = time.perf_counter(); a.step(n); span["end"] = time.perf_counter()
+        def run_b():
+            started.wait()
+            while "end" not in span:
+                b.step(); b_times.append(time.perf_counter())
+        ta, tb = threading.Thread(target=run_a), threading.Thread(target=run_b)
+        tb.start(); ta.start(); ta.join(); tb.join()
+        inside = [t for t in b_times if span["start"] < t < span["end"]]
+        print(json.dumps({"a_s": span["end"] - span["start"], "b_steps_inside": len(inside), "n": n}))
+        a.close(); b.close()
+    """, cwd=tmp_path)
+    assert r["a_s"] > 0.5, r
+    assert r["b_steps_inside"] > 10, r
+
+
+def test_console_script_runs_the_experiment_like_the_source_build(venv, tmp_path):
+    script = venv / "bin" / "gos-master"
+    ours = subprocess.run([str(script), "experiment", "wheeled", "--trials", "2", "--out", str(tmp_path / "py")],
+                          cwd=tmp_path, env=clean_env(), capture_output=True, text=True, timeout=1800)
+    assert ours.returncode == 0, ours.stderr[-3000:]
+    ref = xcheck.run_master(["experiment", "wheeled", "--trials", "2", "--out", tmp_path / "native"])
+    assert ref.returncode == 0
+    a = (tmp_path / "py" / "summary.json").read_bytes()
+    b = (tmp_path / "native" / "summary.json").read_bytes()
+    assert a == b
+    # Exit statuses are the program's: a bad option is clap's 2, a missing file 1.
+    bad = subprocess.run([str(script), "simulate"], env=clean_env(), capture_output=True, text=True, cwd=tmp_path)
+    assert bad.returncode == 2, bad.stderr
+    missing = subprocess.run([str(script), "simulate", "nosuch.fmu"], env=clean_env(), capture_output=True,
+                             text=True, cwd=tmp_path)
+    assert missing.returncode == 1 and missing.stderr.startswith("error: ") and "nosuch.fmu" in missing.stderr
