@@ -1,4 +1,4 @@
-//! The n-channel homeokinetic controller of SPEC 4.1 as a plain Rust type (no FMI).
+//! The n-channel homeokinetic controller of docs/design.md §3 as a plain Rust type (no FMI).
 //!
 //! Controller `y = tanh(C x̄ + h)`, linear forward model `x_{t+1} ≈ A y_t`; `C` and `h` follow
 //! the gradient of the Time-Loop Error `E = vᵀv`, `v = L⁻¹ξ`, `L = A·diag(g')·C`, and `A` the
@@ -19,9 +19,9 @@ pub const MAX_WINDOW: i32 = 10_000;
 /// overflow to infinity), while the ridge solution stays below `|ξ|/(2√λ)`.
 pub const SINGULAR_FACTOR: f64 = 10.0;
 
-/// Parameters of the controller (SPEC 4.1), declared once for the plain API and the FMUs (the
-/// doc comments are the model description's). `eps`, `factor_a` and `learning` may be changed
-/// between steps ([`Homeokinetic::set_tunables`]); the others are fixed at construction.
+/// Parameters of the controller (docs/design.md §3.3), declared once for the plain API and the
+/// FMUs (the doc comments are the model description's). `eps`, `factor_a` and `learning` may be
+/// changed between steps ([`Homeokinetic::set_tunables`]); the others are fixed at construction.
 ///
 /// Details: `warmup_steps` lets the history fill before learning starts. `average_outputs`
 /// false (default, LpzRobots) averages the inputs over `s4avg` before the controller; true

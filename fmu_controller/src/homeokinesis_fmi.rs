@@ -113,8 +113,8 @@ impl HkState {
     fn initialize(&mut self, n: usize, v: &HkVars, values: &mut Values) -> Result<(), ModelError> {
         let p = HomeokineticParams::try_read(values, &v.params).map_err(ModelError::error)?;
         *self = HkState::new(n, p).map_err(ModelError::error)?;
-        // No step has been done: the outputs keep their start value 0 (SPEC 3: outputs are
-        // what the last doStep produced).
+        // No step has been done: the outputs keep their start value 0 (docs/design.md §2.3:
+        // outputs are what the last doStep produced).
         self.outputs.write(values, &v.outputs);
         self.write_locals(&v.locals, values);
         Ok(())

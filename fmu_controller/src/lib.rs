@@ -2,7 +2,7 @@
 //! Primitives4 counter-example.
 //!
 //! Each model is its logic beside its FMI face (see `fmi2::variables` for the layout):
-//! - [`homeokinesis`]: the n-channel homeokinetic controller of SPEC 4.1 as a plain type
+//! - [`homeokinesis`]: the n-channel homeokinetic controller of docs/design.md §3 as a plain type
 //!   ([`Homeokinetic`]), plus [`time_loop_error`] / [`learning_deltas`] for analysis;
 //!   [`homeokinesis_fmi`]: the FMU models [`Homeokinesis`]`<K>`.
 //! - [`primitives`]: [`Primitives`] (drive straight, reverse on collision, no adaptation);

@@ -5,7 +5,7 @@
 //! Collision detection from the measured wheel velocities `x[1..4]` only: driving freely at
 //! command `d·speed` every wheel reads about `d·speed`, so `m = mean_i(d·x_i)/speed ≈ 1`.
 //! Pushing into a wall the front pair keeps spinning (≈ 1.0) while the rear pair is held
-//! (≈ 0.07, SPEC 4.3), so `m` drops to ≈ 0.5 and lower once all wheels are stopped.
+//! (≈ 0.07, docs/design.md §5.6), so `m` drops to ≈ 0.5 and lower once all wheels are stopped.
 
 use serde::{Deserialize, Serialize};
 

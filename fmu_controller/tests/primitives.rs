@@ -9,8 +9,8 @@ use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
 /// Readings of a robot that drives freely at its command (every wheel ≈ command) or pushes
-/// into a wall (front pair spins at the command, rear pair held at 0.07 of it, SPEC 4.3),
-/// plus colored-ish noise of the plant's size.
+/// into a wall (front pair spins at the command, rear pair held at 0.07 of it,
+/// docs/design.md §5.6), plus colored-ish noise of the plant's size.
 fn readings(cmd: f64, wall: bool, rng: &mut Pcg64) -> [f64; 4] {
     let mut x = [cmd; 4];
     if wall {

@@ -1,7 +1,7 @@
 //! The goal-orientation framework FMUs: Preprocessing (N) and Postprocessing (M).
 //!
 //! The paper's "wires" between robot and controller are cut and two FMUs are plugged in
-//! (Gauss–Seidel order Pre → controller(s) → Post → plant, see SPEC §1):
+//! (Gauss–Seidel order Pre → controller(s) → Post → plant, see docs/design.md §1):
 //!
 //! - [`Preprocessing4`] / [`Preprocessing15`] (N): `xC[i] = (xR[i] − b_i q_i) / p_i` (Eq. 3) with
 //!   the p, q that Post applied over the last step, or the general Eq. 2 (`general = true`);

@@ -1,4 +1,4 @@
-//! The wheeled robot's Q-learner (paper Sec. 5.1, SPEC 5.1).
+//! The wheeled robot's Q-learner (paper Sec. 5.1, docs/design.md §4.5).
 
 mod common;
 use common::Sim;

@@ -1,7 +1,7 @@
-//! The 15-joint hand (SPEC 4.3, 9.3; paper section 4) as a plain Rust simulation: rapier3d
-//! world, position servos, sensors, and the object-dropping environment. `crate::hand_fmi` is
-//! its FMI face (the `Hand` FMU). Joint order: thumb (proximal, middle, distal), then index,
-//! middle, ring and little finger, each proximal to distal.
+//! The 15-joint hand (docs/design.md §5.7, §5.8, §9.4; paper section 4) as a plain Rust
+//! simulation: rapier3d world, position servos, sensors, and the object-dropping environment.
+//! `crate::hand_fmi` is its FMI face (the `Hand` FMU). Joint order: thumb (proximal, middle,
+//! distal), then index, middle, ring and little finger, each proximal to distal.
 //!
 //! Geometry (y up, units of LpzRobots' hand scene): a fixed palm box 1.8 × 0.3 × 1.8 centred at
 //! the origin (top face at y = 0.15); four fingers leave the palm's front edge (z = +0.9) along

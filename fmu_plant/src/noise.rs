@@ -1,4 +1,4 @@
-//! Colored sensor noise as LpzRobots adds it (SPEC 4.3).
+//! Colored sensor noise as LpzRobots adds it (docs/design.md §5.1).
 //!
 //! Per channel, every sample: `m ← m + √τ·U(−1,1)·σ − τ·m`, and the sensor reads `x + m`, with
 //! τ = 0.1. The state (RNG and the per-channel means) is serde-serializable so it is part of an FMU

@@ -1,5 +1,5 @@
 //! The four-wheeled robot (LpzRobots' Nimm4) as a plain (FMI-free) simulation: the robot in a
-//! walled arena with four goals, on rapier3d with the wheel–ground model of SPEC 9.1.
+//! walled arena with four goals, on rapier3d with the wheel–ground model of docs/design.md §5.5.
 //! [`WheeledSim`] is what tests and benches use without FMI; `crate::wheeled_fmi` is its FMI
 //! face (the `WheeledRobot` FMU).
 //!

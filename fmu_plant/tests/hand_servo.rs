@@ -20,7 +20,7 @@ fn every_servo_reaches_its_target_within_one_second() {
     let mut sim = HandSim::new(quiet(), 0.0).unwrap();
     let target = targets();
     sim.set_motors(&target);
-    // Within 0.5 s already (SPEC 9.3) to 0.1; within 1 s to 0.05.
+    // Within 0.5 s already (docs/design.md §9.4) to 0.1; within 1 s to 0.05.
     sim.advance(0.5).unwrap();
     let a = sim.normalized_angles();
     for i in 0..N_JOINTS {

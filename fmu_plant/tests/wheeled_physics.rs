@@ -1,5 +1,5 @@
-//! Locomotion of the wheeled plant against the ODE calibration table (SPEC 4.3), walls,
-//! defects and obstacles. Margins: ±25 % as the spec asks.
+//! Locomotion of the wheeled plant against the ODE calibration table (docs/design.md §5.6), walls,
+//! defects and obstacles. Margins: ±25 %, as §5.6 asks.
 
 // Per-wheel parallel arrays read clearer indexed.
 #![allow(clippy::needless_range_loop)]
@@ -182,7 +182,7 @@ fn wall_push_leaves_robot_upright_and_able_to_back_away() {
     );
     assert!(o.uprightness > 0.95, "tipped: up.y = {}", o.uprightness);
     assert!(o.x < 16.0 && o.x > 15.0, "x {}", o.x);
-    // At the wall the front is unloaded and the rear stalls (SPEC 4.3/9).
+    // At the wall the front is unloaded and the rear stalls (docs/design.md §5.6, §9.1).
     let rear = (o.wheel_load[2] + o.wheel_load[3]) / 2.0;
     let front = (o.wheel_load[0] + o.wheel_load[1]) / 2.0;
     assert!(rear > 2.0 * front, "loads at the wall {:?}", o.wheel_load);

@@ -3,7 +3,8 @@
 master).
 
 It reads an SSP 1.0 system (`.ssp` zip with SystemStructure.ssd, or a bare `.ssd` whose component sources are
-resolved relative to it) with lxml, or runs a single `.fmu`, and executes it the way SPEC.md section 6 describes:
+resolved relative to it) with lxml, or runs a single `.fmu`, and executes it the way docs/design.md
+§6 describes:
 
 1. instantiate every component, `setupExperiment(startTime, stopTime)` each,
 2. `enterInitializationMode` each, apply the SSD's inline parameter bindings (and extra start values),

@@ -1,5 +1,5 @@
-"""The Rust master against pymaster.py (an independent master on fmpy's FMU2Slave, same algorithm as SPEC.md
-section 6): bit-identical results.
+"""The Rust master against pymaster.py (an independent master on fmpy's FMU2Slave, same algorithm as
+docs/design.md §6): bit-identical results.
 
 - A small system written into tmp_path: two Passthrough test FMUs, a Homeokinesis1 and a Primitives4 in a loop,
   with Real, Integer and Boolean connections and parameter bindings (Real, Boolean), in Gauss-Seidel (annotated

@@ -2,8 +2,8 @@
 //!
 //! `bench_wheeled` — 10 simulated minutes with a moving motor pattern: µs per physics step and
 //! simulated time / wall time.
-//! `bench_wheeled calibrate` — the steady-state table of SPEC 4.3 (speed, yaw rate, wheel sensors,
-//! loads) plus lateral creep and the wall push, to compare with ODE.
+//! `bench_wheeled calibrate` — the steady-state table of docs/design.md §5.6 (speed, yaw rate,
+//! wheel sensors, loads) plus lateral creep and the wall push, to compare with ODE.
 
 use std::time::Instant;
 

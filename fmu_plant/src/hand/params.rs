@@ -15,7 +15,7 @@ pub struct HandParams {
     #[fmi(start = 0.01, unit = "s", min = 1e-4, max = 0.1)]
     pub physics_step: f64,
     /// Colored sensor noise amplitude sigma (tau = 0.1)
-    // SPEC 4.3.
+    // docs/design.md §5.1.
     #[fmi(start = 0.05, min = 0.0, max = 10.0, tunable)]
     pub noise: f64,
     /// Seed of the sensor noise and the drop offsets
@@ -45,8 +45,8 @@ pub struct HandParams {
     pub servo_torque: f64,
     /// Density of the finger segments (palm fixed)
     // A proximal segment of 0.7 weighs 0.03 at 0.25: light enough that the torque-limited
-    // servos reach their targets within 0.5 s (SPEC 9.3); at density 1 the proximal joints
-    // overshoot by up to 0.4 of the range and need 1 s.
+    // servos reach their targets within 0.5 s (docs/design.md §9.4); at density 1 the proximal
+    // joints overshoot by up to 0.4 of the range and need 1 s.
     #[fmi(start = 0.25, min = 1e-3, max = 1e3)]
     pub segment_density: f64,
     /// rapier solver substeps per physics step

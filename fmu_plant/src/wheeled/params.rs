@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::WHEELS;
 
-/// How a defective wheel is broken (SPEC 4.3).
+/// How a defective wheel is broken (docs/design.md §5.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum DefectMode {
     /// The wheel is mounted reversed: its joint axis is flipped, so actuator and rotation sensor
