@@ -47,7 +47,8 @@ pub enum Error {
         /// What the FMU logged with the Discard.
         messages: Vec<String>,
     },
-    /// The run was stopped by SIGINT/SIGTERM (see [`crate::interrupt`]).
+    /// The run was stopped through its [`crate::StopToken`] (in `master`: SIGINT/SIGTERM or
+    /// `--timeout`).
     #[error("interrupted at t = {time}")]
     Interrupted { time: f64 },
     /// A wrong system description or wrong use of the API (unknown variable, type mismatch...).

@@ -106,6 +106,83 @@ impl InputFile {
         })
     }
 
+    /// The table from memory, for callers with no CSV file: `names` of the inputs (as the
+    /// file's header after `time`), the `times` of the rows and one column of values per
+    /// name, each as long as `times`. Checked as [`InputFile::read`] checks a file: at least
+    /// one row, finite numbers only (Booleans as 0 and 1), times not decreasing, names neither
+    /// empty nor repeated. Errors (and later the binding's) call the table `<input>`.
+    pub fn from_columns(
+        names: Vec<String>,
+        times: Vec<f64>,
+        columns: Vec<Vec<f64>>,
+    ) -> Result<InputFile> {
+        let err = |msg: String| Error::system(format!("<input>: {msg}"));
+        if columns.len() != names.len() {
+            return Err(err(format!(
+                "{} names but {} columns of values",
+                names.len(),
+                columns.len()
+            )));
+        }
+        for (j, n) in names.iter().enumerate() {
+            if n.is_empty() {
+                return Err(err(format!("column {}: an empty column name", j + 2)));
+            }
+            if names[..j].contains(n) {
+                return Err(err(format!("column {} ({n}): the name repeats", j + 2)));
+            }
+        }
+        if times.is_empty() {
+            return Err(err("no rows".into()));
+        }
+        for (i, w) in times.windows(2).enumerate() {
+            if w[1] < w[0] {
+                return Err(err(format!(
+                    "row {}, column 1 (time): {} is before the previous row's {}",
+                    i + 3,
+                    w[1],
+                    w[0]
+                )));
+            }
+        }
+        if let Some(i) = times.iter().position(|t| !t.is_finite()) {
+            return Err(err(format!(
+                "row {}, column 1 (time): {} is not a number",
+                i + 2,
+                times[i]
+            )));
+        }
+        for (j, c) in columns.iter().enumerate() {
+            if c.len() != times.len() {
+                return Err(err(format!(
+                    "column {} ({}): {} values for {} times",
+                    j + 2,
+                    names[j],
+                    c.len(),
+                    times.len()
+                )));
+            }
+            if let Some(i) = c.iter().position(|v| !v.is_finite()) {
+                return Err(err(format!(
+                    "row {}, column {} ({}): {} is not a number",
+                    i + 2,
+                    j + 2,
+                    names[j],
+                    c[i]
+                )));
+            }
+        }
+        let values = (0..times.len())
+            .map(|i| columns.iter().map(|c| c[i]).collect())
+            .collect();
+        Ok(InputFile {
+            path: PathBuf::from("<input>"),
+            names,
+            times,
+            values,
+        })
+    }
+
     /// Index of the last row whose time is at or before `t` (0 before the first row).
     fn row_at(&self, t: f64, from: usize) -> usize {
         let mut k = from.min(self.times.len() - 1);
@@ -265,5 +342,35 @@ mod tests {
         assert!(msg("time,u,u\n0,1,1\n").contains("row 1, column 3 (u): the name repeats"));
         assert!(msg("time,u\n").contains("no rows"));
         assert!(msg("time,u\n0,1,2\n").contains("row 2"));
+    }
+
+    #[test]
+    fn columns_from_memory_are_the_table_of_the_same_file() {
+        let (_d, f) = file("time,u,k\n0,0,1\n1,10,2\n1,20,3\n3,0,4\n");
+        let m = InputFile::from_columns(
+            vec!["u".into(), "k".into()],
+            vec![0.0, 1.0, 1.0, 3.0],
+            vec![vec![0.0, 10.0, 20.0, 0.0], vec![1.0, 2.0, 3.0, 4.0]],
+        )
+        .unwrap();
+        let f = f.unwrap();
+        assert_eq!(
+            (&m.names, &m.times, &m.values),
+            (&f.names, &f.times, &f.values)
+        );
+        let msg = |n: Vec<&str>, t: Vec<f64>, c: Vec<Vec<f64>>| {
+            InputFile::from_columns(n.into_iter().map(String::from).collect(), t, c)
+                .unwrap_err()
+                .to_string()
+        };
+        assert!(msg(vec!["u"], vec![0.0, 2.0, 1.0], vec![vec![1.0; 3]])
+            .contains("row 4, column 1 (time): 1 is before the previous row's 2"));
+        assert!(msg(vec!["u", "u"], vec![0.0], vec![vec![1.0], vec![1.0]])
+            .contains("column 3 (u): the name repeats"));
+        assert!(msg(vec!["u"], vec![], vec![vec![]]).contains("no rows"));
+        assert!(msg(vec!["u"], vec![0.0, 1.0], vec![vec![1.0]]).contains("1 values for 2 times"));
+        assert!(msg(vec!["u"], vec![0.0], vec![vec![f64::NAN]])
+            .contains("row 2, column 2 (u): NaN is not a number"));
+        assert!(msg(vec!["u"], vec![0.0], vec![]).contains("1 names but 0 columns"));
     }
 }

@@ -7,14 +7,21 @@
 //! - [`ssp`]: SSD/SSP parser and loader ([`ssp::load`]).
 //! - [`system`]: [`SystemBuilder`], [`System`], [`Snapshot`].
 //! - [`results`]: [`Recorder`], [`Results`] (in memory), [`CsvWriter`].
+//! - [`simulation`]: [`Simulation`], what `master simulate` does, for any host.
+//! - [`StopToken`]: how the caller stops a run (the library installs no signal handler).
+//!
+//! The library prints nothing: its warnings go to the [`log`](https://docs.rs/log) facade
+//! with target `"master"`, the messages FMUs log with target `"fmu"`; a host installs the
+//! logger it wants (the `master` program prints them to stderr).
 //! - [`validate`]: every problem of an FMU or a system (`master validate`).
 
 pub mod error;
 pub mod import;
 pub mod input;
-pub mod interrupt;
 pub mod results;
+pub mod simulation;
 pub mod ssp;
+mod stop;
 pub mod system;
 pub mod validate;
 mod xmltree;
@@ -22,9 +29,12 @@ mod xmltree;
 pub use error::{Error, Result};
 pub use fmi2_abi::{Causality, Value, VarType, Variability};
 pub use import::{
-    preload_library, Fmu, FmuState, Instance, LogLevel, ModelDescription, ScalarVariable,
+    preload_library, Fmu, FmuState, Instance, LoadOptions, LogLevel, ModelDescription,
+    ScalarVariable,
 };
 pub use results::{CsvWriter, NoRecorder, Recorder, Results, Tee};
+pub use simulation::{RunEnd, SimulateOptions, Simulation};
+pub use stop::StopToken;
 pub use system::{
     Algorithm, Inputs, RecordSelection, Snapshot, System, SystemBuilder, Transform, VarRef,
 };
@@ -37,13 +47,15 @@ pub fn load_any(path: &std::path::Path) -> Result<SystemBuilder> {
 /// Like [`load_any`], with the name of what was loaded: the system's name (the SSD's `name`,
 /// else its `<System>`'s), or the FMU's `modelName`.
 pub fn load_named(path: &std::path::Path) -> Result<(SystemBuilder, String)> {
-    load_named_with(path, &[])
+    load_named_with(path, &[], &LoadOptions::default())
 }
 
-/// [`load_named`] with components replaced by other FMUs (only for systems).
+/// [`load_named`] with components replaced by other FMUs (only for systems) and the given
+/// [`LoadOptions`] (the unpack limit).
 pub fn load_named_with(
     path: &std::path::Path,
     replacements: &[ssp::Replacement],
+    opts: &LoadOptions,
 ) -> Result<(SystemBuilder, String)> {
     let ext = path
         .extension()
@@ -51,7 +63,7 @@ pub fn load_named_with(
         .unwrap_or_default();
     match ext.as_str() {
         "ssp" | "ssd" => {
-            let loaded = ssp::load_with(path, replacements)?;
+            let loaded = ssp::load_with(path, replacements, opts)?;
             let name = [&loaded.ssd.name, &loaded.ssd.system_name]
                 .into_iter()
                 .find(|n| !n.is_empty())
@@ -64,7 +76,7 @@ pub fn load_named_with(
             path.display()
         ))),
         _ => {
-            let fmu = Fmu::load(path)?;
+            let fmu = Fmu::load_with(path, opts)?;
             let name = fmu.md.model_name.clone();
             Ok((SystemBuilder::single_fmu(fmu), name))
         }

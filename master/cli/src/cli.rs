@@ -2,7 +2,10 @@
 //! FMUs and SSP systems, and run the paper's experiments (`experiment`, `sweep`).
 
 use clap::{Parser, Subcommand};
-use master::{Algorithm, CsvWriter, Fmu, LogLevel, NoRecorder, RecordSelection, Recorder, Value};
+use master::{
+    CsvWriter, Fmu, LoadOptions, LogLevel, NoRecorder, RecordSelection, Recorder, RunEnd,
+    SimulateOptions, Simulation, Value,
+};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -211,80 +214,48 @@ fn info(file: &Path) -> master::Result<()> {
 }
 
 fn simulate(a: &SimArgs) -> master::Result<()> {
-    if let Some(n) = a.unpack_limit {
-        master::import::set_unpack_limit(n);
-    }
     for lib in &a.preload {
         master::preload_library(lib)?;
     }
-    let level = if a.quiet {
-        LogLevel::Quiet
-    } else if a.verbose {
-        LogLevel::Verbose
-    } else {
-        LogLevel::Normal
-    };
     if let Some(t) = a.timeout {
-        master::interrupt::start_timeout(std::time::Duration::from_secs_f64(t));
+        crate::signals::start_timeout(std::time::Duration::from_secs_f64(t));
     }
-    let (mut b, name) = master::load_named_with(&a.file, &a.replace)?;
+    let input = a
+        .input
+        .as_deref()
+        .map(master::input::InputFile::read)
+        .transpose()?;
+    let opts = SimulateOptions {
+        start_time: a.start_time,
+        stop_time: a.stop_time,
+        step_size: a.step_size,
+        start_values: a.start_values.clone(),
+        algorithm: a.algorithm.as_deref().map(str::parse).transpose()?,
+        order: a.order.clone(),
+        record: a.record.as_deref().map(RecordSelection::parse),
+        tolerance: a.tolerance,
+        replace: a.replace.clone(),
+        input,
+        output_interval: a.output_interval,
+        log_level: if a.quiet {
+            LogLevel::Quiet
+        } else if a.verbose {
+            LogLevel::Verbose
+        } else {
+            LogLevel::Normal
+        },
+        load: LoadOptions {
+            unpack_limit: a
+                .unpack_limit
+                .unwrap_or(master::import::DEFAULT_UNPACK_LIMIT),
+        },
+        stop: Some(crate::signals::token().clone()),
+    };
+    let mut sim = Simulation::prepare(&a.file, &opts)?;
     let output = a
         .output
         .clone()
-        .unwrap_or_else(|| master::default_output(&a.file, &name));
-    b.log_level(level).define_stop_time(true);
-    if let Some(t) = a.start_time {
-        b.start_time(t);
-    }
-    if let Some(t) = a.stop_time {
-        b.stop_time(t);
-    }
-    if let Some(h) = a.step_size {
-        b.step_size(h);
-    }
-    if let Some(t) = a.tolerance {
-        b.tolerance(t);
-    }
-    if let Some(alg) = &a.algorithm {
-        b.algorithm(alg.parse::<Algorithm>()?);
-    }
-    if let Some(o) = &a.order {
-        b.order(o.clone());
-    }
-    if let Some(r) = &a.record {
-        b.record(RecordSelection::parse(r));
-    }
-    // The input file's values at the start time are start values; the start values given on
-    // the command line come after them and win.
-    let inputs = match &a.input {
-        Some(p) => {
-            let f = master::input::InputFile::read(p)?;
-            let t0 = a.start_time.or(b.get_start_time()).unwrap_or(0.0);
-            f.set_start_values(&mut b, t0)?;
-            Some(f)
-        }
-        None => None,
-    };
-    for sv in &a.start_values {
-        // A start value of a replaced component's variable that its new FMU lacks is dropped.
-        let name = sv.split_once('=').map_or(sv.as_str(), |(n, _)| n.trim());
-        if let Some(r) = a
-            .replace
-            .iter()
-            .find(|r| name.starts_with(&format!("{}.", r.component)))
-        {
-            if b.variable(name).is_err() {
-                eprintln!(
-                    "warning: --replace {}={}: start value {sv} dropped: the replacement has no variable {}",
-                    r.component,
-                    r.fmu.display(),
-                    &name[r.component.len() + 1..]
-                );
-                continue;
-            }
-        }
-        b.set_text(sv)?;
-    }
+        .unwrap_or_else(|| master::default_output(&a.file, &sim.name));
     // `--record none` writes no file at all: the run is for its side effects or timing.
     let record_nothing = a.record.as_deref().map(str::trim) == Some("none");
     let mut out: Box<dyn Recorder> = if record_nothing {
@@ -297,19 +268,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     } else {
         format!("results in {}", output.display())
     };
-    let mut sys = b.build()?;
-    let mut inputs = inputs.map(|f| f.bind(&sys)).transpose()?;
-    if let Some(dt) = a.output_interval {
-        let h = sys.step_size();
-        let m = (dt / h).round();
-        if dt.is_nan() || dt <= 0.0 || m < 1.0 || (m * h - dt).abs() > 1e-9 * dt {
-            return Err(master::Error::system(format!(
-                "--output-interval {dt} is not a multiple of the step size {h}"
-            )));
-        }
-        out = Box::new(master::results::EveryNth::new(out, m as u64));
-    }
-    let (t0, t1) = (sys.time(), sys.stop_time());
+    let (t0, t1) = (sim.system.time(), sim.system.stop_time());
     let show_bar = !a.quiet && std::io::stderr().is_terminal();
     let started = std::time::Instant::now();
     let mut bar: Option<indicatif::ProgressBar> = None;
@@ -332,32 +291,28 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         b.set_position((frac.clamp(0.0, 1.0) * 1000.0) as u64);
         b.set_message(format!("{t:.3}"));
     };
-    let r = sys.simulate_with(
-        out.as_mut(),
-        Some(&mut progress),
-        inputs.as_mut().map(|i| i as &mut dyn master::Inputs),
-    );
+    let r = sim.run(out.as_mut(), Some(&mut progress));
     if let Some(b) = bar.take() {
         b.finish_and_clear();
     }
-    if let Err(e @ master::Error::Terminated { .. }) = &r {
-        // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
-        sys.terminate()?;
-        if !a.quiet {
-            eprintln!("{}: {e}; {where_to}", a.file.display());
+    match r? {
+        RunEnd::Terminated(e) => {
+            // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
+            if !a.quiet {
+                eprintln!("{}: {e}; {where_to}", a.file.display());
+            }
         }
-        return Ok(());
-    }
-    r?;
-    sys.terminate()?;
-    if !a.quiet {
-        eprintln!(
-            "simulated {} from {t0} to {} in {} steps ({:.3} s); {where_to}",
-            a.file.display(),
-            sys.time(),
-            sys.steps(),
-            started.elapsed().as_secs_f64(),
-        );
+        RunEnd::Completed => {
+            if !a.quiet {
+                eprintln!(
+                    "simulated {} from {t0} to {} in {} steps ({:.3} s); {where_to}",
+                    a.file.display(),
+                    sim.system.time(),
+                    sim.system.steps(),
+                    started.elapsed().as_secs_f64(),
+                );
+            }
+        }
     }
     Ok(())
 }
@@ -372,7 +327,8 @@ fn parse_timeout(s: &str) -> Result<f64, String> {
 /// Parses the command line, runs the command and returns its exit status.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    master::interrupt::install();
+    crate::logging::install();
+    crate::signals::install();
     let r = match &cli.command {
         Command::Info { file } => info(file),
         Command::Simulate(a) => simulate(a),
@@ -401,13 +357,13 @@ pub fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let msg = e.to_string().replace('\n', " ");
-            if master::interrupt::timed_out() {
+            if crate::signals::timed_out() {
                 eprintln!("error: --timeout: stopped, {msg}");
-                return ExitCode::from(master::interrupt::EXIT_TIMEOUT);
+                return ExitCode::from(crate::signals::EXIT_TIMEOUT);
             }
             eprintln!("error: {msg}");
-            if matches!(e, master::Error::Interrupted { .. }) || master::interrupt::interrupted() {
-                ExitCode::from(master::interrupt::EXIT_INTERRUPTED)
+            if matches!(e, master::Error::Interrupted { .. }) || crate::signals::interrupted() {
+                ExitCode::from(crate::signals::EXIT_INTERRUPTED)
             } else {
                 ExitCode::FAILURE
             }

@@ -5,3 +5,6 @@
 
 pub mod cli;
 pub mod experiment;
+pub mod logging;
+pub mod signals;
+pub mod table;

@@ -6,23 +6,27 @@ use crate::error::{Error, Result};
 use std::fs::File;
 use std::io::Read;
 use std::path::{Component, Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
-/// Default of [`unpack_limit`]: 1 GiB.
+/// Default of [`LoadOptions::unpack_limit`]: 1 GiB.
 pub const DEFAULT_UNPACK_LIMIT: u64 = 1 << 30;
 
-static UNPACK_LIMIT: AtomicU64 = AtomicU64::new(DEFAULT_UNPACK_LIMIT);
-
-/// The most bytes that unpacking one archive (an FMU, or an SSP with its FMUs packed inside)
-/// may write to disk. An archive is untrusted input: a small zip can expand to any size.
-pub fn unpack_limit() -> u64 {
-    UNPACK_LIMIT.load(Ordering::Relaxed)
+/// How FMUs and systems are loaded ([`super::Fmu::load_with`], [`crate::ssp::load_with`],
+/// [`crate::load_named_with`]). `Default` gives the defaults of `master simulate`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// The most bytes that unpacking one archive (an FMU, or an SSP with its FMUs packed
+    /// inside) may write to disk. An archive is untrusted input: a small zip can expand to
+    /// any size. Default [`DEFAULT_UNPACK_LIMIT`] (1 GiB).
+    pub unpack_limit: u64,
 }
 
-/// Sets [`unpack_limit`] for every archive loaded from now on in this process.
-pub fn set_unpack_limit(bytes: u64) {
-    UNPACK_LIMIT.store(bytes, Ordering::Relaxed);
+impl Default for LoadOptions {
+    fn default() -> Self {
+        LoadOptions {
+            unpack_limit: DEFAULT_UNPACK_LIMIT,
+        }
+    }
 }
 
 /// Parses a size such as `1073741824`, `500M`, `2G` or `64k` (binary units) for `--unpack-limit`.
@@ -76,9 +80,9 @@ fn too_large(archive: &Path, entry: &str, limit: u64) -> Error {
 }
 
 /// Extracts a zip archive into `dest`, refusing entries that would land outside it and
-/// stopping with an error once more than [`unpack_limit`] bytes were written.
-pub(crate) fn unzip(archive: &Path, dest: &Path) -> Result<()> {
-    unzip_filtered(archive, dest, |_| true).map(|_| ())
+/// stopping with an error once more than `limit` bytes were written.
+pub(crate) fn unzip(archive: &Path, dest: &Path, limit: u64) -> Result<()> {
+    unzip_filtered(archive, dest, limit, |_| true).map(|_| ())
 }
 
 /// What of an FMU a run needs (FMI 2.0, section 2.3: the archive's layout): the model
@@ -91,16 +95,17 @@ pub(super) fn fmu_entry_needed(name: &str) -> bool {
         || name.starts_with("resources/")
 }
 
-/// Extracts the entries `keep` selects; returns the names of all entries.
+/// Extracts the entries `keep` selects, at most `limit` bytes; returns the names of all
+/// entries.
 pub(super) fn unzip_filtered(
     archive: &Path,
     dest: &Path,
+    limit: u64,
     keep: impl Fn(&str) -> bool,
 ) -> Result<Vec<String>> {
     let file = File::open(archive).map_err(|e| Error::io(archive, e))?;
     let mut zip = zip::ZipArchive::new(file)
         .map_err(|e| Error::archive(archive, format!("not a zip archive ({e})")))?;
-    let limit = unpack_limit();
     let mut written = 0u64;
     let mut names = Vec::with_capacity(zip.len());
     for i in 0..zip.len() {
@@ -168,7 +173,9 @@ pub(super) fn list_files(root: &Path, dir: &Path, out: &mut Vec<String>) {
 
 /// Folders of the FMUs this process unpacked and still holds. A process that exits without
 /// unwinding (a second interrupt, a step that outlives `--timeout`) runs no destructor, so the
-/// exit paths remove them with [`remove_unpacked`].
+/// exit paths remove them with [`remove_unpacked`]. A process-wide registry on purpose: it is
+/// what lets a host that must exit abruptly (from a signal handler, without unwinding)
+/// clean up the folders of every system it loaded, whoever holds them.
 static UNPACKED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
 pub(super) fn register_unpacked(dir: &Path) {
@@ -178,7 +185,8 @@ pub(super) fn register_unpacked(dir: &Path) {
         .push(dir.to_path_buf());
 }
 
-/// Removes the folders of every FMU still unpacked (before `std::process::exit`).
+/// Removes the folders of every FMU still unpacked: for a host about to exit without
+/// unwinding (just before it exits); the FMUs must not be used afterwards.
 pub fn remove_unpacked() {
     let dirs = std::mem::take(
         &mut *UNPACKED

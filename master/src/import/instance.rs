@@ -140,8 +140,9 @@ impl Instance {
             Some(Fmi2Status::Ok) => Ok(()),
             Some(Fmi2Status::Warning) => {
                 if self.log.level > LogLevel::Quiet {
-                    eprintln!(
-                        "warning: {}: {function} returned fmi2Warning at t = {}",
+                    log::warn!(
+                        target: "master",
+                        "{}: {function} returned fmi2Warning at t = {}",
                         self.name, self.time
                     );
                 }

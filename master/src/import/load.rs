@@ -3,6 +3,7 @@
 
 use super::archive::{
     fmu_entry_needed, list_files, register_unpacked, unregister_unpacked, unzip_filtered,
+    LoadOptions,
 };
 use super::functions::{
     missing_functions, Fmi2Functions, REQUIRED_FUNCTIONS, SERIALIZE_FUNCTIONS, STATE_FUNCTIONS,
@@ -66,8 +67,13 @@ impl std::fmt::Debug for Fmu {
 
 impl Fmu {
     /// Loads a `.fmu` archive (unzipped into a private temporary folder) or an already
-    /// unpacked FMU folder.
+    /// unpacked FMU folder, with the default [`LoadOptions`].
     pub fn load(path: &Path) -> Result<Arc<Fmu>> {
+        Fmu::load_with(path, &LoadOptions::default())
+    }
+
+    /// [`Fmu::load`] with the given options (the unpack limit).
+    pub fn load_with(path: &Path, opts: &LoadOptions) -> Result<Arc<Fmu>> {
         if !path.exists() {
             return Err(Error::archive(path, "no such file"));
         }
@@ -80,7 +86,12 @@ impl Fmu {
                 .tempdir()
                 .map_err(|e| Error::io(std::env::temp_dir(), e))?;
             register_unpacked(dir.path());
-            entries = Some(unzip_filtered(path, dir.path(), fmu_entry_needed)?);
+            entries = Some(unzip_filtered(
+                path,
+                dir.path(),
+                opts.unpack_limit,
+                fmu_entry_needed,
+            )?);
             let root = dir.path().to_path_buf();
             (Some(dir), root)
         };
@@ -220,8 +231,9 @@ impl Fmu {
         {
             return;
         }
-        eprintln!(
-            "warning: {}: binaries/linux64/{}.so does not export {} (not conforming to FMI 2.0, \
+        log::warn!(
+            target: "master",
+            "{}: binaries/linux64/{}.so does not export {} (not conforming to FMI 2.0, \
              whose fmi2Functions.h declares all of them; the master goes on without them)",
             self.path.display(),
             self.md.co_simulation.model_identifier,

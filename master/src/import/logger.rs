@@ -1,7 +1,10 @@
 //! The master's `fmi2CallbackLogger`: the C shim `logger.c` formats the printf-style message
 //! and hands the text to [`gos_master_log_sink`], which attributes it to the instance whose
 //! [`LogSink`] is the `componentEnvironment` (never dereferencing a pointer it did not hand
-//! out), prints what the [`LogLevel`] asks for and keeps errors for the failing call's error.
+//! out), forwards what the [`LogLevel`] asks for to the `log` facade (target `"fmu"`: a
+//! Warning as `log::warn!`, Discard, Error and Fatal as `log::error!`, OK and Pending as
+//! `log::info!`; the message is the line `master` prints, `[instance] status category: text`)
+//! and keeps errors for the failing call's error.
 
 use fmi2_abi::Fmi2Status;
 use std::collections::BTreeSet;
@@ -9,15 +12,15 @@ use std::ffi::{c_char, c_int, c_void, CStr};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
-/// How much of what FMUs log is printed to stderr.
+/// How much of what FMUs log is forwarded to the `log` facade (printed to stderr by `master`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Default)]
 pub enum LogLevel {
-    /// Nothing is printed; errors still end up in the error messages.
+    /// Nothing is forwarded; errors still end up in the error messages.
     Quiet,
-    /// Warnings are printed; error messages go into the error of the failing call.
+    /// Warnings are forwarded; error messages go into the error of the failing call.
     #[default]
     Normal,
-    /// Everything is printed and the FMUs' debug logging is switched on (all categories).
+    /// Everything is forwarded and the FMUs' debug logging is switched on (all categories).
     Verbose,
 }
 
@@ -53,7 +56,7 @@ impl Drop for LogSink {
 }
 
 /// Addresses of the sinks of the live instances: the only `componentEnvironment` values the
-/// logger dereferences. Held while a message is handled, so a sink cannot be freed meanwhile.
+/// logger dereferences (process-wide because the C callback has no other way to check them). Held while a message is handled, so a sink cannot be freed meanwhile.
 fn live_sinks() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
     static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
     LIVE.lock().unwrap_or_else(|p| p.into_inner())
@@ -85,6 +88,22 @@ pub(super) fn lossy(p: *const c_char) -> String {
     }
 }
 
+/// The `log` level of an FMU message of `status`.
+fn level_of(status: Fmi2Status) -> log::Level {
+    if status >= Fmi2Status::Discard {
+        log::Level::Error
+    } else if status == Fmi2Status::Warning {
+        log::Level::Warn
+    } else {
+        log::Level::Info
+    }
+}
+
+/// Forwards one line an FMU logged (target `"fmu"`).
+fn forward(status: Fmi2Status, line: std::fmt::Arguments<'_>) {
+    log::log!(target: "fmu", level_of(status), "{line}");
+}
+
 /// Set once a foreign environment pointer was seen (warned about once per process).
 static FOREIGN_ENV_SEEN: AtomicBool = AtomicBool::new(false);
 
@@ -104,17 +123,22 @@ extern "C" fn gos_master_log_sink(
         let category = lossy(category);
         let live = live_sinks();
         if !live.contains(&(env as usize)) {
+            drop(live);
             // NULL, or a pointer the master never handed out (a non-conforming FMU): never
             // dereferenced; the message is attributed by the instance name the FMU gave.
             if !env.is_null() && !FOREIGN_ENV_SEEN.swap(true, Ordering::Relaxed) {
-                eprintln!(
-                    "warning: instance \"{}\" called the logger with a componentEnvironment \
+                log::warn!(
+                    target: "master",
+                    "instance \"{}\" called the logger with a componentEnvironment \
                      the master never gave ({env:p}); its messages are shown by instance name",
                     lossy(instance)
                 );
             }
             if status >= Fmi2Status::Warning {
-                eprintln!("[{}] {}: {text}", lossy(instance), status.name());
+                forward(
+                    status,
+                    format_args!("[{}] {}: {text}", lossy(instance), status.name()),
+                );
             }
             return;
         }
@@ -127,15 +151,18 @@ extern "C" fn gos_master_log_sink(
             LogLevel::Normal => status == Fmi2Status::Warning,
             LogLevel::Verbose => true,
         };
-        if show {
-            eprintln!("[{}] {} {category}: {text}", sink.name, status.name());
-        }
+        let line = show.then(|| format!("[{}] {} {category}: {text}", sink.name, status.name()));
         if status >= Fmi2Status::Discard {
             let mut e = sink.errors.lock().unwrap_or_else(|p| p.into_inner());
             if e.len() >= 16 {
                 e.remove(0);
             }
             e.push(text);
+        }
+        // The host's logger runs without the registry's lock (it may do anything).
+        drop(live);
+        if let Some(line) = line {
+            forward(status, format_args!("{line}"));
         }
     });
 }

@@ -15,9 +15,7 @@ mod logger;
 pub mod model_description;
 
 pub(crate) use archive::unzip;
-pub use archive::{
-    parse_size, remove_unpacked, set_unpack_limit, unpack_limit, DEFAULT_UNPACK_LIMIT,
-};
+pub use archive::{parse_size, remove_unpacked, LoadOptions, DEFAULT_UNPACK_LIMIT};
 pub(crate) use functions::missing_functions;
 pub use functions::{Fmi2Functions, MissingSymbol};
 pub use instance::{FmuState, Instance};

@@ -4,7 +4,7 @@
 use super::*;
 use crate::error::{Error, Result};
 use crate::import::model_description::{Causality, ScalarVariable, Value, VarType};
-use crate::import::{unzip, Fmu};
+use crate::import::{unzip, Fmu, LoadOptions};
 use crate::system::{SystemBuilder, Transform};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -23,7 +23,7 @@ pub struct LoadedSsp {
 /// connections, and returns a [`SystemBuilder`] configured from it (default experiment,
 /// execution annotation, parameter bindings). Change the builder before building to override.
 pub fn load(path: &Path) -> Result<LoadedSsp> {
-    load_with(path, &[])
+    load_with(path, &[], &LoadOptions::default())
 }
 
 /// A component of a system run with another FMU than its SSD names (`--replace COMP=FILE.fmu`).
@@ -51,8 +51,13 @@ impl std::str::FromStr for Replacement {
 /// [`load`], with some components' FMUs replaced. A replacement keeps the component's
 /// connections (each connected variable must exist in the replacement: a missing one is an
 /// error naming it), its connectors that the replacement has, and the parameter bindings of
-/// variables it has; a binding of a variable it lacks is dropped with a warning line.
-pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp> {
+/// variables it has; a binding of a variable it lacks is dropped with a warning
+/// (`log::warn!`, target `"master"`). `opts` applies to the SSP archive and to every FMU.
+pub fn load_with(
+    path: &Path,
+    replacements: &[Replacement],
+    opts: &LoadOptions,
+) -> Result<LoadedSsp> {
     let is_ssp = path
         .extension()
         .map(|e| e.eq_ignore_ascii_case("ssp"))
@@ -63,7 +68,7 @@ pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp>
             .prefix("gos-ssp-")
             .tempdir()
             .map_err(|e| Error::io(std::env::temp_dir(), e))?;
-        unzip(path, tmp.path())?;
+        unzip(path, tmp.path(), opts.unpack_limit)?;
         let ssd = tmp.path().join("SystemStructure.ssd");
         if !ssd.is_file() {
             return Err(Error::archive(
@@ -109,7 +114,8 @@ pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp>
     for c in &ssd.components {
         if let Some(r) = replacements.iter().find(|r| r.component == c.name) {
             let label = format!("--replace {}={}", r.component, r.fmu.display());
-            let fmu = Fmu::load(&r.fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
+            let fmu =
+                Fmu::load_with(&r.fmu, opts).map_err(|e| Error::system(format!("{label}: {e}")))?;
             // Every variable of this component that a connection names must exist in the
             // replacement (SSP connections name connectors, but the master accepts variables).
             let missing: Vec<&str> = ssd
@@ -141,8 +147,9 @@ pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp>
             kept.parameters.retain(|prm| {
                 let has = fmu.md.variable(&prm.name).is_some();
                 if !has {
-                    eprintln!(
-                        "warning: {label}: parameter binding {}.{} dropped: FMU {} has no variable {}",
+                    log::warn!(
+                        target: "master",
+                        "{label}: parameter binding {}.{} dropped: FMU {} has no variable {}",
                         c.name, prm.name, fmu.md.model_name, prm.name
                     );
                 }
@@ -167,7 +174,7 @@ pub fn load_with(path: &Path, replacements: &[Replacement]) -> Result<LoadedSsp>
                         file.display()
                     )));
                 }
-                let f = Fmu::load(&file)
+                let f = Fmu::load_with(&file, opts)
                     .map_err(|e| Error::system(format!("component {}: {e}", c.name)))?;
                 fmus.insert(c.source.clone(), f.clone());
                 f

@@ -16,6 +16,7 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 use std::sync::atomic::{AtomicU64, Ordering};
 
+/// Process-wide so that snapshots can tell the system they came from (ids never repeat).
 static NEXT_SYSTEM_ID: AtomicU64 = AtomicU64::new(1);
 
 /// A connection checked against both ends' model descriptions.
@@ -468,6 +469,7 @@ impl SystemBuilder {
             handles: Vec::new(),
             define_stop_time: self.define_stop_time,
             origin: (r.start_time, 0),
+            stop: self.stop.clone(),
         };
         sys.initialize(&r.settings)?;
         Ok(sys)

@@ -30,6 +30,7 @@ pub struct SystemBuilder {
     pub(super) single: bool,
     pub(super) define_stop_time: bool,
     pub(super) tolerance: Option<f64>,
+    pub(super) stop: Option<crate::StopToken>,
 }
 
 impl Default for SystemBuilder {
@@ -55,6 +56,7 @@ impl SystemBuilder {
             single: false,
             define_stop_time: false,
             tolerance: None,
+            stop: None,
         }
     }
 
@@ -172,7 +174,14 @@ impl SystemBuilder {
         self.tolerance = Some(tol);
         self
     }
-    /// What FMU log messages are printed.
+    /// The token a caller stops the built system's runs with (see [`crate::StopToken`]);
+    /// without one a run never stops early. Clones of the builder share it.
+    pub fn stop_token(&mut self, token: crate::StopToken) -> &mut Self {
+        self.stop = Some(token);
+        self
+    }
+
+    /// What FMU log messages are forwarded to the `log` facade (default [`LogLevel::Normal`]).
     pub fn log_level(&mut self, l: LogLevel) -> &mut Self {
         self.log_level = l;
         self

@@ -212,6 +212,8 @@ pub struct System {
     define_stop_time: bool,
     /// (time, steps) where the current step-size grid starts.
     origin: (f64, u64),
+    /// Checked once per macro step by `advance_to_with`; none: the run never stops early.
+    stop: Option<crate::StopToken>,
 }
 
 /// Per buffer (Real, Integer, Boolean): the recorded variables as (column, index in that

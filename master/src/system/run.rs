@@ -251,7 +251,9 @@ impl System {
         self.advance_to_with(t_end, rec, progress, None)
     }
 
-    /// [`System::advance_to`], handing `inputs` their values before every step.
+    /// [`System::advance_to`], handing `inputs` their values before every step. Before every
+    /// step, a stop requested on the system's [`crate::StopToken`] ends the run with
+    /// [`Error::Interrupted`] (every row recorded so far stays in `rec`).
     pub fn advance_to_with(
         &mut self,
         t_end: f64,
@@ -262,7 +264,7 @@ impl System {
         let h = self.step_size;
         let eps = h * 1e-9;
         while self.time < t_end - eps {
-            if crate::interrupt::interrupted() {
+            if self.stop_requested() {
                 return Err(Error::Interrupted { time: self.time });
             }
             if let Some(i) = inputs.as_mut() {

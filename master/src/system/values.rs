@@ -29,6 +29,19 @@ impl System {
     pub fn step_size(&self) -> f64 {
         self.step_size
     }
+    /// Sets (or replaces) the token that stops this system's runs (see
+    /// [`crate::SystemBuilder::stop_token`]).
+    pub fn set_stop_token(&mut self, token: crate::StopToken) {
+        self.stop = Some(token);
+    }
+    /// True once a stop was requested on the system's token (false without a token): for
+    /// callers that step the system themselves with [`System::step`].
+    #[inline]
+    pub fn stop_requested(&self) -> bool {
+        self.stop
+            .as_ref()
+            .is_some_and(crate::StopToken::is_requested)
+    }
     /// The algorithm.
     pub fn algorithm(&self) -> &Algorithm {
         &self.algorithm

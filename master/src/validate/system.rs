@@ -16,7 +16,8 @@ pub fn validate_system(path: &Path) -> Vec<String> {
             Ok(t) => t,
             Err(e) => return vec![format!("cannot create a temporary folder: {e}")],
         };
-        if let Err(e) = crate::import::unzip(path, tmp.path()) {
+        if let Err(e) = crate::import::unzip(path, tmp.path(), crate::import::DEFAULT_UNPACK_LIMIT)
+        {
             return vec![e.to_string()];
         }
         (

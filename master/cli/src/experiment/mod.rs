@@ -124,7 +124,8 @@ pub fn default_systems_dir() -> PathBuf {
 }
 
 /// Loads `<dir>/<name>.ssp` once, with the `--replace` replacements whose component it has;
-/// trials clone the builder (the FMUs are shared, the instances are not).
+/// trials clone the builder (the FMUs are shared, the instances are not). Every system built
+/// from it stops on the process's stop token ([`crate::signals::token`]).
 pub fn load_system(
     dir: &Path,
     name: &str,
@@ -147,11 +148,12 @@ pub fn load_system(
     let mut b = if here.is_empty() {
         loaded.builder
     } else {
-        ssp::load_with(&path, &here)?.builder
+        ssp::load_with(&path, &here, &master::LoadOptions::default())?.builder
     };
     b.record(RecordSelection::Names(
         record.iter().map(|s| s.to_string()).collect(),
-    ));
+    ))
+    .stop_token(crate::signals::token().clone());
     Ok(b)
 }
 

@@ -10,7 +10,7 @@
 use super::command::{hand_options, wheeled_options};
 use super::report::{self, Stat};
 use super::{hand, load_system, wheeled, HandArgs, WheeledArgs};
-use master::results::{write_table, Cell};
+use crate::table::{write_table, Cell};
 use master::SystemBuilder;
 use master::{Error, Result};
 use serde_json::{json, Value as Json};

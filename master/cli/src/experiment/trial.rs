@@ -110,10 +110,11 @@ pub fn build(
     b.build()
 }
 
-/// One macro step, unless SIGINT or SIGTERM asked the run to stop: the trial then ends with
-/// [`Error::Interrupted`] and the experiment writes what the finished trials produced.
+/// One macro step, unless SIGINT or SIGTERM asked the run to stop (through the system's stop
+/// token, [`crate::signals::token`], which [`load_system`] gives every setup): the trial then
+/// ends with [`Error::Interrupted`] and the experiment writes what the finished trials produced.
 pub fn step(sys: &mut System) -> Result<()> {
-    if master::interrupt::interrupted() {
+    if sys.stop_requested() {
         return Err(Error::Interrupted { time: sys.time() });
     }
     sys.step()

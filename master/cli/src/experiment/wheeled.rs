@@ -8,7 +8,7 @@
 use super::report::{self, ArenaPlot, Bar, Stat};
 use super::trial::{self, Protocol};
 use super::{parts, CommonOptions, Outcome, Report};
-use master::results::{write_table, Cell};
+use crate::table::{write_table, Cell};
 use master::{CsvWriter, Error, Recorder, Result, System, SystemBuilder, Value};
 use serde_json::json;
 use std::path::{Path, PathBuf};

@@ -1,11 +1,12 @@
-//! SIGINT / SIGTERM handling for long runs: the first signal asks the run to stop at its next
-//! macro step (every row computed so far stays in the result file; a caller that runs many
-//! systems keeps what finished), a second one exits at once.
+//! What SIGINT, SIGTERM and `--timeout` do in the `master` program. The library installs no
+//! handler: every system this program builds gets the one process-wide [`StopToken`]
+//! ([`token`]), and the handlers here request a stop on it. The first signal asks the run to
+//! stop at its next macro step (every row computed so far stays in the result file; an
+//! experiment keeps the trials that finished), a second one exits at once.
 
+use master::StopToken;
 use std::sync::atomic::{AtomicBool, Ordering};
-
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-static TIMED_OUT: AtomicBool = AtomicBool::new(false);
+use std::sync::OnceLock;
 
 /// Exit status after `--timeout` (the convention of coreutils' `timeout`).
 pub const EXIT_TIMEOUT: u8 = 124;
@@ -18,27 +19,33 @@ pub const TIMEOUT_GRACE: std::time::Duration = std::time::Duration::from_secs(2)
 /// Exit status after an interrupt (128 + SIGINT, the shell's convention).
 pub const EXIT_INTERRUPTED: u8 = 130;
 
-/// Installs the handler (once per process; later calls are no-ops).
+static TIMED_OUT: AtomicBool = AtomicBool::new(false);
+
+/// The token of every system this process builds.
+pub fn token() -> &'static StopToken {
+    static TOKEN: OnceLock<StopToken> = OnceLock::new();
+    TOKEN.get_or_init(StopToken::new)
+}
+
+/// True once a stop was requested (a signal or the timeout).
+pub fn interrupted() -> bool {
+    token().is_requested()
+}
+
+/// Installs the SIGINT/SIGTERM handler (once per process; later calls are no-ops).
 pub fn install() {
-    let _ = ctrlc::set_handler(|| {
-        if INTERRUPTED.swap(true, Ordering::SeqCst) {
+    let stop = token().clone();
+    // ctrlc runs the handler on one thread, one signal after the other. A stop already
+    // requested (a signal, or the timeout) makes this signal the second one.
+    let _ = ctrlc::set_handler(move || {
+        if stop.is_requested() {
             eprintln!("\nsecond interrupt: exiting now");
-            crate::import::remove_unpacked();
+            master::import::remove_unpacked();
             std::process::exit(EXIT_INTERRUPTED as i32);
         }
+        stop.request();
         eprintln!("\ninterrupt: stopping after the current step (again to exit at once)");
     });
-}
-
-/// True once an interrupt was requested.
-#[inline]
-pub fn interrupted() -> bool {
-    INTERRUPTED.load(Ordering::Relaxed)
-}
-
-/// Requests a stop as a signal would (for library users and tests).
-pub fn request() {
-    INTERRUPTED.store(true, Ordering::SeqCst);
 }
 
 /// After `limit` of wall time, requests a stop as SIGINT does; if the run is still inside a step
@@ -47,13 +54,13 @@ pub fn start_timeout(limit: std::time::Duration) {
     std::thread::spawn(move || {
         std::thread::sleep(limit);
         TIMED_OUT.store(true, Ordering::SeqCst);
-        INTERRUPTED.store(true, Ordering::SeqCst);
+        token().request();
         std::thread::sleep(TIMEOUT_GRACE);
         eprintln!(
             "\ntimeout: {:.3} s of wall time passed and a step is still running: exiting now",
             limit.as_secs_f64()
         );
-        crate::import::remove_unpacked();
+        master::import::remove_unpacked();
         std::process::exit(EXIT_TIMEOUT as i32);
     });
 }

@@ -1,0 +1,207 @@
+//! "Simulate like `master simulate`" for any host (the `master` program, a Python module, a
+//! GUI): [`Simulation::prepare`] loads an FMU or a system and configures it from
+//! [`SimulateOptions`], [`Simulation::run`] runs it from start to stop into a [`Recorder`].
+//! Where the results go, what a progress display looks like and what a signal does stay with
+//! the caller.
+
+use crate::error::{Error, Result};
+use crate::import::{LoadOptions, LogLevel};
+use crate::input::{InputFile, InputTable};
+use crate::results::{EveryNth, Recorder};
+use crate::ssp::Replacement;
+use crate::system::{Algorithm, Inputs, RecordSelection, System};
+use crate::StopToken;
+use std::path::Path;
+
+/// What a simulation is configured with; `None` and empty fields keep what the FMU or the
+/// system says (DefaultExperiment, the SSD's annotations). These are the options of
+/// `master simulate`.
+#[derive(Clone, Debug, Default)]
+pub struct SimulateOptions {
+    /// Start time (default: DefaultExperiment, else 0).
+    pub start_time: Option<f64>,
+    /// Stop time (default: DefaultExperiment).
+    pub stop_time: Option<f64>,
+    /// Macro step size (default: DefaultExperiment / the SSD's execution annotation).
+    pub step_size: Option<f64>,
+    /// `NAME=VALUE` texts set before initialization ends (`variable` of one FMU,
+    /// `component.variable` in a system); they come after the input's start values and win.
+    pub start_values: Vec<String>,
+    /// Master algorithm (default: the SSD's annotation, else Jacobi).
+    pub algorithm: Option<Algorithm>,
+    /// Gauss–Seidel order: component names.
+    pub order: Option<Vec<String>>,
+    /// Recorded variables (default: every output).
+    pub record: Option<RecordSelection>,
+    /// Relative tolerance for every FMU's `fmi2SetupExperiment` (default: each FMU's own).
+    pub tolerance: Option<f64>,
+    /// Components run with another FMU (only for systems). A start value of a replaced
+    /// component's variable that the replacement lacks is dropped with a warning.
+    pub replace: Vec<Replacement>,
+    /// Input signals, set before every step (and at the start time as start values).
+    pub input: Option<InputFile>,
+    /// Record only the communication points on multiples of this interval (a multiple of the
+    /// step size) and the last one.
+    pub output_interval: Option<f64>,
+    /// What the FMUs' log messages are forwarded to the `log` facade.
+    pub log_level: LogLevel,
+    /// How the FMU or system is loaded (the unpack limit).
+    pub load: LoadOptions,
+    /// The token that stops the run (see [`StopToken`]); none: it runs to the stop time.
+    pub stop: Option<StopToken>,
+}
+
+/// How a run that returned no error ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunEnd {
+    /// It reached the stop time.
+    Completed,
+    /// An FMU ended it (`fmi2Terminated`, FMI 2.0 section 4.2.3): a normal end. The text is
+    /// that of [`Error::Terminated`]; the row at the FMU's last successful time is recorded.
+    Terminated(String),
+}
+
+/// A loaded, configured and built system, ready to [`Simulation::run`].
+#[derive(Debug)]
+pub struct Simulation {
+    /// The built system (in Initialization Mode done, at the start time).
+    pub system: System,
+    /// The name of what was loaded: the system's name, or the FMU's `modelName` (e.g. for
+    /// [`crate::default_output`]).
+    pub name: String,
+    /// The input signals bound to the system's inputs.
+    inputs: Option<InputTable>,
+    /// Record every n-th row (the output interval in steps), if set.
+    every: Option<u64>,
+}
+
+impl Simulation {
+    /// Loads `path` (`.fmu`, `.ssp` or `.ssd`) and configures and builds it as `master
+    /// simulate` does: settings, the input's start values, then the start values, then the
+    /// system is built, the inputs are bound and the output interval checked against the
+    /// step size.
+    pub fn prepare(path: &Path, opts: &SimulateOptions) -> Result<Simulation> {
+        let (mut b, name) = crate::load_named_with(path, &opts.replace, &opts.load)?;
+        b.log_level(opts.log_level).define_stop_time(true);
+        if let Some(t) = opts.start_time {
+            b.start_time(t);
+        }
+        if let Some(t) = opts.stop_time {
+            b.stop_time(t);
+        }
+        if let Some(h) = opts.step_size {
+            b.step_size(h);
+        }
+        if let Some(t) = opts.tolerance {
+            b.tolerance(t);
+        }
+        if let Some(alg) = &opts.algorithm {
+            b.algorithm(alg.clone());
+        }
+        if let Some(o) = &opts.order {
+            b.order(o.clone());
+        }
+        if let Some(r) = &opts.record {
+            b.record(r.clone());
+        }
+        if let Some(s) = &opts.stop {
+            b.stop_token(s.clone());
+        }
+        // The input's values at the start time are start values; the start values given
+        // after them win.
+        if let Some(f) = &opts.input {
+            let t0 = opts.start_time.or(b.get_start_time()).unwrap_or(0.0);
+            f.set_start_values(&mut b, t0)?;
+        }
+        for sv in &opts.start_values {
+            // A start value of a replaced component's variable that its new FMU lacks is
+            // dropped.
+            let name = sv.split_once('=').map_or(sv.as_str(), |(n, _)| n.trim());
+            if let Some(r) = opts
+                .replace
+                .iter()
+                .find(|r| name.starts_with(&format!("{}.", r.component)))
+            {
+                if b.variable(name).is_err() {
+                    log::warn!(
+                        target: "master",
+                        "--replace {}={}: start value {sv} dropped: the replacement has no variable {}",
+                        r.component,
+                        r.fmu.display(),
+                        &name[r.component.len() + 1..]
+                    );
+                    continue;
+                }
+            }
+            b.set_text(sv)?;
+        }
+        let system = b.build()?;
+        let inputs = opts.input.clone().map(|f| f.bind(&system)).transpose()?;
+        let every = match opts.output_interval {
+            Some(dt) => {
+                let h = system.step_size();
+                let m = (dt / h).round();
+                if dt.is_nan() || dt <= 0.0 || m < 1.0 || (m * h - dt).abs() > 1e-9 * dt {
+                    return Err(Error::system(format!(
+                        "--output-interval {dt} is not a multiple of the step size {h}"
+                    )));
+                }
+                Some(m as u64)
+            }
+            None => None,
+        };
+        Ok(Simulation {
+            system,
+            name,
+            inputs,
+            every,
+        })
+    }
+
+    /// Runs from the start to the stop time into `rec` (through [`EveryNth`] when an output
+    /// interval is set), handing the inputs their values before every step; `progress` is
+    /// called every 256 steps with the time. On a normal end (the stop time, or an FMU that
+    /// terminated the run) calls `fmi2Terminate` on every instance. A stop requested on the
+    /// token is [`Error::Interrupted`], every row recorded until then in `rec`.
+    pub fn run(
+        &mut self,
+        rec: &mut dyn Recorder,
+        progress: Option<&mut dyn FnMut(f64)>,
+    ) -> Result<RunEnd> {
+        let mut thinned;
+        let rec: &mut dyn Recorder = match self.every {
+            Some(n) => {
+                thinned = EveryNth::new(ByRef(rec), n);
+                &mut thinned
+            }
+            None => rec,
+        };
+        let inputs = self.inputs.as_mut().map(|i| i as &mut dyn Inputs);
+        match self.system.simulate_with(rec, progress, inputs) {
+            Ok(()) => {
+                self.system.terminate()?;
+                Ok(RunEnd::Completed)
+            }
+            Err(e @ Error::Terminated { .. }) => {
+                self.system.terminate()?;
+                Ok(RunEnd::Terminated(e.to_string()))
+            }
+            Err(e) => Err(e),
+        }
+    }
+}
+
+/// A borrowed recorder as a `Recorder` value (for [`EveryNth`]).
+struct ByRef<'a>(&'a mut dyn Recorder);
+
+impl Recorder for ByRef<'_> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
+        self.0.start(columns)
+    }
+    fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.0.row(time, values)
+    }
+    fn finish(&mut self) -> Result<()> {
+        self.0.finish()
+    }
+}
