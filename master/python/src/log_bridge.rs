@@ -9,11 +9,14 @@ use std::sync::Once;
 struct PythonLogging;
 
 impl log::Log for PythonLogging {
-    fn enabled(&self, _: &log::Metadata<'_>) -> bool {
-        true
+    fn enabled(&self, metadata: &log::Metadata<'_>) -> bool {
+        matches!(metadata.target(), "master" | "fmu")
     }
 
     fn log(&self, record: &log::Record<'_>) {
+        if !self.enabled(record.metadata()) {
+            return;
+        }
         // SAFETY: a plain query of the interpreter's state; no object is touched.
         if unsafe { pyo3::ffi::Py_IsInitialized() } == 0 {
             return;
