@@ -99,18 +99,19 @@ def test_every_bundled_fmu_passes_fmpy_validate_and_runs_in_fmpy(venv, tmp_path)
     for path in r:
         p = subprocess.run([str(fmpy_cli), "validate", path], capture_output=True, text=True, env=clean_env(),
                            cwd=tmp_path, timeout=120)
-        assert p.returncode == 0 and "problems" not in p.stdout.lower().replace("no problems", ""), \
-            f"{path}: {p.stdout}{p.stderr}"
+        assert p.returncode == 0 and p.stdout.strip() == "No problems found.", f"{path}: {p.stdout}{p.stderr}"
     rows = json_py(venv, """
         import json, gos_fmi
         from fmpy import simulate_fmu
         out = {}
         for n in gos_fmi.fmus():
-            r = simulate_fmu(gos_fmi.fmu(n), stop_time=0.5, output_interval=0.125)
-            out[n] = len(r)
+            r = simulate_fmu(gos_fmi.fmu(n), stop_time=0.5, output_interval=0.1)
+            out[n] = [len(r), float(r["time"][-1])]
         print(json.dumps(out))
     """, cwd=tmp_path)
-    assert rows == {n: 5 for n in SHIPPED}
+    assert sorted(rows) == SHIPPED
+    for n, (count, last) in rows.items():
+        assert count >= 5 and abs(last - 0.5) < 1e-9, (n, count, last)
 
 
 # The inputs that make each FMU do more than pass constants through (as tests/python/test_master_vs_fmpy.py).
@@ -189,7 +190,10 @@ def test_simulate_on_each_bundled_system_equals_the_native_masters_csv(venv, tmp
         csv = xcheck.master_simulate(xcheck.ssp(name), tmp_path / f"{name}.csv", "--stop-time", "2", "-q")
         assert list(ours.dtype.names) == list(csv), name
         assert len(ours) == len(csv["time"]) > 10, name
-        for col in csv:
+        # The CSV writes times with 15 significant digits and every value with the shortest digits that
+        # read back to its bits.
+        assert [float(f"{t:.15g}") for t in ours["time"]] == csv["time"], name
+        for col in list(csv)[1:]:
             a = [float(x) for x in ours[col]]
             assert [xcheck.bits(x) for x in a] == [xcheck.bits(x) for x in csv[col]], (name, col)
 
@@ -378,3 +382,36 @@ def test_console_script_runs_the_experiment_like_the_source_build(venv, tmp_path
     missing = subprocess.run([str(script), "simulate", "nosuch.fmu"], env=clean_env(), capture_output=True,
                              text=True, cwd=tmp_path)
     assert missing.returncode == 1 and missing.stderr.startswith("error: ") and "nosuch.fmu" in missing.stderr
+
+
+def test_input_array_and_csv_give_the_same_run_and_fmpys_tools_take_the_result(venv, tmp_path):
+    """fmpy's input format (a structured array) and the same signal as a CSV file drive the FMU alike; both
+    follow fmpy's run (Real interpolated linearly, Integer held); fmpy.util.write_csv and the figure of
+    fmpy.util.plot_result take the result unchanged."""
+    passthrough = DIST / "fmu-test" / "Passthrough.fmu"
+    r = json_py(venv, """
+        import json, sys, numpy as np, gos_fmi
+        from fmpy import simulate_fmu
+        from fmpy.util import write_csv, create_plotly_figure
+        path, out = sys.argv[1], sys.argv[2]
+        signal = np.array([(0.0, 0.0, 1), (0.5, 4.5, 3), (1.0, -2.0, 2), (1.0, 7.0, 4), (2.0, 1.0, 4)],
+                          dtype=[("time", np.float64), ("u", np.float64), ("k", np.int32)])
+        with open(out + "/in.csv", "w") as f:
+            f.write("time,u,k\\n" + "".join(f"{float(t)!r},{float(u)!r},{int(k)}\\n" for t, u, k in signal))
+        a = gos_fmi.simulate(path, stop_time=2.0, step_size=0.1, input=signal, output=["y", "k_out"])
+        b = gos_fmi.simulate(path, stop_time=2.0, step_size=0.1, input=out + "/in.csv", output=["y", "k_out"])
+        ref = simulate_fmu(path, stop_time=2.0, step_size=0.1, input=signal, output=["y", "k_out"])
+        write_csv(out + "/r.csv", a)
+        fig = create_plotly_figure(a)
+        print(json.dumps({"same": a.tobytes() == b.tobytes(), "dtype": [str(a.dtype), str(ref.dtype)],
+                          "err": float(max(abs(a["y"] - ref["y"]).max(), abs(a["time"] - ref["time"]).max())),
+                          "k": [a["k_out"].tolist(), ref["k_out"].tolist()], "traces": len(fig.data),
+                          "moved": float(np.ptp(a["y"]))}))
+    """, passthrough, tmp_path, cwd=tmp_path)
+    assert r["same"], r
+    assert r["dtype"][0] == r["dtype"][1], r
+    assert r["err"] <= 1e-12 and r["moved"] > 1, r
+    assert r["k"][0] == r["k"][1], r
+    assert r["traces"] == 2, r
+    lines = (tmp_path / "r.csv").read_text().splitlines()
+    assert lines[0] == '"time","y","k_out"' and len(lines) == 22, lines[:3]

@@ -66,9 +66,7 @@ pub fn to_value(name: &str, ty: VarType, value: &Bound<'_, PyAny>) -> PyResult<V
                 return Err(wrong("a bool"));
             }
         }
-        VarType::String => {
-            Value::String(value.extract::<String>().map_err(|_| wrong("a str"))?)
-        }
+        VarType::String => Value::String(value.extract::<String>().map_err(|_| wrong("a str"))?),
     })
 }
 

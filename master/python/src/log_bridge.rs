@@ -51,8 +51,9 @@ impl log::Log for PythonLogging {
 /// `gos-master`, which prints as `master` does).
 pub fn install() {
     static ONCE: Once = Once::new();
+    static LOGGER: PythonLogging = PythonLogging;
     ONCE.call_once(|| {
-        if log::set_boxed_logger(Box::new(PythonLogging)).is_ok() {
+        if log::set_logger(&LOGGER).is_ok() {
             log::set_max_level(log::LevelFilter::Info);
         }
     });

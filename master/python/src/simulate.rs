@@ -8,8 +8,32 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use std::path::PathBuf;
-use std::sync::mpsc;
+use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
+
+/// Set once by the simulation thread when it ends; the caller waits on it in slices.
+#[derive(Default)]
+struct Done {
+    flag: Mutex<bool>,
+    cv: Condvar,
+}
+
+impl Done {
+    fn set(&self) {
+        *self.flag.lock().unwrap_or_else(|p| p.into_inner()) = true;
+        self.cv.notify_all();
+    }
+
+    /// True once set; waits at most `slice` for it.
+    fn wait(&self, slice: Duration) -> bool {
+        let guard = self.flag.lock().unwrap_or_else(|p| p.into_inner());
+        let (guard, _) = self
+            .cv
+            .wait_timeout_while(guard, slice, |done| !*done)
+            .unwrap_or_else(|p| p.into_inner());
+        *guard
+    }
+}
 
 /// What a run gives back to the Python side.
 struct Table {
@@ -66,7 +90,11 @@ fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
     let columns: Vec<String> = order.iter().map(|&i| results.columns[i].clone()).collect();
     let dtypes = columns
         .iter()
-        .map(|c| sys.variable(c).map(|(r, _)| dtype_code(r.ty())).unwrap_or("d"))
+        .map(|c| {
+            sys.variable(c)
+                .map(|(r, _)| dtype_code(r.ty()))
+                .unwrap_or("d")
+        })
         .collect();
     let width = results.columns.len() + 1;
     let mut data = Vec::with_capacity(results.data.len());
@@ -118,7 +146,12 @@ pub fn simulate<'py>(
     replace: Vec<(String, PathBuf)>,
     timeout: Option<f64>,
     quiet: bool,
-) -> PyResult<(Vec<String>, Vec<&'static str>, Bound<'py, PyBytes>, Option<String>)> {
+) -> PyResult<(
+    Vec<String>,
+    Vec<&'static str>,
+    Bound<'py, PyBytes>,
+    Option<String>,
+)> {
     crate::log_bridge::install();
     let positive = |name: &str, v: Option<f64>| match v {
         Some(x) if !(x > 0.0 && x.is_finite()) => Err(PyValueError::new_err(format!(
@@ -170,13 +203,20 @@ pub fn simulate<'py>(
         stop: Some(stop.clone()),
         ..SimulateOptions::default()
     };
-    let (done_tx, done_rx) = mpsc::channel::<()>();
+    let done = Arc::new(Done::default());
+    let signal_done = done.clone();
     let worker = std::thread::Builder::new()
         .name("gos_fmi simulate".into())
         .spawn(move || {
-            let r = run(path, opts);
-            let _ = done_tx.send(());
-            r
+            // Set also when the run panics, so the caller never waits for ever.
+            struct SetOnDrop(Arc<Done>);
+            impl Drop for SetOnDrop {
+                fn drop(&mut self) {
+                    self.0.set();
+                }
+            }
+            let _done = SetOnDrop(signal_done);
+            run(path, opts)
         })
         .map_err(|e| {
             crate::MasterError::new_err(format!("cannot start the simulation thread: {e}"))
@@ -184,9 +224,8 @@ pub fn simulate<'py>(
     let started = Instant::now();
     let limit = timeout.map(Duration::from_secs_f64);
     loop {
-        match py.detach(|| done_rx.recv_timeout(SIGNAL_POLL)) {
-            Err(mpsc::RecvTimeoutError::Timeout) => {}
-            _ => break,
+        if py.detach(|| done.wait(SIGNAL_POLL)) {
+            break;
         }
         if let Err(e) = py.check_signals() {
             // Ctrl-C (or another signal whose handler raised): stop after the current step and

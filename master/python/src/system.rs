@@ -103,7 +103,9 @@ impl System {
             .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
             .collect();
         let (mut b, _) = py
-            .detach(|| master::load_named_with(&path, &replacements))
+            .detach(|| {
+                master::load_named_with(&path, &replacements, &master::LoadOptions::default())
+            })
             .map_err(master_err)?;
         // As `master simulate` and fmpy (set_stop_time=True) set up the experiment.
         b.define_stop_time(true);

@@ -25,6 +25,21 @@ def _path(name: str, value) -> str:
                         f"not {type(value).__name__}") from None
 
 
+def _number(name: str, value) -> float | None:
+    """None, or the float of a real number (not a bool, not a str): a TypeError naming the argument."""
+    if value is None:
+        return None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a number, not {type(value).__name__}")
+    return float(value)
+
+
+def _opt_str(name: str, value) -> str | None:
+    if value is not None and not isinstance(value, str):
+        raise TypeError(f"{name} must be a str, not {type(value).__name__}")
+    return value
+
+
 def _text(name: str, value: Any) -> str:
     """A start value as the master's NAME=VALUE text; parsed there by the variable's type."""
     if isinstance(value, (bool, np.bool_)):
@@ -104,12 +119,14 @@ def simulate(filename, start_time: float | None = None, stop_time: float | None 
         raise TypeError("start_values must be a dict {name: value}")
     csv, table = _input(input)
     columns, dtypes, data, ended = _native.simulate(
-        _path("filename", filename), start_time=start_time, stop_time=stop_time,
-        step_size=step_size, output_interval=output_interval,
+        _path("filename", filename), start_time=_number("start_time", start_time),
+        stop_time=_number("stop_time", stop_time), step_size=_number("step_size", step_size),
+        output_interval=_number("output_interval", output_interval),
         start_values=[f"{n}={_text(n, v)}" for n, v in starts.items()],
         input_csv=csv, input_table=table, output=_str_list("output", output),
-        algorithm=algorithm, order=_str_list("order", order), tolerance=tolerance,
-        replace=_replace(replace), timeout=timeout, quiet=quiet)
+        algorithm=_opt_str("algorithm", algorithm), order=_str_list("order", order),
+        tolerance=_number("tolerance", tolerance),
+        replace=_replace(replace), timeout=_number("timeout", timeout), quiet=bool(quiet))
     if ended is not None:
         warnings.warn(ended, RuntimeWarning, stacklevel=2)
     flat = np.frombuffer(data, dtype="<f8").reshape(-1, 1 + len(columns))
@@ -144,8 +161,9 @@ class System:
         if start_values is not None and not isinstance(start_values, Mapping):
             raise TypeError("start_values must be a dict {name: value}")
         self._sys = _native.System(
-            _path("filename", filename), start_time=start_time, stop_time=stop_time,
-            step_size=step_size, algorithm=algorithm, tolerance=tolerance,
+            _path("filename", filename), start_time=_number("start_time", start_time),
+            stop_time=_number("stop_time", stop_time), step_size=_number("step_size", step_size),
+            algorithm=_opt_str("algorithm", algorithm), tolerance=_number("tolerance", tolerance),
             replace=_replace(replace), start_values=dict(start_values or {}))
         # The native methods themselves: no Python frame between the caller and the master.
         self.set = self._sys.set
