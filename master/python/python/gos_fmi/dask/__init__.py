@@ -4,8 +4,30 @@ The master does the work; this module only splits it: it asks the master for the
 (`--plan`: output folder, trials, sweep points), runs one `master ... --trial-range A..B` per
 chunk on the Dask workers, gathers the chunks' output folders, and merges them with
 `master experiment merge` (and `master sweep --collect`). The merged files are the files of a
-one-process run, byte for byte. Workers get the master binary and the packaged systems as one
-archive scattered to them, or use a path they share (`--shared`).
+one-process run, byte for byte.
+
+Only the client needs this package (`pip install gos-fmi[dask]`); the scheduler and the workers
+need Python with the same `dask` and `distributed`, nothing else, and no `PYTHONPATH`:
+
+* The task function travels by value. distributed pickles a whole task graph with plain
+  `pickle` first, which stores a module's function by reference (`gos_fmi.dask.run_chunk`), so
+  the scheduler and the workers would import `gos_fmi`; `cloudpickle.register_pickle_by_value`
+  alone does not change that (distributed consults the registry only for the module of the
+  top-level object it pickles, the graph). So the runner submits `_ByValue(run_chunk)`, whose
+  pickle is `cloudpickle.loads(<run_chunk and its helpers, by value>)`: what arrives is the
+  function itself, and every later hop (scheduler to worker) pickles it by value again,
+  since no `gos_fmi` is importable there.
+* The master binary and the systems (`--master`, `--systems`; by default the package's own
+  `gos_fmi/data/bin/master` and `gos_fmi/data/ssp`) travel as one archive in a worker plugin
+  (`distributed.diagnostics.plugin.UploadFile`, registered on the scheduler): every worker
+  that is connected, and every worker that connects later (a restarted one too), gets it
+  before it runs a task. The chunks do not depend on scattered data, so no worker holds
+  anything the run cannot lose: a worker that dies only takes its running chunk with it, which
+  Dask runs again elsewhere. (A scattered archive is not that: the scheduler's Active Memory
+  Manager drops all replicas but one within seconds, and a killed holder loses it for good.)
+* `--installed`: no upload; each worker runs the master and systems of its own installed
+  gos-fmi, which must be the client's files (checked by their hash), and `--shared`: the
+  workers see `--master` and `--systems` at the same paths.
 """
 
 from __future__ import annotations
@@ -25,8 +47,22 @@ import sys
 import tarfile
 import tempfile
 import time
+import uuid
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+_HERE = pathlib.Path(__file__).resolve().parent
+# The package's data: the master binary and the systems, when installed from a wheel.
+_DATA = _HERE.parent / "data"
+
+
+def _repo_root():
+    """The repository holding this file (source tree), or None (installed in site-packages)."""
+    for d in _HERE.parents:
+        if (d / "master" / "python" / "pyproject.toml").is_file() and (d / "Cargo.toml").is_file():
+            return d
+    return None
+
+
+ROOT = _repo_root()
 
 
 class RunnerError(Exception):
@@ -43,13 +79,24 @@ def _die_with_parent():
         pass
 
 
-def _unpack_bundle(bundle: bytes) -> pathlib.Path:
+def _files_digest(master, systems) -> str:
+    """The hash of a master binary and the systems (*.ssp) of a folder: which files a run used."""
+    h = hashlib.sha256()
+    for path in [pathlib.Path(master), *sorted(pathlib.Path(systems).glob("*.ssp"))]:
+        h.update(path.name.encode() + b"\0")
+        with open(path, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                h.update(block)
+        h.update(b"\0")
+    return h.hexdigest()[:16]
+
+
+def _unpack_bundle(archive: pathlib.Path, digest: str) -> pathlib.Path:
     """Extracts the master and systems once per worker machine, keyed by their hash."""
-    digest = hashlib.sha256(bundle).hexdigest()[:16]
-    dest = pathlib.Path(tempfile.gettempdir()) / f"gos_dask-{digest}"
+    dest = pathlib.Path(tempfile.gettempdir()) / f"gos_fmi_dask-{digest}"
     if not (dest / "master").exists():
-        tmp = pathlib.Path(tempfile.mkdtemp(prefix=f"gos_dask-{digest}-"))
-        with tarfile.open(fileobj=io.BytesIO(bundle), mode="r:gz") as tar:
+        tmp = pathlib.Path(tempfile.mkdtemp(prefix=f"gos_fmi_dask-{digest}-"))
+        with tarfile.open(archive, mode="r:gz") as tar:
             tar.extractall(tmp, filter="data")
         (tmp / "master").chmod(0o755)
         try:
@@ -59,13 +106,41 @@ def _unpack_bundle(bundle: bytes) -> pathlib.Path:
     return dest
 
 
-def run_chunk(bundle, master: str, systems: str, argv: list, threads: int) -> dict:
+def _worker_files(files: dict):
+    """(master, systems) on this worker for the client's `files` (see `_run`)."""
+    how = files["how"]
+    if how == "shared":
+        return files["master"], files["systems"]
+    if how == "upload":
+        from distributed import get_worker
+
+        archive = pathlib.Path(get_worker().local_directory) / files["archive"]
+        if not archive.is_file():
+            raise RuntimeError(f"worker {get_worker().address}: the master and systems were not "
+                               f"uploaded ({archive.name} missing)")
+        home = _unpack_bundle(archive, files["digest"])
+        return str(home / "master"), str(home / "ssp")
+    # "installed": this worker's own gos-fmi, found without importing it (no native module needed)
+    import importlib.util
+
+    spec = importlib.util.find_spec("gos_fmi")
+    if spec is None or not spec.submodule_search_locations:
+        raise RuntimeError(f"{os.uname().nodename}: gos-fmi is not installed on this worker")
+    data = pathlib.Path(list(spec.submodule_search_locations)[0]) / "data"
+    master, systems = data / "bin" / "master", data / "ssp"
+    if not master.is_file():
+        raise RuntimeError(f"{os.uname().nodename}: {master}: no master binary in its gos-fmi")
+    if _files_digest(master, systems) != files["digest"]:
+        raise RuntimeError(f"{os.uname().nodename}: its gos-fmi ({data}) has another master or "
+                           "other systems than the client's")
+    return str(master), str(systems)
+
+
+def run_chunk(files: dict, argv: list, threads: int) -> dict:
     """Runs one trial chunk on a worker; returns its output folder as a tar.gz and timings."""
     t0 = time.perf_counter()
-    if bundle is not None:
-        home = _unpack_bundle(bundle)
-        master, systems = str(home / "master"), str(home / "ssp")
-    out = pathlib.Path(tempfile.mkdtemp(prefix="gos_dask_chunk-"))
+    master, systems = _worker_files(files)
+    out = pathlib.Path(tempfile.mkdtemp(prefix="gos_fmi_dask_chunk-"))
     try:
         cmd = [master, *argv, "--systems", systems, "--jobs", str(threads), "--out", str(out / "part")]
         t1 = time.perf_counter()
@@ -82,6 +157,34 @@ def run_chunk(bundle, master: str, systems: str, argv: list, threads: int) -> di
                 "task_s": time.perf_counter() - t0, "host": os.uname().nodename, "pid": os.getpid()}
     finally:
         shutil.rmtree(out, ignore_errors=True)
+
+
+class _ByValue:
+    """A function that pickles by value, whatever pickler distributed picks.
+
+    Its pickle is `cloudpickle.loads(cloudpickle.dumps(fn))` with fn's module registered by
+    value: the unpickler (the scheduler, a worker) needs only cloudpickle, which distributed
+    depends on, and gets the function itself.
+    """
+
+    def __init__(self, fn):
+        self.fn = fn
+        import cloudpickle
+
+        module = sys.modules[fn.__module__]
+        cloudpickle.register_pickle_by_value(module)
+        try:
+            self.payload = cloudpickle.dumps(fn)
+        finally:
+            cloudpickle.unregister_pickle_by_value(module)
+
+    def __call__(self, *args, **kwargs):
+        return self.fn(*args, **kwargs)
+
+    def __reduce__(self):
+        import cloudpickle
+
+        return cloudpickle.loads, (self.payload,)
 
 
 # --------------------------------------------------------------------------- client side
@@ -119,13 +222,32 @@ def _master(master: str, args: list) -> subprocess.CompletedProcess:
     return p
 
 
-def _bundle(master: pathlib.Path, systems: pathlib.Path) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w:gz", compresslevel=1) as tar:
+def _bundle(master: pathlib.Path, systems: pathlib.Path, path: pathlib.Path) -> None:
+    """The archive of the master (as `master`) and the systems (as `ssp/*.ssp`) at `path`."""
+    with tarfile.open(path, mode="w:gz", compresslevel=1) as tar:
         tar.add(master, arcname="master")
         for ssp in sorted(systems.glob("*.ssp")):
             tar.add(ssp, arcname=f"ssp/{ssp.name}")
-    return buf.getvalue()
+
+
+def _default_master() -> pathlib.Path:
+    """The package's master, else $GOS_MASTER, else the repository's release build."""
+    if (_DATA / "bin" / "master").is_file():
+        return _DATA / "bin" / "master"
+    if os.environ.get("GOS_MASTER"):
+        return pathlib.Path(os.environ["GOS_MASTER"])
+    if os.environ.get("GOS_TARGET_DIR"):
+        return pathlib.Path(os.environ["GOS_TARGET_DIR"]) / "release" / "master"
+    return (ROOT / "target" if ROOT else pathlib.Path("target")) / "release" / "master"
+
+
+def _default_systems() -> pathlib.Path:
+    """The package's systems, else $GOS_TARGET_DIR/ssp, else the repository's target/ssp."""
+    if (_DATA / "ssp" / "wheeled_framework.ssp").is_file():
+        return _DATA / "ssp"
+    if os.environ.get("GOS_TARGET_DIR"):
+        return pathlib.Path(os.environ["GOS_TARGET_DIR"]) / "ssp"
+    return (ROOT / "target" if ROOT else pathlib.Path("target")) / "ssp"
 
 
 def _client(args):
@@ -144,7 +266,7 @@ def _client(args):
 
 def run(argv=None) -> int:
     ap = argparse.ArgumentParser(
-        prog="python -m gos_dask",
+        prog="python -m gos_fmi.dask",
         description="Run `master experiment|sweep ...` as trial chunks on Dask distributed.")
     where = ap.add_mutually_exclusive_group(required=True)
     where.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="a running Dask scheduler")
@@ -152,12 +274,18 @@ def run(argv=None) -> int:
     ap.add_argument("--chunk", type=int, default=1, metavar="TRIALS", help="trials per job (default 1)")
     ap.add_argument("--threads", type=int, default=1, help="master threads per job (default 1)")
     ap.add_argument("--retries", type=int, default=3, help="reruns of a failed job (default 3)")
-    ap.add_argument("--master", type=pathlib.Path,
-                    default=pathlib.Path(os.environ.get("GOS_MASTER", ROOT / "target/release/master")))
-    ap.add_argument("--systems", type=pathlib.Path,
-                    default=pathlib.Path(os.environ.get("GOS_TARGET_DIR", ROOT / "target")) / "ssp")
-    ap.add_argument("--shared", action="store_true",
-                    help="the workers see --master and --systems at the same paths (no upload)")
+    ap.add_argument("--master", type=pathlib.Path, default=None,
+                    help="the master binary (default: the package's gos_fmi/data/bin/master, "
+                         "else $GOS_MASTER)")
+    ap.add_argument("--systems", type=pathlib.Path, default=None,
+                    help="the folder of the packaged systems *.ssp (default: the package's "
+                         "gos_fmi/data/ssp, else $GOS_TARGET_DIR/ssp)")
+    files = ap.add_mutually_exclusive_group()
+    files.add_argument("--shared", action="store_true",
+                       help="the workers see --master and --systems at the same paths (no upload)")
+    files.add_argument("--installed", action="store_true",
+                       help="every worker has this gos-fmi installed and runs its master and "
+                            "systems (checked to be the client's; no upload)")
     ap.add_argument("--connect-timeout", type=float, default=10.0, metavar="S")
     ap.add_argument("command", choices=["experiment", "sweep"])
     ap.add_argument("args", nargs=argparse.REMAINDER,
@@ -177,7 +305,8 @@ def _run(a) -> int:
     started = time.perf_counter()
     if a.chunk < 1:
         raise RunnerError("--chunk must be at least 1")
-    master, systems = a.master.resolve(), a.systems.resolve()
+    master = (a.master or _default_master()).resolve()
+    systems = (a.systems or _default_systems()).resolve()
     if not master.is_file():
         raise RunnerError(f"{master}: no master binary (cargo xtask fmus builds it; or --master PATH)")
     if not (systems / "wheeled_framework.ssp").is_file():
@@ -195,19 +324,35 @@ def _run(a) -> int:
     t_cluster = time.perf_counter()
     client, cluster = _client(a)
     staging = out.parent / f".{out.name}.parts-{os.getpid()}"
+    plugin_name = None
     try:
-        import cloudpickle
         from dask.distributed import as_completed
         from tqdm import tqdm
 
-        # Workers on other machines need not have this module: its functions travel by value.
-        cloudpickle.register_pickle_by_value(sys.modules[__name__])
         workers = len(client.scheduler_info().get("workers", {}))
         t_ready = time.perf_counter()
+        bundle_bytes = 0
         if a.shared:
-            bundle = None
+            files = {"how": "shared", "master": str(master), "systems": str(systems)}
+        elif a.installed:
+            files = {"how": "installed", "digest": _files_digest(master, systems)}
         else:
-            bundle = client.scatter(_bundle(master, systems), broadcast=True)
+            # To every worker, now and when it (re)connects: see the module's doc string.
+            from distributed.diagnostics.plugin import UploadFile
+
+            digest = _files_digest(master, systems)
+            tag = f"{digest}-{uuid.uuid4().hex[:8]}"
+            with tempfile.TemporaryDirectory(prefix="gos_fmi_dask-") as tmp:
+                archive = pathlib.Path(tmp) / f"gos_fmi_bundle-{tag}.tar.gz"
+                _bundle(master, systems, archive)
+                bundle_bytes = archive.stat().st_size
+                plugin = UploadFile(str(archive), load=False)
+            plugin_name = f"gos-fmi-bundle-{tag}"
+            client.register_plugin(plugin, name=plugin_name)
+            del plugin
+            files = {"how": "upload", "archive": archive.name, "digest": digest}
+        t_uploaded = time.perf_counter()
+        task = _ByValue(run_chunk)
         futures = {}
         for point, _, lo, hi in jobs:
             argv = [a.command, *rest]
@@ -215,8 +360,7 @@ def _run(a) -> int:
                 argv += ["--point", str(point)]
             argv += ["--trial-range", f"{lo}..{hi}"]
             key = f"gos-chunk-{'e' if point is None else point}-{lo}-{hi}-{os.getpid()}"
-            f = client.submit(run_chunk, bundle, str(master), str(systems), argv, a.threads,
-                              key=key, retries=a.retries, pure=False)
+            f = client.submit(task, files, argv, a.threads, key=key, retries=a.retries, pure=False)
             futures[f] = (point, lo, hi)
         staging.mkdir(parents=True)
         timings = []
@@ -253,15 +397,22 @@ def _run(a) -> int:
         t_done = time.perf_counter()
     finally:
         shutil.rmtree(staging, ignore_errors=True)
+        if plugin_name is not None:
+            try:
+                client.unregister_worker_plugin(plugin_name)
+            except Exception:  # the scheduler is gone: nothing left to free
+                pass
         client.close()
         if cluster is not None:
             cluster.close()
     run_info = {
-        "runner": "gos_dask", "scheduler": a.scheduler or f"LocalCluster({a.local})",
+        "runner": "gos_fmi.dask",
+        "files": "shared" if a.shared else "installed" if a.installed else "upload", "scheduler": a.scheduler or f"LocalCluster({a.local})",
         "workers": workers, "chunk_trials": a.chunk, "chunks": len(jobs),
         "wall_time_s": time.perf_counter() - started,
         "cluster_start_s": t_ready - t_cluster,
-        "compute_s": t_computed - t_ready, "merge_s": t_done - t_computed,
+        "upload_s": t_uploaded - t_ready, "upload_bytes": bundle_bytes,
+        "compute_s": t_computed - t_uploaded, "merge_s": t_done - t_computed,
         "per_chunk": sorted(timings, key=lambda t: (t["point"] or 0, t["trials"])),
     }
     (out / "run.json").write_text(json.dumps(run_info, indent=2) + "\n")

@@ -1,7 +1,7 @@
-"""`python -m gos_dask`: see the package's doc string and the README."""
+"""`python -m gos_fmi.dask`: see the package's doc string and the README."""
 
 import sys
 
-from gos_dask import run
+from gos_fmi.dask import run
 
 sys.exit(run())
