@@ -1,11 +1,19 @@
-"""The Dask runner (python/gos_dask) on a LocalCluster over loopback: its merged results are the
-one-process run's files byte for byte, also when a worker process is killed while it runs a
-chunk (Dask re-runs the chunk), a sweep's points are the separate experiments, and bad input
-gets one line and exit status 1. A shortened protocol (--adapt/--learn/--task) keeps it fast."""
+"""The Dask runner `python -m gos_fmi.dask` as a user runs it: the client is a fresh venv with
+only the gos-fmi wheel and the pinned dask, distributed (and their pinned dependencies), run
+from an empty folder; the scheduler and two workers are separate `dask scheduler` and `dask
+worker` processes of the pinned test venv, each started in its own empty folder, with neither
+PYTHONPATH nor gos-fmi (nor any GOS_* variable), so the runner's code and the master and
+systems must reach them from the client. Its merged results are the one-process run's files
+byte for byte, also when a worker is killed (SIGKILL) while it runs a chunk, with no nanny to
+restart it; a sweep's points are the separate experiments; bad input gets one line and exit
+status 1. A shortened protocol (--adapt/--learn/--task) keeps it fast."""
 
+import contextlib
+import hashlib
 import json
 import os
 import pathlib
+import shutil
 import signal
 import socket
 import subprocess
@@ -15,16 +23,52 @@ import time
 import psutil
 import pytest
 
-from conftest import MASTER, ROOT, SSP_DIR
+from conftest import MASTER, ROOT, SSP_DIR, TARGET
 
-PY = [sys.executable, "-m", "gos_dask"]
-ENV = dict(os.environ, PYTHONPATH=str(ROOT / "python"), GOS_MASTER=str(MASTER))
+WHEELS = sorted((TARGET / "dist").glob("gos_fmi-*.whl"), key=lambda p: p.stat().st_mtime)
+if not WHEELS:
+    pytest.skip(f"no gos-fmi wheel in {TARGET / 'dist'} (cargo xtask dist builds it)",
+                allow_module_level=True)
+WHEEL = WHEELS[-1]
+REQUIREMENTS = ROOT / "tests" / "python" / "requirements.txt"
+DASK = pathlib.Path(sys.executable).parent / "dask"
 SHORT = ["--adapt", "5", "--learn", "10", "--task", "30", "--setups", "framework,direct"]
-TIMEOUT = 240
+TIMEOUT = 300
 
 
-def runner(*args, **kw):
-    return subprocess.run([*PY, *args], env=ENV, capture_output=True, text=True, timeout=TIMEOUT, **kw)
+def clean_env():
+    """The environment without PYTHONPATH and the repository's GOS_* variables."""
+    return {k: v for k, v in os.environ.items() if k != "PYTHONPATH" and not k.startswith("GOS_")}
+
+
+@pytest.fixture(scope="session")
+def wheel_python():
+    """The python of a venv with only the wheel and the pinned dask, distributed, tqdm (made
+    once, again when the wheel or the pins change)."""
+    venv = TARGET / "wheel-venv-dask"
+    stamp = venv / "installed.sha256"
+    want = hashlib.sha256(WHEEL.read_bytes() + REQUIREMENTS.read_bytes()).hexdigest()
+    python = venv / "bin" / "python"
+    if not python.exists() or not stamp.exists() or stamp.read_text() != want:
+        shutil.rmtree(venv, ignore_errors=True)
+        subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+        p = subprocess.run([str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
+                            f"{WHEEL}[dask]", "-c", str(REQUIREMENTS), "dask", "distributed", "tqdm"],
+                           capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        stamp.write_text(want)
+    return python
+
+
+@pytest.fixture
+def client_dir(tmp_path_factory):
+    """An empty folder to run the client from."""
+    return tmp_path_factory.mktemp("client")
+
+
+def runner(python, cwd, *args, **kw):
+    return subprocess.run([str(python), "-m", "gos_fmi.dask", *args], cwd=cwd, env=clean_env(),
+                          capture_output=True, text=True, timeout=TIMEOUT, **kw)
 
 
 def master(*args):
@@ -55,6 +99,80 @@ def one_error_line(p):
     return lines[0]
 
 
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Cluster:
+    """`dask scheduler` and two `dask worker` processes, each in its own empty folder."""
+
+    def __init__(self, base: pathlib.Path, nanny: bool):
+        self.address = f"tcp://127.0.0.1:{free_port()}"
+        self.logs = base / "logs"
+        self.logs.mkdir()
+        self.procs = []
+        env = clean_env()
+        # The claim: nothing of gos-fmi is importable where the scheduler and the workers run.
+        probe = subprocess.run([str(DASK.parent / "python"), "-c",
+                                "import importlib.util as u; print(u.find_spec('gos_fmi') is None)"],
+                               cwd=base, env=env, capture_output=True, text=True)
+        assert probe.stdout.strip() == "True", f"gos_fmi is importable by {DASK.parent / 'python'}"
+        self._start(base, "scheduler", [str(DASK), "scheduler", "--host", "127.0.0.1",
+                                        "--port", self.address.rsplit(":", 1)[1], "--no-dashboard"], env)
+        self.workers = []
+        for i in range(2):
+            self.workers.append(self._start(base, f"worker{i}", [
+                str(DASK), "worker", self.address, "--host", "127.0.0.1", "--nthreads", "1",
+                "--no-dashboard", *([] if nanny else ["--no-nanny"])], env))
+        from distributed import Client
+
+        with Client(self.address, timeout=60) as c:
+            c.wait_for_workers(2, timeout=60)
+
+    def _start(self, base, name, cmd, env):
+        cwd = base / name
+        cwd.mkdir()
+        log = open(self.logs / f"{name}.log", "w")
+        p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT)
+        self.procs.append((p, log))
+        return p
+
+    def log_text(self) -> str:
+        return "".join(f"--- {p.name}\n{p.read_text()}" for p in sorted(self.logs.iterdir()))
+
+    def close(self):
+        for p, _ in reversed(self.procs):
+            if p.poll() is None:
+                p.terminate()
+        for p, log in reversed(self.procs):
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+            log.close()
+
+
+@contextlib.contextmanager
+def cluster(base, nanny=True):
+    c = Cluster(base, nanny)
+    try:
+        yield c
+    finally:
+        c.close()
+    log = c.log_text()
+    for bad in ("ModuleNotFoundError", "Error during deserialization", "lose scattered data"):
+        assert bad not in log, log
+
+
+@pytest.fixture(scope="module")
+def shared_cluster(tmp_path_factory):
+    with cluster(tmp_path_factory.mktemp("cluster")) as c:
+        yield c
+
+
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
     """One `master experiment` process over the same 4 trials."""
@@ -63,58 +181,75 @@ def reference(tmp_path_factory):
     return out
 
 
-def test_local_cluster_reproduces_the_one_process_run(reference, tmp_path):
+def test_two_dask_worker_processes_reproduce_the_one_process_run(reference, shared_cluster, wheel_python,
+                                                                 client_dir, tmp_path):
     out = tmp_path / "dask"
-    p = runner("--local", "2", "experiment", "wheeled", "--trials", "4", *SHORT, "--out", str(out))
-    assert p.returncode == 0, p.stderr
+    p = runner(wheel_python, client_dir, "--scheduler", shared_cluster.address, "experiment", "wheeled",
+               "--trials", "4", *SHORT, "--out", str(out))
+    assert p.returncode == 0, p.stderr + shared_cluster.log_text()
     assert_same(reference, out)
     run = json.loads((out / "run.json").read_text())
-    assert run["workers"] == 2 and run["chunks"] == 4
+    assert run["workers"] == 2 and run["chunks"] == 4 and run["files"] == "upload"
     assert [c["trials"] for c in run["per_chunk"]] == [[0, 1], [1, 2], [2, 3], [3, 4]]
+    assert len({c["host"] for c in run["per_chunk"]}) == 1  # one machine, loopback
     assert not list(tmp_path.glob(".*parts*")), "staging folder left behind"
+    assert not list(client_dir.iterdir()), "the client wrote into its working folder"
 
 
-def test_a_killed_worker_s_chunk_runs_again_with_the_same_result(reference, tmp_path):
+def test_a_killed_worker_s_chunk_runs_again_with_the_same_result(reference, wheel_python, client_dir,
+                                                                tmp_path):
+    """No nanny: the killed worker stays dead, the run ends on the other one. Every worker got
+    the master and systems (the worker plugin), so killing any one of them loses nothing."""
     out = tmp_path / "dask"
-    proc = subprocess.Popen([*PY, "--local", "2", "experiment", "wheeled", "--trials", "4", *SHORT,
-                             "--out", str(out)], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    killed = None
-    deadline = time.monotonic() + 120
-    try:
-        # Kill the worker process that runs a chunk's master, while it runs (SIGKILL: no clean-up).
-        while killed is None and time.monotonic() < deadline and proc.poll() is None:
-            for c in psutil.Process(proc.pid).children(recursive=True):
-                try:
-                    cmd = c.cmdline()
-                    if cmd and cmd[0].endswith("master") and "--trial-range" in cmd:
-                        worker = c.parent()
-                        assert worker.pid != proc.pid
-                        worker.send_signal(signal.SIGKILL)
-                        killed = (c, cmd[cmd.index("--trial-range") + 1])
+    with cluster(tmp_path / "cluster", nanny=False) as c:
+        proc = subprocess.Popen([str(wheel_python), "-m", "gos_fmi.dask", "--scheduler", c.address,
+                                 "experiment", "wheeled", "--trials", "4", *SHORT, "--out", str(out)],
+                                cwd=client_dir, env=clean_env(), stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        killed = None
+        deadline = time.monotonic() + 120
+        try:
+            # Kill the worker process that runs a chunk's master, while it runs (SIGKILL: no clean-up).
+            while killed is None and time.monotonic() < deadline and proc.poll() is None:
+                for w in c.workers:
+                    for m in psutil.Process(w.pid).children(recursive=True):
+                        try:
+                            cmd = m.cmdline()
+                            if cmd and cmd[0].endswith("master") and "--trial-range" in cmd:
+                                assert m.parent().pid == w.pid
+                                w.send_signal(signal.SIGKILL)
+                                killed = (m, cmd[cmd.index("--trial-range") + 1], w)
+                                break
+                        except psutil.NoSuchProcess:
+                            continue
+                    if killed:
                         break
-                except psutil.NoSuchProcess:
-                    continue
-            time.sleep(0.05)
-        _, err = proc.communicate(timeout=TIMEOUT)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert killed is not None, "no chunk was seen running"
-    # The killed worker's master did not run on as an orphan.
-    try:
-        killed[0].wait(timeout=10)
-    except psutil.TimeoutExpired:
-        pytest.fail(f"the master of chunk {killed[1]} outlived its worker")
-    assert proc.returncode == 0, err
+                time.sleep(0.05)
+            _, err = proc.communicate(timeout=TIMEOUT)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+        assert killed is not None, "no chunk was seen running"
+        assert killed[2].wait(timeout=10) == -signal.SIGKILL
+        # The killed worker's master did not run on as an orphan.
+        try:
+            killed[0].wait(timeout=10)
+        except psutil.TimeoutExpired:
+            pytest.fail(f"the master of chunk {killed[1]} outlived its worker")
+        assert proc.returncode == 0, err + c.log_text()
     assert_same(reference, out)
+    run = json.loads((out / "run.json").read_text())
+    lo, hi = (int(x) for x in killed[1].split(".."))
+    again = [c for c in run["per_chunk"] if c["trials"] == [lo, hi]]
+    assert len(again) == 1 and again[0]["pid"] != killed[2].pid, "the killed chunk ran again elsewhere"
 
 
-def test_a_2x2_sweep_gives_the_four_separate_experiments(tmp_path):
+def test_a_2x2_sweep_gives_the_four_separate_experiments(shared_cluster, wheel_python, client_dir, tmp_path):
     out = tmp_path / "sweep"
     short = ["--adapt", "5", "--learn", "10", "--task", "20", "--setups", "framework"]
-    p = runner("--local", "2", "sweep", "wheeled", "--vary", "plant.obstacle_size=1,2",
-               "--vary", "plant.goal_radius=1,1.5", "--trials", "2", *short, "--out", str(out))
+    p = runner(wheel_python, client_dir, "--scheduler", shared_cluster.address, "sweep", "wheeled",
+               "--vary", "plant.obstacle_size=1,2", "--vary", "plant.goal_radius=1,1.5", "--trials", "2",
+               *short, "--out", str(out))
     assert p.returncode == 0, p.stderr
     rows = (out / "sweep.csv").read_text().splitlines()
     assert rows[0].startswith('"point","plant.obstacle_size","plant.goal_radius","setup","task"')
@@ -138,23 +273,28 @@ def test_a_2x2_sweep_gives_the_four_separate_experiments(tmp_path):
     assert (out / "sweep.png").is_file() and (out / "sweep.svg").is_file()
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+def test_installed_without_gos_fmi_on_the_workers_is_one_line(shared_cluster, wheel_python, client_dir,
+                                                              tmp_path):
+    out = tmp_path / "out"
+    p = runner(wheel_python, client_dir, "--scheduler", shared_cluster.address, "--installed",
+               "--retries", "0", "experiment", "wheeled", "--trials", "1", *SHORT, "--out", str(out))
+    line = one_error_line(p)
+    assert "gos-fmi is not installed on this worker" in line, line
+    assert not out.exists()
 
 
 @pytest.mark.parametrize("where, args, needle", [
+    # A LocalCluster here: these fail at the plan, before any worker runs; no cluster claim.
     (["--local", "1"], ["sweep", "wheeled", "--vary", "plant.obstacle_sise=1,2"], "obstacle_sise"),
     (["--local", "1"], ["sweep", "wheeled", "--vary", "plant.obstacle_size="], "empty value list"),
     (None, ["experiment", "wheeled", "--trials", "1"], "cannot reach the Dask scheduler"),
 ])
-def test_bad_input_is_one_line_and_exit_1(tmp_path, where, args, needle):
+def test_bad_input_is_one_line_and_exit_1(wheel_python, client_dir, tmp_path, where, args, needle):
     out = tmp_path / "out"
     if where is None:
         where = ["--scheduler", f"tcp://127.0.0.1:{free_port()}", "--connect-timeout", "2"]
     t0 = time.monotonic()
-    p = runner(*where, *args, "--out", str(out))
+    p = runner(wheel_python, client_dir, *where, *args, "--out", str(out))
     line = one_error_line(p)
     assert needle in line, line
     assert not out.exists(), "nothing may be written"

@@ -250,6 +250,17 @@ def _default_systems() -> pathlib.Path:
     return (ROOT / "target" if ROOT else pathlib.Path("target")) / "ssp"
 
 
+class _NoBar:
+    def __init__(self, *args, **kwargs):
+        pass
+
+    def update(self, n):
+        pass
+
+    def close(self):
+        pass
+
+
 def _client(args):
     from dask.distributed import Client, LocalCluster
 
@@ -327,7 +338,11 @@ def _run(a) -> int:
     plugin_name = None
     try:
         from dask.distributed import as_completed
-        from tqdm import tqdm
+
+        try:
+            from tqdm import tqdm
+        except ImportError:  # the progress bar is optional
+            tqdm = _NoBar
 
         workers = len(client.scheduler_info().get("workers", {}))
         t_ready = time.perf_counter()
@@ -382,7 +397,8 @@ def _run(a) -> int:
             with tarfile.open(fileobj=io.BytesIO(r["tar"]), mode="r:gz") as tar:
                 tar.extractall(d, filter="data")
             timings.append({"point": point, "trials": [lo, hi], "master_s": r["master_s"],
-                            "task_s": r["task_s"], "host": r["host"], "bytes": len(r["tar"])})
+                            "task_s": r["task_s"], "host": r["host"], "pid": r["pid"],
+                            "bytes": len(r["tar"])})
             bar.update(1)
         bar.close()
         t_computed = time.perf_counter()
