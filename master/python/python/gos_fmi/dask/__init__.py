@@ -18,13 +18,14 @@ need Python with the same `dask` and `distributed`, nothing else, and no `PYTHON
   function itself, and every later hop (scheduler to worker) pickles it by value again,
   since no `gos_fmi` is importable there.
 * The master binary and the systems (`--master`, `--systems`; by default the package's own
-  `gos_fmi/data/bin/master` and `gos_fmi/data/ssp`) travel as one archive in a worker plugin
-  (`distributed.diagnostics.plugin.UploadFile`, registered on the scheduler): every worker
-  that is connected, and every worker that connects later (a restarted one too), gets it
-  before it runs a task. The chunks do not depend on scattered data, so no worker holds
-  anything the run cannot lose: a worker that dies only takes its running chunk with it, which
-  Dask runs again elsewhere. (A scattered archive is not that: the scheduler's Active Memory
-  Manager drops all replicas but one within seconds, and a killed holder loses it for good.)
+  `gos_fmi/data/bin/master` and `gos_fmi/data/ssp`) travel as one tar (no gzip: the systems
+  are zips already) in a worker plugin (`distributed.diagnostics.plugin.UploadFile`,
+  registered on the scheduler): every worker that is connected, and every worker that
+  connects later (a restarted one too), gets it before it runs a task. The chunks do not
+  depend on scattered data, so no worker holds anything the run cannot lose: a worker that
+  dies only takes its running chunk with it, which Dask runs again elsewhere. (A scattered
+  archive is not that: the scheduler's Active Memory Manager drops all replicas but one
+  within seconds, and a killed holder loses it for good.)
 * `--installed`: no upload; each worker runs the master and systems of its own installed
   gos-fmi, which must be the client's files (checked by their hash), and `--shared`: the
   workers see `--master` and `--systems` at the same paths.
@@ -96,7 +97,7 @@ def _unpack_bundle(archive: pathlib.Path, digest: str) -> pathlib.Path:
     dest = pathlib.Path(tempfile.gettempdir()) / f"gos_fmi_dask-{digest}"
     if not (dest / "master").exists():
         tmp = pathlib.Path(tempfile.mkdtemp(prefix=f"gos_fmi_dask-{digest}-"))
-        with tarfile.open(archive, mode="r:gz") as tar:
+        with tarfile.open(archive, mode="r:") as tar:
             tar.extractall(tmp, filter="data")
         (tmp / "master").chmod(0o755)
         try:
@@ -223,8 +224,8 @@ def _master(master: str, args: list) -> subprocess.CompletedProcess:
 
 
 def _bundle(master: pathlib.Path, systems: pathlib.Path, path: pathlib.Path) -> None:
-    """The archive of the master (as `master`) and the systems (as `ssp/*.ssp`) at `path`."""
-    with tarfile.open(path, mode="w:gz", compresslevel=1) as tar:
+    """The tar of the master (as `master`) and the systems (as `ssp/*.ssp`) at `path`."""
+    with tarfile.open(path, mode="w") as tar:  # no gzip: the .ssp are zips already
         tar.add(master, arcname="master")
         for ssp in sorted(systems.glob("*.ssp")):
             tar.add(ssp, arcname=f"ssp/{ssp.name}")
@@ -358,7 +359,7 @@ def _run(a) -> int:
             digest = _files_digest(master, systems)
             tag = f"{digest}-{uuid.uuid4().hex[:8]}"
             with tempfile.TemporaryDirectory(prefix="gos_fmi_dask-") as tmp:
-                archive = pathlib.Path(tmp) / f"gos_fmi_bundle-{tag}.tar.gz"
+                archive = pathlib.Path(tmp) / f"gos_fmi_bundle-{tag}.tar"
                 _bundle(master, systems, archive)
                 bundle_bytes = archive.stat().st_size
                 plugin = UploadFile(str(archive), load=False)
