@@ -111,7 +111,7 @@ class Cluster:
     def __init__(self, base: pathlib.Path, nanny: bool):
         self.address = f"tcp://127.0.0.1:{free_port()}"
         self.logs = base / "logs"
-        self.logs.mkdir()
+        self.logs.mkdir(parents=True)
         self.procs = []
         env = clean_env()
         # The claim: nothing of gos-fmi is importable where the scheduler and the workers run.
