@@ -108,23 +108,24 @@ def free_port():
 class Cluster:
     """`dask scheduler` and two `dask worker` processes, each in its own empty folder."""
 
-    def __init__(self, base: pathlib.Path, nanny: bool):
+    def __init__(self, base: pathlib.Path, nanny: bool, dask: pathlib.Path):
         self.address = f"tcp://127.0.0.1:{free_port()}"
         self.logs = base / "logs"
         self.logs.mkdir(parents=True)
         self.procs = []
         env = clean_env()
-        # The claim: nothing of gos-fmi is importable where the scheduler and the workers run.
-        probe = subprocess.run([str(DASK.parent / "python"), "-c",
-                                "import importlib.util as u; print(u.find_spec('gos_fmi') is None)"],
-                               cwd=base, env=env, capture_output=True, text=True)
-        assert probe.stdout.strip() == "True", f"gos_fmi is importable by {DASK.parent / 'python'}"
-        self._start(base, "scheduler", [str(DASK), "scheduler", "--host", "127.0.0.1",
+        if dask == DASK:
+            # The claim: nothing of gos-fmi is importable where the scheduler and the workers run.
+            probe = subprocess.run([str(DASK.parent / "python"), "-c",
+                                    "import importlib.util as u; print(u.find_spec('gos_fmi') is None)"],
+                                   cwd=base, env=env, capture_output=True, text=True)
+            assert probe.stdout.strip() == "True", f"gos_fmi is importable by {DASK.parent / 'python'}"
+        self._start(base, "scheduler", [str(dask), "scheduler", "--host", "127.0.0.1",
                                         "--port", self.address.rsplit(":", 1)[1], "--no-dashboard"], env)
         self.workers = []
         for i in range(2):
             self.workers.append(self._start(base, f"worker{i}", [
-                str(DASK), "worker", self.address, "--host", "127.0.0.1", "--nthreads", "1",
+                str(dask), "worker", self.address, "--host", "127.0.0.1", "--nthreads", "1",
                 "--no-dashboard", *([] if nanny else ["--no-nanny"])], env))
         from distributed import Client
 
@@ -156,8 +157,8 @@ class Cluster:
 
 
 @contextlib.contextmanager
-def cluster(base, nanny=True):
-    c = Cluster(base, nanny)
+def cluster(base, nanny=True, dask=DASK):
+    c = Cluster(base, nanny, dask)
     try:
         yield c
     finally:
@@ -281,6 +282,19 @@ def test_installed_without_gos_fmi_on_the_workers_is_one_line(shared_cluster, wh
     line = one_error_line(p)
     assert "gos-fmi is not installed on this worker" in line, line
     assert not out.exists()
+
+
+def test_installed_workers_run_their_own_gos_fmi(reference, wheel_python, client_dir, tmp_path):
+    """Workers of the wheel's venv: `--installed` uploads nothing and runs their package's
+    master and systems (the client's files, by hash)."""
+    out = tmp_path / "dask"
+    with cluster(tmp_path / "cluster", dask=wheel_python.parent / "dask") as c:
+        p = runner(wheel_python, client_dir, "--scheduler", c.address, "--installed", "experiment",
+                   "wheeled", "--trials", "4", *SHORT, "--out", str(out))
+        assert p.returncode == 0, p.stderr + c.log_text()
+    assert_same(reference, out)
+    run = json.loads((out / "run.json").read_text())
+    assert run["files"] == "installed" and run["upload_bytes"] == 0
 
 
 @pytest.mark.parametrize("where, args, needle", [
