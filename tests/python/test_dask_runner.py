@@ -197,12 +197,15 @@ def test_two_dask_worker_processes_reproduce_the_one_process_run(reference, shar
     assert not list(client_dir.iterdir()), "the client wrote into its working folder"
 
 
+@pytest.mark.parametrize("nanny", [False, True], ids=["no-nanny", "nanny"])
 def test_a_killed_worker_s_chunk_runs_again_with_the_same_result(reference, wheel_python, client_dir,
-                                                                tmp_path):
-    """No nanny: the killed worker stays dead, the run ends on the other one. Every worker got
-    the master and systems (the worker plugin), so killing any one of them loses nothing."""
+                                                                tmp_path, nanny):
+    """The worker process that runs a chunk is killed. No nanny: it stays dead, the run ends on
+    the other worker. A nanny: it restarts the worker, which gets the upload again. Every
+    worker got the master and systems (the worker plugin, not scattered data held by one), so
+    killing any one of them loses nothing."""
     out = tmp_path / "dask"
-    with cluster(tmp_path / "cluster", nanny=False) as c:
+    with cluster(tmp_path / "cluster", nanny=nanny) as c:
         proc = subprocess.Popen([str(wheel_python), "-m", "gos_fmi.dask", "--scheduler", c.address,
                                  "experiment", "wheeled", "--trials", "4", *SHORT, "--out", str(out)],
                                 cwd=client_dir, env=clean_env(), stdout=subprocess.PIPE,
@@ -217,9 +220,10 @@ def test_a_killed_worker_s_chunk_runs_again_with_the_same_result(reference, whee
                         try:
                             cmd = m.cmdline()
                             if cmd and cmd[0].endswith("master") and "--trial-range" in cmd:
-                                assert m.parent().pid == w.pid
-                                w.send_signal(signal.SIGKILL)
-                                killed = (m, cmd[cmd.index("--trial-range") + 1], w)
+                                worker = m.parent()
+                                assert (worker.pid == w.pid) != nanny
+                                worker.send_signal(signal.SIGKILL)
+                                killed = (m, cmd[cmd.index("--trial-range") + 1], worker)
                                 break
                         except psutil.NoSuchProcess:
                             continue
@@ -231,7 +235,7 @@ def test_a_killed_worker_s_chunk_runs_again_with_the_same_result(reference, whee
             if proc.poll() is None:
                 proc.kill()
         assert killed is not None, "no chunk was seen running"
-        assert killed[2].wait(timeout=10) == -signal.SIGKILL
+        killed[2].wait(timeout=10)
         # The killed worker's master did not run on as an orphan.
         try:
             killed[0].wait(timeout=10)
