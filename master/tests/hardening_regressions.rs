@@ -39,7 +39,11 @@ fn parsing_a_large_model_description_is_linear() {
     assert!(dt < 10.0, "16,000 variables took {dt:.1} s");
 }
 
-/// Re-runs this test binary on one (inner) test and reports whether it exited normally.
+/// The line an inner test prints when its body ran to the end.
+const CHILD_DONE: &str = "HARDENING CHILD DONE";
+
+/// Re-runs this test binary on one (inner) test and reports whether it exited normally after
+/// running its body (a renamed `--exact` target runs no test and exits 0 too).
 fn child_ok(test: &str) -> (bool, String) {
     let out = std::process::Command::new(std::env::current_exe().unwrap())
         .args([
@@ -52,9 +56,19 @@ fn child_ok(test: &str) -> (bool, String) {
         .env("GOS_HARDENING_CHILD", "1")
         .output()
         .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let marker = format!("{CHILD_DONE} {test}");
     (
-        out.status.success(),
-        format!("{:?}: {}", out.status, String::from_utf8_lossy(&out.stderr)),
+        out.status.success() && stderr.contains(&marker),
+        format!(
+            "{:?}, marker '{marker}' {}: {stderr}",
+            out.status,
+            if stderr.contains(&marker) {
+                "printed"
+            } else {
+                "missing"
+            }
+        ),
     )
 }
 
@@ -84,4 +98,5 @@ fn deep_nesting_inner() {
     assert!(r.is_err(), "100,000 nesting levels accepted");
     let r = master::ssp::Ssd::parse(&s, Path::new("deep.ssd"), Path::new("."));
     assert!(r.is_err());
+    eprintln!("{CHILD_DONE} deep_nesting_inner");
 }

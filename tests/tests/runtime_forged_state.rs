@@ -164,6 +164,13 @@ fn forged_cases_survive(model: &str) {
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap();
+        // Read stderr while the child runs (a full pipe would stall it), then look for its marker.
+        let mut pipe = child.stderr.take().unwrap();
+        let reader = std::thread::spawn(move || {
+            let mut text = String::new();
+            let _ = std::io::Read::read_to_string(&mut pipe, &mut text);
+            text
+        });
         let t = Instant::now();
         let status = loop {
             if let Some(s) = child.try_wait().unwrap() {
@@ -176,8 +183,14 @@ fn forged_cases_survive(model: &str) {
             }
             std::thread::sleep(Duration::from_millis(100));
         };
+        let text = reader.join().unwrap_or_default();
+        let marker = format!("CHILD DONE {name}:");
         match status {
-            Some(s) if s.success() => {}
+            // A child that ran no test (renamed target, missing variable) also exits 0.
+            Some(s) if s.success() && text.contains(&marker) => {}
+            Some(s) if s.success() => bad.push(format!(
+                "{name}: the child exited 0 without running its body (no '{marker}' line): {text}"
+            )),
             Some(s) => bad.push(format!("{name}: child died ({s})")),
             None => bad.push(format!("{name}: hang (> 60 s)")),
         }

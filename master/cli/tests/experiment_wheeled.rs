@@ -63,9 +63,42 @@ fn framework_beats_direct_and_tasks_share_their_start() {
                 "{setup}/{task}: {r}"
             );
             assert_eq!(r["per_trial"].as_array().unwrap().len(), 6);
+            // The mean is the mean of the trials listed.
+            let per: Vec<f64> = r["per_trial"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            let m = per.iter().sum::<f64>() / per.len() as f64;
+            assert!(
+                (r["mean"].as_f64().unwrap() - m).abs() < 1e-9,
+                "{setup}/{task}: {r}"
+            );
         }
     }
-    assert_eq!(summary["paper"]["framework"]["normal"], 25.8);
+    // summary.md shows summary.json: our mean ± std (sem) per task, the paper's value beside it.
+    let md = std::fs::read_to_string(out.path().join("summary.md")).unwrap();
+    for setup in ["framework", "direct"] {
+        let row = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| {setup} |")))
+            .unwrap_or_else(|| panic!("summary.md has no row for {setup}:\n{md}"));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        for (k, task) in TASKS.iter().enumerate() {
+            let r = &summary["results"][setup][task];
+            let f = |key: &str| r[key].as_f64().unwrap();
+            assert_eq!(
+                cells[2 + k],
+                format!("{:.1} ± {:.1} ({:.1})", f("mean"), f("std"), f("sem")),
+                "{setup}/{task}: {row}"
+            );
+            let paper = summary["paper"][setup][task]
+                .as_f64()
+                .unwrap_or_else(|| panic!("summary.json has no paper value for {setup}/{task}"));
+            assert_eq!(cells[5 + k], format!("{paper}"), "{setup}/{task}: {row}");
+        }
+    }
     for f in [
         "summary.md",
         "fig2.svg",
