@@ -5,6 +5,7 @@
 //! - [`variables`]: `#[derive(Variables)]`, one declaration per variable, and the layout every
 //!   model follows.
 //! - [`channels`]: [`PerCount`], the tables of a model generic in its channel count.
+//! - [`table`]: [`Table`], a model's description and handles by group, built once.
 //! - [`xml`]: modelDescription.xml and GUID generation from the table.
 //! - [`abi`]: the C types of the FMI 2.0 headers and one function-pointer type per function
 //!   (the crate `fmi2_abi`, re-exported).
@@ -18,10 +19,12 @@ pub use fmi2_abi as abi;
 pub mod channels;
 pub mod export;
 pub mod model;
+pub mod table;
 pub mod variables;
 pub mod xml;
 
 pub use channels::PerCount;
-pub use fmi2_derive::Variables;
+pub use fmi2_derive::{StringEnum, Variables};
 pub use model::*;
+pub use table::Table;
 pub use variables::{StringEnum, Variables};

@@ -21,8 +21,17 @@ pub struct Variable {
     pub variability: Variability,
     pub initial: Option<Initial>,
     pub start: Option<Value>,
+    /// Lower bound (the XML's `min`); with [`Variable::min_exclusive`] the bound itself is
+    /// outside the range.
     pub min: Option<f64>,
+    /// Upper bound (the XML's `max`); with [`Variable::max_exclusive`] the bound itself is
+    /// outside the range.
     pub max: Option<f64>,
+    /// `min` is a strict bound (`> min`). FMI 2.0 has no attribute for it: the XML says `min`
+    /// and the description says the strictness; the export layer refuses `min` itself.
+    pub min_exclusive: bool,
+    /// `max` is a strict bound (`< max`), as [`Variable::min_exclusive`].
+    pub max_exclusive: bool,
     pub unit: Option<String>,
     /// For an output or calculated parameter computed at initialization: the names of the
     /// knowns (inputs, `initial="exact"` variables) it depends on in Initialization Mode
@@ -34,6 +43,27 @@ pub struct Variable {
 }
 
 impl Variable {
+    /// Whether `x` lies in the declared range (NaN lies in none).
+    #[inline]
+    pub fn in_range(&self, x: f64) -> bool {
+        let above = match self.min {
+            Some(m) if self.min_exclusive => x > m,
+            Some(m) => x >= m,
+            None => !x.is_nan(),
+        };
+        let below = match self.max {
+            Some(m) if self.max_exclusive => x < m,
+            Some(m) => x <= m,
+            None => !x.is_nan(),
+        };
+        above && below
+    }
+
+    /// The declared range as text: `[0, 1]`, `(0, inf]`, `[-1, 1)`.
+    pub fn range_text(&self) -> String {
+        range_text(self.min, self.max, self.min_exclusive, self.max_exclusive)
+    }
+
     /// Whether `s` may be set: one of [`Variable::allowed`], if that is given. The message
     /// names the variable and lists the allowed values.
     pub fn check_string(&self, call: &str, s: &str) -> Result<(), String> {
@@ -46,6 +76,38 @@ impl Variable {
             )),
             _ => Ok(()),
         }
+    }
+}
+
+/// A range as text: `[0, 1]`, `(0, inf]`, `[-1, 1)` (an absent bound is infinite).
+pub fn range_text(min: Option<f64>, max: Option<f64>, min_excl: bool, max_excl: bool) -> String {
+    format!(
+        "{}{}, {}{}",
+        if min_excl { "(" } else { "[" },
+        min.map_or("-inf".to_string(), |m| m.to_string()),
+        max.map_or("inf".to_string(), |m| m.to_string()),
+        if max_excl { ")" } else { "]" },
+    )
+}
+
+/// What a strict bound adds to a description: `(> 0)`, `(< 1)`, `(> 0, < 1)`; empty if none.
+pub fn strict_bounds_text(
+    min: Option<f64>,
+    max: Option<f64>,
+    min_excl: bool,
+    max_excl: bool,
+) -> String {
+    let mut parts = Vec::new();
+    if let (Some(m), true) = (min, min_excl) {
+        parts.push(format!("> {m}"));
+    }
+    if let (Some(m), true) = (max, max_excl) {
+        parts.push(format!("< {m}"));
+    }
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!("({})", parts.join(", "))
     }
 }
 
@@ -443,6 +505,8 @@ impl SpecBuilder {
                 start: None,
                 min: None,
                 max: None,
+                min_exclusive: false,
+                max_exclusive: false,
                 unit: None,
                 initial_dependencies: None,
                 allowed: None,
@@ -501,12 +565,28 @@ impl<'b> VarDecl<'b> {
         d.var.initial_dependencies = Some(knowns.iter().map(|s| s.as_ref().to_string()).collect());
         d
     }
+    /// Inclusive lower bound: `x >= m`.
     pub fn min(mut self, m: f64) -> Self {
         self.var.min = Some(m);
+        self.var.min_exclusive = false;
         self
     }
+    /// Inclusive upper bound: `x <= m`.
     pub fn max(mut self, m: f64) -> Self {
         self.var.max = Some(m);
+        self.var.max_exclusive = false;
+        self
+    }
+    /// Strict lower bound: `x > m` (the XML's `min` is `m`; the description says `> m`).
+    pub fn gt(mut self, m: f64) -> Self {
+        self.var.min = Some(m);
+        self.var.min_exclusive = true;
+        self
+    }
+    /// Strict upper bound: `x < m` (the XML's `max` is `m`; the description says `< m`).
+    pub fn lt(mut self, m: f64) -> Self {
+        self.var.max = Some(m);
+        self.var.max_exclusive = true;
         self
     }
     pub fn range(self, min: f64, max: f64) -> Self {
@@ -523,6 +603,14 @@ impl<'b> VarDecl<'b> {
     }
 
     fn push(mut self, default: Value) -> u32 {
+        let v = &mut self.var;
+        let strict = strict_bounds_text(v.min, v.max, v.min_exclusive, v.max_exclusive);
+        if !strict.is_empty() {
+            if !v.description.is_empty() {
+                v.description.push(' ');
+            }
+            v.description.push_str(&strict);
+        }
         if self.var.start.is_none()
             && self.var.initial != Some(Initial::Calculated)
             && self.var.causality != Causality::Independent

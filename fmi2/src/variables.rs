@@ -31,7 +31,9 @@
 //!
 //! On a field: `causality = "parameter" | "calculated_parameter" | "input" | "output" |
 //! "local"`, `name = "..."` (default: the field name; the base name of an array), `start =
-//! expr`, `unit = "..."`, `min = expr`, `max = expr`, `tunable`, `variability = "discrete" |
+//! expr`, `unit = "..."`, `min = expr`, `max = expr` (inclusive bounds), `gt = expr`, `lt = expr`
+//! (strict bounds: the XML's `min`/`max`, the strictness appended to the description as
+//! `(> 0)`; the export layer refuses the bound itself), `tunable`, `variability = "discrete" |
 //! ...`, `calculated`, `calculated_from = ["...", ...]` (a `[i]` in a name stands for the
 //! element's own index), `len = expr`, `matrix = (rows, cols)` (expressions may use `n`),
 //! `skip` (not a variable; `Default::default()` when read).
@@ -92,6 +94,10 @@ pub struct Attrs<'a> {
     pub unit: Option<&'a str>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// `min` is strict (`gt = ...`): `> min`.
+    pub min_exclusive: bool,
+    /// `max` is strict (`lt = ...`): `< max`.
+    pub max_exclusive: bool,
     /// `None`: the builder's rule for the causality and type.
     pub variability: Option<Variability>,
     pub calculated: bool,
@@ -279,8 +285,9 @@ impl<T: StringEnum> Scalar for T {
         let start = start.map_or(T::VALUES[0], |s| s.as_str());
         d.allowed(T::VALUES).str_start(start)
     }
+    /// The description lists the values (from [`StringEnum::VALUES`], so each is written once).
     fn open<'b>(b: &'b mut SpecBuilder, name: &str, a: &Attrs) -> VarDecl<'b> {
-        b.string(name, a.causality, a.description)
+        b.string(name, a.causality, &enum_description::<T>(a.description))
     }
     fn read(values: &Values, h: StrVar) -> Result<T, String> {
         let s = values.str(h);
@@ -299,6 +306,29 @@ impl<T: StringEnum> Scalar for T {
     }
 }
 
+/// The description of a String enum variable: the field's text, then its values.
+pub fn enum_description<T: StringEnum>(text: &str) -> String {
+    let values = format!("one of {}", T::VALUES.join(", "));
+    if text.is_empty() {
+        values
+    } else {
+        format!("{text}: {values}")
+    }
+}
+
+/// No variables (a model without locals, say).
+impl Variables for () {
+    type Vars = ();
+    fn declare(_: &mut SpecBuilder, _: usize) {}
+    fn try_read(_: &Values, _: &()) -> Result<(), String> {
+        Ok(())
+    }
+    fn try_read_into(&mut self, _: &Values, _: &()) -> Result<(), String> {
+        Ok(())
+    }
+    fn write(&self, _: &mut Values, _: &()) {}
+}
+
 /// Opens a declaration and applies every attribute but the start; `index` (1-based) replaces
 /// `[i]` in the `calculated_from` names of an element of a group.
 fn open<'b, T: Scalar>(
@@ -314,11 +344,15 @@ fn open<'b, T: Scalar>(
     if let Some(u) = a.unit {
         d = d.unit(u);
     }
-    if let Some(m) = a.min.or_else(T::implied_min) {
-        d = d.min(m);
+    match (a.min, T::implied_min()) {
+        (Some(m), _) if a.min_exclusive => d = d.gt(m),
+        (Some(m), _) | (None, Some(m)) => d = d.min(m),
+        (None, None) => {}
     }
-    if let Some(m) = a.max {
-        d = d.max(m);
+    match a.max {
+        Some(m) if a.max_exclusive => d = d.lt(m),
+        Some(m) => d = d.max(m),
+        None => {}
     }
     match (a.calculated_from, index) {
         (Some(deps), Some(i)) => {
@@ -373,22 +407,24 @@ pub fn matrix_names(base: &str, rows: usize, cols: usize) -> Vec<String> {
     out
 }
 
-/// The range check of `check`: the message names the variable, the value and the range.
-pub fn check_range<T: Scalar>(
-    name: &str,
-    x: &T,
-    min: Option<f64>,
-    max: Option<f64>,
-) -> Result<(), String> {
+/// The range check of `check`: the message names the variable, the value and the range
+/// (`a` as the derive passes it: its bounds and their strictness).
+pub fn check_range<T: Scalar>(name: &str, x: &T, a: &Attrs) -> Result<(), String> {
     let Some(v) = x.number() else { return Ok(()) };
-    let lo = min.unwrap_or(f64::NEG_INFINITY);
-    let hi = max.unwrap_or(f64::INFINITY);
-    // Negated so that NaN is outside every range.
-    if !(v >= lo && v <= hi) {
+    let above = match a.min {
+        Some(m) if a.min_exclusive => v > m,
+        Some(m) => v >= m,
+        None => !v.is_nan(),
+    };
+    let below = match a.max {
+        Some(m) if a.max_exclusive => v < m,
+        Some(m) => v <= m,
+        None => !v.is_nan(),
+    };
+    if !(above && below) {
         return Err(format!(
-            "{name} = {v} is outside its range [{}, {}]",
-            min.map_or("-inf".to_string(), |m| m.to_string()),
-            max.map_or("inf".to_string(), |m| m.to_string()),
+            "{name} = {v} is outside its range {}",
+            crate::model::range_text(a.min, a.max, a.min_exclusive, a.max_exclusive)
         ));
     }
     Ok(())

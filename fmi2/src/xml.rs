@@ -249,14 +249,21 @@ fn check(spec: &ModelSpec) {
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
             assert!(lo <= hi, "{}: min > max", v.name);
         }
-        if let Some(Value::Real(s)) = &v.start {
-            assert!(s.is_finite(), "{}: start is not finite", v.name);
-            if let Some(lo) = v.min {
-                assert!(*s >= lo, "{}: start below min", v.name);
+        let start = match &v.start {
+            Some(Value::Real(s)) => {
+                assert!(s.is_finite(), "{}: start is not finite", v.name);
+                Some(*s)
             }
-            if let Some(hi) = v.max {
-                assert!(*s <= hi, "{}: start above max", v.name);
-            }
+            Some(Value::Integer(s)) => Some(*s as f64),
+            _ => None,
+        };
+        if let Some(s) = start {
+            assert!(
+                v.in_range(s),
+                "{}: start {s} is outside its range {}",
+                v.name,
+                v.range_text()
+            );
         }
         if v.causality == Causality::Input || v.initial == Some(Initial::Exact) {
             assert!(v.start.is_some(), "{}: needs a start value", v.name);

@@ -5,27 +5,92 @@ use fmi2::{
     Causality, Initial, SpecBuilder, StringEnum, Value, Values, VarType, Variability, Variables,
 };
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, StringEnum)]
 enum Flavour {
     Plain,
-    Spicy,
+    #[fmi(name = "spicy")]
+    Hot,
 }
 
-impl StringEnum for Flavour {
-    const VALUES: &'static [&'static str] = &["plain", "spicy"];
-    fn as_str(&self) -> &'static str {
-        match self {
-            Flavour::Plain => "plain",
-            Flavour::Spicy => "spicy",
-        }
+/// The derive's texts: snake_case names or `name = "..."`, in variant order.
+#[test]
+fn string_enum_derive_writes_each_value_once() {
+    assert_eq!(Flavour::VALUES, &["plain", "spicy"]);
+    assert_eq!(Flavour::Hot.as_str(), "spicy");
+    assert_eq!(Flavour::parse("plain"), Some(Flavour::Plain));
+    assert_eq!(Flavour::parse("hot"), None);
+    #[derive(Clone, Copy, Debug, PartialEq, StringEnum)]
+    enum Defect {
+        ReversedWheel,
+        MotorOnly,
     }
-    fn parse(s: &str) -> Option<Self> {
-        match s {
-            "plain" => Some(Flavour::Plain),
-            "spicy" => Some(Flavour::Spicy),
-            _ => None,
-        }
+    assert_eq!(Defect::VALUES, &["reversed_wheel", "motor_only"]);
+    assert_eq!(Defect::parse("motor_only"), Some(Defect::MotorOnly));
+}
+
+/// Strict bounds: the XML's min/max, the strictness in the description, `check` refuses the
+/// bound itself.
+#[derive(Clone, Debug, PartialEq, Variables)]
+#[fmi(causality = "parameter", default)]
+struct Strict {
+    /// rate
+    #[fmi(start = 0.5, gt = 0.0, lt = 1.0)]
+    rate: f64,
+    /// discount
+    #[fmi(start = 0.9, min = 0.0, lt = 1.0)]
+    gamma: f64,
+    #[fmi(start = 1, gt = 0)]
+    count: i32,
+}
+
+#[test]
+fn strict_bounds_are_declared_described_and_checked() {
+    let mut b = SpecBuilder::new("Strict", "");
+    Strict::declare(&mut b, 0);
+    let spec = b.finish();
+    let rate = spec.by_name("rate").unwrap();
+    assert_eq!((rate.min, rate.max), (Some(0.0), Some(1.0)));
+    assert!(rate.min_exclusive && rate.max_exclusive);
+    assert_eq!(rate.description, "rate (> 0, < 1)");
+    let gamma = spec.by_name("gamma").unwrap();
+    assert!(!gamma.min_exclusive && gamma.max_exclusive);
+    assert_eq!(gamma.description, "discount (< 1)");
+    assert!(gamma.in_range(0.0) && !gamma.in_range(1.0) && !gamma.in_range(f64::NAN));
+    assert_eq!(gamma.range_text(), "[0, 1)");
+    assert_eq!(spec.by_name("count").unwrap().description, "(> 0)");
+    assert!(
+        spec.xml.contains(r#"description="rate (&gt; 0, &lt; 1)""#),
+        "{}",
+        spec.xml
+    );
+    assert!(
+        spec.xml
+            .contains(r#"<Real min="0.0" max="1.0" start="0.5"/>"#),
+        "{}",
+        spec.xml
+    );
+    assert_eq!(Strict::default().check(), Ok(()));
+    let e = Strict {
+        rate: 0.0,
+        ..Strict::default()
     }
+    .check()
+    .unwrap_err();
+    assert!(e.contains("rate = 0") && e.contains("(0, 1)"), "{e}");
+    let e = Strict {
+        gamma: 1.0,
+        ..Strict::default()
+    }
+    .check()
+    .unwrap_err();
+    assert!(e.contains("gamma = 1") && e.contains("[0, 1)"), "{e}");
+    let e = Strict {
+        count: 0,
+        ..Strict::default()
+    }
+    .check()
+    .unwrap_err();
+    assert!(e.contains("count = 0"), "{e}");
 }
 
 /// Parameters of every kind.
@@ -50,7 +115,7 @@ struct Params {
     #[fmi(start = "hello")]
     label: String,
     /// how hot
-    #[fmi(start = Flavour::Spicy, tunable)]
+    #[fmi(start = Flavour::Hot, tunable)]
     flavour: Flavour,
     #[fmi(start = 0.5, min = 0.0, max = 1.0)]
     gains: [f64; 3],
@@ -170,7 +235,7 @@ fn declares_every_field_kind_in_order() {
     let flavour = v("flavour");
     assert_eq!(flavour.ty, VarType::String);
     assert_eq!(flavour.start, Some(Value::String("spicy".into())));
-    assert_eq!(flavour.description, "how hot");
+    assert_eq!(flavour.description, "how hot: one of plain, spicy");
     assert_eq!(
         flavour.allowed.as_deref(),
         Some(&["plain".to_string(), "spicy".to_string()][..])
@@ -271,7 +336,7 @@ fn default_is_the_start_values() {
             count: 7,
             on: true,
             label: "hello".into(),
-            flavour: Flavour::Spicy,
+            flavour: Flavour::Hot,
             gains: [0.5; 3],
             cache: Vec::new(),
         }

@@ -39,6 +39,10 @@ struct FieldAttrs {
     unit: Option<LitStr>,
     min: Option<Expr>,
     max: Option<Expr>,
+    /// Strict lower bound (`gt = expr`), exclusive with `min`.
+    gt: Option<Expr>,
+    /// Strict upper bound (`lt = expr`), exclusive with `max`.
+    lt: Option<Expr>,
     tunable: bool,
     variability: Option<LitStr>,
     calculated: bool,
@@ -94,6 +98,10 @@ fn parse_field_attrs(attrs: &[Attribute]) -> syn::Result<FieldAttrs> {
                 out.min = Some(meta.value()?.parse()?);
             } else if p.is_ident("max") {
                 out.max = Some(meta.value()?.parse()?);
+            } else if p.is_ident("gt") {
+                out.gt = Some(meta.value()?.parse()?);
+            } else if p.is_ident("lt") {
+                out.lt = Some(meta.value()?.parse()?);
             } else if p.is_ident("tunable") {
                 out.tunable = true;
             } else if p.is_ident("variability") {
@@ -229,7 +237,7 @@ fn start_value(e: &Expr) -> TokenStream2 {
     quote!(#e)
 }
 
-fn opt_f64(e: &Option<Expr>) -> TokenStream2 {
+fn opt_f64(e: Option<&Expr>) -> TokenStream2 {
     match e {
         Some(e) => quote!(::core::option::Option::Some((#e) as f64)),
         None => quote!(::core::option::Option::None),
@@ -260,8 +268,6 @@ struct FieldParts<'f> {
     attrs: TokenStream2,
     handle: TokenStream2,
     default_elem: TokenStream2,
-    min: TokenStream2,
-    max: TokenStream2,
     has_range: bool,
     fdoc: String,
 }
@@ -329,8 +335,16 @@ fn field_parts<'f>(
         Some(u) => quote!(::core::option::Option::Some(#u)),
         None => quote!(::core::option::Option::None),
     };
-    let min = opt_f64(&fa.min);
-    let max = opt_f64(&fa.max);
+    if fa.min.is_some() && fa.gt.is_some() {
+        return Err(Error::new(f.span(), "`min` and `gt` exclude each other"));
+    }
+    if fa.max.is_some() && fa.lt.is_some() {
+        return Err(Error::new(f.span(), "`max` and `lt` exclude each other"));
+    }
+    let min = opt_f64(fa.min.as_ref().or(fa.gt.as_ref()));
+    let max = opt_f64(fa.max.as_ref().or(fa.lt.as_ref()));
+    let min_exclusive = fa.gt.is_some();
+    let max_exclusive = fa.lt.is_some();
     let variability = match (&fa.variability, fa.tunable) {
         (Some(v), false) => {
             let p = variability_path(v)?;
@@ -369,6 +383,8 @@ fn field_parts<'f>(
             unit: #unit,
             min: #min,
             max: #max,
+            min_exclusive: #min_exclusive,
+            max_exclusive: #max_exclusive,
             variability: #variability,
             calculated: #calculated,
             calculated_from: #calc_from,
@@ -390,9 +406,7 @@ fn field_parts<'f>(
         attrs,
         handle,
         default_elem,
-        min,
-        max,
-        has_range: fa.min.is_some() || fa.max.is_some(),
+        has_range: fa.min.is_some() || fa.max.is_some() || fa.gt.is_some() || fa.lt.is_some(),
         fdoc,
     })
 }
@@ -402,8 +416,7 @@ fn elementwise_code(p: &FieldParts, g: &mut Generated) {
     let FieldParts {
         ident,
         fmi_name,
-        min,
-        max,
+        attrs,
         ..
     } = p;
     g.reads_into.push(quote! {
@@ -421,7 +434,7 @@ fn elementwise_code(p: &FieldParts, g: &mut Generated) {
         g.checks.push(quote! {
             for (i, x) in self.#ident.iter().enumerate() {
                 ::fmi2::variables::check_range(
-                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, #min, #max)?;
+                    &::std::format!("{}[{}]", #fmi_name, i + 1), x, &#attrs)?;
             }
         });
     }
@@ -439,8 +452,6 @@ fn scalar_code(p: &FieldParts, g: &mut Generated) {
         attrs,
         handle,
         default_elem,
-        min,
-        max,
         fdoc,
         ..
     } = p;
@@ -463,7 +474,7 @@ fn scalar_code(p: &FieldParts, g: &mut Generated) {
     g.defaults.push(quote!(#ident: #default_elem));
     if p.has_range {
         g.checks.push(quote! {
-            ::fmi2::variables::check_range(#fmi_name, &self.#ident, #min, #max)?;
+            ::fmi2::variables::check_range(#fmi_name, &self.#ident, &#attrs)?;
         });
     }
 }
@@ -655,5 +666,93 @@ fn expand(input: &DeriveInput) -> syn::Result<TokenStream2> {
         }
 
         #default_impl
+    })
+}
+
+/// Derives `fmi2::StringEnum` for an enum of unit variants: each variant is one value of a
+/// String variable, its text the variant's name in snake_case or `#[fmi(name = "...")]`. The
+/// values (`VALUES`, in variant order), `parse` and `as_str` all come from this one list, and
+/// so do the set-time refusal and the description of a variable of the enum.
+#[proc_macro_derive(StringEnum, attributes(fmi))]
+pub fn derive_string_enum(input: TokenStream) -> TokenStream {
+    let input = syn::parse_macro_input!(input as DeriveInput);
+    match expand_string_enum(&input) {
+        Ok(ts) => ts.into(),
+        Err(e) => e.to_compile_error().into(),
+    }
+}
+
+/// `QLearningMotor` → `q_learning_motor`.
+fn snake_case(ident: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in ident.chars().enumerate() {
+        if c.is_uppercase() {
+            if i > 0 {
+                out.push('_');
+            }
+            out.extend(c.to_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn expand_string_enum(input: &DeriveInput) -> syn::Result<TokenStream2> {
+    let name = &input.ident;
+    let Data::Enum(data) = &input.data else {
+        return Err(Error::new(input.span(), "StringEnum: only enums"));
+    };
+    if !input.generics.params.is_empty() {
+        return Err(Error::new(input.generics.span(), "StringEnum: no generics"));
+    }
+    let mut idents = Vec::new();
+    let mut texts = Vec::new();
+    for v in &data.variants {
+        if !matches!(v.fields, Fields::Unit) {
+            return Err(Error::new(v.span(), "StringEnum: only unit variants"));
+        }
+        let mut text = None;
+        for attr in v.attrs.iter().filter(|a| a.path().is_ident("fmi")) {
+            attr.parse_nested_meta(|meta| {
+                if meta.path.is_ident("name") {
+                    let lit: LitStr = meta.value()?.parse()?;
+                    text = Some(lit.value());
+                    Ok(())
+                } else {
+                    Err(meta.error("expected `name = \"...\"`"))
+                }
+            })?;
+        }
+        let text = text.unwrap_or_else(|| snake_case(&v.ident.to_string()));
+        if texts.contains(&text) {
+            return Err(Error::new(
+                v.span(),
+                format!("StringEnum: \"{text}\" twice"),
+            ));
+        }
+        idents.push(v.ident.clone());
+        texts.push(text);
+    }
+    if idents.is_empty() {
+        return Err(Error::new(input.span(), "StringEnum: no variants"));
+    }
+    Ok(quote! {
+        impl ::fmi2::StringEnum for #name {
+            const VALUES: &'static [&'static str] = &[#(#texts),*];
+
+            fn as_str(&self) -> &'static str {
+                match self {
+                    #(#name::#idents => #texts,)*
+                }
+            }
+
+            fn parse(s: &str) -> ::core::option::Option<Self> {
+                match s {
+                    #(#texts => ::core::option::Option::Some(#name::#idents),)*
+                    _ => ::core::option::Option::None,
+                }
+            }
+        }
     })
 }

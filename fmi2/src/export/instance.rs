@@ -388,9 +388,10 @@ impl Instance {
         if !matches!(var.causality, Causality::Parameter | Causality::Input) {
             return Ok(());
         }
-        let lo = var.min.unwrap_or(f64::NEG_INFINITY);
-        let hi = var.max.unwrap_or(f64::INFINITY);
-        if x < lo || x > hi {
+        if var.min.is_none() && var.max.is_none() {
+            return Ok(());
+        }
+        if !var.in_range(x) {
             return Err(out_of_range(call, var, shown));
         }
         Ok(())
@@ -401,11 +402,10 @@ impl Instance {
 #[inline(never)]
 fn out_of_range(call: &str, var: &Variable, shown: &dyn std::fmt::Display) -> String {
     format!(
-        "{call}: value {shown} of '{}' (vr {}) is outside its range [{}, {}]",
+        "{call}: value {shown} of '{}' (vr {}) is outside its range {}",
         var.name,
         var.vr,
-        var.min.map_or("-inf".to_string(), |m| m.to_string()),
-        var.max.map_or("inf".to_string(), |m| m.to_string()),
+        var.range_text(),
     )
 }
 
