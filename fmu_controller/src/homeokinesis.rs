@@ -60,10 +60,10 @@ pub struct HomeokineticParams {
     #[fmi(start = 1.0)]
     pub a_init: f64,
     /// every element of dC, dh, dA is clipped to +-update_clip
-    #[fmi(start = 0.1)]
+    #[fmi(start = 0.1, gt = 0.0)]
     pub update_clip: f64,
     /// ridge of the pseudo-inverse (L^T L + ridge I)^-1 L^T when L is near singular
-    #[fmi(start = 1e-6)]
+    #[fmi(start = 1e-6, gt = 0.0)]
     pub ridge: f64,
     /// false: average the inputs over s4avg (LpzRobots); true: average the outputs
     #[fmi(start = false)]
@@ -87,8 +87,9 @@ impl HomeokineticParams {
 
     /// Checks every parameter; the message names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
-        // The declared ranges (eps, factor_a, s4avg, s4delay, warmup_steps), then what a range
-        // cannot say: finite, strictly positive.
+        // The declared ranges (eps, factor_a, s4avg, s4delay, warmup_steps, update_clip > 0,
+        // ridge > 0), then what a range cannot say: finite (for the plain API; FMI setters
+        // refuse NaN and infinities).
         self.check()?;
         self.validate_tunable()?;
         if !self.c_init.is_finite() {
@@ -97,14 +98,10 @@ impl HomeokineticParams {
         if !self.a_init.is_finite() {
             return Err(format!("a_init must be finite, got {}", self.a_init));
         }
-        if !(self.update_clip.is_finite() && self.update_clip > 0.0) {
-            return Err(format!(
-                "update_clip must be finite and > 0, got {}",
-                self.update_clip
-            ));
-        }
-        if !(self.ridge.is_finite() && self.ridge > 0.0) {
-            return Err(format!("ridge must be finite and > 0, got {}", self.ridge));
+        for (name, x) in [("update_clip", self.update_clip), ("ridge", self.ridge)] {
+            if !x.is_finite() {
+                return Err(format!("{name} must be finite, got {x}"));
+            }
         }
         Ok(())
     }

@@ -2,7 +2,7 @@
 //! (shipped: [`Homeokinesis1`], [`Homeokinesis15`]). One doStep is one controller step,
 //! whatever the step size.
 
-use crate::homeokinesis::{Homeokinetic, HomeokineticParams, HomeokineticParamsVars};
+use crate::homeokinesis::{Homeokinetic, HomeokineticParams};
 use fmi2::{Context, Model, ModelError, ModelSpec, PerCount, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
 
@@ -42,17 +42,11 @@ pub struct HkLocals {
     pub e: f64,
 }
 
-/// Value-reference handles of a Homeokinesis FMU, by group (built once with its spec).
-#[derive(Debug)]
-pub struct HkVars {
-    pub inputs: HkInputsVars,
-    pub outputs: HkOutputsVars,
-    pub params: HomeokineticParamsVars,
-    pub locals: HkLocalsVars,
-}
+/// The description and handles of a Homeokinesis FMU (built once per channel count).
+pub type HkTable = fmi2::Table<HkInputs, HkOutputs, HomeokineticParams, HkLocals>;
 
 /// Builds the variable table of an n-channel Homeokinesis FMU.
-pub fn build_spec(n: usize) -> (ModelSpec, HkVars) {
+pub fn build_table(n: usize) -> HkTable {
     let mut b = SpecBuilder::new(
         &format!("Homeokinesis{n}"),
         &format!(
@@ -61,13 +55,7 @@ pub fn build_spec(n: usize) -> (ModelSpec, HkVars) {
         ),
     );
     b.default_experiment(0.0, 60.0, 0.1);
-    let vars = HkVars {
-        inputs: HkInputs::declare(&mut b, n),
-        outputs: HkOutputs::declare(&mut b, n),
-        params: HomeokineticParams::declare(&mut b, n),
-        locals: HkLocals::declare(&mut b, n),
-    };
-    (b.finish(), vars)
+    fmi2::Table::new(b, n)
 }
 
 /// The model state: the controller and its I/O buffers.
@@ -110,7 +98,7 @@ impl HkState {
         values.set_real(v.e, self.ctrl.error());
     }
 
-    fn initialize(&mut self, n: usize, v: &HkVars, values: &mut Values) -> Result<(), ModelError> {
+    fn initialize(&mut self, n: usize, v: &HkTable, values: &mut Values) -> Result<(), ModelError> {
         let p = HomeokineticParams::try_read(values, &v.params).map_err(ModelError::error)?;
         *self = HkState::new(n, p).map_err(ModelError::error)?;
         // No step has been done: the outputs keep their start value 0 (docs/design.md §2.3:
@@ -120,7 +108,7 @@ impl HkState {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &HkVars, values: &mut Values) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &HkTable, values: &mut Values) -> Result<(), ModelError> {
         let p = &v.params;
         self.ctrl
             .set_tunables(
@@ -155,20 +143,16 @@ impl<const K: usize> Homeokinesis<K> {
     /// Number of channels.
     pub const N: usize = K;
 
-    fn table() -> &'static (ModelSpec, HkVars) {
-        static TABLES: PerCount<(ModelSpec, HkVars)> = PerCount::new();
-        TABLES.get(K, build_spec)
-    }
-
-    /// Value-reference handles of this FMU.
-    pub fn vars() -> &'static HkVars {
-        &Self::table().1
+    /// The description and value-reference handles of this FMU.
+    pub fn vars() -> &'static HkTable {
+        static TABLES: PerCount<HkTable> = PerCount::new();
+        TABLES.get(K, build_table)
     }
 }
 
 impl<const K: usize> Model for Homeokinesis<K> {
     fn spec() -> &'static ModelSpec {
-        &Self::table().0
+        &Self::vars().spec
     }
 
     fn check_restored(&self, _values: &Values) -> Result<(), String> {

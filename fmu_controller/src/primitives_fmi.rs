@@ -1,7 +1,7 @@
 //! The FMI face of [`Primitives`]: the FMU model `Primitives4` (four wheels: front-left,
 //! front-right, rear-left, rear-right).
 
-use crate::primitives::{Primitives, PrimitivesParams, PrimitivesParamsVars};
+use crate::primitives::{Primitives, PrimitivesParams};
 use fmi2::{Context, Model, ModelError, ModelSpec, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
@@ -36,29 +36,17 @@ pub struct PrimLocals {
     pub reversals: i32,
 }
 
-/// Value-reference handles of `Primitives4`, by group.
-#[derive(Debug)]
-pub struct PrimVars {
-    pub inputs: PrimInputsVars,
-    pub outputs: PrimOutputsVars,
-    pub params: PrimitivesParamsVars,
-    pub locals: PrimLocalsVars,
-}
+/// The description and handles of `Primitives4`.
+pub type PrimTable = fmi2::Table<PrimInputs, PrimOutputs, PrimitivesParams, PrimLocals>;
 
-fn build_spec() -> (ModelSpec, PrimVars) {
+fn build_table() -> PrimTable {
     let mut b = SpecBuilder::new(
         "Primitives4",
         "Predefined primitives (no adaptation): drive straight, reverse when the wheel \
          velocities collapse (collision)",
     );
     b.default_experiment(0.0, 60.0, 0.1);
-    let vars = PrimVars {
-        inputs: PrimInputs::declare(&mut b, 4),
-        outputs: PrimOutputs::declare(&mut b, 4),
-        params: PrimitivesParams::declare(&mut b, 4),
-        locals: PrimLocals::declare(&mut b, 4),
-    };
-    (b.finish(), vars)
+    fmi2::Table::new(b, 4)
 }
 
 /// FMU model `Primitives4`. It needs exactly four wheels (its collision test is the mean of
@@ -70,13 +58,10 @@ pub struct Primitives4 {
 }
 
 impl Primitives4 {
-    fn table() -> &'static (ModelSpec, PrimVars) {
-        static TABLE: OnceLock<(ModelSpec, PrimVars)> = OnceLock::new();
-        TABLE.get_or_init(build_spec)
-    }
-    /// Value-reference handles.
-    pub fn vars() -> &'static PrimVars {
-        &Self::table().1
+    /// The description and value-reference handles.
+    pub fn vars() -> &'static PrimTable {
+        static TABLE: OnceLock<PrimTable> = OnceLock::new();
+        TABLE.get_or_init(build_table)
     }
     fn write(&self, values: &mut Values, y: [f64; 4]) {
         let v = Self::vars();
@@ -91,16 +76,18 @@ impl Primitives4 {
 
 impl Model for Primitives4 {
     fn spec() -> &'static ModelSpec {
-        &Self::table().0
+        &Self::vars().spec
     }
 
     fn check_restored(&self, _values: &Values) -> Result<(), String> {
         self.ctrl.check_consistent()
     }
 
-    fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
+    fn instantiate(values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
+        let p =
+            PrimitivesParams::try_read(values, &Self::vars().params).map_err(ModelError::error)?;
         Ok(Primitives4 {
-            ctrl: Primitives::new(PrimitivesParams::default()),
+            ctrl: Primitives::new(p),
         })
     }
 

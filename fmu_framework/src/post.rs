@@ -436,19 +436,9 @@ impl Ramp {
     }
 }
 
-/// The values of the String parameter `mode`.
-pub const MODES: [&str; 7] = [
-    "identity",
-    "fixed",
-    "external",
-    "schedule",
-    "qlearning",
-    "qlearning_primitives",
-    "qlearning_motor",
-];
-
-/// The p, q source of Post.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// The p, q source of Post: the String parameter `mode`, one value per variant (the derive
+/// makes its texts, `parse`, `as_str`, the set-time refusal and the description's list).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, fmi2::StringEnum)]
 pub enum Mode {
     /// p = 1, q = 0.
     Identity,
@@ -459,41 +449,18 @@ pub enum Mode {
     /// The hand's ramp to `p_open`, `q_open` while `trigger` is false (from `active_from`).
     Schedule,
     /// The wheeled robot's Q-learner on brake actions (Sec. 5.1).
+    #[fmi(name = "qlearning")]
     QLearning,
     /// Thought experiment: Q-learning on six predefined primitives, replacing the controller.
+    #[fmi(name = "qlearning_primitives")]
     QLearningPrimitives,
     /// Thought experiment: Q-learning on 256 direct motor actions, replacing the controller.
+    #[fmi(name = "qlearning_motor")]
     QLearningMotor,
 }
 
-impl fmi2::StringEnum for Mode {
-    const VALUES: &'static [&'static str] = &MODES;
-
-    fn parse(s: &str) -> Option<Mode> {
-        Some(match s {
-            "identity" => Mode::Identity,
-            "fixed" => Mode::Fixed,
-            "external" => Mode::External,
-            "schedule" => Mode::Schedule,
-            "qlearning" => Mode::QLearning,
-            "qlearning_primitives" => Mode::QLearningPrimitives,
-            "qlearning_motor" => Mode::QLearningMotor,
-            _ => return None,
-        })
-    }
-
-    fn as_str(&self) -> &'static str {
-        match self {
-            Mode::Identity => "identity",
-            Mode::Fixed => "fixed",
-            Mode::External => "external",
-            Mode::Schedule => "schedule",
-            Mode::QLearning => "qlearning",
-            Mode::QLearningPrimitives => "qlearning_primitives",
-            Mode::QLearningMotor => "qlearning_motor",
-        }
-    }
-}
+/// The values of the String parameter `mode` (those of [`Mode`]).
+pub const MODES: &[&str] = <Mode as fmi2::StringEnum>::VALUES;
 
 impl Mode {
     /// Parses a `mode` value.
@@ -531,11 +498,11 @@ impl Mode {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
 #[fmi(causality = "parameter", default)]
 pub struct PostParams {
-    /// p, q source: identity, fixed, external, schedule, qlearning, qlearning_primitives, qlearning_motor
+    /// p, q source
     #[fmi(start = Mode::Identity)]
     pub mode: Mode,
-    /// fixed mode: p (> 0)
-    #[fmi(start = 1.0)]
+    /// fixed mode: p
+    #[fmi(start = 1.0, gt = 0.0)]
     pub p0: f64,
     /// fixed mode: q
     #[fmi(start = 0.0)]
@@ -543,20 +510,20 @@ pub struct PostParams {
     /// fixed/schedule: passive (p=1, q=0) before this time since start
     #[fmi(start = 0.0, unit = "s")]
     pub active_from: f64,
-    /// schedule: ramp duration (>= 0)
-    #[fmi(start = 2.0, unit = "s")]
+    /// schedule: ramp duration
+    #[fmi(start = 2.0, unit = "s", min = 0.0)]
     pub ramp_time: f64,
-    /// schedule: p while open (> 0)
-    #[fmi(start = 0.4)]
+    /// schedule: p while open
+    #[fmi(start = 0.4, gt = 0.0)]
     pub p_open: f64,
     /// schedule: q while open
     #[fmi(start = -0.4)]
     pub q_open: f64,
-    /// qlearning: p of a braked wheel (> 0)
-    #[fmi(start = 0.5)]
+    /// qlearning: p of a braked wheel
+    #[fmi(start = 0.5, gt = 0.0)]
     pub p_brake: f64,
-    /// qlearning: magnitude subtracted from the reward in a step with a brake (>= 0)
-    #[fmi(start = 0.3)]
+    /// qlearning: magnitude subtracted from the reward in a step with a brake (0.3 gives -0.3)
+    #[fmi(start = 0.3, min = 0.0)]
     pub brake_penalty: f64,
     /// ignore the angle jump in a step where goal_index changes
     #[fmi(start = true)]
@@ -564,17 +531,17 @@ pub struct PostParams {
     /// seed of the learner's Pcg64
     #[fmi(start = 1)]
     pub seed: i32,
-    /// Q-learning rate beta before the decay, in [0, 1]
-    #[fmi(start = 0.1)]
+    /// Q-learning rate beta before the decay
+    #[fmi(start = 0.1, min = 0.0, max = 1.0)]
     pub beta0: f64,
-    /// discount factor, in [0, 1)
-    #[fmi(start = 0.9)]
+    /// discount factor
+    #[fmi(start = 0.9, min = 0.0, lt = 1.0)]
     pub gamma: f64,
-    /// exploration rate before the decay, in [0, 1]
-    #[fmi(start = 0.5)]
+    /// exploration rate before the decay
+    #[fmi(start = 0.5, min = 0.0, max = 1.0)]
     pub exploration0: f64,
-    /// time between decisions (> 0)
-    #[fmi(start = 0.2, unit = "s")]
+    /// time between decisions
+    #[fmi(start = 0.2, unit = "s", gt = 0.0)]
     pub decision_interval: f64,
     /// end of the passive phase (time since start)
     #[fmi(start = 60.0, unit = "s")]
@@ -588,11 +555,11 @@ pub struct PostParams {
     /// false freezes the learner: greedy, no updates (tunable)
     #[fmi(start = true, tunable)]
     pub learning_enabled: bool,
-    /// qlearning_primitives/motor: stalled if mean |xR| is below (>= 0)
-    #[fmi(start = 0.1)]
+    /// qlearning_primitives/motor: stalled if mean |xR| is below
+    #[fmi(start = 0.1, min = 0.0)]
     pub stall_threshold: f64,
-    /// qlearning_primitives: inner side's command relative to the outer side, in [-1, 1)
-    #[fmi(start = 0.2)]
+    /// qlearning_primitives: inner side's command relative to the outer side
+    #[fmi(start = 0.2, min = -1.0, lt = 1.0)]
     pub turn_ratio: f64,
 }
 
@@ -608,50 +575,11 @@ impl PostParams {
         }
     }
 
-    /// Checks every parameter for `k` channels (at initialization, and of a restored state);
-    /// the message names the first bad one.
+    /// Checks every parameter for `k` channels (at initialization, and of a restored state):
+    /// the declared ranges (which the export layer already checked at set time), then the
+    /// rules between parameters; the message names the first bad one.
     pub fn validate(&self, k: usize) -> Result<(), String> {
-        let positive = |name: &str, x: f64| -> Result<(), String> {
-            if x > 0.0 && x.is_finite() {
-                Ok(())
-            } else {
-                Err(format!("parameter {name} = {x} must be > 0"))
-            }
-        };
-        let nonneg = |name: &str, x: f64, why: &str| -> Result<(), String> {
-            if x >= 0.0 {
-                Ok(())
-            } else {
-                Err(format!("parameter {name} = {x} must be >= 0{why}"))
-            }
-        };
-        let in_range =
-            |name: &str, x: f64, lo: f64, hi: f64, hi_open: bool| -> Result<(), String> {
-                let ok = x >= lo && if hi_open { x < hi } else { x <= hi };
-                if ok {
-                    Ok(())
-                } else {
-                    let close = if hi_open { ")" } else { "]" };
-                    Err(format!(
-                        "parameter {name} = {x} must be in [{lo}, {hi}{close}"
-                    ))
-                }
-            };
-        positive("p0", self.p0)?;
-        nonneg("ramp_time", self.ramp_time, "")?;
-        positive("p_open", self.p_open)?;
-        positive("p_brake", self.p_brake)?;
-        nonneg(
-            "brake_penalty",
-            self.brake_penalty,
-            " (it is the magnitude subtracted: 0.3 gives -0.3)",
-        )?;
-        in_range("gamma", self.gamma, 0.0, 1.0, true)?;
-        in_range("beta0", self.beta0, 0.0, 1.0, false)?;
-        in_range("exploration0", self.exploration0, 0.0, 1.0, false)?;
-        positive("decision_interval", self.decision_interval)?;
-        nonneg("stall_threshold", self.stall_threshold, "")?;
-        in_range("turn_ratio", self.turn_ratio, -1.0, 1.0, true)?;
+        self.check().map_err(|e| format!("parameter {e}"))?;
         let s = self;
         if !(s.t_passive_end <= s.t_decay_start) {
             return Err(format!(

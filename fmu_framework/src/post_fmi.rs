@@ -2,13 +2,15 @@
 //! [`Postprocessing4`], [`Postprocessing15`]): `y^R = p y^C + q` with the p, q source chosen
 //! by the String parameter `mode`.
 
-use fmi2::{Context, Model, ModelError, ModelSpec, PerCount, SpecBuilder, Values, Variables};
+use fmi2::{
+    Context, Model, ModelError, ModelSpec, PerCount, SpecBuilder, StringEnum, Values, Variables,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::post::{
     brake_p, goal_reward, goal_state, goal_state7, motor_command, primitive_command, wrap_deg,
-    DecisionClock, Mode, Phase, PostParams, PostParamsVars, QLearner, Ramp, N_BRAKE_ACTIONS,
-    N_PRIMITIVES, N_STATES6, N_STATES7,
+    DecisionClock, Mode, Phase, PostParams, QLearner, Ramp, N_BRAKE_ACTIONS, N_PRIMITIVES,
+    N_STATES6, N_STATES7,
 };
 use crate::pre::postprocess;
 
@@ -89,46 +91,25 @@ pub struct PostLocals {
     pub q_prim: Vec<f64>,
 }
 
-/// Value references of one `Postprocessing<K>`, by group.
-#[derive(Debug)]
-pub struct PostVars {
-    pub inputs: PostInputsVars,
-    pub outputs: PostOutputsVars,
-    pub params: PostParamsVars,
-    pub locals: PostLocalsVars,
-}
+/// The description and handles of one `Postprocessing<K>`.
+pub type PostTable = fmi2::Table<PostInputs, PostOutputs, PostParams, PostLocals>;
 
-/// The static tables of one `K`.
-pub struct PostTables {
-    pub spec: ModelSpec,
-    pub vars: PostVars,
-}
-
-fn build(k: usize) -> PostTables {
+fn build(k: usize) -> PostTable {
     let mut sb = SpecBuilder::new(
         &format!("Postprocessing{k}"),
         &format!(
             "Goal-orientation framework, post-processing M with {k} channels: y^R = p y^C + q (Eq. 1); \
-             p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | \
-             qlearning_motor, which replace the command)"
+             p, q from the parameter mode ({}; the last two replace the command)",
+            Mode::VALUES.join(" | ")
         ),
     );
     sb.default_experiment(0.0, 10.0, 0.1);
-    let vars = PostVars {
-        inputs: PostInputs::declare(&mut sb, k),
-        outputs: PostOutputs::declare(&mut sb, k),
-        params: PostParams::declare(&mut sb, k),
-        locals: PostLocals::declare(&mut sb, k),
-    };
-    PostTables {
-        spec: sb.finish(),
-        vars,
-    }
+    fmi2::Table::new(sb, k)
 }
 
-/// The tables for `K`, built once (see [`crate::pre_fmi::pre_tables`]).
-pub fn post_tables<const K: usize>() -> &'static PostTables {
-    static TABLES: PerCount<PostTables> = PerCount::new();
+/// The table for `K`, built once (see [`crate::pre_fmi::pre_tables`]).
+pub fn post_tables<const K: usize>() -> &'static PostTable {
+    static TABLES: PerCount<PostTable> = PerCount::new();
     TABLES.get(K, build)
 }
 
@@ -168,8 +149,8 @@ pub type Postprocessing4 = Postprocessing<4>;
 pub type Postprocessing15 = Postprocessing<15>;
 
 impl<const K: usize> Postprocessing<K> {
-    fn vars() -> &'static PostVars {
-        &post_tables::<K>().vars
+    fn vars() -> &'static PostTable {
+        post_tables::<K>()
     }
 
     /// The validated configuration (after initialize).
@@ -402,8 +383,14 @@ impl<const K: usize> Model for Postprocessing<K> {
         Ok(())
     }
 
-    fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
-        let cfg = PostParams::default();
+    fn instantiate(values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
+        // Everything at its start value, from the table (`values` holds the start values).
+        let t = Self::vars();
+        let cfg = PostParams::try_read(values, &t.params).map_err(ModelError::error)?;
+        let mut out = PostOutputs::try_read(values, &t.outputs).map_err(ModelError::error)?;
+        // Before initialization the outputs are calculated from nothing: the identity.
+        out.p.iter_mut().for_each(|p| *p = 1.0);
+        out.state = -1;
         Ok(Postprocessing {
             clock: DecisionClock::new(cfg.t_passive_end, cfg.decision_interval),
             cfg,
@@ -419,23 +406,8 @@ impl<const K: usize> Model for Postprocessing<K> {
             decisions: 0,
             beta: 0.0,
             exploration: 0.0,
-            inputs: PostInputs {
-                y_c: vec![0.0; K],
-                x_r: vec![0.0; K],
-                goal_angle: 0.0,
-                goal_index: 0,
-                trigger: false,
-                p_in: vec![1.0; K],
-                q_in: vec![0.0; K],
-            },
-            out: PostOutputs {
-                y_r: vec![0.0; K],
-                p: vec![1.0; K],
-                q: vec![0.0; K],
-                state: -1,
-                action: -1,
-                reward: 0.0,
-            },
+            inputs: PostInputs::try_read(values, &t.inputs).map_err(ModelError::error)?,
+            out,
         })
     }
 

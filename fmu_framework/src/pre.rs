@@ -16,8 +16,8 @@ pub const DEFAULT_EPS_B: f64 = 0.01;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
 #[fmi(causality = "parameter", default)]
 pub struct PreParams {
-    /// learning rate of model G (>= 0)
-    #[fmi(start = DEFAULT_EPS_B)]
+    /// learning rate of model G
+    #[fmi(start = DEFAULT_EPS_B, min = 0.0)]
     pub eps_b: f64,
     /// initial response strength (B = b_init I)
     #[fmi(start = 1.0)]
@@ -31,18 +31,10 @@ pub struct PreParams {
 }
 
 impl PreParams {
-    /// Checks the parameters; the message names the offending one.
+    /// Checks the parameters: the declared ranges (the export layer checked them at set time;
+    /// this is for the plain API); no rule relates them. The message names the offending one.
     pub fn validate(&self) -> Result<(), String> {
-        let eps_b = self.eps_b;
-        if !(eps_b >= 0.0 && eps_b.is_finite()) {
-            return Err(format!(
-                "parameter eps_b = {eps_b} must be a finite value >= 0 (model G's learning rate)"
-            ));
-        }
-        if !self.b_init.is_finite() {
-            return Err(format!("parameter b_init = {} must be finite", self.b_init));
-        }
-        Ok(())
+        self.check().map_err(|e| format!("parameter {e}"))
     }
 }
 

@@ -4,10 +4,7 @@
 use fmi2::{Context, Model, ModelError, ModelSpec, PerCount, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
 
-use crate::pre::{preprocess_general, preprocess_simplified, ModelG, PreParams, PreParamsVars};
-
-/// Start value of the inputs `p[i]` (Post's identity).
-const P_START: f64 = 1.0;
+use crate::pre::{preprocess_general, preprocess_simplified, ModelG, PreParams};
 
 /// Inputs of Pre: the robot's sensors and what Post applied over the last step.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, fmi2::Variables)]
@@ -19,8 +16,9 @@ pub struct PreInputs {
     /// motor command Post applied over the last step (it produced xR)
     #[fmi(name = "yR", len = n, start = 0.0)]
     pub y_r: Vec<f64>,
-    /// p Post applied over the last step (> 0)
-    #[fmi(len = n, start = P_START)]
+    /// p Post applied over the last step (> 0; a value <= 0 counts as this start value at
+    /// initialization, where the Pre/Post loop may still be cut)
+    #[fmi(len = n, start = 1.0)]
     pub p: Vec<f64>,
     /// q Post applied over the last step
     #[fmi(len = n, start = 0.0)]
@@ -53,22 +51,10 @@ pub struct PreLocals {
     pub fallbacks: i32,
 }
 
-/// Value references of one `Preprocessing<K>`, by group.
-#[derive(Debug)]
-pub struct PreVars {
-    pub inputs: PreInputsVars,
-    pub outputs: PreOutputsVars,
-    pub params: PreParamsVars,
-    pub locals: PreLocalsVars,
-}
+/// The description and handles of one `Preprocessing<K>`.
+pub type PreTable = fmi2::Table<PreInputs, PreOutputs, PreParams, PreLocals>;
 
-/// The static tables of one `K`: model description and handles.
-pub struct PreTables {
-    pub spec: ModelSpec,
-    pub vars: PreVars,
-}
-
-fn build(k: usize) -> PreTables {
+fn build(k: usize) -> PreTable {
     let mut sb = SpecBuilder::new(
         &format!("Preprocessing{k}"),
         &format!(
@@ -77,21 +63,12 @@ fn build(k: usize) -> PreTables {
         ),
     );
     sb.default_experiment(0.0, 10.0, 0.1);
-    let vars = PreVars {
-        inputs: PreInputs::declare(&mut sb, k),
-        outputs: PreOutputs::declare(&mut sb, k),
-        params: PreParams::declare(&mut sb, k),
-        locals: PreLocals::declare(&mut sb, k),
-    };
-    PreTables {
-        spec: sb.finish(),
-        vars,
-    }
+    fmi2::Table::new(sb, k)
 }
 
-/// The tables for `K`, built once.
-pub fn pre_tables<const K: usize>() -> &'static PreTables {
-    static TABLES: PerCount<PreTables> = PerCount::new();
+/// The table for `K`, built once.
+pub fn pre_tables<const K: usize>() -> &'static PreTable {
+    static TABLES: PerCount<PreTable> = PerCount::new();
     TABLES.get(K, build)
 }
 
@@ -119,8 +96,8 @@ pub type Preprocessing4 = Preprocessing<4>;
 pub type Preprocessing15 = Preprocessing<15>;
 
 impl<const K: usize> Preprocessing<K> {
-    fn vars() -> &'static PreVars {
-        &pre_tables::<K>().vars
+    fn vars() -> &'static PreTable {
+        pre_tables::<K>()
     }
 
     /// Model G (read-only; for tests and diagnostics).
@@ -132,12 +109,13 @@ impl<const K: usize> Preprocessing<K> {
     /// At initialization a non-positive `p[i]` counts as its start value 1: masters that cut
     /// the Pre/Post loop there feed 0 before Post's p arrives.
     fn read_inputs(&mut self, values: &Values, initializing: bool) -> Result<(), ModelError> {
+        let t = Self::vars();
         self.inputs
-            .try_read_into(values, &Self::vars().inputs)
+            .try_read_into(values, &t.inputs)
             .map_err(ModelError::error)?;
         for (i, p) in self.inputs.p.iter_mut().enumerate() {
             if initializing && !(*p > 0.0) {
-                *p = P_START;
+                *p = t.start().real(t.inputs.p[i]);
             }
             if !(*p > 0.0) {
                 return Err(ModelError::error(format!(
@@ -216,22 +194,16 @@ impl<const K: usize> Model for Preprocessing<K> {
     }
 
     fn instantiate(values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
-        let p = PreParams::read(values, &Self::vars().params);
+        // Everything at its start value, from the table (`values` holds the start values).
+        let t = Self::vars();
+        let p = PreParams::try_read(values, &t.params).map_err(ModelError::error)?;
         Ok(Preprocessing {
             g: ModelG::diagonal(K, p.b_init),
             eps_b: p.eps_b,
             general: p.general,
             fallbacks: 0,
-            inputs: PreInputs {
-                x_r: vec![0.0; K],
-                y_r: vec![0.0; K],
-                p: vec![1.0; K],
-                q: vec![0.0; K],
-            },
-            outputs: PreOutputs {
-                x_c: vec![0.0; K],
-                b: vec![0.0; K],
-            },
+            inputs: PreInputs::try_read(values, &t.inputs).map_err(ModelError::error)?,
+            outputs: PreOutputs::try_read(values, &t.outputs).map_err(ModelError::error)?,
             y_c_prev: vec![0.0; K],
         })
     }

@@ -5,7 +5,7 @@
 //! angles + colored noise, `object_present`, `objects_dropped`, `objects_placed`) and
 //! [`HandParams`]. Joints in the order of [`crate::hand`].
 
-use crate::hand::{HandParams, HandParamsVars, HandSim, N_JOINTS};
+use crate::hand::{HandParams, HandSim, N_JOINTS};
 use crate::world::adopt_rebuilt;
 use fmi2::{Context, Model, ModelError, ModelSpec, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
@@ -51,39 +51,22 @@ impl HandOutputs {
     }
 }
 
-/// Typed handles of the `Hand` variables (static, not part of the FMU state), one group per
-/// struct.
-pub struct HandVars {
-    /// [`HandInputs`].
-    pub inputs: HandInputsVars,
-    /// [`HandOutputs`].
-    pub outputs: HandOutputsVars,
-    /// [`HandParams`].
-    pub params: HandParamsVars,
-}
+/// The description and typed handles of `Hand` (static, not part of the FMU state).
+pub type HandTable = fmi2::Table<HandInputs, HandOutputs, HandParams>;
 
-fn build() -> (ModelSpec, HandVars) {
+fn build() -> HandTable {
     let mut b = SpecBuilder::new(
         "Hand",
         "Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped",
     );
     b.default_experiment(0.0, 600.0, 0.1);
-    let inputs = HandInputs::declare(&mut b, N_JOINTS);
-    let outputs = HandOutputs::declare(&mut b, N_JOINTS);
-    let params = HandParams::declare(&mut b, N_JOINTS);
-    let vars = HandVars {
-        inputs,
-        outputs,
-        params,
-    };
-    (b.finish(), vars)
+    fmi2::Table::new(b, N_JOINTS)
 }
 
-static SPEC: OnceLock<(ModelSpec, HandVars)> = OnceLock::new();
-
-/// The `Hand` variable handles.
-pub fn vars() -> &'static HandVars {
-    &SPEC.get_or_init(build).1
+/// The `Hand` description and variable handles, built once.
+pub fn vars() -> &'static HandTable {
+    static TABLE: OnceLock<HandTable> = OnceLock::new();
+    TABLE.get_or_init(build)
 }
 
 /// The FMU `Hand`: the simulation is built at initialization from the parameters.
@@ -117,7 +100,7 @@ impl Hand {
 
 impl Model for Hand {
     fn spec() -> &'static ModelSpec {
-        &SPEC.get_or_init(build).0
+        &vars().spec
     }
 
     fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {

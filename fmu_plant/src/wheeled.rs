@@ -12,7 +12,9 @@
 
 mod params;
 
-pub use params::{DefectMode, WheeledParams, WheeledParamsVars};
+pub use params::{
+    DefectMode, WheeledArena, WheeledArenaVars, WheeledParams, WheeledParamsVars, GOALS, OBSTACLES,
+};
 
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};

@@ -3,13 +3,13 @@
 //! Its variables are three groups declared in this order: [`WheeledInputs`] (`motor[1..4]`,
 //! FL, FR, RL, RR), [`WheeledOutputs`] (`wheel_velocity[1..4]`, `goal_angle`, `x`, `y`,
 //! `heading`, `speed`, `forward_speed`, `yaw_rate`, `goal_index`, `goals_reached`, `collision`,
-//! `wheel_load[1..4]`) and [`WheeledParams`].
+//! `wheel_load[1..4]`), [`WheeledParams`] and the calculated parameters [`WheeledArena`]
+//! (`wheels`, `goal_x[1..4]`, `goal_y[1..4]`, `obstacle_x[1..4]`, ..., computed at
+//! initialization).
 
 use std::sync::OnceLock;
 
-use crate::wheeled::{
-    WheeledOutputs, WheeledOutputsVars, WheeledParams, WheeledParamsVars, WheeledSim, WHEELS,
-};
+use crate::wheeled::{WheeledArena, WheeledOutputs, WheeledParams, WheeledSim, WHEELS};
 use crate::world::adopt_rebuilt;
 use fmi2::{Context, Model, ModelError, ModelSpec, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
@@ -23,41 +23,23 @@ pub struct WheeledInputs {
     pub motor: [f64; WHEELS],
 }
 
-/// Typed handles of every variable of `WheeledRobot`, one group per struct.
-pub struct Vars {
-    /// [`WheeledInputs`].
-    pub inputs: WheeledInputsVars,
-    /// [`WheeledOutputs`].
-    pub outputs: WheeledOutputsVars,
-    /// [`WheeledParams`].
-    pub params: WheeledParamsVars,
-}
+/// The description and typed handles of `WheeledRobot`: inputs, outputs, parameters and the
+/// calculated parameters of the arena ([`WheeledArena`]).
+pub type WheeledTable = fmi2::Table<WheeledInputs, WheeledOutputs, WheeledParams, (), WheeledArena>;
 
-fn build() -> (ModelSpec, Vars) {
+fn build() -> WheeledTable {
     let mut b = SpecBuilder::new(
         "WheeledRobot",
         "LpzRobots' Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)",
     );
     b.default_experiment(0.0, 600.0, 0.1);
-    let inputs = WheeledInputs::declare(&mut b, WHEELS);
-    let outputs = WheeledOutputs::declare(&mut b, WHEELS);
-    let params = WheeledParams::declare(&mut b, WHEELS);
-    let vars = Vars {
-        inputs,
-        outputs,
-        params,
-    };
-    (b.finish(), vars)
+    fmi2::Table::new(b, WHEELS)
 }
 
-fn built() -> &'static (ModelSpec, Vars) {
-    static CELL: OnceLock<(ModelSpec, Vars)> = OnceLock::new();
+/// The description and typed handles of `WheeledRobot`'s variables, built once.
+pub fn vars() -> &'static WheeledTable {
+    static CELL: OnceLock<WheeledTable> = OnceLock::new();
     CELL.get_or_init(build)
-}
-
-/// The typed handles of `WheeledRobot`'s variables.
-pub fn vars() -> &'static Vars {
-    &built().1
 }
 
 /// The `WheeledRobot` FMU: a [`WheeledSim`] built at initialization from the parameters.
@@ -86,7 +68,7 @@ impl WheeledRobot {
 
 impl Model for WheeledRobot {
     fn spec() -> &'static ModelSpec {
-        &built().0
+        &vars().spec
     }
 
     fn check_restored(&self, values: &Values) -> Result<(), String> {
@@ -115,6 +97,7 @@ impl Model for WheeledRobot {
         _ctx: &Context,
     ) -> Result<(), ModelError> {
         let params = Self::params_from(values)?;
+        params.arena().write(values, &vars().calculated);
         let mut sim = WheeledSim::new(params).map_err(ModelError::error)?;
         sim.set_motors(Self::motors(values))
             .map_err(ModelError::error)?;

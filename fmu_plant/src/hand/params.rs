@@ -1,6 +1,6 @@
 //! The hand's parameters: what [`super::HandSim::new`] is built from and, field by field, what
-//! the `Hand` FMU declares (start value, range, unit, description), with the rules a closed
-//! range alone cannot say.
+//! the `Hand` FMU declares (start value, range, unit, description), with the rule a range
+//! alone cannot say.
 //!
 //! The upper bounds keep the f32 physics finite and a step's cost bounded (as the wheeled
 //! robot's).
@@ -22,26 +22,22 @@ pub struct HandParams {
     #[fmi(start = 0)]
     pub seed: i32,
     /// Joint range from straight (0) to fully curled
-    // 0 itself is excluded (see `validate`).
     #[fmi(
         name = "joint_range",
         start = 72.0,
         unit = "deg",
-        min = 0.0,
+        gt = 0.0,
         max = 180.0
     )]
     pub joint_range_deg: f64,
     /// Position servo: target joint velocity = gain * angle error
-    // 0 itself is excluded.
-    #[fmi(start = 20.0, unit = "1/s", min = 0.0, max = 1e4)]
+    #[fmi(start = 20.0, unit = "1/s", gt = 0.0, max = 1e4)]
     pub servo_gain: f64,
     /// Largest joint velocity the servo commands
-    // 0 itself is excluded.
-    #[fmi(start = 5.0, unit = "rad/s", min = 0.0, max = 1e3)]
+    #[fmi(start = 5.0, unit = "rad/s", gt = 0.0, max = 1e3)]
     pub servo_max_speed: f64,
     /// Torque limit of each joint motor
-    // 0 itself is excluded.
-    #[fmi(start = 5.0, unit = "N.m", min = 0.0, max = 1e4)]
+    #[fmi(start = 5.0, unit = "N.m", gt = 0.0, max = 1e4)]
     pub servo_torque: f64,
     /// Density of the finger segments (palm fixed)
     // A proximal segment of 0.7 weighs 0.03 at 0.25: light enough that the torque-limited
@@ -67,16 +63,14 @@ pub struct HandParams {
     #[fmi(start = 10, min = 0, max = 1_000_000)]
     pub objects_per_trial: i32,
     /// A ball is removed this long after its drop
-    // 0 itself is excluded.
-    #[fmi(start = 10.0, unit = "s", min = 0.0, max = 1e9)]
+    #[fmi(start = 10.0, unit = "s", gt = 0.0, max = 1e9)]
     pub hold_time: f64,
     /// A ball counts as placed if at rest on the palm within this time of its drop
-    // 0 itself is excluded.
-    #[fmi(start = 5.0, unit = "s", min = 0.0, max = 1e9)]
+    #[fmi(start = 5.0, unit = "s", gt = 0.0, max = 1e9)]
     pub place_window: f64,
     /// Radius of the dropped sphere
-    // 0 itself is excluded; the upper bound is the palm's half width.
-    #[fmi(start = 0.5, min = 0.0, max = 0.9)]
+    // The upper bound is the palm's half width.
+    #[fmi(start = 0.5, gt = 0.0, max = 0.9)]
     pub ball_radius: f64,
     /// Mass of the dropped sphere
     #[fmi(start = 0.3, min = 1e-6, max = 1e3)]
@@ -91,28 +85,12 @@ pub struct HandParams {
     pub drop_offset: f64,
 }
 
-/// `Ok` if `v > 0`, else a message naming the parameter.
-fn positive(name: &str, v: f64) -> Result<(), String> {
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("parameter {name} = {v} is invalid: must be > 0"))
-    }
-}
-
 impl HandParams {
-    /// Checks every parameter: the declared ranges, then what they cannot say (a lower bound
-    /// of 0 that is excluded, the drop above the palm); the error names the first bad one.
+    /// Checks every parameter: the declared ranges, then the rule between parameters (the
+    /// drop above the palm); the error names the first bad one.
     pub fn validate(&self) -> Result<(), String> {
         let p = self;
         p.check().map_err(|e| format!("parameter {e}"))?;
-        positive("joint_range", p.joint_range_deg)?;
-        positive("servo_gain", p.servo_gain)?;
-        positive("servo_max_speed", p.servo_max_speed)?;
-        positive("servo_torque", p.servo_torque)?;
-        positive("hold_time", p.hold_time)?;
-        positive("place_window", p.place_window)?;
-        positive("ball_radius", p.ball_radius)?;
         if p.drop_height < p.ball_radius {
             return Err(format!(
                 "parameter drop_height = {} is invalid: must be >= ball_radius (the ball starts \

@@ -6,13 +6,13 @@
 //! arena, from a forged state, made parry's EPA panic; a 1e-300 s physics step would never
 //! finish a communication step).
 
-use fmi2::StringEnum;
 use serde::{Deserialize, Serialize};
 
 use super::WHEELS;
 
-/// How a defective wheel is broken (docs/design.md §5.4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// How a defective wheel is broken (docs/design.md §5.4): the String parameter `defect_mode`,
+/// one value per variant (snake_case of its name).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, fmi2::StringEnum)]
 pub enum DefectMode {
     /// The wheel is mounted reversed: its joint axis is flipped, so actuator and rotation sensor
     /// both see the opposite sense (the paper's setup).
@@ -21,23 +21,40 @@ pub enum DefectMode {
     MotorOnly,
 }
 
-impl StringEnum for DefectMode {
-    const VALUES: &'static [&'static str] = &["reversed_wheel", "motor_only"];
+/// Number of goals (the corners of the goal square).
+pub const GOALS: usize = 4;
+/// Number of obstacle boxes (one per side of the goal square).
+pub const OBSTACLES: usize = 4;
 
-    fn as_str(&self) -> &'static str {
-        match self {
-            DefectMode::ReversedWheel => "reversed_wheel",
-            DefectMode::MotorOnly => "motor_only",
-        }
-    }
-
-    fn parse(s: &str) -> Option<Self> {
-        match s {
-            "reversed_wheel" => Some(DefectMode::ReversedWheel),
-            "motor_only" => Some(DefectMode::MotorOnly),
-            _ => None,
-        }
-    }
+/// What the parameters put into the arena, for a master to read after initialization (the
+/// experiments draw the goals and boxes and pick the defective wheel from these, so that no
+/// copy of [`WheeledParams::goal`] or [`WheeledParams::obstacle_centre`] exists outside the
+/// plant): the FMU's calculated parameters, computed by [`WheeledParams::arena`].
+#[derive(Clone, Debug, PartialEq, fmi2::Variables)]
+#[fmi(causality = "calculated_parameter")]
+pub struct WheeledArena {
+    /// number of wheels (FL, FR, RL, RR; defect_wheel counts from 1)
+    #[fmi(calculated_from = [])]
+    pub wheels: i32,
+    /// goal centre x (goal i = goal_index i-1: corners of the goal square, counter-clockwise
+    /// from +x, +y)
+    #[fmi(calculated_from = ["goal_square"])]
+    pub goal_x: [f64; GOALS],
+    /// goal centre y
+    #[fmi(calculated_from = ["goal_square"])]
+    pub goal_y: [f64; GOALS],
+    /// obstacle box centre x (box i between goals i and i+1; present while obstacles is true)
+    #[fmi(calculated_from = ["goal_square", "obstacle_offset"])]
+    pub obstacle_x: [f64; OBSTACLES],
+    /// obstacle box centre y
+    #[fmi(calculated_from = ["goal_square", "obstacle_offset"])]
+    pub obstacle_y: [f64; OBSTACLES],
+    /// obstacle box side along x
+    #[fmi(calculated_from = ["obstacle_size"])]
+    pub obstacle_size_x: [f64; OBSTACLES],
+    /// obstacle box side along y
+    #[fmi(calculated_from = ["obstacle_size"])]
+    pub obstacle_size_y: [f64; OBSTACLES],
 }
 
 /// All parameters of the wheeled plant; `Default` gives the FMU's start values. Planar
@@ -104,7 +121,8 @@ pub struct WheeledParams {
     /// defective wheel 1..4 (0 = none)
     #[fmi(start = 0, min = 0, max = WHEELS, tunable)]
     pub defect_wheel: u32,
-    /// reversed_wheel (actuator and sensor reversed) or motor_only
+    /// how the defective wheel is broken (reversed_wheel: actuator and sensor reversed;
+    /// motor_only: the command only)
     #[fmi(start = DefectMode::ReversedWheel, tunable)]
     pub defect_mode: DefectMode,
     /// amplitude of the colored sensor noise
@@ -170,6 +188,21 @@ impl WheeledParams {
     /// The seed of the noise generator: the Integer `seed`'s bit pattern.
     pub fn noise_seed(&self) -> u64 {
         self.seed as u32 as u64
+    }
+
+    /// What these parameters put into the arena, as the calculated parameters of the FMU.
+    pub fn arena(&self) -> WheeledArena {
+        let goals: [[f64; 2]; GOALS] = std::array::from_fn(|i| self.goal(i));
+        let boxes: [[f64; 2]; OBSTACLES] = std::array::from_fn(|i| self.obstacle_centre(i));
+        WheeledArena {
+            wheels: WHEELS as i32,
+            goal_x: goals.map(|g| g[0]),
+            goal_y: goals.map(|g| g[1]),
+            obstacle_x: boxes.map(|c| c[0]),
+            obstacle_y: boxes.map(|c| c[1]),
+            obstacle_size_x: [self.obstacle_size; OBSTACLES],
+            obstacle_size_y: [self.obstacle_size; OBSTACLES],
+        }
     }
 
     /// Goal `i` (0..3) in planar coordinates: corners of the goal square, counter-clockwise from
