@@ -125,9 +125,13 @@ fn fig3_draws_the_obstacles_of_the_set_size() {
         let arena = &trials[0].arena;
         assert_eq!(arena.obstacle_size, side);
         assert_eq!(arena.goal_square, 16.0);
-        let boxes = arena.obstacle_boxes();
+        let boxes = &arena.obstacle_boxes;
         assert_eq!(boxes.len(), 4);
-        for (x, y, hx, hy) in boxes {
+        assert_eq!(
+            arena.goals,
+            vec![(8.0, 8.0), (-8.0, 8.0), (-8.0, -8.0), (8.0, -8.0)]
+        );
+        for &(x, y, hx, hy) in boxes {
             assert_eq!((hx, hy), (side / 2.0, side / 2.0));
             assert_eq!(x.abs().max(y.abs()), 8.0, "box at ({x}, {y})");
         }

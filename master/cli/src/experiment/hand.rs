@@ -61,11 +61,11 @@ impl Default for HandOptions {
     }
 }
 
-const RECORD: [&str; 3] = [
-    "plant.objects_dropped",
-    "plant.objects_placed",
-    "plant.object_present",
-];
+/// The plant's variables recorded in every step, read back by name.
+const DROPPED: &str = "plant.objects_dropped";
+const PLACED: &str = "plant.objects_placed";
+const PRESENT: &str = "plant.object_present";
+const RECORD: [&str; 3] = [DROPPED, PLACED, PRESENT];
 
 /// One placement trial.
 #[derive(Clone, Debug)]
@@ -198,8 +198,8 @@ fn placement(
     trial: usize,
     o: &HandOptions,
 ) -> Result<PlacementResult> {
-    let dropped = sys.var(RECORD[0])?;
-    let placed = sys.var(RECORD[1])?;
+    let dropped = sys.var(DROPPED)?;
+    let placed = sys.var(PLACED)?;
     let h = sys.step_size();
     let window = sys.real("plant.place_window")?;
     let hold = sys.real("plant.hold_time")?;

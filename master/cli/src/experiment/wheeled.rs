@@ -118,8 +118,9 @@ pub fn system_of(name: &str) -> Result<&'static str> {
     setup(name).map(|s| s.system)
 }
 
-/// The arena a trial ran in, as the plant's own parameters gave it (start values, the
-/// system's parameter bindings, `--set`): what the trajectory figure draws.
+/// The arena a trial ran in, as the plant's own variables gave it after initialization (its
+/// parameters as the start values, the system's bindings and `--set` made them, and the
+/// calculated parameters it derives from them): what the trajectory figure draws.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arena {
     /// Inner side of the square arena.
@@ -131,6 +132,11 @@ pub struct Arena {
     pub obstacle_size: f64,
     /// Shift of the boxes from the goal square's side midpoints towards the centre.
     pub obstacle_offset: f64,
+    /// The goal centres in the plant's order (`plant.goal_x[i]`, `plant.goal_y[i]`).
+    pub goals: Vec<(f64, f64)>,
+    /// The obstacle boxes (centre x, centre y, half x, half y) from `plant.obstacle_x[i]`,
+    /// `obstacle_y[i]`, `obstacle_size_x[i]`, `obstacle_size_y[i]`.
+    pub obstacle_boxes: Vec<(f64, f64, f64, f64)>,
 }
 
 impl Arena {
@@ -143,11 +149,35 @@ impl Arena {
         "obstacle_offset",
     ];
 
-    /// Reads the arena from the plant of a built system.
+    /// Reads the arena from the plant of a built (initialized) system.
     pub fn read(sys: &mut System) -> Result<Arena> {
         let mut v = [0.0; 5];
         for (x, name) in v.iter_mut().zip(Self::VARIABLES) {
             *x = sys.real(&format!("plant.{name}"))?;
+        }
+        // As many goals and boxes as the plant declares (`goal_x[1]`, `goal_x[2]`, ...).
+        let mut goals = Vec::new();
+        for i in 1.. {
+            let Ok(x) = sys.var(&format!("plant.goal_x[{i}]")) else {
+                break;
+            };
+            let y = sys.var(&format!("plant.goal_y[{i}]"))?;
+            goals.push((real(sys, x)?, real(sys, y)?));
+        }
+        let mut obstacle_boxes = Vec::new();
+        for i in 1.. {
+            let Ok(x) = sys.var(&format!("plant.obstacle_x[{i}]")) else {
+                break;
+            };
+            let y = sys.var(&format!("plant.obstacle_y[{i}]"))?;
+            let sx = sys.var(&format!("plant.obstacle_size_x[{i}]"))?;
+            let sy = sys.var(&format!("plant.obstacle_size_y[{i}]"))?;
+            obstacle_boxes.push((
+                real(sys, x)?,
+                real(sys, y)?,
+                real(sys, sx)? / 2.0,
+                real(sys, sy)? / 2.0,
+            ));
         }
         Ok(Arena {
             arena_size: v[0],
@@ -155,6 +185,8 @@ impl Arena {
             goal_radius: v[2],
             obstacle_size: v[3],
             obstacle_offset: v[4],
+            goals,
+            obstacle_boxes,
         })
     }
 
@@ -166,11 +198,19 @@ impl Arena {
             self.obstacle_size,
             self.obstacle_offset,
         ];
-        let m: serde_json::Map<String, serde_json::Value> = Self::VARIABLES
+        let mut m: serde_json::Map<String, serde_json::Value> = Self::VARIABLES
             .iter()
             .zip(v)
             .map(|(k, x)| (k.to_string(), json!(x)))
             .collect();
+        let goals: Vec<[f64; 2]> = self.goals.iter().map(|&(x, y)| [x, y]).collect();
+        let boxes: Vec<[f64; 4]> = self
+            .obstacle_boxes
+            .iter()
+            .map(|&(x, y, hx, hy)| [x, y, hx, hy])
+            .collect();
+        m.insert("goals".into(), json!(goals));
+        m.insert("obstacle_boxes".into(), json!(boxes));
         serde_json::Value::Object(m)
     }
 
@@ -179,33 +219,49 @@ impl Arena {
         for (x, k) in x.iter_mut().zip(Self::VARIABLES) {
             *x = parts::num(v, k, path)?;
         }
+        let rows = |key: &str, n: usize| -> Result<Vec<Vec<f64>>> {
+            let bad = || Error::system(format!("{}: arena \"{key}\" is malformed", path.display()));
+            v[key]
+                .as_array()
+                .ok_or_else(bad)?
+                .iter()
+                .map(|r| {
+                    let r: Vec<f64> = r
+                        .as_array()
+                        .ok_or_else(bad)?
+                        .iter()
+                        .filter_map(|x| x.as_f64())
+                        .collect();
+                    if r.len() == n {
+                        Ok(r)
+                    } else {
+                        Err(bad())
+                    }
+                })
+                .collect()
+        };
         Ok(Arena {
             arena_size: x[0],
             goal_square: x[1],
             goal_radius: x[2],
             obstacle_size: x[3],
             obstacle_offset: x[4],
+            goals: rows("goals", 2)?.iter().map(|r| (r[0], r[1])).collect(),
+            obstacle_boxes: rows("obstacle_boxes", 4)?
+                .iter()
+                .map(|r| (r[0], r[1], r[2], r[3]))
+                .collect(),
         })
     }
+}
 
-    /// The goals: the corners of the goal square, counter-clockwise from (+, +), as the plant
-    /// numbers them.
-    pub fn goals(&self) -> Vec<(f64, f64)> {
-        let s = self.goal_square / 2.0;
-        vec![(s, s), (-s, s), (-s, -s), (s, -s)]
-    }
-
-    /// The obstacle boxes (centre x, centre y, half x, half y): at the midpoints of the goal
-    /// square's sides, `obstacle_offset` towards the centre.
-    pub fn obstacle_boxes(&self) -> Vec<(f64, f64, f64, f64)> {
-        let half = self.obstacle_size / 2.0;
-        let c = self.goal_square / 2.0 - self.obstacle_offset;
-        vec![
-            (0.0, c, half, half),
-            (-c, 0.0, half, half),
-            (0.0, -c, half, half),
-            (c, 0.0, half, half),
-        ]
+/// A Real (or Integer) variable's value as f64.
+fn real(sys: &mut System, r: master::VarRef) -> Result<f64> {
+    match sys.get(r)? {
+        Value::Real(x) => Ok(x),
+        Value::Integer(x) => Ok(x as f64),
+        Value::Boolean(b) => Ok(b as i32 as f64),
+        Value::String(_) => Err(Error::system("a String where a number was expected")),
     }
 }
 
@@ -225,21 +281,48 @@ pub struct TrialResult {
     pub setup: String,
     pub trial: usize,
     pub seed: u64,
+    /// The plant's number of wheels (`plant.wheels`).
+    pub wheels: usize,
     pub defect_wheel: i32,
     /// The arena the trial ran in.
     pub arena: Arena,
     pub tasks: Vec<TaskResult>,
 }
 
-const RECORD: [&str; 7] = [
-    "plant.x",
-    "plant.y",
-    "plant.heading",
-    "plant.speed",
-    "plant.goal_index",
-    "plant.goals_reached",
-    "plant.collision",
-];
+/// The plant's variables recorded in every step, read back by name (through [`Recorded`]).
+const X: &str = "plant.x";
+const Y: &str = "plant.y";
+const HEADING: &str = "plant.heading";
+const SPEED: &str = "plant.speed";
+const GOAL_INDEX: &str = "plant.goal_index";
+const GOALS_REACHED: &str = "plant.goals_reached";
+const COLLISION: &str = "plant.collision";
+const RECORD: [&str; 7] = [X, Y, HEADING, SPEED, GOAL_INDEX, GOALS_REACHED, COLLISION];
+
+/// The handles of the recorded variables, looked up once per trial by name.
+struct Recorded {
+    x: master::VarRef,
+    y: master::VarRef,
+    heading: master::VarRef,
+    speed: master::VarRef,
+    goal_index: master::VarRef,
+    goals_reached: master::VarRef,
+    collision: master::VarRef,
+}
+
+impl Recorded {
+    fn of(sys: &System) -> Result<Recorded> {
+        Ok(Recorded {
+            x: sys.var(X)?,
+            y: sys.var(Y)?,
+            heading: sys.var(HEADING)?,
+            speed: sys.var(SPEED)?,
+            goal_index: sys.var(GOAL_INDEX)?,
+            goals_reached: sys.var(GOALS_REACHED)?,
+            collision: sys.var(COLLISION)?,
+        })
+    }
+}
 
 /// The columns of a task's trace CSV: time since the task started, then the pose, the goal
 /// and the goals reached in this task.
@@ -329,12 +412,17 @@ fn run_trial(
     trial: usize,
     o: &WheeledOptions,
 ) -> Result<TrialResult> {
-    // Every wheel is the defective one in a quarter of the trials.
-    let defect_wheel = 1 + (trial % 4) as i32;
+    // Every wheel is the defective one in as many trials as any other: 1 + trial % wheels,
+    // with the plant's count of wheels.
+    let wheels = sys.real("plant.wheels")? as usize;
+    if wheels == 0 {
+        return Err(Error::system("the plant has no wheels (plant.wheels = 0)"));
+    }
+    let defect_wheel = 1 + (trial % wheels) as i32;
     let arena = Arena::read(&mut sys)?;
     let h = sys.step_size();
-    let refs: Vec<_> = RECORD.iter().map(|n| sys.var(n)).collect::<Result<_>>()?;
-    let value = |sys: &System, k: usize| sys.buffered(refs[k]).unwrap_or(f64::NAN);
+    let r = Recorded::of(&sys)?;
+    let value = |sys: &System, v: master::VarRef| sys.buffered(v).unwrap_or(f64::NAN);
     trial::steps(&mut sys, ((o.adapt + o.learn) / h).round() as u64)?;
     let snapshot = sys.save_state()?;
     let task_steps = (o.task / h).round() as u64;
@@ -349,8 +437,13 @@ fn run_trial(
             "plant.defect_wheel",
             Value::Integer(if task == "defective" { defect_wheel } else { 0 }),
         )?;
-        let start = [value(&sys, 0), value(&sys, 1), value(&sys, 2), sys.time()];
-        let g0 = value(&sys, 5);
+        let start = [
+            value(&sys, r.x),
+            value(&sys, r.y),
+            value(&sys, r.heading),
+            sys.time(),
+        ];
+        let g0 = value(&sys, r.goals_reached);
         let path = dir.join(format!("{}_trial{:02}_{task}.csv", setup.name, trial));
         let mut csv = CsvWriter::create(&path)?;
         csv.start(&columns)?;
@@ -359,26 +452,27 @@ fn run_trial(
         for k in 0..=task_steps {
             if k > 0 {
                 trial::step(&mut sys)?;
-                speed_sum += value(&sys, 3).abs();
+                speed_sum += value(&sys, r.speed).abs();
             }
             if k % o.trace_every == 0 || k == task_steps {
-                let (x, y) = (value(&sys, 0), value(&sys, 1));
+                let (x, y) = (value(&sys, r.x), value(&sys, r.y));
                 trace.push((x, y));
+                // In the order of TRACE_COLUMNS.
                 let row = [
                     x,
                     y,
-                    value(&sys, 2),
-                    value(&sys, 3),
-                    value(&sys, 4),
-                    value(&sys, 5) - g0,
-                    value(&sys, 6),
+                    value(&sys, r.heading),
+                    value(&sys, r.speed),
+                    value(&sys, r.goal_index),
+                    value(&sys, r.goals_reached) - g0,
+                    value(&sys, r.collision),
                 ];
                 csv.row(sys.time() - start[3], &row)?;
             }
         }
         csv.finish()?;
         tasks.push(TaskResult {
-            goals: value(&sys, 5) - g0,
+            goals: value(&sys, r.goals_reached) - g0,
             start,
             mean_speed: speed_sum / task_steps.max(1) as f64,
             trace,
@@ -388,6 +482,7 @@ fn run_trial(
         setup: setup.name.clone(),
         trial,
         seed: o.common.seed + trial as u64,
+        wheels,
         defect_wheel,
         arena,
         tasks,
@@ -408,7 +503,7 @@ fn write_record(o: &WheeledOptions, t: &TrialResult) -> Result<()> {
         })
         .collect();
     let v = json!({"setup": t.setup, "trial": t.trial, "seed": t.seed,
-                   "defect_wheel": t.defect_wheel, "arena": t.arena.to_json(), "tasks": tasks});
+                   "wheels": t.wheels, "defect_wheel": t.defect_wheel, "arena": t.arena.to_json(), "tasks": tasks});
     let name = record_name(&t.setup, t.trial);
     report::write_json(
         &o.common.out.join("trials").join(format!("{name}.json")),
@@ -449,6 +544,9 @@ fn read_trial(dir: &Path, setup: &str, trial: usize) -> Result<TrialResult> {
         setup: setup.to_string(),
         trial,
         seed: v["seed"].as_u64().ok_or_else(|| bad("\"seed\" missing"))?,
+        wheels: v["wheels"]
+            .as_u64()
+            .ok_or_else(|| bad("\"wheels\" missing"))? as usize,
         defect_wheel: v["defect_wheel"]
             .as_i64()
             .ok_or_else(|| bad("\"defect_wheel\" missing"))? as i32,
@@ -555,6 +653,10 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
             )
         })
         .collect();
+    // The plant's wheel count as the trials read it (4 for WheeledRobot).
+    let wheels = done
+        .first()
+        .map_or("wheels".to_string(), |t| t.wheels.to_string());
     let summary = json!({
         "experiment": "wheeled",
         "trials": c.trials,
@@ -562,7 +664,7 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
         "overrides": c.overrides,
         "protocol": {"adapt_s": o.adapt, "learn_s": o.learn, "task_s": o.task,
                      "learn_goal_timeout_s": o.learn_goal_timeout,
-                     "defect_wheel": "1 + trial % 4 (reversed wheel)"},
+                     "defect_wheel": format!("1 + trial % {wheels} (reversed wheel)")},
         "results": results,
         "paper": paper,
     });
@@ -654,18 +756,17 @@ fn write_summary(o: &WheeledOptions, setups: &[Setup], done: &[TrialResult]) -> 
                 .then(a.trial.cmp(&b.trial))
         });
         let t = ts[ts.len() / 2];
-        let goals = t.arena.goals();
         // Only the obstacle task has the boxes in the arena.
-        let boxes = if TASKS[k] == "obstacle" {
-            t.arena.obstacle_boxes()
+        let boxes: &[_] = if TASKS[k] == "obstacle" {
+            &t.arena.obstacle_boxes
         } else {
-            Vec::new()
+            &[]
         };
         let arena = ArenaPlot {
             half_side: t.arena.arena_size / 2.0,
-            goals: &goals,
+            goals: &t.arena.goals,
             goal_radius: t.arena.goal_radius,
-            boxes: &boxes,
+            boxes,
         };
         let title = format!(
             "{setup}, {} task: trial {} ({} goals)",
