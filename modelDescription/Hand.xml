@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{4b1c249c-8781-5ece-ba5c-9adccaec948c}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{c2265d1f-104a-50ef-bf23-a1bb4ff2f182}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"/>
@@ -163,19 +163,19 @@
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="joint_range" valueReference="32" description="Joint range from straight (0) to fully curled" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="joint_range" valueReference="32" description="Joint range from straight (0) to fully curled (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="0.0" max="180.0" start="72.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="servo_gain" valueReference="33" description="Position servo: target joint velocity = gain * angle error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="servo_gain" valueReference="33" description="Position servo: target joint velocity = gain * angle error (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="servo_max_speed" valueReference="34" description="Largest joint velocity the servo commands" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="servo_max_speed" valueReference="34" description="Largest joint velocity the servo commands (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" max="1000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="servo_torque" valueReference="35" description="Torque limit of each joint motor" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="servo_torque" valueReference="35" description="Torque limit of each joint motor (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 41 -->
@@ -203,15 +203,15 @@
       <Integer min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="hold_time" valueReference="39" description="A ball is removed this long after its drop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hold_time" valueReference="39" description="A ball is removed this long after its drop (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="place_window" valueReference="40" description="A ball counts as placed if at rest on the palm within this time of its drop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="place_window" valueReference="40" description="A ball counts as placed if at rest on the palm within this time of its drop (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="ball_radius" valueReference="41" description="Radius of the dropped sphere" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ball_radius" valueReference="41" description="Radius of the dropped sphere (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="0.9" start="0.5"/>
     </ScalarVariable>
     <!-- index 50 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Postprocessing4" guid="{6d6fe08d-80e9-5bb3-8ac2-a52a9656cb82}" description="Goal-orientation framework, post-processing M with 4 channels: y^R = p y^C + q (Eq. 1); p, q from mode identity | fixed | external | schedule | qlearning (| qlearning_primitives | qlearning_motor, which replace the command)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Postprocessing4" guid="{ab835b7f-bd25-5747-91a3-2c33b188dfd9}" description="Goal-orientation framework, post-processing M with 4 channels: y^R = p y^C + q (Eq. 1); p, q from the parameter mode (identity | fixed | external | schedule | qlearning | qlearning_primitives | qlearning_motor; the last two replace the command)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Postprocessing4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg"/>
@@ -152,12 +152,12 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="mode" valueReference="0" description="p, q source: identity, fixed, external, schedule, qlearning, qlearning_primitives, qlearning_motor" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mode" valueReference="0" description="p, q source: one of identity, fixed, external, schedule, qlearning, qlearning_primitives, qlearning_motor" causality="parameter" variability="fixed" initial="exact">
       <String start="identity"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="p0" valueReference="30" description="fixed mode: p (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="q0" valueReference="31" description="fixed mode: q" causality="parameter" variability="fixed" initial="exact">
@@ -168,12 +168,12 @@
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="ramp_time" valueReference="33" description="schedule: ramp duration (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="2.0"/>
+    <ScalarVariable name="ramp_time" valueReference="33" description="schedule: ramp duration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="p_open" valueReference="34" description="schedule: p while open (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.4"/>
+      <Real min="0.0" start="0.4"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="q_open" valueReference="35" description="schedule: q while open" causality="parameter" variability="fixed" initial="exact">
@@ -181,11 +181,11 @@
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="p_brake" valueReference="36" description="qlearning: p of a braked wheel (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5"/>
+      <Real min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="brake_penalty" valueReference="37" description="qlearning: magnitude subtracted from the reward in a step with a brake (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+    <ScalarVariable name="brake_penalty" valueReference="37" description="qlearning: magnitude subtracted from the reward in a step with a brake (0.3 gives -0.3)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="ignore_goal_switch" valueReference="1" description="ignore the angle jump in a step where goal_index changes" causality="parameter" variability="fixed" initial="exact">
@@ -196,20 +196,20 @@
       <Integer start="1"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="beta0" valueReference="38" description="Q-learning rate beta before the decay, in [0, 1]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+    <ScalarVariable name="beta0" valueReference="38" description="Q-learning rate beta before the decay" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="gamma" valueReference="39" description="discount factor, in [0, 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.9"/>
+    <ScalarVariable name="gamma" valueReference="39" description="discount factor (&lt; 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.9"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="exploration0" valueReference="40" description="exploration rate before the decay, in [0, 1]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5"/>
+    <ScalarVariable name="exploration0" valueReference="40" description="exploration rate before the decay" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="decision_interval" valueReference="41" description="time between decisions (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.2"/>
+      <Real unit="s" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="t_passive_end" valueReference="42" description="end of the passive phase (time since start)" causality="parameter" variability="fixed" initial="exact">
@@ -228,12 +228,12 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="stall_threshold" valueReference="45" description="qlearning_primitives/motor: stalled if mean |xR| is below (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+    <ScalarVariable name="stall_threshold" valueReference="45" description="qlearning_primitives/motor: stalled if mean |xR| is below" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="turn_ratio" valueReference="46" description="qlearning_primitives: inner side&apos;s command relative to the outer side, in [-1, 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+    <ScalarVariable name="turn_ratio" valueReference="46" description="qlearning_primitives: inner side&apos;s command relative to the outer side (&lt; 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1.0" max="1.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="beta" valueReference="47" description="effective learning rate now" causality="local" variability="continuous" initial="exact">

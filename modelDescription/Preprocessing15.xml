@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing15" guid="{a1dad995-b0f0-5727-a96a-a285834cd728}" description="Goal-orientation framework, pre-processing N with 15 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing15" guid="{d19ce0a2-6493-5f2d-8dcd-fcc741610d69}" description="Goal-orientation framework, pre-processing N with 15 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Preprocessing15" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and mode changes"/>
@@ -132,63 +132,63 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="p[1]" valueReference="30" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="30" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="p[2]" valueReference="31" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="31" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="p[3]" valueReference="32" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[3]" valueReference="32" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="p[4]" valueReference="33" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[4]" valueReference="33" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="p[5]" valueReference="34" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[5]" valueReference="34" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="p[6]" valueReference="35" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[6]" valueReference="35" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="p[7]" valueReference="36" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[7]" valueReference="36" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="p[8]" valueReference="37" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[8]" valueReference="37" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="p[9]" valueReference="38" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[9]" valueReference="38" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="p[10]" valueReference="39" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[10]" valueReference="39" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="p[11]" valueReference="40" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[11]" valueReference="40" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="p[12]" valueReference="41" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[12]" valueReference="41" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="p[13]" valueReference="42" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[13]" valueReference="42" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="p[14]" valueReference="43" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[14]" valueReference="43" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="p[15]" valueReference="44" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[15]" valueReference="44" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 46 -->
@@ -372,8 +372,8 @@
       <Real/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="eps_b" valueReference="90" description="learning rate of model G (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01"/>
+    <ScalarVariable name="eps_b" valueReference="90" description="learning rate of model G" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="b_init" valueReference="91" description="initial response strength (B = b_init I)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing4" guid="{628c6482-0cef-5133-a391-961e8bc58ad5}" description="Goal-orientation framework, pre-processing N with 4 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Preprocessing4" guid="{89b968ec-03cc-59fb-b6ee-828f6bd474e1}" description="Goal-orientation framework, pre-processing N with 4 channels: x^C = (x^R - b q) / p (Eq. 3) or the general Eq. 2; model G x^R(t+1) ~ b y^R(t) learned online" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Preprocessing4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and mode changes"/>
@@ -44,19 +44,19 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="p[1]" valueReference="8" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="8" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="p[2]" valueReference="9" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="9" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="p[3]" valueReference="10" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[3]" valueReference="10" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="p[4]" valueReference="11" description="p Post applied over the last step (&gt; 0)" causality="input" variability="continuous">
+    <ScalarVariable name="p[4]" valueReference="11" description="p Post applied over the last step (&gt; 0; a value &lt;= 0 counts as this start value at initialization, where the Pre/Post loop may still be cut)" causality="input" variability="continuous">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 13 -->
@@ -108,8 +108,8 @@
       <Real/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="eps_b" valueReference="24" description="learning rate of model G (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01"/>
+    <ScalarVariable name="eps_b" valueReference="24" description="learning rate of model G" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="b_init" valueReference="25" description="initial response strength (B = b_init I)" causality="parameter" variability="fixed" initial="exact">

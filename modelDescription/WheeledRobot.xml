@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{75f7dbe4-2d7a-5b6e-a0ff-7cd4408880b9}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WheeledRobot" guid="{b4840cda-66f2-58d3-ab3b-1178900a7b31}" description="LpzRobots&apos; Nimm4 four-wheeled robot in a 32 x 32 walled arena with four goals (rapier3d)" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WheeledRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -181,7 +181,7 @@
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="defect_mode" valueReference="0" description="reversed_wheel (actuator and sensor reversed) or motor_only" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="defect_mode" valueReference="0" description="how the defective wheel is broken (reversed_wheel: actuator and sensor reversed; motor_only: the command only): one of reversed_wheel, motor_only" causality="parameter" variability="tunable" initial="exact">
       <String start="reversed_wheel"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -203,6 +203,106 @@
     <!-- index 46 -->
     <ScalarVariable name="start_heading" valueReference="36" description="start heading, counter-clockwise from +x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="wheels" valueReference="6" description="number of wheels (FL, FR, RL, RR; defect_wheel counts from 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="goal_x[1]" valueReference="37" description="goal centre x (goal i = goal_index i-1: corners of the goal square, counter-clockwise from +x, +y)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="goal_x[2]" valueReference="38" description="goal centre x (goal i = goal_index i-1: corners of the goal square, counter-clockwise from +x, +y)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="goal_x[3]" valueReference="39" description="goal centre x (goal i = goal_index i-1: corners of the goal square, counter-clockwise from +x, +y)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="goal_x[4]" valueReference="40" description="goal centre x (goal i = goal_index i-1: corners of the goal square, counter-clockwise from +x, +y)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="goal_y[1]" valueReference="41" description="goal centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="goal_y[2]" valueReference="42" description="goal centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="goal_y[3]" valueReference="43" description="goal centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="goal_y[4]" valueReference="44" description="goal centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="obstacle_x[1]" valueReference="45" description="obstacle box centre x (box i between goals i and i+1; present while obstacles is true)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="obstacle_x[2]" valueReference="46" description="obstacle box centre x (box i between goals i and i+1; present while obstacles is true)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="obstacle_x[3]" valueReference="47" description="obstacle box centre x (box i between goals i and i+1; present while obstacles is true)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="obstacle_x[4]" valueReference="48" description="obstacle box centre x (box i between goals i and i+1; present while obstacles is true)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="obstacle_y[1]" valueReference="49" description="obstacle box centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="obstacle_y[2]" valueReference="50" description="obstacle box centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="obstacle_y[3]" valueReference="51" description="obstacle box centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="obstacle_y[4]" valueReference="52" description="obstacle box centre y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="obstacle_size_x[1]" valueReference="53" description="obstacle box side along x" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="obstacle_size_x[2]" valueReference="54" description="obstacle box side along x" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="obstacle_size_x[3]" valueReference="55" description="obstacle box side along x" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="obstacle_size_x[4]" valueReference="56" description="obstacle box side along x" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="obstacle_size_y[1]" valueReference="57" description="obstacle box side along y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="obstacle_size_y[2]" valueReference="58" description="obstacle box side along y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="obstacle_size_y[3]" valueReference="59" description="obstacle box side along y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="obstacle_size_y[4]" valueReference="60" description="obstacle box side along y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -231,6 +331,31 @@
       <Unknown index="10" dependencies="44"/>
       <Unknown index="11" dependencies="45"/>
       <Unknown index="12" dependencies="46"/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies="34"/>
+      <Unknown index="49" dependencies="34"/>
+      <Unknown index="50" dependencies="34"/>
+      <Unknown index="51" dependencies="34"/>
+      <Unknown index="52" dependencies="34"/>
+      <Unknown index="53" dependencies="34"/>
+      <Unknown index="54" dependencies="34"/>
+      <Unknown index="55" dependencies="34"/>
+      <Unknown index="56" dependencies="34 39"/>
+      <Unknown index="57" dependencies="34 39"/>
+      <Unknown index="58" dependencies="34 39"/>
+      <Unknown index="59" dependencies="34 39"/>
+      <Unknown index="60" dependencies="34 39"/>
+      <Unknown index="61" dependencies="34 39"/>
+      <Unknown index="62" dependencies="34 39"/>
+      <Unknown index="63" dependencies="34 39"/>
+      <Unknown index="64" dependencies="38"/>
+      <Unknown index="65" dependencies="38"/>
+      <Unknown index="66" dependencies="38"/>
+      <Unknown index="67" dependencies="38"/>
+      <Unknown index="68" dependencies="38"/>
+      <Unknown index="69" dependencies="38"/>
+      <Unknown index="70" dependencies="38"/>
+      <Unknown index="71" dependencies="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
