@@ -71,16 +71,15 @@ pub struct HomeokineticParams {
 }
 
 impl HomeokineticParams {
-    /// Checks the tunable parameters; the message names the offending parameter.
+    /// Checks the parameters for a change of the tunable ones: the declared ranges (eps and
+    /// factor_a >= 0, from the derive), and finite (for the plain API; FMI setters refuse NaN
+    /// and infinities). The message names the offending parameter.
     pub fn validate_tunable(&self) -> Result<(), String> {
-        if !(self.eps.is_finite() && self.eps >= 0.0) {
-            return Err(format!("eps must be finite and >= 0, got {}", self.eps));
-        }
-        if !(self.factor_a.is_finite() && self.factor_a >= 0.0) {
-            return Err(format!(
-                "factor_a must be finite and >= 0, got {}",
-                self.factor_a
-            ));
+        self.check()?;
+        for (name, x) in [("eps", self.eps), ("factor_a", self.factor_a)] {
+            if !x.is_finite() {
+                return Err(format!("{name} must be finite, got {x}"));
+            }
         }
         Ok(())
     }
@@ -90,7 +89,6 @@ impl HomeokineticParams {
         // The declared ranges (eps, factor_a, s4avg, s4delay, warmup_steps, update_clip > 0,
         // ridge > 0), then what a range cannot say: finite (for the plain API; FMI setters
         // refuse NaN and infinities).
-        self.check()?;
         self.validate_tunable()?;
         if !self.c_init.is_finite() {
             return Err(format!("c_init must be finite, got {}", self.c_init));

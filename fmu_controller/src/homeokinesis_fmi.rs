@@ -76,11 +76,12 @@ impl HkState {
         Ok(())
     }
 
-    fn new(n: usize, p: HomeokineticParams) -> Result<Self, String> {
+    /// A controller of `p` with its I/O buffers at the table's start values.
+    fn new(t: &HkTable, n: usize, p: HomeokineticParams) -> Result<Self, String> {
         Ok(HkState {
             ctrl: Homeokinetic::new(n, p)?,
-            inputs: HkInputs { x: vec![0.0; n] },
-            outputs: HkOutputs { y: vec![0.0; n] },
+            inputs: t.start_inputs(),
+            outputs: t.start_outputs(),
         })
     }
 
@@ -100,7 +101,7 @@ impl HkState {
 
     fn initialize(&mut self, n: usize, v: &HkTable, values: &mut Values) -> Result<(), ModelError> {
         let p = HomeokineticParams::try_read(values, &v.params).map_err(ModelError::error)?;
-        *self = HkState::new(n, p).map_err(ModelError::error)?;
+        *self = HkState::new(v, n, p).map_err(ModelError::error)?;
         // No step has been done: the outputs keep their start value 0 (docs/design.md §2.3:
         // outputs are what the last doStep produced).
         self.outputs.write(values, &v.outputs);
@@ -163,8 +164,9 @@ impl<const K: usize> Model for Homeokinesis<K> {
         // Parameters may still change before initialize; fall back to the defaults if the
         // start values are not (yet) valid, initialize checks them properly.
         let p = HomeokineticParams::try_read(values, &Self::vars().params).unwrap_or_default();
-        let state = HkState::new(K, p)
-            .or_else(|_| HkState::new(K, HomeokineticParams::default()))
+        let t = Self::vars();
+        let state = HkState::new(t, K, p)
+            .or_else(|_| HkState::new(t, K, HomeokineticParams::default()))
             .map_err(ModelError::error)?;
         Ok(Homeokinesis { state })
     }
