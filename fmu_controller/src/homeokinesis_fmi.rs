@@ -2,7 +2,7 @@
 //! (shipped: [`Homeokinesis1`], [`Homeokinesis15`]). One doStep is one controller step,
 //! whatever the step size.
 
-use crate::homeokinesis::{Homeokinetic, HomeokineticParams, HomeokineticParamsVars};
+use crate::homeokinesis::{Homeokinetic, HomeokineticParams};
 use fmi2::{Context, Model, ModelError, ModelSpec, PerCount, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
 
@@ -42,17 +42,11 @@ pub struct HkLocals {
     pub e: f64,
 }
 
-/// Value-reference handles of a Homeokinesis FMU, by group (built once with its spec).
-#[derive(Debug)]
-pub struct HkVars {
-    pub inputs: HkInputsVars,
-    pub outputs: HkOutputsVars,
-    pub params: HomeokineticParamsVars,
-    pub locals: HkLocalsVars,
-}
+/// The description and handles of a Homeokinesis FMU (built once per channel count).
+pub type HkTable = fmi2::Table<HkInputs, HkOutputs, HomeokineticParams, HkLocals>;
 
 /// Builds the variable table of an n-channel Homeokinesis FMU.
-pub fn build_spec(n: usize) -> (ModelSpec, HkVars) {
+pub fn build_table(n: usize) -> HkTable {
     let mut b = SpecBuilder::new(
         &format!("Homeokinesis{n}"),
         &format!(
@@ -61,13 +55,7 @@ pub fn build_spec(n: usize) -> (ModelSpec, HkVars) {
         ),
     );
     b.default_experiment(0.0, 60.0, 0.1);
-    let vars = HkVars {
-        inputs: HkInputs::declare(&mut b, n),
-        outputs: HkOutputs::declare(&mut b, n),
-        params: HomeokineticParams::declare(&mut b, n),
-        locals: HkLocals::declare(&mut b, n),
-    };
-    (b.finish(), vars)
+    fmi2::Table::new(b, n)
 }
 
 /// The model state: the controller and its I/O buffers.
@@ -88,11 +76,12 @@ impl HkState {
         Ok(())
     }
 
-    fn new(n: usize, p: HomeokineticParams) -> Result<Self, String> {
+    /// A controller of `p` with its I/O buffers at the table's start values.
+    fn new(t: &HkTable, n: usize, p: HomeokineticParams) -> Result<Self, String> {
         Ok(HkState {
             ctrl: Homeokinetic::new(n, p)?,
-            inputs: HkInputs { x: vec![0.0; n] },
-            outputs: HkOutputs { y: vec![0.0; n] },
+            inputs: t.start_inputs(),
+            outputs: t.start_outputs(),
         })
     }
 
@@ -110,9 +99,9 @@ impl HkState {
         values.set_real(v.e, self.ctrl.error());
     }
 
-    fn initialize(&mut self, n: usize, v: &HkVars, values: &mut Values) -> Result<(), ModelError> {
+    fn initialize(&mut self, n: usize, v: &HkTable, values: &mut Values) -> Result<(), ModelError> {
         let p = HomeokineticParams::try_read(values, &v.params).map_err(ModelError::error)?;
-        *self = HkState::new(n, p).map_err(ModelError::error)?;
+        *self = HkState::new(v, n, p).map_err(ModelError::error)?;
         // No step has been done: the outputs keep their start value 0 (docs/design.md §2.3:
         // outputs are what the last doStep produced).
         self.outputs.write(values, &v.outputs);
@@ -120,7 +109,7 @@ impl HkState {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &HkVars, values: &mut Values) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &HkTable, values: &mut Values) -> Result<(), ModelError> {
         let p = &v.params;
         self.ctrl
             .set_tunables(
@@ -155,20 +144,16 @@ impl<const K: usize> Homeokinesis<K> {
     /// Number of channels.
     pub const N: usize = K;
 
-    fn table() -> &'static (ModelSpec, HkVars) {
-        static TABLES: PerCount<(ModelSpec, HkVars)> = PerCount::new();
-        TABLES.get(K, build_spec)
-    }
-
-    /// Value-reference handles of this FMU.
-    pub fn vars() -> &'static HkVars {
-        &Self::table().1
+    /// The description and value-reference handles of this FMU.
+    pub fn vars() -> &'static HkTable {
+        static TABLES: PerCount<HkTable> = PerCount::new();
+        TABLES.get(K, build_table)
     }
 }
 
 impl<const K: usize> Model for Homeokinesis<K> {
     fn spec() -> &'static ModelSpec {
-        &Self::table().0
+        &Self::vars().spec
     }
 
     fn check_restored(&self, _values: &Values) -> Result<(), String> {
@@ -179,8 +164,9 @@ impl<const K: usize> Model for Homeokinesis<K> {
         // Parameters may still change before initialize; fall back to the defaults if the
         // start values are not (yet) valid, initialize checks them properly.
         let p = HomeokineticParams::try_read(values, &Self::vars().params).unwrap_or_default();
-        let state = HkState::new(K, p)
-            .or_else(|_| HkState::new(K, HomeokineticParams::default()))
+        let t = Self::vars();
+        let state = HkState::new(t, K, p)
+            .or_else(|_| HkState::new(t, K, HomeokineticParams::default()))
             .map_err(ModelError::error)?;
         Ok(Homeokinesis { state })
     }
