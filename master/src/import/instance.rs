@@ -57,6 +57,23 @@ impl std::fmt::Debug for Instance {
     }
 }
 
+impl Fmu {
+    /// Creates a Co-Simulation instance (GUID from the model description).
+    pub fn instantiate(self: &Arc<Self>, name: &str, log_level: LogLevel) -> Result<Instance> {
+        Instance::new(self.clone(), name, &self.md.guid.clone(), log_level)
+    }
+
+    /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
+    pub fn instantiate_with_guid(
+        self: &Arc<Self>,
+        name: &str,
+        guid: &str,
+        log_level: LogLevel,
+    ) -> Result<Instance> {
+        Instance::new(self.clone(), name, guid, log_level)
+    }
+}
+
 macro_rules! check {
     ($self:ident, $name:literal, $raw:expr) => {{
         let raw = $raw;
@@ -67,7 +84,7 @@ macro_rules! check {
 }
 
 impl Instance {
-    pub(super) fn new(fmu: Arc<Fmu>, name: &str, guid: &str, level: LogLevel) -> Result<Instance> {
+    fn new(fmu: Arc<Fmu>, name: &str, guid: &str, level: LogLevel) -> Result<Instance> {
         fmu.warn_missing(level);
         let log = LogSink::new(name, level);
         let callbacks = Box::new(Fmi2CallbackFunctions {

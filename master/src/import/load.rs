@@ -8,7 +8,6 @@ use super::archive::{
 use super::functions::{
     missing_functions, Fmi2Functions, REQUIRED_FUNCTIONS, SERIALIZE_FUNCTIONS, STATE_FUNCTIONS,
 };
-use super::instance::Instance;
 use super::logger::LogLevel;
 use super::model_description::ModelDescription;
 use crate::error::{Error, Result};
@@ -218,11 +217,6 @@ impl Fmu {
         self.resource_uri.to_str().unwrap_or("")
     }
 
-    /// Creates a Co-Simulation instance (GUID from the model description).
-    pub fn instantiate(self: &Arc<Self>, name: &str, log_level: LogLevel) -> Result<Instance> {
-        Instance::new(self.clone(), name, &self.md.guid.clone(), log_level)
-    }
-
     /// Warns once per loaded FMU about the functions its binary lacks.
     pub(super) fn warn_missing(&self, level: LogLevel) {
         if self.missing_functions.is_empty()
@@ -239,16 +233,6 @@ impl Fmu {
             self.md.co_simulation.model_identifier,
             self.missing_functions.join(", ")
         );
-    }
-
-    /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
-    pub fn instantiate_with_guid(
-        self: &Arc<Self>,
-        name: &str,
-        guid: &str,
-        log_level: LogLevel,
-    ) -> Result<Instance> {
-        Instance::new(self.clone(), name, guid, log_level)
     }
 }
 
