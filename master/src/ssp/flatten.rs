@@ -1,11 +1,39 @@
 //! Flattening nested systems: bound values handed on through systems' connectors, and
 //! connections resolved through them to the component variables at their ends.
 
-use super::parameters::prefix_name;
-use super::parse::{End, Flat, P};
+use super::context::{prefix_name, P};
 use super::*;
 use crate::error::{Error, Result};
 use std::collections::BTreeMap;
+
+/// An end of a connection while flattening.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum End {
+    /// (component index, connector).
+    Comp(usize, String),
+    /// A system's own connector, by its full name (`inner.port`, or `port` at the top).
+    Port(String),
+}
+
+pub(super) struct Edge {
+    pub(super) from: End,
+    pub(super) to: End,
+    /// Transformation and the line of its element.
+    pub(super) xf: Option<(Transformation, usize)>,
+    pub(super) suppress_units: bool,
+    pub(super) line: usize,
+}
+
+/// Everything collected from the system and its nested systems.
+#[derive(Default)]
+pub(super) struct Flat {
+    pub(super) components: Vec<SsdComponent>,
+    pub(super) edges: Vec<Edge>,
+    /// Full name of every system connector → its line.
+    pub(super) ports: BTreeMap<String, usize>,
+    /// Values bound to system connectors (later bindings win).
+    pub(super) port_values: BTreeMap<String, SsdParameter>,
+}
 
 impl P<'_> {
     /// Routes one system-level binding to a system connector or an element's variable.

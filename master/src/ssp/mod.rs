@@ -12,10 +12,12 @@
 //! ignored; elements that would change the result but are not supported (signal
 //! dictionaries, ssv:Binary) are errors naming the file and line.
 
+mod context;
 mod flatten;
 mod load;
 mod parameters;
 mod parse;
+mod transformation;
 
 pub use load::{load, load_with, LoadedSsp, Replacement};
 

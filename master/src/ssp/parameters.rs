@@ -1,7 +1,7 @@
 //! Parameter bindings: inline and `.ssv` parameter sets, with inline or `.ssm` parameter
 //! mappings.
 
-use super::parse::P;
+use super::context::P;
 use super::*;
 use crate::error::{Error, Result};
 use crate::import::model_description::{parse_value, VarType};
@@ -215,12 +215,4 @@ pub(super) struct MappingEntry {
     pub(super) target: String,
     pub(super) xf: Option<(Transformation, usize)>,
     pub(super) path: PathBuf,
-}
-
-pub(super) fn prefix_name(prefix: &str) -> String {
-    if prefix.is_empty() {
-        "(top level)".to_string()
-    } else {
-        prefix.trim_end_matches('.').to_string()
-    }
 }

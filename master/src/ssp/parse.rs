@@ -1,46 +1,14 @@
-//! Reading an SSD: the parser's context, `Ssd::parse`, systems, components, connectors and
-//! connection transformations.
+//! Reading an SSD: `Ssd::parse`, its systems, components and connectors, collected into a
+//! [`Flat`] for flattening.
 
-use super::parameters::prefix_name;
+use super::context::{prefix_name, P};
+use super::flatten::{Edge, End, Flat};
 use super::*;
 use crate::error::{Error, Result};
 use crate::import::model_description::VarType;
 use crate::xmltree::{self, Element};
 use std::collections::BTreeMap;
 use std::path::Path;
-
-pub(super) struct P<'a> {
-    pub(super) path: &'a Path,
-    /// Where `.ssv` and `.ssm` sources are resolved.
-    pub(super) base: &'a Path,
-}
-
-impl P<'_> {
-    pub(super) fn err(&self, line: usize, message: String) -> Error {
-        Error::Xml {
-            path: self.path.to_path_buf(),
-            line: Some(line),
-            message,
-        }
-    }
-
-    pub(super) fn req<'e>(&self, el: &'e Element, name: &str) -> Result<&'e str> {
-        el.attr(name)
-            .ok_or_else(|| self.err(el.line, format!("<{}> has no attribute {name}", el.name)))
-    }
-
-    pub(super) fn f64_attr(&self, el: &Element, name: &str) -> Result<Option<f64>> {
-        match el.attr(name) {
-            None => Ok(None),
-            Some(v) => v.trim().parse().map(Some).map_err(|_| {
-                self.err(
-                    el.line,
-                    format!("<{}> {name}=\"{v}\" is not a number", el.name),
-                )
-            }),
-        }
-    }
-}
 
 pub(super) fn type_of(el: &Element) -> Option<VarType> {
     el.children.iter().find_map(|c| match c.name.as_str() {
@@ -50,35 +18,6 @@ pub(super) fn type_of(el: &Element) -> Option<VarType> {
         "String" => Some(VarType::String),
         _ => None,
     })
-}
-
-/// An end of a connection while flattening.
-#[derive(Clone, Debug, PartialEq)]
-pub(super) enum End {
-    /// (component index, connector).
-    Comp(usize, String),
-    /// A system's own connector, by its full name (`inner.port`, or `port` at the top).
-    Port(String),
-}
-
-pub(super) struct Edge {
-    pub(super) from: End,
-    pub(super) to: End,
-    /// Transformation and the line of its element.
-    pub(super) xf: Option<(Transformation, usize)>,
-    pub(super) suppress_units: bool,
-    pub(super) line: usize,
-}
-
-/// Everything collected from the system and its nested systems.
-#[derive(Default)]
-pub(super) struct Flat {
-    pub(super) components: Vec<SsdComponent>,
-    pub(super) edges: Vec<Edge>,
-    /// Full name of every system connector → its line.
-    pub(super) ports: BTreeMap<String, usize>,
-    /// Values bound to system connectors (later bindings win).
-    pub(super) port_values: BTreeMap<String, SsdParameter>,
 }
 
 impl Ssd {
@@ -300,79 +239,6 @@ impl P<'_> {
             }
         }
         Ok(())
-    }
-
-    /// The transformation child of a Connection or MappingEntry, if any.
-    pub(super) fn transformation(&self, el: &Element) -> Result<Option<(Transformation, usize)>> {
-        let mut found = None;
-        for t in &el.children {
-            let x = match t.name.as_str() {
-                "LinearTransformation" => Transformation::Linear {
-                    factor: self.f64_attr(t, "factor")?.unwrap_or(1.0),
-                    offset: self.f64_attr(t, "offset")?.unwrap_or(0.0),
-                },
-                "BooleanMappingTransformation" => {
-                    Transformation::Boolean(self.map_entries(t, |s| {
-                        crate::import::model_description::parse_bool(s).ok_or("not a Boolean")
-                    })?)
-                }
-                "IntegerMappingTransformation" => {
-                    Transformation::Integer(self.map_entries(t, |s| {
-                        s.trim().parse::<i32>().map_err(|_| "not an Integer")
-                    })?)
-                }
-                "EnumerationMappingTransformation" => {
-                    Transformation::Enumeration(self.map_entries(t, |s| Ok(s.to_string()))?)
-                }
-                _ => continue,
-            };
-            if found.is_some() {
-                return Err(self.err(
-                    t.line,
-                    format!("<{}> has more than one transformation", el.name),
-                ));
-            }
-            if let Transformation::Linear { factor, offset } = x {
-                if !(factor.is_finite() && offset.is_finite()) {
-                    return Err(self.err(
-                        t.line,
-                        format!(
-                            "LinearTransformation factor={factor} offset={offset} must be finite"
-                        ),
-                    ));
-                }
-            }
-            found = Some((x, t.line));
-        }
-        Ok(found)
-    }
-
-    pub(super) fn map_entries<T: PartialEq>(
-        &self,
-        t: &Element,
-        parse: impl Fn(&str) -> std::result::Result<T, &'static str>,
-    ) -> Result<Vec<(T, T)>> {
-        let mut out: Vec<(T, T)> = Vec::new();
-        for e in t.children_named("MapEntry") {
-            let side = |name: &str| -> Result<T> {
-                let text = self.req(e, name)?;
-                parse(text).map_err(|m| {
-                    self.err(
-                        e.line,
-                        format!("{}: MapEntry {name}=\"{text}\" is {m}", t.name),
-                    )
-                })
-            };
-            let (s, v) = (side("source")?, side("target")?);
-            if out.iter().any(|(x, _)| *x == s) {
-                return Err(self.err(
-                    e.line,
-                    format!("{}: two MapEntry elements for the same source", t.name),
-                ));
-            }
-            out.push((s, v));
-        }
-        Ok(out)
     }
 
     pub(super) fn kind(&self, c: &Element, owner: &str) -> Result<ConnectorKind> {
