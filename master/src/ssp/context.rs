@@ -5,6 +5,7 @@ use crate::error::{Error, Result};
 use crate::xmltree::Element;
 use std::path::Path;
 
+/// What every part of the parser reads with: the SSD file (named in errors) and its folder.
 pub(super) struct P<'a> {
     pub(super) path: &'a Path,
     /// Where `.ssv` and `.ssm` sources are resolved.
@@ -38,6 +39,8 @@ impl P<'_> {
     }
 }
 
+/// A system's name in messages: its prefix without the trailing dot, `(top level)` for the
+/// top-level system.
 pub(super) fn prefix_name(prefix: &str) -> String {
     if prefix.is_empty() {
         "(top level)".to_string()
