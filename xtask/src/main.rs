@@ -158,19 +158,18 @@ fn fmus(check: bool, channels: Option<&str>) -> Result<Vec<PathBuf>> {
             stale.join(", ")
         );
     }
-    ssp()?;
+    ssp(&target_dir().join("fmu"), &target_dir().join("ssp"))?;
     Ok(written)
 }
 
-/// Packages each system of `master/systems/*.ssd` with the FMUs it names as `target/ssp/<name>.ssp`.
-fn ssp() -> Result<()> {
+/// Packages each system of `master/systems/*.ssd` with the FMUs it names from `fmu_dir` as
+/// `out_dir/<name>.ssp` (`target/fmu` → `target/ssp`; `cargo xtask dist`: `target/dist/{fmu,ssp}`).
+fn ssp(fmu_dir: &Path, out_dir: &Path) -> Result<()> {
     let systems = root().join("master").join("systems");
     let Ok(entries) = fs::read_dir(&systems) else {
         return Ok(());
     };
-    let out_dir = target_dir().join("ssp");
-    fs::create_dir_all(&out_dir)?;
-    let fmu_dir = target_dir().join("fmu");
+    fs::create_dir_all(out_dir)?;
     let mut paths: Vec<PathBuf> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|e| e == "ssd"))
@@ -242,11 +241,192 @@ fn venv() -> Result<PathBuf> {
     Ok(python)
 }
 
-/// The README's test command: FMUs, venv, `cargo test --workspace`, pytest.
+/// The portable build's target: the host's Rust target (no `rustup target add`) with
+/// cargo-zigbuild's glibc suffix, linked by zig against glibc 2.17's symbol versions.
+const ZIG_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+
+/// A command from the venv's `bin/` (cargo-zigbuild, maturin, auditwheel), with that `bin/` first
+/// on PATH: cargo-zigbuild (also the one inside maturin) runs zig as `python3 -m ziglang`, and
+/// the pinned `ziglang` is in the venv's python only.
+fn venv_tool(python: &Path, tool: &str) -> Result<Command> {
+    let bin = python.parent().context("the venv's python has no folder")?;
+    let mut paths = vec![bin.to_path_buf()];
+    if let Some(old) = std::env::var_os("PATH") {
+        paths.extend(std::env::split_paths(&old));
+    }
+    let mut cmd = Command::new(bin.join(tool));
+    cmd.env("PATH", std::env::join_paths(paths)?);
+    // Neither a zig nor a Python from elsewhere: only the pinned ones.
+    cmd.env_remove("CARGO_ZIGBUILD_ZIG_PATH").env_remove("ZIG");
+    Ok(cmd)
+}
+
+/// Removes every file of `dir` whose name ends with `suffix` (creating `dir` if needed).
+fn clear(dir: &Path, suffix: &str) -> Result<()> {
+    fs::create_dir_all(dir)?;
+    for entry in fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.is_file() && path.to_string_lossy().ends_with(suffix) {
+            fs::remove_file(&path)?;
+        }
+    }
+    Ok(())
+}
+
+/// `cargo xtask dist`: the FMUs, the systems, the master and the Python wheel for any x86_64 Linux
+/// with glibc 2.17 or later, built with zig (cargo-zigbuild, maturin --zig) in `target/zig`:
+/// `target/dist/fmu/<id>.fmu` (shipped), `target/dist/fmu-test/<id>.fmu`,
+/// `target/dist/ssp/<name>.ssp`, `target/dist/bin/master` and `target/dist/gos_fmi-*.whl`.
+/// Needs the native build of `fmus()`: every portable FMU library must export the same model
+/// descriptions as the native one.
+fn dist() -> Result<()> {
+    let started = std::time::Instant::now();
+    let python = venv()?;
+    let zig_dir = target_dir().join("zig");
+    let dist = target_dir().join("dist");
+    let mut build = venv_tool(&python, "cargo-zigbuild")?;
+    build
+        .args(["zigbuild", "--release", "--target", ZIG_TARGET])
+        .env("CARGO_TARGET_DIR", &zig_dir)
+        .env_remove("GOS_FMU_CHANNELS")
+        .current_dir(root());
+    for p in SHIPPED.iter().chain(TEST_ONLY).chain(&["master_cli"]) {
+        build.args(["-p", p]);
+    }
+    run(&mut build)?;
+    // cargo-zigbuild's output folder is the plain triple, without the glibc suffix.
+    let triple = ZIG_TARGET.split_once(".2.").map_or(ZIG_TARGET, |(t, _)| t);
+    let release = zig_dir.join(triple).join("release");
+    let native = target_dir().join("release");
+    let mut differ = Vec::new();
+    for (crates, dir) in [(SHIPPED, "fmu"), (TEST_ONLY, "fmu-test")] {
+        let out_dir = dist.join(dir);
+        clear(&out_dir, ".fmu")?;
+        for krate in crates {
+            let so = release.join(format!("lib{krate}.so"));
+            let xmls = model_descriptions(&so)?;
+            let native_so = native.join(format!("lib{krate}.so"));
+            if model_descriptions(&native_so)? != xmls {
+                differ.push(krate.to_string());
+                continue;
+            }
+            for xml in xmls {
+                let id = attribute(&xml, "modelIdentifier")?.to_owned();
+                let fmu = out_dir.join(format!("{id}.fmu"));
+                write_fmu(&fmu, &id, &xml, &so)?;
+                eprintln!("xtask: wrote {}", fmu.display());
+            }
+        }
+    }
+    if !differ.is_empty() {
+        bail!(
+            "the portable libraries of {} export other model descriptions than the native ones",
+            differ.join(", ")
+        );
+    }
+    let ssp_dir = dist.join("ssp");
+    clear(&ssp_dir, ".ssp")?;
+    ssp(&dist.join("fmu"), &ssp_dir)?;
+    let bin = dist.join("bin");
+    fs::create_dir_all(&bin)?;
+    fs::copy(release.join("master"), bin.join("master"))?;
+    eprintln!("xtask: wrote {}", bin.join("master").display());
+
+    // The wheel: the portable FMUs and systems as package data, the master in-process.
+    let data = root().join("master/python/python/gos_fmi/data");
+    let mut packaged = Vec::new();
+    for (from, to) in [(dist.join("fmu"), "fmu"), (ssp_dir.clone(), "ssp")] {
+        let to_dir = data.join(to);
+        if to_dir.exists() {
+            fs::remove_dir_all(&to_dir)?;
+        }
+        fs::create_dir_all(&to_dir)?;
+        let mut files: Vec<PathBuf> = fs::read_dir(&from)?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.is_file())
+            .collect();
+        files.sort();
+        for file in files {
+            let name = file.file_name().unwrap().to_string_lossy().into_owned();
+            fs::copy(&file, to_dir.join(&name))?;
+            packaged.push(format!("gos_fmi/data/{to}/{name}"));
+        }
+    }
+    clear(&dist, ".whl")?;
+    let mut maturin = venv_tool(&python, "maturin")?;
+    maturin
+        .args([
+            "build",
+            "--release",
+            "--zig",
+            "--compatibility",
+            "manylinux2014",
+        ])
+        .arg("-m")
+        .arg(root().join("master/python/Cargo.toml"))
+        .arg("--out")
+        .arg(&dist)
+        .arg("--target-dir")
+        .arg(&zig_dir)
+        .arg("--interpreter")
+        .arg(&python)
+        .env_remove("GOS_FMU_CHANNELS")
+        .current_dir(root());
+    run(&mut maturin)?;
+    let wheels: Vec<PathBuf> = fs::read_dir(&dist)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.to_string_lossy().ends_with(".whl"))
+        .collect();
+    let [wheel] = wheels.as_slice() else {
+        bail!(
+            "maturin wrote {} wheels into {}",
+            wheels.len(),
+            dist.display()
+        );
+    };
+    let mut zip = zip::ZipArchive::new(fs::File::open(wheel)?)?;
+    let names: Vec<String> = zip.file_names().map(str::to_owned).collect();
+    let missing: Vec<&String> = packaged.iter().filter(|p| !names.contains(p)).collect();
+    if !missing.is_empty() {
+        bail!("{} lacks package data: {missing:?}", wheel.display());
+    }
+    for name in &packaged {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut zip.by_name(name)?, &mut bytes)?;
+        let (dir, file) = name
+            .strip_prefix("gos_fmi/data/")
+            .and_then(|n| n.split_once('/'))
+            .context("package data path")?;
+        let dir = if dir == "fmu" {
+            dist.join("fmu")
+        } else {
+            ssp_dir.clone()
+        };
+        if fs::read(dir.join(file))? != bytes {
+            bail!(
+                "{} holds another {name} than {}",
+                wheel.display(),
+                dir.display()
+            );
+        }
+    }
+    eprintln!(
+        "xtask: wrote {} ({} package data files) in {:.0} s",
+        wheel.display(),
+        packaged.len(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// The README's test command: FMUs, venv, the portable build (`dist`), `cargo test --workspace`,
+/// pytest.
 fn test(extra: &[String]) -> Result<()> {
     let ci = std::env::var_os("CI").is_some();
     fmus(ci, None)?;
     let python = venv()?;
+    // Before pytest: tests/python/test_dist.py and the wheel's tests read target/dist.
+    dist()?;
     let fmu_dir = target_dir().join("fmu");
     // --release: the tests share the FMUs' release build (rapier is compiled once, not twice),
     // and the physics tests run at the speed users see.
@@ -408,7 +588,11 @@ fn main() -> Result<()> {
             }
             fmus(check, channels.map(String::as_str)).map(|_| ())
         }
-        Some("ssp") => ssp(),
+        Some("ssp") => ssp(&target_dir().join("fmu"), &target_dir().join("ssp")),
+        Some("dist") => {
+            fmus(false, None)?;
+            dist()
+        }
         Some("venv") => venv().map(|p| println!("{}", p.display())),
         Some("test") => test(&args[1..]),
         Some("leaks") => leaks(&args[1..]),
@@ -426,7 +610,8 @@ fn main() -> Result<()> {
                  \n  fmus [--check] [--channels K,...]\n                  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/;\n                  --channels 3,7 also builds Homeokinesis3, Preprocessing3, Postprocessing3, ... 7\n  \
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
-                 test [ARGS]     fmus + venv + cargo test --workspace --release [ARGS] + pytest tests/python\n  \
+                 dist            fmus + the FMUs, systems, master and Python wheel for glibc 2.17 (zig)\n                  into target/dist/{{fmu,fmu-test,ssp,bin}}/ and target/dist/gos_fmi-*.whl\n  \
+                 test [ARGS]     fmus + venv + dist + cargo test --workspace --release [ARGS] + pytest tests/python\n  \
                  leaks [N] [FMU] valgrind memcheck over N (20) life cycles of each FMU (default: all shipped)\n  \
                  experiment ARGS fmus + `master experiment ARGS` (e.g. `wheeled`, `hand --trials 4`)"
             );
