@@ -274,7 +274,8 @@ fn clear(dir: &Path, suffix: &str) -> Result<()> {
 }
 
 /// `cargo xtask dist`: the FMUs, the systems, the master and the Python wheel for any x86_64 Linux
-/// with glibc 2.17 or later, built with zig (cargo-zigbuild, maturin --zig) in `target/zig`:
+/// with glibc 2.17 or later, built with zig in `target/zig` (cargo-zigbuild) and `target/zig-wheel`
+/// (maturin --zig):
 /// `target/dist/fmu/<id>.fmu` (shipped), `target/dist/fmu-test/<id>.fmu`,
 /// `target/dist/ssp/<name>.ssp`, `target/dist/bin/master` and `target/dist/gos_fmi-*.whl`.
 /// Needs the native build of `fmus()`: every portable FMU library must export the same model
@@ -293,6 +294,11 @@ fn dist() -> Result<()> {
     for p in SHIPPED.iter().chain(TEST_ONLY).chain(&["master_cli"]) {
         build.args(["-p", p]);
     }
+    // The master's build script compiles its C logger shim with `zig cc` (cargo-zigbuild sets
+    // CC_x86_64_unknown_linux_gnu). Its warning "version '.2.17' in target triple ... is invalid"
+    // comes from the cc crate's compiler probe (zig 0.15 passes the glibc suffix on to clang's
+    // `--version`/`-E` there, ziglang/zig#24343); the compile itself gets the right target, and
+    // tests/python/test_dist.py checks the result.
     run(&mut build)?;
     // cargo-zigbuild's output folder is the plain triple, without the glibc suffix.
     let triple = ZIG_TARGET.split_once(".2.").map_or(ZIG_TARGET, |(t, _)| t);
@@ -366,8 +372,11 @@ fn dist() -> Result<()> {
         .arg(root().join("master/python/Cargo.toml"))
         .arg("--out")
         .arg(&dist)
+        // Not target/zig: maturin links the host's build scripts and proc macros with zig too,
+        // cargo-zigbuild does not (it keeps the target's settings off the host), so in one
+        // folder each build would rebuild everything the other built.
         .arg("--target-dir")
-        .arg(&zig_dir)
+        .arg(target_dir().join("zig-wheel"))
         .arg("--interpreter")
         .arg(&python)
         .env_remove("GOS_FMU_CHANNELS")
