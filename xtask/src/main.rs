@@ -338,16 +338,22 @@ fn dist() -> Result<()> {
     fs::copy(release.join("master"), bin.join("master"))?;
     eprintln!("xtask: wrote {}", bin.join("master").display());
 
-    // The wheel: the portable FMUs and systems as package data, the master in-process.
+    // The wheel: the portable FMUs, systems and master program as package data (the Dask
+    // runner ships that master to its workers), the master library in-process.
     let data = root().join("master/python/python/gos_fmi/data");
+    let sources = [
+        (dist.join("fmu"), "fmu"),
+        (ssp_dir.clone(), "ssp"),
+        (bin.clone(), "bin"),
+    ];
     let mut packaged = Vec::new();
-    for (from, to) in [(dist.join("fmu"), "fmu"), (ssp_dir.clone(), "ssp")] {
+    for (from, to) in &sources {
         let to_dir = data.join(to);
         if to_dir.exists() {
             fs::remove_dir_all(&to_dir)?;
         }
         fs::create_dir_all(&to_dir)?;
-        let mut files: Vec<PathBuf> = fs::read_dir(&from)?
+        let mut files: Vec<PathBuf> = fs::read_dir(from)?
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| p.is_file())
             .collect();
@@ -406,11 +412,11 @@ fn dist() -> Result<()> {
             .strip_prefix("gos_fmi/data/")
             .and_then(|n| n.split_once('/'))
             .context("package data path")?;
-        let dir = if dir == "fmu" {
-            dist.join("fmu")
-        } else {
-            ssp_dir.clone()
-        };
+        let dir = &sources
+            .iter()
+            .find(|(_, to)| *to == dir)
+            .context("package data folder")?
+            .0;
         if fs::read(dir.join(file))? != bytes {
             bail!(
                 "{} holds another {name} than {}",
