@@ -437,8 +437,10 @@ fn dist() -> Result<()> {
 /// The README's test command: FMUs, venv, the portable build (`dist`), `cargo test --workspace`,
 /// pytest.
 fn test(extra: &[String]) -> Result<()> {
-    let ci = std::env::var_os("CI").is_some();
-    fmus(ci, None)?;
+    // Formatting first: it costs a second and needs no build.
+    run(cargo().args(["fmt", "--all", "--", "--check"]))?;
+    // Always a check, never a rewrite: a stale modelDescription/ fails here, on every machine.
+    fmus(true, None)?;
     let python = venv()?;
     // Before pytest: tests/python/test_dist.py and the wheel's tests read target/dist.
     dist()?;
@@ -492,7 +494,7 @@ fn leaks(args: &[String]) -> Result<()> {
     if !valgrind_ok {
         bail!("valgrind is not installed (Debian: apt-get install valgrind); .ci/run installs it");
     }
-    let shipped = fmus(false, None)?;
+    let shipped = fmus(true, None)?;
     let ids: Vec<String> = if ids.is_empty() {
         shipped
             .iter()
@@ -587,32 +589,31 @@ fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("fmus") => {
-            let mut check = false;
             let mut channels = None;
             let mut rest = args[1..].iter();
             while let Some(a) = rest.next() {
                 match a.as_str() {
-                    "--check" => check = true,
+                    // The default now; kept so that older scripts still run.
+                    "--check" => {}
                     "--channels" => {
                         channels = Some(rest.next().context("--channels needs a list, e.g. 3,7")?)
                     }
-                    _ => bail!(
-                        "fmus: unknown argument {a} (usage: fmus [--check] [--channels K,...])"
-                    ),
+                    _ => bail!("fmus: unknown argument {a} (usage: fmus [--channels K,...])"),
                 }
             }
-            fmus(check, channels.map(String::as_str)).map(|_| ())
+            fmus(true, channels.map(String::as_str)).map(|_| ())
         }
+        Some("update-descriptions") => fmus(false, None).map(|_| ()),
         Some("ssp") => ssp(&target_dir().join("fmu"), &target_dir().join("ssp")),
         Some("dist") => {
-            fmus(false, None)?;
+            fmus(true, None)?;
             dist()
         }
         Some("venv") => venv().map(|p| println!("{}", p.display())),
         Some("test") => test(&args[1..]),
         Some("leaks") => leaks(&args[1..]),
         Some("experiment") => {
-            fmus(false, None)?;
+            fmus(true, None)?;
             let master = target_dir().join("release").join("master");
             run(Command::new(master)
                 .arg("experiment")
@@ -622,7 +623,8 @@ fn main() -> Result<()> {
         _ => {
             eprintln!(
                 "usage: cargo xtask <command>\n\
-                 \n  fmus [--check] [--channels K,...]\n                  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; --check fails on a stale modelDescription/;\n                  --channels 3,7 also builds Homeokinesis3, Preprocessing3, Postprocessing3, ... 7\n  \
+                 \n  fmus [--channels K,...]\n                  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; fails when a modelDescription/*.xml differs\n                  from what its binary writes; --channels 3,7 also builds Homeokinesis3, ... 7\n  \
+                 update-descriptions\n                  build the FMUs and rewrite modelDescription/*.xml from the binaries (commit them)\n  \
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
                  dist            fmus + the FMUs, systems, master and Python wheel for glibc 2.17 (zig)\n                  into target/dist/{{fmu,fmu-test,ssp,bin}}/ and target/dist/gos_fmi-*.whl\n  \
