@@ -67,8 +67,9 @@ def cli_run(ssp, steps):
     return time.perf_counter() - t0
 
 
-def stats(xs):
-    return f"{min(xs):.3f} / {statistics.median(xs):.3f} / {max(xs):.3f}"
+def row(label, xs):
+    """One line in bench_masters.py's style: label, min, median, max."""
+    return f"{label:<50} {min(xs):>10.3f} {statistics.median(xs):>10.3f} {max(xs):>10.3f}"
 
 
 def main():
@@ -95,12 +96,17 @@ def main():
             rows["ratio"].append(r["sim_us"] / cli)
             rows["call"].append(r["call_us"])
             rows["native"].append(r["native_step_us"])
-    print(f"ring of six Passthrough FMUs, {a.steps} macro steps, {a.repeats} interleaved repeats (min / median / max)")
-    print(f"  master simulate --record none:     {stats(rows['cli'])} µs per macro step")
-    print(f"  gos_fmi.simulate(output=[]):       {stats(rows['py'])} µs per macro step")
-    print(f"  ratio Python / CLI (per repeat):   {stats(rows['ratio'])}")
-    print(f"  System.step(n), per step:          {stats(rows['native'])} µs")
-    print(f"  one System.step() call beyond it:  {stats(rows['call'])} µs ({a.calls} calls)")
+    print(f"ring of six Passthrough FMUs, Jacobi, h = {H} s; {a.repeats} interleaved repeats; start-up removed")
+    print(f"steps per run: {a.steps} (master simulate, gos_fmi.simulate), {a.calls} System.step() calls")
+    print()
+    print(f"{'µs per macro step':<50} {'min':>10} {'median':>10} {'max':>10}")
+    print(row("master simulate --record none", rows["cli"]))
+    print(row("gos_fmi.simulate(output=[])", rows["py"]))
+    print(row("System.step(n), per step", rows["native"]))
+    print(row("one System.step() call beyond it", rows["call"]))
+    print()
+    print(f"{'ratios of runs side by side (same repeat)':<50} {'min':>10} {'median':>10} {'max':>10}")
+    print(row("gos_fmi.simulate / master simulate", rows["ratio"]))
 
 
 if __name__ == "__main__":
