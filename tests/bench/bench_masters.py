@@ -28,16 +28,17 @@ during a repeat shows in the spread; the ratios, taken inside one repeat, are th
 How to run (after `cargo xtask fmus` or `cargo xtask test`, which build target/fmu-test/Passthrough.fmu,
 target/release/master and the pinned target/venv):
 
-    target/venv/bin/python tests/bench/bench_masters.py                    # 5 repeats, 5 to 10 minutes
-    target/venv/bin/python tests/bench/bench_masters.py --repeats 3 --steps 2000000   # about 1.5 minutes
+    target/venv/bin/python tests/bench/bench_masters.py                    # 5 repeats, 4 to 6 minutes
+    target/venv/bin/python tests/bench/bench_masters.py --repeats 3 --steps 2000000   # about a minute
     GOS_TARGET_DIR=/other/target python tests/bench/bench_masters.py --repeats 1 --steps 50 --wheeled-seconds 1
 
-Defaults per run: 10^7 macro steps for the C floor, `master simulate` and bench_ring (--steps; 2.5 to 4 s each),
-10^6 for the recording runs (--record-steps, default steps / 10: `--record all` writes about 1.5 GB of CSV,
+Defaults per run: 10^7 macro steps for the C floor, `master simulate` and bench_ring (--steps; 2.5 to 6 s each),
+10^6 for the recording runs (--record-steps, default steps / 10: `--record all` writes about 0.6 GB of CSV,
 deleted after each run), 4 * 10^5 for libcosimpy and ecospy (--lib-steps, steps / 25), 4 * 10^4 for fmpy
 (--fmpy-steps, steps / 250), 1200 simulated seconds (12,000 steps) of the wheeled pair (--wheeled-seconds).
 Start-up (loading, unzipping, initializing: tens of milliseconds) is then below a percent of every run. On the
-2-core development machine, loaded by other work, a repeat takes 60 to 120 s, the default run 5 to 10 minutes.
+2-core development machine, loaded by other work, a repeat took 37 to 85 s, the default run
+220 and 356 s (load average 4-6 and 6-7).
 
 It is not part of the test suite (timings are not assertions); tests/python/test_bench_smoke.py runs it with a
 few steps to keep every path working. Needs cc and the pinned Python tools; target/venv/lib (ecospy's oneTBB) is
