@@ -451,6 +451,17 @@ fn test(extra: &[String]) -> Result<()> {
     t.args(["test", "--workspace", "--release"]).args(extra);
     t.env("GOS_FMU_DIR", &fmu_dir).env("GOS_PYTHON", &python);
     run(&mut t)?;
+    // Lints on every crate and target, warnings as errors (after the tests: it reuses no build).
+    run(cargo().args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--release",
+        "--quiet",
+        "--",
+        "-D",
+        "warnings",
+    ]))?;
     let mut py = Command::new(&python);
     // ecospy's engine links libtbb.so.12, which the pinned `tbb` wheel puts in the venv's lib/:
     // no system package needed (tests/python/test_fresh_machine.py checks which one was loaded).
@@ -628,7 +639,7 @@ fn main() -> Result<()> {
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \
                  dist            fmus + the FMUs, systems, master and Python wheel for glibc 2.17 (zig)\n                  into target/dist/{{fmu,fmu-test,ssp,bin}}/ and target/dist/gos_fmi-*.whl\n  \
-                 test [ARGS]     fmus + venv + dist + cargo test --workspace --release [ARGS] + pytest tests/python\n  \
+                 test [ARGS]     fmt --check + fmus + venv + dist + cargo test --workspace --release [ARGS]\n                  + clippy -D warnings + pytest tests/python\n  \
                  leaks [N] [FMU] valgrind memcheck over N (20) life cycles of each FMU (default: all shipped)\n  \
                  experiment ARGS fmus + `master experiment ARGS` (e.g. `wheeled`, `hand --trials 4`)"
             );
