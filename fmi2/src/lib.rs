@@ -1,7 +1,8 @@
 //! FMI 2.0 Co-Simulation export for this project's FMUs (the FMU side; the importer is the
 //! master, and both share the ABI crate `fmi2_abi`).
 //!
-//! - [`model`]: what a model implements (variable table, [`Model`] trait).
+//! - [`spec`]: the variable table ([`ModelSpec`], [`Variable`]).
+//! - [`model`]: what a model implements ([`Model`] trait, [`Values`], [`SpecBuilder`]).
 //! - [`variables`]: `#[derive(Variables)]`, one declaration per variable, and the layout every
 //!   model follows.
 //! - [`channels`]: [`PerCount`], the tables of a model generic in its channel count.
@@ -19,6 +20,7 @@ pub use fmi2_abi as abi;
 pub mod channels;
 pub mod export;
 pub mod model;
+pub mod spec;
 pub mod table;
 pub mod variables;
 pub mod xml;
@@ -26,5 +28,6 @@ pub mod xml;
 pub use channels::PerCount;
 pub use fmi2_derive::{StringEnum, Variables};
 pub use model::*;
+pub use spec::*;
 pub use table::Table;
 pub use variables::{StringEnum, Variables};

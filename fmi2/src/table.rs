@@ -16,7 +16,8 @@
 //! fills it, so a model reads its start values with the derive ([`Variables::read`]) instead
 //! of writing them a second time.
 
-use crate::model::{ModelSpec, SpecBuilder, Values};
+use crate::model::{SpecBuilder, Values};
+use crate::spec::ModelSpec;
 use crate::variables::Variables;
 
 /// The model description and the handles of one model (for one channel count).

@@ -46,9 +46,8 @@
 //! Rules not given are those of [`SpecBuilder`]: parameters fixed and exact, inputs
 //! continuous (Real) or discrete, outputs and locals exact with start 0 unless `calculated`.
 
-use crate::model::{
-    BoolVar, Causality, IntVar, RealVar, SpecBuilder, StrVar, Values, VarDecl, Variability,
-};
+use crate::model::{BoolVar, IntVar, RealVar, SpecBuilder, StrVar, Values, VarDecl};
+use crate::spec::{Causality, Variability};
 
 /// A group of variables declared with `#[derive(fmi2::Variables)]`.
 pub trait Variables: Sized {
@@ -424,7 +423,7 @@ pub fn check_range<T: Scalar>(name: &str, x: &T, a: &Attrs) -> Result<(), String
     if !(above && below) {
         return Err(format!(
             "{name} = {v} is outside its range {}",
-            crate::model::range_text(a.min, a.max, a.min_exclusive, a.max_exclusive)
+            crate::spec::range_text(a.min, a.max, a.min_exclusive, a.max_exclusive)
         ));
     }
     Ok(())

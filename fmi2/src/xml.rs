@@ -1,6 +1,6 @@
 //! modelDescription.xml generation from a [`ModelSpec`], and the GUID derived from it.
 
-use crate::model::{Causality, Initial, ModelSpec, Value, VarType};
+use crate::spec::{Causality, Initial, ModelSpec, Value, VarType, Variable};
 use std::fmt::Write;
 
 /// Namespace of the name-based (v5) GUIDs: the GUID changes whenever the XML does.
@@ -199,7 +199,7 @@ fn render(spec: &ModelSpec, guid: &str) -> String {
 }
 
 /// The 1-based, ascending indices of the variable's declared `InitialUnknowns` dependencies.
-fn initial_dependency_indices(spec: &ModelSpec, v: &crate::model::Variable) -> Option<Vec<usize>> {
+fn initial_dependency_indices(spec: &ModelSpec, v: &Variable) -> Option<Vec<usize>> {
     let names = v.initial_dependencies.as_ref()?;
     let mut idx: Vec<usize> = names
         .iter()

@@ -2,8 +2,9 @@
 //! as a `Box<dyn ErasedModel>`; only `fmi2Instantiate` picks the model type (by GUID) from the
 //! binary's [`ModelEntry`] list.
 
-use super::state_codec::bincode_opts;
-use crate::model::{Context, Model, ModelError, ModelSpec, Values};
+use super::bincode_options::bincode_opts;
+use crate::model::{Context, Model, ModelError, Values};
+use crate::spec::ModelSpec;
 
 /// What the export layer needs from a model, without its type. Implemented for every
 /// [`Model`] by a private wrapper; not meant to be implemented by hand.

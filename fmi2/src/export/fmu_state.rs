@@ -2,25 +2,12 @@
 //! calls. A state is a heap copy of the model, the values and the clock (bytes: see
 //! [`super::state_codec`]).
 
-use super::erased_model::ErasedModel;
-use super::instance::{
-    check_array, slice, with_instance, Clock, Instance, ALL_BUT_FATAL, DEAD_MAGIC,
-};
+use super::instance::{check_array, slice, with_instance, Instance, DEAD_MAGIC};
+use super::machine::ALL_BUT_FATAL;
+use super::saved_state::{SavedState, STATE_MAGIC};
 use super::state_codec::{deserialize_state, serialize_state};
 use crate::abi::*;
-use crate::model::{Log, Values};
-
-/// Tag at the start of every live FMU state ("GOSFMI2S").
-pub(super) const STATE_MAGIC: u64 = 0x474f_5346_4d49_3253;
-
-/// A saved FMU state, what an `fmi2FMUstate` points to.
-pub(super) struct SavedState {
-    pub(super) magic: u64,
-    pub(super) guid: &'static str,
-    pub(super) clock: Clock,
-    pub(super) values: Values,
-    pub(super) model: Box<dyn ErasedModel>,
-}
+use crate::model::Log;
 
 /// Resolves an FMU state pointer of the instance's model.
 unsafe fn saved_state<'a>(

@@ -1,13 +1,13 @@
-//! One FMU instance (what an `fmi2Component` points to), the Co-Simulation state machine, and
-//! the frame every exported function runs in: pointer check, `catch_unwind`, status mapping.
+//! One FMU instance (what an `fmi2Component` points to) and the frame every exported function
+//! runs in: pointer check, `catch_unwind`, status mapping. The state machine it runs is in
+//! `machine`.
 
 use super::erased_model::{CreateFn, ErasedModel};
 use super::logging::Logger;
+use super::machine::{Clock, StateSet, S};
 use crate::abi::*;
-use crate::model::{
-    Causality, ModelError, ModelSpec, Severity, Values, VarType, Variability, Variable,
-};
-use serde::{Deserialize, Serialize};
+use crate::model::{ModelError, Severity, Values};
+use crate::spec::{Causality, ModelSpec, VarType, Variability, Variable};
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -16,104 +16,6 @@ use std::path::PathBuf;
 pub(super) const INSTANCE_MAGIC: u64 = 0x474f_5346_4d49_3249;
 /// Written over a tag when the object is freed, so a second free is detected.
 pub(super) const DEAD_MAGIC: u64 = 0xdead_dead_dead_dead;
-
-/// State of the Co-Simulation state machine of one instance.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum MachineState {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    /// `fmi2DoStep` returned `fmi2Discard`.
-    StepFailed,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl MachineState {
-    /// The name used in log messages (the standard's).
-    pub fn name(self) -> &'static str {
-        match self {
-            MachineState::Instantiated => "instantiated",
-            MachineState::InitializationMode => "initializationMode",
-            MachineState::StepComplete => "stepComplete",
-            MachineState::StepFailed => "stepFailed",
-            MachineState::Terminated => "terminated",
-            MachineState::Error => "error",
-            MachineState::Fatal => "fatal",
-        }
-    }
-}
-
-pub(super) use MachineState as S;
-
-/// The machine states in which a call is legal, as a bit set: one test per call.
-#[derive(Clone, Copy)]
-pub(super) struct StateSet(u8);
-
-impl StateSet {
-    pub(super) const fn of(states: &[MachineState]) -> StateSet {
-        let mut bits = 0u8;
-        let mut i = 0;
-        while i < states.len() {
-            bits |= 1 << states[i] as u8;
-            i += 1;
-        }
-        StateSet(bits)
-    }
-
-    #[inline]
-    fn contains(self, s: MachineState) -> bool {
-        self.0 & (1 << s as u8) != 0
-    }
-}
-
-pub(super) const ALL_BUT_FATAL: StateSet = StateSet::of(&[
-    S::Instantiated,
-    S::InitializationMode,
-    S::StepComplete,
-    S::StepFailed,
-    S::Terminated,
-    S::Error,
-]);
-pub(super) const GET_STATES: StateSet = StateSet::of(&[
-    S::InitializationMode,
-    S::StepComplete,
-    S::StepFailed,
-    S::Terminated,
-    S::Error,
-]);
-pub(super) const SET_STATES: StateSet =
-    StateSet::of(&[S::Instantiated, S::InitializationMode, S::StepComplete]);
-pub(super) const STATUS_STATES: StateSet = StateSet::of(&[S::StepComplete, S::StepFailed]);
-pub(super) const TERMINATE_STATES: StateSet = STATUS_STATES;
-pub(super) const INSTANTIATED: StateSet = StateSet::of(&[S::Instantiated]);
-pub(super) const INITIALIZATION_MODE: StateSet = StateSet::of(&[S::InitializationMode]);
-pub(super) const STEP_COMPLETE: StateSet = StateSet::of(&[S::StepComplete]);
-
-/// The time/state part of an instance that an FMU state saves besides the model and values.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub(super) struct Clock {
-    pub(super) state: MachineState,
-    /// Current communication point (end of the last successful step).
-    pub(super) time: f64,
-    pub(super) start_time: f64,
-    pub(super) stop_time: Option<f64>,
-    pub(super) last_successful_time: f64,
-}
-
-impl Clock {
-    /// Instantiated at `start`, as after `fmi2Instantiate` and `fmi2Reset`.
-    pub(super) fn at(start: f64) -> Clock {
-        Clock {
-            state: S::Instantiated,
-            time: start,
-            start_time: start,
-            stop_time: None,
-            last_successful_time: start,
-        }
-    }
-}
 
 /// One FMU instance, what an `fmi2Component` points to.
 pub struct Instance {

@@ -3,14 +3,17 @@
 
 use super::erased_model::ModelEntry;
 use super::instance::{
-    check_array, ctx, instance, panic_message, slice, type_index, with_instance, Clock, Instance,
-    ALL_BUT_FATAL, DEAD_MAGIC, INITIALIZATION_MODE, INSTANCE_MAGIC, INSTANTIATED, S, STEP_COMPLETE,
-    TERMINATE_STATES,
+    check_array, ctx, instance, panic_message, slice, type_index, with_instance, Instance,
+    DEAD_MAGIC, INSTANCE_MAGIC,
 };
 use super::logging::{call_logger, to_cstring, Callbacks, Logger};
+use super::machine::{
+    Clock, ALL_BUT_FATAL, INITIALIZATION_MODE, INSTANTIATED, S, STEP_COMPLETE, TERMINATE_STATES,
+};
 use super::resource_uri::resource_path;
 use crate::abi::*;
-use crate::model::{Context, Severity, Values, Variable};
+use crate::model::{Context, Severity, Values};
+use crate::spec::Variable;
 use crate::xml::STANDARD_LOG_CATEGORIES;
 use std::cell::Cell;
 use std::ffi::{c_char, CStr, CString};

@@ -6,11 +6,13 @@
 //! `#[no_mangle] extern "C"` wrappers that call the functions of this module, each tied at
 //! compile time to its function-pointer type in [`crate::abi`].
 //!
-//! Files by concept: `instance` (the instance, the state machine, the call frame),
-//! `lifecycle` (instantiate to free, `fmi2DoStep`), `values` (get/set), `status` (status
-//! queries), `fmu_state` (FMU states), `state_codec` (their bytes), `state_provenance` (the
+//! Files by concept: `machine` (the state machine and the clock), `instance` (the instance and
+//! the call frame), `lifecycle` (instantiate to free, `fmi2DoStep`), `values` (get/set),
+//! `status` (status queries), `fmu_state` (FMU states), `saved_state` (what a state holds),
+//! `state_codec` (its bytes), `bincode_options` (the byte encoding), `state_provenance` (the
 //! tag that tells this process's states from others), `logging`, `resource_uri`,
-//! `erased_model` (the model behind `dyn`), `stamp` (the macro).
+//! `erased_model` (the model behind `dyn`), `stamp` (the macro). The imports between them
+//! form a tree (no file imports, directly or around a loop, from a file that imports it).
 //!
 //! Design:
 //! - An `fmi2Component` points to a heap [`Instance`]: a magic tag (checked on every call, so a
@@ -43,12 +45,15 @@
 //! state): the master may read values, query `fmi2GetRealStatus(fmi2LastSuccessfulTime)`,
 //! restore a saved FMU state, reset or terminate.
 
+mod bincode_options;
 mod erased_model;
 mod fmu_state;
 mod instance;
 mod lifecycle;
 mod logging;
+mod machine;
 mod resource_uri;
+mod saved_state;
 mod stamp;
 mod state_codec;
 mod state_provenance;
@@ -60,12 +65,13 @@ pub use fmu_state::{
     de_serialize_fmu_state, free_fmu_state, get_fmu_state, serialize_fmu_state,
     serialized_fmu_state_size, set_fmu_state,
 };
-pub use instance::{Instance, MachineState};
+pub use instance::Instance;
 pub use lifecycle::{
     do_step, enter_initialization_mode, exit_initialization_mode, free_instance,
     get_types_platform, get_version, instantiate, model_description, reset, set_debug_logging,
     setup_experiment, terminate, unsupported,
 };
+pub use machine::MachineState;
 pub use resource_uri::resource_path;
 pub use status::{
     get_boolean_status, get_integer_status, get_real_status, get_status, get_string_status,

@@ -2,10 +2,13 @@
 //! treats every buffer as untrusted: magic, version, GUID, length, checksum, provenance tag,
 //! then the model's own checks.
 
-use super::fmu_state::{SavedState, STATE_MAGIC};
-use super::instance::{panic_message, Clock, Instance, MachineState};
+use super::bincode_options::bincode_opts;
+use super::instance::{panic_message, Instance};
+use super::machine::{Clock, MachineState};
+use super::saved_state::{SavedState, STATE_MAGIC};
 use super::state_provenance;
-use crate::model::{Values, VarType};
+use crate::model::Values;
+use crate::spec::VarType;
 use serde::{Deserialize, Serialize};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -20,17 +23,6 @@ struct SerialState {
     clock: Clock,
     values: Values,
     model: Vec<u8>,
-}
-
-/// bincode options used for every (de)serialization: fixed-width integers, and a byte limit
-/// on reading so that a garbage length prefix can not make us allocate without bound.
-pub(super) fn bincode_opts(limit: u64) -> impl bincode::Options {
-    use bincode::Options;
-    bincode::DefaultOptions::new()
-        .with_fixint_encoding()
-        .with_little_endian()
-        .with_limit(limit)
-        .reject_trailing_bytes()
 }
 
 /// FNV-1a, to detect corrupted serialized states.

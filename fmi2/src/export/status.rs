@@ -1,7 +1,8 @@
 //! The status queries (`fmi2GetStatus`, `fmi2GetRealStatus`, ...): what a master asks after a
 //! step, e.g. `fmi2LastSuccessfulTime` and `fmi2Terminated` after a discarded one.
 
-use super::instance::{with_instance, Instance, S, STATUS_STATES};
+use super::instance::{with_instance, Instance};
+use super::machine::{S, STATUS_STATES};
 use crate::abi::*;
 
 /// `fmi2GetStatus`: fmi2DoStepStatus and fmi2PendingStatus are not available (no asynchronous

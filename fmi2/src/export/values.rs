@@ -3,10 +3,12 @@
 //! one index into the value store per value. A failing call changes nothing: every element is
 //! checked before the model's hook runs and before any value is written.
 
-use super::instance::{check_array, slice, with_instance, Instance, GET_STATES, SET_STATES};
+use super::instance::{check_array, slice, with_instance, Instance};
 use super::logging::to_cstring;
+use super::machine::{GET_STATES, SET_STATES};
 use crate::abi::*;
-use crate::model::{Values, VarType, Variable};
+use crate::model::Values;
+use crate::spec::{VarType, Variable};
 use std::ffi::CStr;
 
 /// Shared body of `fmi2GetReal`, `fmi2GetInteger` and `fmi2GetBoolean`.

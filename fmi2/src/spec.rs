@@ -1,0 +1,152 @@
+//! The static description of a model: its variables, their ranges, the default experiment and
+//! the [`ModelSpec`] that holds them. Built by [`crate::SpecBuilder`]; rendered to XML by
+//! `crate::xml`.
+
+/// The attribute enums and the typed value are the ABI crate's, shared with the importer.
+pub use fmi2_abi::{Causality, Initial, Value, VarType, Variability};
+
+/// One scalar variable of the model description.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub description: String,
+    pub ty: VarType,
+    /// Value reference; numbered from 0 per base type in declaration order.
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Option<Value>,
+    /// Lower bound (the XML's `min`); with [`Variable::min_exclusive`] the bound itself is
+    /// outside the range.
+    pub min: Option<f64>,
+    /// Upper bound (the XML's `max`); with [`Variable::max_exclusive`] the bound itself is
+    /// outside the range.
+    pub max: Option<f64>,
+    /// `min` is a strict bound (`> min`). FMI 2.0 has no attribute for it: the XML says `min`
+    /// and the description says the strictness; the export layer refuses `min` itself.
+    pub min_exclusive: bool,
+    /// `max` is a strict bound (`< max`), as [`Variable::min_exclusive`].
+    pub max_exclusive: bool,
+    pub unit: Option<String>,
+    /// For an output or calculated parameter computed at initialization: the names of the
+    /// knowns (inputs, `initial="exact"` variables) it depends on in Initialization Mode
+    /// (`InitialUnknowns` dependencies, FMI 2.0 section 2.2.8). None: on all of them.
+    pub initial_dependencies: Option<Vec<String>>,
+    /// For a String variable that holds an enum ([`crate::StringEnum`]): the values it may
+    /// take; the export layer refuses any other at set time ([`Variable::check_string`]).
+    pub allowed: Option<Vec<String>>,
+}
+
+impl Variable {
+    /// Whether `x` lies in the declared range (NaN lies in none).
+    #[inline]
+    pub fn in_range(&self, x: f64) -> bool {
+        let above = match self.min {
+            Some(m) if self.min_exclusive => x > m,
+            Some(m) => x >= m,
+            None => !x.is_nan(),
+        };
+        let below = match self.max {
+            Some(m) if self.max_exclusive => x < m,
+            Some(m) => x <= m,
+            None => !x.is_nan(),
+        };
+        above && below
+    }
+
+    /// The declared range as text: `[0, 1]`, `(0, inf]`, `[-1, 1)`.
+    pub fn range_text(&self) -> String {
+        range_text(self.min, self.max, self.min_exclusive, self.max_exclusive)
+    }
+
+    /// Whether `s` may be set: one of [`Variable::allowed`], if that is given. The message
+    /// names the variable and lists the allowed values.
+    pub fn check_string(&self, call: &str, s: &str) -> Result<(), String> {
+        match &self.allowed {
+            Some(list) if !list.iter().any(|a| a == s) => Err(format!(
+                "{call}: value \"{s}\" of '{}' (vr {}) is not allowed; allowed values: {}",
+                self.name,
+                self.vr,
+                list.join(", ")
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// A range as text: `[0, 1]`, `(0, inf]`, `[-1, 1)` (an absent bound is infinite).
+pub fn range_text(min: Option<f64>, max: Option<f64>, min_excl: bool, max_excl: bool) -> String {
+    format!(
+        "{}{}, {}{}",
+        if min_excl { "(" } else { "[" },
+        min.map_or("-inf".to_string(), |m| m.to_string()),
+        max.map_or("inf".to_string(), |m| m.to_string()),
+        if max_excl { ")" } else { "]" },
+    )
+}
+
+/// What a strict bound adds to a description: `(> 0)`, `(< 1)`, `(> 0, < 1)`; empty if none.
+pub fn strict_bounds_text(
+    min: Option<f64>,
+    max: Option<f64>,
+    min_excl: bool,
+    max_excl: bool,
+) -> String {
+    let mut parts = Vec::new();
+    if let (Some(m), true) = (min, min_excl) {
+        parts.push(format!("> {m}"));
+    }
+    if let (Some(m), true) = (max, max_excl) {
+        parts.push(format!("< {m}"));
+    }
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!("({})", parts.join(", "))
+    }
+}
+
+/// `DefaultExperiment` of the model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+    /// Relative tolerance for an inner solver (written only if set).
+    pub tolerance: Option<f64>,
+}
+
+/// The complete static description of one FMU: identity, variables, default experiment.
+/// Built once per model type (see [`crate::Model::spec`]); the XML and the GUID derive from it.
+#[derive(Clone, Debug)]
+pub struct ModelSpec {
+    pub model_name: String,
+    pub model_identifier: String,
+    pub description: String,
+    pub variables: Vec<Variable>,
+    pub default_experiment: DefaultExperiment,
+    /// Extra log categories besides the standard ones (name, description).
+    pub log_categories: Vec<(String, String)>,
+    /// `{uuid}` derived from the XML content, filled by [`crate::SpecBuilder::finish`].
+    pub guid: String,
+    /// The complete modelDescription.xml text, filled by [`crate::SpecBuilder::finish`].
+    pub xml: String,
+}
+
+impl ModelSpec {
+    /// Variables of one base type, indexed by value reference.
+    pub fn of_type(&self, ty: VarType) -> impl Iterator<Item = &Variable> {
+        self.variables.iter().filter(move |v| v.ty == ty)
+    }
+
+    /// Finds a variable by name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Number of variables of a base type.
+    pub fn count(&self, ty: VarType) -> usize {
+        self.of_type(ty).count()
+    }
+}
