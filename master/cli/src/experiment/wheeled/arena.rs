@@ -1,0 +1,154 @@
+//! The arena a trial ran in, read from the plant's variables, and its JSON form in the trial
+//! records.
+
+use crate::experiment::parts;
+use master::{Error, Result, System, Value};
+use serde_json::json;
+use std::path::Path;
+
+/// The arena a trial ran in, as the plant's own variables gave it after initialization (its
+/// parameters as the start values, the system's bindings and `--set` made them, and the
+/// calculated parameters it derives from them): what the trajectory figure draws.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Arena {
+    /// Inner side of the square arena.
+    pub arena_size: f64,
+    /// Side of the centred square whose corners are the goals.
+    pub goal_square: f64,
+    pub goal_radius: f64,
+    /// Side of the square obstacle boxes.
+    pub obstacle_size: f64,
+    /// Shift of the boxes from the goal square's side midpoints towards the centre.
+    pub obstacle_offset: f64,
+    /// The goal centres in the plant's order (`plant.goal_x[i]`, `plant.goal_y[i]`).
+    pub goals: Vec<(f64, f64)>,
+    /// The obstacle boxes (centre x, centre y, half x, half y) from `plant.obstacle_x[i]`,
+    /// `obstacle_y[i]`, `obstacle_size_x[i]`, `obstacle_size_y[i]`.
+    pub obstacle_boxes: Vec<(f64, f64, f64, f64)>,
+}
+
+impl Arena {
+    /// The plant's parameters of the arena, in the order of the fields.
+    const VARIABLES: [&'static str; 5] = [
+        "arena_size",
+        "goal_square",
+        "goal_radius",
+        "obstacle_size",
+        "obstacle_offset",
+    ];
+
+    /// Reads the arena from the plant of a built (initialized) system.
+    pub fn read(sys: &mut System) -> Result<Arena> {
+        let mut v = [0.0; 5];
+        for (x, name) in v.iter_mut().zip(Self::VARIABLES) {
+            *x = sys.real(&format!("plant.{name}"))?;
+        }
+        // As many goals and boxes as the plant declares (`goal_x[1]`, `goal_x[2]`, ...).
+        let mut goals = Vec::new();
+        for i in 1.. {
+            let Ok(x) = sys.var(&format!("plant.goal_x[{i}]")) else {
+                break;
+            };
+            let y = sys.var(&format!("plant.goal_y[{i}]"))?;
+            goals.push((real(sys, x)?, real(sys, y)?));
+        }
+        let mut obstacle_boxes = Vec::new();
+        for i in 1.. {
+            let Ok(x) = sys.var(&format!("plant.obstacle_x[{i}]")) else {
+                break;
+            };
+            let y = sys.var(&format!("plant.obstacle_y[{i}]"))?;
+            let sx = sys.var(&format!("plant.obstacle_size_x[{i}]"))?;
+            let sy = sys.var(&format!("plant.obstacle_size_y[{i}]"))?;
+            obstacle_boxes.push((
+                real(sys, x)?,
+                real(sys, y)?,
+                real(sys, sx)? / 2.0,
+                real(sys, sy)? / 2.0,
+            ));
+        }
+        Ok(Arena {
+            arena_size: v[0],
+            goal_square: v[1],
+            goal_radius: v[2],
+            obstacle_size: v[3],
+            obstacle_offset: v[4],
+            goals,
+            obstacle_boxes,
+        })
+    }
+
+    pub(super) fn to_json(&self) -> serde_json::Value {
+        let v = [
+            self.arena_size,
+            self.goal_square,
+            self.goal_radius,
+            self.obstacle_size,
+            self.obstacle_offset,
+        ];
+        let mut m: serde_json::Map<String, serde_json::Value> = Self::VARIABLES
+            .iter()
+            .zip(v)
+            .map(|(k, x)| (k.to_string(), json!(x)))
+            .collect();
+        let goals: Vec<[f64; 2]> = self.goals.iter().map(|&(x, y)| [x, y]).collect();
+        let boxes: Vec<[f64; 4]> = self
+            .obstacle_boxes
+            .iter()
+            .map(|&(x, y, hx, hy)| [x, y, hx, hy])
+            .collect();
+        m.insert("goals".into(), json!(goals));
+        m.insert("obstacle_boxes".into(), json!(boxes));
+        serde_json::Value::Object(m)
+    }
+
+    pub(super) fn from_json(v: &serde_json::Value, path: &Path) -> Result<Arena> {
+        let mut x = [0.0; 5];
+        for (x, k) in x.iter_mut().zip(Self::VARIABLES) {
+            *x = parts::num(v, k, path)?;
+        }
+        let rows = |key: &str, n: usize| -> Result<Vec<Vec<f64>>> {
+            let bad = || Error::system(format!("{}: arena \"{key}\" is malformed", path.display()));
+            v[key]
+                .as_array()
+                .ok_or_else(bad)?
+                .iter()
+                .map(|r| {
+                    let r: Vec<f64> = r
+                        .as_array()
+                        .ok_or_else(bad)?
+                        .iter()
+                        .filter_map(|x| x.as_f64())
+                        .collect();
+                    if r.len() == n {
+                        Ok(r)
+                    } else {
+                        Err(bad())
+                    }
+                })
+                .collect()
+        };
+        Ok(Arena {
+            arena_size: x[0],
+            goal_square: x[1],
+            goal_radius: x[2],
+            obstacle_size: x[3],
+            obstacle_offset: x[4],
+            goals: rows("goals", 2)?.iter().map(|r| (r[0], r[1])).collect(),
+            obstacle_boxes: rows("obstacle_boxes", 4)?
+                .iter()
+                .map(|r| (r[0], r[1], r[2], r[3]))
+                .collect(),
+        })
+    }
+}
+
+/// A Real (or Integer) variable's value as f64.
+fn real(sys: &mut System, r: master::VarRef) -> Result<f64> {
+    match sys.get(r)? {
+        Value::Real(x) => Ok(x),
+        Value::Integer(x) => Ok(x as f64),
+        Value::Boolean(b) => Ok(b as i32 as f64),
+        Value::String(_) => Err(Error::system("a String where a number was expected")),
+    }
+}
