@@ -451,7 +451,7 @@ fn test(extra: &[String]) -> Result<()> {
     t.args(["test", "--workspace", "--release"]).args(extra);
     t.env("GOS_FMU_DIR", &fmu_dir).env("GOS_PYTHON", &python);
     run(&mut t)?;
-    // Lints on every crate and target, warnings as errors (after the tests: it reuses no build).
+    // Lints on every crate and target, warnings as errors.
     run(cargo().args([
         "clippy",
         "--workspace",
