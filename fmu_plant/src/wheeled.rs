@@ -480,6 +480,25 @@ impl WheeledSim {
         Ok(())
     }
 
+    /// The obstacle boxes as the physics world holds them: planar centre, planar side lengths
+    /// (x, y) and whether the collider is enabled. The plant's variables (`obstacle_x[i]`, ...)
+    /// must describe these colliders; the tests hold one against the other.
+    pub fn obstacle_colliders(&self) -> [([f64; 2], [f64; 2], bool); 4] {
+        self.h.obstacles.map(|c| {
+            let col = &self.phys.colliders[c];
+            let half = col
+                .shape()
+                .as_cuboid()
+                .map(|b| b.half_extents)
+                .unwrap_or_default();
+            (
+                planar(col.translation()),
+                [2.0 * half.x as f64, 2.0 * half.z as f64],
+                col.is_enabled(),
+            )
+        })
+    }
+
     /// Switches the obstacles on or off (takes effect at once).
     pub fn set_obstacles(&mut self, on: bool) {
         if on != self.applied_obstacles {

@@ -299,6 +299,52 @@ fn defect_switched_during_a_run_updates_the_world() {
     assert!(sim.set_defect(5, DefectMode::ReversedWheel).is_err());
 }
 
+/// The boxes the robot collides with are where the plant's variables say (what the experiments
+/// read and draw: `obstacle_x/y[i]`, `obstacle_size_x/y[i]`, computed by `WheeledParams::arena`),
+/// for other sizes, offsets and goal squares than the defaults too.
+#[test]
+fn the_obstacle_colliders_are_where_the_plants_variables_say() {
+    for (size, offset, square) in [(2.0, 0.0, 16.0), (1.0, 1.0, 16.0), (3.0, 2.5, 20.0)] {
+        let p = WheeledParams {
+            obstacles: true,
+            obstacle_size: size,
+            obstacle_offset: offset,
+            goal_square: square,
+            ..quiet()
+        };
+        let arena = p.arena();
+        let sim = WheeledSim::new(p).unwrap();
+        let boxes = sim.obstacle_colliders();
+        for (i, (centre, side, enabled)) in boxes.into_iter().enumerate() {
+            let case = format!("size {size}, offset {offset}, square {square}, box {i}");
+            assert!(enabled, "{case}: collider disabled");
+            // The world is f32: within its rounding of the f64 variables.
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-5 * b.abs().max(1.0);
+            assert!(
+                close(centre[0], arena.obstacle_x[i]) && close(centre[1], arena.obstacle_y[i]),
+                "{case}: collider at {centre:?}, variables ({}, {})",
+                arena.obstacle_x[i],
+                arena.obstacle_y[i]
+            );
+            assert!(
+                close(side[0], arena.obstacle_size_x[i]) && close(side[1], arena.obstacle_size_y[i]),
+                "{case}: collider sides {side:?}, variables ({}, {})",
+                arena.obstacle_size_x[i],
+                arena.obstacle_size_y[i]
+            );
+        }
+        // Not vacuous: the boxes sit on the four sides of the goal square, moved inwards.
+        let r = square / 2.0 - offset;
+        assert!(boxes.iter().all(|b| close_to_side(b.0, r)), "{boxes:?}");
+    }
+}
+
+/// True if `c` lies on a side of the square of half-width `r` around the origin, at its middle.
+fn close_to_side(c: [f64; 2], r: f64) -> bool {
+    let (a, b) = (c[0].abs(), c[1].abs());
+    ((a - r).abs() < 1e-5 && b < 1e-5) || ((b - r).abs() < 1e-5 && a < 1e-5)
+}
+
 #[test]
 fn obstacles_switched_on_block_the_path() {
     // On the path from goal 1 (−8, 8) to goal 0 (8, 8) lies obstacle 0 at (0, 8).
