@@ -327,7 +327,8 @@ fn the_obstacle_colliders_are_where_the_plants_variables_say() {
                 arena.obstacle_y[i]
             );
             assert!(
-                close(side[0], arena.obstacle_size_x[i]) && close(side[1], arena.obstacle_size_y[i]),
+                close(side[0], arena.obstacle_size_x[i])
+                    && close(side[1], arena.obstacle_size_y[i]),
                 "{case}: collider sides {side:?}, variables ({}, {})",
                 arena.obstacle_size_x[i],
                 arena.obstacle_size_y[i]
