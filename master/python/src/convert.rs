@@ -1,6 +1,6 @@
 //! Python values ↔ FMI values, by the variable's type (as fmpy converts start values).
 
-use master::{Value, VarType};
+use master::{Algorithm, Value, VarType};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
@@ -89,4 +89,35 @@ pub fn dtype_code(ty: VarType) -> &'static str {
         VarType::Boolean => "?",
         VarType::String => "O",
     }
+}
+
+/// `None`, or an argument that must be a positive finite number: a `ValueError` naming it.
+pub fn positive(name: &str, value: Option<f64>) -> PyResult<()> {
+    match value {
+        Some(x) if !(x > 0.0 && x.is_finite()) => Err(PyValueError::new_err(format!(
+            "{name} must be a positive number, got {x}"
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// The `algorithm` argument: `"jacobi"` or `"gauss-seidel"`, else a `ValueError`.
+pub fn algorithm(value: Option<String>) -> PyResult<Option<Algorithm>> {
+    value
+        .map(|a| {
+            a.parse::<Algorithm>().map_err(|_| {
+                PyValueError::new_err(format!(
+                    "algorithm must be 'jacobi' or 'gauss-seidel', got {a:?}"
+                ))
+            })
+        })
+        .transpose()
+}
+
+/// The `replace` argument, `[(component, fmu path)]`, as the master's replacements.
+pub fn replacements(value: Vec<(String, std::path::PathBuf)>) -> Vec<master::ssp::Replacement> {
+    value
+        .into_iter()
+        .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
+        .collect()
 }

@@ -1,10 +1,9 @@
 //! `simulate`: one run of an FMU or a system, as `master simulate` does it, recorded in memory.
 
-use crate::convert::dtype_code;
+use crate::convert::{dtype_code, positive, replacements};
 use crate::{master_err, SIGNAL_POLL};
 use master::simulation::{RunEnd, SimulateOptions, Simulation};
-use master::{Algorithm, RecordSelection, Results, StopToken, VarType};
-use pyo3::exceptions::PyValueError;
+use master::{RecordSelection, Results, StopToken, VarType};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use std::path::PathBuf;
@@ -153,25 +152,15 @@ pub fn simulate<'py>(
     Option<String>,
 )> {
     crate::log_bridge::install();
-    let positive = |name: &str, v: Option<f64>| match v {
-        Some(x) if !(x > 0.0 && x.is_finite()) => Err(PyValueError::new_err(format!(
-            "{name} must be a positive number, got {x}"
-        ))),
-        _ => Ok(()),
-    };
-    positive("step_size", step_size)?;
-    positive("output_interval", output_interval)?;
-    positive("tolerance", tolerance)?;
-    positive("timeout", timeout)?;
-    let algorithm = algorithm
-        .map(|a| {
-            a.parse::<Algorithm>().map_err(|_| {
-                PyValueError::new_err(format!(
-                    "algorithm must be 'jacobi' or 'gauss-seidel', got {a:?}"
-                ))
-            })
-        })
-        .transpose()?;
+    for (name, value) in [
+        ("step_size", step_size),
+        ("output_interval", output_interval),
+        ("tolerance", tolerance),
+        ("timeout", timeout),
+    ] {
+        positive(name, value)?;
+    }
+    let algorithm = crate::convert::algorithm(algorithm)?;
     let input = match (input_csv, input_table) {
         (Some(p), _) => Some(master::input::InputFile::read(&p).map_err(master_err)?),
         (None, Some((names, times, columns))) => Some(
@@ -189,10 +178,7 @@ pub fn simulate<'py>(
         order,
         record: output.map(RecordSelection::Names),
         tolerance,
-        replace: replace
-            .into_iter()
-            .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
-            .collect(),
+        replace: replacements(replace),
         input,
         output_interval,
         log_level: if quiet {

@@ -4,8 +4,8 @@
 
 use crate::convert::{from_value, to_value};
 use crate::master_err;
-use master::{Algorithm, SystemBuilder, VarType};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use master::{SystemBuilder, VarType};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use std::path::PathBuf;
@@ -84,24 +84,9 @@ impl System {
         start_values: Option<Bound<'_, PyDict>>,
     ) -> PyResult<System> {
         crate::log_bridge::install();
-        if let Some(h) = step_size.filter(|h| !(*h > 0.0 && h.is_finite())) {
-            return Err(PyValueError::new_err(format!(
-                "step_size must be a positive number, got {h}"
-            )));
-        }
-        let algorithm = algorithm
-            .map(|a| {
-                a.parse::<Algorithm>().map_err(|_| {
-                    PyValueError::new_err(format!(
-                        "algorithm must be 'jacobi' or 'gauss-seidel', got {a:?}"
-                    ))
-                })
-            })
-            .transpose()?;
-        let replacements: Vec<master::ssp::Replacement> = replace
-            .into_iter()
-            .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
-            .collect();
+        crate::convert::positive("step_size", step_size)?;
+        let algorithm = crate::convert::algorithm(algorithm)?;
+        let replacements = crate::convert::replacements(replace);
         let (mut b, _) = py
             .detach(|| {
                 master::load_named_with(&path, &replacements, &master::LoadOptions::default())
