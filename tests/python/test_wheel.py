@@ -415,3 +415,22 @@ def test_input_array_and_csv_give_the_same_run_and_fmpys_tools_take_the_result(v
     assert r["traces"] == 2, r
     lines = (tmp_path / "r.csv").read_text().splitlines()
     assert lines[0] == '"time","y","k_out"' and len(lines) == 22, lines[:3]
+
+
+def test_timeout_returns_what_was_computed_with_a_warning(venv, tmp_path):
+    """As fmpy's `timeout`: the run stops after that much wall time and the rows so far are the result."""
+    r = json_py(venv, """
+        import json, time, warnings, gos_fmi
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            t0 = time.perf_counter()
+            res = gos_fmi.simulate(gos_fmi.ssp("wheeled_framework"), stop_time=1e6, timeout=1.0)
+            wall = time.perf_counter() - t0
+        print(json.dumps({"wall": wall, "rows": len(res), "last": float(res["time"][-1]),
+                          "steps": float(res["time"][1] - res["time"][0]),
+                          "warnings": [f"{w.category.__name__}: {w.message}" for w in caught]}))
+    """, cwd=tmp_path)
+    assert 1.0 <= r["wall"] < 3.0, r
+    assert r["rows"] > 10 and r["last"] < 1e6, r
+    assert abs(r["last"] - (r["rows"] - 1) * r["steps"]) < 1e-6 * r["last"], r
+    assert len(r["warnings"]) == 1 and r["warnings"][0].startswith("RuntimeWarning: timeout: 1.000 s"), r
