@@ -42,17 +42,13 @@ impl Variable {
     /// Whether `x` lies in the declared range (NaN lies in none).
     #[inline]
     pub fn in_range(&self, x: f64) -> bool {
-        let above = match self.min {
-            Some(m) if self.min_exclusive => x > m,
-            Some(m) => x >= m,
-            None => !x.is_nan(),
-        };
-        let below = match self.max {
-            Some(m) if self.max_exclusive => x < m,
-            Some(m) => x <= m,
-            None => !x.is_nan(),
-        };
-        above && below
+        within(
+            x,
+            self.min,
+            self.max,
+            self.min_exclusive,
+            self.max_exclusive,
+        )
     }
 
     /// The declared range as text: `[0, 1]`, `(0, inf]`, `[-1, 1)`.
@@ -73,6 +69,23 @@ impl Variable {
             _ => Ok(()),
         }
     }
+}
+
+/// Whether `x` lies in the range of these bounds (an absent bound is infinite; NaN lies in
+/// none): the one range rule of set-time checks and of `validate()`.
+#[inline]
+pub fn within(x: f64, min: Option<f64>, max: Option<f64>, min_excl: bool, max_excl: bool) -> bool {
+    let above = match min {
+        Some(m) if min_excl => x > m,
+        Some(m) => x >= m,
+        None => !x.is_nan(),
+    };
+    let below = match max {
+        Some(m) if max_excl => x < m,
+        Some(m) => x <= m,
+        None => !x.is_nan(),
+    };
+    above && below
 }
 
 /// A range as text: `[0, 1]`, `(0, inf]`, `[-1, 1)` (an absent bound is infinite).

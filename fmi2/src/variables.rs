@@ -410,17 +410,7 @@ pub fn matrix_names(base: &str, rows: usize, cols: usize) -> Vec<String> {
 /// (`a` as the derive passes it: its bounds and their strictness).
 pub fn check_range<T: Scalar>(name: &str, x: &T, a: &Attrs) -> Result<(), String> {
     let Some(v) = x.number() else { return Ok(()) };
-    let above = match a.min {
-        Some(m) if a.min_exclusive => v > m,
-        Some(m) => v >= m,
-        None => !v.is_nan(),
-    };
-    let below = match a.max {
-        Some(m) if a.max_exclusive => v < m,
-        Some(m) => v <= m,
-        None => !v.is_nan(),
-    };
-    if !(above && below) {
+    if !crate::spec::within(v, a.min, a.max, a.min_exclusive, a.max_exclusive) {
         return Err(format!(
             "{name} = {v} is outside its range {}",
             crate::spec::range_text(a.min, a.max, a.min_exclusive, a.max_exclusive)

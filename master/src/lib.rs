@@ -50,6 +50,13 @@ pub fn load_named(path: &std::path::Path) -> Result<(SystemBuilder, String)> {
     load_named_with(path, &[], &LoadOptions::default())
 }
 
+/// True if `path` names a system (`.ssp` archive or `.ssd` file, any case), which
+/// [`load_named_with`] loads as SSP; anything else is loaded as an FMU.
+pub fn is_system_path(path: &std::path::Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ssp") || e.eq_ignore_ascii_case("ssd"))
+}
+
 /// [`load_named`] with components replaced by other FMUs (only for systems) and the given
 /// [`LoadOptions`] (the unpack limit).
 pub fn load_named_with(
@@ -57,12 +64,8 @@ pub fn load_named_with(
     replacements: &[ssp::Replacement],
     opts: &LoadOptions,
 ) -> Result<(SystemBuilder, String)> {
-    let ext = path
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase())
-        .unwrap_or_default();
-    match ext.as_str() {
-        "ssp" | "ssd" => {
+    match is_system_path(path) {
+        true => {
             let loaded = ssp::load_with(path, replacements, opts)?;
             let name = [&loaded.ssd.name, &loaded.ssd.system_name]
                 .into_iter()
@@ -71,11 +74,11 @@ pub fn load_named_with(
                 .unwrap_or_default();
             Ok((loaded.builder, name))
         }
-        _ if !replacements.is_empty() => Err(Error::system(format!(
+        false if !replacements.is_empty() => Err(Error::system(format!(
             "--replace applies to the components of a system (.ssp, .ssd), not to {}",
             path.display()
         ))),
-        _ => {
+        false => {
             let fmu = Fmu::load_with(path, opts)?;
             let name = fmu.md.model_name.clone();
             Ok((SystemBuilder::single_fmu(fmu), name))

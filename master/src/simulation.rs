@@ -171,7 +171,7 @@ impl Simulation {
         let mut thinned;
         let rec: &mut dyn Recorder = match self.every {
             Some(n) => {
-                thinned = EveryNth::new(ByRef(rec), n);
+                thinned = EveryNth::new(rec, n);
                 &mut thinned
             }
             None => rec,
@@ -188,20 +188,5 @@ impl Simulation {
             }
             Err(e) => Err(e),
         }
-    }
-}
-
-/// A borrowed recorder as a `Recorder` value (for [`EveryNth`]).
-struct ByRef<'a>(&'a mut dyn Recorder);
-
-impl Recorder for ByRef<'_> {
-    fn start(&mut self, columns: &[String]) -> Result<()> {
-        self.0.start(columns)
-    }
-    fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
-        self.0.row(time, values)
-    }
-    fn finish(&mut self) -> Result<()> {
-        self.0.finish()
     }
 }

@@ -38,8 +38,8 @@ impl Done {
 struct Table {
     columns: Vec<String>,
     dtypes: Vec<&'static str>,
-    /// Row-major, `1 + columns` values per row, the time first.
-    data: Vec<f64>,
+    /// Row-major, `1 + columns` float64 values per row (little-endian bytes), the time first.
+    data: Vec<u8>,
     /// Why the run ended early: an FMU terminated it (`fmi2Terminated`), or the timeout.
     ended: Option<String>,
 }
@@ -74,14 +74,11 @@ fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
         Ok(RunEnd::Completed) => None,
         Ok(RunEnd::Terminated(message)) => Some(message),
         // A timeout keeps what was computed, as fmpy's `timeout` does.
-        Err(master::Error::Interrupted { time }) if opts.stop.is_some() => {
-            Some(format!("stopped at t = {time}"))
-        }
+        Err(master::Error::Interrupted { time }) => Some(format!("stopped at t = {time}")),
         Err(e) => return Err(e),
     };
     let sys = &sim.system;
-    let single = sys.component_names().len() == 1 && path_is_fmu(&path);
-    let order: Vec<usize> = if single {
+    let order: Vec<usize> = if sys.component_names().len() == 1 && !master::is_system_path(&path) {
         fmpy_order(sys)
     } else {
         (0..sys.columns().len()).collect()
@@ -95,11 +92,14 @@ fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
                 .unwrap_or("d")
         })
         .collect();
+    // The rows go once, reordered, into the little-endian bytes NumPy reads.
     let width = results.columns.len() + 1;
-    let mut data = Vec::with_capacity(results.data.len());
+    let mut data = Vec::with_capacity(results.data.len() * 8);
     for row in results.data.chunks_exact(width) {
-        data.push(row[0]);
-        data.extend(order.iter().map(|&i| row[1 + i]));
+        data.extend_from_slice(&row[0].to_le_bytes());
+        for &i in &order {
+            data.extend_from_slice(&row[1 + i].to_le_bytes());
+        }
     }
     Ok(Table {
         columns,
@@ -107,15 +107,6 @@ fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
         data,
         ended,
     })
-}
-
-fn path_is_fmu(path: &std::path::Path) -> bool {
-    !matches!(
-        path.extension()
-            .map(|e| e.to_string_lossy().to_ascii_lowercase())
-            .as_deref(),
-        Some("ssp") | Some("ssd")
-    )
 }
 
 /// Runs an FMU or a system and returns `(columns, dtypes, data, ended)`: the recorded variables
@@ -232,10 +223,6 @@ pub fn simulate<'py>(
             ))
         }
     };
-    let mut bytes = Vec::with_capacity(table.data.len() * 8);
-    for x in &table.data {
-        bytes.extend_from_slice(&x.to_le_bytes());
-    }
     let ended = match (&table.ended, limit) {
         (Some(m), Some(l)) if stop.is_requested() && started.elapsed() >= l => Some(format!(
             "timeout: {:.3} s of wall time passed, {m}",
@@ -243,5 +230,10 @@ pub fn simulate<'py>(
         )),
         (m, _) => m.clone(),
     };
-    Ok((table.columns, table.dtypes, PyBytes::new(py, &bytes), ended))
+    Ok((
+        table.columns,
+        table.dtypes,
+        PyBytes::new(py, &table.data),
+        ended,
+    ))
 }

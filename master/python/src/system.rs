@@ -65,6 +65,14 @@ impl System {
     }
 }
 
+impl System {
+    /// `f` of the running system (initializing it first, as every read does).
+    fn read<T>(&self, py: Python<'_>, f: impl FnOnce(&master::System) -> T) -> PyResult<T> {
+        let mut phase = self.lock();
+        Ok(f(System::running(py, &mut phase)?))
+    }
+}
+
 #[pymethods]
 impl System {
     /// Loads `path`; the other arguments are those of `gos_fmi.simulate`.
@@ -236,29 +244,25 @@ impl System {
     /// The simulation time.
     #[getter]
     fn time(&self, py: Python<'_>) -> PyResult<f64> {
-        let mut phase = self.lock();
-        Ok(System::running(py, &mut phase)?.time())
+        self.read(py, |s| s.time())
     }
 
     /// The macro step size.
     #[getter]
     fn step_size(&self, py: Python<'_>) -> PyResult<f64> {
-        let mut phase = self.lock();
-        Ok(System::running(py, &mut phase)?.step_size())
+        self.read(py, |s| s.step_size())
     }
 
     /// The stop time of the experiment.
     #[getter]
     fn stop_time(&self, py: Python<'_>) -> PyResult<f64> {
-        let mut phase = self.lock();
-        Ok(System::running(py, &mut phase)?.stop_time())
+        self.read(py, |s| s.stop_time())
     }
 
     /// The macro steps done.
     #[getter]
     fn steps(&self, py: Python<'_>) -> PyResult<u64> {
-        let mut phase = self.lock();
-        Ok(System::running(py, &mut phase)?.steps())
+        self.read(py, |s| s.steps())
     }
 
     /// The component names (one, the model's, for a single FMU).

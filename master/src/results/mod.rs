@@ -52,6 +52,19 @@ impl<R: Recorder + ?Sized> Recorder for Box<R> {
     }
 }
 
+/// A borrowed recorder is a recorder (e.g. inside [`EveryNth`] for a caller's `&mut dyn Recorder`).
+impl<R: Recorder + ?Sized> Recorder for &mut R {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
+        (**self).start(columns)
+    }
+    fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        (**self).row(time, values)
+    }
+    fn finish(&mut self) -> Result<()> {
+        (**self).finish()
+    }
+}
+
 /// Passes on every `n`-th row (the first one included) and the last row of the run, so that a
 /// run records the communication points on multiples of `n` steps (`--output-interval`).
 pub struct EveryNth<R: Recorder> {
