@@ -52,6 +52,15 @@ enum Command {
     /// Run an experiment over a grid of settings (`--vary COMP.VAR=V1,V2,...`), same seeds at every point.
     #[command(subcommand)]
     Sweep(crate::experiment::sweep::SweepCommand),
+    /// Write the signal viewer page of result CSVs (several: overlaid), to open in a browser.
+    Report {
+        /// Result CSVs (`time` first), e.g. of `master simulate`.
+        #[arg(required = true)]
+        csv: Vec<PathBuf>,
+        /// The page to write.
+        #[arg(long, short, value_name = "FILE.html")]
+        output: PathBuf,
+    },
 }
 
 #[derive(clap::Args)]
@@ -114,6 +123,9 @@ struct SimArgs {
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+    /// Also write the signal viewer page of the result CSV (as `master report`).
+    #[arg(long, value_name = "FILE.html")]
+    report: Option<PathBuf>,
 }
 
 fn parse_tolerance(s: &str) -> Result<f64, String> {
@@ -295,6 +307,11 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(b) = bar.take() {
         b.finish_and_clear();
     }
+    // The CSV is complete once its writer is gone; the page is made from the file.
+    drop(out);
+    if let (Some(page), false) = (&a.report, record_nothing) {
+        crate::pages::report_csvs(std::slice::from_ref(&output), page)?;
+    }
     match r? {
         RunEnd::Terminated(e) => {
             // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
@@ -362,6 +379,7 @@ where
         }
         Command::Experiment(c) => crate::experiment::command(c),
         Command::Sweep(c) => crate::experiment::sweep::command(c),
+        Command::Report { csv, output } => crate::pages::report_csvs(csv, output),
     };
     match r {
         Ok(()) => 0,

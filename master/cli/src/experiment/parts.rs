@@ -248,6 +248,8 @@ pub fn finish_merge(
     }
     write_part(&c.out, identity, c.first_trial, c.trials)?;
     let report = summarize()?;
+    // From the merged folder's files: the same pages as a one-process run's.
+    crate::pages::experiment_pages(&c.out)?;
     let from: Vec<String> = parts.iter().map(|p| p.dir.display().to_string()).collect();
     write_run(
         &c.out,

@@ -481,6 +481,7 @@ fn collect(
             &lines,
         )?;
     }
+    crate::pages::sweep_page(out)?;
     Ok(md)
 }
 

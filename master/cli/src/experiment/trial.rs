@@ -82,6 +82,8 @@ pub fn run<P: Protocol>(p: &P) -> Result<Outcome<P::Trial>> {
         }
     }
     let report = p.summarize(&done)?;
+    // The pages come from the folder's files only, as after a merge.
+    crate::pages::experiment_pages(&report.out)?;
     if error.is_none() {
         parts::write_part(&o.out, &p.identity(), o.first_trial, o.trials)?;
     }

@@ -69,8 +69,8 @@ impl Recorded {
     }
 }
 
-/// The columns of a task's trace CSV: time since the task started, then the pose, the goal
-/// and the goals reached in this task.
+/// The first columns of a task's trace CSV: time since the task started, then the pose, the
+/// goal and the goals reached in this task (the replay's columns follow: `replay_columns`).
 const TRACE_COLUMNS: [&str; 7] = [
     "x",
     "y",
@@ -80,6 +80,39 @@ const TRACE_COLUMNS: [&str; 7] = [
     "goals",
     "collision",
 ];
+
+/// The columns a replay needs beyond the plant's pose (docs/design.md §5: what p, q and the
+/// Q-learner did): the signed speed along the heading (a reversal is its sign change), the
+/// motor command of each wheel, and, where the setup has the framework's postprocessing
+/// (`post.p[1]` exists), p and q per wheel and the learner's state and action. Read with
+/// [`System::get`] between steps, so recording them changes no number of the run.
+fn replay_columns(sys: &System, wheels: usize) -> Result<(Vec<String>, Vec<master::VarRef>)> {
+    let mut names = vec!["plant.forward_speed".to_string()];
+    names.extend((1..=wheels).map(|i| format!("plant.motor[{i}]")));
+    if sys.var("post.p[1]").is_ok() && sys.var("post.state").is_ok() {
+        names.extend((1..=wheels).map(|i| format!("post.p[{i}]")));
+        names.extend((1..=wheels).map(|i| format!("post.q[{i}]")));
+        names.push("post.state".into());
+        names.push("post.action".into());
+    }
+    let refs = names.iter().map(|n| sys.var(n)).collect::<Result<_>>()?;
+    // Column names without the component of the plant: `forward_speed`, `motor[1]`, `p[1]`.
+    let columns = names
+        .iter()
+        .map(|n| n.split_once('.').map_or(n.as_str(), |(_, v)| v).to_string())
+        .collect();
+    Ok((columns, refs))
+}
+
+/// A variable's value as f64 (NaN for a String).
+fn number(sys: &mut System, r: master::VarRef) -> Result<f64> {
+    Ok(match sys.get(r)? {
+        Value::Real(x) => x,
+        Value::Integer(x) => x as f64,
+        Value::Boolean(b) => b as i32 as f64,
+        Value::String(_) => f64::NAN,
+    })
+}
 
 /// Adaptation and learning, a snapshot, then each task from it with its trace CSV.
 pub(super) fn run_trial(
@@ -103,7 +136,10 @@ pub(super) fn run_trial(
     let snapshot = sys.save_state()?;
     let task_steps = (o.task / h).round() as u64;
     let dir = o.common.out.join("trials");
-    let columns: Vec<String> = TRACE_COLUMNS.iter().map(|c| c.to_string()).collect();
+    let (extra_columns, extra) = replay_columns(&sys, wheels)?;
+    let mut columns: Vec<String> = TRACE_COLUMNS.iter().map(|c| c.to_string()).collect();
+    columns.extend(extra_columns);
+    let mut row = Vec::with_capacity(columns.len());
     let mut tasks = Vec::with_capacity(TASKS.len());
     for task in TASKS {
         sys.restore_state(&snapshot)?;
@@ -133,8 +169,9 @@ pub(super) fn run_trial(
             if k % o.trace_every == 0 || k == task_steps {
                 let (x, y) = (value(&sys, r.x), value(&sys, r.y));
                 trace.push((x, y));
-                // In the order of TRACE_COLUMNS.
-                let row = [
+                // In the order of TRACE_COLUMNS, then the replay's columns.
+                row.clear();
+                row.extend([
                     x,
                     y,
                     value(&sys, r.heading),
@@ -142,7 +179,10 @@ pub(super) fn run_trial(
                     value(&sys, r.goal_index),
                     value(&sys, r.goals_reached) - g0,
                     value(&sys, r.collision),
-                ];
+                ]);
+                for &v in &extra {
+                    row.push(number(&mut sys, v)?);
+                }
                 csv.row(sys.time() - start[3], &row)?;
             }
         }

@@ -1,0 +1,154 @@
+//! The replay pages of the wheeled experiment: `replay/trial<NN>_<task>.html`, every setup of
+//! that trial side by side on one time axis, from the trial files the run wrote.
+
+use super::csvdata::{read_table, CsvData};
+use super::html::{data_block, esc, json_str, push_array, write_page};
+use master::{Error, Result};
+use serde_json::Value as Json;
+use std::fmt::Write;
+use std::path::Path;
+
+/// The replay's script.
+const REPLAY_JS: &str = include_str!("replay.js");
+
+/// The wheeled tasks (as in `experiment::wheeled::TASKS`).
+const TASKS: [&str; 3] = crate::experiment::wheeled::TASKS;
+
+/// One written replay page: which trial and task it shows, its setups, its file (relative to
+/// the output folder).
+#[derive(Clone, Debug)]
+pub(super) struct ReplayPage {
+    pub trial: usize,
+    pub task: String,
+    pub setups: Vec<String>,
+    pub file: String,
+}
+
+/// Decimals kept per column in the embedded copy: positions to 0.1 mm, the rest to 1e-3.
+fn digits(column: &str) -> usize {
+    match column {
+        "x" | "y" | "heading" => 4,
+        _ => 3,
+    }
+}
+
+/// Writes the replay of every trial and task listed in `goals.csv`; returns the pages.
+pub(super) fn wheeled_replays(out: &Path) -> Result<Vec<ReplayPage>> {
+    let goals = out.join("goals.csv");
+    if !goals.is_file() {
+        return Ok(Vec::new());
+    }
+    let (_, rows) = read_table(&goals)?;
+    // (trial, setups in the table's order)
+    let mut trials: Vec<(usize, Vec<String>)> = Vec::new();
+    for row in &rows {
+        let (Some(setup), Some(trial)) = (row.first(), row.get(1).and_then(|t| t.parse().ok()))
+        else {
+            continue;
+        };
+        match trials.iter_mut().find(|(t, _)| *t == trial) {
+            Some((_, s)) => s.push(setup.clone()),
+            None => trials.push((trial, vec![setup.clone()])),
+        }
+    }
+    trials.sort_by_key(|(t, _)| *t);
+    let mut pages = Vec::new();
+    for (trial, setups) in &trials {
+        for task in TASKS {
+            let file = format!("replay/trial{trial:02}_{task}.html");
+            if write_wheeled(out, &out.join(&file), *trial, task, setups)? {
+                pages.push(ReplayPage {
+                    trial: *trial,
+                    task: task.to_string(),
+                    setups: setups.clone(),
+                    file,
+                });
+            }
+        }
+    }
+    Ok(pages)
+}
+
+/// Writes one replay page; false (and no page) where no setup has the task's CSV.
+fn write_wheeled(
+    out: &Path,
+    page: &Path,
+    trial: usize,
+    task: &str,
+    setups: &[String],
+) -> Result<bool> {
+    let k = TASKS.iter().position(|t| *t == task).unwrap_or(0);
+    let mut data = String::new();
+    let _ = write!(
+        data,
+        "{{\"trial\":{trial},\"task\":{},\"tasks\":[\"normal\",\"obstacle\",\"defective\"],\"runs\":[",
+        json_str(task)
+    );
+    let mut n = 0;
+    for setup in setups {
+        let base = format!("{setup}_trial{trial:02}");
+        let csv = out.join("trials").join(format!("{base}_{task}.csv"));
+        let record = out.join("trials").join(format!("{base}.json"));
+        if !csv.is_file() || !record.is_file() {
+            continue;
+        }
+        let text = std::fs::read_to_string(&record).map_err(|e| Error::io(&record, e))?;
+        let rec: Json = serde_json::from_str(&text)
+            .map_err(|e| Error::system(format!("{}: {e}", record.display())))?;
+        let trace = CsvData::read(&csv)?;
+        if n > 0 {
+            data.push(',');
+        }
+        n += 1;
+        let _ = write!(
+            data,
+            "{{\"setup\":{},\"seed\":{},\"wheels\":{},\"defect_wheel\":{},\"goals\":{},\"arena\":{},\"obstacles\":{},\"defect\":{},\"rows\":{},\"cols\":{{",
+            json_str(setup),
+            rec["seed"],
+            rec["wheels"],
+            rec["defect_wheel"],
+            rec["tasks"][k]["goals"],
+            rec["arena"],
+            task == "obstacle",
+            task == "defective",
+            trace.rows()
+        );
+        for (j, (name, col)) in trace.names.iter().zip(&trace.columns).enumerate() {
+            if j > 0 {
+                data.push(',');
+            }
+            let _ = write!(data, "{}:", json_str(name));
+            push_array(&mut data, col, if j == 0 { 3 } else { digits(name) });
+        }
+        data.push_str("}}");
+    }
+    if n == 0 {
+        return Ok(false);
+    }
+    data.push_str("]}");
+    let mut body = String::new();
+    let _ = writeln!(
+        body,
+        "<p class=\"nav\"><a href=\"../index.html\">← experiment</a> · trial {trial} · {}",
+        esc(task)
+    );
+    for t in TASKS {
+        if t != task {
+            let _ = write!(
+                body,
+                " · <a href=\"trial{trial:02}_{t}.html\">{t}</a>",
+                t = esc(t)
+            );
+        }
+    }
+    body.push_str("</p>\n");
+    body.push_str(include_str!("replay.html"));
+    body.push_str(&data_block("replay-data", &data));
+    write_page(
+        page,
+        &format!("trial {trial}, {task}: replay"),
+        &body,
+        &[REPLAY_JS],
+    )?;
+    Ok(true)
+}
