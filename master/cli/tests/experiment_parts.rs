@@ -130,6 +130,8 @@ fn three_parts_merge_into_the_one_process_run_byte_for_byte() {
         "fig3_framework_obstacle.png",
         "trials/framework_trial05.json",
         "trials/direct_trial03_defective.csv",
+        "index.html",
+        "replay/trial05_obstacle.html",
     ] {
         assert!(fw.contains_key(Path::new(name)), "{name} missing");
     }
@@ -306,5 +308,6 @@ fn hand_parts_merge_into_the_one_process_run_byte_for_byte() {
     let (fw, fm) = (files(&whole), files(&merged));
     assert!(fw.contains_key(Path::new("transparency_trial02.csv")));
     assert!(fw.contains_key(Path::new("fig1.png")));
+    assert!(fw.contains_key(Path::new("index.html")));
     assert_eq!(fw, fm);
 }

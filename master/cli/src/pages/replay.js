@@ -153,6 +153,25 @@
     return out;
   }
   const bandList = bands();
+  // The colours of the wheels in every band (state: first colour, action: second).
+  (function legend() {
+    const box = document.getElementById("legend");
+    const wheels = runs.reduce((n, r) => Math.max(n, r.wheels | 0), 0);
+    for (let k = 0; k < wheels; k++) {
+      const s = document.createElement("span");
+      const i = document.createElement("i");
+      i.style.background = WHEEL_COLORS[k % WHEEL_COLORS.length];
+      s.appendChild(i); s.appendChild(document.createTextNode("wheel " + (k + 1)));
+      box.appendChild(s);
+    }
+    for (const [c, what] of [["rgba(46,125,50,0.8)", "goal reached"], ["rgba(239,108,0,0.8)", "reversal"]]) {
+      const s = document.createElement("span");
+      const i = document.createElement("i");
+      i.style.background = c;
+      s.appendChild(i); s.appendChild(document.createTextNode(what));
+      box.appendChild(s);
+    }
+  })();
   const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
   timeline.width = Math.max(800, arenas.clientWidth || 900);
   timeline.height = TOP + bandList.length * BAND_H + 24;

@@ -31,6 +31,15 @@
   const plot = document.getElementById("plot");
   const readout = document.getElementById("readout");
   const varsBox = document.getElementById("vars");
+  // One colour per run (every panel overlays the runs).
+  const legend = document.getElementById("legend");
+  runs.forEach((r, k) => {
+    const s = document.createElement("span");
+    const i = document.createElement("i");
+    i.style.background = COLORS[k % COLORS.length];
+    s.appendChild(i); s.appendChild(document.createTextNode(r.label + " (" + r.rows + " rows)"));
+    legend.appendChild(s);
+  });
   const state = { traces: [], cursor: null, drawMs: 0, loadMs: 0, view, chosen: [], vars };
   window.viewerState = state;
 

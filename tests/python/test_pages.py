@@ -1,0 +1,291 @@
+"""The result pages in a real browser: the experiment page, the wheeled replay and the signal viewer
+open from file:// with no console error, no failed request and no request leaving the machine, and
+show what the run's files hold.
+
+The browser is the Chromium of the pinned npm package @sparticuz/chromium (tests/browser/), which
+`cargo xtask browser` (and `cargo xtask test`) installs into target/browser and unpacks; Playwright
+drives it through executable_path. Screenshots go to target/pages/ (copies in docs/ are made by
+hand from there).
+"""
+
+import csv
+import json
+import math
+import pathlib
+import subprocess
+import time
+
+import pytest
+
+from conftest import MASTER, SSP_DIR, TARGET, FMU_DIR
+
+playwright_api = pytest.importorskip("playwright.sync_api")
+
+SHOTS = TARGET / "pages"
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+# A short protocol: long enough for the framework to reach goals, short enough for CI.
+SHORT = ["--adapt", "5", "--learn", "60", "--task", "120", "--setups", "framework,direct"]
+BOXES = ["--set", "plant.obstacle_size=1", "--set", "plant.obstacle_offset=1"]
+
+
+def chromium_path() -> str:
+    f = TARGET / "browser" / "chromium-path.txt"
+    if not f.is_file():
+        raise RuntimeError(f"{f} missing: run `cargo xtask browser` (cargo xtask test does it)")
+    exe = f.read_text().strip()
+    if not pathlib.Path(exe).is_file():
+        # The package unpacks into the temporary folder, which may have been emptied since.
+        out = subprocess.run([str(TARGET / "venv" / "bin" / "node"), "chromium-path.mjs"],
+                             cwd=TARGET / "browser", capture_output=True, text=True, check=True)
+        exe = out.stdout.strip()
+    return exe
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with playwright_api.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=chromium_path(), args=ARGS, headless=True)
+        yield b
+        b.close()
+
+
+class Watched:
+    """A page whose console errors, failed requests and requests other than file:// are kept."""
+
+    def __init__(self, browser):
+        self.context = browser.new_context(viewport={"width": 1300, "height": 1000})
+        self.errors, self.failed, self.outside = [], [], []
+        self.context.route("**/*", self._route)
+        self.page = self.context.new_page()
+        self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        self.page.on("requestfailed", lambda r: self.failed.append(r.url))
+
+    def _route(self, route):
+        url = route.request.url
+        if url.startswith("file://") or url.startswith("data:"):
+            route.continue_()
+        else:
+            self.outside.append(url)
+            route.abort()
+
+    def open(self, path: pathlib.Path, ready: str):
+        self.page.goto(path.resolve().as_uri())
+        self.page.wait_for_function(ready)
+        return self.page
+
+    def check_clean(self):
+        assert self.errors == [], self.errors
+        assert self.failed == [], self.failed
+        assert self.outside == [], self.outside
+
+    def shot(self, name: str):
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        self.page.screenshot(path=str(SHOTS / name), full_page=True)
+
+    def close(self):
+        self.context.close()
+
+
+@pytest.fixture
+def watched(browser):
+    w = Watched(browser)
+    yield w
+    w.close()
+
+
+def run_master(*args):
+    p = subprocess.run([str(MASTER), *args], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    return p
+
+
+@pytest.fixture(scope="module")
+def wheeled(tmp_path_factory):
+    out = tmp_path_factory.mktemp("pages") / "wheeled"
+    run_master("experiment", "wheeled", "--trials", "2", *SHORT, *BOXES,
+               "--systems", str(SSP_DIR), "--out", str(out))
+    return out
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def test_experiment_page_shows_the_summary_the_trials_and_links_to_replays(watched, wheeled):
+    page = watched.open(wheeled / "index.html", "document.readyState === 'complete'")
+    summary = json.loads((wheeled / "summary.json").read_text())
+    cells = page.eval_on_selector_all(
+        "#summary td.stat",
+        "tds => tds.map(td => [td.parentElement.dataset.setup, td.dataset.col,"
+        " td.dataset.mean, td.dataset.std, td.dataset.sem, td.textContent])")
+    assert len(cells) == 2 * 3
+    for setup, col, mean, std, sem, text in cells:
+        s = summary["results"][setup][col]
+        assert float(mean) == s["mean"] and float(std) == s["std"] and float(sem) == s["sem"]
+        assert text == f"{s['mean']:.2f} ± {s['std']:.2f} ({s['sem']:.2f})"
+    header, rows = read_csv(wheeled / "goals.csv")
+    shown_header = page.eval_on_selector_all("#trials thead th", "ths => ths.map(t => t.textContent)")
+    shown = page.eval_on_selector_all(
+        "#trials tbody tr", "trs => trs.map(tr => [...tr.cells].map(c => c.textContent))")
+    assert shown_header == header and shown == rows
+    # The settings name the --sets; every figure is shown; every replay link leads to a page.
+    settings = page.eval_on_selector_all("#settings tr", "trs => trs.map(tr => tr.textContent)")
+    assert any("plant.obstacle_size=1 plant.obstacle_offset=1" in s for s in settings), settings
+    imgs = page.eval_on_selector_all("img", "is => is.map(i => [i.getAttribute('src'), i.naturalWidth])")
+    assert sorted(s for s, _ in imgs) == sorted(p.name for p in wheeled.glob("*.png"))
+    assert all(w > 0 for _, w in imgs)
+    links = page.eval_on_selector_all("a.replay", "as => as.map(a => a.getAttribute('href'))")
+    assert len(links) == len(rows) * 3
+    assert all((wheeled / h).is_file() for h in links)
+    watched.shot("experiment.png")
+    watched.check_clean()
+
+
+def csv_columns(path):
+    header, rows = read_csv(path)
+    return {h: [float(r[j]) for r in rows] for j, h in enumerate(header)}
+
+
+def row_at(ts, t):
+    """The last row at or before t, as the replay draws it."""
+    i = 0
+    for k, x in enumerate(ts):
+        if x <= t + 1e-9:
+            i = k
+    return i
+
+
+def test_replay_draws_the_robot_where_the_csv_puts_it_and_the_boxes_of_the_settings(watched, wheeled):
+    page = watched.open(wheeled / "replay" / "trial00_obstacle.html", "window.replayState && window.replayState.ready")
+    runs = page.evaluate("window.replayState.runs.map(r => r.setup)")
+    assert sorted(runs) == ["direct", "framework"]
+    data = {s: csv_columns(wheeled / "trials" / f"{s}_trial00_obstacle.csv") for s in runs}
+    for t in [0.0, 12.5, 33.3, 61.0, 119.9, 120.0]:
+        # Through the slider, as a person moves it.
+        page.eval_on_selector("#slider", "(s, t) => { s.value = String(t); s.dispatchEvent(new Event('input')); }", t)
+        state = page.evaluate("window.replayState")
+        assert abs(state["t"] - t) < 1e-9
+        for r in state["runs"]:
+            d = data[r["setup"]]
+            i = row_at(d["time"], t)
+            assert r["row"] == i and r["time"] == pytest.approx(d["time"][i], abs=5e-4)
+            assert r["x"] == pytest.approx(d["x"][i], abs=1e-4)
+            assert r["y"] == pytest.approx(d["y"][i], abs=1e-4)
+            assert r["heading"] == pytest.approx(d["heading"][i], abs=1e-4)
+            assert r["goals"] == d["goals"][i]
+    # The boxes as --set gave them: side 1, shifted 1 from the goal square's side midpoints.
+    record = json.loads((wheeled / "trials" / "framework_trial00.json").read_text())
+    half = record["arena"]["goal_square"] / 2
+    assert record["arena"]["obstacle_size"] == 1 and record["arena"]["obstacle_offset"] == 1
+    boxes = page.evaluate("window.replayState.runs[0].boxes")
+    assert len(boxes) == 4
+    for b in boxes:
+        assert b["size_x"] == 1 and b["size_y"] == 1
+        assert sorted([abs(b["x"]), abs(b["y"])]) == pytest.approx([0, half - 1])
+    watched.shot("replay.png")
+    watched.check_clean()
+
+
+def test_replay_plays_and_ends_at_the_trials_goal_count(watched, wheeled):
+    page = watched.open(wheeled / "replay" / "trial00_normal.html", "window.replayState && window.replayState.ready")
+    page.select_option("#speed", "100")
+    page.click("#play")
+    page.wait_for_function("window.replayState.t > 1")
+    page.wait_for_function("!window.replayState.playing", timeout=10_000)
+    state = page.evaluate("window.replayState")
+    assert state["t"] == state["tEnd"] == 120
+    _, rows = read_csv(wheeled / "goals.csv")
+    expected = {r[0]: float(r[4]) for r in rows if r[1] == "0"}  # setup → goals of the normal task
+    assert {r["setup"]: r["goals"] for r in state["runs"]} == expected
+    assert state["goalCount"] == state["runs"][0]["goals"]
+    watched.check_clean()
+
+
+def test_merged_parts_have_the_one_process_pages(wheeled, tmp_path):
+    parts = []
+    for r in ["1..2", "0..1"]:
+        p = tmp_path / f"part{r}"
+        run_master("experiment", "wheeled", "--trial-range", r, *SHORT, *BOXES,
+                   "--systems", str(SSP_DIR), "--out", str(p))
+        parts.append(str(p))
+    merged = tmp_path / "merged"
+    run_master("experiment", "merge", *parts, "--out", str(merged))
+    pages = sorted(p.relative_to(wheeled) for p in wheeled.rglob("*.html"))
+    assert pages == sorted(p.relative_to(merged) for p in merged.rglob("*.html"))
+    for p in pages:
+        assert (wheeled / p).read_bytes() == (merged / p).read_bytes(), p
+
+
+def test_sweep_page_links_every_point(watched, tmp_path):
+    out = tmp_path / "sweep"
+    run_master("sweep", "wheeled", "--vary", "plant.obstacle_size=1,2", "--trials", "1",
+               "--adapt", "2", "--learn", "2", "--task", "5", "--setups", "framework",
+               "--systems", str(SSP_DIR), "--out", str(out))
+    page = watched.open(out / "index.html", "document.readyState === 'complete'")
+    _, rows = read_csv(out / "sweep.csv")
+    shown = page.eval_on_selector_all("#sweep tbody tr", "trs => trs.map(tr => [...tr.cells].slice(1).map(c => c.textContent))")
+    assert shown == rows
+    links = page.eval_on_selector_all("#sweep a", "as => as.map(a => a.getAttribute('href'))")
+    assert sorted(set(links)) == ["point00/index.html", "point01/index.html"]
+    assert all((out / h).is_file() for h in links)
+    watched.check_clean()
+
+
+def write_signals(path, n, phase):
+    with open(path, "w") as f:
+        f.write('"time","a","b","c"\n')
+        for i in range(n):
+            t = i * 0.01
+            f.write(f"{t!r},{math.sin(t + phase)!r},{math.cos(3 * t)!r},{i % 7}\n")
+
+
+def test_viewer_draws_one_trace_per_chosen_column_and_reads_the_csv_under_the_cursor(watched, tmp_path):
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    write_signals(a, 5000, 0.0)
+    write_signals(b, 3000, 1.0)
+    out = tmp_path / "view.html"
+    run_master("report", str(a), str(b), "-o", str(out))
+    page = watched.open(out, "window.viewerState && window.viewerState.ready")
+    # Every column chosen at first: one trace per run and column.
+    assert len(page.evaluate("window.viewerState.traces")) == 2 * 3
+    page.evaluate("window.viewer.choose(['a', 'c'])")
+    traces = page.evaluate("window.viewerState.traces")
+    assert sorted((t["run"], t["column"]) for t in traces) == [
+        ("a.csv", "a"), ("a.csv", "c"), ("b.csv", "a"), ("b.csv", "c")]
+    # The checkbox does the same as the script.
+    page.uncheck("input[data-var='c']")
+    assert [t["column"] for t in page.evaluate("window.viewerState.traces")] == ["a", "a"]
+    page.check("input[data-var='c']")
+    ca, cb = csv_columns(a), csv_columns(b)
+    for t in [0.0, 3.333, 17.505, 29.995, 45.0]:
+        page.evaluate(f"window.viewer.setCursor({t})")
+        values = page.evaluate("window.viewerState.cursor.values")
+        for label, cols in [("a.csv", ca), ("b.csv", cb)]:
+            i = row_at(cols["time"], t)
+            v = values[label]
+            assert v["row"] == i and v["time"] == cols["time"][i]
+            assert v["a"] == cols["a"][i] and v["c"] == cols["c"][i]
+    # Zoom: the traces cover only the rows in view.
+    page.evaluate("window.viewer.zoom(10, 11)")
+    rows = {t["run"]: t["rows"] for t in page.evaluate("window.viewerState.traces")}
+    assert 100 <= rows["a.csv"] <= 103
+    page.mouse.move(600, 150)
+    assert "a.csv @" in page.inner_text("#readout")
+    page.evaluate("window.viewer.zoom(0, 50)")
+    watched.shot("viewer.png")
+    watched.check_clean()
+
+
+def test_simulate_writes_the_viewer_of_its_result(watched, tmp_path):
+    out, page_path = tmp_path / "r.csv", tmp_path / "r.html"
+    run_master("simulate", str(FMU_DIR / "WheeledRobot.fmu"), "--stop-time", "2", "-o", str(out),
+               "--report", str(page_path))
+    page = watched.open(page_path, "window.viewerState && window.viewerState.ready")
+    header, rows = read_csv(out)
+    assert page.evaluate("window.viewerState.vars") == header[1:]
+    assert len(page.evaluate("window.viewerState.traces")) == min(8, len(header) - 1)
+    watched.check_clean()
