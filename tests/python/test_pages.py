@@ -13,39 +13,23 @@ import json
 import math
 import pathlib
 import subprocess
-import time
 
 import pytest
+from playwright.sync_api import sync_playwright
 
+from browser import launch
 from conftest import MASTER, SSP_DIR, TARGET, FMU_DIR
 
-playwright_api = pytest.importorskip("playwright.sync_api")
-
 SHOTS = TARGET / "pages"
-ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 # A short protocol: long enough for the framework to reach goals, short enough for CI.
 SHORT = ["--adapt", "5", "--learn", "60", "--task", "120", "--setups", "framework,direct"]
 BOXES = ["--set", "plant.obstacle_size=1", "--set", "plant.obstacle_offset=1"]
 
 
-def chromium_path() -> str:
-    f = TARGET / "browser" / "chromium-path.txt"
-    if not f.is_file():
-        raise RuntimeError(f"{f} missing: run `cargo xtask browser` (cargo xtask test does it)")
-    exe = f.read_text().strip()
-    if not pathlib.Path(exe).is_file():
-        # The package unpacks into the temporary folder, which may have been emptied since.
-        out = subprocess.run([str(TARGET / "venv" / "bin" / "node"), "chromium-path.mjs"],
-                             cwd=TARGET / "browser", capture_output=True, text=True, check=True)
-        exe = out.stdout.strip()
-    return exe
-
-
 @pytest.fixture(scope="module")
 def browser():
-    with playwright_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=chromium_path(), args=ARGS, headless=True)
+    with sync_playwright() as p:
+        b = launch(p)
         yield b
         b.close()
 

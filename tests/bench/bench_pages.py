@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Benchmark of the result pages in the headless Chromium of the page tests (tests/python/browser.py):
+
+  1. the experiment page (index.html) of the paper's 25-trial wheeled run: time from navigation until it is
+     drawn (load event and the next two animation frames);
+  2. one replay page (trial 0, normal task, framework and direct side by side): the same time;
+  3. the replay's frame rate while playing at 100×;
+  4. the signal viewer of a CSV of ROWS × COLS values (default 10^6 × 20): time until drawn, and the
+     drawing alone (window.viewerState.drawMs);
+  5. the sizes of the pages.
+
+Goals (issue 22): pages drawn in under 1 s, the replay at 60 frames per second, the viewer under 2 s.
+How to run (after `cargo xtask browser` and the release build):
+
+    target/venv/bin/python tests/bench/bench_pages.py                    # runs the 25-trial experiment if needed
+    target/venv/bin/python tests/bench/bench_pages.py --rows 100000
+"""
+
+import argparse
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from playwright.sync_api import sync_playwright
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[0] / "python"))
+
+from browser import launch  # noqa: E402
+from conftest import MASTER, SSP_DIR, TARGET  # noqa: E402
+
+# Resolves once the page has painted twice after its load event: what a person sees.
+DRAWN = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(performance.now()))))"
+
+
+def timed_open(page, path: pathlib.Path, ready: str) -> float:
+    t0 = time.perf_counter()
+    page.goto(path.resolve().as_uri())
+    page.wait_for_function(ready, timeout=120_000)
+    page.evaluate(DRAWN)
+    return time.perf_counter() - t0
+
+
+def size(path: pathlib.Path) -> str:
+    n = path.stat().st_size
+    return f"{n / 1e6:.2f} MB" if n >= 1e5 else f"{n / 1e3:.1f} kB"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--experiment", type=pathlib.Path, default=TARGET / "bench-pages" / "wheeled",
+                    help="a wheeled experiment folder (run with the defaults into it when it has no index.html)")
+    ap.add_argument("--rows", type=int, default=1_000_000)
+    ap.add_argument("--cols", type=int, default=20)
+    ap.add_argument("--play-seconds", type=float, default=3.0)
+    a = ap.parse_args()
+
+    exp = a.experiment
+    if not (exp / "index.html").is_file():
+        print(f"running the 25-trial wheeled experiment into {exp} ...", flush=True)
+        subprocess.run([str(MASTER), "experiment", "wheeled", "--systems", str(SSP_DIR), "--out", str(exp)],
+                       check=True, capture_output=True)
+    replay = exp / "replay" / "trial00_normal.html"
+
+    with tempfile.TemporaryDirectory() as tmp:
+        csv = pathlib.Path(tmp) / "big.csv"
+        t = np.arange(a.rows) * 1e-3
+        cols = [t] + [np.sin(t * (k + 1)) + 0.01 * k for k in range(a.cols)]
+        header = ",".join(['"time"'] + [f'"v{k + 1}"' for k in range(a.cols)])
+        t0 = time.perf_counter()
+        np.savetxt(csv, np.column_stack(cols), delimiter=",", header=header, comments="", fmt="%.9g")
+        viewer = pathlib.Path(tmp) / "viewer.html"
+        subprocess.run([str(MASTER), "report", str(csv), "-o", str(viewer)], check=True)
+        written = time.perf_counter() - t0
+
+        with sync_playwright() as p:
+            b = launch(p)
+            ctx = b.new_context(viewport={"width": 1300, "height": 1000})
+            page = ctx.new_page()
+            t_index = timed_open(page, exp / "index.html", "document.readyState === 'complete'")
+            t_replay = timed_open(page, replay, "window.replayState && window.replayState.ready")
+            page.select_option("#speed", "100")
+            f0 = page.evaluate("window.replayState.frames")
+            t0 = time.perf_counter()
+            page.click("#play")
+            page.wait_for_timeout(a.play_seconds * 1000)
+            f1 = page.evaluate("window.replayState.frames")
+            elapsed = time.perf_counter() - t0
+            fps = (f1 - f0) / elapsed
+            playing = page.evaluate("window.replayState.playing")
+            page.click("#play")
+            t_viewer = timed_open(page, viewer, "window.viewerState && window.viewerState.ready")
+            vs = page.evaluate("({draw: window.viewerState.drawMs, load: window.viewerState.loadMs,"
+                               " traces: window.viewerState.traces.length})")
+            # Every column chosen: 20 traces of 10^6 rows.
+            page.evaluate("document.getElementById('all').click()")
+            all_draw = page.evaluate("window.viewerState.drawMs")
+            n_traces = page.evaluate("window.viewerState.traces.length")
+            b.close()
+
+        replays = sorted((exp / "replay").glob("*.html"))
+        total = sum(p.stat().st_size for p in replays)
+        print(f"experiment page ({exp.name}, {len(replays)} replays): drawn in {t_index:.3f} s, {size(exp / 'index.html')}")
+        print(f"replay page trial00_normal: drawn in {t_replay:.3f} s, {size(replay)}; "
+              f"all {len(replays)} replay pages {total / 1e6:.1f} MB")
+        print(f"replay at 100x: {fps:.1f} frames/s over {elapsed:.1f} s (still playing: {playing})")
+        print(f"viewer {a.rows} x {a.cols}: drawn in {t_viewer:.3f} s after navigation "
+              f"(script {vs['load']:.0f} ms, first drawing of {vs['traces']} traces {vs['draw']:.0f} ms, "
+              f"all {n_traces} traces {all_draw:.0f} ms); page {size(viewer)} (CSV {size(csv)}, "
+              f"CSV + page written in {written:.1f} s)")
+
+
+if __name__ == "__main__":
+    main()
