@@ -56,6 +56,8 @@ def main():
     ap.add_argument("--rows", type=int, default=1_000_000)
     ap.add_argument("--cols", type=int, default=20)
     ap.add_argument("--play-seconds", type=float, default=3.0)
+    ap.add_argument("--shots", type=pathlib.Path, default=TARGET / "pages",
+                    help="folder for screenshots of the three pages (the README's are copies in docs/)")
     a = ap.parse_args()
 
     exp = a.experiment
@@ -81,7 +83,15 @@ def main():
             ctx = b.new_context(viewport={"width": 1300, "height": 1000})
             page = ctx.new_page()
             t_index = timed_open(page, exp / "index.html", "document.readyState === 'complete'")
+            a.shots.mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(a.shots / "experiment-25.png"))
             t_replay = timed_open(page, replay, "window.replayState && window.replayState.ready")
+            shot = b.new_page(viewport={"width": 1300, "height": 1150})
+            shot.goto((exp / "replay" / "trial00_obstacle.html").resolve().as_uri())
+            shot.wait_for_function("window.replayState && window.replayState.ready")
+            shot.evaluate("window.replay.seek(300)")
+            shot.screenshot(path=str(a.shots / "replay-25.png"))
+            shot.close()
             page.select_option("#speed", "100")
             f0 = page.evaluate("window.replayState.frames")
             t0 = time.perf_counter()
@@ -93,6 +103,19 @@ def main():
             playing = page.evaluate("window.replayState.playing")
             page.click("#play")
             t_viewer = timed_open(page, viewer, "window.viewerState && window.viewerState.ready")
+            page.screenshot(path=str(a.shots / "viewer-1e6.png"))
+            # A real run for the README: the framework system, 120 s, every output.
+            sim = pathlib.Path(tmp) / "wheeled_framework.csv"
+            sim_page = pathlib.Path(tmp) / "wheeled_framework.html"
+            subprocess.run([str(MASTER), "simulate", str(SSP_DIR / "wheeled_framework.ssp"), "--stop-time", "120",
+                            "-q", "-o", str(sim), "--report", str(sim_page)], check=True)
+            shot = b.new_page(viewport={"width": 1300, "height": 900})
+            shot.goto(sim_page.resolve().as_uri())
+            shot.wait_for_function("window.viewerState && window.viewerState.ready")
+            shot.evaluate("window.viewer.choose(['plant.x', 'plant.y', 'plant.goals_reached', 'post.p[1]', 'post.state'])")
+            shot.evaluate("window.viewer.setCursor(60)")
+            shot.screenshot(path=str(a.shots / "viewer-simulate.png"))
+            shot.close()
             vs = page.evaluate("({draw: window.viewerState.drawMs, load: window.viewerState.loadMs,"
                                " traces: window.viewerState.traces.length})")
             # Every column chosen: 20 traces of 10^6 rows.

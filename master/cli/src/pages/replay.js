@@ -39,7 +39,7 @@
     h.textContent = r.setup + ": " + r.goals + " goals" +
       (r.defect ? ", wheel " + r.defect_wheel + " reversed" : "");
     const c = document.createElement("canvas");
-    c.width = 420; c.height = 420;
+    c.width = 380; c.height = 380;
     c.dataset.setup = r.setup;
     box.appendChild(h); box.appendChild(c);
     const info = document.createElement("div");

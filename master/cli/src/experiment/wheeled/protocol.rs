@@ -81,7 +81,7 @@ const TRACE_COLUMNS: [&str; 7] = [
     "collision",
 ];
 
-/// The columns a replay needs beyond the plant's pose (docs/design.md §5: what p, q and the
+/// The columns a replay needs beyond the plant's pose (docs/design.md §4.4, §4.5: what p, q and the
 /// Q-learner did): the signed speed along the heading (a reversal is its sign change), the
 /// motor command of each wheel, and, where the setup has the framework's postprocessing
 /// (`post.p[1]` exists), p and q per wheel and the learner's state and action. Read with
