@@ -273,3 +273,21 @@ def test_simulate_writes_the_viewer_of_its_result(watched, tmp_path):
     assert page.evaluate("window.viewerState.vars") == header[1:]
     assert len(page.evaluate("window.viewerState.traces")) == min(8, len(header) - 1)
     watched.check_clean()
+
+
+def test_hand_experiment_page_shows_the_summary_and_the_placements(watched, tmp_path):
+    out = tmp_path / "hand"
+    run_master("experiment", "hand", "--trials", "2", "--settle", "5", "--objects", "1", "--window", "3",
+               "--systems", str(SSP_DIR), "--out", str(out))
+    page = watched.open(out / "index.html", "document.readyState === 'complete'")
+    summary = json.loads((out / "summary.json").read_text())
+    cells = page.eval_on_selector_all(
+        "#summary td.stat", "tds => tds.map(td => [td.parentElement.dataset.setup, td.dataset.col, td.dataset.mean])")
+    assert sorted((s, c, float(m)) for s, c, m in cells) == sorted(
+        (s, "placed", summary["results"][s]["placed"]["mean"]) for s in ("framework", "direct"))
+    header, rows = read_csv(out / "placements.csv")
+    shown = page.eval_on_selector_all(
+        "#trials tbody tr", "trs => trs.map(tr => [...tr.cells].map(c => c.textContent))")
+    assert shown == rows
+    assert page.eval_on_selector_all("img", "is => is.map(i => i.naturalWidth > 0)") == [True]
+    watched.check_clean()
