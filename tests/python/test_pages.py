@@ -290,4 +290,12 @@ def test_hand_experiment_page_shows_the_summary_and_the_placements(watched, tmp_
         "#trials tbody tr", "trs => trs.map(tr => [...tr.cells].map(c => c.textContent))")
     assert shown == rows
     assert page.eval_on_selector_all("img", "is => is.map(i => i.naturalWidth > 0)") == [True]
+    # The transparency runs open in the signal viewer, with the CSV's values under the cursor.
+    links = page.eval_on_selector_all("#transparency a", "as => as.map(a => a.getAttribute('href'))")
+    assert links == ["replay/transparency_trial00.html", "replay/transparency_trial01.html"]
+    page = watched.open(out / links[0], "window.viewerState && window.viewerState.ready")
+    cols = csv_columns(out / "transparency_trial00.csv")
+    name = list(cols)[1]
+    page.evaluate(f"window.viewer.setCursor({cols['time'][7]})")
+    assert page.evaluate("window.viewerState.cursor.values")["transparency_trial00.csv"][name] == cols[name][7]
     watched.check_clean()

@@ -11,10 +11,10 @@ use std::path::Path;
 /// The index page's script: sorting nothing, only the summary's JSON for whoever reads it.
 const SUMMARY_ID: &str = "summary-data";
 
-/// Writes `index.html` (and, for the wheeled experiment, the replays under `replay/`) from the
-/// files of the output folder `out`: `summary.json`, the per-trial table (`goals.csv` or
-/// `placements.csv`), the figures (`*.png`) and the trial files under `trials/`. Does nothing
-/// where there is no `summary.json`.
+/// Writes `index.html` (and, for the wheeled experiment, the replays under `replay/`; for the
+/// hand, the signal viewer of each transparency run there) from the files of the output folder
+/// `out`: `summary.json`, the per-trial table (`goals.csv` or `placements.csv`), the figures
+/// (`*.png`) and the trial files under `trials/`. Does nothing where there is no `summary.json`.
 pub fn experiment_pages(out: &Path) -> Result<()> {
     let path = out.join("summary.json");
     let Ok(text) = std::fs::read_to_string(&path) else {
@@ -53,6 +53,7 @@ pub fn experiment_pages(out: &Path) -> Result<()> {
                 "placements",
                 |_, _| None,
             )?;
+            transparency_pages(&mut body, out)?;
         }
     }
     body.push_str(&data_block(SUMMARY_ID, &summary.to_string()));
@@ -224,11 +225,21 @@ fn trial_table(
     }
     let (header, rows) = read_table(csv)?;
     let name = csv.file_name().map(|n| n.to_string_lossy().into_owned());
+    let linked = rows.iter().any(|row| {
+        row.iter()
+            .enumerate()
+            .any(|(j, _)| link(row, header.get(j).map_or("", String::as_str)).is_some())
+    });
     let _ = writeln!(
         body,
-        "<h2>Trials</h2>\n<p class=\"note\">The rows of <code>{}</code>; a number links to the \
-         replay of that trial and task (every setup of the trial side by side).</p>",
-        esc(&name.unwrap_or_default())
+        "<h2>Trials</h2>\n<p class=\"note\">The rows of <code>{}</code>{}</p>",
+        esc(&name.unwrap_or_default()),
+        if linked {
+            "; a number links to the replay of that trial and task (every setup of the trial \
+             side by side)."
+        } else {
+            "."
+        }
     );
     let _ = write!(
         body,
@@ -259,6 +270,33 @@ fn trial_table(
         body.push_str("</tr>\n");
     }
     body.push_str("</tbody></table>\n");
+    Ok(())
+}
+
+/// The hand's transparency runs (`transparency_trial<NN>.csv`: the controller's model entry
+/// around the switch) as signal-viewer pages `replay/transparency_trial<NN>.html`, listed on
+/// the index.
+fn transparency_pages(body: &mut String, out: &Path) -> Result<()> {
+    let mut names: Vec<String> = std::fs::read_dir(out)
+        .map_err(|e| Error::io(out, e))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with("transparency_trial") && n.ends_with(".csv"))
+        .collect();
+    names.sort();
+    if names.is_empty() {
+        return Ok(());
+    }
+    body.push_str(
+        "<h2>Transparency runs</h2>\n<p class=\"note\">The controller's model entry before and \
+         after the framework is switched on, in the signal viewer.</p>\n<ul id=\"transparency\">\n",
+    );
+    for n in &names {
+        let page = format!("replay/{}.html", n.trim_end_matches(".csv"));
+        super::report_csvs(&[out.join(n)], &out.join(&page))?;
+        let _ = writeln!(body, "<li><a href=\"{}\">{}</a></li>", esc(&page), esc(n));
+    }
+    body.push_str("</ul>\n");
     Ok(())
 }
 
