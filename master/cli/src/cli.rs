@@ -270,6 +270,11 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         .unwrap_or_else(|| master::default_output(&a.file, &sim.name));
     // `--record none` writes no file at all: the run is for its side effects or timing.
     let record_nothing = a.record.as_deref().map(str::trim) == Some("none");
+    if record_nothing && a.report.is_some() {
+        return Err(master::Error::system(
+            "--report draws the result CSV, and --record none writes none",
+        ));
+    }
     let mut out: Box<dyn Recorder> = if record_nothing {
         Box::new(NoRecorder)
     } else {
@@ -309,7 +314,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     }
     // The CSV is complete once its writer is gone; the page is made from the file.
     drop(out);
-    if let (Some(page), false) = (&a.report, record_nothing) {
+    if let Some(page) = &a.report {
         crate::pages::report_csvs(std::slice::from_ref(&output), page)?;
     }
     match r? {

@@ -223,6 +223,53 @@ fn record_none_writes_no_file() {
     assert!(!csv.exists());
 }
 
+/// `--report` writes the signal viewer of the run's CSV, as `master report` does of a CSV
+/// already written: one self-contained page (its data embedded, no address but its own); with
+/// `--record none` there is nothing to draw, which is one error line before anything runs.
+#[test]
+fn simulate_report_writes_the_viewer_page_of_its_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, page, again) = (
+        dir.path().join("r.csv"),
+        dir.path().join("r.html"),
+        dir.path().join("again.html"),
+    );
+    let (code, _, err) = run_master(&[
+        "simulate",
+        passthrough().to_str().unwrap(),
+        "--stop-time",
+        "1",
+        "-q",
+        "--output",
+        csv.to_str().unwrap(),
+        "--report",
+        page.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.contains("id=\"viewer-data\"") && html.contains("\"label\":\"r.csv\""));
+    assert!(!html.contains("http://") && !html.contains("https://"));
+    let (code, _, err) = run_master(&[
+        "report",
+        csv.to_str().unwrap(),
+        "-o",
+        again.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read(&again).unwrap(), html.as_bytes());
+    let (code, _, err) = run_master(&[
+        "simulate",
+        passthrough().to_str().unwrap(),
+        "--record",
+        "none",
+        "--report",
+        page.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("--report"), "{err}");
+}
+
 fn csv_rows(path: &std::path::Path) -> Vec<Vec<f64>> {
     std::fs::read_to_string(path)
         .unwrap()
