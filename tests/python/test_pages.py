@@ -275,10 +275,17 @@ def test_simulate_writes_the_viewer_of_its_result(watched, tmp_path):
     watched.check_clean()
 
 
-def test_hand_experiment_page_shows_the_summary_and_the_placements(watched, tmp_path):
-    out = tmp_path / "hand"
-    run_master("experiment", "hand", "--trials", "2", "--settle", "5", "--objects", "1", "--window", "3",
+@pytest.fixture(scope="module")
+def hand(tmp_path_factory):
+    # The paper's settling (300 s): the direct hand then loses objects, so there are losses to see.
+    out = tmp_path_factory.mktemp("pages") / "hand"
+    run_master("experiment", "hand", "--trials", "1", "--objects", "10", "--window", "3",
                "--systems", str(SSP_DIR), "--out", str(out))
+    return out
+
+
+def test_hand_experiment_page_shows_the_summary_and_the_placements(watched, hand):
+    out = hand
     page = watched.open(out / "index.html", "document.readyState === 'complete'")
     summary = json.loads((out / "summary.json").read_text())
     cells = page.eval_on_selector_all(
@@ -290,12 +297,57 @@ def test_hand_experiment_page_shows_the_summary_and_the_placements(watched, tmp_
         "#trials tbody tr", "trs => trs.map(tr => [...tr.cells].map(c => c.textContent))")
     assert shown == rows
     assert page.eval_on_selector_all("img", "is => is.map(i => i.naturalWidth > 0)") == [True]
-    # The transparency runs open in the signal viewer, with the CSV's values under the cursor.
+    links = page.eval_on_selector_all("a.replay", "as => as.map(a => a.getAttribute('href'))")
+    assert links == ["replay/hand_trial00.html"] * 2
+    # The transparency run opens in the signal viewer, with the CSV's values under the cursor.
     links = page.eval_on_selector_all("#transparency a", "as => as.map(a => a.getAttribute('href'))")
-    assert links == ["replay/transparency_trial00.html", "replay/transparency_trial01.html"]
+    assert links == ["replay/transparency_trial00.html"]
     page = watched.open(out / links[0], "window.viewerState && window.viewerState.ready")
     cols = csv_columns(out / "transparency_trial00.csv")
     name = list(cols)[1]
     page.evaluate(f"window.viewer.setCursor({cols['time'][7]})")
     assert page.evaluate("window.viewerState.cursor.values")["transparency_trial00.csv"][name] == cols[name][7]
+    watched.check_clean()
+
+
+def losses(cols):
+    """The times the object left the hand before it was placed: object_present from 1 to 0 with no
+    placement since the ball's drop (the CSV has a row at every step where one of them changed)."""
+    out, placed_ball = [], False
+    t, present, dropped, placed = cols["time"], cols["object_present"], cols["objects_dropped"], cols["objects_placed"]
+    for i in range(1, len(t)):
+        if dropped[i] > dropped[i - 1]:
+            placed_ball = False
+        if placed[i] > placed[i - 1]:
+            placed_ball = True
+        if present[i - 1] > 0 and not present[i] > 0 and not placed_ball:
+            out.append((i, t[i]))
+    return out
+
+
+def test_hand_replay_drops_the_object_exactly_at_the_recorded_losses(watched, hand):
+    page = watched.open(hand / "replay" / "hand_trial00.html", "window.replayState && window.replayState.ready")
+    events = {e["setup"]: e["events"] for e in page.evaluate("window.replayState.events")}
+    assert sorted(events) == ["direct", "framework"]
+    n_lost = 0
+    for setup in events:
+        cols = csv_columns(hand / "trials" / f"placement_{setup}_trial00.csv")
+        lost = losses(cols)
+        assert [e["t"] for e in events[setup] if e["kind"] == "lost"] == pytest.approx([t for _, t in lost], abs=5e-4)
+        drops = [e for e in events[setup] if e["kind"] == "drop"]
+        assert len(drops) == cols["objects_dropped"][-1]
+        placed = [e for e in events[setup] if e["kind"] == "placed"]
+        assert len(placed) == cols["objects_placed"][-1]
+        k = [r["setup"] for r in page.evaluate("window.replayState.runs")].index(setup)
+        for i, t in lost:
+            # In the hand on the row before, gone from the palm at the loss's own time.
+            page.evaluate(f"window.replay.seek({cols['time'][i - 1]})")
+            assert page.evaluate(f"window.replayState.runs[{k}].onPalm") is True
+            page.evaluate(f"window.replay.seek({t})")
+            r = page.evaluate(f"window.replayState.runs[{k}]")
+            assert r["onPalm"] is False and r["time"] == pytest.approx(t, abs=5e-4)
+        n_lost += len(lost)
+    assert n_lost > 0, "no loss to check: the direct hand placed every object"
+    page.evaluate("window.replay.seek(330)")
+    watched.shot("hand.png")
     watched.check_clean()

@@ -309,5 +309,7 @@ fn hand_parts_merge_into_the_one_process_run_byte_for_byte() {
     assert!(fw.contains_key(Path::new("transparency_trial02.csv")));
     assert!(fw.contains_key(Path::new("fig1.png")));
     assert!(fw.contains_key(Path::new("index.html")));
+    assert!(fw.contains_key(Path::new("trials/placement_direct_trial02.csv")));
+    assert!(fw.contains_key(Path::new("replay/hand_trial03.html")));
     assert_eq!(fw, fm);
 }

@@ -206,10 +206,15 @@ fn placement(
     let delay = sys.real("plant.drop_delay")?;
     // Upper bound: every ball held for the whole hold time; normally it ends much earlier.
     let t_max = o.settle + o.objects as f64 * (delay + hold + window + 1.0) + 10.0;
+    let mut trace = Trace::start(&sys, &o.common.out, setup, trial)?;
+    trace.row(&mut sys, true)?;
     let mut last_drop_time = f64::NAN;
     let mut n_dropped = 0.0;
+    let mut k: u64 = 0;
     while sys.time() < t_max {
         trial::step(&mut sys)?;
+        k += 1;
+        trace.row(&mut sys, k.is_multiple_of(TRACE_EVERY))?;
         let d = sys.buffered(dropped).unwrap_or(0.0);
         if d > n_dropped {
             n_dropped = d;
@@ -219,6 +224,8 @@ fn placement(
             break;
         }
     }
+    trace.row(&mut sys, true)?;
+    trace.csv.finish()?;
     let p = PlacementResult {
         setup: setup.to_string(),
         trial,
@@ -231,6 +238,88 @@ fn placement(
         &v,
     )?;
     Ok(p)
+}
+
+/// A placement trial's trace: one row every this many steps, and one at every step where the
+/// ball entered or left the hand, was dropped or was placed (so the replay's events are at the
+/// steps they happened in).
+const TRACE_EVERY: u64 = 5;
+
+/// The trace CSV of a placement trial (`trials/placement_<setup>_trial<NN>.csv`): the plant's
+/// joint angles, `object_present`, `objects_dropped`, `objects_placed`, and where the setup has
+/// the framework, the schedule's p and q (`post.p[1]`, `post.q[1]`: the schedule gives every
+/// channel the same, docs/design.md §4.6). What the hand replay draws.
+struct Trace {
+    csv: CsvWriter,
+    refs: Vec<master::VarRef>,
+    /// Indices in `refs` of object_present, objects_dropped, objects_placed.
+    events: [usize; 3],
+    last: [f64; 3],
+    last_time: f64,
+    row: Vec<f64>,
+}
+
+impl Trace {
+    fn start(sys: &System, out: &Path, setup: &str, trial: usize) -> Result<Trace> {
+        let mut names: Vec<String> = (1..)
+            .map(|i| format!("plant.angle[{i}]"))
+            .take_while(|n| sys.var(n).is_ok())
+            .collect();
+        let events = [names.len(), names.len() + 1, names.len() + 2];
+        names.extend([PRESENT, DROPPED, PLACED].map(String::from));
+        if sys.var("post.p[1]").is_ok() {
+            names.extend(["post.p[1]".to_string(), "post.q[1]".to_string()]);
+        }
+        let refs = names
+            .iter()
+            .map(|n| sys.var(n))
+            .collect::<Result<Vec<_>>>()?;
+        let columns: Vec<String> = names
+            .iter()
+            .map(|n| match n.as_str() {
+                "post.p[1]" => "p".to_string(),
+                "post.q[1]" => "q".to_string(),
+                n => n.split_once('.').map_or(n, |(_, v)| v).to_string(),
+            })
+            .collect();
+        let path = out
+            .join("trials")
+            .join(format!("placement_{setup}_trial{trial:02}.csv"));
+        let mut csv = CsvWriter::create(&path)?;
+        csv.start(&columns)?;
+        Ok(Trace {
+            csv,
+            row: Vec::with_capacity(refs.len()),
+            refs,
+            events,
+            last: [f64::NAN; 3],
+            last_time: f64::NAN,
+        })
+    }
+
+    /// Writes the row of now if `due` or if an event happened since the last row (never a
+    /// time twice).
+    fn row(&mut self, sys: &mut System, due: bool) -> Result<()> {
+        if sys.time() == self.last_time {
+            return Ok(());
+        }
+        self.row.clear();
+        for &r in &self.refs {
+            self.row.push(match sys.get(r)? {
+                Value::Real(x) => x,
+                Value::Integer(x) => x as f64,
+                Value::Boolean(b) => b as i32 as f64,
+                Value::String(_) => f64::NAN,
+            });
+        }
+        let now = self.events.map(|j| self.row[j]);
+        if due || now != self.last {
+            self.last = now;
+            self.last_time = sys.time();
+            self.csv.row(sys.time(), &self.row)?;
+        }
+        Ok(())
+    }
 }
 
 fn record_path(out: &Path, what: &str, trial: usize) -> PathBuf {
@@ -355,6 +444,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
                 placed: parts::num(&v, "placed", &path)?,
             });
             files.push((dir.clone(), file_name(&path)));
+            files.push((dir.clone(), format!("placement_{setup}_trial{t:02}.csv")));
         }
     }
     let mut trans = Vec::new();

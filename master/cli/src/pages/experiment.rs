@@ -47,11 +47,23 @@ pub fn experiment_pages(out: &Path) -> Result<()> {
             })?;
         }
         _ => {
+            let replays = replay::hand_replays(out)?;
             trial_table(
                 &mut body,
                 &out.join("placements.csv"),
                 "placements",
-                |_, _| None,
+                |row, col| {
+                    let setup = row.first()?;
+                    let trial: usize = row.get(1)?.parse().ok()?;
+                    (col == "placed")
+                        .then(|| {
+                            replays
+                                .iter()
+                                .find(|r| r.trial == trial && r.setups.contains(setup))
+                                .map(|r| r.file.clone())
+                        })
+                        .flatten()
+                },
             )?;
             transparency_pages(&mut body, out)?;
         }

@@ -152,3 +152,91 @@ fn write_wheeled(
     )?;
     Ok(true)
 }
+
+/// The hand replay's script.
+const HAND_JS: &str = include_str!("hand.js");
+
+/// Writes the replay of every placement trial listed in `placements.csv`
+/// (`replay/hand_trial<NN>.html`, both setups side by side); returns the pages.
+pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
+    let table = out.join("placements.csv");
+    if !table.is_file() {
+        return Ok(Vec::new());
+    }
+    let (_, rows) = read_table(&table)?;
+    // (trial, its rows: [setup, trial, dropped, placed]) in the table's order
+    let mut trials: Vec<(usize, Vec<&[String]>)> = Vec::new();
+    for row in &rows {
+        let [_, trial, _, _] = row.as_slice() else {
+            continue;
+        };
+        let Ok(trial) = trial.parse::<usize>() else {
+            continue;
+        };
+        match trials.iter_mut().find(|(t, _)| *t == trial) {
+            Some((_, s)) => s.push(row),
+            None => trials.push((trial, vec![row])),
+        }
+    }
+    trials.sort_by_key(|(t, _)| *t);
+    let mut pages = Vec::new();
+    for (trial, setups) in &trials {
+        let mut data = format!("{{\"trial\":{trial},\"runs\":[");
+        let mut names = Vec::new();
+        for row in setups {
+            let [setup, _, dropped, placed] = row else {
+                continue;
+            };
+            let csv = out
+                .join("trials")
+                .join(format!("placement_{setup}_trial{trial:02}.csv"));
+            if !csv.is_file() {
+                continue;
+            }
+            let trace = CsvData::read(&csv)?;
+            if !names.is_empty() {
+                data.push(',');
+            }
+            let _ = write!(
+                data,
+                "{{\"setup\":{},\"dropped\":{},\"placed\":{},\"rows\":{},\"cols\":{{",
+                json_str(setup),
+                json_str(dropped),
+                json_str(placed),
+                trace.rows()
+            );
+            for (j, (name, col)) in trace.names.iter().zip(&trace.columns).enumerate() {
+                if j > 0 {
+                    data.push(',');
+                }
+                let _ = write!(data, "{}:", json_str(name));
+                push_array(&mut data, col, 3);
+            }
+            data.push_str("}}");
+            names.push(setup.clone());
+        }
+        if names.is_empty() {
+            continue;
+        }
+        data.push_str("]}");
+        let file = format!("replay/hand_trial{trial:02}.html");
+        let mut body = format!(
+            "<p class=\"nav\"><a href=\"../index.html\">← experiment</a> · placement trial {trial}</p>\n"
+        );
+        body.push_str(include_str!("hand.html"));
+        body.push_str(&data_block("replay-data", &data));
+        write_page(
+            &out.join(&file),
+            &format!("hand trial {trial}: replay"),
+            &body,
+            &[HAND_JS],
+        )?;
+        pages.push(ReplayPage {
+            trial: *trial,
+            task: "placement".into(),
+            setups: names,
+            file,
+        });
+    }
+    Ok(pages)
+}

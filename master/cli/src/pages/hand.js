@@ -1,0 +1,209 @@
+// Replay of one placement trial of the hand experiment: every setup side by side, the time
+// lines below on one time axis. The data is the page's own JSON block. The drawn state is
+// window.replayState (read by the browser tests).
+"use strict";
+(function () {
+  const data = JSON.parse(document.getElementById("replay-data").textContent);
+  const runs = data.runs;
+  const slider = document.getElementById("slider");
+  const playBtn = document.getElementById("play");
+  const speedSel = document.getElementById("speed");
+  const timeLabel = document.getElementById("time");
+  const arenas = document.getElementById("arenas");
+  const timeline = document.getElementById("timeline");
+  const DIGITS = ["thumb", "index", "middle", "ring", "little"];
+  const COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b"];
+  const EVENT_COLORS = { drop: "#1565c0", placed: "#2e7d32", lost: "#c62828", removed: "#9e9e9e" };
+
+  let tEnd = 0;
+  for (const r of runs) {
+    r.t = r.cols.time;
+    tEnd = Math.max(tEnd, r.t[r.t.length - 1]);
+    r.angles = Object.keys(r.cols).filter((k) => k.startsWith("angle["));
+    // Events from the recorded counts and object_present, row by row (rows are written at every
+    // step where one of them changed, so each event has the time of its step).
+    r.events = [];
+    const present = r.cols.object_present, dropped = r.cols.objects_dropped, placed = r.cols.objects_placed;
+    let ballPlaced = false;
+    for (let i = 1; i < r.t.length; i++) {
+      if (dropped[i] > dropped[i - 1]) { r.events.push({ kind: "drop", t: r.t[i] }); ballPlaced = false; }
+      if (placed[i] > placed[i - 1]) { r.events.push({ kind: "placed", t: r.t[i] }); ballPlaced = true; }
+      if (present[i - 1] > 0 && !(present[i] > 0)) {
+        r.events.push({ kind: ballPlaced ? "removed" : "lost", t: r.t[i] });
+      }
+    }
+    const box = document.createElement("div");
+    box.className = "arena";
+    const h = document.createElement("h3");
+    h.textContent = r.setup + ": " + r.placed + " of " + r.dropped + " placed";
+    const c = document.createElement("canvas");
+    c.width = 520; c.height = 340;
+    box.appendChild(h); box.appendChild(c);
+    const info = document.createElement("div");
+    info.className = "readout";
+    box.appendChild(info);
+    arenas.appendChild(box);
+    r.canvas = c; r.info = info;
+  }
+  slider.max = String(tEnd);
+
+  function rowAt(r, t) {
+    const ts = r.t;
+    let lo = 0, hi = ts.length - 1;
+    if (t <= ts[0]) return 0;
+    if (t >= ts[hi]) return hi;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (ts[mid] <= t + 1e-9) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  // The hand from above: the palm, the digits as chains whose segments shorten with the cosine
+  // of the curl accumulated along the digit (joint angle 0..90° from the normalized -1..1).
+  function drawHand(r, i) {
+    const c = r.canvas, ctx = c.getContext("2d");
+    ctx.clearRect(0, 0, c.width, c.height);
+    const cx = 170, cy = 230, S = 60;
+    ctx.fillStyle = "#ffe0b2"; ctx.strokeStyle = "#8d6e63"; ctx.lineWidth = 2;
+    ctx.fillRect(cx - 1.0 * S, cy - 0.9 * S, 2.0 * S, 1.8 * S);
+    ctx.strokeRect(cx - 1.0 * S, cy - 0.9 * S, 2.0 * S, 1.8 * S);
+    const angles = r.angles.map((k) => r.cols[k][i]);
+    const bases = [[-1.0, 0.3, Math.PI], [-0.675, -0.9, -Math.PI / 2], [-0.225, -0.9, -Math.PI / 2],
+      [0.225, -0.9, -Math.PI / 2], [0.675, -0.9, -Math.PI / 2]];
+    for (let d = 0; d < 5 && 3 * d + 2 < angles.length; d++) {
+      let [x, y, dir] = bases[d];
+      let px = cx + x * S, py = cy + y * S, curl = 0;
+      ctx.strokeStyle = COLORS[d]; ctx.lineWidth = 9; ctx.lineCap = "round";
+      ctx.beginPath(); ctx.moveTo(px, py);
+      for (let j = 0; j < 3; j++) {
+        curl += ((angles[3 * d + j] + 1) / 2) * (Math.PI / 2);
+        const len = 0.55 * S * Math.max(0.05, Math.cos(Math.min(curl, Math.PI / 2)));
+        px += Math.cos(dir) * len; py += Math.sin(dir) * len;
+        ctx.lineTo(px, py);
+      }
+      ctx.stroke();
+    }
+    const present = r.cols.object_present[i] > 0;
+    if (present) {
+      ctx.beginPath(); ctx.arc(cx, cy, 0.45 * S, 0, 2 * Math.PI);
+      ctx.fillStyle = "rgba(198,40,40,0.75)"; ctx.fill();
+    }
+    // The 15 joint angles as bars (−1 .. 1).
+    const bx = 330, by = 20, bw = 170, bh = 18;
+    ctx.font = "11px sans-serif"; ctx.textAlign = "right";
+    angles.forEach((a, k) => {
+      const y = by + k * (bh + 2);
+      ctx.fillStyle = "#eee"; ctx.fillRect(bx, y, bw, bh);
+      ctx.fillStyle = COLORS[Math.floor(k / 3) % COLORS.length];
+      const mid = bx + bw / 2, w = (Math.max(-1.2, Math.min(1.2, a)) * bw) / 2.4;
+      ctx.fillRect(Math.min(mid, mid + w), y + 3, Math.abs(w), bh - 6);
+      ctx.fillStyle = "#333";
+      ctx.fillText(DIGITS[Math.floor(k / 3)] + " " + (k % 3 + 1), bx - 4, y + 13);
+    });
+    return { present, onPalm: present, angles };
+  }
+
+  const bands = [];
+  for (const r of runs) {
+    bands.push({ run: r, label: r.setup + ": angles", keys: r.angles, min: -1.2, max: 1.2 });
+    if (r.cols.p) {
+      bands.push({ run: r, label: r.setup + ": p, q", keys: ["p", "q"], min: -1, max: 1.1 });
+    }
+    bands.push({ run: r, label: r.setup + ": in hand", keys: ["object_present"], min: -0.1, max: 1.1, step: true });
+  }
+  (function legend() {
+    const box = document.getElementById("legend");
+    for (const [kind, c] of Object.entries(EVENT_COLORS)) {
+      const s = document.createElement("span");
+      const i = document.createElement("i");
+      i.style.background = c;
+      s.appendChild(i); s.appendChild(document.createTextNode(kind));
+      box.appendChild(s);
+    }
+  })();
+  const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
+  timeline.width = Math.max(800, arenas.clientWidth || 900);
+  timeline.height = TOP + bands.length * BAND_H + 24;
+  const still = document.createElement("canvas");
+  still.width = timeline.width; still.height = timeline.height;
+  const TX = (t) => LEFT + (t / tEnd) * (timeline.width - LEFT - RIGHT);
+  (function drawStill() {
+    const ctx = still.getContext("2d");
+    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, still.width, still.height);
+    ctx.font = "11px sans-serif";
+    bands.forEach((b, j) => {
+      const y0 = TOP + j * BAND_H, h = BAND_H - 10;
+      const Y = (v) => y0 + h - ((v - b.min) / (b.max - b.min)) * h;
+      ctx.fillStyle = "#f4f4f4"; ctx.fillRect(LEFT, y0, still.width - LEFT - RIGHT, h);
+      ctx.fillStyle = "#333"; ctx.textAlign = "right";
+      ctx.fillText(b.label, LEFT - 6, y0 + h / 2 + 4);
+      const r = b.run;
+      for (const e of r.events) { ctx.fillStyle = EVENT_COLORS[e.kind]; ctx.fillRect(TX(e.t) - 1, y0, 2, h); }
+      b.keys.forEach((k, m) => {
+        const col = r.cols[k];
+        ctx.strokeStyle = b.keys.length > 2 ? COLORS[Math.floor(m / 3) % COLORS.length] : COLORS[m];
+        ctx.lineWidth = 1;
+        ctx.beginPath();
+        for (let i = 0; i < col.length; i++) {
+          const x = TX(r.t[i]), y = Y(col[i]);
+          if (i === 0) ctx.moveTo(x, y); else { if (b.step) ctx.lineTo(x, Y(col[i - 1])); ctx.lineTo(x, y); }
+        }
+        ctx.stroke();
+      });
+    });
+    ctx.fillStyle = "#333"; ctx.textAlign = "center";
+    const yAxis = TOP + bands.length * BAND_H + 12;
+    for (let k = 0; k <= 10; k++) { const t = (tEnd * k) / 10; ctx.fillText(t.toFixed(0) + " s", TX(t), yAxis); }
+  })();
+
+  const state = { t: 0, tEnd, playing: false, speed: 10, frames: 0, trial: data.trial, runs: [],
+    events: runs.map((r) => ({ setup: r.setup, events: r.events })) };
+  window.replayState = state;
+
+  function draw() {
+    const t = state.t;
+    state.runs = runs.map((r) => {
+      const i = rowAt(r, t);
+      const s = drawHand(r, i);
+      const dropped = r.cols.objects_dropped[i], placed = r.cols.objects_placed[i];
+      r.info.textContent = "t " + r.t[i].toFixed(2) + " s · dropped " + dropped + " · placed " + placed +
+        (s.present ? " · object in the hand" : "") + (r.cols.p ? " · p " + r.cols.p[i] + " q " + r.cols.q[i] : "");
+      return Object.assign(s, { setup: r.setup, row: i, time: r.t[i], dropped, placed });
+    });
+    const ctx = timeline.getContext("2d");
+    ctx.drawImage(still, 0, 0);
+    ctx.strokeStyle = "#000"; ctx.lineWidth = 1.5;
+    ctx.beginPath(); ctx.moveTo(TX(t), TOP); ctx.lineTo(TX(t), TOP + bands.length * BAND_H); ctx.stroke();
+    timeLabel.textContent = "t = " + t.toFixed(2) + " s";
+    state.frames++;
+  }
+  function seek(t) {
+    state.t = Math.min(Math.max(0, t), tEnd);
+    slider.value = String(state.t);
+    draw();
+  }
+  slider.addEventListener("input", () => seek(parseFloat(slider.value)));
+  speedSel.addEventListener("change", () => { state.speed = parseFloat(speedSel.value); });
+  let last = null;
+  function tick(now) {
+    if (!state.playing) { last = null; return; }
+    if (last !== null) {
+      state.t = Math.min(tEnd, state.t + ((now - last) / 1000) * state.speed);
+      slider.value = String(state.t);
+      draw();
+      if (state.t >= tEnd) { setPlaying(false); return; }
+    }
+    last = now;
+    requestAnimationFrame(tick);
+  }
+  function setPlaying(on) {
+    state.playing = on;
+    playBtn.textContent = on ? "pause" : "play";
+    if (on) { if (state.t >= tEnd) state.t = 0; requestAnimationFrame(tick); }
+  }
+  playBtn.addEventListener("click", () => setPlaying(!state.playing));
+  window.replay = { seek, play: () => setPlaying(true), pause: () => setPlaying(false) };
+  seek(0);
+  state.ready = true;
+})();
