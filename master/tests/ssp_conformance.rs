@@ -75,7 +75,7 @@ const GS_AB: &str = r#"<ssc:Annotations><ssc:Annotation type="org.gos.execution"
 
 fn run(path: &Path, record: &str) -> Results {
     // What simulate runs, `master validate` accepts.
-    let problems = master::validate::validate(path);
+    let problems = master::validate::validate(path).problems;
     assert!(problems.is_empty(), "validate: {problems:#?}");
     let mut b = ssp::load(path).unwrap_or_else(|e| panic!("{e}")).builder;
     b.log_level(LogLevel::Quiet)
@@ -318,18 +318,28 @@ fn parameter_mapping_renames_and_transforms() {
     assert_eq!(last(&r, "b.k"), -2.0);
 
     // A parameter the mapping does not name applies under its own name; one the FMU does
-    // not have is an error naming the .ssv file and line, not silently dropped.
+    // not have is ignored (SSP 1.0 section 5.3.5), and the loader reports it with its set.
     d.file(
         "b.ssm",
         r#"<ssm:ParameterMapping xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0">
 <ssm:MappingEntry source="o" target="offset"/>
 </ssm:ParameterMapping>"#,
     );
-    let e = err_of(&d.ssd(&body));
+    let loaded = ssp::load(&d.ssd(&body)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.ignored.len(), 1, "{:?}", loaded.ignored);
+    assert_eq!(loaded.ignored[0].names, ["b.g"]);
     assert!(
-        e.contains("b.ssv:3:") && e.contains("component b: parameter g"),
-        "{e}"
+        loaded.ignored[0]
+            .set
+            .source
+            .as_ref()
+            .is_some_and(|s| s.ends_with("b.ssv")),
+        "{:?}",
+        loaded.ignored[0].set
     );
+    let r = run(&d.ssd(&body), "b.y,b.k");
+    assert_eq!(last(&r, "b.y"), 2.5, "gain keeps its start 1: 1 * 1.5 + 1");
+    assert_eq!(last(&r, "b.k"), -2.0);
 
     let inline = format!(
         r#"<ssd:Elements>{}<ssd:Component name="b" source="Passthrough.fmu"><ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="b"><ssv:Parameters><ssv:Parameter name="gain">{}</ssv:Parameter><ssv:Parameter name="k"><ssv:Integer value="-2"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues><ssd:ParameterMapping><ssm:ParameterMapping version="1.0"><ssm:MappingEntry source="k" target="k"><ssc:IntegerMappingTransformation><ssc:MapEntry source="-2" target="4"/></ssc:IntegerMappingTransformation></ssm:MappingEntry></ssm:ParameterMapping></ssd:ParameterMapping></ssd:ParameterBinding></ssd:ParameterBindings></ssd:Component></ssd:Elements>
@@ -379,14 +389,20 @@ fn top_level_parameters_are_handed_on_through_connections() {
     );
     assert_eq!(last(&r, "c.y"), 7.0);
 
-    // A binding naming nothing of the system is an error naming its line.
-    let e = err_of(&d.ssd(&body.replace(r#"name="G">"#, r#"name="H">"#)));
-    assert!(
-        e.contains("sys.ssd:17:")
-            && e.contains("parameter H")
-            && e.contains("no connector or element"),
-        "{e}"
+    // SSP 1.0 section 5.3.5: a name of a system's binding that matches nothing of the
+    // system is ignored; the rest of the set applies, and the loader names what it ignored.
+    let renamed = d.ssd(&body.replace(r#"name="G">"#, r#"name="H">"#));
+    let loaded = ssp::load(&renamed).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.ignored.len(), 1, "{:?}", loaded.ignored);
+    assert_eq!(loaded.ignored[0].names, ["H"]);
+    assert_eq!(
+        loaded.ignored[0].set.line, 16,
+        "{:?}",
+        loaded.ignored[0].set
     );
+    let r = run(&renamed, "a.y,b.y,c.y");
+    assert_eq!(last(&r, "a.y"), 0.0, "G unbound: a keeps its start offset");
+    assert_eq!(last(&r, "c.y"), 7.0, "c.offset of the same set applies");
 }
 
 /// SSP 1.0 section 5.3.3: a System is an element of its parent. Flattened: inner.c gets

@@ -469,11 +469,12 @@ fn connection_errors_name_component_and_variable() {
         "pb.ssd",
         &base.replace(r#"name="offset""#, r#"name="offsett""#),
     );
-    let e = err_of(&p);
-    assert!(
-        e.contains("pb.ssd:5: component p1: parameter offsett: the FMU has no variable"),
-        "{e}"
-    );
+    // SSP 1.0 section 5.3.5: a bound name that matches no variable is ignored, not an
+    // error; the loader reports it with its parameter set.
+    let loaded = ssp::load(&p).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.ignored.len(), 1);
+    assert_eq!(loaded.ignored[0].names, ["p1.offsett"]);
+    assert_eq!(loaded.ignored[0].set.line, 5);
 }
 
 #[test]

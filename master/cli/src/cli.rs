@@ -349,7 +349,11 @@ where
                     return 1;
                 }
             }
-            let problems = master::validate::validate(file);
+            let found = master::validate::validate(file);
+            for w in &found.warnings {
+                println!("{}: warning: {w}", file.display());
+            }
+            let problems = found.problems;
             for p in &problems {
                 println!("{}: {p}", file.display());
             }

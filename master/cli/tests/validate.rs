@@ -296,8 +296,13 @@ fn system_problems_each_give_their_line() {
             1,
         ),
     );
-    assert_problem(
-        &bad_binding,
-        "component p1: parameter binding ofset is not a variable of its FMU",
+    // SSP 1.0 section 5.3.5: a name of a parameter source that matches no variable is
+    // ignored, so a binding with a typo is valid; validate lists it as a warning.
+    let (code, text) = validate(&bad_binding);
+    assert_eq!(code, 0, "{text}");
+    assert!(
+        text.lines().any(|l| l.contains("warning:")
+            && l.contains("parameter p1.ofset names no variable of the system: ignored")),
+        "{text}"
     );
 }

@@ -1,9 +1,9 @@
 //! Flattening nested systems: bound values handed on through systems' connectors, and
 //! connections resolved through them to the component variables at their ends.
 
-use super::context::{prefix_name, P};
+use super::context::P;
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use std::collections::BTreeMap;
 
 /// An end of a connection while flattening.
@@ -33,10 +33,14 @@ pub(super) struct Flat {
     pub(super) ports: BTreeMap<String, usize>,
     /// Values bound to system connectors (later bindings win).
     pub(super) port_values: BTreeMap<String, SsdParameter>,
+    /// System-level bindings that name nothing of the system, by full name.
+    pub(super) unresolved: Vec<SsdParameter>,
 }
 
 impl P<'_> {
-    /// Routes one system-level binding to a system connector or an element's variable.
+    /// Routes one system-level binding to a system connector or an element's variable; one
+    /// that names neither is kept in `flat.unresolved` (SSP 1.0 section 5.3.5: names of a
+    /// parameter source that match no variable of the system are ignored).
     pub(super) fn bind(
         &self,
         mut prm: SsdParameter,
@@ -44,12 +48,12 @@ impl P<'_> {
         comps: &BTreeMap<String, usize>,
         systems: &[String],
         flat: &mut Flat,
-    ) -> Result<()> {
+    ) {
         let full = format!("{prefix}{}", prm.name);
         if flat.ports.contains_key(&full) {
             prm.name = full.clone();
             flat.port_values.insert(full, prm);
-            return Ok(());
+            return;
         }
         // The longest element name that prefixes the binding's name.
         let name = prm.name.clone();
@@ -60,7 +64,7 @@ impl P<'_> {
             {
                 prm.name = var.to_string();
                 flat.components[i].parameters.push(prm);
-                return Ok(());
+                return;
             }
         }
         for s in systems {
@@ -73,7 +77,7 @@ impl P<'_> {
                 if flat.ports.contains_key(&inner) {
                     prm.name = inner.clone();
                     flat.port_values.insert(inner, prm);
-                    return Ok(());
+                    return;
                 }
                 // Deeper names: find the component whose full name prefixes it.
                 for c in flat.components.iter_mut().rev() {
@@ -83,19 +87,13 @@ impl P<'_> {
                     {
                         prm.name = var.to_string();
                         c.parameters.push(prm);
-                        return Ok(());
+                        return;
                     }
                 }
             }
         }
-        Err(Error::Xml {
-            path: prm.path.clone(),
-            line: Some(prm.line),
-            message: format!(
-                "parameter {name} of a binding of system {}: no connector or element of that name",
-                prefix_name(prefix)
-            ),
-        })
+        prm.name = full;
+        flat.unresolved.push(prm);
     }
 
     /// Turns the collected edges into component-to-component connections and hands values

@@ -17,6 +17,53 @@ pub struct LoadedSsp {
     pub ssd: Ssd,
     pub fmus: BTreeMap<String, Arc<Fmu>>,
     pub builder: SystemBuilder,
+    /// Per parameter set, in the order of the sets' first ignored parameter: the names that
+    /// resolve to no variable of the system and were not applied.
+    pub ignored: Vec<IgnoredParameters>,
+}
+
+/// The parameters of one parameter set that name nothing of the system. SSP 1.0 section
+/// 5.3.5 (the text of `ssd:ParameterBinding`): names of a parameter source that match no
+/// variable of the FMU, or no hierarchical name of the system, "are ignored". A parameter set
+/// may thus serve several systems; the loader applies what resolves and warns once per set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IgnoredParameters {
+    pub set: ParameterSetOrigin,
+    /// Hierarchical names (`component.variable`, or the system-level name), in file order.
+    pub names: Vec<String>,
+}
+
+/// How many ignored names a warning shows (validate lists them all).
+const IGNORED_SHOWN: usize = 5;
+
+impl IgnoredParameters {
+    fn group(unresolved: impl IntoIterator<Item = (ParameterSetOrigin, String)>) -> Vec<Self> {
+        let mut out: Vec<IgnoredParameters> = Vec::new();
+        for (set, name) in unresolved {
+            match out.iter_mut().find(|g| g.set == set) {
+                Some(g) => g.names.push(name),
+                None => out.push(IgnoredParameters {
+                    set,
+                    names: vec![name],
+                }),
+            }
+        }
+        out
+    }
+
+    /// The one warning line of this set: the count and the first names.
+    pub fn warning(&self) -> String {
+        let n = self.names.len();
+        let shown = self.names[..n.min(IGNORED_SHOWN)].join(", ");
+        let more = if n > IGNORED_SHOWN { ", ..." } else { "" };
+        format!(
+            "{}: {n} parameter{} name{} no variable of the system and {} ignored (SSP 1.0 section 5.3.5): {shown}{more}",
+            self.set,
+            if n == 1 { "" } else { "s" },
+            if n == 1 { "s" } else { "" },
+            if n == 1 { "is" } else { "are" },
+        )
+    }
 }
 
 /// Loads a `.ssp` archive or a bare `.ssd` file, loads its FMUs, checks connectors and
@@ -111,6 +158,11 @@ pub fn load_with(
     // Each component's FMU (a replaced component no longer shares its source's).
     let mut comp_fmu: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
     let mut builder = SystemBuilder::new();
+    let mut unresolved: Vec<(ParameterSetOrigin, String)> = ssd
+        .unresolved
+        .iter()
+        .map(|p| (p.set.clone(), p.name.clone()))
+        .collect();
     for c in &ssd.components {
         if let Some(r) = replacements.iter().find(|r| r.component == c.name) {
             let label = format!("--replace {}={}", r.component, r.fmu.display());
@@ -158,7 +210,7 @@ pub fn load_with(
             fmus.insert(r.fmu.display().to_string(), fmu.clone());
             comp_fmu.insert(c.name.clone(), fmu.clone());
             builder.component(&c.name, fmu.clone());
-            bind_parameters(&mut builder, &kept, &fmu)?;
+            bind_parameters(&mut builder, &kept, &fmu, &mut unresolved)?;
             continue;
         }
         let fmu = match fmus.get(&c.source) {
@@ -183,7 +235,11 @@ pub fn load_with(
         check_connectors(c, &fmu)?;
         comp_fmu.insert(c.name.clone(), fmu.clone());
         builder.component(&c.name, fmu.clone());
-        bind_parameters(&mut builder, c, &fmu)?;
+        bind_parameters(&mut builder, c, &fmu, &mut unresolved)?;
+    }
+    let ignored = IgnoredParameters::group(unresolved);
+    for g in &ignored {
+        log::warn!(target: "master", "{}", g.warning());
     }
     let fmu_of = |el: &str| comp_fmu.get(el);
     for con in &ssd.connections {
@@ -276,7 +332,12 @@ pub fn load_with(
     if let Some(o) = &ssd.execution.order {
         builder.order(o.clone());
     }
-    Ok(LoadedSsp { ssd, fmus, builder })
+    Ok(LoadedSsp {
+        ssd,
+        fmus,
+        builder,
+        ignored,
+    })
 }
 
 /// The engine's form of a connection's transformation, checked against the types of the
@@ -359,18 +420,25 @@ fn resolve_transformation(
     })
 }
 
-/// Sets a component's parameter bindings on the builder (enumeration items by name).
-fn bind_parameters(builder: &mut SystemBuilder, c: &SsdComponent, fmu: &Fmu) -> Result<()> {
+/// Sets a component's parameter bindings on the builder (enumeration items by name). A name
+/// the FMU has no variable of goes to `unresolved` as `component.name` (SSP 1.0 section
+/// 5.3.5: ignored).
+fn bind_parameters(
+    builder: &mut SystemBuilder,
+    c: &SsdComponent,
+    fmu: &Fmu,
+    unresolved: &mut Vec<(ParameterSetOrigin, String)>,
+) -> Result<()> {
     for prm in &c.parameters {
         let at = |m: String| Error::Xml {
             path: prm.path.clone(),
             line: Some(prm.line),
             message: format!("component {}: parameter {}: {m}", c.name, prm.name),
         };
-        let var = fmu
-            .md
-            .variable(&prm.name)
-            .ok_or_else(|| at("the FMU has no variable of that name".into()))?;
+        let Some(var) = fmu.md.variable(&prm.name) else {
+            unresolved.push((prm.set.clone(), format!("{}.{}", c.name, prm.name)));
+            continue;
+        };
         let value = if prm.value.enumeration {
             let Value::String(item) = &prm.value.value else {
                 unreachable!("enumeration values are item names")

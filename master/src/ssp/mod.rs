@@ -19,7 +19,7 @@ mod parameters;
 mod parse;
 mod transformation;
 
-pub use load::{load, load_with, LoadedSsp, Replacement};
+pub use load::{load, load_with, IgnoredParameters, LoadedSsp, Replacement};
 
 use crate::import::model_description::{Value, VarType};
 use crate::system::Algorithm;
@@ -179,6 +179,34 @@ pub struct SsdParameter {
     /// File and line of the `<ssv:Parameter>` (or of the connection that handed it on).
     pub path: PathBuf,
     pub line: usize,
+    /// The parameter set it comes from.
+    pub set: ParameterSetOrigin,
+}
+
+/// Where a parameter set is bound: the `<ssd:ParameterBinding>` and the `.ssv` file it names,
+/// if any. Parameters that resolve to nothing are reported per parameter set.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct ParameterSetOrigin {
+    /// File and line of the `<ssd:ParameterBinding>`.
+    pub path: PathBuf,
+    pub line: usize,
+    /// The `.ssv` file of `source`; None for inline `<ssd:ParameterValues>`.
+    pub source: Option<PathBuf>,
+}
+
+impl std::fmt::Display for ParameterSetOrigin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.source {
+            Some(s) => write!(f, "parameter set {}", s.display())?,
+            None => write!(f, "inline parameter set")?,
+        }
+        write!(
+            f,
+            " (ParameterBinding at {}:{})",
+            self.path.display(),
+            self.line
+        )
+    }
 }
 
 /// One `<Component>` (nested systems are flattened: their components are named
@@ -229,4 +257,7 @@ pub struct Ssd {
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
     pub execution: Execution,
+    /// Parameters of the systems' own bindings that name no connector or element (SSP 1.0
+    /// section 5.3.5: ignored), with their hierarchical names.
+    pub unresolved: Vec<SsdParameter>,
 }

@@ -38,6 +38,11 @@ impl P<'_> {
                 None => None,
             };
             let mut params = Vec::new();
+            let mut origin = ParameterSetOrigin {
+                path: self.path.to_path_buf(),
+                line: b.line,
+                source: None,
+            };
             if let Some(src) = b.attr("source").filter(|s| !s.is_empty()) {
                 let file = self.base.join(src.strip_prefix("file:").unwrap_or(src));
                 let text = std::fs::read_to_string(&file).map_err(|e| Error::io(&file, e))?;
@@ -46,12 +51,13 @@ impl P<'_> {
                     path: &file,
                     base: self.base,
                 };
-                sub.parameter_set(&set, &mut params)?;
+                origin.source = Some(file.clone());
+                sub.parameter_set(&set, &origin, &mut params)?;
             } else if let Some(set) = b
                 .child("ParameterValues")
                 .and_then(|v| v.child("ParameterSet"))
             {
-                self.parameter_set(set, &mut params)?;
+                self.parameter_set(set, &origin, &mut params)?;
             }
             for mut prm in params {
                 match &mapping {
@@ -153,7 +159,12 @@ impl P<'_> {
         Ok(out)
     }
 
-    pub(super) fn parameter_set(&self, set: &Element, out: &mut Vec<SsdParameter>) -> Result<()> {
+    pub(super) fn parameter_set(
+        &self,
+        set: &Element,
+        origin: &ParameterSetOrigin,
+        out: &mut Vec<SsdParameter>,
+    ) -> Result<()> {
         if set.name != "ParameterSet" {
             return Err(self.err(
                 set.line,
@@ -203,6 +214,7 @@ impl P<'_> {
                 },
                 path: self.path.to_path_buf(),
                 line: p.line,
+                set: origin.clone(),
             });
         }
         Ok(())

@@ -92,6 +92,7 @@ impl Ssd {
             start_time,
             stop_time,
             execution,
+            unresolved: flat.unresolved,
         })
     }
 }
@@ -235,7 +236,7 @@ impl P<'_> {
         // elements (SSP 1.0 section 5.3.5); they apply after the elements' own bindings.
         if let Some(pb) = sys.child("ParameterBindings") {
             for prm in self.bindings(pb)? {
-                self.bind(prm, prefix, &comps, &systems, flat)?;
+                self.bind(prm, prefix, &comps, &systems, flat);
             }
         }
         Ok(())

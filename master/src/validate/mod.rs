@@ -28,14 +28,25 @@ const MAX_XML_BYTES: u64 = 64 << 20;
 /// The largest binary extracted for the function checks.
 const MAX_BINARY_BYTES: u64 = 1 << 30;
 
-/// Validates an FMU or a system; returns the problems, each a line without the file name.
-pub fn validate(path: &Path) -> Vec<String> {
+/// What `validate` found: problems (the file is not valid) and warnings (it is, but something
+/// in it is ignored), each a line without the file name.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Findings {
+    pub problems: Vec<String>,
+    pub warnings: Vec<String>,
+}
+
+/// Validates an FMU or a system.
+pub fn validate(path: &Path) -> Findings {
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     match ext.as_str() {
         "ssp" | "ssd" => validate_system(path),
-        _ => validate_fmu(path),
+        _ => Findings {
+            problems: validate_fmu(path),
+            warnings: Vec::new(),
+        },
     }
 }

@@ -5,8 +5,14 @@ use super::binary::read_limited;
 use super::model_description::type_element;
 use super::*;
 
-/// Validates a `.ssp` archive or a bare `.ssd` (next to its FMUs).
-pub fn validate_system(path: &Path) -> Vec<String> {
+/// Validates a `.ssp` archive or a bare `.ssd` (next to its FMUs). Parameters of a parameter
+/// set that name nothing of the system are warnings, every one listed (SSP 1.0 section 5.3.5:
+/// they are ignored).
+pub fn validate_system(path: &Path) -> Findings {
+    let problems = |p: Vec<String>| Findings {
+        problems: p,
+        warnings: Vec::new(),
+    };
     let tmp;
     let (ssd_path, base) = if path
         .extension()
@@ -14,11 +20,11 @@ pub fn validate_system(path: &Path) -> Vec<String> {
     {
         tmp = match tempfile::Builder::new().prefix("gos-validate-").tempdir() {
             Ok(t) => t,
-            Err(e) => return vec![format!("cannot create a temporary folder: {e}")],
+            Err(e) => return problems(vec![format!("cannot create a temporary folder: {e}")]),
         };
         if let Err(e) = crate::import::unzip(path, tmp.path(), crate::import::DEFAULT_UNPACK_LIMIT)
         {
-            return vec![e.to_string()];
+            return problems(vec![e.to_string()]);
         }
         (
             tmp.path().join("SystemStructure.ssd"),
@@ -34,28 +40,47 @@ pub fn validate_system(path: &Path) -> Vec<String> {
     };
     let text = match std::fs::read_to_string(&ssd_path) {
         Ok(t) => t,
-        Err(e) => return vec![format!("SystemStructure.ssd: {e}")],
+        Err(e) => return problems(vec![format!("SystemStructure.ssd: {e}")]),
     };
     let root = match xmltree::parse(&text, Path::new("SystemStructure.ssd")) {
         Ok(r) => r,
-        Err(e) => return vec![e.to_string()],
+        Err(e) => return problems(vec![e.to_string()]),
     };
     let Some(system) = root.child("System") else {
-        return vec![format!("SystemStructure.ssd:{}: no <System>", root.line)];
+        return problems(vec![format!(
+            "SystemStructure.ssd:{}: no <System>",
+            root.line
+        )]);
     };
     let mut v = SystemCheck {
         base,
         problems: Vec::new(),
+        warnings: Vec::new(),
         components: BTreeSet::new(),
     };
     v.system(system, "");
     if v.problems.is_empty() {
-        // What the loader finds beyond these checks (values, .ssv and .ssm files, mappings).
-        if let Err(e) = crate::ssp::load(path) {
-            v.problems.push(format!("loading as simulate would: {e}"));
+        // What the loader finds beyond these checks (values, .ssv and .ssm files, mappings);
+        // its list of ignored parameters is complete, so it replaces the inline checks'.
+        match crate::ssp::load(path) {
+            Err(e) => v.problems.push(format!("loading as simulate would: {e}")),
+            Ok(loaded) => {
+                v.warnings = loaded
+                    .ignored
+                    .iter()
+                    .flat_map(|g| {
+                        g.names.iter().map(move |n| {
+                            format!("{}: parameter {n} names no variable of the system: ignored (SSP 1.0 section 5.3.5)", g.set)
+                        })
+                    })
+                    .collect();
+            }
         }
     }
-    v.problems
+    Findings {
+        problems: v.problems,
+        warnings: v.warnings,
+    }
 }
 
 /// A connector: its kind and type element ("" where the SSD gives none).
@@ -75,6 +100,7 @@ enum Elem {
 struct SystemCheck {
     base: PathBuf,
     problems: Vec<String>,
+    warnings: Vec<String>,
     /// Flattened names (`inner.c`) of every component.
     components: BTreeSet<String>,
 }
@@ -177,8 +203,8 @@ impl SystemCheck {
         self.connections(system, &own, &elems);
         for (name, prm) in binding_names(system) {
             if !addressable.contains(&name) {
-                self.problems.push(format!(
-                    "{}: system parameter binding {name} names no connector of the system or variable of its elements",
+                self.warnings.push(format!(
+                    "{}: system parameter binding {name} names no connector of the system or variable of its elements: ignored (SSP 1.0 section 5.3.5)",
                     at(prm)
                 ));
             }
@@ -245,8 +271,8 @@ impl SystemCheck {
         if !mapped {
             for (pn, prm) in binding_names(c) {
                 if !vars.contains_key(&pn) {
-                    self.problems.push(format!(
-                        "{}: component {name}: parameter binding {pn} is not a variable of its FMU",
+                    self.warnings.push(format!(
+                        "{}: component {name}: parameter binding {pn} is not a variable of its FMU: ignored (SSP 1.0 section 5.3.5)",
                         at(prm)
                     ));
                 }
