@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{c2265d1f-104a-50ef-bf23-a1bb4ff2f182}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{8c513b12-d1ba-513d-acb1-b46f86e7fc3b}" description="Anthropomorphic hand with 15 position-servo joints (rapier3d) onto whose palm spheres are dropped" generationTool="gos-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"/>
@@ -151,79 +151,99 @@
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="physics_step" valueReference="30" description="Internal physics step; h must be a whole multiple" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0001" max="0.1" start="0.01"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="noise" valueReference="31" description="Colored sensor noise amplitude sigma (tau = 0.1)" causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="10.0" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="seed" valueReference="2" description="Seed of the sensor noise and the drop offsets" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objects_lost" valueReference="2" description="Number of balls that fell below the palm (lost)" causality="output" variability="discrete" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="object_in_play" valueReference="1" description="A ball is in play (dropped and not yet removed)" causality="output" variability="discrete" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="object_x" valueReference="30" description="x of the centre of the ball in play (0 when none); the palm spans -0.9..0.9" causality="output" variability="continuous" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="joint_range" valueReference="32" description="Joint range from straight (0) to fully curled (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="deg" min="0.0" max="180.0" start="72.0"/>
+    <ScalarVariable name="object_y" valueReference="31" description="Height of the centre of the ball in play (0 when none); the palm&apos;s top is at 0.15" causality="output" variability="continuous" initial="exact">
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="servo_gain" valueReference="33" description="Position servo: target joint velocity = gain * angle error (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
+    <ScalarVariable name="object_z" valueReference="32" description="z of the centre of the ball in play (0 when none); the fingers leave the palm at z = 0.9" causality="output" variability="continuous" initial="exact">
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="servo_max_speed" valueReference="34" description="Largest joint velocity the servo commands (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" max="1000.0" start="5.0"/>
+    <ScalarVariable name="physics_step" valueReference="33" description="Internal physics step; h must be a whole multiple" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="servo_torque" valueReference="35" description="Torque limit of each joint motor (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="10000.0" start="5.0"/>
+    <ScalarVariable name="noise" valueReference="34" description="Colored sensor noise amplitude sigma (tau = 0.1)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="segment_density" valueReference="36" description="Density of the finger segments (palm fixed)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="1000.0" start="0.25"/>
+    <ScalarVariable name="seed" valueReference="3" description="Seed of the sensor noise and the drop offsets" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="solver_substeps" valueReference="3" description="rapier solver substeps per physics step" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="16" start="1"/>
+    <ScalarVariable name="joint_range" valueReference="35" description="Joint range from straight (0) to fully curled (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="0.0" max="180.0" start="72.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="drop_start" valueReference="37" description="Drops begin at this time (the experiments&apos; settle time)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.0" max="1000000000.0" start="300.0"/>
+    <ScalarVariable name="servo_gain" valueReference="36" description="Position servo: target joint velocity = gain * angle error (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="drops_enabled" valueReference="1" description="Whether balls are dropped" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="servo_max_speed" valueReference="37" description="Largest joint velocity the servo commands (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" max="1000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="drop_delay" valueReference="38" description="Time the hand must be empty before the next drop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1000000000.0" start="3.0"/>
+    <ScalarVariable name="servo_torque" valueReference="38" description="Torque limit of each joint motor (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="objects_per_trial" valueReference="4" description="Number of drops in a trial (one run)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1000000" start="10"/>
+    <ScalarVariable name="segment_density" valueReference="39" description="Density of the finger segments (palm fixed)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.001" max="1000.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="hold_time" valueReference="39" description="A ball is removed this long after its drop (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1000000000.0" start="10.0"/>
+    <ScalarVariable name="solver_substeps" valueReference="4" description="rapier solver substeps per physics step" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="16" start="1"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="place_window" valueReference="40" description="A ball counts as placed if at rest on the palm within this time of its drop (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1000000000.0" start="5.0"/>
+    <ScalarVariable name="drop_start" valueReference="40" description="Drops begin at this time (the experiments&apos; settle time)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000.0" start="300.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="ball_radius" valueReference="41" description="Radius of the dropped sphere (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="0.9" start="0.5"/>
+    <ScalarVariable name="drops_enabled" valueReference="2" description="Whether balls are dropped" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="ball_mass" valueReference="42" description="Mass of the dropped sphere" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-6" max="1000.0" start="0.3"/>
+    <ScalarVariable name="drop_delay" valueReference="41" description="Time the hand must be empty before the next drop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="drop_height" valueReference="43" description="Height of the ball&apos;s centre above the palm&apos;s top face at the drop" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1000.0" start="2.5"/>
+    <ScalarVariable name="objects_per_trial" valueReference="5" description="Number of drops in a trial (one run)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="drop_offset" valueReference="44" description="Largest horizontal drop offset from the palm&apos;s centre (uniform, x and z)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hold_time" valueReference="42" description="A ball is removed this long after its drop (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="place_window" valueReference="43" description="A ball counts as placed if at rest on the palm within this time of its drop (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="ball_radius" valueReference="44" description="Radius of the dropped sphere (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="0.9" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="ball_mass" valueReference="45" description="Mass of the dropped sphere" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-6" max="1000.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="drop_height" valueReference="46" description="Height of the ball&apos;s centre above the palm&apos;s top face at the drop" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1000.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="drop_offset" valueReference="47" description="Largest horizontal drop offset from the palm&apos;s centre (uniform, x and z)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="0.9" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -247,23 +267,28 @@
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="16" dependencies="35 36"/>
-      <Unknown index="17" dependencies="35 36"/>
-      <Unknown index="18" dependencies="35 36"/>
-      <Unknown index="19" dependencies="35 36"/>
-      <Unknown index="20" dependencies="35 36"/>
-      <Unknown index="21" dependencies="35 36"/>
-      <Unknown index="22" dependencies="35 36"/>
-      <Unknown index="23" dependencies="35 36"/>
-      <Unknown index="24" dependencies="35 36"/>
-      <Unknown index="25" dependencies="35 36"/>
-      <Unknown index="26" dependencies="35 36"/>
-      <Unknown index="27" dependencies="35 36"/>
-      <Unknown index="28" dependencies="35 36"/>
-      <Unknown index="29" dependencies="35 36"/>
-      <Unknown index="30" dependencies="35 36"/>
+      <Unknown index="16" dependencies="40 41"/>
+      <Unknown index="17" dependencies="40 41"/>
+      <Unknown index="18" dependencies="40 41"/>
+      <Unknown index="19" dependencies="40 41"/>
+      <Unknown index="20" dependencies="40 41"/>
+      <Unknown index="21" dependencies="40 41"/>
+      <Unknown index="22" dependencies="40 41"/>
+      <Unknown index="23" dependencies="40 41"/>
+      <Unknown index="24" dependencies="40 41"/>
+      <Unknown index="25" dependencies="40 41"/>
+      <Unknown index="26" dependencies="40 41"/>
+      <Unknown index="27" dependencies="40 41"/>
+      <Unknown index="28" dependencies="40 41"/>
+      <Unknown index="29" dependencies="40 41"/>
+      <Unknown index="30" dependencies="40 41"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

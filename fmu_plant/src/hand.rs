@@ -105,6 +105,8 @@ pub struct HandSim {
     empty_since: f64,
     dropped: i32,
     placed: i32,
+    /// Balls that fell below the palm (lost), placed or not.
+    lost: i32,
     #[serde(skip)]
     events: Vec<(f64, BallEvent)>,
 }
@@ -223,6 +225,7 @@ impl HandSim {
             empty_since: start_time,
             dropped: 0,
             placed: 0,
+            lost: 0,
             events: Vec::new(),
         })
     }
@@ -498,6 +501,9 @@ impl HandSim {
             );
             self.ball = None;
             self.empty_since = t;
+            if fell_off {
+                self.lost += 1;
+            }
             self.events.push((
                 t,
                 if fell_off {
@@ -567,6 +573,11 @@ impl HandSim {
     /// Number of balls placed so far.
     pub fn objects_placed(&self) -> i32 {
         self.placed
+    }
+
+    /// Number of balls that fell below the palm so far.
+    pub fn objects_lost(&self) -> i32 {
+        self.lost
     }
 
     /// Ball events since the last call (time, event), oldest first; not part of the state.

@@ -2,7 +2,8 @@
 //!
 //! Its variables are three groups declared in this order: [`HandInputs`] (`motor[1..15]`,
 //! position servo commands, −1 = open), [`HandOutputs`] (`angle[1..15]`, normalized joint
-//! angles + colored noise, `object_present`, `objects_dropped`, `objects_placed`) and
+//! angles + colored noise, `object_present`, `objects_dropped`, `objects_placed`,
+//! `objects_lost`, the ball's `object_in_play` and centre `object_x/y/z`) and
 //! [`HandParams`]. Joints in the order of [`crate::hand`].
 
 use crate::hand::{HandParams, HandSim, N_JOINTS};
@@ -37,16 +38,38 @@ pub struct HandOutputs {
     /// Number of balls that came to rest on the palm within place_window
     #[fmi(start = 0)]
     pub objects_placed: i32,
+    /// Number of balls that fell below the palm (lost)
+    #[fmi(start = 0)]
+    pub objects_lost: i32,
+    /// A ball is in play (dropped and not yet removed)
+    #[fmi(start = false)]
+    pub object_in_play: bool,
+    /// x of the centre of the ball in play (0 when none); the palm spans -0.9..0.9
+    #[fmi(start = 0.0)]
+    pub object_x: f64,
+    /// Height of the centre of the ball in play (0 when none); the palm's top is at 0.15
+    #[fmi(start = 0.0)]
+    pub object_y: f64,
+    /// z of the centre of the ball in play (0 when none); the fingers leave the palm at z = 0.9
+    #[fmi(start = 0.0)]
+    pub object_z: f64,
 }
 
 impl HandOutputs {
     /// What `sim` reports now; reading the sensors advances the noise by one sample.
     fn sense(sim: &mut HandSim) -> Self {
+        let ball = sim.ball_position();
+        let c = ball.unwrap_or([0.0; 3]);
         HandOutputs {
             angle: sim.sense(),
             object_present: sim.object_present(),
             objects_dropped: sim.objects_dropped(),
             objects_placed: sim.objects_placed(),
+            objects_lost: sim.objects_lost(),
+            object_in_play: ball.is_some(),
+            object_x: c[0],
+            object_y: c[1],
+            object_z: c[2],
         }
     }
 }

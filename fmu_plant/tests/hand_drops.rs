@@ -34,6 +34,7 @@ fn ball_dropped_onto_the_open_hand_is_placed() {
     assert_eq!(sim.objects_placed(), 3, "{ev:?}");
     // Each placed ball stays until hold_time (none falls off the open palm).
     assert!(!ev.iter().any(|e| e.1 == BallEvent::FellOff), "{ev:?}");
+    assert_eq!(sim.objects_lost(), 0);
 }
 
 #[test]
@@ -44,6 +45,11 @@ fn ball_dropped_onto_the_closed_hand_is_not_placed() {
     // They were deflected by the curled fingers and fell off, well before hold_time.
     let falls = ev.iter().filter(|e| e.1 == BallEvent::FellOff).count();
     assert_eq!(falls, 3, "{ev:?}");
+    assert_eq!(
+        sim.objects_lost(),
+        3,
+        "the FMU's objects_lost counts the falls"
+    );
 }
 
 #[test]
