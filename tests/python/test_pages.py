@@ -311,18 +311,9 @@ def test_hand_experiment_page_shows_the_summary_and_the_placements(watched, hand
 
 
 def losses(cols):
-    """The times the object left the hand before it was placed: object_present from 1 to 0 with no
-    placement since the ball's drop (the CSV has a row at every step where one of them changed)."""
-    out, placed_ball = [], False
-    t, present, dropped, placed = cols["time"], cols["object_present"], cols["objects_dropped"], cols["objects_placed"]
-    for i in range(1, len(t)):
-        if dropped[i] > dropped[i - 1]:
-            placed_ball = False
-        if placed[i] > placed[i - 1]:
-            placed_ball = True
-        if present[i - 1] > 0 and not present[i] > 0 and not placed_ball:
-            out.append((i, t[i]))
-    return out
+    """The rows where the plant counted a loss (objects_lost: the ball fell below the palm)."""
+    t, lost = cols["time"], cols["objects_lost"]
+    return [(i, t[i]) for i in range(1, len(t)) if lost[i] > lost[i - 1]]
 
 
 def test_hand_replay_drops_the_object_exactly_at_the_recorded_losses(watched, hand):
@@ -340,12 +331,14 @@ def test_hand_replay_drops_the_object_exactly_at_the_recorded_losses(watched, ha
         assert len(placed) == cols["objects_placed"][-1]
         k = [r["setup"] for r in page.evaluate("window.replayState.runs")].index(setup)
         for i, t in lost:
-            # In the hand on the row before, gone from the palm at the loss's own time.
+            # Drawn at its recorded centre on the row before, gone at the loss's own time.
             page.evaluate(f"window.replay.seek({cols['time'][i - 1]})")
-            assert page.evaluate(f"window.replayState.runs[{k}].onPalm") is True
+            ball = page.evaluate(f"window.replayState.runs[{k}].ball")
+            assert ball["x"] == pytest.approx(cols["object_x"][i - 1], abs=5e-4)
+            assert ball["z"] == pytest.approx(cols["object_z"][i - 1], abs=5e-4)
             page.evaluate(f"window.replay.seek({t})")
             r = page.evaluate(f"window.replayState.runs[{k}]")
-            assert r["onPalm"] is False and r["time"] == pytest.approx(t, abs=5e-4)
+            assert r["objectDrawn"] is False and r["time"] == pytest.approx(t, abs=5e-4)
         n_lost += len(lost)
     assert n_lost > 0, "no loss to check: the direct hand placed every object"
     page.evaluate("window.replay.seek(330)")

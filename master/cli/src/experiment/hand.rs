@@ -245,16 +245,27 @@ fn placement(
 /// steps they happened in).
 const TRACE_EVERY: u64 = 5;
 
+/// The plant's variables of the ball whose changes are events (a row at each step they change),
+/// as many of them as the plant has.
+const EVENTS: [&str; 5] = [
+    PRESENT,
+    DROPPED,
+    PLACED,
+    "plant.objects_lost",
+    "plant.object_in_play",
+];
+
 /// The trace CSV of a placement trial (`trials/placement_<setup>_trial<NN>.csv`): the plant's
-/// joint angles, `object_present`, `objects_dropped`, `objects_placed`, and where the setup has
-/// the framework, the schedule's p and q (`post.p[1]`, `post.q[1]`: the schedule gives every
-/// channel the same, docs/design.md §4.6). What the hand replay draws.
+/// joint angles, `object_present`, `objects_dropped`, `objects_placed`, `objects_lost`,
+/// `object_in_play`, the ball's centre `object_x/y/z`, and where the setup has the framework,
+/// the schedule's p and q (`post.p[1]`, `post.q[1]`: the schedule gives every channel the same,
+/// docs/design.md §4.6). What the hand replay draws.
 struct Trace {
     csv: CsvWriter,
     refs: Vec<master::VarRef>,
-    /// Indices in `refs` of object_present, objects_dropped, objects_placed.
-    events: [usize; 3],
-    last: [f64; 3],
+    /// Indices in `refs` of the variables of [`EVENTS`] the plant has.
+    events: Vec<usize>,
+    last: Vec<f64>,
     last_time: f64,
     row: Vec<f64>,
 }
@@ -265,8 +276,18 @@ impl Trace {
             .map(|i| format!("plant.angle[{i}]"))
             .take_while(|n| sys.var(n).is_ok())
             .collect();
-        let events = [names.len(), names.len() + 1, names.len() + 2];
-        names.extend([PRESENT, DROPPED, PLACED].map(String::from));
+        let mut events = Vec::new();
+        for e in EVENTS {
+            if sys.var(e).is_ok() {
+                events.push(names.len());
+                names.push(e.to_string());
+            }
+        }
+        for c in ["plant.object_x", "plant.object_y", "plant.object_z"] {
+            if sys.var(c).is_ok() {
+                names.push(c.to_string());
+            }
+        }
         if sys.var("post.p[1]").is_ok() {
             names.extend(["post.p[1]".to_string(), "post.q[1]".to_string()]);
         }
@@ -291,8 +312,8 @@ impl Trace {
             csv,
             row: Vec::with_capacity(refs.len()),
             refs,
+            last: vec![f64::NAN; events.len()],
             events,
-            last: [f64::NAN; 3],
             last_time: f64::NAN,
         })
     }
@@ -312,9 +333,15 @@ impl Trace {
                 Value::String(_) => f64::NAN,
             });
         }
-        let now = self.events.map(|j| self.row[j]);
-        if due || now != self.last {
-            self.last = now;
+        let changed = self
+            .events
+            .iter()
+            .zip(&self.last)
+            .any(|(&j, &was)| self.row[j] != was);
+        if due || changed {
+            for (last, &j) in self.last.iter_mut().zip(&self.events) {
+                *last = self.row[j];
+            }
             self.last_time = sys.time();
             self.csv.row(sys.time(), &self.row)?;
         }

@@ -24,11 +24,17 @@
     // step where one of them changed, so each event has the time of its step).
     r.events = [];
     const present = r.cols.object_present, dropped = r.cols.objects_dropped, placed = r.cols.objects_placed;
+    const lost = r.cols.objects_lost, inPlay = r.cols.object_in_play;
     let ballPlaced = false;
     for (let i = 1; i < r.t.length; i++) {
       if (dropped[i] > dropped[i - 1]) { r.events.push({ kind: "drop", t: r.t[i] }); ballPlaced = false; }
       if (placed[i] > placed[i - 1]) { r.events.push({ kind: "placed", t: r.t[i] }); ballPlaced = true; }
-      if (present[i - 1] > 0 && !(present[i] > 0)) {
+      if (lost && inPlay) {
+        // The plant counts the losses (a ball below the palm) and says when a ball is in play.
+        if (lost[i] > lost[i - 1]) r.events.push({ kind: "lost", t: r.t[i] });
+        else if (inPlay[i - 1] > 0 && !(inPlay[i] > 0)) r.events.push({ kind: "removed", t: r.t[i] });
+      } else if (present[i - 1] > 0 && !(present[i] > 0)) {
+        // An older plant without them: leaving the hand unplaced is the loss.
         r.events.push({ kind: ballPlaced ? "removed" : "lost", t: r.t[i] });
       }
     }
@@ -66,10 +72,11 @@
     ctx.clearRect(0, 0, c.width, c.height);
     const cx = 170, cy = 230, S = 60;
     ctx.fillStyle = "#ffe0b2"; ctx.strokeStyle = "#8d6e63"; ctx.lineWidth = 2;
-    ctx.fillRect(cx - 1.0 * S, cy - 0.9 * S, 2.0 * S, 1.8 * S);
-    ctx.strokeRect(cx - 1.0 * S, cy - 0.9 * S, 2.0 * S, 1.8 * S);
+    // The palm: x and z from -0.9 to 0.9 (the plant's variable descriptions), +z towards the fingers.
+    ctx.fillRect(cx - 0.9 * S, cy - 0.9 * S, 1.8 * S, 1.8 * S);
+    ctx.strokeRect(cx - 0.9 * S, cy - 0.9 * S, 1.8 * S, 1.8 * S);
     const angles = r.angles.map((k) => r.cols[k][i]);
-    const bases = [[-1.0, 0.3, Math.PI], [-0.675, -0.9, -Math.PI / 2], [-0.225, -0.9, -Math.PI / 2],
+    const bases = [[-0.9, 0.3, Math.PI], [-0.675, -0.9, -Math.PI / 2], [-0.225, -0.9, -Math.PI / 2],
       [0.225, -0.9, -Math.PI / 2], [0.675, -0.9, -Math.PI / 2]];
     for (let d = 0; d < 5 && 3 * d + 2 < angles.length; d++) {
       let [x, y, dir] = bases[d];
@@ -85,9 +92,16 @@
       ctx.stroke();
     }
     const present = r.cols.object_present[i] > 0;
-    if (present) {
-      ctx.beginPath(); ctx.arc(cx, cy, 0.45 * S, 0, 2 * Math.PI);
-      ctx.fillStyle = "rgba(198,40,40,0.75)"; ctx.fill();
+    const hasPos = !!r.cols.object_x;
+    const inPlay = hasPos ? r.cols.object_in_play[i] > 0 : present;
+    let ball = null;
+    if (inPlay) {
+      // From above at the recorded centre (x, z); the higher, the larger (a cue for its height y).
+      const x = hasPos ? r.cols.object_x[i] : 0, y = hasPos ? r.cols.object_y[i] : 0.5, z = hasPos ? r.cols.object_z[i] : 0;
+      const rad = S * 0.3 * (1 + 0.25 * Math.max(0, y));
+      ctx.beginPath(); ctx.arc(cx + x * S, cy - z * S, rad, 0, 2 * Math.PI);
+      ctx.fillStyle = present ? "rgba(198,40,40,0.8)" : "rgba(120,120,120,0.6)"; ctx.fill();
+      ball = { x, y, z, px: cx + x * S, py: cy - z * S };
     }
     // The 15 joint angles as bars (−1 .. 1).
     const bx = 330, by = 20, bw = 170, bh = 18;
@@ -101,7 +115,7 @@
       ctx.fillStyle = "#333";
       ctx.fillText(DIGITS[Math.floor(k / 3)] + " " + (k % 3 + 1), bx - 4, y + 13);
     });
-    return { present, onPalm: present, angles };
+    return { present, inPlay, objectDrawn: ball !== null, ball, angles };
   }
 
   const bands = [];
@@ -168,7 +182,7 @@
       const s = drawHand(r, i);
       const dropped = r.cols.objects_dropped[i], placed = r.cols.objects_placed[i];
       r.info.textContent = "t " + r.t[i].toFixed(2) + " s · dropped " + dropped + " · placed " + placed +
-        (s.present ? " · object in the hand" : "") + (r.cols.p ? " · p " + r.cols.p[i] + " q " + r.cols.q[i] : "");
+        (s.present ? " · object in the hand" : "") + (s.ball ? " · height " + s.ball.y.toFixed(2) : "") + (r.cols.p ? " · p " + r.cols.p[i] + " q " + r.cols.q[i] : "");
       return Object.assign(s, { setup: r.setup, row: i, time: r.t[i], dropped, placed });
     });
     const ctx = timeline.getContext("2d");
