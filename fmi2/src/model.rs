@@ -280,6 +280,7 @@ impl SpecBuilder {
                     tolerance: None,
                 },
                 log_categories: Vec::new(),
+                once_per_process: false,
                 guid: String::new(),
                 xml: String::new(),
             },
@@ -304,6 +305,13 @@ impl SpecBuilder {
     /// The `tolerance` attribute of `DefaultExperiment`.
     pub fn default_tolerance(&mut self, tolerance: f64) -> &mut Self {
         self.spec.default_experiment.tolerance = Some(tolerance);
+        self
+    }
+
+    /// Declares `canBeInstantiatedOnlyOncePerProcess="true"` (FMI 2.0, 4.3.1), for models
+    /// that keep process-wide state.
+    pub fn once_per_process(&mut self) -> &mut Self {
+        self.spec.once_per_process = true;
         self
     }
 

@@ -141,6 +141,9 @@ pub struct ModelSpec {
     pub default_experiment: DefaultExperiment,
     /// Extra log categories besides the standard ones (name, description).
     pub log_categories: Vec<(String, String)>,
+    /// `canBeInstantiatedOnlyOncePerProcess` (FMI 2.0, 4.3.1): the model keeps process-wide
+    /// state, so a master must not create a second instance in the same process.
+    pub once_per_process: bool,
     /// `{uuid}` derived from the XML content, filled by [`crate::SpecBuilder::finish`].
     pub guid: String,
     /// The complete modelDescription.xml text, filled by [`crate::SpecBuilder::finish`].

@@ -47,6 +47,19 @@ pub enum Error {
         /// What the FMU logged with the Discard.
         messages: Vec<String>,
     },
+    /// The child process of an isolated instance ended during a call (a signal, an exit, or
+    /// the memory limit's failed allocation): the FMU crashed. The run ends with the rows of
+    /// the steps completed before.
+    #[error("component {instance}: the FMU crashed ({cause}) in {function} at t = {time}{note}")]
+    Crashed {
+        instance: String,
+        function: &'static str,
+        time: f64,
+        /// `SIGSEGV`, `exit status 3`, ...
+        cause: String,
+        /// More about it (the memory limit), or empty.
+        note: String,
+    },
     /// The run was stopped through its [`crate::StopToken`] (in `master`: SIGINT/SIGTERM or
     /// `--timeout`).
     #[error("interrupted at t = {time}")]

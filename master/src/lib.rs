@@ -8,6 +8,7 @@
 //! - [`system`]: [`SystemBuilder`], [`System`], [`Snapshot`].
 //! - [`results`]: [`Recorder`], [`Results`] (in memory), [`CsvWriter`].
 //! - [`simulation`]: [`Simulation`], what `master simulate` does, for any host.
+//! - [`isolate`]: instances in child processes ([`IsolateOptions`]).
 //! - [`StopToken`]: how the caller stops a run (the library installs no signal handler).
 //!
 //! The library prints nothing: its warnings go to the [`log`](https://docs.rs/log) facade
@@ -18,6 +19,7 @@
 pub mod error;
 pub mod import;
 pub mod input;
+pub mod isolate;
 pub mod results;
 pub mod simulation;
 pub mod ssp;
@@ -32,6 +34,7 @@ pub use import::{
     preload_library, Fmu, FmuState, Instance, LoadOptions, LogLevel, ModelDescription,
     ScalarVariable,
 };
+pub use isolate::{IsolateOptions, Isolation};
 pub use results::{CsvWriter, NoRecorder, Recorder, Results, Tee};
 pub use simulation::{RunEnd, SimulateOptions, Simulation};
 pub use stop::StopToken;

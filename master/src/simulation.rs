@@ -49,6 +49,8 @@ pub struct SimulateOptions {
     pub load: LoadOptions,
     /// The token that stops the run (see [`StopToken`]); none: it runs to the stop time.
     pub stop: Option<StopToken>,
+    /// Which instances run in child processes (see [`crate::isolate`]).
+    pub isolate: crate::IsolateOptions,
 }
 
 /// How a run that returned no error ended.
@@ -82,7 +84,9 @@ impl Simulation {
     /// step size.
     pub fn prepare(path: &Path, opts: &SimulateOptions) -> Result<Simulation> {
         let (mut b, name) = crate::load_named_with(path, &opts.replace, &opts.load)?;
-        b.log_level(opts.log_level).define_stop_time(true);
+        b.log_level(opts.log_level)
+            .define_stop_time(true)
+            .isolate(opts.isolate.clone());
         if let Some(t) = opts.start_time {
             b.start_time(t);
         }

@@ -108,12 +108,38 @@ struct SimArgs {
     /// Stop after this many seconds of wall time, as on SIGINT (rows kept, exit status 124).
     #[arg(long, value_name = "SECONDS", value_parser = parse_timeout)]
     timeout: Option<f64>,
+    #[command(flatten)]
+    isolate: IsolateArgs,
     /// Print everything the FMUs log (and switch on their debug logging).
     #[arg(short, long, conflicts_with = "quiet")]
     verbose: bool,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+}
+
+/// `--isolate` and `--isolate-memory` (simulate, experiment, sweep).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct IsolateArgs {
+    /// Run instances in child processes: all, none (default; still every instance beyond the
+    /// first of an FMU declaring canBeInstantiatedOnlyOncePerProcess), off (not even those),
+    /// or COMP,... . A crash, hang or leak of an isolated FMU ends the run with one error line.
+    #[arg(long, value_name = "all|none|off|COMP,...")]
+    pub isolate: Option<String>,
+    /// The most data memory each isolated instance's process may use (e.g. 512M, 2G).
+    #[arg(long, value_name = "SIZE", value_parser = master::import::parse_size)]
+    pub isolate_memory: Option<u64>,
+}
+
+impl IsolateArgs {
+    /// The library's options.
+    pub fn options(&self) -> master::Result<master::IsolateOptions> {
+        Ok(master::IsolateOptions {
+            isolation: self.isolate.as_deref().unwrap_or("none").parse()?,
+            memory_limit: self.isolate_memory,
+            executable: None,
+        })
+    }
 }
 
 fn parse_tolerance(s: &str) -> Result<f64, String> {
@@ -250,6 +276,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
                 .unwrap_or(master::import::DEFAULT_UNPACK_LIMIT),
         },
         stop: Some(crate::signals::token().clone()),
+        isolate: a.isolate.options()?,
     };
     let mut sim = Simulation::prepare(&a.file, &opts)?;
     let output = a

@@ -6,6 +6,7 @@ use super::logger::{
     gos_master_calloc, gos_master_free, gos_master_logger, lossy, LogLevel, LogSink,
 };
 use crate::error::{Error, Result};
+use crate::isolate::{IsolateOptions, Op, Remote};
 use fmi2_abi::*;
 use std::ffi::{c_void, CString};
 use std::sync::Arc;
@@ -42,6 +43,10 @@ pub struct Instance {
     // Both must outlive the component: FMUs may keep the pointers (FMI 2.0 allows it).
     _callbacks: Box<Fmi2CallbackFunctions>,
     log: Box<LogSink>,
+    /// Isolated: the child process that holds the component (`c` is then null).
+    remote: Option<Box<Remote>>,
+    /// The GUID of a single-instance FMU whose one in-process instance this is.
+    claimed: Option<String>,
 }
 
 // SAFETY: FMI 2.0 allows calling a component from another thread than the one that created it;
@@ -61,6 +66,42 @@ impl Fmu {
     /// Creates a Co-Simulation instance (GUID from the model description).
     pub fn instantiate(self: &Arc<Self>, name: &str, log_level: LogLevel) -> Result<Instance> {
         Instance::new(self.clone(), name, &self.md.guid.clone(), log_level)
+    }
+
+    /// An instance in a child process (see [`crate::isolate`]), with the same API; `stop`
+    /// is watched while the child computes (a child that does not answer within a second of
+    /// a stop request is killed).
+    pub fn instantiate_isolated(
+        self: &Arc<Self>,
+        name: &str,
+        log_level: LogLevel,
+        opts: &IsolateOptions,
+        stop: Option<crate::StopToken>,
+    ) -> Result<Instance> {
+        let guid = self.md.guid.clone();
+        let remote = Remote::spawn(self, name, &guid, log_level, opts, stop)?;
+        Ok(Instance {
+            tolerance: self.md.default_experiment.tolerance,
+            fmu: self.clone(),
+            c: std::ptr::null_mut(),
+            name: name.to_string(),
+            time: 0.0,
+            initialized: false,
+            terminated: false,
+            failed: false,
+            fatal: false,
+            may_restore: false,
+            _callbacks: Box::new(Fmi2CallbackFunctions {
+                logger: None,
+                allocate_memory: None,
+                free_memory: None,
+                step_finished: None,
+                component_environment: std::ptr::null_mut(),
+            }),
+            log: LogSink::new(name, log_level),
+            remote: Some(Box::new(remote)),
+            claimed: None,
+        })
     }
 
     /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
@@ -140,6 +181,8 @@ impl Instance {
             may_restore: false,
             _callbacks: callbacks,
             log,
+            remote: None,
+            claimed: None,
         };
         if level == LogLevel::Verbose {
             // SAFETY: valid component; 0 categories means all.
@@ -216,6 +259,9 @@ impl Instance {
     /// `fmi2SetupExperiment` with the instance's tolerance ([`Instance::set_tolerance`]).
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.time = start_time;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.setup_experiment(self.tolerance, start_time, stop_time);
+        }
         // SAFETY: valid component.
         let s = unsafe {
             (self.fmu.fns.setup_experiment)(
@@ -233,6 +279,9 @@ impl Instance {
 
     /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.simple(Op::EnterInit);
+        }
         // SAFETY: valid component.
         let s = unsafe { (self.fmu.fns.enter_initialization_mode)(self.c) };
         check!(self, "fmi2EnterInitializationMode", s);
@@ -241,6 +290,10 @@ impl Instance {
 
     /// `fmi2ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            self.initialized = true;
+            return r.simple(Op::ExitInit);
+        }
         // SAFETY: valid component.
         let s = unsafe { (self.fmu.fns.exit_initialization_mode)(self.c) };
         self.initialized = true;
@@ -262,6 +315,9 @@ impl Instance {
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         self.lengths("fmi2GetReal", vrs.len(), out.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.get_real(vrs, out);
+        }
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
@@ -273,6 +329,9 @@ impl Instance {
     #[inline]
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         self.lengths("fmi2SetReal", vrs.len(), values.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.set_real(vrs, values);
+        }
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -284,6 +343,9 @@ impl Instance {
     #[inline]
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         self.lengths("fmi2GetInteger", vrs.len(), out.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.get_ints(Op::GetInteger, vrs, out);
+        }
         // SAFETY: slices of equal length.
         let s = unsafe {
             (self.fmu.fns.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
@@ -296,6 +358,9 @@ impl Instance {
     #[inline]
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         self.lengths("fmi2SetInteger", vrs.len(), values.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.set_ints(Op::SetInteger, vrs, values);
+        }
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns.set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -307,6 +372,9 @@ impl Instance {
     #[inline]
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         self.lengths("fmi2GetBoolean", vrs.len(), out.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.get_ints(Op::GetBoolean, vrs, out);
+        }
         // SAFETY: slices of equal length.
         let s = unsafe {
             (self.fmu.fns.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
@@ -319,6 +387,9 @@ impl Instance {
     #[inline]
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         self.lengths("fmi2SetBoolean", vrs.len(), values.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.set_ints(Op::SetBoolean, vrs, values);
+        }
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns.set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -328,6 +399,9 @@ impl Instance {
 
     /// `fmi2GetString` (copies the strings; allocates).
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.get_string(vrs);
+        }
         let mut ptrs: Vec<Fmi2String> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: slices of equal length.
         let s = unsafe {
@@ -340,6 +414,9 @@ impl Instance {
     /// `fmi2SetString`.
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
         self.lengths("fmi2SetString", vrs.len(), values.len())?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.set_string(vrs, values);
+        }
         let owned: Vec<CString> = values
             .iter()
             .map(|v| {
@@ -365,6 +442,20 @@ impl Instance {
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         self.time = t;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return match r.do_step(t, h) {
+                Ok(()) => {
+                    self.time = t + h;
+                    Ok(())
+                }
+                Err(e) => {
+                    if let Error::Terminated { time, .. } = &e {
+                        self.time = *time;
+                    }
+                    Err(e)
+                }
+            };
+        }
         let commit = if self.may_restore {
             FMI2_FALSE
         } else {
@@ -410,6 +501,9 @@ impl Instance {
             return Ok(());
         }
         self.terminated = true;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.simple(Op::Terminate);
+        }
         // SAFETY: valid component.
         let s = unsafe { (self.fmu.fns.terminate)(self.c) };
         check!(self, "fmi2Terminate", s);
@@ -418,6 +512,12 @@ impl Instance {
 
     /// `fmi2Reset`: back to the instantiated state.
     pub fn reset(&mut self) -> Result<()> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            r.simple(Op::Reset)?;
+            self.initialized = false;
+            self.terminated = false;
+            return Ok(());
+        }
         // SAFETY: valid component.
         let s = unsafe { (self.fmu.fns.reset)(self.c) };
         check!(self, "fmi2Reset", s);
@@ -449,6 +549,13 @@ impl Instance {
 
     /// `fmi2GetFMUstate`: a new state owned by the FMU.
     pub fn get_fmu_state(&mut self) -> Result<FmuState> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            let id = r.state(Op::GetState, None, None)?;
+            return Ok(FmuState {
+                ptr: id as usize as Fmi2FmuState,
+                owner: self.owner_id(),
+            });
+        }
         let f = self
             .fmu
             .fns
@@ -468,6 +575,9 @@ impl Instance {
     /// `fmi2SetFMUstate`.
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<()> {
         self.own(state)?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.state(Op::SetState, Some(state.ptr as usize as u64), None).map(|_| ());
+        }
         let f = self
             .fmu
             .fns
@@ -483,6 +593,9 @@ impl Instance {
     /// `fmi2FreeFMUstate`.
     pub fn free_fmu_state(&mut self, state: FmuState) -> Result<()> {
         self.own(&state)?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.state(Op::FreeState, Some(state.ptr as usize as u64), None).map(|_| ());
+        }
         let f = self
             .fmu
             .fns
@@ -498,6 +611,9 @@ impl Instance {
     /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate`.
     pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>> {
         self.own(state)?;
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.state_bytes(Op::Serialize, Some(state.ptr as usize as u64));
+        }
         let size_f = self
             .fmu
             .fns
@@ -521,6 +637,13 @@ impl Instance {
 
     /// `fmi2DeSerializeFMUstate`: a new state owned by the FMU.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            let id = r.state(Op::Deserialize, None, Some(bytes))?;
+            return Ok(FmuState {
+                ptr: id as usize as Fmi2FmuState,
+                owner: self.owner_id(),
+            });
+        }
         let f = self
             .fmu
             .fns
@@ -546,6 +669,9 @@ impl Instance {
 
     /// The whole state as bytes (get, serialize, free).
     pub fn save_state_bytes(&mut self) -> Result<Vec<u8>> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.state_bytes(Op::SaveBytes, None);
+        }
         let st = self.get_fmu_state()?;
         let bytes = self.serialize_fmu_state(&st);
         self.free_fmu_state(st)?;
@@ -554,6 +680,9 @@ impl Instance {
 
     /// Restores a state saved with [`Instance::save_state_bytes`] (deserialize, set, free).
     pub fn restore_state_bytes(&mut self, bytes: &[u8]) -> Result<()> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.state(Op::RestoreBytes, None, Some(bytes)).map(|_| ());
+        }
         let st = self.deserialize_fmu_state(bytes)?;
         let r = self.set_fmu_state(&st);
         self.free_fmu_state(st)?;
@@ -563,11 +692,38 @@ impl Instance {
     /// Sets the time the master reports in errors (after restoring a state).
     pub fn set_time(&mut self, t: f64) {
         self.time = t;
+        if let Some(r) = self.remote.as_deref_mut() {
+            r.set_time(t);
+        }
+    }
+
+    /// True if the instance runs in a child process (see [`crate::isolate`]).
+    pub fn is_isolated(&self) -> bool {
+        self.remote.is_some()
+    }
+
+    /// The pid of the child process of an isolated instance.
+    pub fn child_pid(&self) -> Option<u32> {
+        self.remote.as_ref().map(|r| r.pid())
+    }
+
+    /// Marks this in-process instance as the one claim of its single-instance FMU (given
+    /// back when it is dropped).
+    pub(crate) fn set_claimed(&mut self, guid: String) {
+        self.claimed = Some(guid);
     }
 }
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        if let Some(g) = self.claimed.take() {
+            crate::isolate::release(&g);
+        }
+        if let Some(mut r) = self.remote.take() {
+            // Terminate (if initialized) and free happen in the child, as below.
+            r.close();
+            return;
+        }
         if self.initialized && !self.terminated && !self.failed {
             // SAFETY: valid component; errors at teardown are only logged by the FMU.
             unsafe { (self.fmu.fns.terminate)(self.c) };

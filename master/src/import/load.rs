@@ -25,7 +25,19 @@ pub fn preload_library(path: &Path) -> Result<()> {
         .map_err(|e| Error::archive(path, format!("cannot preload the library: {e}")))?;
     // Deliberately never unloaded: FMUs may hold pointers into it until the process ends.
     std::mem::forget(lib);
+    PRELOADED
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .push(path.to_path_buf());
     Ok(())
+}
+
+/// What [`preload_library`] loaded, in order (isolated instances' processes load them too).
+static PRELOADED: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// The libraries [`preload_library`] loaded so far.
+pub fn preloaded() -> Vec<PathBuf> {
+    PRELOADED.lock().unwrap_or_else(|p| p.into_inner()).clone()
 }
 
 /// A loaded FMU: its unpacked files, model description and binary. Shared (via `Arc`) by all

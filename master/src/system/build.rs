@@ -406,6 +406,32 @@ impl SystemBuilder {
         }
     }
 
+    /// One instance: isolated if chosen, or if it would be a second in-process instance of
+    /// an FMU that declares `canBeInstantiatedOnlyOncePerProcess` (FMI 2.0, 4.3.1).
+    fn instance(&self, name: &str, fmu: &std::sync::Arc<crate::Fmu>) -> Result<crate::Instance> {
+        let o = &self.isolate;
+        let once = fmu.md.co_simulation.can_be_instantiated_only_once_per_process
+            && o.isolation != crate::Isolation::Off;
+        let isolated = o.chosen(name) || (once && !crate::isolate::claim(&fmu.md.guid));
+        if isolated {
+            return fmu.instantiate_isolated(name, self.log_level, o, self.stop.clone());
+        }
+        match fmu.instantiate(name, self.log_level) {
+            Ok(mut i) => {
+                if once {
+                    i.set_claimed(fmu.md.guid.clone());
+                }
+                Ok(i)
+            }
+            Err(e) => {
+                if once {
+                    crate::isolate::release(&fmu.md.guid);
+                }
+                Err(e)
+            }
+        }
+    }
+
     /// Phase 3: one instance per component with its slices of the buffers, then
     /// initialization with the settings.
     fn instantiate(&self, r: Resolved, l: Layout) -> Result<System> {
@@ -420,8 +446,15 @@ impl SystemBuilder {
         } = l;
         let n = self.components.len();
         let mut comps: Vec<Comp> = Vec::with_capacity(n);
+        let names: Vec<&str> = self.components.iter().map(|(n, _)| n.as_str()).collect();
+        if let Some(u) = self.isolate.unknown(&names).first() {
+            return Err(Error::system(format!(
+                "--isolate: the system has no component \"{u}\" (components: {})",
+                names.join(", ")
+            )));
+        }
         for (c, (name, fmu)) in self.components.iter().enumerate() {
-            let mut inst = fmu.instantiate(name, self.log_level)?;
+            let mut inst = self.instance(name, fmu)?;
             if self.tolerance.is_some() {
                 inst.set_tolerance(self.tolerance);
             }

@@ -31,6 +31,7 @@ pub struct SystemBuilder {
     pub(super) define_stop_time: bool,
     pub(super) tolerance: Option<f64>,
     pub(super) stop: Option<crate::StopToken>,
+    pub(super) isolate: crate::IsolateOptions,
 }
 
 impl Default for SystemBuilder {
@@ -57,6 +58,7 @@ impl SystemBuilder {
             define_stop_time: false,
             tolerance: None,
             stop: None,
+            isolate: crate::IsolateOptions::default(),
         }
     }
 
@@ -178,6 +180,13 @@ impl SystemBuilder {
     /// without one a run never stops early. Clones of the builder share it.
     pub fn stop_token(&mut self, token: crate::StopToken) -> &mut Self {
         self.stop = Some(token);
+        self
+    }
+
+    /// Which instances run in child processes and how (see [`crate::isolate`]; default: only
+    /// the automatic isolation of single-instance FMUs).
+    pub fn isolate(&mut self, opts: crate::IsolateOptions) -> &mut Self {
+        self.isolate = opts;
         self
     }
 

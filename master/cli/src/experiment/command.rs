@@ -62,6 +62,8 @@ pub struct CommonArgs {
     /// (as `simulate --replace`); repeatable.
     #[arg(long, value_name = "COMP=FILE.fmu")]
     pub replace: Vec<ssp::Replacement>,
+    #[command(flatten)]
+    pub isolate: crate::cli::IsolateArgs,
 }
 
 /// `master experiment wheeled`.
@@ -174,6 +176,7 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
             Ok(())
         }
         ExperimentCommand::Wheeled(a) => {
+            super::set_isolation(a.common.isolate.options()?);
             let o = wheeled_options(a)?;
             if a.common.plan {
                 print_plan("wheeled", &o.common);
@@ -184,6 +187,7 @@ pub fn command(cmd: &ExperimentCommand) -> Result<()> {
             r.into_trials().map(|_| ())
         }
         ExperimentCommand::Hand(a) => {
+            super::set_isolation(a.common.isolate.options()?);
             let o = hand_options(a)?;
             if a.common.plan {
                 print_plan("hand", &o.common);

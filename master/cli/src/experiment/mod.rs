@@ -128,9 +128,18 @@ pub fn default_systems_dir() -> PathBuf {
     PathBuf::from("target").join("ssp")
 }
 
+/// `--isolate` of this process's experiment, applied to every system it loads.
+static ISOLATION: std::sync::OnceLock<master::IsolateOptions> = std::sync::OnceLock::new();
+
+/// Sets the isolation of every system [`load_system`] loads from now on (once per process).
+pub fn set_isolation(o: master::IsolateOptions) {
+    let _ = ISOLATION.set(o);
+}
+
 /// Loads `<dir>/<name>.ssp` once, with the `--replace` replacements whose component it has;
 /// trials clone the builder (the FMUs are shared, the instances are not). Every system built
 /// from it stops on the process's stop token ([`crate::signals::token`]).
+/// and is isolated as `--isolate` says.
 pub fn load_system(
     dir: &Path,
     name: &str,
@@ -159,6 +168,9 @@ pub fn load_system(
         record.iter().map(|s| s.to_string()).collect(),
     ))
     .stop_token(crate::signals::token().clone());
+    if let Some(o) = ISOLATION.get() {
+        b.isolate(o.clone());
+    }
     Ok(b)
 }
 

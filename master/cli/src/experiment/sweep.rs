@@ -167,6 +167,7 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
         SweepCommand::Wheeled(a) => (&a.sweep, &a.exp.common),
         SweepCommand::Hand(a) => (&a.sweep, &a.exp.common),
     };
+    super::set_isolation(common.isolate.options()?);
     let axes = parse_axes(&sweep.vary)?;
     let experiment = match cmd {
         SweepCommand::Wheeled(_) => "wheeled",

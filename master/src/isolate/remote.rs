@@ -1,0 +1,389 @@
+//! The master's side of an isolated instance: starts the child, sends it batches of calls
+//! and waits for the replies, watching the child all the while, so that a child that dies is
+//! noticed within a few milliseconds and named with its signal, and one that stops answering
+//! after a stop was requested is killed.
+
+use super::channel::{Shm, CHILD, PARENT};
+use super::proto::{Op, Reader, Writer};
+use super::{child_executable, human_bytes, IsolateOptions, CHILD_ARG};
+use crate::error::{Error, Result};
+use crate::import::{Fmu, LogLevel};
+use crate::StopToken;
+use std::os::unix::process::{CommandExt, ExitStatusExt};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+/// How long a waiting side spins before it sleeps: a short call's reply comes back well
+/// within it, a long `fmi2DoStep` is slept through.
+pub(super) const SPIN: Duration = Duration::from_micros(50);
+/// How often a sleeping parent looks at its child and the stop token.
+const SLICE: Duration = Duration::from_millis(5);
+/// After a stop was requested, how long a call may still take before its child is killed (a
+/// hanging FMU), below the `master` program's own grace before it exits.
+const STOP_GRACE: Duration = Duration::from_millis(1000);
+/// How long freeing an instance may take before its child is killed.
+const FREE_GRACE: Duration = Duration::from_secs(5);
+
+/// One isolated instance's child process and channel.
+pub(crate) struct Remote {
+    shm: Shm,
+    child: Child,
+    name: String,
+    /// The calls not sent yet: a count (patched in when sent), then the calls.
+    batch: Writer,
+    calls: u32,
+    stop: Option<StopToken>,
+    memory_limit: Option<u64>,
+    /// Why the child is gone: every later call fails with this.
+    ended: Option<String>,
+}
+
+impl std::fmt::Debug for Remote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Remote")
+            .field("name", &self.name)
+            .field("pid", &self.child.id())
+            .finish()
+    }
+}
+
+fn signal_name(sig: i32) -> String {
+    let name = match sig {
+        libc::SIGSEGV => "SIGSEGV",
+        libc::SIGABRT => "SIGABRT",
+        libc::SIGBUS => "SIGBUS",
+        libc::SIGFPE => "SIGFPE",
+        libc::SIGILL => "SIGILL",
+        libc::SIGKILL => "SIGKILL",
+        libc::SIGTERM => "SIGTERM",
+        libc::SIGINT => "SIGINT",
+        libc::SIGTRAP => "SIGTRAP",
+        libc::SIGSYS => "SIGSYS",
+        _ => return format!("signal {sig}"),
+    };
+    name.to_string()
+}
+
+impl Remote {
+    /// Starts the child and has it load `fmu` (from the folder it is unpacked in) and
+    /// instantiate it.
+    pub fn spawn(
+        fmu: &Fmu,
+        name: &str,
+        guid: &str,
+        level: LogLevel,
+        opts: &IsolateOptions,
+        stop: Option<StopToken>,
+    ) -> Result<Remote> {
+        let exe = child_executable(opts)?;
+        let shm = Shm::create()
+            .map_err(|e| Error::system(format!("component {name}: isolation: {e}")))?;
+        let fd = shm.fd();
+        let mut cmd = Command::new(&exe);
+        cmd.arg(CHILD_ARG)
+            .arg(fd.to_string())
+            .arg(std::process::id().to_string())
+            .stdin(Stdio::null());
+        // SAFETY: only fcntl between fork and exec (async-signal-safe): the region's
+        // descriptor, close-on-exec in the parent, stays open in this child.
+        unsafe {
+            cmd.pre_exec(move || {
+                if libc::fcntl(fd, libc::F_SETFD, 0) != 0 {
+                    return Err(std::io::Error::last_os_error());
+                }
+                Ok(())
+            });
+        }
+        let child = cmd.spawn().map_err(|e| {
+            Error::system(format!(
+                "component {name}: cannot start {} for the isolated instance: {e}",
+                exe.display()
+            ))
+        })?;
+        let mut r = Remote {
+            shm,
+            child,
+            name: name.to_string(),
+            batch: Writer::default(),
+            calls: 0,
+            stop,
+            memory_limit: opts.memory_limit,
+            ended: None,
+        };
+        r.batch.u32(0);
+        // The first message: what to load and instantiate (not a batch).
+        let mut w = Writer::default();
+        w.str(&fmu.root().to_string_lossy());
+        w.str(&fmu.path.to_string_lossy());
+        w.str(name);
+        w.str(guid);
+        w.u8(level as u8);
+        w.u8(log::max_level() as u8);
+        w.u8(opts.memory_limit.is_some() as u8);
+        w.u64(opts.memory_limit.unwrap_or(0));
+        let pre: Vec<String> = crate::import::preloaded()
+            .iter()
+            .map(|p| p.to_string_lossy().into_owned())
+            .collect();
+        w.strs(&pre);
+        r.exchange(&w.buf, None, |_| ())?;
+        Ok(r)
+    }
+
+    /// The child's pid.
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    fn push(&mut self, op: Op) -> &mut Writer {
+        self.calls += 1;
+        self.batch.u8(op as u8);
+        &mut self.batch
+    }
+
+    /// Sends the batch and reads the reply of its last call with `f`.
+    fn flush<T>(&mut self, f: impl FnOnce(&mut Reader) -> T) -> Result<T> {
+        let n = std::mem::take(&mut self.calls);
+        self.batch.buf[..4].copy_from_slice(&n.to_le_bytes());
+        let msg = std::mem::take(&mut self.batch.buf);
+        let r = self.exchange(&msg, None, f);
+        self.batch.buf = msg;
+        self.batch.buf.truncate(4);
+        r
+    }
+
+    /// One round: the message out, the reply back (its log records re-logged here).
+    fn exchange<T>(
+        &mut self,
+        msg: &[u8],
+        deadline: Option<Duration>,
+        f: impl FnOnce(&mut Reader) -> T,
+    ) -> Result<T> {
+        if let Some(why) = &self.ended {
+            return Err(Error::system(format!("component {}: {why}", self.name)));
+        }
+        self.shm
+            .write(msg)
+            .map_err(|e| Error::system(format!("component {}: isolation: {e}", self.name)))?;
+        self.shm.pass(CHILD);
+        let (child, stop) = (&mut self.child, &self.stop);
+        let started = Instant::now();
+        let mut stop_seen: Option<Instant> = None;
+        let mut died: Option<ExitStatus> = None;
+        let mut killed = false;
+        let answered = self.shm.wait(PARENT, SPIN, SLICE, || {
+            if let Ok(Some(st)) = child.try_wait() {
+                died = Some(st);
+                return false;
+            }
+            let requested = stop.as_ref().is_some_and(StopToken::is_requested);
+            let late = match deadline {
+                Some(d) => started.elapsed() >= d,
+                None if requested => stop_seen.get_or_insert_with(Instant::now).elapsed() >= STOP_GRACE,
+                None => false,
+            };
+            if late {
+                let _ = child.kill();
+                died = child.wait().ok();
+                killed = true;
+                return false;
+            }
+            true
+        });
+        if !answered {
+            return Err(self.gone(died, killed));
+        }
+        let reply = self
+            .shm
+            .read()
+            .map_err(|e| Error::system(format!("component {}: isolation: {e}", self.name)))?;
+        let mut rd = Reader::new(reply);
+        relog(&mut rd);
+        let out = if rd.u8() == 0 {
+            Ok(f(&mut rd))
+        } else {
+            Err(rd.error(&self.name))
+        };
+        if !rd.ok {
+            return Err(Error::system(format!(
+                "component {}: isolation: a malformed reply from the child",
+                self.name
+            )));
+        }
+        out
+    }
+
+    /// The error of a child that ended (or was killed) during a call.
+    #[cold]
+    fn gone(&mut self, status: Option<ExitStatus>, killed: bool) -> Error {
+        let h = self.shm.header();
+        let function = Op::from_u8(h.op.load(Ordering::SeqCst) as u8)
+            .map_or("fmi2Instantiate", Op::function);
+        let time = f64::from_bits(h.time.load(Ordering::SeqCst));
+        if killed {
+            self.ended = Some(format!("its process was killed in {function}"));
+            return Error::Interrupted { time };
+        }
+        let cause = match status {
+            Some(s) => match (s.signal(), s.code()) {
+                (Some(sig), _) => signal_name(sig),
+                (None, Some(code)) => format!("exit status {code}"),
+                _ => "ended".to_string(),
+            },
+            None => "ended".to_string(),
+        };
+        self.ended = Some(format!("its process ended ({cause}) in {function}"));
+        let note = self.memory_limit.map_or(String::new(), |m| {
+            format!(
+                "; its process may use at most {} (--isolate-memory): an allocation beyond it fails",
+                human_bytes(m)
+            )
+        });
+        Error::Crashed {
+            instance: self.name.clone(),
+            function,
+            time,
+            cause,
+            note,
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()> {
+        let w = self.push(Op::SetupExperiment);
+        w.opt_f64(tolerance);
+        w.f64(start);
+        w.opt_f64(stop);
+        self.flush(|_| ())
+    }
+
+    pub fn simple(&mut self, op: Op) -> Result<()> {
+        self.push(op);
+        self.flush(|_| ())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.push(Op::GetReal).u32s(vrs);
+        self.flush(|r| r.f64s_into(out))
+    }
+
+    /// Sent with the next call that returns something.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        let w = self.push(Op::SetReal);
+        w.u32s(vrs);
+        w.f64s(values);
+        Ok(())
+    }
+
+    pub fn get_ints(&mut self, op: Op, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.push(op).u32s(vrs);
+        self.flush(|r| r.i32s_into(out))
+    }
+
+    /// Sent with the next call that returns something.
+    pub fn set_ints(&mut self, op: Op, vrs: &[u32], values: &[i32]) -> Result<()> {
+        let w = self.push(op);
+        w.u32s(vrs);
+        w.i32s(values);
+        Ok(())
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
+        self.push(Op::GetString).u32s(vrs);
+        self.flush(|r| r.strs())
+    }
+
+    /// Sent with the next call that returns something.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
+        let w = self.push(Op::SetString);
+        w.u32s(vrs);
+        w.strs(values);
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        let w = self.push(Op::DoStep);
+        w.f64(t);
+        w.f64(h);
+        self.flush(|_| ())
+    }
+
+    /// A state kept in the child: its number there.
+    pub fn state(&mut self, op: Op, id: Option<u64>, bytes: Option<&[u8]>) -> Result<u64> {
+        let w = self.push(op);
+        if let Some(id) = id {
+            w.u64(id);
+        }
+        if let Some(b) = bytes {
+            w.bytes(b);
+        }
+        self.flush(|r| r.u64())
+    }
+
+    pub fn state_bytes(&mut self, op: Op, id: Option<u64>) -> Result<Vec<u8>> {
+        let w = self.push(op);
+        if let Some(id) = id {
+            w.u64(id);
+        }
+        self.flush(|r| r.bytes().to_vec())
+    }
+
+    /// Sent with the next call that returns something.
+    pub fn set_time(&mut self, t: f64) {
+        self.push(Op::SetTime).f64(t);
+    }
+
+    /// Frees the instance and waits for the child to exit (killing it if it does not).
+    pub fn close(&mut self) {
+        if self.ended.is_none() {
+            self.push(Op::Free);
+            let n = std::mem::take(&mut self.calls);
+            self.batch.buf[..4].copy_from_slice(&n.to_le_bytes());
+            let msg = std::mem::take(&mut self.batch.buf);
+            if let Err(e) = self.exchange(&msg, Some(FREE_GRACE), |_| ()) {
+                log::warn!(target: "master", "{e}");
+            }
+            self.ended = Some("the instance was freed".into());
+        }
+        if self.child.try_wait().ok().flatten().is_none() {
+            let deadline = Instant::now() + FREE_GRACE;
+            while Instant::now() < deadline {
+                if self.child.try_wait().ok().flatten().is_some() {
+                    return;
+                }
+                std::thread::sleep(Duration::from_micros(200));
+            }
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}
+
+impl Drop for Remote {
+    fn drop(&mut self) {
+        self.close();
+    }
+}
+
+/// Logs the records a reply starts with, as the child logged them.
+fn relog(r: &mut Reader) {
+    let n = r.u32();
+    for _ in 0..n {
+        let level = r.u8();
+        let target = r.str();
+        let msg = r.str();
+        let level = match level {
+            1 => log::Level::Error,
+            2 => log::Level::Warn,
+            3 => log::Level::Info,
+            4 => log::Level::Debug,
+            _ => log::Level::Trace,
+        };
+        log::log!(target: &target, level, "{msg}");
+    }
+}
