@@ -1,15 +1,24 @@
 //! Benchmark: a ring of six Passthrough FMUs (p_i.y -> p_(i+1).u), stepped for many macro
 //! steps without recording; prints microseconds per macro step for Jacobi and Gauss–Seidel.
 //!
-//! `bench_ring [PATH/Passthrough.fmu] [STEPS]` (default `target/fmu-test/Passthrough.fmu`,
-//! 1 000 000 steps). Build with `--release`.
+//! `bench_ring [PATH/Passthrough.fmu] [STEPS] [--isolate]` (default
+//! `target/fmu-test/Passthrough.fmu`, 1 000 000 steps). With `--isolate`, the same runs follow
+//! with every FMU isolated (`--isolate all`: six child processes of this program), and the
+//! start-up cost per isolated instance. Build with `--release`.
 
-use master::{Algorithm, Fmu, LogLevel, RecordSelection, SystemBuilder, Value};
+use master::{
+    Algorithm, Fmu, IsolateOptions, Isolation, LogLevel, RecordSelection, SystemBuilder, Value,
+};
 use std::path::PathBuf;
 use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let mut args = std::env::args().skip(1);
+    // The isolated instances' processes are this program.
+    if let Some(code) = master::isolate::serve_if_child() {
+        std::process::exit(code as i32);
+    }
+    let isolate = std::env::args().any(|a| a == "--isolate");
+    let mut args = std::env::args().skip(1).filter(|a| a != "--isolate");
     let fmu_path = args.next().map(PathBuf::from).unwrap_or_else(|| {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu-test/Passthrough.fmu")
     });
@@ -20,7 +29,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or(1_000_000);
     let fmu = Fmu::load(&fmu_path)?;
     let n = 6;
-    for alg in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+    let modes: &[bool] = if isolate { &[false, true] } else { &[false] };
+    for (&iso, alg) in modes
+        .iter()
+        .flat_map(|m| [(m, Algorithm::Jacobi), (m, Algorithm::GaussSeidel)])
+    {
         let mut b = SystemBuilder::new();
         for i in 1..=n {
             b.component(&format!("p{i}"), fmu.clone());
@@ -38,16 +51,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .step_size(1e-3)
             .record(RecordSelection::None)
             .log_level(LogLevel::Normal);
+        if iso {
+            b.isolate(IsolateOptions {
+                isolation: Isolation::All,
+                ..Default::default()
+            });
+        }
+        let built = Instant::now();
         let mut sys = b.build()?;
+        let build_ms = built.elapsed().as_secs_f64() * 1e3;
         sys.run_steps(steps / 10)?; // warm-up
         let t = Instant::now();
         sys.run_steps(steps)?;
         let dt = t.elapsed().as_secs_f64();
+        let label = format!("{alg:?}{}", if iso { " isolated" } else { "" });
         println!(
-            "{:<13} ring of {n} Passthrough FMUs: {steps} macro steps in {dt:.3} s = {:.3} µs per macro step (p1.y = {})",
-            format!("{alg:?}"),
+            "{label:<13} ring of {n} Passthrough FMUs: {steps} macro steps in {dt:.3} s = {:.3} µs per macro step (p1.y = {}); built in {build_ms:.1} ms = {:.2} ms per instance",
             dt / steps as f64 * 1e6,
-            sys.real("p1.y")?
+            sys.real("p1.y")?,
+            build_ms / n as f64
         );
     }
     Ok(())

@@ -478,6 +478,19 @@ impl Instance {
         Ok(())
     }
 
+    /// For an isolated instance: sends `fmi2DoStep` without waiting for it; the
+    /// [`Instance::do_step`] with the same `t` and `h` that follows waits. So a system steps
+    /// its isolated instances in parallel. Does nothing in-process.
+    pub fn start_step(&mut self, t: f64, h: f64) -> Result<()> {
+        match self.remote.as_deref_mut() {
+            Some(r) => {
+                self.time = t;
+                r.start_step(t, h)
+            }
+            None => Ok(()),
+        }
+    }
+
     /// After a discarded step: `fmi2LastSuccessfulTime` if `fmi2Terminated` is true.
     #[cold]
     fn terminated_at(&mut self) -> Option<f64> {
@@ -576,7 +589,9 @@ impl Instance {
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<()> {
         self.own(state)?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.state(Op::SetState, Some(state.ptr as usize as u64), None).map(|_| ());
+            return r
+                .state(Op::SetState, Some(state.ptr as usize as u64), None)
+                .map(|_| ());
         }
         let f = self
             .fmu
@@ -594,7 +609,9 @@ impl Instance {
     pub fn free_fmu_state(&mut self, state: FmuState) -> Result<()> {
         self.own(&state)?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.state(Op::FreeState, Some(state.ptr as usize as u64), None).map(|_| ());
+            return r
+                .state(Op::FreeState, Some(state.ptr as usize as u64), None)
+                .map(|_| ());
         }
         let f = self
             .fmu

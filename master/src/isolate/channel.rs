@@ -1,8 +1,12 @@
 //! The transport between the master and an isolated instance's child process: one shared
 //! memory region (a `memfd`, mapped by both) holding a small header and one message at a
-//! time, and a futex word saying whose turn it is. A call is one message each way; the
-//! waiting side spins briefly (a reply to a short call comes back within microseconds), then
-//! sleeps on the futex, so an idle child costs no CPU.
+//! time, and a word saying whose turn it is. A call is one message each way; the waiting side
+//! spins briefly (a reply to a short call comes back within microseconds), then sleeps on a
+//! pipe (a doorbell: one byte, written only when the other side sleeps), so an idle child
+//! costs no CPU. A pipe rather than a futex: the kernel wakes a pipe's reader as a
+//! synchronous wake-up (it runs at once where the writer runs), a futex waiter waits for a
+//! free core, measured 150 µs per call against 6 µs on two busy cores; and a pipe whose
+//! other end closed (the other process died) wakes the sleeper at once.
 
 use std::io;
 use std::os::fd::{AsRawFd, FromRawFd, OwnedFd, RawFd};
@@ -17,10 +21,10 @@ pub(super) const PARENT: u32 = 0;
 /// At the start of the region; the message follows at [`DATA`].
 #[repr(C)]
 pub(super) struct Header {
-    /// [`PARENT`] or [`CHILD`]: the futex word.
+    /// [`PARENT`] or [`CHILD`].
     pub turn: AtomicU32,
-    /// The side that sleeps on the futex sets its flag, so that the other side makes the
-    /// wake system call only then.
+    /// The side that sleeps on its bell sets its flag, so that the other side rings it
+    /// only then.
     pub parent_sleeps: AtomicU32,
     pub child_sleeps: AtomicU32,
     /// The call the child is executing ([`super::proto::Op`]) and the instance time then,
@@ -31,17 +35,46 @@ pub(super) struct Header {
     pub len: AtomicU64,
     /// Size of the memfd: the writer of a larger message grows it, the reader maps it again.
     pub cap: AtomicU64,
+    /// How long the child spins for the next call (set by the parent, which knows how many
+    /// children share the cores), in microseconds.
+    pub spin_us: AtomicU32,
 }
 
 /// Offset of the message in the region (a cache line after the header).
 const DATA: usize = 64;
 const INITIAL: usize = 64 * 1024;
 
-/// One side's mapping of the region.
+/// One side's mapping of the region and its two doorbells.
 pub(super) struct Shm {
     fd: OwnedFd,
     ptr: *mut u8,
     size: usize,
+    /// The read end of our doorbell and the write end of the other side's.
+    bell_in: OwnedFd,
+    bell_out: OwnedFd,
+    /// Waits left without spinning: after a spin that did not see the turn come (the other
+    /// side had no core, or the call was long), spinning is wasted for a while.
+    no_spin: std::cell::Cell<u32>,
+}
+
+/// Waits without spinning after a spin that failed (doubling up to [`MAX_BACKOFF`]).
+const MIN_BACKOFF: u32 = 16;
+const MAX_BACKOFF: u32 = 4096;
+
+/// The child's ends of the doorbells, passed to it (then closed in the parent).
+pub(super) struct ChildEnds {
+    pub bell_in: OwnedFd,
+    pub bell_out: OwnedFd,
+}
+
+fn pipe() -> io::Result<(OwnedFd, OwnedFd)> {
+    let mut fds = [0; 2];
+    // SAFETY: an array of two descriptors.
+    if unsafe { libc::pipe2(fds.as_mut_ptr(), libc::O_CLOEXEC | libc::O_NONBLOCK) } != 0 {
+        return Err(io::Error::last_os_error());
+    }
+    // SAFETY: two new descriptors we own.
+    Ok(unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) })
 }
 
 // SAFETY: the mapping is process memory like a Box; the protocol gives one side at a time
@@ -74,8 +107,9 @@ fn map(fd: RawFd, size: usize) -> io::Result<*mut u8> {
 }
 
 impl Shm {
-    /// A new region (close-on-exec: the child gets it through [`Shm::fd`] explicitly).
-    pub fn create() -> io::Result<Shm> {
+    /// A new region and doorbells (close-on-exec: the child gets its descriptors
+    /// explicitly).
+    pub fn create() -> io::Result<(Shm, ChildEnds)> {
         // SAFETY: a NUL-terminated name.
         let fd = unsafe { libc::memfd_create(c"gos-fmi-instance".as_ptr(), libc::MFD_CLOEXEC) };
         if fd < 0 {
@@ -88,17 +122,28 @@ impl Shm {
             return Err(io::Error::last_os_error());
         }
         let ptr = map(fd.as_raw_fd(), INITIAL)?;
+        let (to_child_rx, to_child_tx) = pipe()?;
+        let (to_parent_rx, to_parent_tx) = pipe()?;
         let shm = Shm {
             fd,
             ptr,
             size: INITIAL,
+            bell_in: to_parent_rx,
+            bell_out: to_child_tx,
+            no_spin: std::cell::Cell::new(0),
         };
         shm.header().cap.store(INITIAL as u64, Ordering::SeqCst);
-        Ok(shm)
+        Ok((
+            shm,
+            ChildEnds {
+                bell_in: to_child_rx,
+                bell_out: to_parent_tx,
+            },
+        ))
     }
 
-    /// The region the parent created, in the child (`fd` inherited).
-    pub fn open(fd: RawFd) -> io::Result<Shm> {
+    /// The region the parent created, in the child (descriptors inherited).
+    pub fn open(fd: RawFd, bell_in: RawFd, bell_out: RawFd) -> io::Result<Shm> {
         // SAFETY: the descriptor the parent passed, owned by this process from now on.
         let fd = unsafe { OwnedFd::from_raw_fd(fd) };
         let first = map(fd.as_raw_fd(), DATA)?;
@@ -109,7 +154,21 @@ impl Shm {
         // SAFETY: our mapping of DATA bytes.
         unsafe { libc::munmap(first as *mut libc::c_void, DATA) };
         let ptr = map(fd.as_raw_fd(), cap)?;
-        Ok(Shm { fd, ptr, size: cap })
+        // SAFETY: descriptors the parent passed, owned by this process from now on.
+        let (bell_in, bell_out) = unsafe {
+            (
+                OwnedFd::from_raw_fd(bell_in),
+                OwnedFd::from_raw_fd(bell_out),
+            )
+        };
+        Ok(Shm {
+            fd,
+            ptr,
+            size: cap,
+            bell_in,
+            bell_out,
+            no_spin: std::cell::Cell::new(0),
+        })
     }
 
     pub fn fd(&self) -> RawFd {
@@ -174,7 +233,7 @@ impl Shm {
         Ok(unsafe { std::slice::from_raw_parts(self.ptr.add(DATA), len) })
     }
 
-    /// Passes the turn to `to` and wakes it if it sleeps.
+    /// Passes the turn to `to` and rings its bell if it sleeps.
     pub fn pass(&self, to: u32) {
         let h = self.header();
         h.turn.store(to, Ordering::SeqCst);
@@ -184,12 +243,14 @@ impl Shm {
             &h.parent_sleeps
         };
         if sleeps.load(Ordering::SeqCst) != 0 {
-            futex_wake(&h.turn);
+            // SAFETY: one byte from a valid buffer; a full pipe already rings.
+            unsafe { libc::write(self.bell_out.as_raw_fd(), [1u8].as_ptr().cast(), 1) };
         }
     }
 
-    /// Waits until the turn is `me`: spins for `spin`, then sleeps on the futex in slices of
-    /// `slice`, calling `idle` after each (false from it: give up, returns false).
+    /// Waits until the turn is `me`: spins for `spin`, then sleeps on the bell in slices of
+    /// `slice`, calling `idle` after each, and at once when the other side's end closed
+    /// (false from it: give up, returns false).
     pub fn wait(
         &self,
         me: u32,
@@ -203,15 +264,28 @@ impl Shm {
         }
         let t0 = Instant::now();
         let mut n = 0u32;
-        loop {
+        let backoff = self.no_spin.get();
+        let spin = if backoff & 0xffff != 0 {
+            self.no_spin.set(backoff - 1);
+            Duration::ZERO
+        } else {
+            spin
+        };
+        while !spin.is_zero() {
             for _ in 0..64 {
                 std::hint::spin_loop();
             }
             if h.turn.load(Ordering::Acquire) == me {
+                // Spinning pays: the next backoff starts small again.
+                self.no_spin.set(0);
                 return true;
             }
             n += 1;
-            if n % 16 == 0 && t0.elapsed() >= spin {
+            if n & 15 == 0 && t0.elapsed() >= spin {
+                // The high half remembers the last backoff, the low half counts it down.
+                let last = (backoff >> 16).max(MIN_BACKOFF / 2);
+                let next = (last * 2).min(MAX_BACKOFF);
+                self.no_spin.set(next << 16 | next);
                 break;
             }
         }
@@ -220,40 +294,38 @@ impl Shm {
         } else {
             &h.parent_sleeps
         };
+        let ms = slice.as_millis().clamp(1, i32::MAX as u128) as i32;
         loop {
             sleeps.store(1, Ordering::SeqCst);
-            let other = if me == CHILD { PARENT } else { CHILD };
-            // Sleeps only while the turn is still the other's (no lost wake-up).
-            futex_wait(&h.turn, other, slice);
+            // After the flag: a turn passed before it was set rang no bell.
+            if h.turn.load(Ordering::SeqCst) == me {
+                sleeps.store(0, Ordering::SeqCst);
+                return true;
+            }
+            let mut p = libc::pollfd {
+                fd: self.bell_in.as_raw_fd(),
+                events: libc::POLLIN,
+                revents: 0,
+            };
+            // SAFETY: one valid pollfd.
+            let r = unsafe { libc::poll(&mut p, 1, ms) };
+            let mut buf = [0u8; 64];
+            // SAFETY: a non-blocking read into a valid buffer (empties the bell).
+            let got = unsafe { libc::read(self.bell_in.as_raw_fd(), buf.as_mut_ptr().cast(), 64) };
             sleeps.store(0, Ordering::SeqCst);
             if h.turn.load(Ordering::SeqCst) == me {
                 return true;
             }
-            if !idle() {
-                return false;
+            // Timed out, or the other end closed (readable with nothing to read).
+            let hung_up = r > 0 && got == 0;
+            if r == 0 || hung_up {
+                if !idle() {
+                    return false;
+                }
+                if hung_up {
+                    std::thread::sleep(Duration::from_millis(1));
+                }
             }
         }
     }
-}
-
-fn futex_wait(word: &AtomicU32, expected: u32, timeout: Duration) {
-    let ts = libc::timespec {
-        tv_sec: timeout.as_secs() as libc::time_t,
-        tv_nsec: timeout.subsec_nanos() as libc::c_long,
-    };
-    // SAFETY: a futex word in shared memory (no FUTEX_PRIVATE_FLAG: two processes use it).
-    unsafe {
-        libc::syscall(
-            libc::SYS_futex,
-            word.as_ptr(),
-            libc::FUTEX_WAIT,
-            expected,
-            &ts as *const libc::timespec,
-        )
-    };
-}
-
-fn futex_wake(word: &AtomicU32) {
-    // SAFETY: as in futex_wait.
-    unsafe { libc::syscall(libc::SYS_futex, word.as_ptr(), libc::FUTEX_WAKE, 1) };
 }

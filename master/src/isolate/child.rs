@@ -24,13 +24,16 @@ pub fn serve_if_child() -> Option<u8> {
     if args.get(1).map(String::as_str) != Some(CHILD_ARG) {
         return None;
     }
-    let fd = args.get(2).and_then(|s| s.parse().ok());
-    let parent = args.get(3).and_then(|s| s.parse().ok());
-    let (Some(fd), Some(parent)) = (fd, parent) else {
-        eprintln!("{CHILD_ARG}: expects FD PARENT_PID (started by the master, not by hand)");
+    let n: Vec<Option<i32>> = (2..6)
+        .map(|i| args.get(i).and_then(|s| s.parse().ok()))
+        .collect();
+    let [Some(fd), Some(bell_in), Some(bell_out), Some(parent)] = n[..] else {
+        eprintln!(
+            "{CHILD_ARG}: expects FD BELL_IN BELL_OUT PARENT_PID (started by the master, not by hand)"
+        );
         return Some(2);
     };
-    Some(serve(fd, parent))
+    Some(serve(fd, bell_in, bell_out, parent as u32))
 }
 
 /// Log records of the current call, sent with its reply.
@@ -44,7 +47,11 @@ impl log::Log for Collect {
     }
     fn log(&self, r: &log::Record) {
         let mut v = RECORDS.lock().unwrap_or_else(|p| p.into_inner());
-        v.push((r.level() as u8, r.target().to_string(), r.args().to_string()));
+        v.push((
+            r.level() as u8,
+            r.target().to_string(),
+            r.args().to_string(),
+        ));
     }
     fn flush(&self) {}
 }
@@ -84,13 +91,14 @@ fn parent_alive(parent: u32) -> bool {
     (unsafe { libc::getppid() }) as u32 == parent
 }
 
-fn serve(fd: i32, parent: u32) -> u8 {
+fn serve(fd: i32, bell_in: i32, bell_out: i32, parent: u32) -> u8 {
     let _ = log::set_logger(&Collect);
-    let Ok(mut shm) = Shm::open(fd) else {
+    let Ok(mut shm) = Shm::open(fd, bell_in, bell_out) else {
         return 2;
     };
     let wait = |shm: &Shm| {
-        shm.wait(CHILD, super::remote::SPIN, Duration::from_millis(100), || {
+        let spin = Duration::from_micros(shm.header().spin_us.load(Ordering::Relaxed) as u64);
+        shm.wait(CHILD, spin, Duration::from_millis(100), || {
             parent_alive(parent)
         })
     };
@@ -216,9 +224,8 @@ fn start(init: &[u8]) -> Result<Instance> {
             )));
         }
     }
-    let fmu = Fmu::load_with(Path::new(&root), &LoadOptions::default()).map_err(|e| {
-        Error::system(format!("{shown}: in the isolated instance's process: {e}"))
-    })?;
+    let fmu = Fmu::load_with(Path::new(&root), &LoadOptions::default())
+        .map_err(|e| Error::system(format!("{shown}: in the isolated instance's process: {e}")))?;
     fmu.instantiate_with_guid(&name, &guid, level)
 }
 
@@ -242,7 +249,6 @@ fn run_batch(
         };
         h.op.store(op as u32, Ordering::SeqCst);
         h.time.store(inst.time().to_bits(), Ordering::SeqCst);
-        out.buf.clear();
         match op {
             Op::SetupExperiment => {
                 let tol = r.opt_f64();
@@ -343,5 +349,8 @@ fn run_batch(
 
 #[cold]
 fn no_state(inst: &Instance) -> Error {
-    Error::system(format!("{}: no such FMU state in the isolated instance", inst.name()))
+    Error::system(format!(
+        "{}: no such FMU state in the isolated instance",
+        inst.name()
+    ))
 }

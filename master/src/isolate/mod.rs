@@ -136,7 +136,7 @@ pub(crate) fn release(guid: &str) {
 pub(crate) fn human_bytes(n: u64) -> String {
     const UNITS: [(&str, u64); 3] = [("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)];
     for (u, k) in UNITS {
-        if n >= k && n % k == 0 {
+        if n >= k && n / k * k == n {
             return format!("{} {u}", n / k);
         }
     }

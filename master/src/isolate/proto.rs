@@ -299,6 +299,18 @@ impl<'a> Reader<'a> {
             *x = self.f64();
         }
     }
+    /// Appends a list of f64 to `v`; returns its length.
+    pub fn f64s_extend(&mut self, v: &mut Vec<f64>) -> usize {
+        let n = self.len(8);
+        v.extend((0..n).map(|_| self.f64()));
+        n
+    }
+    /// Appends a list of i32 to `v`; returns its length.
+    pub fn i32s_extend(&mut self, v: &mut Vec<i32>) -> usize {
+        let n = self.len(4);
+        v.extend((0..n).map(|_| self.u32() as i32));
+        n
+    }
     pub fn f64s(&mut self) -> Vec<f64> {
         let n = self.len(8);
         (0..n).map(|_| self.f64()).collect()

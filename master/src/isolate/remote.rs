@@ -9,14 +9,42 @@ use super::{child_executable, human_bytes, IsolateOptions, CHILD_ARG};
 use crate::error::{Error, Result};
 use crate::import::{Fmu, LogLevel};
 use crate::StopToken;
+use std::os::fd::AsRawFd;
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::process::{Child, Command, ExitStatus, Stdio};
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
-/// How long a waiting side spins before it sleeps: a short call's reply comes back well
-/// within it, a long `fmi2DoStep` is slept through.
-pub(super) const SPIN: Duration = Duration::from_micros(50);
+/// How long a waiting side spins before it sleeps, while there are fewer isolated
+/// instances than cores: a short call's reply comes back well within it, a long
+/// `fmi2DoStep` is slept through. With more child processes than cores, spinning takes the
+/// core from the process that computes (measured on two cores: the ring of six isolated FMUs
+/// 100 µs per step without spinning, 350 to 460 µs with 3 to 30 µs of spinning), so then
+/// nobody spins.
+const SPIN: Duration = Duration::from_micros(20);
+
+/// Isolated instances alive in this process.
+static CHILDREN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// The spin of [`SPIN`] (or `$GOS_FMI_ISOLATE_SPIN_US` microseconds, for measuring) while
+/// this process and its children fit the cores, else none.
+pub(super) fn spin() -> Duration {
+    static S: std::sync::OnceLock<(Duration, usize)> = std::sync::OnceLock::new();
+    let (d, cores) = *S.get_or_init(|| {
+        let d = std::env::var("GOS_FMI_ISOLATE_SPIN_US")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .map_or(SPIN, Duration::from_micros);
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        (d, cores)
+    });
+    if CHILDREN.load(Ordering::Relaxed) < cores {
+        d
+    } else {
+        Duration::ZERO
+    }
+}
+
 /// How often a sleeping parent looks at its child and the stop token.
 const SLICE: Duration = Duration::from_millis(5);
 /// After a stop was requested, how long a call may still take before its child is killed (a
@@ -37,6 +65,24 @@ pub(crate) struct Remote {
     memory_limit: Option<u64>,
     /// Why the child is gone: every later call fails with this.
     ended: Option<String>,
+    /// A batch was sent whose reply is not read yet (a step started with
+    /// [`Remote::start_step`]).
+    awaiting: bool,
+    /// The gets the master made right after the last `fmi2DoStep`: sent with the next one,
+    /// so that a step and its outputs cost one round (the same calls in the same order, only
+    /// earlier: between a step and these gets the master calls nothing else on the instance).
+    pattern: Vec<(Op, Vec<u32>)>,
+    /// Gets seen since the last step (a prefix of `pattern`), while no other call came.
+    seen: usize,
+    collecting: bool,
+    /// Values of the first `cached` entries of `pattern`, read with the step: (start, len)
+    /// in `cache_f` (Reals) or `cache_i` (Integers, Booleans).
+    cached: usize,
+    cache_at: Vec<(usize, usize)>,
+    cache_f: Vec<f64>,
+    cache_i: Vec<i32>,
+    /// The step [`Remote::start_step`] sent.
+    started: Option<(f64, f64)>,
 }
 
 impl std::fmt::Debug for Remote {
@@ -77,20 +123,27 @@ impl Remote {
         stop: Option<StopToken>,
     ) -> Result<Remote> {
         let exe = child_executable(opts)?;
-        let shm = Shm::create()
+        let (shm, ends) = Shm::create()
             .map_err(|e| Error::system(format!("component {name}: isolation: {e}")))?;
-        let fd = shm.fd();
+        let fds = [
+            shm.fd(),
+            ends.bell_in.as_raw_fd(),
+            ends.bell_out.as_raw_fd(),
+        ];
         let mut cmd = Command::new(&exe);
-        cmd.arg(CHILD_ARG)
-            .arg(fd.to_string())
-            .arg(std::process::id().to_string())
-            .stdin(Stdio::null());
-        // SAFETY: only fcntl between fork and exec (async-signal-safe): the region's
-        // descriptor, close-on-exec in the parent, stays open in this child.
+        cmd.arg(CHILD_ARG);
+        for fd in fds {
+            cmd.arg(fd.to_string());
+        }
+        cmd.arg(std::process::id().to_string()).stdin(Stdio::null());
+        // SAFETY: only fcntl between fork and exec (async-signal-safe): the region's and the
+        // doorbells' descriptors, close-on-exec in the parent, stay open in this child.
         unsafe {
             cmd.pre_exec(move || {
-                if libc::fcntl(fd, libc::F_SETFD, 0) != 0 {
-                    return Err(std::io::Error::last_os_error());
+                for fd in fds {
+                    if libc::fcntl(fd, libc::F_SETFD, 0) != 0 {
+                        return Err(std::io::Error::last_os_error());
+                    }
                 }
                 Ok(())
             });
@@ -101,6 +154,9 @@ impl Remote {
                 exe.display()
             ))
         })?;
+        // The child's ends are the child's: closed here, so that its death closes them.
+        drop(ends);
+        CHILDREN.fetch_add(1, Ordering::Relaxed);
         let mut r = Remote {
             shm,
             child,
@@ -110,6 +166,15 @@ impl Remote {
             stop,
             memory_limit: opts.memory_limit,
             ended: None,
+            awaiting: false,
+            pattern: Vec::new(),
+            seen: 0,
+            collecting: false,
+            cached: 0,
+            cache_at: Vec::new(),
+            cache_f: Vec::new(),
+            cache_i: Vec::new(),
+            started: None,
         };
         r.batch.u32(0);
         // The first message: what to load and instantiate (not a batch).
@@ -136,18 +201,37 @@ impl Remote {
         self.child.id()
     }
 
+    /// Appends a call to the batch; any call but a get ends the gets after a step.
     fn push(&mut self, op: Op) -> &mut Writer {
+        if self.collecting && !matches!(op, Op::GetReal | Op::GetInteger | Op::GetBoolean) {
+            self.pattern.truncate(self.seen);
+            self.collecting = false;
+        }
+        if op != Op::DoStep {
+            self.cached = 0;
+        }
         self.calls += 1;
         self.batch.u8(op as u8);
         &mut self.batch
     }
 
-    /// Sends the batch and reads the reply of its last call with `f`.
+    /// Sends the batch and reads the reply of its calls with `f`.
     fn flush<T>(&mut self, f: impl FnOnce(&mut Reader) -> T) -> Result<T> {
+        self.send()?;
+        self.receive(None, f)
+    }
+
+    /// Sends the batch (after reading the reply of one still awaited).
+    fn send(&mut self) -> Result<()> {
+        if self.awaiting {
+            // A step started but never finished (the system stopped at another
+            // instance's error): its result no longer matters.
+            let _ = self.receive(None, |_| ());
+        }
         let n = std::mem::take(&mut self.calls);
         self.batch.buf[..4].copy_from_slice(&n.to_le_bytes());
         let msg = std::mem::take(&mut self.batch.buf);
-        let r = self.exchange(&msg, None, f);
+        let r = self.post(&msg);
         self.batch.buf = msg;
         self.batch.buf.truncate(4);
         r
@@ -160,19 +244,39 @@ impl Remote {
         deadline: Option<Duration>,
         f: impl FnOnce(&mut Reader) -> T,
     ) -> Result<T> {
+        self.post(msg)?;
+        self.receive(deadline, f)
+    }
+
+    fn post(&mut self, msg: &[u8]) -> Result<()> {
         if let Some(why) = &self.ended {
             return Err(Error::system(format!("component {}: {why}", self.name)));
         }
         self.shm
             .write(msg)
             .map_err(|e| Error::system(format!("component {}: isolation: {e}", self.name)))?;
+        // The child spins as long as the parent would.
+        self.shm
+            .header()
+            .spin_us
+            .store(spin().as_micros() as u32, Ordering::Relaxed);
         self.shm.pass(CHILD);
+        self.awaiting = true;
+        Ok(())
+    }
+
+    fn receive<T>(
+        &mut self,
+        deadline: Option<Duration>,
+        f: impl FnOnce(&mut Reader) -> T,
+    ) -> Result<T> {
+        self.awaiting = false;
         let (child, stop) = (&mut self.child, &self.stop);
         let started = Instant::now();
         let mut stop_seen: Option<Instant> = None;
         let mut died: Option<ExitStatus> = None;
         let mut killed = false;
-        let answered = self.shm.wait(PARENT, SPIN, SLICE, || {
+        let answered = self.shm.wait(PARENT, spin(), SLICE, || {
             if let Ok(Some(st)) = child.try_wait() {
                 died = Some(st);
                 return false;
@@ -180,7 +284,9 @@ impl Remote {
             let requested = stop.as_ref().is_some_and(StopToken::is_requested);
             let late = match deadline {
                 Some(d) => started.elapsed() >= d,
-                None if requested => stop_seen.get_or_insert_with(Instant::now).elapsed() >= STOP_GRACE,
+                None if requested => {
+                    stop_seen.get_or_insert_with(Instant::now).elapsed() >= STOP_GRACE
+                }
                 None => false,
             };
             if late {
@@ -218,8 +324,8 @@ impl Remote {
     #[cold]
     fn gone(&mut self, status: Option<ExitStatus>, killed: bool) -> Error {
         let h = self.shm.header();
-        let function = Op::from_u8(h.op.load(Ordering::SeqCst) as u8)
-            .map_or("fmi2Instantiate", Op::function);
+        let function =
+            Op::from_u8(h.op.load(Ordering::SeqCst) as u8).map_or("fmi2Instantiate", Op::function);
         let time = f64::from_bits(h.time.load(Ordering::SeqCst));
         if killed {
             self.ended = Some(format!("its process was killed in {function}"));
@@ -267,7 +373,28 @@ impl Remote {
         self.flush(|_| ())
     }
 
+    /// Counts a get made after a step into the pattern; true if its values are cached.
+    fn after_step(&mut self, op: Op, vrs: &[u32]) -> bool {
+        if !self.collecting {
+            return false;
+        }
+        let k = self.seen;
+        self.seen += 1;
+        if k < self.pattern.len() && self.pattern[k].0 == op && self.pattern[k].1 == vrs {
+            return k < self.cached;
+        }
+        self.pattern.truncate(k);
+        self.pattern.push((op, vrs.to_vec()));
+        self.cached = self.cached.min(k);
+        false
+    }
+
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        if self.after_step(Op::GetReal, vrs) {
+            let (a, n) = self.cache_at[self.seen - 1];
+            out.copy_from_slice(&self.cache_f[a..a + n]);
+            return Ok(());
+        }
         self.push(Op::GetReal).u32s(vrs);
         self.flush(|r| r.f64s_into(out))
     }
@@ -281,6 +408,11 @@ impl Remote {
     }
 
     pub fn get_ints(&mut self, op: Op, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        if self.after_step(op, vrs) {
+            let (a, n) = self.cache_at[self.seen - 1];
+            out.copy_from_slice(&self.cache_i[a..a + n]);
+            return Ok(());
+        }
         self.push(op).u32s(vrs);
         self.flush(|r| r.i32s_into(out))
     }
@@ -306,11 +438,56 @@ impl Remote {
         Ok(())
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+    /// Sends `fmi2DoStep` (with the gets that followed the last one) without waiting:
+    /// [`Remote::do_step`] then reads its reply, so that isolated instances step in parallel.
+    pub fn start_step(&mut self, t: f64, h: f64) -> Result<()> {
+        if self.collecting {
+            self.pattern.truncate(self.seen);
+        }
         let w = self.push(Op::DoStep);
         w.f64(t);
         w.f64(h);
-        self.flush(|_| ())
+        for (op, vrs) in &self.pattern {
+            self.calls += 1;
+            self.batch.u8(*op as u8);
+            self.batch.u32s(vrs);
+        }
+        self.send()?;
+        self.started = Some((t, h));
+        Ok(())
+    }
+
+    /// `fmi2DoStep`, or the end of the step [`Remote::start_step`] started at `t`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        if self.started != Some((t, h)) || !self.awaiting {
+            self.start_step(t, h)?;
+        }
+        self.started = None;
+        let n = self.pattern.len();
+        let pattern = std::mem::take(&mut self.pattern);
+        let mut at = std::mem::take(&mut self.cache_at);
+        let mut f = std::mem::take(&mut self.cache_f);
+        let mut i = std::mem::take(&mut self.cache_i);
+        at.clear();
+        f.clear();
+        i.clear();
+        let r = self.receive(None, |r| {
+            for (op, _) in &pattern {
+                at.push(if *op == Op::GetReal {
+                    (f.len(), r.f64s_extend(&mut f))
+                } else {
+                    (i.len(), r.i32s_extend(&mut i))
+                });
+            }
+        });
+        self.pattern = pattern;
+        self.cache_at = at;
+        self.cache_f = f;
+        self.cache_i = i;
+        self.seen = 0;
+        self.collecting = true;
+        self.cached = if r.is_ok() { n } else { 0 };
+        r
     }
 
     /// A state kept in the child: its number there.
@@ -367,6 +544,7 @@ impl Remote {
 impl Drop for Remote {
     fn drop(&mut self) {
         self.close();
+        CHILDREN.fetch_sub(1, Ordering::Relaxed);
     }
 }
 

@@ -410,7 +410,10 @@ impl SystemBuilder {
     /// an FMU that declares `canBeInstantiatedOnlyOncePerProcess` (FMI 2.0, 4.3.1).
     fn instance(&self, name: &str, fmu: &std::sync::Arc<crate::Fmu>) -> Result<crate::Instance> {
         let o = &self.isolate;
-        let once = fmu.md.co_simulation.can_be_instantiated_only_once_per_process
+        let once = fmu
+            .md
+            .co_simulation
+            .can_be_instantiated_only_once_per_process
             && o.isolation != crate::Isolation::Off;
         let isolated = o.chosen(name) || (once && !crate::isolate::claim(&fmu.md.guid));
         if isolated {
@@ -503,7 +506,9 @@ impl SystemBuilder {
             define_stop_time: self.define_stop_time,
             origin: (r.start_time, 0),
             stop: self.stop.clone(),
+            isolated: false,
         };
+        sys.isolated = sys.comps.iter().any(|c| c.inst.is_isolated());
         sys.initialize(&r.settings)?;
         Ok(sys)
     }

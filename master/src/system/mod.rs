@@ -214,6 +214,8 @@ pub struct System {
     origin: (f64, u64),
     /// Checked once per macro step by `advance_to_with`; none: the run never stops early.
     stop: Option<crate::StopToken>,
+    /// Some instance is isolated: Jacobi starts their steps before waiting for any.
+    isolated: bool,
 }
 
 /// Per buffer (Real, Integer, Boolean): the recorded variables as (column, index in that

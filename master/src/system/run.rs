@@ -190,6 +190,11 @@ impl System {
                 for i in 0..self.comps.len() {
                     self.set_inputs(i)?;
                 }
+                if self.isolated {
+                    for c in &mut self.comps {
+                        c.inst.start_step(t, h)?;
+                    }
+                }
                 for i in 0..self.comps.len() {
                     self.do_step(i, t, h)?;
                 }

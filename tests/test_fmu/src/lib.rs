@@ -10,6 +10,9 @@
 //!   FMI 2.0 section 4.2.3), `"error"`, `"fatal"`, `"panic"`, `"stall"`: the call sleeps 30 s,
 //!   then succeeds, or `"foreign_env"`: the call logs a warning through the master's logger
 //!   with a `componentEnvironment` the master never gave, then succeeds),
+//!   `"segv"` (a write to an unmapped address: SIGSEGV), `"abort"` (SIGABRT), `"hang"` (the
+//!   call never returns), `"leak"` (this and every later such call leaks 64 MiB, touched; a
+//!   failed allocation aborts, as an FMU that does not check `malloc` would crash),
 //!   `fault_time` from when: the fault fires once, on the first such call at or after that
 //!   time (the instance time: the start time before initialization, the communication point
 //!   of the step).
@@ -18,6 +21,10 @@
 //!   redone from the last committed point, so `steps` and `time` stay at the first step.
 //! - [`Counter`]: a second model in the same binary (GUID dispatch): `n` counts doSteps from
 //!   the parameter `n0`.
+//! - [`Single`]: declares `canBeInstantiatedOnlyOncePerProcess` and keeps a process-wide
+//!   count of doSteps: its output `n` is that count after its own step, so two instances in
+//!   one process see each other's steps (1, 3, 5, ... and 2, 4, 6, ...), two isolated ones
+//!   count 1, 2, 3, ... each.
 //! - [`Decay`]: `x' = -x` integrated inside each step by explicit Euler with substeps of
 //!   `sqrt(tolerance)`: its numbers depend on the tolerance of `fmi2SetupExperiment` (1e-2
 //!   when the master gives none; the DefaultExperiment says 1e-6), like an FMU with an inner
@@ -133,6 +140,10 @@ const FAULT_STATUSES: &[&str] = &[
     "panic",
     "stall",
     "foreign_env",
+    "segv",
+    "abort",
+    "hang",
+    "leak",
 ];
 
 /// A `componentEnvironment` that no master handed out: an address in the never-mapped first page.
@@ -239,7 +250,8 @@ impl Model for Passthrough {
     ) -> Result<(), ModelError> {
         let v = passthrough_vars();
         let target = values.str(v.fault_call);
-        if self.fired
+        let leaking = values.str(v.fault_status) == "leak";
+        if (self.fired && !leaking)
             || target.is_empty()
             || time < values.real(v.fault_time) - 1e-12
             || fmi_name(target) != call
@@ -257,6 +269,27 @@ impl Model for Passthrough {
             "terminate" => Err(ModelError::terminate(msg)),
             "foreign_env" => {
                 log_with_foreign_env(ctx, &msg);
+                Ok(())
+            }
+            // What a crashing C FMU does: touch memory it does not own.
+            "segv" => {
+                // SAFETY: none; an address in the never-mapped first page, on purpose.
+                unsafe { std::ptr::write_volatile(FOREIGN_ENV as *mut u64, 1) };
+                Ok(())
+            }
+            "abort" => std::process::abort(),
+            "hang" => loop {
+                std::thread::sleep(std::time::Duration::from_secs(3600));
+            },
+            "leak" => {
+                const CHUNK: usize = 64 << 20;
+                let mut v: Vec<u8> = Vec::new();
+                if v.try_reserve_exact(CHUNK).is_err() {
+                    std::process::abort();
+                }
+                // Touched, so that it is resident, not only reserved.
+                v.resize(CHUNK, 1);
+                std::mem::forget(v);
                 Ok(())
             }
             "fatal" => Err(ModelError::fatal(msg)),
@@ -326,6 +359,62 @@ impl Model for Counter {
     ) -> Result<(), ModelError> {
         let v = counter_vars();
         values.set_int(v.n, values.int(v.n).wrapping_add(1));
+        Ok(())
+    }
+}
+
+/// The variables of [`Single`].
+#[derive(Clone, Debug, PartialEq, fmi2::Variables)]
+pub struct SingleVariables {
+    /// doSteps of all instances in this process, after this one's
+    #[fmi(causality = "output", start = 0)]
+    pub n: i32,
+}
+
+fn single() -> &'static (ModelSpec, SingleVariablesVars) {
+    static S: OnceLock<(ModelSpec, SingleVariablesVars)> = OnceLock::new();
+    S.get_or_init(|| {
+        let mut b = SpecBuilder::new(
+            "Single",
+            "Test FMU: a process-wide count of doSteps (canBeInstantiatedOnlyOncePerProcess)",
+        );
+        b.once_per_process();
+        let vars = SingleVariables::declare(&mut b, 1);
+        (b.finish(), vars)
+    })
+}
+
+/// The process-wide state [`Single`] declares by `canBeInstantiatedOnlyOncePerProcess`.
+static SINGLE_STEPS: std::sync::atomic::AtomicI32 = std::sync::atomic::AtomicI32::new(0);
+
+/// A model with global state (see the crate docs).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Single;
+
+impl Model for Single {
+    fn spec() -> &'static ModelSpec {
+        &single().0
+    }
+    fn instantiate(_values: &Values, _ctx: &Context) -> Result<Self, ModelError> {
+        Ok(Single)
+    }
+    fn initialize(
+        &mut self,
+        _start_time: f64,
+        _values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _t: f64,
+        _h: f64,
+        values: &mut Values,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let n = SINGLE_STEPS.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+        values.set_int(single().1.n, n);
         Ok(())
     }
 }
@@ -416,4 +505,4 @@ impl Model for Decay {
     }
 }
 
-fmi2::export_fmus!(Passthrough, Counter, Decay);
+fmi2::export_fmus!(Passthrough, Counter, Decay, Single);
