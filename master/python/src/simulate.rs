@@ -42,6 +42,8 @@ struct Table {
     data: Vec<u8>,
     /// Why the run ended early: an FMU terminated it (`fmi2Terminated`), or the timeout.
     ended: Option<String>,
+    /// An isolated FMU crashed: the error (the rows are those before it).
+    crashed: Option<String>,
 }
 
 /// Orders the columns of a single FMU as fmpy's recorder does: Real, then Integer and
@@ -70,11 +72,17 @@ fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
     let mut sim = Simulation::prepare(&path, &opts)?;
     let mut results = Results::new();
     let end = sim.run(&mut results, None);
+    let mut crashed = None;
     let ended = match end {
         Ok(RunEnd::Completed) => None,
         Ok(RunEnd::Terminated(message)) => Some(message),
         // A timeout keeps what was computed, as fmpy's `timeout` does.
         Err(master::Error::Interrupted { time }) => Some(format!("stopped at t = {time}")),
+        // The rows before the crash go with the error (`MasterError.result`).
+        Err(e @ master::Error::Crashed { .. }) => {
+            crashed = Some(e.to_string());
+            None
+        }
         Err(e) => return Err(e),
     };
     let sys = &sim.system;
@@ -106,18 +114,21 @@ fn run(path: PathBuf, opts: SimulateOptions) -> master::Result<Table> {
         dtypes,
         data,
         ended,
+        crashed,
     })
 }
 
-/// Runs an FMU or a system and returns `(columns, dtypes, data, ended)`: the recorded variables
-/// (without `time`), their dtype codes, the rows as little-endian float64 bytes (time first),
-/// and why the run ended before the stop time (None when it did not). The Python function
-/// `gos_fmi.simulate` documents the arguments.
+/// Runs an FMU or a system and returns `(columns, dtypes, data, ended, crashed)`: the recorded
+/// variables (without `time`), their dtype codes, the rows as little-endian float64 bytes (time
+/// first), why the run ended before the stop time (None when it did not), and the error of an
+/// isolated FMU that crashed (the rows are those before it). The Python function
+/// `gos_fmi.simulate` documents the arguments; `isolate_exe` is the program that serves
+/// isolated instances (the package's `master`).
 #[pyfunction]
 #[pyo3(signature = (path, *, start_time=None, stop_time=None, step_size=None,
     output_interval=None, start_values=Vec::new(), input_csv=None, input_table=None,
     output=None, algorithm=None, order=None, tolerance=None, replace=Vec::new(), timeout=None,
-    quiet=false))]
+    quiet=false, isolate=None, isolate_memory=None, isolate_exe=None))]
 #[allow(clippy::too_many_arguments, clippy::type_complexity)]
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -136,10 +147,14 @@ pub fn simulate<'py>(
     replace: Vec<(String, PathBuf)>,
     timeout: Option<f64>,
     quiet: bool,
+    isolate: Option<String>,
+    isolate_memory: Option<u64>,
+    isolate_exe: Option<PathBuf>,
 ) -> PyResult<(
     Vec<String>,
     Vec<&'static str>,
     Bound<'py, PyBytes>,
+    Option<String>,
     Option<String>,
 )> {
     crate::log_bridge::install();
@@ -178,6 +193,15 @@ pub fn simulate<'py>(
             master::LogLevel::Normal
         },
         stop: Some(stop.clone()),
+        isolate: master::IsolateOptions {
+            isolation: isolate
+                .as_deref()
+                .unwrap_or("none")
+                .parse()
+                .map_err(master_err)?,
+            memory_limit: isolate_memory,
+            executable: isolate_exe,
+        },
         ..SimulateOptions::default()
     };
     let done = Arc::new(Done::default());
@@ -235,5 +259,6 @@ pub fn simulate<'py>(
         table.dtypes,
         PyBytes::new(py, &table.data),
         ended,
+        table.crashed,
     ))
 }

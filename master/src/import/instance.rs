@@ -589,9 +589,7 @@ impl Instance {
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<()> {
         self.own(state)?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r
-                .state(Op::SetState, Some(state.ptr as usize as u64), None)
-                .map(|_| ());
+            return r.state_call(Op::SetState, Some(state.ptr as usize as u64), None);
         }
         let f = self
             .fmu
@@ -609,9 +607,7 @@ impl Instance {
     pub fn free_fmu_state(&mut self, state: FmuState) -> Result<()> {
         self.own(&state)?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r
-                .state(Op::FreeState, Some(state.ptr as usize as u64), None)
-                .map(|_| ());
+            return r.state_call(Op::FreeState, Some(state.ptr as usize as u64), None);
         }
         let f = self
             .fmu
@@ -698,7 +694,7 @@ impl Instance {
     /// Restores a state saved with [`Instance::save_state_bytes`] (deserialize, set, free).
     pub fn restore_state_bytes(&mut self, bytes: &[u8]) -> Result<()> {
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.state(Op::RestoreBytes, None, Some(bytes)).map(|_| ());
+            return r.state_call(Op::RestoreBytes, None, Some(bytes));
         }
         let st = self.deserialize_fmu_state(bytes)?;
         let r = self.set_fmu_state(&st);

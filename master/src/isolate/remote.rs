@@ -502,6 +502,18 @@ impl Remote {
         self.flush(|r| r.u64())
     }
 
+    /// A call on a state that returns nothing (set, free, restore).
+    pub fn state_call(&mut self, op: Op, id: Option<u64>, bytes: Option<&[u8]>) -> Result<()> {
+        let w = self.push(op);
+        if let Some(id) = id {
+            w.u64(id);
+        }
+        if let Some(b) = bytes {
+            w.bytes(b);
+        }
+        self.flush(|_| ())
+    }
+
     pub fn state_bytes(&mut self, op: Op, id: Option<u64>) -> Result<Vec<u8>> {
         let w = self.push(op);
         if let Some(id) = id {

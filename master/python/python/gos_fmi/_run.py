@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import pathlib
 import warnings
 from typing import Any, Mapping, Sequence
 
@@ -81,6 +82,54 @@ def _str_list(name: str, value) -> list[str] | None:
     return list(value)
 
 
+def _master_program() -> str | None:
+    """The program that serves isolated instances: the package's `master`, else $GOS_FMI_ISOLATE_EXE."""
+    packaged = pathlib.Path(__file__).parent / "data" / "bin" / "master"
+    if packaged.is_file():
+        return str(packaged)
+    return os.environ.get("GOS_FMI_ISOLATE_EXE")
+
+
+def _size(name: str, value) -> int | None:
+    """None, bytes, or a size text as the command line takes it ("512M", "2G")."""
+    if value is None:
+        return None
+    if isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value > 0:
+        return int(value)
+    if isinstance(value, str):
+        units = {"k": 1 << 10, "m": 1 << 20, "g": 1 << 30, "t": 1 << 40}
+        t = value.strip()
+        mult = units.get(t[-1:].lower(), 1)
+        digits = t[:-1] if t[-1:].lower() in units else t
+        try:
+            n = float(digits) * mult
+        except ValueError:
+            n = 0
+        if n > 0:
+            return int(n)
+    raise ValueError(f"{name} must be a positive number of bytes or a size like '512M', not {value!r}")
+
+
+def _isolation(isolate, memory) -> dict:
+    """The native arguments of `isolate` and `isolate_memory`."""
+    if isolate is None or isolate is False:
+        text = None
+    elif isolate is True:
+        text = "all"
+    elif isinstance(isolate, str):
+        text = isolate
+    elif all(isinstance(c, str) for c in isolate):
+        text = ",".join(isolate)
+    else:
+        raise TypeError("isolate must be 'all', 'none', 'off', True or a list of component names")
+    isolating = text not in (None, "none", "off") or memory is not None
+    exe = _master_program()
+    if isolating and exe is None:
+        raise MasterError("isolate: no master program to run the isolated instances in (the package's "
+                          "data/bin/master is missing): set GOS_FMI_ISOLATE_EXE to one")
+    return {"isolate": text, "isolate_memory": _size("isolate_memory", memory), "isolate_exe": exe}
+
+
 def _replace(value: Mapping | None) -> list[tuple[str, str]]:
     if not value:
         return []
@@ -95,7 +144,7 @@ def simulate(filename, start_time: float | None = None, stop_time: float | None 
              output: Sequence[str] | None = None, algorithm: str | None = None,
              tolerance: float | None = None, replace: Mapping[str, Any] | None = None,
              timeout: float | None = None, order: Sequence[str] | None = None,
-             quiet: bool = False) -> np.ndarray:
+             quiet: bool = False, isolate=None, isolate_memory=None) -> np.ndarray:
     """Simulates an FMU (``.fmu``) or an SSP system (``.ssp``, ``.ssd``) in the Rust master, as
     ``master simulate`` does, and returns what ``fmpy.simulate_fmu`` returns: a structured NumPy
     array, ``time`` first, one field per recorded variable (Real float64, Integer and
@@ -112,13 +161,19 @@ def simulate(filename, start_time: float | None = None, stop_time: float | None 
     replace: {component: other.fmu} for the components of a system.
     timeout: seconds of wall time; then the run stops and what was computed is returned (with a
         RuntimeWarning), as fmpy does.
+    isolate: run instances in child processes (the package's ``master`` program), as
+        ``--isolate``: ``"all"`` (or True), ``"none"`` (default: only the automatic isolation of
+        FMUs declaring canBeInstantiatedOnlyOncePerProcess), ``"off"``, or a list of component
+        names. A crash of an isolated FMU raises ``MasterError`` whose ``result`` holds the rows
+        before it; one that hangs is killed by ``timeout``.
+    isolate_memory: the most data memory each child may use: bytes (int) or a size ("512M").
     Errors of the master raise ``MasterError`` with the one-line message of the command line.
     """
     starts = start_values or {}
     if not isinstance(starts, Mapping):
         raise TypeError("start_values must be a dict {name: value}")
     csv, table = _input(input)
-    columns, dtypes, data, ended = _native.simulate(
+    columns, dtypes, data, ended, crashed = _native.simulate(
         _path("filename", filename), start_time=_number("start_time", start_time),
         stop_time=_number("stop_time", stop_time), step_size=_number("step_size", step_size),
         output_interval=_number("output_interval", output_interval),
@@ -126,7 +181,8 @@ def simulate(filename, start_time: float | None = None, stop_time: float | None 
         input_csv=csv, input_table=table, output=_str_list("output", output),
         algorithm=_opt_str("algorithm", algorithm), order=_str_list("order", order),
         tolerance=_number("tolerance", tolerance),
-        replace=_replace(replace), timeout=_number("timeout", timeout), quiet=bool(quiet))
+        replace=_replace(replace), timeout=_number("timeout", timeout), quiet=bool(quiet),
+        **_isolation(isolate, isolate_memory))
     if ended is not None:
         warnings.warn(ended, RuntimeWarning, stacklevel=2)
     flat = np.frombuffer(data, dtype="<f8").reshape(-1, 1 + len(columns))
@@ -135,6 +191,10 @@ def simulate(filename, start_time: float | None = None, stop_time: float | None 
     result["time"] = flat[:, 0]
     for i, c in enumerate(columns):
         result[c] = flat[:, 1 + i]
+    if crashed is not None:
+        e = MasterError(crashed)
+        e.result = result
+        raise e
     return result
 
 
