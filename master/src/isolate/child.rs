@@ -1,4 +1,5 @@
-//! The child's side: `<master> __isolated-instance FD PARENT_PID` loads the FMU from the
+//! The child's side: `<master> __isolated-instance FD BELL_IN BELL_OUT PARENT_PID COMPONENT`
+//! loads the FMU from the
 //! parent's unpacked folder with the same import code as the parent, instantiates it, and
 //! answers batches of calls until it is freed or the parent is gone. What the child's calls
 //! log goes back with each reply and is logged by the parent, so that the host's logger sees

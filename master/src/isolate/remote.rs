@@ -135,15 +135,25 @@ impl Remote {
         for fd in fds {
             cmd.arg(fd.to_string());
         }
-        cmd.arg(std::process::id().to_string()).stdin(Stdio::null());
-        // SAFETY: only fcntl between fork and exec (async-signal-safe): the region's and the
-        // doorbells' descriptors, close-on-exec in the parent, stay open in this child.
+        // The component's name last, for `ps` (the child does not read it).
+        cmd.arg(std::process::id().to_string())
+            .arg(name)
+            .stdin(Stdio::null());
+        // SAFETY: only fcntl and setpgid between fork and exec (async-signal-safe).
         unsafe {
             cmd.pre_exec(move || {
+                // The region's and the doorbells' descriptors, close-on-exec in the parent,
+                // stay open in this child.
                 for fd in fds {
                     if libc::fcntl(fd, libc::F_SETFD, 0) != 0 {
                         return Err(std::io::Error::last_os_error());
                     }
+                }
+                // A process group of its own: Ctrl-C in a terminal (SIGINT to the foreground
+                // group) reaches only the master, which stops the run after the step in
+                // progress and frees the instance; the child ends when the master is gone.
+                if libc::setpgid(0, 0) != 0 {
+                    return Err(std::io::Error::last_os_error());
                 }
                 Ok(())
             });
