@@ -434,3 +434,47 @@ def test_timeout_returns_what_was_computed_with_a_warning(venv, tmp_path):
     assert r["rows"] > 10 and r["last"] < 1e6, r
     assert abs(r["last"] - (r["rows"] - 1) * r["steps"]) < 1e-6 * r["last"], r
     assert len(r["warnings"]) == 1 and r["warnings"][0].startswith("RuntimeWarning: timeout: 1.000 s"), r
+
+
+def test_isolated_faults_end_the_run_with_the_rows_before_them(venv, tmp_path):
+    """`isolate=`: the same bytes as in-process; a crash (SIGSEGV, SIGABRT) raises `MasterError` with the CLI's
+    line and the rows before it in `.result`; a hang ends by `timeout` with the rows; a leak beyond
+    `isolate_memory` names the limit; no unpacked folder is left (the children are the package's master)."""
+    passthrough = DIST / "fmu-test" / "Passthrough.fmu"
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    r = json_py(venv, """
+        import json, sys, warnings, gos_fmi
+        fmu = sys.argv[1]
+        base = dict(step_size=0.1, output=["y", "steps"])
+        def starts(status):
+            return {"fault_call": "doStep", "fault_status": status, "fault_time": 0.5, "u": 2.0}
+        out = {}
+        plain = gos_fmi.simulate(fmu, stop_time=1.0, **base)
+        out["same"] = plain.tobytes() == gos_fmi.simulate(fmu, stop_time=1.0, isolate="all", **base).tobytes()
+        stopped = gos_fmi.simulate(fmu, stop_time=0.5, start_values=starts("error"), **base)
+        for status in ("segv", "abort"):
+            try:
+                gos_fmi.simulate(fmu, stop_time=1.0, isolate=True, start_values=starts(status), **base)
+                out[status] = None
+            except gos_fmi.MasterError as e:
+                out[status] = [str(e), e.result.tobytes() == stopped.tobytes()]
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            res = gos_fmi.simulate(fmu, stop_time=1.0, isolate="all", start_values=starts("hang"), timeout=1.0,
+                                   **base)
+        out["hang"] = [res.tobytes() == stopped.tobytes(), [str(w.message) for w in caught]]
+        try:
+            gos_fmi.simulate(fmu, stop_time=1.0, isolate="all", isolate_memory="256M", start_values=starts("leak"),
+                             **base)
+            out["leak"] = None
+        except gos_fmi.MasterError as e:
+            out["leak"] = str(e)
+        print(json.dumps(out))
+    """, passthrough, cwd=tmp_path, TMPDIR=str(temp))
+    assert r["same"], r
+    for status, signal in (("segv", "SIGSEGV"), ("abort", "SIGABRT")):
+        assert r[status] == [f"component Passthrough: the FMU crashed ({signal}) in fmi2DoStep at t = 0.5", True], r
+    assert r["hang"][0] and r["hang"][1] == ["timeout: 1.000 s of wall time passed, stopped at t = 0.5"], r
+    assert r["leak"].startswith("component Passthrough: the FMU crashed (SIGABRT)") and "256 MiB" in r["leak"], r
+    assert list(temp.iterdir()) == [], list(temp.iterdir())
