@@ -139,6 +139,16 @@ impl Simulation {
             }
             b.set_text(sv)?;
         }
+        // A component to isolate that the system lacks is a typo (experiments, whose setups
+        // differ, do not check this).
+        let names = b.component_names();
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        if let Some(u) = opts.isolate.unknown(&names).first() {
+            return Err(Error::system(format!(
+                "--isolate: no component \"{u}\" (components: {})",
+                names.join(", ")
+            )));
+        }
         let system = b.build()?;
         let inputs = opts.input.clone().map(|f| f.bind(&system)).transpose()?;
         let every = match opts.output_interval {

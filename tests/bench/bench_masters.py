@@ -18,7 +18,10 @@ The masters (each run is long enough to dwarf start-up, and start-up is removed 
   6. ecospy: EcosSimulation(ssp_path=..., step_size=...).step(n) (timer around step(n));
   7. fmpy: the Python loop of tests/python/pymaster.py on FMU2Slave (long minus short);
   8. the wheeled framework system (7 FMUs) against the WheeledRobot alone (constant motor commands, so that its
-     physics has contacts and motion too), both `master simulate --record none`, 0.1 s steps (long minus short).
+     physics has contacts and motion too), both `master simulate --record none`, 0.1 s steps (long minus short);
+  9. isolation: `master simulate ring.ssp --record none --isolate all` (six child processes; --iso-steps, default
+     steps / 100) against in-process, per isolated FMU and macro step, and the wheeled framework system with
+     `--isolate plant` against in-process.
 
 Interleaving: repeat k runs every master once, then repeat k+1 runs them all again; every other repeat runs them
 in reverse order, so a drift of the machine's load hits both sides of a comparison alike. The Python masters run
@@ -103,7 +106,7 @@ def _timed_master(args):
     return time.perf_counter() - t
 
 
-def bench_cli(sspf, steps, tmp, record="none"):
+def bench_cli(sspf, steps, tmp, record="none", extra=()):
     """µs per macro step of `master simulate ring.ssp` (long minus short), and the number of recorded values
     per row (0 for --record none)."""
     out = tmp / f"m_{record}.csv"
@@ -114,7 +117,7 @@ def bench_cli(sspf, steps, tmp, record="none"):
         args = [sspf, "--stop-time", repr(n * H), "--step-size", repr(H), "--algorithm", "jacobi", "--output", out]
         if record != "outputs":
             args += ["--record", record]
-        dt = _timed_master(args)
+        dt = _timed_master([*args, *extra])
         if record != "none":
             with open(out) as f:
                 columns = f.readline().count(",")  # the values beside `time`
@@ -124,7 +127,7 @@ def bench_cli(sspf, steps, tmp, record="none"):
     return long_minus_short(run, steps), columns
 
 
-def bench_wheeled(which, seconds):
+def bench_wheeled(which, seconds, extra=()):
     """µs per 0.1 s macro step through the CLI with --record none (long minus short): the wheeled framework
     system (7 FMUs) or the WheeledRobot alone at the same step (10 physics steps each) under constant motor
     commands."""
@@ -135,7 +138,7 @@ def bench_wheeled(which, seconds):
         args = [xcheck.FMU_DIR / "WheeledRobot.fmu", *drive]
     n = max(2, round(seconds / 0.1))
     return long_minus_short(lambda steps: _timed_master([*args, "--step-size", "0.1", "--stop-time",
-                                                         repr(steps * 0.1), "--record", "none"]), n)
+                                                         repr(steps * 0.1), "--record", "none", *extra]), n)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -262,6 +265,8 @@ LABELS = {
     "fmpy": "fmpy FMU2Slave loop (pymaster)",
     "wheeled_framework": "wheeled framework system (7 FMUs)",
     "wheeled_alone": "WheeledRobot alone",
+    "cli_isolated": "master simulate --record none --isolate all",
+    "wheeled_isolated": "wheeled framework system, plant isolated",
 }
 
 
@@ -291,6 +296,8 @@ def main(argv=None):
     ap.add_argument("--fmpy-steps", type=int, default=None, help="steps of the fmpy loop (default steps/250)")
     ap.add_argument("--wheeled-seconds", type=float, default=1200.0,
                     help="simulated seconds of the wheeled pair per run, 0 to leave it out (default 1200)")
+    ap.add_argument("--iso-steps", type=int, default=None,
+                    help="steps of the --isolate all ring (default steps/100)")
     ap.add_argument("--bench-ring", default=None, help="the bench_ring program (default $GOS_BENCH_RING, else "
                                                        "next to the master program)")
     ap.add_argument("--json", type=pathlib.Path, default=None, help="write every sample to this file")
@@ -305,6 +312,7 @@ def main(argv=None):
     rec_steps = max(a.record_steps or steps // 10, 20)
     lib_steps = max(a.lib_steps or steps // 25, 20)
     fmpy_steps = max(a.fmpy_steps or steps // 250, 20)
+    iso_steps = max(a.iso_steps or steps // 100, 20)
     ring_exe = bench_ring_exe(a.bench_ring)
     samples = {k: [] for k in LABELS}
     columns = {}
@@ -326,10 +334,13 @@ def main(argv=None):
                  ("rec_all", lambda: rec("all")),
                  ("libcosimpy", lambda: bench_child("libcosimpy", sspf, lib_steps)),
                  ("ecospy", lambda: bench_child("ecospy", sspf, lib_steps)),
-                 ("fmpy", lambda: bench_child("fmpy", sspf, fmpy_steps))]
+                 ("fmpy", lambda: bench_child("fmpy", sspf, fmpy_steps)),
+                 ("cli_isolated", lambda: bench_cli(sspf, iso_steps, tmp, extra=("--isolate", "all"))[0])]
         if a.wheeled_seconds > 0:
             runs += [("wheeled_framework", lambda: bench_wheeled("framework", a.wheeled_seconds)),
-                     ("wheeled_alone", lambda: bench_wheeled("alone", a.wheeled_seconds))]
+                     ("wheeled_alone", lambda: bench_wheeled("alone", a.wheeled_seconds)),
+                     ("wheeled_isolated", lambda: bench_wheeled("framework", a.wheeled_seconds,
+                                                                ("--isolate", "plant")))]
         bench_cli(sspf, 100, tmp)  # warm the page cache (master, FMUs) before the first repeat
         for k in range(a.repeats):
             t0 = time.perf_counter()
@@ -369,7 +380,9 @@ def main(argv=None):
               ("fmpy loop / C floor", ("fmpy", "c")),
               ("default outputs / --record none", ("rec_outputs", "cli")),
               ("--record all / --record none", ("rec_all", "cli")),
-              ("wheeled framework system / WheeledRobot alone", ("wheeled_framework", "wheeled_alone"))]
+              ("wheeled framework system / WheeledRobot alone", ("wheeled_framework", "wheeled_alone")),
+              ("--isolate all / in-process (master simulate)", ("cli_isolated", "cli")),
+              ("wheeled framework, plant isolated / in-process", ("wheeled_isolated", "wheeled_framework"))]
     for label, keys in ratios:
         row = fmt_row(label, per_repeat(ratio, *keys))
         if row:
@@ -383,6 +396,12 @@ def main(argv=None):
                                         f"rec_{which}", "cli"), digits=2)
         if row:
             print(row)
+    print()
+    row = fmt_row("--isolate all, µs per isolated FMU and step", per_repeat(lambda i, c: (i - c) / N_FMUS,
+                                                                              "cli_isolated", "cli"), digits=2)
+    if row:
+        print(f"{'isolation cost (same repeat)':<50} {'min':>10} {'median':>10} {'max':>10}")
+        print(row)
     if a.json:
         a.json.write_text(json.dumps({"steps": steps, "record_steps": rec_steps, "lib_steps": lib_steps,
                                       "fmpy_steps": fmpy_steps, "wheeled_seconds": a.wheeled_seconds,

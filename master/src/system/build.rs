@@ -449,13 +449,6 @@ impl SystemBuilder {
         } = l;
         let n = self.components.len();
         let mut comps: Vec<Comp> = Vec::with_capacity(n);
-        let names: Vec<&str> = self.components.iter().map(|(n, _)| n.as_str()).collect();
-        if let Some(u) = self.isolate.unknown(&names).first() {
-            return Err(Error::system(format!(
-                "--isolate: the system has no component \"{u}\" (components: {})",
-                names.join(", ")
-            )));
-        }
         for (c, (name, fmu)) in self.components.iter().enumerate() {
             let mut inst = self.instance(name, fmu)?;
             if self.tolerance.is_some() {

@@ -90,6 +90,12 @@ def _master_program() -> str | None:
     return os.environ.get("GOS_FMI_ISOLATE_EXE")
 
 
+# Every instance isolated in this process (also by `System`, the console script and the automatic isolation
+# of single-instance FMUs) is served by the package's master, not by the Python interpreter.
+if _master_program() is not None:
+    os.environ.setdefault("GOS_FMI_ISOLATE_EXE", _master_program())
+
+
 def _size(name: str, value) -> int | None:
     """None, bytes, or a size text as the command line takes it ("512M", "2G")."""
     if value is None:
