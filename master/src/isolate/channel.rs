@@ -110,8 +110,15 @@ impl Shm {
     /// A new region and doorbells (close-on-exec: the child gets its descriptors
     /// explicitly).
     pub fn create() -> io::Result<(Shm, ChildEnds)> {
+        // The system call, not glibc's wrapper (2.27): the portable build links against 2.17.
         // SAFETY: a NUL-terminated name.
-        let fd = unsafe { libc::memfd_create(c"gos-fmi-instance".as_ptr(), libc::MFD_CLOEXEC) };
+        let fd = unsafe {
+            libc::syscall(
+                libc::SYS_memfd_create,
+                c"gos-fmi-instance".as_ptr(),
+                libc::MFD_CLOEXEC,
+            )
+        } as i32;
         if fd < 0 {
             return Err(io::Error::last_os_error());
         }
