@@ -46,7 +46,7 @@ pub struct Instance {
     /// Isolated: the child process that holds the component (`c` is then null).
     remote: Option<Box<Remote>>,
     /// The GUID of a single-instance FMU whose one in-process instance this is.
-    claimed: Option<String>,
+    claimed: Option<crate::isolate::Claim>,
 }
 
 // SAFETY: FMI 2.0 allows calling a component from another thread than the one that created it;
@@ -723,15 +723,12 @@ impl Instance {
     /// Marks this in-process instance as the one claim of its single-instance FMU (given
     /// back when it is dropped).
     pub(crate) fn set_claimed(&mut self, guid: String) {
-        self.claimed = Some(guid);
+        self.claimed = Some(crate::isolate::Claim(guid));
     }
 }
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        if let Some(g) = self.claimed.take() {
-            crate::isolate::release(&g);
-        }
         if let Some(mut r) = self.remote.take() {
             // Terminate (if initialized) and free happen in the child, as below.
             r.close();

@@ -132,6 +132,17 @@ pub(crate) fn release(guid: &str) {
     in_process().remove(guid);
 }
 
+/// A [`claim`] given back when dropped (a field of the instance: dropped after the instance
+/// is freed, so that a new in-process instance never meets the old one).
+#[derive(Debug)]
+pub(crate) struct Claim(pub String);
+
+impl Drop for Claim {
+    fn drop(&mut self) {
+        release(&self.0);
+    }
+}
+
 /// Bytes as the memory options write them (`256 MiB`).
 pub(crate) fn human_bytes(n: u64) -> String {
     const UNITS: [(&str, u64); 3] = [("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)];
