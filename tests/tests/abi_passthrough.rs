@@ -37,12 +37,19 @@ fn xml_of_zip_equals_binary_and_variables_read_back_their_start() {
     let d = Fmu::load("Decay");
     checks::xml_matches_binary(&d);
     checks::all_variables_readable(&d);
-    // The binary holds the three models, in the order of export_fmus!.
+    let single = Fmu::load("Single");
+    checks::xml_matches_binary(&single);
+    checks::all_variables_readable(&single);
+    assert!(single
+        .xml
+        .contains(r#"canBeInstantiatedOnlyOncePerProcess="true""#));
+    // The binary holds the four models, in the order of export_fmus!.
     let xmls = f.binary_model_descriptions();
-    assert_eq!(xmls.len(), 3);
+    assert_eq!(xmls.len(), 4);
     assert_eq!(xmls[0], f.xml);
     assert_eq!(xmls[1], c.xml);
     assert_eq!(xmls[2], d.xml);
+    assert_eq!(xmls[3], single.xml);
     assert!(
         d.xml.contains(r#"stepSize="0.1" tolerance="1e-6"/>"#),
         "{}",
