@@ -26,17 +26,20 @@ const SPIN: Duration = Duration::from_micros(20);
 /// Isolated instances alive in this process.
 static CHILDREN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
-/// The spin of [`SPIN`] (or `$GOS_FMI_ISOLATE_SPIN_US` microseconds, for measuring) while
-/// this process and its children fit the cores, else none.
+/// The spin of [`SPIN`] while this process and its children fit the cores, else none; or
+/// `$GOS_FMI_ISOLATE_SPIN_US` microseconds always (for measuring).
 pub(super) fn spin() -> Duration {
     static S: std::sync::OnceLock<(Duration, usize)> = std::sync::OnceLock::new();
     let (d, cores) = *S.get_or_init(|| {
-        let d = std::env::var("GOS_FMI_ISOLATE_SPIN_US")
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        // Set: that spin whatever the count of children.
+        match std::env::var("GOS_FMI_ISOLATE_SPIN_US")
             .ok()
             .and_then(|s| s.parse().ok())
-            .map_or(SPIN, Duration::from_micros);
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        (d, cores)
+        {
+            Some(us) => (Duration::from_micros(us), usize::MAX),
+            None => (SPIN, cores),
+        }
     });
     if CHILDREN.load(Ordering::Relaxed) < cores {
         d
