@@ -80,28 +80,21 @@ impl Fmu {
     ) -> Result<Instance> {
         let guid = self.md.guid.clone();
         let remote = Remote::spawn(self, name, &guid, log_level, opts, stop)?;
-        Ok(Instance {
-            tolerance: self.md.default_experiment.tolerance,
-            fmu: self.clone(),
-            c: std::ptr::null_mut(),
-            name: name.to_string(),
-            time: 0.0,
-            initialized: false,
-            terminated: false,
-            failed: false,
-            fatal: false,
-            may_restore: false,
-            _callbacks: Box::new(Fmi2CallbackFunctions {
-                logger: None,
-                allocate_memory: None,
-                free_memory: None,
-                step_finished: None,
-                component_environment: std::ptr::null_mut(),
-            }),
-            log: LogSink::new(name, log_level),
-            remote: Some(Box::new(remote)),
-            claimed: None,
-        })
+        let callbacks = Box::new(Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        });
+        Ok(Instance::fresh(
+            self.clone(),
+            std::ptr::null_mut(),
+            name,
+            callbacks,
+            LogSink::new(name, log_level),
+            Some(Box::new(remote)),
+        ))
     }
 
     /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
@@ -168,7 +161,27 @@ impl Instance {
                 },
             });
         }
-        let mut inst = Instance {
+        let mut inst = Instance::fresh(fmu, c, name, callbacks, log, None);
+        if level == LogLevel::Verbose {
+            // SAFETY: valid component; 0 categories means all.
+            let s =
+                unsafe { (inst.fmu.fns.set_debug_logging)(inst.c, FMI2_TRUE, 0, std::ptr::null()) };
+            check!(inst, "fmi2SetDebugLogging", s);
+        }
+        Ok(inst)
+    }
+
+    /// A new instance's bookkeeping: not initialized, at time 0, with the FMU's default
+    /// tolerance. `c` is null for an instance in a child process (`remote`).
+    fn fresh(
+        fmu: Arc<Fmu>,
+        c: Fmi2Component,
+        name: &str,
+        callbacks: Box<Fmi2CallbackFunctions>,
+        log: Box<LogSink>,
+        remote: Option<Box<Remote>>,
+    ) -> Instance {
+        Instance {
             tolerance: fmu.md.default_experiment.tolerance,
             fmu,
             c,
@@ -181,16 +194,9 @@ impl Instance {
             may_restore: false,
             _callbacks: callbacks,
             log,
-            remote: None,
+            remote,
             claimed: None,
-        };
-        if level == LogLevel::Verbose {
-            // SAFETY: valid component; 0 categories means all.
-            let s =
-                unsafe { (inst.fmu.fns.set_debug_logging)(inst.c, FMI2_TRUE, 0, std::ptr::null()) };
-            check!(inst, "fmi2SetDebugLogging", s);
         }
-        Ok(inst)
     }
 
     #[cold]

@@ -7,93 +7,60 @@
 use crate::error::Error;
 use fmi2_abi::Fmi2Status;
 
-/// The calls, one per [`crate::Instance`] method the child answers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub(crate) enum Op {
-    SetupExperiment = 1,
-    EnterInit,
-    ExitInit,
-    GetReal,
-    SetReal,
-    GetInteger,
-    SetInteger,
-    GetBoolean,
-    SetBoolean,
-    GetString,
-    SetString,
-    DoStep,
-    Terminate,
-    Reset,
-    GetState,
-    SetState,
-    FreeState,
-    Serialize,
-    Deserialize,
-    SaveBytes,
-    RestoreBytes,
-    SetTime,
-    Free,
+/// Declares [`Op`] from one list: each call and the FMI function it is (named when the child
+/// dies in it). Discriminants start at 1: 0 in the shared region means "no call".
+macro_rules! ops {
+    ($first:ident => $first_fn:literal, $($op:ident => $f:literal,)*) => {
+        /// The calls, one per [`crate::Instance`] method the child answers.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[repr(u8)]
+        pub(crate) enum Op {
+            $first = 1,
+            $($op,)*
+        }
+
+        impl Op {
+            const ALL: &'static [Op] = &[Op::$first, $(Op::$op,)*];
+
+            pub fn from_u8(b: u8) -> Option<Op> {
+                Self::ALL.get((b as usize).wrapping_sub(1)).copied()
+            }
+
+            /// The FMI function the call is (named when the child dies in it).
+            pub fn function(self) -> &'static str {
+                match self {
+                    Op::$first => $first_fn,
+                    $(Op::$op => $f,)*
+                }
+            }
+        }
+    };
 }
 
-impl Op {
-    pub fn from_u8(b: u8) -> Option<Op> {
-        use Op::*;
-        const ALL: [Op; 23] = [
-            SetupExperiment,
-            EnterInit,
-            ExitInit,
-            GetReal,
-            SetReal,
-            GetInteger,
-            SetInteger,
-            GetBoolean,
-            SetBoolean,
-            GetString,
-            SetString,
-            DoStep,
-            Terminate,
-            Reset,
-            GetState,
-            SetState,
-            FreeState,
-            Serialize,
-            Deserialize,
-            SaveBytes,
-            RestoreBytes,
-            SetTime,
-            Free,
-        ];
-        ALL.get((b as usize).wrapping_sub(1)).copied()
-    }
-
-    /// The FMI function the call is (named when the child dies in it).
-    pub fn function(self) -> &'static str {
-        use Op::*;
-        match self {
-            SetupExperiment => "fmi2SetupExperiment",
-            EnterInit => "fmi2EnterInitializationMode",
-            ExitInit => "fmi2ExitInitializationMode",
-            GetReal => "fmi2GetReal",
-            SetReal => "fmi2SetReal",
-            GetInteger => "fmi2GetInteger",
-            SetInteger => "fmi2SetInteger",
-            GetBoolean => "fmi2GetBoolean",
-            SetBoolean => "fmi2SetBoolean",
-            GetString => "fmi2GetString",
-            SetString => "fmi2SetString",
-            DoStep => "fmi2DoStep",
-            Terminate => "fmi2Terminate",
-            Reset => "fmi2Reset",
-            GetState | SaveBytes => "fmi2GetFMUstate",
-            SetState | RestoreBytes => "fmi2SetFMUstate",
-            FreeState => "fmi2FreeFMUstate",
-            Serialize => "fmi2SerializeFMUstate",
-            Deserialize => "fmi2DeSerializeFMUstate",
-            SetTime => "fmi2DoStep",
-            Free => "fmi2FreeInstance",
-        }
-    }
+ops! {
+    SetupExperiment => "fmi2SetupExperiment",
+    EnterInit => "fmi2EnterInitializationMode",
+    ExitInit => "fmi2ExitInitializationMode",
+    GetReal => "fmi2GetReal",
+    SetReal => "fmi2SetReal",
+    GetInteger => "fmi2GetInteger",
+    SetInteger => "fmi2SetInteger",
+    GetBoolean => "fmi2GetBoolean",
+    SetBoolean => "fmi2SetBoolean",
+    GetString => "fmi2GetString",
+    SetString => "fmi2SetString",
+    DoStep => "fmi2DoStep",
+    Terminate => "fmi2Terminate",
+    Reset => "fmi2Reset",
+    GetState => "fmi2GetFMUstate",
+    SetState => "fmi2SetFMUstate",
+    FreeState => "fmi2FreeFMUstate",
+    Serialize => "fmi2SerializeFMUstate",
+    Deserialize => "fmi2DeSerializeFMUstate",
+    SaveBytes => "fmi2GetFMUstate",
+    RestoreBytes => "fmi2SetFMUstate",
+    SetTime => "fmi2DoStep",
+    Free => "fmi2FreeInstance",
 }
 
 /// The `&'static` name of an FMI function the child reported (errors keep `&'static str`).
@@ -342,5 +309,20 @@ impl<'a> Reader<'a> {
             },
             _ => Error::system(self.str()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Op;
+
+    #[test]
+    fn every_call_survives_its_byte_and_zero_is_no_call() {
+        for &op in Op::ALL {
+            assert_eq!(Op::from_u8(op as u8), Some(op));
+            assert!(op.function().starts_with("fmi2"));
+        }
+        assert_eq!(Op::from_u8(0), None);
+        assert_eq!(Op::from_u8(Op::ALL.len() as u8 + 1), None);
     }
 }

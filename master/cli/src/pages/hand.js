@@ -5,9 +5,7 @@
 (function () {
   const data = JSON.parse(document.getElementById("replay-data").textContent);
   const runs = data.runs;
-  const slider = document.getElementById("slider");
-  const playBtn = document.getElementById("play");
-  const speedSel = document.getElementById("speed");
+  const { rowAt, legend, player } = window.GosReplay;
   const timeLabel = document.getElementById("time");
   const arenas = document.getElementById("arenas");
   const timeline = document.getElementById("timeline");
@@ -20,23 +18,17 @@
     r.t = r.cols.time;
     tEnd = Math.max(tEnd, r.t[r.t.length - 1]);
     r.angles = Object.keys(r.cols).filter((k) => k.startsWith("angle["));
-    // Events from the recorded counts and object_present, row by row (rows are written at every
+    // Events from the recorded counts and object_in_play, row by row (rows are written at every
     // step where one of them changed, so each event has the time of its step).
     r.events = [];
-    const present = r.cols.object_present, dropped = r.cols.objects_dropped, placed = r.cols.objects_placed;
+    const dropped = r.cols.objects_dropped, placed = r.cols.objects_placed;
     const lost = r.cols.objects_lost, inPlay = r.cols.object_in_play;
-    let ballPlaced = false;
     for (let i = 1; i < r.t.length; i++) {
-      if (dropped[i] > dropped[i - 1]) { r.events.push({ kind: "drop", t: r.t[i] }); ballPlaced = false; }
-      if (placed[i] > placed[i - 1]) { r.events.push({ kind: "placed", t: r.t[i] }); ballPlaced = true; }
-      if (lost && inPlay) {
-        // The plant counts the losses (a ball below the palm) and says when a ball is in play.
-        if (lost[i] > lost[i - 1]) r.events.push({ kind: "lost", t: r.t[i] });
-        else if (inPlay[i - 1] > 0 && !(inPlay[i] > 0)) r.events.push({ kind: "removed", t: r.t[i] });
-      } else if (present[i - 1] > 0 && !(present[i] > 0)) {
-        // An older plant without them: leaving the hand unplaced is the loss.
-        r.events.push({ kind: ballPlaced ? "removed" : "lost", t: r.t[i] });
-      }
+      if (dropped[i] > dropped[i - 1]) r.events.push({ kind: "drop", t: r.t[i] });
+      if (placed[i] > placed[i - 1]) r.events.push({ kind: "placed", t: r.t[i] });
+      // The plant counts the losses (a ball below the palm) and says when a ball is in play.
+      if (lost[i] > lost[i - 1]) r.events.push({ kind: "lost", t: r.t[i] });
+      else if (inPlay[i - 1] > 0 && !(inPlay[i] > 0)) r.events.push({ kind: "removed", t: r.t[i] });
     }
     const box = document.createElement("div");
     box.className = "arena";
@@ -50,19 +42,6 @@
     box.appendChild(info);
     arenas.appendChild(box);
     r.canvas = c; r.info = info;
-  }
-  slider.max = String(tEnd);
-
-  function rowAt(r, t) {
-    const ts = r.t;
-    let lo = 0, hi = ts.length - 1;
-    if (t <= ts[0]) return 0;
-    if (t >= ts[hi]) return hi;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (ts[mid] <= t + 1e-9) lo = mid; else hi = mid - 1;
-    }
-    return lo;
   }
 
   // The hand from above: the palm, the digits as chains whose segments shorten with the cosine
@@ -126,16 +105,7 @@
     }
     bands.push({ run: r, label: r.setup + ": in hand", keys: ["object_present"], min: -0.1, max: 1.1, step: true });
   }
-  (function legend() {
-    const box = document.getElementById("legend");
-    for (const [kind, c] of Object.entries(EVENT_COLORS)) {
-      const s = document.createElement("span");
-      const i = document.createElement("i");
-      i.style.background = c;
-      s.appendChild(i); s.appendChild(document.createTextNode(kind));
-      box.appendChild(s);
-    }
-  })();
+  legend(Object.entries(EVENT_COLORS).map(([kind, c]) => [c, kind]));
   const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
   timeline.width = Math.max(800, arenas.clientWidth || 900);
   timeline.height = TOP + bands.length * BAND_H + 24;
@@ -178,7 +148,7 @@
   function draw() {
     const t = state.t;
     state.runs = runs.map((r) => {
-      const i = rowAt(r, t);
+      const i = rowAt(r.t, t);
       const s = drawHand(r, i);
       const dropped = r.cols.objects_dropped[i], placed = r.cols.objects_placed[i];
       r.info.textContent = "t " + r.t[i].toFixed(2) + " s · dropped " + dropped + " · placed " + placed +
@@ -192,32 +162,5 @@
     timeLabel.textContent = "t = " + t.toFixed(2) + " s";
     state.frames++;
   }
-  function seek(t) {
-    state.t = Math.min(Math.max(0, t), tEnd);
-    slider.value = String(state.t);
-    draw();
-  }
-  slider.addEventListener("input", () => seek(parseFloat(slider.value)));
-  speedSel.addEventListener("change", () => { state.speed = parseFloat(speedSel.value); });
-  let last = null;
-  function tick(now) {
-    if (!state.playing) { last = null; return; }
-    if (last !== null) {
-      state.t = Math.min(tEnd, state.t + ((now - last) / 1000) * state.speed);
-      slider.value = String(state.t);
-      draw();
-      if (state.t >= tEnd) { setPlaying(false); return; }
-    }
-    last = now;
-    requestAnimationFrame(tick);
-  }
-  function setPlaying(on) {
-    state.playing = on;
-    playBtn.textContent = on ? "pause" : "play";
-    if (on) { if (state.t >= tEnd) state.t = 0; requestAnimationFrame(tick); }
-  }
-  playBtn.addEventListener("click", () => setPlaying(!state.playing));
-  window.replay = { seek, play: () => setPlaying(true), pause: () => setPlaying(false) };
-  seek(0);
-  state.ready = true;
+  player(state, draw);
 })();

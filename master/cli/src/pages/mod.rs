@@ -11,9 +11,9 @@
 //!
 //! Browsers refuse `fetch` of local files, so every page carries its data in a `<script
 //! type="application/json">` block; the script and style are this project's files
-//! (`page.css`, `replay.js`, `viewer.js`), compiled in with `include_str!`. A page is derived
-//! only from the folder's files (never a time, a host or an absolute path), so a merged run's
-//! pages are byte for byte those of a one-process run.
+//! (`page.css`, `player.js` with `replay.js` or `hand.js`, `viewer.js`), compiled in with
+//! `include_str!`. A page is derived only from the folder's files (never a time, a host or an
+//! absolute path), so a merged run's pages are byte for byte those of a one-process run.
 
 mod csvdata;
 mod experiment;

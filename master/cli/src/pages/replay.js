@@ -5,9 +5,7 @@
 (function () {
   const data = JSON.parse(document.getElementById("replay-data").textContent);
   const runs = data.runs;
-  const slider = document.getElementById("slider");
-  const playBtn = document.getElementById("play");
-  const speedSel = document.getElementById("speed");
+  const { rowAt, legend, player } = window.GosReplay;
   const timeLabel = document.getElementById("time");
   const arenas = document.getElementById("arenas");
   const timeline = document.getElementById("timeline");
@@ -47,21 +45,6 @@
     box.appendChild(info);
     arenas.appendChild(box);
     r.canvas = c; r.info = info;
-  }
-  slider.max = String(tEnd);
-
-  // The row drawn at time t: the last sample at or before t (the CSV's rows hold the state
-  // after each recorded step).
-  function rowAt(r, t) {
-    const ts = r.t;
-    let lo = 0, hi = ts.length - 1;
-    if (t <= ts[0]) return 0;
-    if (t >= ts[hi]) return hi;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (ts[mid] <= t + 1e-9) lo = mid; else hi = mid - 1;
-    }
-    return lo;
   }
 
   function drawArena(r, i) {
@@ -154,24 +137,12 @@
   }
   const bandList = bands();
   // The colours of the wheels in every band (state: first colour, action: second).
-  (function legend() {
-    const box = document.getElementById("legend");
-    const wheels = runs.reduce((n, r) => Math.max(n, r.wheels | 0), 0);
-    for (let k = 0; k < wheels; k++) {
-      const s = document.createElement("span");
-      const i = document.createElement("i");
-      i.style.background = WHEEL_COLORS[k % WHEEL_COLORS.length];
-      s.appendChild(i); s.appendChild(document.createTextNode("wheel " + (k + 1)));
-      box.appendChild(s);
-    }
-    for (const [c, what] of [["rgba(46,125,50,0.8)", "goal reached"], ["rgba(239,108,0,0.8)", "reversal"]]) {
-      const s = document.createElement("span");
-      const i = document.createElement("i");
-      i.style.background = c;
-      s.appendChild(i); s.appendChild(document.createTextNode(what));
-      box.appendChild(s);
-    }
-  })();
+  const wheels = runs.reduce((n, r) => Math.max(n, r.wheels | 0), 0);
+  legend([
+    ...Array.from({ length: wheels }, (_, k) => [WHEEL_COLORS[k % WHEEL_COLORS.length], "wheel " + (k + 1)]),
+    ["rgba(46,125,50,0.8)", "goal reached"],
+    ["rgba(239,108,0,0.8)", "reversal"],
+  ]);
   const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
   timeline.width = Math.max(800, arenas.clientWidth || 900);
   timeline.height = TOP + bandList.length * BAND_H + 24;
@@ -226,7 +197,7 @@
   function draw() {
     const t = state.t;
     state.runs = runs.map((r) => {
-      const i = rowAt(r, t);
+      const i = rowAt(r.t, t);
       const s = drawArena(r, i);
       const goals = r.cols.goals[i];
       r.info.textContent = "t " + r.t[i].toFixed(1) + " s · goals " + goals +
@@ -245,39 +216,10 @@
     state.frames++;
   }
 
-  function seek(t) {
-    state.t = Math.min(Math.max(0, t), tEnd);
-    slider.value = String(state.t);
-    draw();
-  }
-  slider.addEventListener("input", () => seek(parseFloat(slider.value)));
-  speedSel.addEventListener("change", () => { state.speed = parseFloat(speedSel.value); });
+  const seek = player(state, draw);
   timeline.addEventListener("click", (e) => {
     const rect = timeline.getBoundingClientRect();
     const x = (e.clientX - rect.left) * (timeline.width / rect.width);
     seek(((x - LEFT) / (timeline.width - LEFT - RIGHT)) * tEnd);
   });
-  let last = null;
-  function tick(now) {
-    if (!state.playing) { last = null; return; }
-    if (last !== null) {
-      const dt = (now - last) / 1000;
-      state.t = Math.min(tEnd, state.t + dt * state.speed);
-      slider.value = String(state.t);
-      draw();
-      if (state.t >= tEnd) { setPlaying(false); return; }
-    }
-    last = now;
-    requestAnimationFrame(tick);
-  }
-  function setPlaying(on) {
-    state.playing = on;
-    playBtn.textContent = on ? "pause" : "play";
-    if (on) { if (state.t >= tEnd) state.t = 0; requestAnimationFrame(tick); }
-  }
-  playBtn.addEventListener("click", () => setPlaying(!state.playing));
-  window.replay = { seek, play: () => setPlaying(true), pause: () => setPlaying(false),
-    setSpeed: (s) => { state.speed = s; speedSel.value = String(s); } };
-  seek(0);
-  state.ready = true;
 })();

@@ -10,6 +10,9 @@ use std::path::Path;
 
 /// The replay's script.
 const REPLAY_JS: &str = include_str!("replay.js");
+/// What both replays share: the player's controls and their script (`window.GosReplay`).
+const PLAYER_HTML: &str = include_str!("player.html");
+const PLAYER_JS: &str = include_str!("player.js");
 
 /// The wheeled tasks (as in `experiment::wheeled::TASKS`).
 const TASKS: [&str; 3] = crate::experiment::wheeled::TASKS;
@@ -142,13 +145,14 @@ fn write_wheeled(
         }
     }
     body.push_str("</p>\n");
+    body.push_str(PLAYER_HTML);
     body.push_str(include_str!("replay.html"));
     body.push_str(&data_block("replay-data", &data));
     write_page(
         page,
         &format!("trial {trial}, {task}: replay"),
         &body,
-        &[REPLAY_JS],
+        &[PLAYER_JS, REPLAY_JS],
     )?;
     Ok(true)
 }
@@ -223,13 +227,14 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
         let mut body = format!(
             "<p class=\"nav\"><a href=\"../index.html\">← experiment</a> · placement trial {trial}</p>\n"
         );
+        body.push_str(PLAYER_HTML);
         body.push_str(include_str!("hand.html"));
         body.push_str(&data_block("replay-data", &data));
         write_page(
             &out.join(&file),
             &format!("hand trial {trial}: replay"),
             &body,
-            &[HAND_JS],
+            &[PLAYER_JS, HAND_JS],
         )?;
         pages.push(ReplayPage {
             trial: *trial,
