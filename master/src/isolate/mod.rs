@@ -4,7 +4,7 @@
 //! An isolated [`crate::Instance`] has the same API as an in-process one; its calls go to a
 //! child process of a master executable ([`child_executable`]) started with [`CHILD_ARG`],
 //! which loads the FMU from the parent's unpacked folder with the same import code and answers
-//! the calls ([`serve_if_child`]). Transport: a shared memory region and a futex
+//! the calls ([`serve_if_child`]). Transport: a shared memory region and a pipe as doorbell
 //! (`channel.rs`); messages: `proto.rs`; the parent's side: `remote.rs`; the child's:
 //! `child.rs`.
 //!
