@@ -5,7 +5,7 @@
 (function () {
   const data = JSON.parse(document.getElementById("replay-data").textContent);
   const runs = data.runs;
-  const { rowAt, legend, player } = window.GosReplay;
+  const { rowAt, legend, player, timeline: timeLines } = window.GosReplay;
   const timeLabel = document.getElementById("time");
   const arenas = document.getElementById("arenas");
   const timeline = document.getElementById("timeline");
@@ -106,40 +106,13 @@
     bands.push({ run: r, label: r.setup + ": in hand", keys: ["object_present"], min: -0.1, max: 1.1, step: true });
   }
   legend(Object.entries(EVENT_COLORS).map(([kind, c]) => [c, kind]));
-  const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
-  timeline.width = Math.max(800, arenas.clientWidth || 900);
-  timeline.height = TOP + bands.length * BAND_H + 24;
-  const still = document.createElement("canvas");
-  still.width = timeline.width; still.height = timeline.height;
-  const TX = (t) => LEFT + (t / tEnd) * (timeline.width - LEFT - RIGHT);
-  (function drawStill() {
-    const ctx = still.getContext("2d");
-    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, still.width, still.height);
-    ctx.font = "11px sans-serif";
-    bands.forEach((b, j) => {
-      const y0 = TOP + j * BAND_H, h = BAND_H - 10;
-      const Y = (v) => y0 + h - ((v - b.min) / (b.max - b.min)) * h;
-      ctx.fillStyle = "#f4f4f4"; ctx.fillRect(LEFT, y0, still.width - LEFT - RIGHT, h);
-      ctx.fillStyle = "#333"; ctx.textAlign = "right";
-      ctx.fillText(b.label, LEFT - 6, y0 + h / 2 + 4);
-      const r = b.run;
-      for (const e of r.events) { ctx.fillStyle = EVENT_COLORS[e.kind]; ctx.fillRect(TX(e.t) - 1, y0, 2, h); }
-      b.keys.forEach((k, m) => {
-        const col = r.cols[k];
-        ctx.strokeStyle = b.keys.length > 2 ? COLORS[Math.floor(m / 3) % COLORS.length] : COLORS[m];
-        ctx.lineWidth = 1;
-        ctx.beginPath();
-        for (let i = 0; i < col.length; i++) {
-          const x = TX(r.t[i]), y = Y(col[i]);
-          if (i === 0) ctx.moveTo(x, y); else { if (b.step) ctx.lineTo(x, Y(col[i - 1])); ctx.lineTo(x, y); }
-        }
-        ctx.stroke();
-      });
-    });
-    ctx.fillStyle = "#333"; ctx.textAlign = "center";
-    const yAxis = TOP + bands.length * BAND_H + 12;
-    for (let k = 0; k <= 10; k++) { const t = (tEnd * k) / 10; ctx.fillText(t.toFixed(0) + " s", TX(t), yAxis); }
-  })();
+  for (const b of bands) {
+    b.color = (m) => (b.keys.length > 2 ? COLORS[Math.floor(m / 3) % COLORS.length] : COLORS[m]);
+    b.marks = (ctx, TX, y0, h) => {
+      for (const e of b.run.events) { ctx.fillStyle = EVENT_COLORS[e.kind]; ctx.fillRect(TX(e.t) - 1, y0, 2, h); }
+    };
+  }
+  const lines = timeLines(timeline, Math.max(800, arenas.clientWidth || 900), bands, tEnd);
 
   const state = { t: 0, tEnd, playing: false, speed: 10, frames: 0, trial: data.trial, runs: [],
     events: runs.map((r) => ({ setup: r.setup, events: r.events })) };
@@ -155,10 +128,7 @@
         (s.present ? " · object in the hand" : "") + (s.ball ? " · height " + s.ball.y.toFixed(2) : "") + (r.cols.p ? " · p " + r.cols.p[i] + " q " + r.cols.q[i] : "");
       return Object.assign(s, { setup: r.setup, row: i, time: r.t[i], dropped, placed });
     });
-    const ctx = timeline.getContext("2d");
-    ctx.drawImage(still, 0, 0);
-    ctx.strokeStyle = "#000"; ctx.lineWidth = 1.5;
-    ctx.beginPath(); ctx.moveTo(TX(t), TOP); ctx.lineTo(TX(t), TOP + bands.length * BAND_H); ctx.stroke();
+    lines.cursor(t);
     timeLabel.textContent = "t = " + t.toFixed(2) + " s";
     state.frames++;
   }

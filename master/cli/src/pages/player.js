@@ -1,6 +1,6 @@
-// What both replays share: the row shown at a time, the legend, and the player (time slider,
-// play/pause, speeds) that sets state.t and calls the page's draw(). Included before each
-// replay's own script.
+// What both replays share: the row shown at a time, the legend, the time lines and the player
+// (time slider, play/pause, speeds) that sets state.t and calls the page's draw(). Included
+// before each replay's own script.
 "use strict";
 window.GosReplay = (function () {
   // The row drawn at time t: the last sample at or before t (a trace's rows hold the state
@@ -68,5 +68,66 @@ window.GosReplay = (function () {
     return seek;
   }
 
-  return { rowAt, legend, player };
+  // The time lines under the arenas on one time axis [0, tEnd]: a band per entry of bands
+  // ({run, label, keys, min, max, step, range, color(m), marks(ctx, TX, y0, h)}; null values
+  // break a curve), drawn once into an offscreen canvas. cursor(t) copies it and adds the
+  // cursor; timeAt(event) is the time under a click.
+  function timeline(canvas, width, bands, tEnd) {
+    const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
+    canvas.width = width;
+    canvas.height = TOP + bands.length * BAND_H + 24;
+    const still = document.createElement("canvas");
+    still.width = canvas.width; still.height = canvas.height;
+    const TX = (t) => LEFT + (t / tEnd) * (canvas.width - LEFT - RIGHT);
+    const sctx = still.getContext("2d");
+    sctx.fillStyle = "#fff"; sctx.fillRect(0, 0, still.width, still.height);
+    sctx.font = "11px sans-serif";
+    bands.forEach((b, j) => {
+      const ctx = sctx;
+      const y0 = TOP + j * BAND_H, h = BAND_H - 10;
+      const Y = (v) => y0 + h - ((v - b.min) / (b.max - b.min)) * h;
+      ctx.fillStyle = "#f4f4f4"; ctx.fillRect(LEFT, y0, still.width - LEFT - RIGHT, h);
+      ctx.fillStyle = "#333"; ctx.textAlign = "right";
+      ctx.fillText(b.label, LEFT - 6, y0 + h / 2 + 4);
+      if (b.range) {
+        ctx.fillText(b.max.toFixed(2), LEFT - 6, y0 + 9);
+        ctx.fillText(b.min.toFixed(2), LEFT - 6, y0 + h);
+      }
+      const r = b.run;
+      b.marks(ctx, TX, y0, h);
+      b.keys.forEach((k, m) => {
+        const col = r.cols[k];
+        ctx.strokeStyle = b.color(m); ctx.lineWidth = 1;
+        ctx.beginPath();
+        let started = false;
+        for (let i = 0; i < col.length; i++) {
+          if (col[i] === null) { started = false; continue; }
+          const x = TX(r.t[i]), y = Y(col[i]);
+          if (!started) { ctx.moveTo(x, y); started = true; }
+          else { if (b.step) ctx.lineTo(x, Y(col[i - 1])); ctx.lineTo(x, y); }
+        }
+        ctx.stroke();
+      });
+    });
+    sctx.fillStyle = "#333"; sctx.textAlign = "center";
+    const yAxis = TOP + bands.length * BAND_H + 12;
+    for (let k = 0; k <= 10; k++) {
+      const t = (tEnd * k) / 10;
+      sctx.fillText(t.toFixed(0) + " s", TX(t), yAxis);
+    }
+    function cursor(t) {
+      const ctx = canvas.getContext("2d");
+      ctx.drawImage(still, 0, 0);
+      ctx.strokeStyle = "#000"; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(TX(t), TOP); ctx.lineTo(TX(t), TOP + bands.length * BAND_H); ctx.stroke();
+    }
+    function timeAt(e) {
+      const rect = canvas.getBoundingClientRect();
+      const x = (e.clientX - rect.left) * (canvas.width / rect.width);
+      return ((x - LEFT) / (canvas.width - LEFT - RIGHT)) * tEnd;
+    }
+    return { cursor, timeAt };
+  }
+
+  return { rowAt, legend, player, timeline };
 })();

@@ -5,7 +5,7 @@
 (function () {
   const data = JSON.parse(document.getElementById("replay-data").textContent);
   const runs = data.runs;
-  const { rowAt, legend, player } = window.GosReplay;
+  const { rowAt, legend, player, timeline: timeLines } = window.GosReplay;
   const timeLabel = document.getElementById("time");
   const arenas = document.getElementById("arenas");
   const timeline = document.getElementById("timeline");
@@ -143,50 +143,15 @@
     ["rgba(46,125,50,0.8)", "goal reached"],
     ["rgba(239,108,0,0.8)", "reversal"],
   ]);
-  const BAND_H = 62, LEFT = 150, RIGHT = 10, TOP = 8;
-  timeline.width = Math.max(800, arenas.clientWidth || 900);
-  timeline.height = TOP + bandList.length * BAND_H + 24;
-  // The static part (curves) drawn once into an offscreen canvas; each frame copies it and adds
-  // the cursor.
-  const still = document.createElement("canvas");
-  still.width = timeline.width; still.height = timeline.height;
-  const TX = (t) => LEFT + (t / tEnd) * (timeline.width - LEFT - RIGHT);
-  (function drawStill() {
-    const ctx = still.getContext("2d");
-    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, still.width, still.height);
-    ctx.font = "11px sans-serif";
-    bandList.forEach((b, j) => {
-      const y0 = TOP + j * BAND_H, h = BAND_H - 10;
-      const Y = (v) => y0 + h - ((v - b.min) / (b.max - b.min)) * h;
-      ctx.fillStyle = "#f4f4f4"; ctx.fillRect(LEFT, y0, still.width - LEFT - RIGHT, h);
-      ctx.fillStyle = "#333"; ctx.textAlign = "right";
-      ctx.fillText(b.label, LEFT - 6, y0 + h / 2 + 4);
-      ctx.fillText(b.max.toFixed(2), LEFT - 6, y0 + 9);
-      ctx.fillText(b.min.toFixed(2), LEFT - 6, y0 + h);
-      const r = b.run;
-      for (const t of r.goalTimes) { ctx.fillStyle = "rgba(46,125,50,0.6)"; ctx.fillRect(TX(t) - 0.5, y0, 1.5, h); }
-      for (const t of r.reversals) { ctx.fillStyle = "rgba(239,108,0,0.5)"; ctx.fillRect(TX(t) - 0.5, y0 + h - 8, 1.5, 8); }
-      b.keys.forEach((k, m) => {
-        const col = r.cols[k];
-        ctx.strokeStyle = WHEEL_COLORS[m % WHEEL_COLORS.length]; ctx.lineWidth = 1;
-        ctx.beginPath();
-        let started = false;
-        for (let i = 0; i < col.length; i++) {
-          if (col[i] === null) { started = false; continue; }
-          const x = TX(r.t[i]), y = Y(col[i]);
-          if (!started) { ctx.moveTo(x, y); started = true; }
-          else { if (b.step) ctx.lineTo(x, Y(col[i - 1])); ctx.lineTo(x, y); }
-        }
-        ctx.stroke();
-      });
-    });
-    ctx.fillStyle = "#333"; ctx.textAlign = "center";
-    const yAxis = TOP + bandList.length * BAND_H + 12;
-    for (let k = 0; k <= 10; k++) {
-      const t = (tEnd * k) / 10;
-      ctx.fillText(t.toFixed(0) + " s", TX(t), yAxis);
-    }
-  })();
+  for (const b of bandList) {
+    b.range = true;
+    b.color = (m) => WHEEL_COLORS[m % WHEEL_COLORS.length];
+    b.marks = (ctx, TX, y0, h) => {
+      for (const t of b.run.goalTimes) { ctx.fillStyle = "rgba(46,125,50,0.6)"; ctx.fillRect(TX(t) - 0.5, y0, 1.5, h); }
+      for (const t of b.run.reversals) { ctx.fillStyle = "rgba(239,108,0,0.5)"; ctx.fillRect(TX(t) - 0.5, y0 + h - 8, 1.5, 8); }
+    };
+  }
+  const lines = timeLines(timeline, Math.max(800, arenas.clientWidth || 900), bandList, tEnd);
 
   const state = {
     t: 0, tEnd, playing: false, speed: 10, frames: 0, trial: data.trial, task: data.task,
@@ -208,18 +173,11 @@
     // The first run's robot as the page's robot; every run is in state.runs.
     state.robot = state.runs[0];
     state.goalCount = state.runs[0].goals;
-    const ctx = timeline.getContext("2d");
-    ctx.drawImage(still, 0, 0);
-    ctx.strokeStyle = "#000"; ctx.lineWidth = 1.5;
-    ctx.beginPath(); ctx.moveTo(TX(t), TOP); ctx.lineTo(TX(t), TOP + bandList.length * BAND_H); ctx.stroke();
+    lines.cursor(t);
     timeLabel.textContent = "t = " + t.toFixed(1) + " s";
     state.frames++;
   }
 
   const seek = player(state, draw);
-  timeline.addEventListener("click", (e) => {
-    const rect = timeline.getBoundingClientRect();
-    const x = (e.clientX - rect.left) * (timeline.width / rect.width);
-    seek(((x - LEFT) / (timeline.width - LEFT - RIGHT)) * tEnd);
-  });
+  timeline.addEventListener("click", (e) => seek(lines.timeAt(e)));
 })();
