@@ -47,31 +47,9 @@ fn fault_args(status: &str) -> Vec<String> {
 }
 
 /// `simulate Passthrough` to t = 1 with a fault at t = 0.5 (steps of 0.1), with `extra`.
-fn faulty_run(tmp: &Path, status: &str, csv: &Path, extra: &[&str]) -> Output {
-    let pt = common::passthrough();
-    let mut a: Vec<String> = vec![
-        "simulate".into(),
-        pt.to_string_lossy().into_owned(),
-        "--stop-time".into(),
-        "1".into(),
-        "--step-size".into(),
-        "0.1".into(),
-        "--record".into(),
-        "all".into(),
-        "-o".into(),
-        csv.to_string_lossy().into_owned(),
-    ];
-    a.extend(fault_args(status));
-    a.extend(extra.iter().map(|s| s.to_string()));
-    let a: Vec<&str> = a.iter().map(String::as_str).collect();
-    master_in(tmp, &a)
-}
-
-/// The CSV of an in-process run of the same FMU and faults, stopped at `stop` (before the
-/// fault fires).
-fn stopped_at(dir: &Path, stop: &str, status: &str) -> Vec<u8> {
-    let csv = dir.join(format!("stopped_{stop}.csv"));
-    let tmp = tempfile::tempdir().unwrap();
+/// `simulate` of the pass-through FMU until `stop`, every variable recorded into `csv`, with
+/// the faults of `status`.
+fn fault_sim_args(stop: &str, status: &str, csv: &Path) -> Vec<String> {
     let pt = common::passthrough();
     let mut a: Vec<String> = vec![
         "simulate".into(),
@@ -86,6 +64,22 @@ fn stopped_at(dir: &Path, stop: &str, status: &str) -> Vec<u8> {
         csv.to_string_lossy().into_owned(),
     ];
     a.extend(fault_args(status));
+    a
+}
+
+fn faulty_run(tmp: &Path, status: &str, csv: &Path, extra: &[&str]) -> Output {
+    let mut a = fault_sim_args("1", status, csv);
+    a.extend(extra.iter().map(|s| s.to_string()));
+    let a: Vec<&str> = a.iter().map(String::as_str).collect();
+    master_in(tmp, &a)
+}
+
+/// The CSV of an in-process run of the same FMU and faults, stopped at `stop` (before the
+/// fault fires).
+fn stopped_at(dir: &Path, stop: &str, status: &str) -> Vec<u8> {
+    let csv = dir.join(format!("stopped_{stop}.csv"));
+    let tmp = tempfile::tempdir().unwrap();
+    let a = fault_sim_args(stop, status, &csv);
     let a: Vec<&str> = a.iter().map(String::as_str).collect();
     let o = master_in(tmp.path(), &a);
     assert!(o.status.success(), "{}", stderr(&o));
