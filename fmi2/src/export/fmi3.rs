@@ -220,6 +220,7 @@ pub fn refused(c: Fmi3Instance, call: &'static str, why: &'static str) -> RawSta
 /// The FMI 3.0 variables of `vrs`, all of type `ty`, whose sizes must add up to `n_values`
 /// (FMI 3.0, 2.2.6.2: `nValues` counts array elements). `None` for a type the model has no
 /// variable of.
+#[inline(always)]
 fn resolve(
     inst: &mut Instance,
     call: &str,
@@ -338,17 +339,32 @@ pub unsafe fn set3<E: Copy>(
         check_array(inst, call, "values", vals, n_values)?;
         let vrs = slice(vr, nvr);
         let xs = slice(vals, n_values);
-        resolve(inst, call, ty, vrs, n_values)?;
+        // One pass counts and checks the elements (a system's every step comes here); on any
+        // error `resolve` runs, so a bad reference or a wrong nValues is reported first, as
+        // the checks of the values come after those of the references.
         let mut k = 0;
-        for &r in vrs {
-            let var = &inst.spec.fmi3.variables[r as usize];
-            for e in &var.elements {
-                let x = xs[k];
-                k += 1;
-                if let Err(m) = inst.check_settable(call, e).and_then(|_| check(e, x)) {
-                    return Err(inst.fail(&m));
+        let mut refused = None;
+        let mut counted = true;
+        'refs: for &r in vrs {
+            let var = match inst.spec.fmi3.variables.get(r as usize) {
+                Some(v) if Some(v.ty) == ty && k + v.elements.len() <= n_values => v,
+                _ => {
+                    counted = false;
+                    break;
                 }
+            };
+            for e in &var.elements {
+                if let Err(m) = inst.check_settable(call, e).and_then(|_| check(e, xs[k])) {
+                    refused = Some(m);
+                    break 'refs;
+                }
+                k += 1;
             }
+        }
+        if !counted || refused.is_some() || k != n_values {
+            resolve(inst, call, ty, vrs, n_values)?;
+            let m = refused.expect("resolve accepts only a full count");
+            return Err(inst.fail(&m));
         }
         inst.hook(call)?;
         let mut k = 0;
@@ -631,10 +647,7 @@ pub unsafe fn do_step3(
             || early_return.is_null()
             || last_successful_time.is_null()
         {
-            inst.require(CALL, super::machine::STEP_COMPLETE)?;
-            return Err(inst.fail(&format!(
-                "{CALL}: eventHandlingNeeded, terminateSimulation, earlyReturn and lastSuccessfulTime must not be NULL"
-            )));
+            return null_step_outputs(inst);
         }
         let r: CallResult = step(inst, CALL, t, h, no_set_prior != FMI3_FALSE);
         event_handling_needed.write(FMI3_FALSE);
@@ -643,6 +656,16 @@ pub unsafe fn do_step3(
         last_successful_time.write(inst.clock.last_successful_time);
         r
     })
+}
+
+#[cold]
+#[inline(never)]
+fn null_step_outputs(inst: &mut Instance) -> CallResult {
+    const CALL: &str = "fmi3DoStep";
+    inst.require(CALL, super::machine::STEP_COMPLETE)?;
+    Err(inst.fail(&format!(
+        "{CALL}: eventHandlingNeeded, terminateSimulation, earlyReturn and lastSuccessfulTime must not be NULL"
+    )))
 }
 
 /// `fmi3GetFMUState`.

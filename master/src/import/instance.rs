@@ -13,6 +13,7 @@ use std::sync::Arc;
 
 #[path = "instance3.rs"]
 mod v3;
+pub use v3::PreparedReals;
 
 /// An FMU state held by the FMU (`fmi2GetFMUstate`); free it with [`Instance::free_fmu_state`].
 #[derive(Debug)]

@@ -18,6 +18,16 @@ use fmi2_abi::{Fmi2CallbackFunctions, Fmi2Status, RawStatus};
 use std::ffi::{c_void, CString};
 use std::sync::Arc;
 
+/// Real value references of one instance translated once for a get or set that a system
+/// repeats every step: for an in-process FMI 3.0 instance whose references are all Float64
+/// scalars, their FMI 3.0 value references, so each step makes one call with no lookup (the
+/// others take the general path of [`Instance::get_real`] and [`Instance::set_real`]).
+#[derive(Clone, Debug, Default)]
+pub struct PreparedReals {
+    vrs: Vec<u32>,
+    native: Option<Vec<u32>>,
+}
+
 /// FMI 3.0 bookkeeping of an instance.
 pub(in crate::import) struct V3 {
     pub(super) fns: Fmi3Functions,
@@ -555,6 +565,75 @@ impl Instance {
         Ok(())
     }
 
+    /// The references of a Real get or set repeated every step, translated once: see
+    /// [`PreparedReals`].
+    pub fn prepare_reals(&self, vrs: &[u32]) -> PreparedReals {
+        let native = (self.v3.is_some() && self.remote.is_none())
+            .then(|| {
+                vrs.iter()
+                    .map(|&vr| match self.fmu.scalars3.get(vr as usize) {
+                        Some(&Some((Fmi3Type::Float64, r))) => Some(r),
+                        _ => None,
+                    })
+                    .collect::<Option<Vec<u32>>>()
+            })
+            .flatten();
+        PreparedReals {
+            vrs: vrs.to_vec(),
+            native,
+        }
+    }
+
+    /// [`Instance::get_real`] of prepared references.
+    #[inline]
+    pub fn get_reals(&mut self, p: &PreparedReals, out: &mut [f64]) -> Result<()> {
+        match &p.native {
+            Some(refs) if out.len() == refs.len() => {
+                let f = self.f3().get_float64;
+                // SAFETY: one Float64 scalar per reference, `out` as long.
+                let s = unsafe {
+                    f(
+                        self.c,
+                        refs.as_ptr(),
+                        refs.len(),
+                        out.as_mut_ptr(),
+                        out.len(),
+                    )
+                };
+                if s != 0 {
+                    self.status3(s, "fmi3GetFloat64")?;
+                }
+                Ok(())
+            }
+            _ => self.get_real(&p.vrs, out),
+        }
+    }
+
+    /// [`Instance::set_real`] of prepared references.
+    #[inline]
+    pub fn set_reals(&mut self, p: &PreparedReals, values: &[f64]) -> Result<()> {
+        match &p.native {
+            Some(refs) if values.len() == refs.len() => {
+                let f = self.f3().set_float64;
+                // SAFETY: one Float64 scalar per reference, `values` as long.
+                let s = unsafe {
+                    f(
+                        self.c,
+                        refs.as_ptr(),
+                        refs.len(),
+                        values.as_ptr(),
+                        values.len(),
+                    )
+                };
+                if s != 0 {
+                    self.status3(s, "fmi3SetFloat64")?;
+                }
+                Ok(())
+            }
+            _ => self.set_real(&p.vrs, values),
+        }
+    }
+
     pub(super) fn get_real3(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         if self.scalar_refs(vrs, Fmi3Type::Float64) {
             let f = self.f3().get_float64;
@@ -757,6 +836,7 @@ impl Instance {
     /// `fmi3DoStep` (FMI 3.0 section 4.2.1.2). terminateSimulation ends the run at
     /// lastSuccessfulTime as FMI 2.0's fmi2Terminated does; eventHandlingNeeded is an error
     /// (the master does not use Event Mode); early return is never allowed.
+    #[inline]
     pub(super) fn do_step3(&mut self, t: f64, h: f64) -> Result<()> {
         let commit = (!self.may_restore) as u8;
         let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, f64::NAN);
@@ -774,6 +854,24 @@ impl Instance {
                 &mut last,
             )
         };
+        if s != 0 || (event | terminate | early) != 0 {
+            return self.step_ended3(t, h, s, [event, terminate, early], last);
+        }
+        self.time = t + h;
+        Ok(())
+    }
+
+    /// The rest of [`Instance::do_step3`] for a step that did not simply end with `fmi3OK`.
+    #[cold]
+    #[inline(never)]
+    fn step_ended3(
+        &mut self,
+        t: f64,
+        h: f64,
+        s: RawStatus,
+        [event, terminate, early]: [u8; 3],
+        last: f64,
+    ) -> Result<()> {
         if terminate != 0 && s <= Fmi3Status::Discard as RawStatus {
             let t_end = if last.is_finite() { last } else { t };
             self.time = t_end;

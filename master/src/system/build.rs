@@ -460,6 +460,8 @@ impl SystemBuilder {
                 out_vrs: Default::default(),
                 out: Default::default(),
                 in_vrs: Default::default(),
+                real_out: Default::default(),
+                real_in: Default::default(),
                 inp: Default::default(),
                 xf: xf_ranges[c].clone(),
                 has_xf: xf_ranges[c].iter().any(|r| !r.is_empty()),
@@ -470,6 +472,8 @@ impl SystemBuilder {
                 comp.out[k] = ranges[c][k].0.clone();
                 comp.inp[k] = ranges[c][k].1.clone();
             }
+            comp.real_out = comp.inst.prepare_reals(&comp.out_vrs[0]);
+            comp.real_in = comp.inst.prepare_reals(&comp.in_vrs[0]);
             comps.push(comp);
         }
         let variable_step = self.components.iter().all(|(_, f)| {

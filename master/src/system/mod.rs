@@ -21,7 +21,7 @@ pub use snapshot::Snapshot;
 
 use crate::error::{Error, Result};
 use crate::import::model_description::VarType;
-use crate::import::{FmuState, Instance};
+use crate::import::{FmuState, Instance, PreparedReals};
 use std::ops::Range;
 
 /// The master algorithm of a macro step.
@@ -156,6 +156,9 @@ struct Comp {
     out: [Range<usize>; 3],
     in_vrs: [Vec<u32>; 3],
     inp: [Range<usize>; 3],
+    /// `out_vrs[0]` and `in_vrs[0]` prepared for the calls of every step.
+    real_out: PreparedReals,
+    real_in: PreparedReals,
     /// Its transformed inputs: ranges into the buffers' `xf`.
     xf: [Range<usize>; 3],
     /// Whether any of its inputs is transformed.

@@ -100,7 +100,7 @@ impl System {
             if c.has_xf {
                 linear_inputs(b, c.xf[0].clone());
             }
-            c.inst.set_real(&c.in_vrs[0], &b.in_f[r])?;
+            c.inst.set_reals(&c.real_in, &b.in_f[r])?;
         }
         let r = c.inp[1].clone();
         if !r.is_empty() {
@@ -148,7 +148,7 @@ impl System {
         let c = &mut self.comps[i];
         if !c.out[0].is_empty() {
             c.inst
-                .get_real(&c.out_vrs[0], &mut self.real.out_f[c.out[0].clone()])?;
+                .get_reals(&c.real_out, &mut self.real.out_f[c.out[0].clone()])?;
         }
         if !c.out[1].is_empty() {
             c.inst
