@@ -404,6 +404,31 @@ fn values_by_fmi3_reference_with_n_values_checked() {
     assert_eq!(i.set_f64(&[y], &[1.0]), ERROR);
     assert_eq!(i.reset(), OK);
     i.init(0.0);
+    // The references are checked before the values: an out-of-range value followed by an
+    // unknown reference is reported as the reference; too few values as nValues.
+    let ranges = || {
+        let log = i.log.0.lock().unwrap();
+        log.iter()
+            .filter(|e| e.2.contains("outside its range"))
+            .count()
+    };
+    let before = ranges();
+    assert_eq!(i.set_f64(&[u, 9999], &[1e7, 1.0]), ERROR);
+    assert!(i.logged(ERROR, "unknown value reference 9999"));
+    assert_eq!(ranges(), before);
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
+    let s64: f3::SetFloat64Fn = f.sym("fmi3SetFloat64");
+    assert_eq!(
+        unsafe { s64(i.c, [u, gain].as_ptr(), 2, [1.0].as_ptr(), 1) },
+        ERROR
+    );
+    assert!(i.logged(
+        ERROR,
+        "nValues = 1, but the 2 value references have 2 values"
+    ));
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
     assert_eq!(i.get_f64(&[u], 1), (OK, vec![0.0]));
     // fmi3Boolean is C's bool: one byte, 0 or 1.
     let sb: f3::SetBooleanFn = f.sym("fmi3SetBoolean");
