@@ -46,8 +46,8 @@ fn check_restore(isolate: bool) {
         );
         b.isolate(IsolateOptions {
             isolation: Isolation::All,
-            memory_limit: None,
             executable: Some(exe),
+            ..Default::default()
         });
     }
     let mut sys = b.build().unwrap();

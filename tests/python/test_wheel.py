@@ -502,6 +502,22 @@ def test_isolated_faults_end_the_run_with_the_rows_before_them(venv, tmp_path):
     assert list(temp.iterdir()) == [], list(temp.iterdir())
 
 
+
+def test_the_isolation_spin_comes_from_the_environment_as_for_the_master_program(venv, tmp_path):
+    """`$GOS_FMI_ISOLATE_SPIN_US` is mapped onto the engine's option by the package (the engine reads no
+    environment variable): any spin gives the same bytes; a value that is not a number is a ValueError naming it."""
+    passthrough = DIST / "fmu-test" / "Passthrough.fmu"
+    code = """
+        import json, sys, gos_fmi
+        r = gos_fmi.simulate(sys.argv[1], stop_time=1.0, step_size=0.1, isolate="all", output=["y", "steps"])
+        print(json.dumps(r.tobytes().hex()))
+    """
+    runs = {us: json_py(venv, code, passthrough, cwd=tmp_path, GOS_FMI_ISOLATE_SPIN_US=us) for us in ("", "0", "800")}
+    assert runs[""] == runs["0"] == runs["800"], runs
+    bad = run_py(venv, code, passthrough, cwd=tmp_path, check=False, GOS_FMI_ISOLATE_SPIN_US="soon")
+    assert bad.returncode == 1 and "GOS_FMI_ISOLATE_SPIN_US must be a whole number of microseconds, not 'soon'" \
+        in bad.stderr, bad.stderr
+
 FMI3_CODE = """
     import json, sys, numpy as np, fmpy, gos_fmi
     path = sys.argv[1]

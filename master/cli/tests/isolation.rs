@@ -469,3 +469,70 @@ fn a_single_instance_fmu_shares_its_global_in_one_process_and_not_isolated() {
         );
     }
 }
+
+/// `--isolate-exe` and `--isolate-spin-us`, and the environment variables the program maps
+/// onto them: a missing program is one error line naming it; a spin of 0 or 500 µs gives the
+/// same bytes as the default.
+#[test]
+fn the_isolation_program_and_spin_come_from_options_or_the_environment() {
+    let dir = tempfile::tempdir().unwrap();
+    let pt = common::passthrough();
+    let pt = pt.to_str().unwrap();
+    let run = |extra: &[&str], env: &[(&str, &str)], out: &str| {
+        let csv = dir.path().join(out);
+        let mut c = Command::new(MASTER);
+        c.args([
+            "simulate",
+            pt,
+            "-q",
+            "--stop-time",
+            "1",
+            "--isolate",
+            "all",
+            "-o",
+        ])
+        .arg(&csv)
+        .args(extra)
+        .env_remove("GOS_FMI_ISOLATE_EXE")
+        .env_remove("GOS_FMI_ISOLATE_SPIN_US");
+        for (k, v) in env {
+            c.env(k, v);
+        }
+        let o = c.output().unwrap();
+        (o, csv)
+    };
+    for (extra, env) in [
+        (&["--isolate-exe", "/nonexistent/serve"][..], &[][..]),
+        (
+            &[][..],
+            &[("GOS_FMI_ISOLATE_EXE", "/nonexistent/serve")][..],
+        ),
+    ] {
+        let (o, _) = run(extra, env, "missing.csv");
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains("cannot start /nonexistent/serve for the isolated instance"),
+            "{err}"
+        );
+    }
+    let (o, default) = run(&[], &[], "default.csv");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let default = std::fs::read(default).unwrap();
+    for (extra, env, name) in [
+        (&["--isolate-spin-us", "0"][..], &[][..], "spin0.csv"),
+        (
+            &[][..],
+            &[("GOS_FMI_ISOLATE_SPIN_US", "500")][..],
+            "spin500.csv",
+        ),
+        (&["--isolate-exe", MASTER][..], &[][..], "exe.csv"),
+    ] {
+        let (o, csv) = run(extra, env, name);
+        assert!(o.status.success(), "{extra:?} {env:?}: {}", stderr(&o));
+        assert!(std::fs::read(csv).unwrap() == default, "{extra:?} {env:?}");
+    }
+    let (o, _) = run(&["--isolate-spin-us", "soon"], &[], "bad.csv");
+    assert_eq!(o.status.code(), Some(2), "clap's usage error");
+    assert!(stderr(&o).contains("--isolate-spin-us"), "{}", stderr(&o));
+}

@@ -33,6 +33,7 @@ pub struct RunArgs {
     pub isolate: Option<String>,
     pub isolate_memory: Option<u64>,
     pub isolate_exe: Option<PathBuf>,
+    pub isolate_spin_us: Option<u64>,
     pub unpack_limit: Option<u64>,
 }
 
@@ -92,6 +93,7 @@ impl RunArgs {
                     .map_err(master_err)?,
                 memory_limit: self.isolate_memory,
                 executable: self.isolate_exe,
+                spin: self.isolate_spin_us.map(std::time::Duration::from_micros),
             },
         })
     }

@@ -4,7 +4,8 @@
 //! `bench_ring [PATH/Passthrough.fmu] [STEPS] [--isolate]` (default
 //! `target/fmu-test/Passthrough.fmu`, 1 000 000 steps). With `--isolate`, the same runs follow
 //! with every FMU isolated (`--isolate all`: six child processes of this program), and the
-//! start-up cost per isolated instance. Build with `--release`.
+//! start-up cost per isolated instance (`GOS_FMI_ISOLATE_SPIN_US` sets the spin, as for
+//! `master`). Build with `--release`.
 
 use master::{
     Algorithm, Fmu, IsolateOptions, Isolation, LogLevel, RecordSelection, SystemBuilder, Value,
@@ -27,6 +28,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|s| s.parse())
         .transpose()?
         .unwrap_or(1_000_000);
+    // As `master --isolate-spin-us`, for measuring the spin.
+    let spin_us: Option<u64> = std::env::var("GOS_FMI_ISOLATE_SPIN_US")
+        .ok()
+        .map(|s| s.parse())
+        .transpose()?;
     let fmu = Fmu::load(&fmu_path)?;
     let n = 6;
     let modes: &[bool] = if isolate { &[false, true] } else { &[false] };
@@ -54,6 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if iso {
             b.isolate(IsolateOptions {
                 isolation: Isolation::All,
+                spin: spin_us.map(std::time::Duration::from_micros),
                 ..Default::default()
             });
         }

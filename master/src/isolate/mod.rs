@@ -30,11 +30,6 @@ use std::sync::Mutex;
 /// The first argument that makes a master executable serve one isolated instance.
 pub const CHILD_ARG: &str = "__isolated-instance";
 
-/// Environment variable naming the executable that serves isolated instances, when
-/// [`IsolateOptions::executable`] is not set (e.g. for a host that is not itself a master
-/// program: the Python module sets the `master` program of its package).
-pub const EXECUTABLE_ENV: &str = "GOS_FMI_ISOLATE_EXE";
-
 /// Which components run in child processes.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub enum Isolation {
@@ -74,9 +69,15 @@ pub struct IsolateOptions {
     /// The most data memory (`RLIMIT_DATA`: heap and private mappings) each child may use;
     /// an allocation beyond it fails in the FMU, which usually ends the child.
     pub memory_limit: Option<u64>,
-    /// The executable started for each isolated instance (default: `$GOS_FMI_ISOLATE_EXE`,
-    /// else this process's own executable, which must then call [`serve_if_child`] first).
+    /// The executable started for each isolated instance (default: this process's own
+    /// executable, which must then call [`serve_if_child`] first; a host that is not a master
+    /// program, such as the Python module, names the `master` program).
     pub executable: Option<PathBuf>,
+    /// How long the master spins waiting for a child's reply before it sleeps (and the child
+    /// for the next call), whatever the count of children; default: 20 µs while the children
+    /// and this process fit the cores, none beyond (spinning then takes the core that
+    /// computes).
+    pub spin: Option<std::time::Duration>,
 }
 
 impl IsolateOptions {
@@ -106,9 +107,6 @@ impl IsolateOptions {
 pub fn child_executable(opts: &IsolateOptions) -> Result<PathBuf> {
     if let Some(p) = &opts.executable {
         return Ok(p.clone());
-    }
-    if let Some(p) = std::env::var_os(EXECUTABLE_ENV) {
-        return Ok(PathBuf::from(p));
     }
     std::env::current_exe()
         .map_err(|e| Error::system(format!("isolation: cannot find this program's path: {e}")))

@@ -26,23 +26,16 @@ const SPIN: Duration = Duration::from_micros(20);
 /// Isolated instances alive in this process.
 static CHILDREN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
-/// The spin of [`SPIN`] while this process and its children fit the cores, else none; or
-/// `$GOS_FMI_ISOLATE_SPIN_US` microseconds always (for measuring).
-pub(super) fn spin() -> Duration {
-    static S: std::sync::OnceLock<(Duration, usize)> = std::sync::OnceLock::new();
-    let (d, cores) = *S.get_or_init(|| {
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        // Set: that spin whatever the count of children.
-        match std::env::var("GOS_FMI_ISOLATE_SPIN_US")
-            .ok()
-            .and_then(|s| s.parse().ok())
-        {
-            Some(us) => (Duration::from_micros(us), usize::MAX),
-            None => (SPIN, cores),
-        }
-    });
+/// The spin of `opts`, or [`SPIN`] while this process and its children fit the cores and
+/// none beyond.
+fn spin(fixed: Option<Duration>) -> Duration {
+    if let Some(d) = fixed {
+        return d;
+    }
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if CHILDREN.load(Ordering::Relaxed) < cores {
-        d
+        SPIN
     } else {
         Duration::ZERO
     }
@@ -66,6 +59,8 @@ pub(crate) struct Remote {
     calls: u32,
     stop: Option<StopToken>,
     memory_limit: Option<u64>,
+    /// [`IsolateOptions::spin`].
+    spin: Option<Duration>,
     /// Why the child is gone: every later call fails with this.
     ended: Option<String>,
     /// A batch was sent whose reply is not read yet (a step started with
@@ -142,7 +137,11 @@ impl Remote {
         cmd.arg(std::process::id().to_string())
             .arg(name)
             .stdin(Stdio::null());
-        // SAFETY: only fcntl and setpgid between fork and exec (async-signal-safe).
+        // A process group of its own: Ctrl-C in a terminal (SIGINT to the foreground group)
+        // reaches only the master, which stops the run after the step in progress and frees
+        // the instance; the child ends when the master is gone.
+        cmd.process_group(0);
+        // SAFETY: only fcntl between fork and exec (async-signal-safe).
         unsafe {
             cmd.pre_exec(move || {
                 // The region's and the doorbells' descriptors, close-on-exec in the parent,
@@ -151,12 +150,6 @@ impl Remote {
                     if libc::fcntl(fd, libc::F_SETFD, 0) != 0 {
                         return Err(std::io::Error::last_os_error());
                     }
-                }
-                // A process group of its own: Ctrl-C in a terminal (SIGINT to the foreground
-                // group) reaches only the master, which stops the run after the step in
-                // progress and frees the instance; the child ends when the master is gone.
-                if libc::setpgid(0, 0) != 0 {
-                    return Err(std::io::Error::last_os_error());
                 }
                 Ok(())
             });
@@ -178,6 +171,7 @@ impl Remote {
             calls: 0,
             stop,
             memory_limit: opts.memory_limit,
+            spin: opts.spin,
             ended: None,
             awaiting: false,
             pattern: Vec::new(),
@@ -272,7 +266,7 @@ impl Remote {
         self.shm
             .header()
             .spin_us
-            .store(spin().as_micros() as u32, Ordering::Relaxed);
+            .store(spin(self.spin).as_micros() as u32, Ordering::Relaxed);
         self.shm.pass(CHILD);
         self.awaiting = true;
         Ok(())
@@ -284,12 +278,13 @@ impl Remote {
         f: impl FnOnce(&mut Reader) -> T,
     ) -> Result<T> {
         self.awaiting = false;
+        let spin = spin(self.spin);
         let (child, stop) = (&mut self.child, &self.stop);
         let started = Instant::now();
         let mut stop_seen: Option<Instant> = None;
         let mut died: Option<ExitStatus> = None;
         let mut killed = false;
-        let answered = self.shm.wait(PARENT, spin(), SLICE, || {
+        let answered = self.shm.wait(PARENT, spin, SLICE, || {
             if let Ok(Some(st)) = child.try_wait() {
                 died = Some(st);
                 return false;

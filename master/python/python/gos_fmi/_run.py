@@ -92,12 +92,6 @@ def _master_program() -> str | None:
     return os.environ.get("GOS_FMI_ISOLATE_EXE")
 
 
-# Every instance isolated in this process (also by `System`, the console script and the automatic isolation
-# of single-instance FMUs) is served by the package's master, not by the Python interpreter.
-if _master_program() is not None:
-    os.environ.setdefault("GOS_FMI_ISOLATE_EXE", _master_program())
-
-
 def _size(name: str, value) -> int | None:
     """None, bytes, or a size text as the command line takes it ("512M", "2G"; parsed by the master)."""
     if value is None:
@@ -129,7 +123,14 @@ def _isolation(isolate, memory) -> dict:
     if isolating and exe is None:
         raise MasterError("isolate: no master program to run the isolated instances in (the package's "
                           "data/bin/master is missing): set GOS_FMI_ISOLATE_EXE to one")
-    return {"isolate": text, "isolate_memory": _size("isolate_memory", memory), "isolate_exe": exe}
+    spin = os.environ.get("GOS_FMI_ISOLATE_SPIN_US")
+    try:
+        spin_us = None if spin in (None, "") else int(spin)
+    except ValueError:
+        raise ValueError(f"GOS_FMI_ISOLATE_SPIN_US must be a whole number of microseconds, not {spin!r}") from None
+    # The executable and the spin as the `master` program takes them from its environment.
+    return {"isolate": text, "isolate_memory": _size("isolate_memory", memory), "isolate_exe": exe,
+            "isolate_spin_us": spin_us}
 
 
 def _replace(value: Mapping | None) -> list[tuple[str, str]]:
