@@ -17,10 +17,6 @@ impl log::Log for PythonLogging {
         if !self.enabled(record.metadata()) {
             return;
         }
-        // SAFETY: a plain query of the interpreter's state; no object is touched.
-        if unsafe { pyo3::ffi::Py_IsInitialized() } == 0 {
-            return;
-        }
         let level = match record.level() {
             log::Level::Error => 40,
             log::Level::Warn => 30,
@@ -33,7 +29,9 @@ impl log::Log for PythonLogging {
             "gos_fmi"
         };
         let text = record.args().to_string();
-        Python::attach(|py| {
+        // Not `attach`, which panics while the interpreter shuts down: then an FMU freed at
+        // exit logs into the void instead (the reason this is not pyo3-log, which attaches).
+        Python::try_attach(|py| {
             let sent = py
                 .import("logging")
                 .and_then(|logging| logging.call_method1("getLogger", (name,)))
