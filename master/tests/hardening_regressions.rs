@@ -2,6 +2,7 @@
 //! master/src/xmltree.rs: quadratic line counting (fuzzed inputs hung the parser) and deep
 //! nesting (a stack overflow aborted the process).
 
+mod common;
 use std::path::Path;
 use std::time::Instant;
 
@@ -45,17 +46,17 @@ const CHILD_DONE: &str = "HARDENING CHILD DONE";
 /// Re-runs this test binary on one (inner) test and reports whether it exited normally after
 /// running its body (a renamed `--exact` target runs no test and exits 0 too).
 fn child_ok(test: &str) -> (bool, String) {
-    let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            test,
-            "--ignored",
-            "--nocapture",
-            "--test-threads=1",
-        ])
-        .env("GOS_HARDENING_CHILD", "1")
-        .output()
-        .unwrap();
+    let out = common::child::output(
+        std::process::Command::new(std::env::current_exe().unwrap())
+            .args([
+                "--exact",
+                test,
+                "--ignored",
+                "--nocapture",
+                "--test-threads=1",
+            ])
+            .env("GOS_HARDENING_CHILD", "1"),
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     let marker = format!("{CHILD_DONE} {test}");
     (

@@ -16,6 +16,7 @@
 //! `fmu-test` of the FMU directory).
 
 pub mod checks;
+pub mod child;
 pub mod fuzz_state;
 pub mod mutate;
 
@@ -674,5 +675,27 @@ mod tests {
         assert_eq!(m[1].message, long);
         assert_eq!(m[2].status, 3);
         assert_eq!(m[2].message, "(the FMU logged a NULL message)");
+    }
+}
+
+/// Here, not in `child.rs`: the master's tests include that file, and would run these too.
+#[cfg(test)]
+mod child_tests {
+    use crate::child::*;
+    use std::process::Command;
+    use std::time::Duration;
+
+    #[test]
+    #[should_panic(expected = "still ran after 200ms: killed")]
+    fn a_child_past_its_deadline_is_killed_and_fails_the_test() {
+        output_within(Command::new("sleep").arg("30"), Duration::from_millis(200));
+    }
+
+    #[test]
+    fn a_child_within_its_deadline_gives_its_status_and_output() {
+        let o = output(Command::new("sh").args(["-c", "echo out; echo err >&2; exit 3"]));
+        assert_eq!(o.status.code(), Some(3));
+        assert_eq!(o.stdout, b"out\n");
+        assert_eq!(o.stderr, b"err\n");
     }
 }

@@ -37,21 +37,21 @@ fn master() -> PathBuf {
 fn build_k3() -> Vec<PathBuf> {
     let dir = target_dir().join("channels-test");
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(cargo)
-        .args([
-            "build",
-            "--release",
-            "-p",
-            "fmu_controller",
-            "-p",
-            "fmu_framework",
-        ])
-        .arg("--target-dir")
-        .arg(&dir)
-        .env("GOS_FMU_CHANNELS", K.to_string())
-        .current_dir(workspace_root())
-        .status()
-        .expect("starting cargo");
+    let status = system_tests::child::status(
+        Command::new(cargo)
+            .args([
+                "build",
+                "--release",
+                "-p",
+                "fmu_controller",
+                "-p",
+                "fmu_framework",
+            ])
+            .arg("--target-dir")
+            .arg(&dir)
+            .env("GOS_FMU_CHANNELS", K.to_string())
+            .current_dir(workspace_root()),
+    );
     assert!(status.success(), "building the K = 3 FMUs failed");
     ["fmu_controller", "fmu_framework"]
         .iter()
@@ -173,15 +173,15 @@ fn system_ssd() -> String {
 /// Runs the system; the recorded columns by name, or the master's stderr if it failed.
 fn simulate(dir: &Path, extra: &[&str]) -> Result<Vec<(String, Vec<f64>)>, String> {
     let csv = dir.join("out.csv");
-    let out = Command::new(master())
-        .arg("simulate")
-        .arg(dir.join("loop.ssd"))
-        .arg("-o")
-        .arg(&csv)
-        .arg("--quiet")
-        .args(extra)
-        .output()
-        .expect("starting the master");
+    let out = system_tests::child::output(
+        Command::new(master())
+            .arg("simulate")
+            .arg(dir.join("loop.ssd"))
+            .arg("-o")
+            .arg(&csv)
+            .arg("--quiet")
+            .args(extra),
+    );
     if !out.status.success() {
         return Err(String::from_utf8_lossy(&out.stderr).into_owned());
     }

@@ -98,13 +98,13 @@ fn restore_elsewhere(id: &str, bytes: &[u8]) -> (String, Vec<String>, Vec<Vec<f6
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("state.bin");
     std::fs::write(&path, bytes).unwrap();
-    let out = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "provenance_child", "--ignored", "--nocapture"])
-        .args(["--test-threads=1"])
-        .env("GOS_PROVENANCE_FMU", id)
-        .env("GOS_PROVENANCE_STATE", &path)
-        .output()
-        .unwrap();
+    let out = system_tests::child::output(
+        Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "provenance_child", "--ignored", "--nocapture"])
+            .args(["--test-threads=1"])
+            .env("GOS_PROVENANCE_FMU", id)
+            .env("GOS_PROVENANCE_STATE", &path),
+    );
     assert!(
         out.status.success(),
         "child failed: {}",

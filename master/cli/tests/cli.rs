@@ -159,11 +159,11 @@ fn simulate_system_and_errors() {
 fn simulate_without_output_writes_name_out_csv() {
     let dir = tempfile::tempdir().unwrap();
     let run_in = |args: &[&str]| {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_master"))
-            .args(args)
-            .current_dir(dir.path())
-            .output()
-            .unwrap();
+        let out = common::child::output(
+            std::process::Command::new(env!("CARGO_BIN_EXE_master"))
+                .args(args)
+                .current_dir(dir.path()),
+        );
         assert!(
             out.status.success(),
             "{}",

@@ -20,19 +20,16 @@ const SHORT: [&str; 8] = [
 ];
 
 fn master(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_master"))
-        .args(args)
-        .arg("--systems")
-        .arg(common::ssp_dir())
-        .output()
-        .unwrap()
+    common::child::output(
+        Command::new(env!("CARGO_BIN_EXE_master"))
+            .args(args)
+            .arg("--systems")
+            .arg(common::ssp_dir()),
+    )
 }
 
 fn master_plain(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_master"))
-        .args(args)
-        .output()
-        .unwrap()
+    common::child::output(Command::new(env!("CARGO_BIN_EXE_master")).args(args))
 }
 
 fn ok(o: &Output) {

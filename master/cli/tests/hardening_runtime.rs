@@ -3,6 +3,7 @@
 //! names the component, the variable and the time; the rows computed before are in the CSV.
 //! Needs the FMUs of `cargo xtask fmus` (target/fmu, target/fmu-test).
 
+mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -72,19 +73,19 @@ fn inf_fed_into_homeokinesis1_stops_the_run_naming_component_variable_and_time()
     let ssd = dir.path().join("inf.ssd");
     std::fs::write(&ssd, SSD).unwrap();
     let csv = dir.path().join("out.csv");
-    let out = Command::new(env!("CARGO_BIN_EXE_master"))
-        .arg("simulate")
-        .arg(&ssd)
-        .args([
-            "--step-size",
-            "0.1",
-            "--record",
-            "post.yR[1],ctrl1.y[1],ctrl2.y[1]",
-            "-o",
-        ])
-        .arg(&csv)
-        .output()
-        .unwrap();
+    let out = common::child::output(
+        Command::new(env!("CARGO_BIN_EXE_master"))
+            .arg("simulate")
+            .arg(&ssd)
+            .args([
+                "--step-size",
+                "0.1",
+                "--record",
+                "post.yR[1],ctrl1.y[1],ctrl2.y[1]",
+                "-o",
+            ])
+            .arg(&csv),
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         !out.status.success(),

@@ -9,11 +9,8 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 fn signal(child: &Child, sig: &str) {
-    let ok = Command::new("kill")
-        .args([sig, &child.id().to_string()])
-        .status()
-        .unwrap()
-        .success();
+    let ok =
+        common::child::status(Command::new("kill").args([sig, &child.id().to_string()])).success();
     assert!(ok, "kill {sig} failed");
 }
 
@@ -214,18 +211,18 @@ fn timeout_stops_a_long_run_with_status_124() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r.csv");
     let t0 = Instant::now();
-    let p = Command::new(env!("CARGO_BIN_EXE_master"))
-        .arg("simulate")
-        .arg(ssp_dir().join("wheeled_direct.ssp"))
-        .args(["--stop-time", "100000", "--timeout", "1.5"])
-        .args([
-            "--record",
-            "plant.x,plant.y,plant.goals_reached",
-            "--output",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let p = common::child::output(
+        Command::new(env!("CARGO_BIN_EXE_master"))
+            .arg("simulate")
+            .arg(ssp_dir().join("wheeled_direct.ssp"))
+            .args(["--stop-time", "100000", "--timeout", "1.5"])
+            .args([
+                "--record",
+                "plant.x,plant.y,plant.goals_reached",
+                "--output",
+            ])
+            .arg(&out),
+    );
     let took = t0.elapsed();
     let err = String::from_utf8_lossy(&p.stderr);
     assert_eq!(p.status.code(), Some(124), "{err}");
@@ -247,10 +244,7 @@ fn timeout_ends_a_hanging_fmu() {
     let tmp = dir.path().join("tmp");
     std::fs::create_dir(&tmp).unwrap();
     let t0 = Instant::now();
-    let p = stalling_run(&out, &["--timeout", "1"])
-        .env("TMPDIR", &tmp)
-        .output()
-        .unwrap();
+    let p = common::child::output(stalling_run(&out, &["--timeout", "1"]).env("TMPDIR", &tmp));
     let took = t0.elapsed();
     let err = String::from_utf8_lossy(&p.stderr);
     assert_eq!(p.status.code(), Some(124), "{err}");

@@ -14,11 +14,7 @@ const MASTER: &str = env!("CARGO_BIN_EXE_master");
 
 /// Runs `master` with its temporary folder `tmp` (where FMUs are unpacked).
 fn master_in(tmp: &Path, args: &[&str]) -> Output {
-    Command::new(MASTER)
-        .args(args)
-        .env("TMPDIR", tmp)
-        .output()
-        .unwrap()
+    common::child::output(Command::new(MASTER).args(args).env("TMPDIR", tmp))
 }
 
 fn stderr(o: &Output) -> String {
@@ -281,7 +277,7 @@ fn same_bytes_isolated(file: &Path, args: &[&str], dir: &Path) {
         a.push(csv.to_str().unwrap());
         a.extend_from_slice(args);
         a.extend_from_slice(iso);
-        let o = Command::new(MASTER).args(&a).output().unwrap();
+        let o = common::child::output(Command::new(MASTER).args(&a));
         assert!(o.status.success(), "{name} {iso:?}: {}", stderr(&o));
         csvs.push(std::fs::read(&csv).unwrap());
     }
@@ -389,30 +385,30 @@ fn an_experiment_with_task_branching_gives_the_same_files_isolated() {
     let mut trees = Vec::new();
     for iso in [&[][..], &["--isolate", "all"][..]] {
         let out = tempfile::tempdir().unwrap();
-        let o = Command::new(MASTER)
-            .args([
-                "experiment",
-                "wheeled",
-                "--trials",
-                "2",
-                "--adapt",
-                "5",
-                "--learn",
-                "10",
-                "--task",
-                "15",
-                "--setups",
-                "framework,direct",
-                "--jobs",
-                "2",
-            ])
-            .args(iso)
-            .arg("--out")
-            .arg(out.path())
-            .arg("--systems")
-            .arg(&ssp)
-            .output()
-            .unwrap();
+        let o = common::child::output(
+            Command::new(MASTER)
+                .args([
+                    "experiment",
+                    "wheeled",
+                    "--trials",
+                    "2",
+                    "--adapt",
+                    "5",
+                    "--learn",
+                    "10",
+                    "--task",
+                    "15",
+                    "--setups",
+                    "framework,direct",
+                    "--jobs",
+                    "2",
+                ])
+                .args(iso)
+                .arg("--out")
+                .arg(out.path())
+                .arg("--systems")
+                .arg(&ssp),
+        );
         assert!(o.status.success(), "{iso:?}: {}", stderr(&o));
         trees.push(tree(out.path()));
     }
@@ -498,7 +494,7 @@ fn the_isolation_program_and_spin_come_from_options_or_the_environment() {
         for (k, v) in env {
             c.env(k, v);
         }
-        let o = c.output().unwrap();
+        let o = common::child::output(&mut c);
         (o, csv)
     };
     for (extra, env) in [

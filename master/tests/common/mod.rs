@@ -2,6 +2,9 @@
 //! writing hand-made FMU/SSP archives.
 #![allow(dead_code)]
 
+#[path = "../../../tests/src/child.rs"]
+pub mod child;
+
 use std::ffi::{c_char, CStr};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -43,13 +46,17 @@ pub fn test_fmu_lib() -> &'static (PathBuf, Vec<String>) {
     static LIB: OnceLock<(PathBuf, Vec<String>)> = OnceLock::new();
     LIB.get_or_init(|| {
         let so = target_dir().join("release").join("libtest_fmu.so");
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "--release", "--quiet", "-p", "test_fmu"])
-            .current_dir(workspace())
-            .env("CARGO_TARGET_DIR", target_dir())
-            .status()
-            .expect("running cargo");
-        assert!(status.success(), "building test_fmu failed");
+        let built = child::output(
+            Command::new(env!("CARGO"))
+                .args(["build", "--release", "--quiet", "-p", "test_fmu"])
+                .current_dir(workspace())
+                .env("CARGO_TARGET_DIR", target_dir()),
+        );
+        assert!(
+            built.status.success(),
+            "building test_fmu failed: {}",
+            String::from_utf8_lossy(&built.stderr)
+        );
         type Describe = unsafe extern "C" fn(usize) -> *const c_char;
         // SAFETY: our own cdylib; the symbol has this signature.
         let xmls = unsafe {

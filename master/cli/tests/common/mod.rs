@@ -8,10 +8,7 @@ pub use shared::*;
 
 /// Runs the `master` binary.
 pub fn run_master(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_master"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = child::output(std::process::Command::new(env!("CARGO_BIN_EXE_master")).args(args));
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
