@@ -51,7 +51,7 @@ pub(super) fn model_variables(
 }
 
 /// One `<ScalarVariable>` of `count`: name, value reference, type element, causality,
-/// variability, initial, start value, declared type, unit, derivative, min and max.
+/// variability, initial, start value, and the type element's attributes.
 fn scalar_variable(
     sv: &Element,
     count: usize,
@@ -62,6 +62,36 @@ fn scalar_variable(
 ) -> Var {
     let name = sv.attr("name").unwrap_or("").to_string();
     let what = format!("variable \"{name}\"");
+    check_name(sv, &name, &what, names, p);
+    let vr = value_reference(sv, &what, p);
+    let ty_el = type_element(sv, &what, p);
+    let ty = ty_el.map(|e| e.name.clone()).unwrap_or_default();
+    let (caus, vari) = causality_and_variability(sv, &ty, &what, p);
+    let initial = initial(sv, caus, vari, &what, p);
+    let has_start = ty_el.is_some_and(|e| e.attr("start").is_some());
+    check_start(sv, ty_el.is_some(), has_start, caus, initial, &what, p);
+    let derivative =
+        ty_el.and_then(|e| type_attributes(e, &ty, count, units, simple_types, &what, p));
+    Var {
+        name,
+        vr,
+        caus,
+        initial,
+        ty,
+        has_start,
+        derivative,
+        line: sv.line,
+    }
+}
+
+/// The name: present, without control characters, unique.
+fn check_name(
+    sv: &Element,
+    name: &str,
+    what: &str,
+    names: &mut HashMap<String, usize>,
+    p: &mut Vec<String>,
+) {
     if name.is_empty() {
         p.push(format!("{}: a <ScalarVariable> has no name", at(sv)));
     } else if name.chars().any(|c| c.is_control()) {
@@ -70,7 +100,7 @@ fn scalar_variable(
             at(sv)
         ));
     }
-    if let Some(first) = names.insert(name.clone(), sv.line) {
+    if let Some(first) = names.insert(name.to_string(), sv.line) {
         if !name.is_empty() {
             p.push(format!(
                 "{}: the variable name \"{name}\" is not unique (also at line {first})",
@@ -78,7 +108,10 @@ fn scalar_variable(
             ));
         }
     }
-    let vr = match sv.attr("valueReference").map(|v| v.trim().parse::<u32>()) {
+}
+
+fn value_reference(sv: &Element, what: &str, p: &mut Vec<String>) -> Option<u32> {
+    match sv.attr("valueReference").map(|v| v.trim().parse::<u32>()) {
         Some(Ok(v)) => Some(v),
         Some(Err(_)) => {
             p.push(format!(
@@ -91,13 +124,17 @@ fn scalar_variable(
             p.push(format!("{}: {what} has no valueReference", at(sv)));
             None
         }
-    };
+    }
+}
+
+/// The one type element (`Real`, `Integer`, ...); the first if there are several.
+fn type_element<'a>(sv: &'a Element, what: &str, p: &mut Vec<String>) -> Option<&'a Element> {
     let type_els: Vec<&Element> = sv
         .children
         .iter()
         .filter(|c| TYPES.contains(&c.name.as_str()))
         .collect();
-    let ty_el = match type_els.as_slice() {
+    match type_els.as_slice() {
         [one] => Some(*one),
         [] => {
             p.push(format!(
@@ -110,8 +147,16 @@ fn scalar_variable(
             p.push(format!("{}: {what} has more than one type element", at(sv)));
             Some(type_els[0])
         }
-    };
-    let ty = ty_el.map(|e| e.name.clone()).unwrap_or_default();
+    }
+}
+
+/// Causality and variability, known names, and a combination the table allows.
+fn causality_and_variability(
+    sv: &Element,
+    ty: &str,
+    what: &str,
+    p: &mut Vec<String>,
+) -> (Causality, Variability) {
     let caus = match sv.attr("causality") {
         None => Causality::Local,
         Some(s) => Causality::from_name(s).unwrap_or_else(|| {
@@ -148,32 +193,53 @@ fn scalar_variable(
             sv.attr("variability").unwrap_or("continuous")
         ));
     }
+    (caus, vari)
+}
+
+/// The initial attribute as written if the table allows it, else its case's default.
+fn initial(
+    sv: &Element,
+    caus: Causality,
+    vari: Variability,
+    what: &str,
+    p: &mut Vec<String>,
+) -> Option<&'static str> {
     let (allowed, default) = initial_case(caus, vari);
-    let initial = match sv.attr("initial") {
-        None => default,
-        Some(i) => {
-            if allowed.is_empty() {
-                p.push(format!(
-                    "{}: {what} must not have an initial attribute (causality {:?})",
-                    at(sv),
-                    caus
-                ));
-                None
-            } else if let Some(a) = allowed.iter().find(|a| **a == i) {
-                Some(*a)
-            } else {
-                p.push(format!(
-                    "{}: {what}: initial=\"{i}\" is not allowed for this causality and variability (allowed: {})",
-                    at(sv),
-                    allowed.join(", ")
-                ));
-                default
-            }
-        }
+    let Some(i) = sv.attr("initial") else {
+        return default;
     };
-    let has_start = ty_el.is_some_and(|e| e.attr("start").is_some());
+    if allowed.is_empty() {
+        p.push(format!(
+            "{}: {what} must not have an initial attribute (causality {:?})",
+            at(sv),
+            caus
+        ));
+        None
+    } else if let Some(a) = allowed.iter().find(|a| **a == i) {
+        Some(*a)
+    } else {
+        p.push(format!(
+            "{}: {what}: initial=\"{i}\" is not allowed for this causality and variability (allowed: {})",
+            at(sv),
+            allowed.join(", ")
+        ));
+        default
+    }
+}
+
+/// A start value where initial (or an input) requires one, none where it is calculated or
+/// independent.
+fn check_start(
+    sv: &Element,
+    typed: bool,
+    has_start: bool,
+    caus: Causality,
+    initial: Option<&str>,
+    what: &str,
+    p: &mut Vec<String>,
+) {
     let needs_start = matches!(initial, Some("exact" | "approx")) || caus == Causality::Input;
-    if needs_start && !has_start && ty_el.is_some() {
+    if needs_start && !has_start && typed {
         p.push(format!("{}: {what} has no start value", at(sv)));
     }
     if has_start && initial == Some("calculated") {
@@ -188,51 +254,53 @@ fn scalar_variable(
             at(sv)
         ));
     }
+}
+
+/// The type element's declared type, unit, min and max, and its derivative (the index of
+/// the variable it is the derivative of, returned).
+fn type_attributes(
+    e: &Element,
+    ty: &str,
+    count: usize,
+    units: &HashMap<String, BTreeSet<String>>,
+    simple_types: &HashMap<String, String>,
+    what: &str,
+    p: &mut Vec<String>,
+) -> Option<usize> {
+    if let Some(dt) = e.attr("declaredType") {
+        match simple_types.get(dt) {
+            None => p.push(format!(
+                "{}: the declared type \"{dt}\" of {what} is not defined",
+                at(e)
+            )),
+            Some(t) if t != ty => p.push(format!(
+                "{}: {what} is {ty} but its declared type \"{dt}\" is {t}",
+                at(e)
+            )),
+            _ => {}
+        }
+    }
+    if ty == "Real" {
+        check_unit(units, p, e, what);
+    }
     let mut derivative = None;
-    if let Some(e) = ty_el {
-        if let Some(dt) = e.attr("declaredType") {
-            match simple_types.get(dt) {
-                None => p.push(format!(
-                    "{}: the declared type \"{dt}\" of {what} is not defined",
-                    at(e)
-                )),
-                Some(t) if *t != ty => p.push(format!(
-                    "{}: {what} is {ty} but its declared type \"{dt}\" is {t}",
-                    at(e)
-                )),
-                _ => {}
-            }
+    if let Some(d) = e.attr("derivative") {
+        match d.trim().parse::<usize>() {
+            Ok(k) if (1..=count).contains(&k) => derivative = Some(k),
+            _ => p.push(format!(
+                "{}: {what}: derivative=\"{d}\" is not the index of a variable",
+                at(e)
+            )),
         }
-        if ty == "Real" {
-            check_unit(units, p, e, &what);
-        }
-        if let Some(d) = e.attr("derivative") {
-            match d.trim().parse::<usize>() {
-                Ok(k) if (1..=count).contains(&k) => derivative = Some(k),
-                _ => p.push(format!(
-                    "{}: {what}: derivative=\"{d}\" is not the index of a variable",
-                    at(e)
-                )),
-            }
-        }
-        if let (Some(mn), Some(mx)) = (e.attr("min"), e.attr("max")) {
-            if let (Ok(a), Ok(b)) = (mn.trim().parse::<f64>(), mx.trim().parse::<f64>()) {
-                if a > b {
-                    p.push(format!("{}: {what} has min {a} > max {b}", at(e)));
-                }
+    }
+    if let (Some(mn), Some(mx)) = (e.attr("min"), e.attr("max")) {
+        if let (Ok(a), Ok(b)) = (mn.trim().parse::<f64>(), mx.trim().parse::<f64>()) {
+            if a > b {
+                p.push(format!("{}: {what} has min {a} > max {b}", at(e)));
             }
         }
     }
-    Var {
-        name,
-        vr,
-        caus,
-        initial,
-        ty,
-        has_start,
-        derivative,
-        line: sv.line,
-    }
+    derivative
 }
 
 /// Aliases share a value reference and a base type; at most one of them has a start value
