@@ -349,131 +349,188 @@ fn collect(
         expected.extend(settings_of(axes, p));
         stats.push(read_point(&point_dir(out, k), &expected, setups, tasks)?);
     }
-    let mut columns = vec!["point"];
-    columns.extend(axes.iter().map(|a| a.name.as_str()));
-    columns.extend(["setup", "task", "trials", "mean", "std", "sem", "per_trial"]);
-    let mut rows = Vec::new();
-    let per_trial: Vec<Vec<Vec<String>>> = stats
-        .iter()
-        .map(|point| {
-            point
-                .iter()
-                .map(|row| {
-                    row.iter()
-                        .map(|st| {
-                            let v: Vec<String> =
-                                st.per_trial.iter().map(|x| format!("{x}")).collect();
-                            v.join(" ")
-                        })
-                        .collect()
-                })
-                .collect()
-        })
-        .collect();
-    for (k, p) in grid.iter().enumerate() {
-        for (si, s) in setups.iter().enumerate() {
-            for (ti, t) in tasks.iter().enumerate() {
-                let st = &stats[k][si][ti];
-                let mut row = vec![Cell::Number(k as f64)];
-                row.extend(axes.iter().zip(p).map(|(a, &i)| Cell::Quoted(&a.values[i])));
-                row.extend([
-                    Cell::Text(s),
-                    Cell::Text(t),
-                    Cell::Number(st.per_trial.len() as f64),
-                    Cell::Number(st.mean),
-                    Cell::Number(st.std),
-                    Cell::Number(st.sem),
-                    Cell::Quoted(&per_trial[k][si][ti]),
-                ]);
-                rows.push(row);
-            }
-        }
-    }
-    write_table(&out.join("sweep.csv"), &columns, &rows)?;
-
-    let what = if experiment == "wheeled" {
-        "goals visited"
-    } else {
-        "objects placed"
+    let sweep = Collected {
+        out,
+        axes,
+        grid,
+        setups,
+        tasks,
+        stats,
+        what: if experiment == "wheeled" {
+            "goals visited"
+        } else {
+            "objects placed"
+        },
     };
-    let n = stats
-        .first()
-        .and_then(|p| p.first())
-        .and_then(|r| r.first())
-        .map_or(0, |s| s.per_trial.len());
-    let names: Vec<&str> = axes.iter().map(|a| a.name.as_str()).collect();
-    let mut md = format!(
-        "# Sweep of the {experiment} experiment over {}: {what} (mean ± std, standard error in brackets)\n\n\
-         {n} trials per point, the same seeds at every point (paired).\n\n| point |",
-        names.join(" × ")
-    );
-    for a in axes {
-        md += &format!(" {} |", a.name);
-    }
-    let mut series = Vec::new();
-    for s in setups {
-        for t in tasks {
-            md += &format!(" {s} {t} |");
-            series.push(format!("{s} {t}"));
-        }
-    }
-    md += "\n|---|";
-    md += &"---|".repeat(axes.len() + series.len());
-    md += "\n";
-    for (k, p) in grid.iter().enumerate() {
-        md += &format!("| {k} |");
-        for (a, &i) in axes.iter().zip(p) {
-            md += &format!(" {} |", a.values[i]);
-        }
-        for row in &stats[k] {
-            for st in row {
-                md += &format!(" {:.1} ± {:.1} ({:.1}) |", st.mean, st.std, st.sem);
-            }
-        }
-        md += "\n";
-    }
+    sweep.write_csv()?;
+    let md = sweep.markdown(experiment);
     let path = out.join("sweep.md");
     std::fs::write(&path, &md).map_err(|e| Error::io(&path, e))?;
+    sweep.figures()?;
+    crate::pages::sweep_page(out)?;
+    Ok(md)
+}
 
-    // Per series (setup, task): the mean and standard error at every point.
-    let cell = |k: usize, j: usize| {
-        let (si, ti) = (j / tasks.len(), j % tasks.len());
-        let st = &stats[k][si][ti];
-        (st.mean, st.sem)
-    };
-    let base = out.join("sweep");
-    if axes.len() == 2 {
-        let (nx, ny) = (axes[0].values.len(), axes[1].values.len());
-        let panels: Vec<(String, Vec<Vec<f64>>)> = series
+/// A sweep's statistics, per point, setup and task, and what they count.
+struct Collected<'a> {
+    out: &'a Path,
+    axes: &'a [Axis],
+    grid: &'a [Vec<usize>],
+    setups: &'a [String],
+    tasks: &'a [String],
+    stats: Vec<Vec<Vec<Stat>>>,
+    what: &'static str,
+}
+
+impl Collected<'_> {
+    /// `sweep.csv`: one row per point, setup and task, with every trial's value.
+    fn write_csv(&self) -> Result<()> {
+        let mut columns = vec!["point"];
+        columns.extend(self.axes.iter().map(|a| a.name.as_str()));
+        columns.extend(["setup", "task", "trials", "mean", "std", "sem", "per_trial"]);
+        let per_trial: Vec<Vec<Vec<String>>> = self
+            .stats
             .iter()
-            .enumerate()
-            .map(|(j, name)| {
-                let m = (0..nx)
-                    .map(|x| (0..ny).map(|y| cell(x * ny + y, j).0).collect())
-                    .collect();
-                (name.clone(), m)
+            .map(|point| {
+                point
+                    .iter()
+                    .map(|row| {
+                        row.iter()
+                            .map(|st| {
+                                let v: Vec<String> =
+                                    st.per_trial.iter().map(|x| format!("{x}")).collect();
+                                v.join(" ")
+                            })
+                            .collect()
+                    })
+                    .collect()
             })
             .collect();
-        report::heat_maps(
-            &base,
-            &format!("{what} (mean)"),
-            (&axes[0].name, &axes[0].values),
-            (&axes[1].name, &axes[1].values),
-            &panels,
-        )?;
-    } else {
+        let mut rows = Vec::new();
+        for (k, p) in self.grid.iter().enumerate() {
+            for (si, s) in self.setups.iter().enumerate() {
+                for (ti, t) in self.tasks.iter().enumerate() {
+                    let st = &self.stats[k][si][ti];
+                    let mut row = vec![Cell::Number(k as f64)];
+                    row.extend(
+                        self.axes
+                            .iter()
+                            .zip(p)
+                            .map(|(a, &i)| Cell::Quoted(&a.values[i])),
+                    );
+                    row.extend([
+                        Cell::Text(s),
+                        Cell::Text(t),
+                        Cell::Number(st.per_trial.len() as f64),
+                        Cell::Number(st.mean),
+                        Cell::Number(st.std),
+                        Cell::Number(st.sem),
+                        Cell::Quoted(&per_trial[k][si][ti]),
+                    ]);
+                    rows.push(row);
+                }
+            }
+        }
+        write_table(&self.out.join("sweep.csv"), &columns, &rows)
+    }
+
+    /// The series' names: one per setup and task.
+    fn series(&self) -> Vec<String> {
+        let mut series = Vec::new();
+        for s in self.setups {
+            for t in self.tasks {
+                series.push(format!("{s} {t}"));
+            }
+        }
+        series
+    }
+
+    /// `sweep.md`: the table of means, standard deviations and errors.
+    fn markdown(&self, experiment: &str) -> String {
+        let (axes, what) = (self.axes, self.what);
+        let n = self
+            .stats
+            .first()
+            .and_then(|p| p.first())
+            .and_then(|r| r.first())
+            .map_or(0, |s| s.per_trial.len());
+        let names: Vec<&str> = axes.iter().map(|a| a.name.as_str()).collect();
+        let mut md = format!(
+            "# Sweep of the {experiment} experiment over {}: {what} (mean ± std, standard error in brackets)\n\n\
+             {n} trials per point, the same seeds at every point (paired).\n\n| point |",
+            names.join(" × ")
+        );
+        for a in axes {
+            md += &format!(" {} |", a.name);
+        }
+        let series = self.series();
+        for name in &series {
+            md += &format!(" {name} |");
+        }
+        md += "\n|---|";
+        md += &"---|".repeat(axes.len() + series.len());
+        md += "\n";
+        for (k, p) in self.grid.iter().enumerate() {
+            md += &format!("| {k} |");
+            for (a, &i) in axes.iter().zip(p) {
+                md += &format!(" {} |", a.values[i]);
+            }
+            for row in &self.stats[k] {
+                for st in row {
+                    md += &format!(" {:.1} ± {:.1} ({:.1}) |", st.mean, st.std, st.sem);
+                }
+            }
+            md += "\n";
+        }
+        md
+    }
+
+    /// Per series (setup, task) the mean and standard error at every point: heat maps over a
+    /// two-axis grid, else lines.
+    fn figures(&self) -> Result<()> {
+        let (axes, what, tasks) = (self.axes, self.what, self.tasks);
+        let series = self.series();
+        let cell = |k: usize, j: usize| {
+            let (si, ti) = (j / tasks.len(), j % tasks.len());
+            let st = &self.stats[k][si][ti];
+            (st.mean, st.sem)
+        };
+        let base = self.out.join("sweep");
+        if axes.len() == 2 {
+            let (nx, ny) = (axes[0].values.len(), axes[1].values.len());
+            let panels: Vec<(String, Vec<Vec<f64>>)> = series
+                .iter()
+                .enumerate()
+                .map(|(j, name)| {
+                    let m = (0..nx)
+                        .map(|x| (0..ny).map(|y| cell(x * ny + y, j).0).collect())
+                        .collect();
+                    (name.clone(), m)
+                })
+                .collect();
+            return report::heat_maps(
+                &base,
+                &format!("{what} (mean)"),
+                (&axes[0].name, &axes[0].values),
+                (&axes[1].name, &axes[1].values),
+                &panels,
+            );
+        }
         let (x_name, labels): (String, Vec<String>) = if axes.len() == 1 {
             (axes[0].name.clone(), axes[0].values.clone())
         } else {
             (
                 "point".into(),
-                (0..grid.len()).map(|k| k.to_string()).collect(),
+                (0..self.grid.len()).map(|k| k.to_string()).collect(),
             )
         };
         let lines: Vec<(String, Vec<(f64, f64)>)> = series
             .iter()
             .enumerate()
-            .map(|(j, name)| (name.clone(), (0..grid.len()).map(|k| cell(k, j)).collect()))
+            .map(|(j, name)| {
+                let points = (0..self.grid.len()).map(|k| cell(k, j)).collect();
+                (name.clone(), points)
+            })
             .collect();
         report::line_chart(
             &base,
@@ -481,10 +538,8 @@ fn collect(
             (&x_name, &labels),
             what,
             &lines,
-        )?;
+        )
     }
-    crate::pages::sweep_page(out)?;
-    Ok(md)
 }
 
 #[cfg(test)]
