@@ -23,6 +23,28 @@ pub(super) fn write_summary(
     setups: &[Setup],
     done: &[TrialResult],
 ) -> Result<Report> {
+    let stats = summary_json(o, setups, done)?;
+    goals_csv(o, done)?;
+    let report = crate::experiment::write_report(&o.common.out, report_md(o, &stats))?;
+    if done.is_empty() {
+        return Ok(report);
+    }
+    fig2(o, &stats)?;
+    fig3(o, done)?;
+    Ok(report)
+}
+
+/// The paper's mean for `setup` in task `k`, if it has one.
+fn paper_of(setup: &str, k: usize) -> Option<f64> {
+    PAPER.iter().find(|(s, _)| *s == setup).map(|(_, v)| v[k])
+}
+
+/// `summary.json`; returns the goals' statistics per setup and task.
+fn summary_json(
+    o: &WheeledOptions,
+    setups: &[Setup],
+    done: &[TrialResult],
+) -> Result<Vec<(String, Vec<Stat>)>> {
     let c = &o.common;
     let mut results = serde_json::Map::new();
     let mut stats: Vec<(String, Vec<Stat>)> = Vec::new();
@@ -68,8 +90,11 @@ pub(super) fn write_summary(
         "paper": paper,
     });
     c.write_summary_json(summary)?;
+    Ok(stats)
+}
 
-    // Per-trial goals, one row per setup and trial.
+/// `goals.csv`: the goals of every task, one row per setup and trial.
+fn goals_csv(o: &WheeledOptions, done: &[TrialResult]) -> Result<()> {
     let mut sorted: Vec<&TrialResult> = done.iter().collect();
     sorted.sort_by(|a, b| (a.setup.as_str(), a.trial).cmp(&(b.setup.as_str(), b.trial)));
     let rows: Vec<Vec<Cell>> = sorted
@@ -87,10 +112,12 @@ pub(super) fn write_summary(
         .collect();
     let mut columns = vec!["setup", "trial", "seed", "defect_wheel"];
     columns.extend(TASKS);
-    write_table(&c.out.join("goals.csv"), &columns, &rows)?;
+    write_table(&o.common.out.join("goals.csv"), &columns, &rows)
+}
 
-    let paper_of =
-        |setup: &str, k: usize| PAPER.iter().find(|(s, _)| *s == setup).map(|(_, v)| v[k]);
+/// The text of `summary.md`: the table of goals against the paper's.
+fn report_md(o: &WheeledOptions, stats: &[(String, Vec<Stat>)]) -> String {
+    let c = &o.common;
     let range = c.range_note();
     let mut md = format!(
         "# Wheeled robot: goals visited in {} s (mean ± std, standard error in brackets)\n\n\
@@ -100,7 +127,7 @@ pub(super) fn write_summary(
          |---|---|---|---|---|---|---|\n",
         o.task, c.trials, c.seed, o.adapt, o.learn
     );
-    for (name, st) in &stats {
+    for (name, st) in stats {
         let cell = |s: &Stat| format!("{:.1} ± {:.1} ({:.1})", s.mean, s.std, s.sem);
         let p = |k| paper_of(name, k).map_or("–".to_string(), |v| format!("{v}"));
         md += &format!(
@@ -113,11 +140,11 @@ pub(super) fn write_summary(
             p(2)
         );
     }
-    let report = crate::experiment::write_report(&c.out, md)?;
+    md
+}
 
-    if done.is_empty() {
-        return Ok(report);
-    }
+/// Fig. 2: goals per task and setup, beside the paper's.
+fn fig2(o: &WheeledOptions, stats: &[(String, Vec<Stat>)]) -> Result<()> {
     let groups: Vec<(&str, Vec<Bar>)> = TASKS
         .iter()
         .enumerate()
@@ -136,12 +163,16 @@ pub(super) fn write_summary(
         })
         .collect();
     report::bar_chart(
-        &c.out.join("fig2"),
+        &o.common.out.join("fig2"),
         "Goals visited in 10 min (mean ± std; red: paper)",
         "goals",
         &groups,
-    )?;
+    )
+}
 
+/// Fig. 3: the trajectories of the median trials, direct and framework in the normal task
+/// and framework in the obstacle task.
+fn fig3(o: &WheeledOptions, done: &[TrialResult]) -> Result<()> {
     for (setup, k) in [("direct", 0), ("framework", 0), ("framework", 1)] {
         let mut ts: Vec<&TrialResult> = done.iter().filter(|t| t.setup == setup).collect();
         if ts.is_empty() {
@@ -172,11 +203,11 @@ pub(super) fn write_summary(
             TASKS[k], t.trial, t.tasks[k].goals
         );
         report::trace_plot(
-            &c.out.join(format!("fig3_{setup}_{}", TASKS[k])),
+            &o.common.out.join(format!("fig3_{setup}_{}", TASKS[k])),
             &title,
             &arena,
             &t.tasks[k].trace,
         )?;
     }
-    Ok(report)
+    Ok(())
 }
