@@ -270,6 +270,26 @@ fn bad_reference(
     }
 }
 
+/// Whether every one of `vrs` is a scalar of type `ty` (not `time`), one value each: the
+/// usual call of a master's step, which takes a path without the array bookkeeping.
+#[inline(always)]
+fn all_scalars(
+    inst: &Instance,
+    ty: Option<VarType>,
+    vrs: &[Fmi3ValueReference],
+    n_values: usize,
+) -> bool {
+    let slots = &inst.spec.fmi3.slots;
+    vrs.len() == n_values
+        && ty.is_some_and(|t| {
+            vrs.iter().all(|&r| {
+                slots
+                    .get(r as usize)
+                    .is_some_and(|s| s.ty == t && s.len == 1 && !s.is_time)
+            })
+        })
+}
+
 /// The body of every fixed-size `fmi3Get<Type>`: `read` gives an element from the FMI 2.0
 /// store index, `time` the value of `time` (vr 0, Float64 only).
 ///
@@ -293,6 +313,15 @@ pub unsafe fn get3<E>(
         check_array(inst, call, "valueReferences", vr, nvr)?;
         check_array(inst, call, "values", out as *const E, n_values)?;
         let vrs = slice(vr, nvr);
+        if all_scalars(inst, ty, vrs, n_values) {
+            inst.hook(call)?;
+            inst.refresh_initial_outputs(call)?;
+            for (k, &r) in vrs.iter().enumerate() {
+                let first = inst.spec.fmi3.slots[r as usize].first as usize;
+                out.add(k).write(read(&inst.values, first));
+            }
+            return Ok(inst.ok());
+        }
         resolve(inst, call, ty, vrs, n_values)?;
         inst.hook(call)?;
         inst.refresh_initial_outputs(call)?;
@@ -339,7 +368,22 @@ pub unsafe fn set3<E: Copy>(
         check_array(inst, call, "values", vals, n_values)?;
         let vrs = slice(vr, nvr);
         let xs = slice(vals, n_values);
-        // One pass counts and checks the elements (a system's every step comes here); on any
+        if all_scalars(inst, ty, vrs, n_values) {
+            for (&r, &x) in vrs.iter().zip(xs) {
+                let e = &inst.spec.fmi3.variables[r as usize].elements[0];
+                if let Err(m) = inst.check_settable(call, e).and_then(|_| check(e, x)) {
+                    return Err(inst.fail(&m));
+                }
+            }
+            inst.hook(call)?;
+            for (&r, &x) in vrs.iter().zip(xs) {
+                let first = inst.spec.fmi3.slots[r as usize].first as usize;
+                write(&mut inst.values, first, x);
+            }
+            inst.initial_outputs_stale = true;
+            return Ok(inst.ok());
+        }
+        // Arrays, or an error: one pass counts and checks the elements (a system's every step comes here); on any
         // error `resolve` runs, so a bad reference or a wrong nValues is reported first, as
         // the checks of the values come after those of the references.
         let mut k = 0;
