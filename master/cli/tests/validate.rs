@@ -306,3 +306,30 @@ fn system_problems_each_give_their_line() {
         "{text}"
     );
 }
+
+/// A system is opened as `simulate` opens it (one opener): an archive without
+/// `SystemStructure.ssd` and an unreadable `.ssd` are one line naming the file.
+#[test]
+fn a_system_without_its_ssd_is_one_line_naming_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = dir.path().join("empty.ssp");
+    write_zip(&ssp, &[("resources/x.txt".into(), b"x".to_vec())]);
+    for command in ["validate", "simulate"] {
+        let (code, out, err) = run_master(&[command, ssp.to_str().unwrap()]);
+        assert_eq!(code, 1, "{command}: {out}{err}");
+        assert!(
+            format!("{out}{err}").contains(&format!(
+                "{}: no SystemStructure.ssd in the SSP archive",
+                ssp.display()
+            )),
+            "{command}: {out}{err}"
+        );
+    }
+    let ssd = dir.path().join("missing.ssd");
+    let (code, out, err) = run_master(&["validate", ssd.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(
+        format!("{out}{err}").contains(&ssd.display().to_string()),
+        "{out}{err}"
+    );
+}

@@ -66,6 +66,57 @@ impl IgnoredParameters {
     }
 }
 
+/// A system's `SystemStructure.ssd` read from a `.ssp` archive (unpacked into a temporary
+/// folder that lives as long as this) or a bare `.ssd` file: the one way `simulate` and
+/// `validate` open a system.
+pub struct SsdFile {
+    /// The SSD's text.
+    pub text: String,
+    /// Its path as messages show it (`X.ssp/SystemStructure.ssd`, or the `.ssd`).
+    pub shown: PathBuf,
+    /// The folder its `source` references are relative to.
+    pub base: PathBuf,
+    _unpacked: Option<tempfile::TempDir>,
+}
+
+impl SsdFile {
+    /// Opens `path` (`.ssp`, unpacking at most `unpack_limit` bytes, or `.ssd`).
+    pub fn open(path: &Path, unpack_limit: u64) -> Result<SsdFile> {
+        let is_ssp = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("ssp"));
+        let (ssd_path, base, shown, unpacked) = if is_ssp {
+            let tmp = tempfile::Builder::new()
+                .prefix("gos-ssp-")
+                .tempdir()
+                .map_err(|e| Error::io(std::env::temp_dir(), e))?;
+            unzip(path, tmp.path(), unpack_limit)?;
+            let ssd = tmp.path().join("SystemStructure.ssd");
+            if !ssd.is_file() {
+                return Err(Error::archive(
+                    path,
+                    "no SystemStructure.ssd in the SSP archive",
+                ));
+            }
+            let base = tmp.path().to_path_buf();
+            (ssd, base, path.join("SystemStructure.ssd"), Some(tmp))
+        } else {
+            let base = path
+                .parent()
+                .filter(|b| !b.as_os_str().is_empty())
+                .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+            (path.to_path_buf(), base, path.to_path_buf(), None)
+        };
+        let text = std::fs::read_to_string(&ssd_path).map_err(|e| Error::io(&shown, e))?;
+        Ok(SsdFile {
+            text,
+            shown,
+            base,
+            _unpacked: unpacked,
+        })
+    }
+}
+
 /// Loads a `.ssp` archive or a bare `.ssd` file, loads its FMUs, checks connectors and
 /// connections, and returns a [`SystemBuilder`] configured from it (default experiment,
 /// execution annotation, parameter bindings). Change the builder before building to override.
@@ -105,40 +156,9 @@ pub fn load_with(
     replacements: &[Replacement],
     opts: &LoadOptions,
 ) -> Result<LoadedSsp> {
-    let is_ssp = path
-        .extension()
-        .map(|e| e.eq_ignore_ascii_case("ssp"))
-        .unwrap_or(false);
-    let tmp;
-    let (ssd_path, base, shown): (PathBuf, PathBuf, PathBuf) = if is_ssp {
-        tmp = tempfile::Builder::new()
-            .prefix("gos-ssp-")
-            .tempdir()
-            .map_err(|e| Error::io(std::env::temp_dir(), e))?;
-        unzip(path, tmp.path(), opts.unpack_limit)?;
-        let ssd = tmp.path().join("SystemStructure.ssd");
-        if !ssd.is_file() {
-            return Err(Error::archive(
-                path,
-                "no SystemStructure.ssd in the SSP archive",
-            ));
-        }
-        (
-            ssd,
-            tmp.path().to_path_buf(),
-            path.join("SystemStructure.ssd"),
-        )
-    } else {
-        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        let base = if base.as_os_str().is_empty() {
-            PathBuf::from(".")
-        } else {
-            base
-        };
-        (path.to_path_buf(), base, path.to_path_buf())
-    };
-    let text = std::fs::read_to_string(&ssd_path).map_err(|e| Error::io(&shown, e))?;
-    let ssd = Ssd::parse(&text, &shown, &base)?;
+    let file = SsdFile::open(path, opts.unpack_limit)?;
+    let (text, shown, base) = (&file.text, &file.shown, &file.base);
+    let ssd = Ssd::parse(text, shown, base)?;
     for r in replacements {
         if !ssd.components.iter().any(|c| c.name == r.component) {
             return Err(Error::system(format!(

@@ -19,7 +19,7 @@ mod parameters;
 mod parse;
 mod transformation;
 
-pub use load::{load, load_with, IgnoredParameters, LoadedSsp, Replacement};
+pub use load::{load, load_with, IgnoredParameters, LoadedSsp, Replacement, SsdFile};
 
 use crate::import::model_description::{Value, VarType};
 use crate::system::Algorithm;

@@ -13,36 +13,12 @@ pub fn validate_system(path: &Path) -> Findings {
         problems: p,
         warnings: Vec::new(),
     };
-    let tmp;
-    let (ssd_path, base) = if path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("ssp"))
-    {
-        tmp = match tempfile::Builder::new().prefix("gos-validate-").tempdir() {
-            Ok(t) => t,
-            Err(e) => return problems(vec![format!("cannot create a temporary folder: {e}")]),
-        };
-        if let Err(e) = crate::import::unzip(path, tmp.path(), crate::import::DEFAULT_UNPACK_LIMIT)
-        {
-            return problems(vec![e.to_string()]);
-        }
-        (
-            tmp.path().join("SystemStructure.ssd"),
-            tmp.path().to_path_buf(),
-        )
-    } else {
-        let base = path
-            .parent()
-            .filter(|b| !b.as_os_str().is_empty())
-            .map(Path::to_path_buf)
-            .unwrap_or_else(|| PathBuf::from("."));
-        (path.to_path_buf(), base)
+    let file = match crate::ssp::SsdFile::open(path, crate::import::DEFAULT_UNPACK_LIMIT) {
+        Ok(f) => f,
+        Err(e) => return problems(vec![e.to_string()]),
     };
-    let text = match std::fs::read_to_string(&ssd_path) {
-        Ok(t) => t,
-        Err(e) => return problems(vec![format!("SystemStructure.ssd: {e}")]),
-    };
-    let root = match xmltree::parse(&text, Path::new("SystemStructure.ssd")) {
+    let (text, base) = (&file.text, file.base.clone());
+    let root = match xmltree::parse(text, Path::new("SystemStructure.ssd")) {
         Ok(r) => r,
         Err(e) => return problems(vec![e.to_string()]),
     };
