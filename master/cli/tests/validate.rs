@@ -288,6 +288,26 @@ fn system_problems_each_give_their_line() {
         &not_a_var,
         "component p1: connector uu is not a variable of its FMU",
     );
+    // A connector's kind is its variable's causality (SSP 1.0 section 5.3.4), by the rule
+    // `simulate` loads with: validate passes nothing that simulate refuses.
+    let kind = write(
+        "kind.ssd",
+        ssd.replacen(
+            r#"<ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector>"#,
+            r#"<ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector><ssd:Connector name="gain2" kind="parameter"><ssc:Real/></ssd:Connector>"#,
+            1,
+        ),
+    );
+    assert_problem(
+        &kind,
+        "component p1: connector gain2 has kind parameter but the FMU's variable has causality calculatedParameter",
+    );
+    let (code, _, err) = run_master(&["simulate", kind.to_str().unwrap(), "-o", "/dev/null"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("connector gain2 has kind parameter but the FMU variable has causality calculatedParameter"),
+        "{err}"
+    );
     let bad_binding = write(
         "bad_binding.ssd",
         ssd.replacen(

@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::error::{Error, Result};
-use crate::import::model_description::{Causality, ScalarVariable, Value, VarType};
+use crate::import::model_description::{ScalarVariable, Value, VarType};
 use crate::import::{unzip, Fmu, LoadOptions};
 use crate::system::{SystemBuilder, Transform};
 use std::collections::{BTreeMap, BTreeSet};
@@ -498,17 +498,7 @@ fn check_connectors(c: &SsdComponent, fmu: &Fmu) -> Result<()> {
                 c.name, con.name, fmu.md.model_name
             ))
         })?;
-        let ok = matches!(
-            (con.kind, v.causality),
-            (ConnectorKind::Input, Causality::Input)
-                | (ConnectorKind::Output, Causality::Output)
-                | (ConnectorKind::Parameter, Causality::Parameter)
-                | (
-                    ConnectorKind::CalculatedParameter,
-                    Causality::CalculatedParameter
-                )
-        );
-        if !ok {
+        if !con.kind.fits(v.causality) {
             return Err(Error::system(format!(
                 "component {}: connector {} has kind {} but the FMU variable has causality {}",
                 c.name,

@@ -23,6 +23,7 @@ pub use load::{load, load_with, IgnoredParameters, LoadedSsp, Replacement, SsdFi
 
 use crate::import::model_description::{Value, VarType};
 use crate::system::Algorithm;
+use fmi2_abi::Causality;
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,7 +36,16 @@ pub enum ConnectorKind {
 }
 
 impl ConnectorKind {
-    fn name(self) -> &'static str {
+    const ALL: [ConnectorKind; 5] = [
+        ConnectorKind::Input,
+        ConnectorKind::Output,
+        ConnectorKind::Parameter,
+        ConnectorKind::CalculatedParameter,
+        ConnectorKind::InOut,
+    ];
+
+    /// The `kind` attribute's value.
+    pub fn name(self) -> &'static str {
         match self {
             ConnectorKind::Input => "input",
             ConnectorKind::Output => "output",
@@ -43,6 +53,27 @@ impl ConnectorKind {
             ConnectorKind::CalculatedParameter => "calculatedParameter",
             ConnectorKind::InOut => "inout",
         }
+    }
+
+    /// The kind a `kind` attribute names.
+    pub fn from_name(s: &str) -> Option<ConnectorKind> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// Whether a component's connector of this kind may stand for an FMU variable of
+    /// causality `c`: the kind is the causality's (SSP 1.0 section 5.3.4); no FMI 2.0
+    /// variable is an inout.
+    pub fn fits(self, c: Causality) -> bool {
+        matches!(
+            (self, c),
+            (ConnectorKind::Input, Causality::Input)
+                | (ConnectorKind::Output, Causality::Output)
+                | (ConnectorKind::Parameter, Causality::Parameter)
+                | (
+                    ConnectorKind::CalculatedParameter,
+                    Causality::CalculatedParameter
+                )
+        )
     }
 }
 

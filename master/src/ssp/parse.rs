@@ -243,13 +243,10 @@ impl P<'_> {
     }
 
     pub(super) fn kind(&self, c: &Element, owner: &str) -> Result<ConnectorKind> {
-        Ok(match self.req(c, "kind")? {
-            "input" => ConnectorKind::Input,
-            "output" => ConnectorKind::Output,
-            "parameter" => ConnectorKind::Parameter,
-            "calculatedParameter" => ConnectorKind::CalculatedParameter,
-            "inout" => ConnectorKind::InOut,
-            k => {
+        let k = self.req(c, "kind")?;
+        Ok(match ConnectorKind::from_name(k) {
+            Some(kind) => kind,
+            None => {
                 return Err(self.err(
                     c.line,
                     format!(

@@ -231,7 +231,15 @@ impl SystemCheck {
                             at(k)
                         ));
                     }
-                    if kind != vc && !(kind == "parameter" && vc == "calculatedParameter") {
+                    // The loader's rule: the kind is the causality's.
+                    let fits = match (
+                        crate::ssp::ConnectorKind::from_name(kind),
+                        fmi2_abi::Causality::from_name(vc),
+                    ) {
+                        (Some(k), Some(c)) => k.fits(c),
+                        _ => false,
+                    };
+                    if !fits {
                         self.problems.push(format!(
                             "{}: component {name}: connector {cn} has kind {kind} but the FMU's variable has causality {vc}",
                             at(k)
