@@ -111,17 +111,104 @@ pub struct HandSim {
     events: Vec<(f64, BallEvent)>,
 }
 
-/// Digit layout: root on the palm (palm-local), direction, segment lengths.
-fn digits() -> [([f32; 3], [f32; 3], [f32; 3]); 5] {
-    let y = 0.0;
-    let z = PALM_HALF[2];
-    [
-        ([-PALM_HALF[0], y, -0.3], [-1.0, 0.0, 0.0], [0.6, 0.5, 0.5]),
-        ([-0.675, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
-        ([-0.225, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
-        ([0.225, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
-        ([0.675, y, z], [0.0, 0.0, 1.0], [0.7, 0.6, 0.5]),
-    ]
+/// Where each digit (thumb, index, middle, ring, little) leaves the palm, palm-local.
+pub const DIGIT_BASES: [[f32; 3]; 5] = [
+    [-PALM_HALF[0], 0.0, -0.3],
+    [-0.675, 0.0, PALM_HALF[2]],
+    [-0.225, 0.0, PALM_HALF[2]],
+    [0.225, 0.0, PALM_HALF[2]],
+    [0.675, 0.0, PALM_HALF[2]],
+];
+/// The direction each straight digit extends along; its joints turn about `axis × up`.
+pub const DIGIT_AXES: [[f32; 3]; 5] = [
+    [-1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [0.0, 0.0, 1.0],
+    [0.0, 0.0, 1.0],
+    [0.0, 0.0, 1.0],
+];
+/// Joint-to-joint length of each digit's segments, proximal to distal.
+pub const SEGMENT_LENGTHS: [[f32; 3]; 5] = [
+    [0.6, 0.5, 0.5],
+    [0.7, 0.6, 0.5],
+    [0.7, 0.6, 0.5],
+    [0.7, 0.6, 0.5],
+    [0.7, 0.6, 0.5],
+];
+
+/// The hand's geometry as the FMU's calculated parameters (what a replay draws it from): the
+/// constants above, nothing else.
+#[derive(Clone, Debug, PartialEq, fmi2::Variables)]
+#[fmi(causality = "calculated_parameter")]
+pub struct HandGeometry {
+    /// Palm box side along x (centred at the origin)
+    #[fmi(calculated_from = [])]
+    pub palm_size_x: f64,
+    /// Palm box thickness (y is up; the top face is at palm_size_y / 2)
+    #[fmi(calculated_from = [])]
+    pub palm_size_y: f64,
+    /// Palm box side along z (the fingers leave the +z edge)
+    #[fmi(calculated_from = [])]
+    pub palm_size_z: f64,
+    /// x of the point where digit i leaves the palm (thumb, index, middle, ring, little)
+    #[fmi(calculated_from = [])]
+    pub digit_base_x: [f64; 5],
+    /// y of the point where digit i leaves the palm
+    #[fmi(calculated_from = [])]
+    pub digit_base_y: [f64; 5],
+    /// z of the point where digit i leaves the palm
+    #[fmi(calculated_from = [])]
+    pub digit_base_z: [f64; 5],
+    /// x of the direction of straight digit i (its joints turn about axis x up)
+    #[fmi(calculated_from = [])]
+    pub digit_axis_x: [f64; 5],
+    /// y of the direction of straight digit i
+    #[fmi(calculated_from = [])]
+    pub digit_axis_y: [f64; 5],
+    /// z of the direction of straight digit i
+    #[fmi(calculated_from = [])]
+    pub digit_axis_z: [f64; 5],
+    /// Joint-to-joint length of segment i (joint order: digit by digit, proximal to distal)
+    #[fmi(calculated_from = [])]
+    pub segment_length: [f64; N_JOINTS],
+    /// Radius of the capsule of every segment
+    #[fmi(calculated_from = [])]
+    pub segment_radius: f64,
+}
+
+impl HandGeometry {
+    /// The geometry the simulation is built from.
+    pub fn of_hand() -> HandGeometry {
+        let col = |a: &[[f32; 3]; 5], k: usize| a.map(|v| v[k] as f64);
+        let mut segment_length = [0.0; N_JOINTS];
+        for (s, l) in segment_length
+            .iter_mut()
+            .zip(SEGMENT_LENGTHS.iter().flatten())
+        {
+            *s = *l as f64;
+        }
+        HandGeometry {
+            palm_size_x: 2.0 * PALM_HALF[0] as f64,
+            palm_size_y: 2.0 * PALM_HALF[1] as f64,
+            palm_size_z: 2.0 * PALM_HALF[2] as f64,
+            digit_base_x: col(&DIGIT_BASES, 0),
+            digit_base_y: col(&DIGIT_BASES, 1),
+            digit_base_z: col(&DIGIT_BASES, 2),
+            digit_axis_x: col(&DIGIT_AXES, 0),
+            digit_axis_y: col(&DIGIT_AXES, 1),
+            digit_axis_z: col(&DIGIT_AXES, 2),
+            segment_length,
+            segment_radius: SEGMENT_RADIUS as f64,
+        }
+    }
+}
+
+/// The pose of one body in the palm's frame (y up): the position of its origin (a segment's
+/// proximal joint, the ball's centre) and its orientation as a unit quaternion (w, x, y, z).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodyPose {
+    pub position: [f64; 3],
+    pub rotation: [f64; 4],
 }
 
 fn v3(a: [f32; 3]) -> Vector {
@@ -169,13 +256,13 @@ impl HandSim {
         );
         let range = params.joint_range() as f32;
         let mut joints = Vec::with_capacity(N_JOINTS);
-        for (root, dir, lengths) in digits() {
+        for ((root, dir), lengths) in DIGIT_BASES.iter().zip(DIGIT_AXES).zip(SEGMENT_LENGTHS) {
             let dir = v3(dir);
             // Curling axis: a positive rotation about direction × up lifts the tip.
             let axis = dir.cross(Vector::Y);
             let mut parent = palm;
-            let mut anchor = v3(root);
-            let mut pos = v3(root);
+            let mut anchor = v3(*root);
+            let mut pos = v3(*root);
             for &len in &lengths {
                 let body = world.bodies.insert(
                     RigidBodyBuilder::dynamic()
@@ -545,6 +632,22 @@ impl HandSim {
             let c = self.world.bodies[b.body].translation();
             [c.x as f64, c.y as f64, c.z as f64]
         })
+    }
+
+    /// The pose of every segment in joint order (noise-free).
+    pub fn segment_poses(&self) -> [BodyPose; N_JOINTS] {
+        let mut out = [BodyPose::default(); N_JOINTS];
+        for (o, &h) in out.iter_mut().zip(&self.joints) {
+            let (mb, link) = self.world.multibody_joints.get(h).expect("hand joint");
+            let body = mb.link(link).expect("hand link").rigid_body_handle();
+            let rb = &self.world.bodies[body];
+            let (c, q) = (rb.translation(), rb.rotation());
+            *o = BodyPose {
+                position: [c.x as f64, c.y as f64, c.z as f64],
+                rotation: [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
+            };
+        }
+        out
     }
 
     /// Whether a ball is inside the hand's volume: over the palm's footprint widened by

@@ -3,10 +3,11 @@
 //! Its variables are three groups declared in this order: [`HandInputs`] (`motor[1..15]`,
 //! position servo commands, −1 = open), [`HandOutputs`] (`angle[1..15]`, normalized joint
 //! angles + colored noise, `object_present`, `objects_dropped`, `objects_placed`,
-//! `objects_lost`, the ball's `object_in_play` and centre `object_x/y/z`) and
-//! [`HandParams`]. Joints in the order of [`crate::hand`].
+//! `objects_lost`, the ball's `object_in_play` and centre `object_x/y/z`, every segment's pose
+//! `segment_x/y/z[1..15]`, `segment_qw/qx/qy/qz[1..15]`), [`HandParams`] and the calculated
+//! parameters [`HandGeometry`] (palm, digits, segments). Joints in the order of [`crate::hand`].
 
-use crate::hand::{HandParams, HandSim, N_JOINTS};
+use crate::hand::{HandGeometry, HandParams, HandSim, N_JOINTS};
 use crate::world::adopt_rebuilt;
 use fmi2::{Context, Model, ModelError, ModelSpec, SpecBuilder, Values, Variables};
 use serde::{Deserialize, Serialize};
@@ -53,6 +54,29 @@ pub struct HandOutputs {
     /// z of the centre of the ball in play (0 when none); the fingers leave the palm at z = 0.9
     #[fmi(start = 0.0)]
     pub object_z: f64,
+    /// x of segment i's proximal joint (the segment's origin; joint order), palm frame y up
+    // The poses a replay draws (segments as capsules from the origin along
+    // digit_axis * segment_length, turned by the quaternion).
+    #[fmi(calculated_from = [])]
+    pub segment_x: [f64; N_JOINTS],
+    /// y (height) of segment i's proximal joint
+    #[fmi(calculated_from = [])]
+    pub segment_y: [f64; N_JOINTS],
+    /// z of segment i's proximal joint
+    #[fmi(calculated_from = [])]
+    pub segment_z: [f64; N_JOINTS],
+    /// w of segment i's orientation (unit quaternion w, x, y, z; 1, 0, 0, 0 = straight)
+    #[fmi(calculated_from = [])]
+    pub segment_qw: [f64; N_JOINTS],
+    /// x of segment i's orientation quaternion
+    #[fmi(calculated_from = [])]
+    pub segment_qx: [f64; N_JOINTS],
+    /// y of segment i's orientation quaternion
+    #[fmi(calculated_from = [])]
+    pub segment_qy: [f64; N_JOINTS],
+    /// z of segment i's orientation quaternion
+    #[fmi(calculated_from = [])]
+    pub segment_qz: [f64; N_JOINTS],
 }
 
 impl HandOutputs {
@@ -60,7 +84,17 @@ impl HandOutputs {
     fn sense(sim: &mut HandSim) -> Self {
         let ball = sim.ball_position();
         let c = ball.unwrap_or([0.0; 3]);
+        let poses = sim.segment_poses();
+        let pos = |k: usize| poses.map(|p| p.position[k]);
+        let rot = |k: usize| poses.map(|p| p.rotation[k]);
         HandOutputs {
+            segment_x: pos(0),
+            segment_y: pos(1),
+            segment_z: pos(2),
+            segment_qw: rot(0),
+            segment_qx: rot(1),
+            segment_qy: rot(2),
+            segment_qz: rot(3),
             angle: sim.sense(),
             object_present: sim.object_present(),
             objects_dropped: sim.objects_dropped(),
@@ -75,7 +109,7 @@ impl HandOutputs {
 }
 
 /// The description and typed handles of `Hand` (static, not part of the FMU state).
-pub type HandTable = fmi2::Table<HandInputs, HandOutputs, HandParams>;
+pub type HandTable = fmi2::Table<HandInputs, HandOutputs, HandParams, (), HandGeometry>;
 
 fn build() -> HandTable {
     let mut b = SpecBuilder::new(
@@ -149,6 +183,7 @@ impl Model for Hand {
         values: &mut Values,
         _ctx: &Context,
     ) -> Result<(), ModelError> {
+        HandGeometry::of_hand().write(values, &vars().calculated);
         let mut sim = HandSim::new(Self::params_from(values), start_time)?;
         sim.set_motors(&Self::read_motors(values));
         HandOutputs::sense(&mut sim).write(values, &vars().outputs);

@@ -98,6 +98,18 @@ pub struct WheeledOutputs {
     /// normal force of the wheel on the ground
     #[fmi(unit = "N")]
     pub wheel_load: [f64; WHEELS],
+    /// body centre height above the ground
+    #[fmi(calculated_from = [])]
+    pub z: f64,
+    /// body orientation as a unit quaternion (w, x, y, z) in the frame (x, y, up)
+    // The pose a replay draws, with x, y, z and wheel_angle.
+    #[fmi(calculated_from = ["start_heading"])]
+    pub orientation: [f64; 4],
+    /// rotation of the wheel relative to the body about its axle, positive rolling forward as
+    /// built (a reversed wheel turns backwards for a positive command)
+    // In (−180, 180].
+    #[fmi(unit = "deg")]
+    pub wheel_angle: [f64; WHEELS],
     /// Vertical component of the body's up axis (1 = upright).
     #[fmi(skip)]
     pub uprightness: f64,
@@ -723,6 +735,17 @@ impl WheeledSim {
         let g = self.params.goal(self.goal_index);
         let bearing = (g[1] - pos[1]).atan2(g[0] - pos[0]).to_degrees();
         let fl = (fwd[0] * fwd[0] + fwd[1] * fwd[1]).sqrt().max(1e-12);
+        let wheel_angle = std::array::from_fn(|i| {
+            // The wheel's rotation relative to the body is one about the axle: its
+            // quaternion's vector part lies along it.
+            let rel = rot.inverse() * *self.phys.bodies[self.h.wheels[i]].rotation();
+            let s = Vector::new(rel.x, rel.y, rel.z).dot(AXLE);
+            wrap_deg((2.0 * s.atan2(rel.w) as f64).to_degrees())
+        });
+        let height = b.translation().y as f64;
+        // (X, Y, Z) of rapier to (x, y, up) = (X, −Z, Y): a proper rotation, so the quaternion's
+        // vector part maps like a vector.
+        let orientation = [rot.w, rot.x, -rot.z, rot.y].map(|c| c as f64);
         self.outputs = WheeledOutputs {
             wheel_velocity: noisy,
             wheel_velocity_true: wv,
@@ -737,6 +760,9 @@ impl WheeledSim {
             goals_reached: self.goals_reached,
             collision: self.collision,
             wheel_load: self.loads.map(|l| l as f64),
+            z: height,
+            orientation,
+            wheel_angle,
             uprightness: (rot * Vector::Y).y as f64,
         };
     }

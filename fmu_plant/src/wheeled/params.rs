@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::WHEELS;
+use super::{BODY_LENGTH, BODY_RADIUS, WHEELS, WHEEL_OFFSETS, WHEEL_RADIUS};
 
 /// How a defective wheel is broken (docs/design.md §5.4): the String parameter `defect_mode`,
 /// one value per variant (snake_case of its name).
@@ -26,10 +26,11 @@ pub const GOALS: usize = 4;
 /// Number of obstacle boxes (one per side of the goal square).
 pub const OBSTACLES: usize = 4;
 
-/// What the parameters put into the arena, for a master to read after initialization (the
-/// experiments draw the goals and boxes and pick the defective wheel from these, so that no
-/// copy of [`WheeledParams::goal`] or [`WheeledParams::obstacle_centre`] exists outside the
-/// plant): the FMU's calculated parameters, computed by [`WheeledParams::arena`].
+/// What the parameters put into the arena, and the robot's geometry, for a master to read after
+/// initialization (the experiments draw the goals, boxes and robot and pick the defective wheel
+/// from these, so that no copy of [`WheeledParams::goal`], [`WheeledParams::obstacle_centre`]
+/// or the body's constants exists outside the plant): the FMU's calculated parameters,
+/// computed by [`WheeledParams::arena`].
 #[derive(Clone, Debug, PartialEq, fmi2::Variables)]
 #[fmi(causality = "calculated_parameter")]
 pub struct WheeledArena {
@@ -55,6 +56,27 @@ pub struct WheeledArena {
     /// obstacle box side along y
     #[fmi(calculated_from = ["obstacle_size"])]
     pub obstacle_size_y: [f64; OBSTACLES],
+    /// length of the robot's body (a capsule along its heading), end to end
+    #[fmi(calculated_from = [])]
+    pub body_length: f64,
+    /// width of the robot's body
+    #[fmi(calculated_from = [])]
+    pub body_width: f64,
+    /// height of the robot's body (its centre is at z)
+    #[fmi(calculated_from = [])]
+    pub body_height: f64,
+    /// radius of the (spherical) wheels
+    #[fmi(calculated_from = [])]
+    pub wheel_radius: f64,
+    /// wheel centre along the heading from the body centre (FL, FR, RL, RR)
+    #[fmi(calculated_from = [])]
+    pub wheel_x: [f64; WHEELS],
+    /// wheel centre to the robot's left of the body centre
+    #[fmi(calculated_from = [])]
+    pub wheel_y: [f64; WHEELS],
+    /// wheel centre above the body centre
+    #[fmi(calculated_from = [])]
+    pub wheel_z: [f64; WHEELS],
 }
 
 /// All parameters of the wheeled plant; `Default` gives the FMU's start values. Planar
@@ -209,6 +231,14 @@ impl WheeledParams {
             obstacle_y: boxes.map(|c| c[1]),
             obstacle_size_x: [self.obstacle_size; OBSTACLES],
             obstacle_size_y: [self.obstacle_size; OBSTACLES],
+            body_length: (BODY_LENGTH + 2.0 * BODY_RADIUS) as f64,
+            body_width: 2.0 * BODY_RADIUS as f64,
+            body_height: 2.0 * BODY_RADIUS as f64,
+            wheel_radius: WHEEL_RADIUS as f64,
+            // Body frame X forward, Y up, Z right: the robot's left is −Z.
+            wheel_x: WHEEL_OFFSETS.map(|o| o[0] as f64),
+            wheel_y: WHEEL_OFFSETS.map(|o| -o[2] as f64),
+            wheel_z: WHEEL_OFFSETS.map(|o| o[1] as f64),
         }
     }
 
