@@ -75,6 +75,48 @@ pub struct PlacementResult {
     pub trial: usize,
     pub dropped: f64,
     pub placed: f64,
+    /// The hand's geometry as the plant gave it (its calculated parameters, `joint_range`,
+    /// `ball_radius`, by name with the index: `segment_length[1]`): what the replay draws.
+    pub geometry: std::collections::BTreeMap<String, f64>,
+}
+
+/// The plant's variables of the hand's geometry (arrays as many as the plant has), carried
+/// into the placement record for the replay.
+const GEOMETRY: [&str; 13] = [
+    "palm_size_x",
+    "palm_size_y",
+    "palm_size_z",
+    "digit_base_x",
+    "digit_base_y",
+    "digit_base_z",
+    "digit_axis_x",
+    "digit_axis_y",
+    "digit_axis_z",
+    "segment_length",
+    "segment_radius",
+    "joint_range",
+    "ball_radius",
+];
+
+/// The geometry of [`GEOMETRY`] from the plant of `sys`.
+fn geometry(sys: &mut System) -> Result<std::collections::BTreeMap<String, f64>> {
+    let mut out = std::collections::BTreeMap::new();
+    for g in GEOMETRY {
+        let scalar = format!("plant.{g}");
+        let names: Vec<String> = if sys.var(&scalar).is_ok() {
+            vec![scalar]
+        } else {
+            (1..)
+                .map(|i| format!("plant.{g}[{i}]"))
+                .take_while(|n| sys.var(n).is_ok())
+                .collect()
+        };
+        for n in names {
+            let v = sys.real(&n)?;
+            out.insert(n["plant.".len()..].to_string(), v);
+        }
+    }
+    Ok(out)
 }
 
 /// The model entry before and after the framework is switched on.
@@ -217,6 +259,7 @@ fn placement(
     let delay = sys.real("plant.drop_delay")?;
     // Upper bound: every ball held for the whole hold time; normally it ends much earlier.
     let t_max = o.settle + o.objects as f64 * (delay + hold + window + 1.0) + 10.0;
+    let geometry = geometry(&mut sys)?;
     let mut trace = Trace::start(&sys, &o.common.out, setup, trial)?;
     trace.row(&mut sys, true)?;
     let mut last_drop_time = f64::NAN;
@@ -242,6 +285,7 @@ fn placement(
         trial,
         dropped: n_dropped,
         placed: sys.buffered(placed).unwrap_or(0.0),
+        geometry,
     };
     parts::write_json(
         &record_path(&o.common.out, &format!("placement_{setup}"), trial),
@@ -254,6 +298,22 @@ fn placement(
 /// ball entered or left the hand, was dropped or was placed (so the replay's events are at the
 /// steps they happened in).
 const TRACE_EVERY: u64 = 5;
+
+/// The plant's pose outputs of the segments (`segment_x[1..15]`, ...), recorded in every
+/// [`POSE_EVERY`]-th row of a placement trace.
+const POSE: [&str; 7] = [
+    "segment_x",
+    "segment_y",
+    "segment_z",
+    "segment_qw",
+    "segment_qx",
+    "segment_qy",
+    "segment_qz",
+];
+
+/// Every how many rows of a placement trace the segments' poses are recorded (1: every row): every
+/// 2nd row (1 s) keeps the trace within twice its size without them (every row: 2.7 times).
+const POSE_EVERY: u64 = 2;
 
 /// The plant's variables of the ball whose changes are events (a row at each step they change),
 /// as many of them as the plant has.
@@ -278,6 +338,10 @@ struct Trace {
     last: Vec<f64>,
     last_time: f64,
     row: Vec<f64>,
+    /// Index in `refs` of the first pose column.
+    pose_start: usize,
+    /// Rows written so far.
+    rows: u64,
 }
 
 impl Trace {
@@ -300,6 +364,15 @@ impl Trace {
         }
         if sys.var("post.p[1]").is_ok() {
             names.extend(["post.p[1]".to_string(), "post.q[1]".to_string()]);
+        }
+        // The segments' poses last, as many as the plant has.
+        let pose_start = names.len();
+        for c in POSE {
+            names.extend(
+                (1..)
+                    .map(|i| format!("plant.{c}[{i}]"))
+                    .take_while(|n| sys.var(n).is_ok()),
+            );
         }
         let refs = names
             .iter()
@@ -324,6 +397,8 @@ impl Trace {
             refs,
             last: vec![f64::NAN; events.len()],
             events,
+            pose_start,
+            rows: 0,
             last_time: f64::NAN,
         })
     }
@@ -353,6 +428,17 @@ impl Trace {
                 *last = self.row[j];
             }
             self.last_time = sys.time();
+            // Poses in every POSE_EVERY-th row only (NaN between; the replay interpolates), to
+            // 1e-4: they are most of the row.
+            let pose = self.rows.is_multiple_of(POSE_EVERY);
+            for x in &mut self.row[self.pose_start..] {
+                *x = if pose {
+                    (*x * 1e4).round() / 1e4
+                } else {
+                    f64::NAN
+                };
+            }
+            self.rows += 1;
             self.csv.row(sys.time(), &self.row)?;
         }
         Ok(())

@@ -35,7 +35,8 @@
     const h = document.createElement("h3");
     h.textContent = r.setup + ": " + r.placed + " of " + r.dropped + " placed";
     const c = document.createElement("canvas");
-    c.width = 520; c.height = 340;
+    c.width = 560; c.height = 360;
+    c.title = "drag to turn, wheel to zoom";
     box.appendChild(h); box.appendChild(c);
     const info = document.createElement("div");
     info.className = "readout";
@@ -44,49 +45,153 @@
     r.canvas = c; r.info = info;
   }
 
-  // The hand from above: the palm, the digits as chains whose segments shorten with the cosine
-  // of the curl accumulated along the digit (joint angle 0..90° from the normalized -1..1).
-  function drawHand(r, i) {
-    const c = r.canvas, ctx = c.getContext("2d");
-    ctx.clearRect(0, 0, c.width, c.height);
-    const cx = 170, cy = 230, S = 60;
-    ctx.fillStyle = "#ffe0b2"; ctx.strokeStyle = "#8d6e63"; ctx.lineWidth = 2;
-    // The palm: x and z from -0.9 to 0.9 (the plant's variable descriptions), +z towards the fingers.
-    ctx.fillRect(cx - 0.9 * S, cy - 0.9 * S, 1.8 * S, 1.8 * S);
-    ctx.strokeRect(cx - 0.9 * S, cy - 0.9 * S, 1.8 * S, 1.8 * S);
-    const angles = r.angles.map((k) => r.cols[k][i]);
-    const bases = [[-0.9, 0.3, Math.PI], [-0.675, -0.9, -Math.PI / 2], [-0.225, -0.9, -Math.PI / 2],
-      [0.225, -0.9, -Math.PI / 2], [0.675, -0.9, -Math.PI / 2]];
-    for (let d = 0; d < 5 && 3 * d + 2 < angles.length; d++) {
-      let [x, y, dir] = bases[d];
-      let px = cx + x * S, py = cy + y * S, curl = 0;
-      ctx.strokeStyle = COLORS[d]; ctx.lineWidth = 9; ctx.lineCap = "round";
-      ctx.beginPath(); ctx.moveTo(px, py);
-      for (let j = 0; j < 3; j++) {
-        curl += ((angles[3 * d + j] + 1) / 2) * (Math.PI / 2);
-        const len = 0.55 * S * Math.max(0.05, Math.cos(Math.min(curl, Math.PI / 2)));
-        px += Math.cos(dir) * len; py += Math.sin(dir) * len;
-        ctx.lineTo(px, py);
-      }
-      ctx.stroke();
+  // Per run: the geometry the plant exported (r.geometry, by variable name), the rows that carry
+  // the segments' poses (every few rows; the others are null), and the camera.
+  for (const r of runs) {
+    const g = r.geometry, n = r.angles.length;
+    const G = (name, k) => g[name + "[" + (k + 1) + "]"];
+    r.digits = [];
+    for (let d = 0; 3 * d < n; d++) {
+      r.digits.push({ base: [G("digit_base_x", d), G("digit_base_y", d), G("digit_base_z", d)],
+        axis: [G("digit_axis_x", d), G("digit_axis_y", d), G("digit_axis_z", d)] });
     }
+    r.lengths = Array.from({ length: n }, (_, k) => G("segment_length", k));
+    r.palm = [g.palm_size_x / 2, g.palm_size_y / 2, g.palm_size_z / 2];
+    // The pose columns hold the values of the rows r.poses.rows only.
+    r.poseRows = r.poses.rows;
+    // The camera looks at the middle of the straight hand's bounding box.
+    const pts = [[-r.palm[0], -r.palm[1], -r.palm[2]], [r.palm[0], r.palm[1], r.palm[2]]];
+    r.digits.forEach((dg, d) => {
+      const len = r.lengths.slice(3 * d, 3 * d + 3).reduce((x, y) => x + y, 0);
+      pts.push(dg.axis.map((a, k) => dg.base[k] + a * len));
+    });
+    const lo = [0, 1, 2].map((k) => Math.min(...pts.map((p) => p[k])));
+    const hi = [0, 1, 2].map((k) => Math.max(...pts.map((p) => p[k])));
+    const size = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    r.camera = { target: [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2), yaw: 0.6, pitch: 0.75, dist: 1.25 * size,
+      focal: 1.1 * 360, cx: 185, cy: 180 };
+    attachMouse(r);
+  }
+
+  // Mouse: drag turns the camera about the hand, the wheel zooms.
+  function attachMouse(r) {
+    let drag = null;
+    r.canvas.addEventListener("mousedown", (e) => { drag = [e.clientX, e.clientY, r.camera.yaw, r.camera.pitch]; });
+    window.addEventListener("mouseup", () => { drag = null; });
+    window.addEventListener("mousemove", (e) => {
+      if (!drag) return;
+      r.camera.yaw = drag[2] + (e.clientX - drag[0]) * 0.01;
+      r.camera.pitch = Math.max(-1.5, Math.min(1.5, drag[3] + (e.clientY - drag[1]) * 0.01));
+      redraw();
+    });
+    r.canvas.addEventListener("wheel", (e) => {
+      e.preventDefault();
+      r.camera.dist *= Math.exp(e.deltaY * 0.001);
+      redraw();
+    }, { passive: false });
+  }
+
+  // A point of the world (y up) in the camera: turned by yaw about y and pitch about x, then the
+  // perspective division; d is the depth (larger is farther).
+  function project(cam, p) {
+    const v = [p[0] - cam.target[0], p[1] - cam.target[1], p[2] - cam.target[2]];
+    const cy = Math.cos(cam.yaw), sy = Math.sin(cam.yaw), cp = Math.cos(cam.pitch), sp = Math.sin(cam.pitch);
+    const x1 = cy * v[0] + sy * v[2], z1 = -sy * v[0] + cy * v[2], y1 = v[1];
+    const y2 = cp * y1 - sp * z1, z2 = sp * y1 + cp * z1;
+    const d = cam.dist - z2;
+    return [cam.cx + (cam.focal * x1) / d, cam.cy - (cam.focal * y2) / d, d];
+  }
+
+  // q (w, x, y, z) applied to v.
+  function rotate(q, v) {
+    const [w, x, y, z] = q;
+    const tx = 2 * (y * v[2] - z * v[1]), ty = 2 * (z * v[0] - x * v[2]), tz = 2 * (x * v[1] - y * v[0]);
+    return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
+  }
+
+  // Segment k's pose at time t: between the pose rows around it, the position linear and the
+  // quaternion normalized-linear (the same hemisphere first).
+  function segmentPose(r, k, t) {
+    const rows = r.poseRows, c = r.poses.cols, n = "[" + (k + 1) + "]";
+    const get = (i) => ({ p: ["segment_x", "segment_y", "segment_z"].map((a) => c[a + n][i]),
+      q: ["segment_qw", "segment_qx", "segment_qy", "segment_qz"].map((a) => c[a + n][i]) });
+    let lo = 0, hi = rows.length - 1;
+    if (t <= r.t[rows[0]]) return get(0);
+    if (t >= r.t[rows[hi]]) return get(hi);
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (r.t[rows[m]] <= t) lo = m; else hi = m; }
+    const a = get(lo), b = get(hi);
+    const f = (t - r.t[rows[lo]]) / (r.t[rows[hi]] - r.t[rows[lo]]);
+    const dot = a.q.reduce((s, x, j) => s + x * b.q[j], 0), sgn = dot < 0 ? -1 : 1;
+    const q = a.q.map((x, j) => x + (sgn * b.q[j] - x) * f), nq = Math.hypot(...q);
+    return { p: a.p.map((x, j) => x + (b.p[j] - x) * f), q: q.map((x) => x / nq) };
+  }
+
+  // The hand in 3D at time t (row i for the ball and the angles): the palm box, the 15 segments
+  // as capsules from their recorded poses along the digit's axis, the ball; far to near.
+  function drawHand(r, i, t) {
+    const c = r.canvas, ctx = c.getContext("2d"), cam = r.camera, g = r.geometry;
+    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, c.width, c.height);
+    const items = [];
+    const segments = [];
+    r.digits.forEach((dg, d) => {
+      for (let s = 0; s < 3; s++) {
+        const k = 3 * d + s, pose = segmentPose(r, k, t);
+        const off = rotate(pose.q, dg.axis.map((x) => x * r.lengths[k]));
+        const a = pose.p, b = a.map((x, j) => x + off[j]);
+        const pa = project(cam, a), pb = project(cam, b);
+        segments.push({ a, b, pa: [pa[0], pa[1]], pb: [pb[0], pb[1]] });
+        items.push({ d: (pa[2] + pb[2]) / 2, draw: () => {
+          ctx.strokeStyle = COLORS[d % COLORS.length]; ctx.lineCap = "round";
+          ctx.lineWidth = (2 * g.segment_radius * cam.focal) / ((pa[2] + pb[2]) / 2);
+          ctx.beginPath(); ctx.moveTo(pa[0], pa[1]); ctx.lineTo(pb[0], pb[1]); ctx.stroke();
+          // The joint, darker, so the segments read as a chain.
+          ctx.fillStyle = "rgba(0,0,0,0.35)";
+          ctx.beginPath(); ctx.arc(pa[0], pa[1], Math.max(1.5, ctx.lineWidth * 0.18), 0, 2 * Math.PI); ctx.fill();
+        } });
+      }
+    });
     const present = r.cols.object_present[i] > 0;
-    const hasPos = !!r.cols.object_x;
-    const inPlay = hasPos ? r.cols.object_in_play[i] > 0 : present;
+    const inPlay = r.cols.object_in_play[i] > 0;
     let ball = null;
     if (inPlay) {
-      // From above at the recorded centre (x, z); the higher, the larger (a cue for its height y).
-      const x = hasPos ? r.cols.object_x[i] : 0, y = hasPos ? r.cols.object_y[i] : 0.5, z = hasPos ? r.cols.object_z[i] : 0;
-      const rad = S * 0.3 * (1 + 0.25 * Math.max(0, y));
-      ctx.beginPath(); ctx.arc(cx + x * S, cy - z * S, rad, 0, 2 * Math.PI);
-      ctx.fillStyle = present ? "rgba(198,40,40,0.8)" : "rgba(120,120,120,0.6)"; ctx.fill();
-      ball = { x, y, z, px: cx + x * S, py: cy - z * S };
+      const p = [r.cols.object_x[i], r.cols.object_y[i], r.cols.object_z[i]];
+      const pp = project(cam, p);
+      ball = { x: p[0], y: p[1], z: p[2], px: pp[0], py: pp[1] };
+      items.push({ d: pp[2], draw: () => {
+        ctx.beginPath(); ctx.arc(pp[0], pp[1], (g.ball_radius * cam.focal) / pp[2], 0, 2 * Math.PI);
+        ctx.fillStyle = present ? "rgba(198,40,40,0.9)" : "rgba(120,120,120,0.8)"; ctx.fill();
+      } });
     }
+    // The palm: its faces that face the camera. Everything else is above its top face or at its
+    // edges, so it is drawn first when the camera is above the top face and last when below.
+    const [hx, hy, hz] = r.palm;
+    const corner = (sx, sy, sz) => project(cam, [sx * hx, sy * hy, sz * hz]);
+    const faces = [
+      [[-1, 1, -1], [1, 1, -1], [1, 1, 1], [-1, 1, 1]], [[-1, -1, -1], [-1, -1, 1], [1, -1, 1], [1, -1, -1]],
+      [[-1, -1, 1], [-1, 1, 1], [1, 1, 1], [1, -1, 1]], [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]],
+      [[1, -1, -1], [1, -1, 1], [1, 1, 1], [1, 1, -1]], [[-1, -1, -1], [-1, 1, -1], [-1, 1, 1], [-1, -1, 1]],
+    ];
+    const drawPalm = () => {
+      for (const f of faces) {
+        const p = f.map((v) => corner(...v));
+        const area = p.reduce((s, a, j) => { const b = p[(j + 1) % p.length]; return s + a[0] * b[1] - b[0] * a[1]; }, 0);
+        if (area >= 0) continue;
+        ctx.beginPath(); p.forEach((a, j) => (j ? ctx.lineTo(a[0], a[1]) : ctx.moveTo(a[0], a[1])));
+        ctx.closePath(); ctx.fillStyle = f[0][1] === f[2][1] ? (f[0][1] > 0 ? "#ffe0b2" : "#d7b58f") : "#f0c890";
+        ctx.fill(); ctx.strokeStyle = "#8d6e63"; ctx.lineWidth = 1; ctx.stroke();
+      }
+    };
+    const camHeight = cam.target[1] + cam.dist * Math.sin(cam.pitch);
+    const above = camHeight > hy;
+    if (above) drawPalm();
+    items.sort((a, b) => b.d - a.d).forEach((it) => it.draw());
+    if (!above) drawPalm();
     // The 15 joint angles as bars (−1 .. 1).
-    const bx = 330, by = 20, bw = 170, bh = 18;
+    const angles = r.angles.map((k) => r.cols[k][i]);
+    const bx = 380, by = 24, bw = 150, bh = 18;
     ctx.font = "11px sans-serif"; ctx.textAlign = "right";
     angles.forEach((a, k) => {
-      const y = by + k * (bh + 2);
+      const y = by + k * (bh + 3);
       ctx.fillStyle = "#eee"; ctx.fillRect(bx, y, bw, bh);
       ctx.fillStyle = COLORS[Math.floor(k / 3) % COLORS.length];
       const mid = bx + bw / 2, w = (Math.max(-1.2, Math.min(1.2, a)) * bw) / 2.4;
@@ -94,7 +199,8 @@
       ctx.fillStyle = "#333";
       ctx.fillText(DIGITS[Math.floor(k / 3)] + " " + (k % 3 + 1), bx - 4, y + 13);
     });
-    return { present, inPlay, objectDrawn: ball !== null, ball, angles };
+    return { present, inPlay, objectDrawn: ball !== null, ball, angles, segments,
+      camera: Object.assign({}, cam) };
   }
 
   const bands = [];
@@ -122,7 +228,7 @@
     const t = state.t;
     state.runs = runs.map((r) => {
       const i = rowAt(r.t, t);
-      const s = drawHand(r, i);
+      const s = drawHand(r, i, t);
       const dropped = r.cols.objects_dropped[i], placed = r.cols.objects_placed[i];
       r.info.textContent = "t " + r.t[i].toFixed(2) + " s · dropped " + dropped + " · placed " + placed +
         (s.present ? " · object in the hand" : "") + (s.ball ? " · height " + s.ball.y.toFixed(2) : "") + (r.cols.p ? " · p " + r.cols.p[i] + " q " + r.cols.q[i] : "");
@@ -132,5 +238,6 @@
     timeLabel.textContent = "t = " + t.toFixed(2) + " s";
     state.frames++;
   }
+  function redraw() { if (state.ready) draw(); }
   player(state, draw);
 })();

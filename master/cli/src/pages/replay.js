@@ -10,6 +10,8 @@
   const arenas = document.getElementById("arenas");
   const timeline = document.getElementById("timeline");
   const WHEEL_COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"];
+  // How the robot is drawn (colours, and the zoomed view's width in body lengths).
+  const WHEEL_FILL = "#212121", DEFECT_COLOR = "#ff1744", ZOOM_LENGTHS = 5;
 
   // Per run: its time column, the events (goals reached, reversals) and a canvas.
   let tEnd = 0;
@@ -39,12 +41,16 @@
     const c = document.createElement("canvas");
     c.width = 380; c.height = 380;
     c.dataset.setup = r.setup;
-    box.appendChild(h); box.appendChild(c);
+    // Beside the arena: a view that follows the robot, a few body lengths across.
+    const z = document.createElement("canvas");
+    z.width = 220; z.height = 380;
+    z.className = "zoom";
+    box.appendChild(h); box.appendChild(c); box.appendChild(z);
     const info = document.createElement("div");
     info.className = "readout";
     box.appendChild(info);
     arenas.appendChild(box);
-    r.canvas = c; r.info = info;
+    r.canvas = c; r.zoom = z; r.info = info;
   }
 
   function drawArena(r, i) {
@@ -92,23 +98,105 @@
       if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     }
     ctx.stroke();
-    // Body (schematic capsule) and heading arrow.
-    const x = r.cols.x[i], y = r.cols.y[i], th = r.cols.heading[i];
+    const pose = poseAt(r, i);
+    const robot = drawRobot(ctx, r, i, pose, X, Y, scale);
+    return { x: pose.x, y: pose.y, heading: r.cols.heading[i], yaw: pose.yaw, px: X(pose.x), py: Y(pose.y),
+      goalIndex: gi, visits, boxes: drawnBoxes, wheels: robot.wheels };
+  }
+
+  // The body's pose at row i: position and the yaw of its orientation quaternion (w, x, y, z in
+  // the frame x, y, up), or the heading where a trace has no quaternion.
+  function poseAt(r, i) {
+    const c = r.cols, x = c.x[i], y = c.y[i];
+    if (c["orientation[1]"]) {
+      const w = c["orientation[1]"][i], qx = c["orientation[2]"][i], qy = c["orientation[3]"][i], qz = c["orientation[4]"][i];
+      const yaw = Math.atan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz));
+      return { x, y, yaw };
+    }
+    return { x, y, yaw: c.heading[i] * Math.PI / 180 };
+  }
+
+  // The robot at its true size from the plant's geometry (arena.body, wheel_radius,
+  // wheel_offsets) at `pose`, mapped by X, Y (metres to pixels, `scale` pixels per metre): the
+  // body capsule, the wheels (the defective one ringed red), on each wheel the point of its rim
+  // that its rotation has carried (filled while on the upper half), and the heading.
+  function drawRobot(ctx, r, i, pose, X, Y, scale) {
+    const a = r.arena, [L, W] = a.body, rw = a.wheel_radius;
+    const cos = Math.cos(pose.yaw), sin = Math.sin(pose.yaw);
+    const world = (f, l) => [pose.x + f * cos - l * sin, pose.y + f * sin + l * cos];
+    const wheels = a.wheel_offsets.map((o, k) => {
+      const [wx, wy] = world(o[0], o[1]);
+      const col = r.cols["wheel_angle[" + (k + 1) + "]"];
+      const angle = col ? col[i] * Math.PI / 180 : 0;
+      return { x: wx, y: wy, px: X(wx), py: Y(wy), angle, defective: r.defect && r.defect_wheel === k + 1,
+        motor: r.cols["motor[" + (k + 1) + "]"] ? r.cols["motor[" + (k + 1) + "]"][i] : 0 };
+    });
     ctx.save();
-    ctx.translate(X(x), Y(y));
-    // The plant's heading is in degrees, counter-clockwise from +x (y up; the canvas's y is down).
-    ctx.rotate(-th * Math.PI / 180);
-    // A schematic body twice the plant's size (about 0.9 m × 0.5 m), so it is seen in a 32 m arena.
-    const L = 0.4 * scale, W = 0.5 * scale;
+    ctx.translate(X(pose.x), Y(pose.y));
+    ctx.rotate(-pose.yaw);
+    const hl = (L - W) / 2 * scale, hw = W / 2 * scale;
     ctx.fillStyle = r.cols.collision && r.cols.collision[i] > 0 ? "#e53935" : "#1565c0";
     ctx.beginPath();
-    ctx.moveTo(-L, -W); ctx.lineTo(L, -W); ctx.arc(L, 0, W, -Math.PI / 2, Math.PI / 2);
-    ctx.lineTo(-L, W); ctx.arc(-L, 0, W, Math.PI / 2, 3 * Math.PI / 2);
+    ctx.moveTo(-hl, -hw); ctx.lineTo(hl, -hw); ctx.arc(hl, 0, hw, -Math.PI / 2, Math.PI / 2);
+    ctx.lineTo(-hl, hw); ctx.arc(-hl, 0, hw, Math.PI / 2, 3 * Math.PI / 2);
     ctx.fill();
-    ctx.strokeStyle = "#fff"; ctx.lineWidth = 2;
-    ctx.beginPath(); ctx.moveTo(0, 0); ctx.lineTo(L + W, 0); ctx.stroke();
+    ctx.strokeStyle = "#fff"; ctx.lineWidth = Math.max(1, 0.04 * scale);
+    ctx.beginPath(); ctx.moveTo(0, 0); ctx.lineTo(L / 2 * scale, 0); ctx.stroke();
     ctx.restore();
-    return { x, y, heading: th, px: X(x), py: Y(y), goalIndex: gi, visits, boxes: drawnBoxes };
+    for (const w of wheels) {
+      ctx.beginPath(); ctx.arc(w.px, w.py, Math.max(1.5, rw * scale), 0, 2 * Math.PI);
+      ctx.fillStyle = WHEEL_FILL; ctx.fill();
+      if (w.defective) { ctx.strokeStyle = DEFECT_COLOR; ctx.lineWidth = Math.max(2, 0.05 * scale); ctx.stroke(); }
+      // A point of the rim about the axle, seen from above: rw * sin(angle) along the heading.
+      const f = rw * Math.sin(w.angle) * scale, up = Math.cos(w.angle) > 0;
+      const mx = w.px + f * cos, my = w.py - f * sin;
+      const mr = Math.max(1, 0.25 * rw * scale);
+      ctx.beginPath(); ctx.arc(mx, my, mr, 0, 2 * Math.PI);
+      if (up) { ctx.fillStyle = "#fff"; ctx.fill(); } else { ctx.strokeStyle = "#fff"; ctx.lineWidth = 1; ctx.stroke(); }
+    }
+    return { wheels };
+  }
+
+  // The view that follows the robot: centred on it, ZOOM_LENGTHS body lengths across.
+  function drawZoom(r, i) {
+    const c = r.zoom, ctx = c.getContext("2d");
+    const a = r.arena, pose = poseAt(r, i);
+    const scale = c.width / (ZOOM_LENGTHS * a.body[0]);
+    const cx = c.width / 2, cy = c.height / 2;
+    const X = (x) => cx + (x - pose.x) * scale, Y = (y) => cy - (y - pose.y) * scale;
+    const half = a.arena_size / 2;
+    ctx.fillStyle = "#e0e0e0"; ctx.fillRect(0, 0, c.width, c.height);
+    ctx.fillStyle = "#fafafa"; ctx.fillRect(X(-half), Y(half), a.arena_size * scale, a.arena_size * scale);
+    // A 1 m grid, so that motion shows though the view follows the robot.
+    ctx.strokeStyle = "#e6e6e6"; ctx.lineWidth = 1; ctx.beginPath();
+    const span = c.height / scale / 2 + 1;
+    for (let g = Math.ceil(pose.x - span); g <= pose.x + span; g++) { ctx.moveTo(X(g), 0); ctx.lineTo(X(g), c.height); }
+    for (let g = Math.ceil(pose.y - span); g <= pose.y + span; g++) { ctx.moveTo(0, Y(g)); ctx.lineTo(c.width, Y(g)); }
+    ctx.stroke();
+    if (r.obstacles) {
+      ctx.fillStyle = "#8d6e63";
+      for (const b of a.obstacle_boxes) ctx.fillRect(X(b[0] - b[2]), Y(b[1] + b[3]), 2 * b[2] * scale, 2 * b[3] * scale);
+    }
+    a.goals.forEach((p) => {
+      ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), a.goal_radius * scale, 0, 2 * Math.PI);
+      ctx.fillStyle = "rgba(46,125,50,0.15)"; ctx.fill();
+    });
+    ctx.strokeStyle = "rgba(21,101,192,0.6)"; ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    for (let k = Math.max(0, i - 600); k <= i; k++) {
+      const x = X(r.cols.x[k]), y = Y(r.cols.y[k]);
+      if (k === Math.max(0, i - 600)) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+    const robot = drawRobot(ctx, r, i, pose, X, Y, scale);
+    // Each wheel's motor command as a bar along the heading (forward positive).
+    ctx.font = "11px sans-serif"; ctx.fillStyle = "#333"; ctx.textAlign = "left";
+    robot.wheels.forEach((w, k) => {
+      ctx.fillText("wheel " + (k + 1) + (w.defective ? " (defective)" : "") + ": motor " + w.motor.toFixed(2),
+        6, c.height - 8 - 14 * (robot.wheels.length - 1 - k));
+    });
+    ctx.strokeStyle = "#333"; ctx.strokeRect(0.5, 0.5, c.width - 1, c.height - 1);
+    return { scale, cx, cy, wheels: robot.wheels.map((w) => ({ x: w.x, y: w.y, px: X(w.x), py: Y(w.y), angle: w.angle, defective: w.defective })) };
   }
 
   // The time lines: per run, motor commands, p, q, state and action as stacked bands.
@@ -164,6 +252,7 @@
     state.runs = runs.map((r) => {
       const i = rowAt(r.t, t);
       const s = drawArena(r, i);
+      s.zoom = drawZoom(r, i);
       const goals = r.cols.goals[i];
       r.info.textContent = "t " + r.t[i].toFixed(1) + " s · goals " + goals +
         " · goal G" + ((r.cols.goal_index[i] | 0) + 1) +

@@ -30,8 +30,19 @@ pub(super) struct ReplayPage {
 /// Decimals kept per column in the embedded copy: positions to 0.1 mm, the rest to 1e-3.
 fn digits(column: &str) -> usize {
     match column {
-        "x" | "y" | "heading" => 4,
+        "x" | "y" | "z" | "heading" => 4,
+        c if c.starts_with("orientation[") => 4,
         _ => 3,
+    }
+}
+
+/// Decimals kept per column of a hand trace: the ball's centre to 1e-4, the rest (the poses
+/// too: a thousandth of the palm's half width is below a pixel) to 1e-3.
+fn hand_digits(column: &str) -> usize {
+    if column.starts_with("object_") {
+        4
+    } else {
+        3
     }
 }
 
@@ -198,25 +209,67 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
                 continue;
             }
             let trace = CsvData::read(&csv)?;
+            let record = out
+                .join("trials")
+                .join(format!("placement_{setup}_trial{trial:02}.json"));
+            let text = std::fs::read_to_string(&record).map_err(|e| Error::io(&record, e))?;
+            let rec: Json = serde_json::from_str(&text)
+                .map_err(|e| Error::system(format!("{}: {e}", record.display())))?;
             if !names.is_empty() {
                 data.push(',');
             }
             let _ = write!(
                 data,
-                "{{\"setup\":{},\"dropped\":{},\"placed\":{},\"rows\":{},\"cols\":{{",
+                "{{\"setup\":{},\"dropped\":{},\"placed\":{},\"geometry\":{},\"rows\":{},\"cols\":{{",
                 json_str(setup),
                 json_str(dropped),
                 json_str(placed),
+                rec["geometry"],
                 trace.rows()
             );
+            // The poses are in some rows only: they travel as those rows' indices and values.
+            let is_pose = |name: &str| name.starts_with("segment_");
+            let mut first = true;
             for (j, (name, col)) in trace.names.iter().zip(&trace.columns).enumerate() {
-                if j > 0 {
+                if is_pose(name) {
+                    continue;
+                }
+                if !first {
                     data.push(',');
                 }
+                first = false;
                 let _ = write!(data, "{}:", json_str(name));
-                push_array(&mut data, col, 3);
+                push_array(&mut data, col, if j == 0 { 3 } else { hand_digits(name) });
             }
-            data.push_str("}}");
+            let rows: Vec<usize> = trace
+                .names
+                .iter()
+                .position(|n| is_pose(n))
+                .map(|j| {
+                    (0..trace.rows())
+                        .filter(|&i| !trace.columns[j][i].is_nan())
+                        .collect()
+                })
+                .unwrap_or_default();
+            data.push_str("},\"poses\":{\"rows\":[");
+            for (k, i) in rows.iter().enumerate() {
+                let _ = write!(data, "{}{i}", if k > 0 { "," } else { "" });
+            }
+            data.push_str("],\"cols\":{");
+            let mut first = true;
+            for (name, col) in trace.names.iter().zip(&trace.columns) {
+                if !is_pose(name) {
+                    continue;
+                }
+                if !first {
+                    data.push(',');
+                }
+                first = false;
+                let _ = write!(data, "{}:", json_str(name));
+                let values: Vec<f64> = rows.iter().map(|&i| col[i]).collect();
+                push_array(&mut data, &values, 3);
+            }
+            data.push_str("}}}");
             names.push(setup.clone());
         }
         if names.is_empty() {

@@ -23,6 +23,13 @@ pub struct Arena {
     /// The obstacle boxes (centre x, centre y, half x, half y) from `plant.obstacle_x[i]`,
     /// `obstacle_y[i]`, `obstacle_size_x[i]`, `obstacle_size_y[i]`.
     pub obstacle_boxes: Vec<(f64, f64, f64, f64)>,
+    /// The robot's body: length, width, height (`plant.body_length`, `body_width`,
+    /// `body_height`).
+    pub body: (f64, f64, f64),
+    /// `plant.wheel_radius`.
+    pub wheel_radius: f64,
+    /// The wheel centres in the body frame (forward, left, up) from `plant.wheel_x/y/z[i]`.
+    pub wheel_offsets: Vec<(f64, f64, f64)>,
 }
 
 impl Arena {
@@ -65,7 +72,24 @@ impl Arena {
                 real(sys, sy)? / 2.0,
             ));
         }
+        let mut wheel_offsets = Vec::new();
+        for i in 1.. {
+            let Ok(x) = sys.var(&format!("plant.wheel_x[{i}]")) else {
+                break;
+            };
+            let y = sys.var(&format!("plant.wheel_y[{i}]"))?;
+            let z = sys.var(&format!("plant.wheel_z[{i}]"))?;
+            wheel_offsets.push((real(sys, x)?, real(sys, y)?, real(sys, z)?));
+        }
+        let body = (
+            sys.real("plant.body_length")?,
+            sys.real("plant.body_width")?,
+            sys.real("plant.body_height")?,
+        );
         Ok(Arena {
+            body,
+            wheel_radius: sys.real("plant.wheel_radius")?,
+            wheel_offsets,
             arena_size: v[0],
             goal_square: v[1],
             goal_radius: v[2],

@@ -81,14 +81,20 @@ const TRACE_COLUMNS: [&str; 7] = [
     "collision",
 ];
 
-/// The columns a replay needs beyond the plant's pose (docs/design.md §4.4, §4.5: what p, q and the
-/// Q-learner did): the signed speed along the heading (a reversal is its sign change), the
-/// motor command of each wheel, and, where the setup has the framework's postprocessing
+/// The columns a replay needs beyond the plant's planar pose (docs/design.md §4.4, §4.5: what
+/// p, q and the Q-learner did): the signed speed along the heading (a reversal is its sign
+/// change), the motor command of each wheel, the body's height and orientation quaternion and
+/// each wheel's rotation (`z`, `orientation[1..4]`, `wheel_angle[i]`), and, where the setup has the framework's postprocessing
 /// (`post.p[1]` exists), p and q per wheel and the learner's state and action. Read with
 /// [`System::get`] between steps, so recording them changes no number of the run.
 fn replay_columns(sys: &System, wheels: usize) -> Result<(Vec<String>, Vec<master::VarRef>)> {
     let mut names = vec!["plant.forward_speed".to_string()];
     names.extend((1..=wheels).map(|i| format!("plant.motor[{i}]")));
+    // The body's pose beyond x, y, heading and each wheel's rotation, where the plant has them.
+    let pose = std::iter::once("plant.z".to_string())
+        .chain((1..=4).map(|i| format!("plant.orientation[{i}]")))
+        .chain((1..=wheels).map(|i| format!("plant.wheel_angle[{i}]")));
+    names.extend(pose.filter(|n| sys.var(n).is_ok()));
     if sys.var("post.p[1]").is_ok() && sys.var("post.state").is_ok() {
         names.extend((1..=wheels).map(|i| format!("post.p[{i}]")));
         names.extend((1..=wheels).map(|i| format!("post.q[{i}]")));
@@ -102,6 +108,20 @@ fn replay_columns(sys: &System, wheels: usize) -> Result<(Vec<String>, Vec<maste
         .map(|n| n.split_once('.').map_or(n.as_str(), |(_, v)| v).to_string())
         .collect();
     Ok((columns, refs))
+}
+
+/// A pose column's value rounded to what a replay can show (height and quaternion to 1e-5,
+/// wheel angles to 0.01°), which keeps the trace within twice its size without them; other
+/// columns as they are.
+fn pose_rounded(column: &str, x: f64) -> f64 {
+    let scale = if column == "z" || column.starts_with("orientation[") {
+        1e5
+    } else if column.starts_with("wheel_angle[") {
+        1e2
+    } else {
+        return x;
+    };
+    (x * scale).round() / scale
 }
 
 /// A variable's value as f64 (NaN for a String).
@@ -138,7 +158,7 @@ pub(super) fn run_trial(
     let dir = o.common.out.join("trials");
     let (extra_columns, extra) = replay_columns(&sys, wheels)?;
     let mut columns: Vec<String> = TRACE_COLUMNS.iter().map(|c| c.to_string()).collect();
-    columns.extend(extra_columns);
+    columns.extend(extra_columns.iter().cloned());
     let mut row = Vec::with_capacity(columns.len());
     let mut tasks = Vec::with_capacity(TASKS.len());
     for task in TASKS {
@@ -180,8 +200,8 @@ pub(super) fn run_trial(
                     value(&sys, r.goals_reached) - g0,
                     value(&sys, r.collision),
                 ]);
-                for &v in &extra {
-                    row.push(number(&mut sys, v)?);
+                for (&v, name) in extra.iter().zip(&extra_columns) {
+                    row.push(pose_rounded(name, number(&mut sys, v)?));
                 }
                 csv.row(sys.time() - start[3], &row)?;
             }
