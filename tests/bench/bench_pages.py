@@ -5,8 +5,8 @@
      drawn (load event and the next two animation frames);
   2. one replay page (trial 0, normal task, framework and direct side by side): the same time;
   3. the replay's frame rate while playing at 100×;
-  4. the signal viewer of a CSV of ROWS × COLS values (default 10^6 × 20): time until drawn, and the
-     drawing alone (window.viewerState.drawMs);
+  4. the signal viewer of a CSV of ROWS × COLS values (default 10^6 × 20): time until drawn, the
+     drawing alone (window.viewerState.drawMs), and the cursor's time per mouse move;
   5. the sizes of the pages.
 
 Goals (issue 22): pages drawn in under 1 s, the replay at 60 frames per second, the viewer under 2 s.
@@ -122,6 +122,19 @@ def main():
             page.evaluate("document.getElementById('all').click()")
             all_draw = page.evaluate("window.viewerState.drawMs")
             n_traces = page.evaluate("window.viewerState.traces.length")
+            # Cursor: 200 mouse moves across the 20 traces, each timed in the page from the event
+            # to the end of its handler (the layer's drawing included); the traces stay drawn.
+            cursor_ms = page.evaluate("""() => {
+                const layer = document.getElementById('cursor'), r = layer.getBoundingClientRect();
+                const draws = window.viewerState.draws, ms = [];
+                for (let k = 0; k < 200; k++) {
+                    const e = new MouseEvent('mousemove', {clientX: r.left + 80 + k * (r.width - 100) / 200,
+                                                           clientY: r.top + 50, bubbles: true});
+                    const t = performance.now(); layer.dispatchEvent(e); ms.push(performance.now() - t);
+                }
+                ms.sort((a, b) => a - b);
+                return {median: ms[100], max: ms[199], redraws: window.viewerState.draws - draws};
+            }""")
             b.close()
 
         replays = sorted((exp / "replay").glob("*.html"))
@@ -134,6 +147,8 @@ def main():
               f"(script {vs['load']:.0f} ms, first drawing of {vs['traces']} traces {vs['draw']:.0f} ms, "
               f"all {n_traces} traces {all_draw:.0f} ms); page {size(viewer)} (CSV {size(csv)}, "
               f"CSV + page written in {written:.1f} s)")
+        print(f"viewer cursor, {n_traces} traces of {a.rows} rows: {cursor_ms['median']:.2f} ms per mouse move "
+              f"(median of 200, max {cursor_ms['max']:.2f} ms; traces redrawn {cursor_ms['redraws']} times)")
 
 
 if __name__ == "__main__":

@@ -344,3 +344,221 @@ def test_hand_replay_drops_the_object_exactly_at_the_recorded_losses(watched, ha
     page.evaluate("window.replay.seek(330)")
     watched.shot("hand.png")
     watched.check_clean()
+
+
+def rgba_at(page, selector, k, x, y):
+    """The colour of pixel (x, y) of the k-th canvas matching selector."""
+    return page.evaluate(
+        "([s, k, x, y]) => Array.from(document.querySelectorAll(s)[k].getContext('2d')"
+        ".getImageData(Math.round(x), Math.round(y), 1, 1).data)", [selector, k, x, y])
+
+
+def hex_rgb(h):
+    return [int(h[i:i + 2], 16) for i in (1, 3, 5)]
+
+
+def frames_per_second(page, seconds=1.0):
+    """Frames the replay drew per second of wall time while playing at 100x."""
+    page.evaluate("window.replay.seek(0); window.replay.setSpeed(100)")
+    page.click("#play")
+    f0, w0 = page.evaluate("[window.replayState.frames, performance.now()]")
+    page.wait_for_timeout(seconds * 1000)
+    f1, w1 = page.evaluate("[window.replayState.frames, performance.now()]")
+    page.evaluate("window.replay.pause()")
+    return (f1 - f0) / ((w1 - w0) / 1000)
+
+
+def test_wheeled_replay_draws_the_wheels_at_the_recorded_pose_and_marks_the_defective_one(watched, wheeled):
+    """The robot from the plant's exported geometry (the record's arena: body, wheel_radius,
+    wheel_offsets) at the trace's pose (x, y and the orientation quaternion): each wheel's centre
+    in the world and in the zoomed view's pixels, drawn there, the defective wheel ringed."""
+    page = watched.open(wheeled / "replay" / "trial00_defective.html", "window.replayState && window.replayState.ready")
+    record = json.loads((wheeled / "trials" / "framework_trial00.json").read_text())
+    arena, defect = record["arena"], record["defect_wheel"]
+    setups = page.evaluate("window.replayState.runs.map(r => r.setup)")
+    rw = arena["wheel_radius"]
+    assert arena["body"][0] > 0 and len(arena["wheel_offsets"]) == 4 and rw > 0
+    for t in [0.0, 17.3, 64.0, 119.5]:
+        page.evaluate(f"window.replay.seek({t})")
+        for k, setup in enumerate(setups):
+            d = csv_columns(wheeled / "trials" / f"{setup}_trial00_defective.csv")
+            i = row_at(d["time"], t)
+            w, qx, qy, qz = (d[f"orientation[{j}]"][i] for j in range(1, 5))
+            yaw = math.atan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
+            # The quaternion and the heading output agree (to the rounding of the trace).
+            assert math.degrees(yaw) == pytest.approx(d["heading"][i], abs=0.05)
+            r = page.evaluate(f"window.replayState.runs[{k}]")
+            z = r["zoom"]
+            for j, (f, l, _) in enumerate(arena["wheel_offsets"]):
+                wx = d["x"][i] + f * math.cos(yaw) - l * math.sin(yaw)
+                wy = d["y"][i] + f * math.sin(yaw) + l * math.cos(yaw)
+                drawn = r["wheels"][j]
+                assert (drawn["x"], drawn["y"]) == (pytest.approx(wx, abs=1e-3), pytest.approx(wy, abs=1e-3))
+                assert drawn["angle"] == pytest.approx(math.radians(d[f"wheel_angle[{j + 1}]"][i]), abs=1e-4)
+                assert drawn["defective"] == (j + 1 == defect)
+                # In the zoomed view (centred on the robot): the wheel's colour beside its centre
+                # (across the heading, where the rim point never is), the ring on its rim.
+                px = z["cx"] + (wx - d["x"][i]) * z["scale"]
+                py = z["cy"] - (wy - d["y"][i]) * z["scale"]
+                assert (z["wheels"][j]["px"], z["wheels"][j]["py"]) == (pytest.approx(px, abs=0.05), pytest.approx(py, abs=0.05))
+                side = 0.6 * rw * z["scale"]
+                sx, sy = px - side * math.sin(yaw), py - side * math.cos(yaw)
+                assert rgba_at(page, "canvas.zoom", k, sx, sy)[:3] == hex_rgb("#212121"), (setup, t, j)
+                rim = rw * z["scale"]
+                ring = rgba_at(page, "canvas.zoom", k, px + rim * math.sin(yaw), py + rim * math.cos(yaw))[:3]
+                assert (ring == hex_rgb("#ff1744")) == (j + 1 == defect), (setup, t, j, ring)
+    # Playing moves the picture; the frame rate at 100x (the benchmark's figure).
+    before = page.evaluate("document.querySelectorAll('canvas.zoom')[0].toDataURL()")
+    fps = frames_per_second(page)
+    print(f"\nwheeled replay ({len(setups)} setups): {fps:.1f} frames per second at 100x")
+    assert fps >= 20
+    assert page.evaluate("window.replayState.t") > 5
+    assert page.evaluate("document.querySelectorAll('canvas.zoom')[0].toDataURL()") != before
+    watched.check_clean()
+
+
+def quat_rotate(q, v):
+    w, x, y, z = q
+    t = [2 * (y * v[2] - z * v[1]), 2 * (z * v[0] - x * v[2]), 2 * (x * v[1] - y * v[0])]
+    return [v[0] + w * t[0] + (y * t[2] - z * t[1]),
+            v[1] + w * t[1] + (z * t[0] - x * t[2]),
+            v[2] + w * t[2] + (x * t[1] - y * t[0])]
+
+
+def project(cam, p):
+    """The page's camera, written again: yaw about y, pitch about x, perspective."""
+    v = [p[k] - cam["target"][k] for k in range(3)]
+    cy, sy, cp, sp = math.cos(cam["yaw"]), math.sin(cam["yaw"]), math.cos(cam["pitch"]), math.sin(cam["pitch"])
+    x1, z1, y1 = cy * v[0] + sy * v[2], -sy * v[0] + cy * v[2], v[1]
+    y2, z2 = cp * y1 - sp * z1, sp * y1 + cp * z1
+    d = cam["dist"] - z2
+    return cam["cx"] + cam["focal"] * x1 / d, cam["cy"] - cam["focal"] * y2 / d
+
+
+HAND_COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b"]
+
+
+def test_hand_replay_draws_the_segments_at_their_recorded_poses_in_3d(watched, hand):
+    """The 15 capsules from the plant's geometry (the placement record's `geometry`) at the
+    trace's poses (segment_x/y/z, segment_qw/qx/qy/qz): each segment's ends against the CSV, its
+    middle drawn in its digit's colour where the camera puts it; drag turns the view, the wheel
+    zooms, playing moves the fingers."""
+    page = watched.open(hand / "replay" / "hand_trial00.html", "window.replayState && window.replayState.ready")
+    setups = page.evaluate("window.replayState.runs.map(r => r.setup)")
+    for k, setup in enumerate(setups):
+        geo = json.loads((hand / "trials" / f"placement_{setup}_trial00.json").read_text())["geometry"]
+        cols = csv_columns(hand / "trials" / f"placement_{setup}_trial00.csv")
+        pose_rows = [i for i, x in enumerate(cols["segment_x[1]"]) if not math.isnan(x)]
+        assert len(pose_rows) > 100
+        # Straight at the start; a row with the fingers curled (the largest mean angle).
+        curled = max(pose_rows, key=lambda i: sum(cols[f"angle[{j}]"][i] for j in range(1, 16)))
+        for i in [0, curled]:
+            page.evaluate(f"window.replay.seek({cols['time'][i]})")
+            r = page.evaluate(f"window.replayState.runs[{k}]")
+            assert r["row"] == i
+            matched = [0] * 5
+            for s in range(15):
+                d = s // 3
+                a = [cols[f"segment_{c}[{s + 1}]"][i] for c in "xyz"]
+                q = [cols[f"segment_q{c}[{s + 1}]"][i] for c in "wxyz"]
+                axis = [geo[f"digit_axis_{c}[{d + 1}]"] for c in "xyz"]
+                off = quat_rotate(q, [x * geo[f"segment_length[{s + 1}]"] for x in axis])
+                b = [a[j] + off[j] for j in range(3)]
+                seg = r["segments"][s]
+                assert seg["a"] == pytest.approx(a, abs=2e-3) and seg["b"] == pytest.approx(b, abs=3e-3)
+                pa, pb = project(r["camera"], a), project(r["camera"], b)
+                assert seg["pa"] == pytest.approx(list(pa), abs=0.5) and seg["pb"] == pytest.approx(list(pb), abs=0.5)
+                mid = ((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2)
+                matched[d] += rgba_at(page, "#arenas canvas", k, *mid)[:3] == hex_rgb(HAND_COLORS[d])
+            # Straight, every segment is seen; curled, a digit's distal segments fold over its
+            # proximal one, but every digit shows.
+            if i == 0:
+                assert matched == [3] * 5, (setup, i, matched)
+            else:
+                assert min(matched) >= 1 and sum(matched) >= 8, (setup, i, matched)
+            if i == curled:
+                tips = [r["segments"][3 * d + 2]["b"][1] for d in range(1, 5)]
+                assert max(tips) > 0.3, tips
+    # Drag turns, the wheel zooms (the first run's view).
+    box = page.eval_on_selector("#arenas canvas", "c => { const b = c.getBoundingClientRect(); return [b.x, b.y]; }")
+    cam0 = page.evaluate("window.replayState.runs[0].camera")
+    page.mouse.move(box[0] + 150, box[1] + 150)
+    page.mouse.down()
+    page.mouse.move(box[0] + 230, box[1] + 120, steps=4)
+    page.mouse.up()
+    cam1 = page.evaluate("window.replayState.runs[0].camera")
+    assert cam1["yaw"] == pytest.approx(cam0["yaw"] + 0.8) and cam1["pitch"] == pytest.approx(cam0["pitch"] - 0.3)
+    page.mouse.wheel(0, -200)
+    page.wait_for_function(f"window.replayState.runs[0].camera.dist < {cam1['dist']}")
+    before = page.evaluate("window.replayState.runs.map(r => r.segments.map(s => s.pb))")
+    fps = frames_per_second(page)
+    print(f"\nhand replay (3D, {len(setups)} setups): {fps:.1f} frames per second at 100x")
+    assert fps >= 20
+    assert page.evaluate("window.replayState.runs.map(r => r.segments.map(s => s.pb))") != before
+    page.evaluate("window.replay.seek(337)")
+    watched.shot("hand3d.png")
+    watched.check_clean()
+
+
+def test_viewer_axes_have_readable_ticks_drag_zooms_and_the_cursor_layer_shows_the_csv(watched, tmp_path):
+    """Ticks of 1, 2 or 5 times a power of ten on the time axis and every value axis; a mouse
+    move sets the cursor (values of the CSV's row at or before its time) without redrawing the
+    traces; a drag zooms into the time range dragged over; reset shows the whole run again."""
+    a = tmp_path / "a.csv"
+    write_signals(a, 5000, 0.0)
+    out = tmp_path / "view.html"
+    run_master("report", str(a), "-o", str(out))
+    page = watched.open(out, "window.viewerState && window.viewerState.ready")
+
+    def nice(ticks):
+        step = ticks[1] - ticks[0]
+        m = step / 10 ** math.floor(math.log10(step) + 1e-9)
+        return len(ticks) >= 3 and any(abs(m - x) < 1e-6 for x in (1, 2, 5)) and all(
+            abs((ticks[k + 1] - ticks[k]) - step) < 1e-6 * step for k in range(len(ticks) - 1))
+
+    axes = page.evaluate("window.viewerState.axes")
+    assert nice(axes["time"]["ticks"]) and axes["time"]["ticks"][0] >= 0 and axes["time"]["ticks"][-1] <= 49.99
+    assert [float(x) for x in axes["time"]["labels"]] == pytest.approx(axes["time"]["ticks"])
+    traces = {t["column"]: t for t in page.evaluate("window.viewerState.traces")}
+    for p in axes["panels"]:
+        assert nice(p["ticks"]), p
+        lo, hi = traces[p["name"]]["min"], traces[p["name"]]["max"]
+        assert lo - 1e-9 <= p["ticks"][0] and p["ticks"][-1] <= hi + 1e-9
+    cols = csv_columns(a)
+    box = page.eval_on_selector("#cursor", "c => { const b = c.getBoundingClientRect(); return [b.x, b.y, b.width]; }")
+    draws = page.evaluate("window.viewerState.draws")
+    for fx in [0.2, 0.47, 0.9]:
+        page.mouse.move(box[0] + fx * box[2], box[1] + 60)
+        c = page.evaluate("window.viewerState.cursor")
+        i = row_at(cols["time"], c["t"])
+        v = c["values"]["a.csv"]
+        assert v["row"] == i and v["a"] == cols["a"][i] and v["b"] == cols["b"][i] and v["c"] == cols["c"][i]
+    assert page.evaluate("window.viewerState.draws") == draws, "a mouse move redrew the traces"
+    # Drag from 30 % to 60 % of the width: the view is the times under the two ends.
+    page.mouse.move(box[0] + 0.3 * box[2], box[1] + 60)
+    t_a = page.evaluate("window.viewerState.cursor.t")
+    page.mouse.down()
+    page.mouse.move(box[0] + 0.6 * box[2], box[1] + 60, steps=5)
+    t_b = page.evaluate("window.viewerState.cursor.t")
+    page.mouse.up()
+    view = page.evaluate("window.viewerState.view")
+    assert (view["t0"], view["t1"]) == (pytest.approx(t_a), pytest.approx(t_b))
+    assert nice(page.evaluate("window.viewerState.axes.time.ticks"))
+    page.click("#reset")
+    view = page.evaluate("window.viewerState.view")
+    assert (view["t0"], view["t1"]) == (0, cols["time"][-1])
+    # The cursor's time per mouse move (the benchmark's figure at 10^6 x 20 is bench_pages.py's).
+    ms = page.evaluate("""() => {
+        const layer = document.getElementById('cursor'), r = layer.getBoundingClientRect(), ms = [];
+        for (let k = 0; k < 100; k++) {
+            const t = performance.now();
+            layer.dispatchEvent(new MouseEvent('mousemove', {clientX: r.left + 80 + k * 5, clientY: r.top + 50}));
+            ms.push(performance.now() - t);
+        }
+        return ms.sort((a, b) => a - b)[50];
+    }""")
+    print(f"\nviewer cursor (3 traces of 5000 rows): {ms:.2f} ms per mouse move (median)")
+    assert ms < 16
+    page.mouse.move(box[0] + 0.47 * box[2], box[1] + 60)
+    watched.shot("viewer_axes.png")
+    watched.check_clean()

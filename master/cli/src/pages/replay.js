@@ -146,7 +146,7 @@
     for (const w of wheels) {
       ctx.beginPath(); ctx.arc(w.px, w.py, Math.max(1.5, rw * scale), 0, 2 * Math.PI);
       ctx.fillStyle = WHEEL_FILL; ctx.fill();
-      if (w.defective) { ctx.strokeStyle = DEFECT_COLOR; ctx.lineWidth = Math.max(2, 0.05 * scale); ctx.stroke(); }
+      if (w.defective) { ctx.strokeStyle = DEFECT_COLOR; ctx.lineWidth = Math.max(3, 0.08 * scale); ctx.stroke(); }
       // A point of the rim about the axle, seen from above: rw * sin(angle) along the heading.
       const f = rw * Math.sin(w.angle) * scale, up = Math.cos(w.angle) > 0;
       const mx = w.px + f * cos, my = w.py - f * sin;

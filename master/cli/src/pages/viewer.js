@@ -1,6 +1,7 @@
 // Signal viewer: every column of one or more result CSVs against time. The data is the page's
 // own JSON block with each column as base64 little-endian floats. Drawing keeps, per pixel
-// column, the minimum and maximum of the rows it covers. The drawn state is window.viewerState.
+// column, the minimum and maximum of the rows it covers; the traces are drawn once per view, the
+// cursor on a canvas of its own above them. The drawn state is window.viewerState.
 "use strict";
 (function () {
   const t0 = performance.now();
@@ -40,7 +41,7 @@
     s.appendChild(i); s.appendChild(document.createTextNode(r.label + " (" + r.rows + " rows)"));
     legend.appendChild(s);
   });
-  const state = { traces: [], cursor: null, drawMs: 0, loadMs: 0, view, chosen: [], vars };
+  const state = { traces: [], cursor: null, drawMs: 0, loadMs: 0, view, chosen: [], vars, draws: 0, axes: null };
   window.viewerState = state;
 
   vars.forEach((n) => {
@@ -65,16 +66,39 @@
     while (lo < hi) { const m = (lo + hi) >> 1; if (ts[m] < t) lo = m + 1; else hi = m; }
     return lo;
   }
+  // Readable ticks over [lo, hi]: steps of 1, 2 or 5 times a power of ten, about n of them.
+  function ticks(lo, hi, n) {
+    const raw = (hi - lo) / Math.max(1, n);
+    const p = Math.pow(10, Math.floor(Math.log10(raw)));
+    const step = [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) || 10 * p;
+    const out = [];
+    for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) out.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+    return { step, values: out };
+  }
+  // A tick's label: as many decimals as the step needs.
+  function tickLabel(v, step) {
+    const d = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+    return Math.abs(v) >= 1e6 || (Math.abs(v) > 0 && Math.abs(v) < 1e-4) ? v.toPrecision(3) : v.toFixed(Math.min(d, 12));
+  }
   const LEFT = 70, RIGHT = 12, PANEL = 120, GAP = 14, TOP = 6;
+  // The cursor and the drag selection are drawn on their own canvas over the plot, so a mouse
+  // move redraws only them.
+  const layer = document.getElementById("cursor");
+  const lctx = layer.getContext("2d");
+  let panelBoxes = [];
   const panels = () => vars.filter((v) => chosen.has(v));
   const TX = (t) => LEFT + ((t - view.t0) / (view.t1 - view.t0)) * (plot.width - LEFT - RIGHT);
   const XT = (x) => view.t0 + ((x - LEFT) / (plot.width - LEFT - RIGHT)) * (view.t1 - view.t0);
 
   function draw() {
     const start = performance.now();
+    state.draws++;
     const ps = panels();
     plot.width = Math.max(600, plot.parentElement.clientWidth - 10);
-    plot.height = Math.max(200, TOP + ps.length * (PANEL + GAP) + 24);
+    plot.height = Math.max(200, TOP + ps.length * (PANEL + GAP) + 30);
+    layer.width = plot.width; layer.height = plot.height;
+    const axes = { time: null, panels: [] };
+    panelBoxes = [];
     const ctx = plot.getContext("2d");
     ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, plot.width, plot.height);
     const W = plot.width - LEFT - RIGHT;
@@ -107,9 +131,16 @@
       if (hi === lo) { hi += 0.5; lo -= 0.5; }
       const Y = (v) => y0 + PANEL - ((v - lo) / (hi - lo)) * PANEL;
       ctx.fillStyle = "#f6f6f6"; ctx.fillRect(LEFT, y0, W, PANEL);
-      ctx.fillStyle = "#333"; ctx.font = "11px sans-serif"; ctx.textAlign = "right";
-      ctx.fillText(hi.toPrecision(4), LEFT - 4, y0 + 10);
-      ctx.fillText(lo.toPrecision(4), LEFT - 4, y0 + PANEL);
+      // The value axis: ticks, their labels and grid lines.
+      const vt = ticks(lo, hi, 4);
+      ctx.font = "11px sans-serif"; ctx.textAlign = "right"; ctx.strokeStyle = "#ddd"; ctx.lineWidth = 1;
+      ctx.beginPath();
+      for (const v of vt.values) { const y = Math.round(Y(v)) + 0.5; ctx.moveTo(LEFT - 3, y); ctx.lineTo(LEFT + W, y); }
+      ctx.stroke();
+      ctx.fillStyle = "#333";
+      for (const v of vt.values) ctx.fillText(tickLabel(v, vt.step), LEFT - 5, Y(v) + 4);
+      axes.panels.push({ name, ticks: vt.values, labels: vt.values.map((v) => tickLabel(v, vt.step)) });
+      panelBoxes.push({ name, y0, Y });
       ctx.textAlign = "left"; ctx.fillText(name, LEFT + 4, y0 + 12);
       for (const e of env) {
         ctx.strokeStyle = COLORS[e.k % COLORS.length]; ctx.lineWidth = 1;
@@ -127,15 +158,48 @@
         traces.push({ run: e.r.label, column: name, columns, rows: e.rows, min: lo, max: hi, color: COLORS[e.k % COLORS.length] });
       }
     });
+    // The time axis: ticks under the last panel, grid lines through every panel.
+    const bottom = TOP + ps.length * (PANEL + GAP) - GAP;
+    const tt = ticks(view.t0, view.t1, Math.max(2, Math.floor(W / 90)));
+    ctx.strokeStyle = "rgba(0,0,0,0.08)"; ctx.beginPath();
+    for (const t of tt.values) { const x = Math.round(TX(t)) + 0.5; ctx.moveTo(x, TOP); ctx.lineTo(x, bottom + 4); }
+    ctx.stroke();
     ctx.fillStyle = "#333"; ctx.textAlign = "center";
-    const ya = TOP + ps.length * (PANEL + GAP) + 10;
-    for (let k = 0; k <= 8; k++) { const t = view.t0 + ((view.t1 - view.t0) * k) / 8; ctx.fillText(t.toPrecision(5), TX(t), ya); }
-    if (state.cursor) {
-      ctx.strokeStyle = "#000"; ctx.beginPath(); ctx.moveTo(TX(state.cursor.t), TOP); ctx.lineTo(TX(state.cursor.t), ya - 10); ctx.stroke();
-    }
+    for (const t of tt.values) ctx.fillText(tickLabel(t, tt.step), TX(t), bottom + 16);
+    ctx.fillText("time", LEFT + W / 2, bottom + 28);
+    axes.time = { ticks: tt.values, labels: tt.values.map((t) => tickLabel(t, tt.step)) };
+    state.axes = axes;
     state.traces = traces;
     state.chosen = ps;
     state.drawMs = performance.now() - start;
+    drawCursor();
+  }
+
+  // The layer: the cursor line, each run's value under it as a dot and its number, the drag
+  // selection.
+  function drawCursor() {
+    lctx.clearRect(0, 0, layer.width, layer.height);
+    const bottom = TOP + panelBoxes.length * (PANEL + GAP) - GAP;
+    if (selection) {
+      const a = TX(Math.min(selection.a, selection.b)), b = TX(Math.max(selection.a, selection.b));
+      lctx.fillStyle = "rgba(21,101,192,0.15)"; lctx.fillRect(a, TOP, b - a, bottom - TOP);
+    }
+    const c = state.cursor;
+    if (!c || c.t < view.t0 || c.t > view.t1) return;
+    const x = Math.round(TX(c.t)) + 0.5;
+    lctx.strokeStyle = "#000"; lctx.lineWidth = 1;
+    lctx.beginPath(); lctx.moveTo(x, TOP); lctx.lineTo(x, bottom); lctx.stroke();
+    lctx.font = "11px sans-serif"; lctx.textAlign = "left";
+    for (const p of panelBoxes) {
+      runs.forEach((r, k) => {
+        const v = c.values[r.label] && c.values[r.label][p.name];
+        if (v === undefined || v !== v) return;
+        const y = p.Y(v), color = COLORS[k % COLORS.length];
+        lctx.fillStyle = color;
+        lctx.beginPath(); lctx.arc(x, y, 3, 0, 2 * Math.PI); lctx.fill();
+        lctx.fillText(String(+v.toPrecision(6)), x + 5, p.y0 + 24 + 12 * k);
+      });
+    }
   }
 
   // The readout at time t: every run's row at or before t, its values of the chosen variables.
@@ -160,37 +224,51 @@
     });
     state.cursor = { t, values };
     readout.textContent = lines.join("\n");
-    draw();
+    drawCursor();
   }
   function zoom(a, b) {
     if (!(b > a)) return;
     view.t0 = a; view.t1 = b; draw();
   }
-  plot.addEventListener("wheel", (e) => {
+  layer.addEventListener("wheel", (e) => {
     e.preventDefault();
-    const rect = plot.getBoundingClientRect();
-    const t = XT((e.clientX - rect.left) * (plot.width / rect.width));
+    const rect = layer.getBoundingClientRect();
+    const t = XT((e.clientX - rect.left) * (layer.width / rect.width));
     const f = e.deltaY < 0 ? 0.8 : 1.25;
     zoom(Math.max(tMin, t - (t - view.t0) * f), Math.min(tMax, t + (view.t1 - t) * f));
   }, { passive: false });
-  let drag = null;
-  plot.addEventListener("mousedown", (e) => { drag = { x: e.clientX, t0: view.t0, t1: view.t1 }; });
-  window.addEventListener("mouseup", () => { drag = null; });
-  plot.addEventListener("mousemove", (e) => {
-    const rect = plot.getBoundingClientRect();
-    const sx = plot.width / rect.width;
-    if (drag) {
-      const dt = ((e.clientX - drag.x) * sx / (plot.width - LEFT - RIGHT)) * (drag.t1 - drag.t0);
+  // Drag: select a time range and zoom into it on release; shift-drag: pan.
+  let drag = null, selection = null;
+  const eventTime = (e) => {
+    const rect = layer.getBoundingClientRect();
+    return XT((e.clientX - rect.left) * (layer.width / rect.width));
+  };
+  layer.addEventListener("mousedown", (e) => {
+    drag = { x: e.clientX, t: eventTime(e), t0: view.t0, t1: view.t1, pan: e.shiftKey };
+    if (!drag.pan) selection = { a: drag.t, b: drag.t };
+  });
+  window.addEventListener("mouseup", () => {
+    if (selection && Math.abs(TX(selection.b) - TX(selection.a)) > 3) {
+      const a = Math.max(tMin, Math.min(selection.a, selection.b)), b = Math.min(tMax, Math.max(selection.a, selection.b));
+      selection = null; zoom(a, b);
+    } else if (selection) { selection = null; drawCursor(); }
+    drag = null;
+  });
+  layer.addEventListener("mousemove", (e) => {
+    if (drag && drag.pan) {
+      const rect = layer.getBoundingClientRect();
+      const dt = ((e.clientX - drag.x) * (layer.width / rect.width) / (plot.width - LEFT - RIGHT)) * (drag.t1 - drag.t0);
       const span = drag.t1 - drag.t0;
       let a = drag.t0 - dt; a = Math.max(tMin, Math.min(tMax - span, a));
       zoom(a, a + span);
-    } else {
-      setCursor(XT((e.clientX - rect.left) * sx));
+      return;
     }
+    if (selection) selection.b = eventTime(e);
+    setCursor(eventTime(e));
   });
-  plot.addEventListener("dblclick", () => zoom(tMin, tMax));
+  layer.addEventListener("dblclick", () => zoom(tMin, tMax));
   window.viewer = {
-    zoom, setCursor,
+    zoom, setCursor, reset: () => zoom(tMin, tMax),
     choose: (names) => {
       chosen.clear(); for (const n of names) chosen.add(n);
       for (const c of varsBox.querySelectorAll("input")) c.checked = chosen.has(c.dataset.var);
