@@ -4,16 +4,18 @@
   1. the experiment page (index.html) of the paper's 25-trial wheeled run: time from navigation until it is
      drawn (load event and the next two animation frames);
   2. one replay page (trial 0, normal task, framework and direct side by side): the same time;
-  3. the replay's frame rate while playing at 100×;
+  3. the replay's frame rate while playing at 100× (with --hand, also the 3D hand replay's);
   4. the signal viewer of a CSV of ROWS × COLS values (default 10^6 × 20): time until drawn, the
      drawing alone (window.viewerState.drawMs), and the cursor's time per mouse move;
   5. the sizes of the pages.
 
-Goals (issue 22): pages drawn in under 1 s, the replay at 60 frames per second, the viewer under 2 s.
+Goals (issue 22): pages drawn in under 1 s, the replay at 60 frames per second, the viewer under 2 s;
+(issue 31) the 3D hand at 60 frames per second, the viewer's cursor under 16 ms per mouse move.
 How to run (after `cargo xtask browser` and the release build):
 
     target/venv/bin/python tests/bench/bench_pages.py                    # runs the 25-trial experiment if needed
     target/venv/bin/python tests/bench/bench_pages.py --rows 100000
+    target/venv/bin/python tests/bench/bench_pages.py --hand results/hand  # a hand run's folder too
 """
 
 import argparse
@@ -53,6 +55,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--experiment", type=pathlib.Path, default=TARGET / "bench-pages" / "wheeled",
                     help="a wheeled experiment folder (run with the defaults into it when it has no index.html)")
+    ap.add_argument("--hand", type=pathlib.Path, default=None,
+                    help="a hand experiment folder: its first replay's frame rate at 100x (the 3D hand)")
     ap.add_argument("--rows", type=int, default=1_000_000)
     ap.add_argument("--cols", type=int, default=20)
     ap.add_argument("--play-seconds", type=float, default=3.0)
@@ -87,7 +91,7 @@ def main():
             page.screenshot(path=str(a.shots / "experiment-25.png"))
             t_replay = timed_open(page, replay, "window.replayState && window.replayState.ready")
             shot = b.new_page(viewport={"width": 1300, "height": 1150})
-            shot.goto((exp / "replay" / "trial00_obstacle.html").resolve().as_uri())
+            shot.goto((exp / "replay" / "trial00_defective.html").resolve().as_uri())
             shot.wait_for_function("window.replayState && window.replayState.ready")
             shot.evaluate("window.replay.seek(300)")
             shot.screenshot(path=str(a.shots / "replay-25.png"))
@@ -102,6 +106,20 @@ def main():
             fps = (f1 - f0) / elapsed
             playing = page.evaluate("window.replayState.playing")
             page.click("#play")
+            hand = None
+            if a.hand is not None:
+                hand_page = sorted((a.hand / "replay").glob("hand_trial*.html"))[0]
+                t_hand = timed_open(page, hand_page, "window.replayState && window.replayState.ready")
+                page.select_option("#speed", "100")
+                h0 = page.evaluate("window.replayState.frames")
+                t0 = time.perf_counter()
+                page.click("#play")
+                page.wait_for_timeout(a.play_seconds * 1000)
+                hand_fps = (page.evaluate("window.replayState.frames") - h0) / (time.perf_counter() - t0)
+                page.click("#play")
+                page.evaluate("window.replay.seek(337)")
+                page.screenshot(path=str(a.shots / "hand-3d.png"))
+                hand = (hand_page, t_hand, hand_fps)
             t_viewer = timed_open(page, viewer, "window.viewerState && window.viewerState.ready")
             page.screenshot(path=str(a.shots / "viewer-1e6.png"))
             # A real run for the README: the framework system, 120 s, every output.
@@ -143,6 +161,11 @@ def main():
         print(f"replay page trial00_normal: drawn in {t_replay:.3f} s, {size(replay)}; "
               f"all {len(replays)} replay pages {total / 1e6:.1f} MB")
         print(f"replay at 100x: {fps:.1f} frames/s over {elapsed:.1f} s (still playing: {playing})")
+        if hand is not None:
+            pages = sorted((a.hand / "replay").glob("hand_trial*.html"))
+            print(f"hand replay (3D) {hand[0].name}: drawn in {hand[1]:.3f} s, {size(hand[0])}; at 100x "
+                  f"{hand[2]:.1f} frames/s; all {len(pages)} hand replay pages "
+                  f"{sum(p.stat().st_size for p in pages) / 1e6:.1f} MB")
         print(f"viewer {a.rows} x {a.cols}: drawn in {t_viewer:.3f} s after navigation "
               f"(script {vs['load']:.0f} ms, first drawing of {vs['traces']} traces {vs['draw']:.0f} ms, "
               f"all {n_traces} traces {all_draw:.0f} ms); page {size(viewer)} (CSV {size(csv)}, "

@@ -440,22 +440,25 @@ HAND_COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b"]
 
 def test_hand_replay_draws_the_segments_at_their_recorded_poses_in_3d(watched, hand):
     """The 15 capsules from the plant's geometry (the placement record's `geometry`) at the
-    trace's poses (segment_x/y/z, segment_qw/qx/qy/qz): each segment's ends against the CSV, its
+    pose CSV's poses (segment_x/y/z, segment_qw/qx/qy/qz): each segment's ends against the CSV, its
     middle drawn in its digit's colour where the camera puts it; drag turns the view, the wheel
     zooms, playing moves the fingers."""
     page = watched.open(hand / "replay" / "hand_trial00.html", "window.replayState && window.replayState.ready")
     setups = page.evaluate("window.replayState.runs.map(r => r.setup)")
     for k, setup in enumerate(setups):
         geo = json.loads((hand / "trials" / f"placement_{setup}_trial00.json").read_text())["geometry"]
-        cols = csv_columns(hand / "trials" / f"placement_{setup}_trial00.csv")
-        pose_rows = [i for i, x in enumerate(cols["segment_x[1]"]) if not math.isnan(x)]
-        assert len(pose_rows) > 100
+        trace = csv_columns(hand / "trials" / f"placement_{setup}_trial00.csv")
+        cols = csv_columns(hand / "trials" / f"placement_{setup}_trial00_poses.csv")
+        assert len(cols["time"]) > 100
+        # Every pose row is a row of the trace (every 2nd one).
+        assert set(cols["time"]) <= set(trace["time"])
         # Straight at the start; a row with the fingers curled (the largest mean angle).
-        curled = max(pose_rows, key=lambda i: sum(cols[f"angle[{j}]"][i] for j in range(1, 16)))
+        at = lambda i: row_at(trace["time"], cols["time"][i])  # noqa: E731
+        curled = max(range(len(cols["time"])), key=lambda i: sum(trace[f"angle[{j}]"][at(i)] for j in range(1, 16)))
         for i in [0, curled]:
             page.evaluate(f"window.replay.seek({cols['time'][i]})")
             r = page.evaluate(f"window.replayState.runs[{k}]")
-            assert r["row"] == i
+            assert r["row"] == at(i)
             matched = [0] * 5
             for s in range(15):
                 d = s // 3

@@ -280,6 +280,7 @@ fn placement(
     }
     trace.row(&mut sys, true)?;
     trace.csv.finish()?;
+    trace.poses.finish()?;
     let p = PlacementResult {
         setup: setup.to_string(),
         trial,
@@ -299,8 +300,8 @@ fn placement(
 /// steps they happened in).
 const TRACE_EVERY: u64 = 5;
 
-/// The plant's pose outputs of the segments (`segment_x[1..15]`, ...), recorded in every
-/// [`POSE_EVERY`]-th row of a placement trace.
+/// The plant's pose outputs of the segments (`segment_x[1..15]`, ...), recorded at every
+/// [`POSE_EVERY`]-th row of a placement trace into its pose CSV.
 const POSE: [&str; 7] = [
     "segment_x",
     "segment_y",
@@ -311,9 +312,15 @@ const POSE: [&str; 7] = [
     "segment_qz",
 ];
 
-/// Every how many rows of a placement trace the segments' poses are recorded (1: every row): every
-/// 2nd row (1 s) keeps the trace within twice its size without them (every row: 2.7 times).
+/// Every how many rows of a placement trace the segments' poses are recorded (1: every row): at
+/// every 2nd row (about 1 s) the two CSVs are within twice the trace's size without the poses
+/// (at every row 2.7 times).
 const POSE_EVERY: u64 = 2;
+
+/// The pose CSV of a placement trial, beside its trace.
+pub fn poses_csv_name(setup: &str, trial: usize) -> String {
+    format!("placement_{setup}_trial{trial:02}_poses.csv")
+}
 
 /// The plant's variables of the ball whose changes are events (a row at each step they change),
 /// as many of them as the plant has.
@@ -329,9 +336,12 @@ const EVENTS: [&str; 5] = [
 /// joint angles, `object_present`, `objects_dropped`, `objects_placed`, `objects_lost`,
 /// `object_in_play`, the ball's centre `object_x/y/z`, and where the setup has the framework,
 /// the schedule's p and q (`post.p[1]`, `post.q[1]`: the schedule gives every channel the same,
-/// docs/design.md §4.6). What the hand replay draws.
+/// docs/design.md §4.6); and beside it the segments' poses at every [`POSE_EVERY`]-th row
+/// ([`poses_csv_name`]; to 1e-3, a thousandth of the palm's half width, below a pixel). What
+/// the hand replay draws.
 struct Trace {
     csv: CsvWriter,
+    poses: CsvWriter,
     refs: Vec<master::VarRef>,
     /// Indices in `refs` of the variables of [`EVENTS`] the plant has.
     events: Vec<usize>,
@@ -390,9 +400,12 @@ impl Trace {
             .join("trials")
             .join(format!("placement_{setup}_trial{trial:02}.csv"));
         let mut csv = CsvWriter::create(&path)?;
-        csv.start(&columns)?;
+        csv.start(&columns[..pose_start])?;
+        let mut poses = CsvWriter::create(&out.join("trials").join(poses_csv_name(setup, trial)))?;
+        poses.start(&columns[pose_start..])?;
         Ok(Trace {
             csv,
+            poses,
             row: Vec::with_capacity(refs.len()),
             refs,
             last: vec![f64::NAN; events.len()],
@@ -428,18 +441,15 @@ impl Trace {
                 *last = self.row[j];
             }
             self.last_time = sys.time();
-            // Poses in every POSE_EVERY-th row only (NaN between; the replay interpolates), to
-            // 1e-4: they are most of the row.
-            let pose = self.rows.is_multiple_of(POSE_EVERY);
-            for x in &mut self.row[self.pose_start..] {
-                *x = if pose {
-                    (*x * 1e4).round() / 1e4
-                } else {
-                    f64::NAN
-                };
+            let (trace, poses) = self.row.split_at_mut(self.pose_start);
+            self.csv.row(sys.time(), trace)?;
+            if self.rows.is_multiple_of(POSE_EVERY) {
+                for x in poses.iter_mut() {
+                    *x = (*x * 1e3).round() / 1e3;
+                }
+                self.poses.row(sys.time(), poses)?;
             }
             self.rows += 1;
-            self.csv.row(sys.time(), &self.row)?;
         }
         Ok(())
     }
@@ -567,6 +577,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
             places.push(p);
             files.push((dir.clone(), file_name(&path)));
             files.push((dir.clone(), format!("placement_{setup}_trial{t:02}.csv")));
+            files.push((dir.clone(), poses_csv_name(setup, t)));
         }
     }
     let mut trans = Vec::new();

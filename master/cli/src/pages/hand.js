@@ -46,7 +46,7 @@
   }
 
   // Per run: the geometry the plant exported (r.geometry, by variable name), the rows that carry
-  // the segments' poses (every few rows; the others are null), and the camera.
+  // the segments' poses (at their own times, fewer than the trace's rows), and the camera.
   for (const r of runs) {
     const g = r.geometry, n = r.angles.length;
     const G = (name, k) => g[name + "[" + (k + 1) + "]"];
@@ -57,8 +57,11 @@
     }
     r.lengths = Array.from({ length: n }, (_, k) => G("segment_length", k));
     r.palm = [g.palm_size_x / 2, g.palm_size_y / 2, g.palm_size_z / 2];
-    // The pose columns hold the values of the rows r.poses.rows only.
-    r.poseRows = r.poses.rows;
+    // The poses at their own times (in 1/scale units): the replay interpolates between them.
+    const poses = r.poses || { scale: 1, time: [] };
+    r.poseT = poses.time;
+    r.pose = Object.fromEntries(Object.entries(poses).filter(([k]) => k.startsWith("segment_"))
+      .map(([k, v]) => [k, v.map((x) => x / poses.scale)]));
     // The camera looks at the middle of the straight hand's bounding box.
     const pts = [[-r.palm[0], -r.palm[1], -r.palm[2]], [r.palm[0], r.palm[1], r.palm[2]]];
     r.digits.forEach((dg, d) => {
@@ -112,15 +115,15 @@
   // Segment k's pose at time t: between the pose rows around it, the position linear and the
   // quaternion normalized-linear (the same hemisphere first).
   function segmentPose(r, k, t) {
-    const rows = r.poseRows, c = r.poses.cols, n = "[" + (k + 1) + "]";
+    const ts = r.poseT, c = r.pose, n = "[" + (k + 1) + "]";
     const get = (i) => ({ p: ["segment_x", "segment_y", "segment_z"].map((a) => c[a + n][i]),
       q: ["segment_qw", "segment_qx", "segment_qy", "segment_qz"].map((a) => c[a + n][i]) });
-    let lo = 0, hi = rows.length - 1;
-    if (t <= r.t[rows[0]]) return get(0);
-    if (t >= r.t[rows[hi]]) return get(hi);
-    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (r.t[rows[m]] <= t) lo = m; else hi = m; }
+    let lo = 0, hi = ts.length - 1;
+    if (t <= ts[0]) return get(0);
+    if (t >= ts[hi]) return get(hi);
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (ts[m] <= t) lo = m; else hi = m; }
     const a = get(lo), b = get(hi);
-    const f = (t - r.t[rows[lo]]) / (r.t[rows[hi]] - r.t[rows[lo]]);
+    const f = (t - ts[lo]) / (ts[hi] - ts[lo]);
     const dot = a.q.reduce((s, x, j) => s + x * b.q[j], 0), sgn = dot < 0 ? -1 : 1;
     const q = a.q.map((x, j) => x + (sgn * b.q[j] - x) * f), nq = Math.hypot(...q);
     return { p: a.p.map((x, j) => x + (b.p[j] - x) * f), q: q.map((x) => x / nq) };
@@ -133,7 +136,7 @@
     ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, c.width, c.height);
     const items = [];
     const segments = [];
-    r.digits.forEach((dg, d) => {
+    if (r.poseT.length) r.digits.forEach((dg, d) => {
       for (let s = 0; s < 3; s++) {
         const k = 3 * d + s, pose = segmentPose(r, k, t);
         const off = rotate(pose.q, dg.axis.map((x) => x * r.lengths[k]));

@@ -36,8 +36,7 @@ fn digits(column: &str) -> usize {
     }
 }
 
-/// Decimals kept per column of a hand trace: the ball's centre to 1e-4, the rest (the poses
-/// too: a thousandth of the palm's half width is below a pixel) to 1e-3.
+/// Decimals kept per column of a hand trace: the ball's centre to 1e-4, the rest to 1e-3.
 fn hand_digits(column: &str) -> usize {
     if column.starts_with("object_") {
         4
@@ -227,49 +226,37 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
                 rec["geometry"],
                 trace.rows()
             );
-            // The poses are in some rows only: they travel as those rows' indices and values.
-            let is_pose = |name: &str| name.starts_with("segment_");
-            let mut first = true;
             for (j, (name, col)) in trace.names.iter().zip(&trace.columns).enumerate() {
-                if is_pose(name) {
-                    continue;
-                }
-                if !first {
+                if j > 0 {
                     data.push(',');
                 }
-                first = false;
                 let _ = write!(data, "{}:", json_str(name));
                 push_array(&mut data, col, if j == 0 { 3 } else { hand_digits(name) });
             }
-            let rows: Vec<usize> = trace
-                .names
-                .iter()
-                .position(|n| is_pose(n))
-                .map(|j| {
-                    (0..trace.rows())
-                        .filter(|&i| !trace.columns[j][i].is_nan())
-                        .collect()
-                })
-                .unwrap_or_default();
-            data.push_str("},\"poses\":{\"rows\":[");
-            for (k, i) in rows.iter().enumerate() {
-                let _ = write!(data, "{}{i}", if k > 0 { "," } else { "" });
-            }
-            data.push_str("],\"cols\":{");
-            let mut first = true;
-            for (name, col) in trace.names.iter().zip(&trace.columns) {
-                if !is_pose(name) {
-                    continue;
+            data.push('}');
+            // The segments' poses at their own (fewer) rows, in thousandths: the pose CSV's
+            // precision, two characters a value shorter than decimals.
+            let poses = out
+                .join("trials")
+                .join(crate::experiment::hand::poses_csv_name(setup, *trial));
+            if poses.is_file() {
+                let p = CsvData::read(&poses)?;
+                data.push_str(",\"poses\":{\"scale\":1000,");
+                for (j, (name, col)) in p.names.iter().zip(&p.columns).enumerate() {
+                    if j > 0 {
+                        data.push(',');
+                    }
+                    let _ = write!(data, "{}:", json_str(name));
+                    if j == 0 {
+                        push_array(&mut data, col, 3);
+                    } else {
+                        let milli: Vec<f64> = col.iter().map(|x| (x * 1e3).round()).collect();
+                        push_array(&mut data, &milli, 0);
+                    }
                 }
-                if !first {
-                    data.push(',');
-                }
-                first = false;
-                let _ = write!(data, "{}:", json_str(name));
-                let values: Vec<f64> = rows.iter().map(|&i| col[i]).collect();
-                push_array(&mut data, &values, 3);
+                data.push('}');
             }
-            data.push_str("}}}");
+            data.push('}');
             names.push(setup.clone());
         }
         if names.is_empty() {
