@@ -450,15 +450,15 @@ def test_hand_replay_draws_the_segments_at_their_recorded_poses_in_3d(watched, h
         trace = csv_columns(hand / "trials" / f"placement_{setup}_trial00.csv")
         cols = csv_columns(hand / "trials" / f"placement_{setup}_trial00_poses.csv")
         assert len(cols["time"]) > 100
-        # Every pose row is a row of the trace (every 2nd one).
-        assert set(cols["time"]) <= set(trace["time"])
+        # Every pose row is a row of the trace (every 2nd one): at[i] is its row there.
+        row_of = {t: j for j, t in enumerate(trace["time"])}
+        at = [row_of[t] for t in cols["time"]]
         # Straight at the start; a row with the fingers curled (the largest mean angle).
-        at = lambda i: row_at(trace["time"], cols["time"][i])  # noqa: E731
-        curled = max(range(len(cols["time"])), key=lambda i: sum(trace[f"angle[{j}]"][at(i)] for j in range(1, 16)))
+        curled = max(range(len(at)), key=lambda i: sum(trace[f"angle[{j}]"][at[i]] for j in range(1, 16)))
         for i in [0, curled]:
             page.evaluate(f"window.replay.seek({cols['time'][i]})")
             r = page.evaluate(f"window.replayState.runs[{k}]")
-            assert r["row"] == at(i)
+            assert r["row"] == at[i]
             matched = [0] * 5
             for s in range(15):
                 d = s // 3
