@@ -207,7 +207,9 @@ impl HandGeometry {
 /// proximal joint, the ball's centre) and its orientation as a unit quaternion (w, x, y, z).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BodyPose {
+    /// x, y (up), z of the body's origin.
     pub position: [f64; 3],
+    /// w, x, y, z of its orientation.
     pub rotation: [f64; 4],
 }
 
