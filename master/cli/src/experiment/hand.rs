@@ -75,6 +75,48 @@ pub struct PlacementResult {
     pub trial: usize,
     pub dropped: f64,
     pub placed: f64,
+    /// The hand's geometry as the plant gave it (its calculated parameters, `joint_range`,
+    /// `ball_radius`, by name with the index: `segment_length[1]`): what the replay draws.
+    pub geometry: std::collections::BTreeMap<String, f64>,
+}
+
+/// The plant's variables of the hand's geometry (arrays as many as the plant has), carried
+/// into the placement record for the replay.
+const GEOMETRY: [&str; 13] = [
+    "palm_size_x",
+    "palm_size_y",
+    "palm_size_z",
+    "digit_base_x",
+    "digit_base_y",
+    "digit_base_z",
+    "digit_axis_x",
+    "digit_axis_y",
+    "digit_axis_z",
+    "segment_length",
+    "segment_radius",
+    "joint_range",
+    "ball_radius",
+];
+
+/// The geometry of [`GEOMETRY`] from the plant of `sys`.
+fn geometry(sys: &mut System) -> Result<std::collections::BTreeMap<String, f64>> {
+    let mut out = std::collections::BTreeMap::new();
+    for g in GEOMETRY {
+        let scalar = format!("plant.{g}");
+        let names: Vec<String> = if sys.var(&scalar).is_ok() {
+            vec![scalar]
+        } else {
+            (1..)
+                .map(|i| format!("plant.{g}[{i}]"))
+                .take_while(|n| sys.var(n).is_ok())
+                .collect()
+        };
+        for n in names {
+            let v = sys.real(&n)?;
+            out.insert(n["plant.".len()..].to_string(), v);
+        }
+    }
+    Ok(out)
 }
 
 /// The model entry before and after the framework is switched on.
@@ -217,6 +259,7 @@ fn placement(
     let delay = sys.real("plant.drop_delay")?;
     // Upper bound: every ball held for the whole hold time; normally it ends much earlier.
     let t_max = o.settle + o.objects as f64 * (delay + hold + window + 1.0) + 10.0;
+    let geometry = geometry(&mut sys)?;
     let mut trace = Trace::start(&sys, &o.common.out, setup, trial)?;
     trace.row(&mut sys, true)?;
     let mut last_drop_time = f64::NAN;
@@ -237,11 +280,13 @@ fn placement(
     }
     trace.row(&mut sys, true)?;
     trace.csv.finish()?;
+    trace.poses.finish()?;
     let p = PlacementResult {
         setup: setup.to_string(),
         trial,
         dropped: n_dropped,
         placed: sys.buffered(placed).unwrap_or(0.0),
+        geometry,
     };
     parts::write_json(
         &record_path(&o.common.out, &format!("placement_{setup}"), trial),
@@ -254,6 +299,28 @@ fn placement(
 /// ball entered or left the hand, was dropped or was placed (so the replay's events are at the
 /// steps they happened in).
 const TRACE_EVERY: u64 = 5;
+
+/// The plant's pose outputs of the segments (`segment_x[1..15]`, ...), recorded at every
+/// [`POSE_EVERY`]-th row of a placement trace into its pose CSV.
+const POSE: [&str; 7] = [
+    "segment_x",
+    "segment_y",
+    "segment_z",
+    "segment_qw",
+    "segment_qx",
+    "segment_qy",
+    "segment_qz",
+];
+
+/// Every how many rows of a placement trace the segments' poses are recorded (1: every row): at
+/// every 2nd row (about 1 s) the two CSVs are within twice the trace's size without the poses
+/// (at every row 2.7 times).
+const POSE_EVERY: u64 = 2;
+
+/// The pose CSV of a placement trial, beside its trace.
+pub fn poses_csv_name(setup: &str, trial: usize) -> String {
+    format!("placement_{setup}_trial{trial:02}_poses.csv")
+}
 
 /// The plant's variables of the ball whose changes are events (a row at each step they change),
 /// as many of them as the plant has.
@@ -269,15 +336,22 @@ const EVENTS: [&str; 5] = [
 /// joint angles, `object_present`, `objects_dropped`, `objects_placed`, `objects_lost`,
 /// `object_in_play`, the ball's centre `object_x/y/z`, and where the setup has the framework,
 /// the schedule's p and q (`post.p[1]`, `post.q[1]`: the schedule gives every channel the same,
-/// docs/design.md §4.6). What the hand replay draws.
+/// docs/design.md §4.6); and beside it the segments' poses at every [`POSE_EVERY`]-th row
+/// ([`poses_csv_name`]; to 1e-3, a thousandth of the palm's half width, below a pixel). What
+/// the hand replay draws.
 struct Trace {
     csv: CsvWriter,
+    poses: CsvWriter,
     refs: Vec<master::VarRef>,
     /// Indices in `refs` of the variables of [`EVENTS`] the plant has.
     events: Vec<usize>,
     last: Vec<f64>,
     last_time: f64,
     row: Vec<f64>,
+    /// Index in `refs` of the first pose column.
+    pose_start: usize,
+    /// Rows written so far.
+    rows: u64,
 }
 
 impl Trace {
@@ -301,6 +375,15 @@ impl Trace {
         if sys.var("post.p[1]").is_ok() {
             names.extend(["post.p[1]".to_string(), "post.q[1]".to_string()]);
         }
+        // The segments' poses last, as many as the plant has.
+        let pose_start = names.len();
+        for c in POSE {
+            names.extend(
+                (1..)
+                    .map(|i| format!("plant.{c}[{i}]"))
+                    .take_while(|n| sys.var(n).is_ok()),
+            );
+        }
         let refs = names
             .iter()
             .map(|n| sys.var(n))
@@ -317,13 +400,18 @@ impl Trace {
             .join("trials")
             .join(format!("placement_{setup}_trial{trial:02}.csv"));
         let mut csv = CsvWriter::create(&path)?;
-        csv.start(&columns)?;
+        csv.start(&columns[..pose_start])?;
+        let mut poses = CsvWriter::create(&out.join("trials").join(poses_csv_name(setup, trial)))?;
+        poses.start(&columns[pose_start..])?;
         Ok(Trace {
             csv,
+            poses,
             row: Vec::with_capacity(refs.len()),
             refs,
             last: vec![f64::NAN; events.len()],
             events,
+            pose_start,
+            rows: 0,
             last_time: f64::NAN,
         })
     }
@@ -353,7 +441,15 @@ impl Trace {
                 *last = self.row[j];
             }
             self.last_time = sys.time();
-            self.csv.row(sys.time(), &self.row)?;
+            let (trace, poses) = self.row.split_at_mut(self.pose_start);
+            self.csv.row(sys.time(), trace)?;
+            if self.rows.is_multiple_of(POSE_EVERY) {
+                for x in poses.iter_mut() {
+                    *x = (*x * 1e3).round() / 1e3;
+                }
+                self.poses.row(sys.time(), poses)?;
+            }
+            self.rows += 1;
         }
         Ok(())
     }
@@ -481,6 +577,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
             places.push(p);
             files.push((dir.clone(), file_name(&path)));
             files.push((dir.clone(), format!("placement_{setup}_trial{t:02}.csv")));
+            files.push((dir.clone(), poses_csv_name(setup, t)));
         }
     }
     let mut trans = Vec::new();

@@ -30,8 +30,18 @@ pub(super) struct ReplayPage {
 /// Decimals kept per column in the embedded copy: positions to 0.1 mm, the rest to 1e-3.
 fn digits(column: &str) -> usize {
     match column {
-        "x" | "y" | "heading" => 4,
+        "x" | "y" | "z" | "heading" => 4,
+        c if c.starts_with("orientation[") => 4,
         _ => 3,
+    }
+}
+
+/// Decimals kept per column of a hand trace: the ball's centre to 1e-4, the rest to 1e-3.
+fn hand_digits(column: &str) -> usize {
+    if column.starts_with("object_") {
+        4
+    } else {
+        3
     }
 }
 
@@ -198,15 +208,22 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
                 continue;
             }
             let trace = CsvData::read(&csv)?;
+            let record = out
+                .join("trials")
+                .join(format!("placement_{setup}_trial{trial:02}.json"));
+            let text = std::fs::read_to_string(&record).map_err(|e| Error::io(&record, e))?;
+            let rec: Json = serde_json::from_str(&text)
+                .map_err(|e| Error::system(format!("{}: {e}", record.display())))?;
             if !names.is_empty() {
                 data.push(',');
             }
             let _ = write!(
                 data,
-                "{{\"setup\":{},\"dropped\":{},\"placed\":{},\"rows\":{},\"cols\":{{",
+                "{{\"setup\":{},\"dropped\":{},\"placed\":{},\"geometry\":{},\"rows\":{},\"cols\":{{",
                 json_str(setup),
                 json_str(dropped),
                 json_str(placed),
+                rec["geometry"],
                 trace.rows()
             );
             for (j, (name, col)) in trace.names.iter().zip(&trace.columns).enumerate() {
@@ -214,9 +231,32 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
                     data.push(',');
                 }
                 let _ = write!(data, "{}:", json_str(name));
-                push_array(&mut data, col, 3);
+                push_array(&mut data, col, if j == 0 { 3 } else { hand_digits(name) });
             }
-            data.push_str("}}");
+            data.push('}');
+            // The segments' poses at their own (fewer) rows, in thousandths: the pose CSV's
+            // precision, two characters a value shorter than decimals.
+            let poses = out
+                .join("trials")
+                .join(crate::experiment::hand::poses_csv_name(setup, *trial));
+            if poses.is_file() {
+                let p = CsvData::read(&poses)?;
+                data.push_str(",\"poses\":{\"scale\":1000,");
+                for (j, (name, col)) in p.names.iter().zip(&p.columns).enumerate() {
+                    if j > 0 {
+                        data.push(',');
+                    }
+                    let _ = write!(data, "{}:", json_str(name));
+                    if j == 0 {
+                        push_array(&mut data, col, 3);
+                    } else {
+                        let milli: Vec<f64> = col.iter().map(|x| (x * 1e3).round()).collect();
+                        push_array(&mut data, &milli, 0);
+                    }
+                }
+                data.push('}');
+            }
+            data.push('}');
             names.push(setup.clone());
         }
         if names.is_empty() {
