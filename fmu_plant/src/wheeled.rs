@@ -264,163 +264,14 @@ impl WheeledSim {
     /// Builds the world at the start pose. Fails with a message naming a bad parameter.
     pub fn new(params: WheeledParams) -> Result<Self, String> {
         params.validate()?;
-        let dt = params.physics_step as f32;
-        // Every field pinned: a rapier default that changes must not change our results.
-        let ip = IntegrationParameters {
-            dt,
-            min_ccd_dt: dt / 100.0,
-            contact_softness: SpringCoefficients::new(30.0, 10.0),
-            static_contact_softness: SpringCoefficients::new(
-                params.contact_frequency as f32,
-                params.contact_damping_ratio as f32,
-            ),
-            warmstart_coefficient: 1.0,
-            length_unit: 1.0,
-            normalized_allowed_linear_error: 0.005,
-            normalized_max_corrective_velocity: 3.0,
-            normalized_prediction_distance: 0.02,
-            normalized_max_linear_velocity: 400.0,
-            num_solver_iterations: params.solver_substeps as usize,
-            num_internal_pgs_iterations: params.pgs_iterations as usize,
-            num_internal_stabilization_iterations: 1,
-            max_ccd_substeps: 1,
-            contact_clustering: true,
-            // Recycled pairs keep stale contact data; the wheel loads must be fresh every step.
-            contact_recycling: false,
-            normalized_contact_recycle_distance: 0.05,
-            friction_in_bias_pass: false,
-            warmstart_joints: false,
-            friction_model: FrictionModel::Simplified,
-            // Soft bodies are not used.
-            ..IntegrationParameters::default()
-        };
-
+        let ip = integration_parameters(&params);
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
         let mut joints = ImpulseJointSet::new();
-
-        // Ground and walls on one fixed body.
-        let fixed = bodies.insert(RigidBodyBuilder::fixed());
-        let half = (params.arena_size / 2.0) as f32;
-        let ground_collider = colliders.insert_with_parent(
-            ColliderBuilder::cuboid(half + 2.0, 0.5, half + 2.0)
-                .translation(Vector::new(0.0, -0.5, 0.0))
-                .friction(0.0)
-                .friction_combine_rule(CoefficientCombineRule::Min)
-                .restitution(0.0),
-            fixed,
-            &mut bodies,
-        );
-        let t = WALL_THICKNESS / 2.0;
-        let wall_defs = [
-            (
-                Vector::new(half + t, WALL_HEIGHT / 2.0, 0.0),
-                Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t),
-            ),
-            (
-                Vector::new(-half - t, WALL_HEIGHT / 2.0, 0.0),
-                Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t),
-            ),
-            (
-                Vector::new(0.0, WALL_HEIGHT / 2.0, half + t),
-                Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t),
-            ),
-            (
-                Vector::new(0.0, WALL_HEIGHT / 2.0, -half - t),
-                Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t),
-            ),
-        ];
-        let walls = wall_defs.map(|(pos, he)| {
-            colliders.insert_with_parent(
-                ColliderBuilder::cuboid(he.x, he.y, he.z)
-                    .translation(pos)
-                    .friction(0.0)
-                    .friction_combine_rule(CoefficientCombineRule::Min)
-                    .restitution(0.0),
-                fixed,
-                &mut bodies,
-            )
-        });
-        let os = (params.obstacle_size / 2.0) as f32;
-        let obstacles = [0, 1, 2, 3].map(|i| {
-            let c = params.obstacle_centre(i);
-            colliders.insert_with_parent(
-                ColliderBuilder::cuboid(os, OBSTACLE_HEIGHT / 2.0, os)
-                    .translation(world_point(c[0], c[1], OBSTACLE_HEIGHT / 2.0))
-                    .friction(0.0)
-                    .friction_combine_rule(CoefficientCombineRule::Min)
-                    .restitution(0.0)
-                    .enabled(params.obstacles),
-                fixed,
-                &mut bodies,
-            )
-        });
-
-        // Body: capsule along the driving direction (local X).
-        let rot = Rotation::from_rotation_y(params.start_heading.to_radians() as f32);
-        let centre = world_point(params.start_x, params.start_y, BODY_HEIGHT);
-        let body = bodies.insert(
-            RigidBodyBuilder::dynamic()
-                .pose(Pose::from_parts(centre, rot))
-                .can_sleep(false),
-        );
-        let body_collider = colliders.insert_with_parent(
-            ColliderBuilder::capsule_x(BODY_LENGTH / 2.0, BODY_RADIUS)
-                .mass(BODY_MASS)
-                .friction(0.0)
-                .friction_combine_rule(CoefficientCombineRule::Min)
-                .restitution(0.0),
-            body,
-            &mut bodies,
-        );
-
-        // The fixed body the wheel–ground "tyre" joints pull against; no collider.
-        let ground_anchor = bodies.insert(RigidBodyBuilder::fixed());
-
+        let (ground_collider, walls, obstacles) = build_arena(&params, &mut bodies, &mut colliders);
         let (axles, command_sign) = defect_axles(params.defect_wheel, params.defect_mode);
-
-        let mut wheels = [body; WHEELS];
-        let mut wheel_colliders = [body_collider; WHEELS];
-        let mut wheel_joints = Vec::with_capacity(WHEELS);
-        let mut ground_joints = Vec::with_capacity(WHEELS);
-        for i in 0..WHEELS {
-            let off = Vector::from_array(WHEEL_OFFSETS[i]);
-            let wc = centre + rot * off;
-            let w = bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .pose(Pose::from_parts(wc, rot))
-                    .can_sleep(false),
-            );
-            let c = colliders.insert_with_parent(
-                ColliderBuilder::ball(WHEEL_RADIUS)
-                    .mass(WHEEL_MASS)
-                    .friction(0.0)
-                    .friction_combine_rule(CoefficientCombineRule::Min)
-                    .restitution(0.0),
-                w,
-                &mut bodies,
-            );
-            let wj = RevoluteJointBuilder::new(axles[i])
-                .local_anchor1(off)
-                .local_anchor2(Vector::ZERO)
-                .contacts_enabled(false)
-                .motor_velocity(0.0, params.motor_factor as f32)
-                .motor_max_force(params.motor_torque as f32);
-            wheel_joints.push(joints.insert(body, w, wj, true));
-            let damping = (1.0 / params.slip) as f32;
-            let gj = GenericJointBuilder::new(JointAxesMask::empty())
-                .contacts_enabled(false)
-                .motor_model(JointAxis::LinX, MotorModel::ForceBased)
-                .motor_model(JointAxis::LinZ, MotorModel::ForceBased)
-                .motor_velocity(JointAxis::LinX, 0.0, damping)
-                .motor_velocity(JointAxis::LinZ, 0.0, damping)
-                .motor_max_force(JointAxis::LinX, 0.0)
-                .motor_max_force(JointAxis::LinZ, 0.0);
-            ground_joints.push(joints.insert(ground_anchor, w, gj, true));
-            wheels[i] = w;
-            wheel_colliders[i] = c;
-        }
-
+        let (body, body_collider, wheels, wheel_colliders, wheel_joints, ground_joints) =
+            build_robot(&params, &axles, &mut bodies, &mut colliders, &mut joints);
         let mut phys = World::new(Vector::new(0.0, -GRAVITY, 0.0), ip);
         phys.bodies = bodies;
         phys.colliders = colliders;
@@ -430,8 +281,8 @@ impl WheeledSim {
             body_collider,
             wheels,
             wheel_colliders,
-            wheel_joints: wheel_joints.try_into().unwrap(),
-            ground_joints: ground_joints.try_into().unwrap(),
+            wheel_joints,
+            ground_joints,
             ground_collider,
             walls,
             obstacles,
@@ -777,4 +628,194 @@ impl WheeledSim {
             b.add_force(right * force as f32, true);
         }
     }
+}
+
+/// The solver's settings. Every field pinned: a rapier default that changes must not change
+/// our results.
+fn integration_parameters(params: &WheeledParams) -> IntegrationParameters {
+    let dt = params.physics_step as f32;
+    IntegrationParameters {
+        dt,
+        min_ccd_dt: dt / 100.0,
+        contact_softness: SpringCoefficients::new(30.0, 10.0),
+        static_contact_softness: SpringCoefficients::new(
+            params.contact_frequency as f32,
+            params.contact_damping_ratio as f32,
+        ),
+        warmstart_coefficient: 1.0,
+        length_unit: 1.0,
+        normalized_allowed_linear_error: 0.005,
+        normalized_max_corrective_velocity: 3.0,
+        normalized_prediction_distance: 0.02,
+        normalized_max_linear_velocity: 400.0,
+        num_solver_iterations: params.solver_substeps as usize,
+        num_internal_pgs_iterations: params.pgs_iterations as usize,
+        num_internal_stabilization_iterations: 1,
+        max_ccd_substeps: 1,
+        contact_clustering: true,
+        // Recycled pairs keep stale contact data; the wheel loads must be fresh every step.
+        contact_recycling: false,
+        normalized_contact_recycle_distance: 0.05,
+        friction_in_bias_pass: false,
+        warmstart_joints: false,
+        friction_model: FrictionModel::Simplified,
+        // Soft bodies are not used.
+        ..IntegrationParameters::default()
+    }
+}
+
+/// Ground, walls and the obstacle boxes (enabled by `obstacles`), on one fixed body: the
+/// ground's collider, the walls', the obstacles'.
+fn build_arena(
+    params: &WheeledParams,
+    bodies: &mut RigidBodySet,
+    colliders: &mut ColliderSet,
+) -> (ColliderHandle, [ColliderHandle; 4], [ColliderHandle; 4]) {
+    let fixed = bodies.insert(RigidBodyBuilder::fixed());
+    let half = (params.arena_size / 2.0) as f32;
+    let ground_collider = colliders.insert_with_parent(
+        ColliderBuilder::cuboid(half + 2.0, 0.5, half + 2.0)
+            .translation(Vector::new(0.0, -0.5, 0.0))
+            .friction(0.0)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0),
+        fixed,
+        bodies,
+    );
+    let t = WALL_THICKNESS / 2.0;
+    let wall_defs = [
+        (
+            Vector::new(half + t, WALL_HEIGHT / 2.0, 0.0),
+            Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t),
+        ),
+        (
+            Vector::new(-half - t, WALL_HEIGHT / 2.0, 0.0),
+            Vector::new(t, WALL_HEIGHT / 2.0, half + 2.0 * t),
+        ),
+        (
+            Vector::new(0.0, WALL_HEIGHT / 2.0, half + t),
+            Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t),
+        ),
+        (
+            Vector::new(0.0, WALL_HEIGHT / 2.0, -half - t),
+            Vector::new(half + 2.0 * t, WALL_HEIGHT / 2.0, t),
+        ),
+    ];
+    let walls = wall_defs.map(|(pos, he)| {
+        colliders.insert_with_parent(
+            ColliderBuilder::cuboid(he.x, he.y, he.z)
+                .translation(pos)
+                .friction(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0),
+            fixed,
+            bodies,
+        )
+    });
+    let os = (params.obstacle_size / 2.0) as f32;
+    let obstacles = [0, 1, 2, 3].map(|i| {
+        let c = params.obstacle_centre(i);
+        colliders.insert_with_parent(
+            ColliderBuilder::cuboid(os, OBSTACLE_HEIGHT / 2.0, os)
+                .translation(world_point(c[0], c[1], OBSTACLE_HEIGHT / 2.0))
+                .friction(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0)
+                .enabled(params.obstacles),
+            fixed,
+            bodies,
+        )
+    });
+
+    (ground_collider, walls, obstacles)
+}
+
+/// The body, its wheels on revolute joints about `axles`, and each wheel's "tyre" joint to a
+/// fixed anchor, at the start pose: handles in that order.
+#[allow(clippy::type_complexity)]
+fn build_robot(
+    params: &WheeledParams,
+    axles: &[Vector; WHEELS],
+    bodies: &mut RigidBodySet,
+    colliders: &mut ColliderSet,
+    joints: &mut ImpulseJointSet,
+) -> (
+    RigidBodyHandle,
+    ColliderHandle,
+    [RigidBodyHandle; WHEELS],
+    [ColliderHandle; WHEELS],
+    [ImpulseJointHandle; WHEELS],
+    [ImpulseJointHandle; WHEELS],
+) {
+    // Body: capsule along the driving direction (local X).
+    let rot = Rotation::from_rotation_y(params.start_heading.to_radians() as f32);
+    let centre = world_point(params.start_x, params.start_y, BODY_HEIGHT);
+    let body = bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .pose(Pose::from_parts(centre, rot))
+            .can_sleep(false),
+    );
+    let body_collider = colliders.insert_with_parent(
+        ColliderBuilder::capsule_x(BODY_LENGTH / 2.0, BODY_RADIUS)
+            .mass(BODY_MASS)
+            .friction(0.0)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0),
+        body,
+        bodies,
+    );
+
+    // The fixed body the wheel–ground "tyre" joints pull against; no collider.
+    let ground_anchor = bodies.insert(RigidBodyBuilder::fixed());
+
+    let mut wheels = [body; WHEELS];
+    let mut wheel_colliders = [body_collider; WHEELS];
+    let mut wheel_joints = Vec::with_capacity(WHEELS);
+    let mut ground_joints = Vec::with_capacity(WHEELS);
+    for i in 0..WHEELS {
+        let off = Vector::from_array(WHEEL_OFFSETS[i]);
+        let wc = centre + rot * off;
+        let w = bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(Pose::from_parts(wc, rot))
+                .can_sleep(false),
+        );
+        let c = colliders.insert_with_parent(
+            ColliderBuilder::ball(WHEEL_RADIUS)
+                .mass(WHEEL_MASS)
+                .friction(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0),
+            w,
+            bodies,
+        );
+        let wj = RevoluteJointBuilder::new(axles[i])
+            .local_anchor1(off)
+            .local_anchor2(Vector::ZERO)
+            .contacts_enabled(false)
+            .motor_velocity(0.0, params.motor_factor as f32)
+            .motor_max_force(params.motor_torque as f32);
+        wheel_joints.push(joints.insert(body, w, wj, true));
+        let damping = (1.0 / params.slip) as f32;
+        let gj = GenericJointBuilder::new(JointAxesMask::empty())
+            .contacts_enabled(false)
+            .motor_model(JointAxis::LinX, MotorModel::ForceBased)
+            .motor_model(JointAxis::LinZ, MotorModel::ForceBased)
+            .motor_velocity(JointAxis::LinX, 0.0, damping)
+            .motor_velocity(JointAxis::LinZ, 0.0, damping)
+            .motor_max_force(JointAxis::LinX, 0.0)
+            .motor_max_force(JointAxis::LinZ, 0.0);
+        ground_joints.push(joints.insert(ground_anchor, w, gj, true));
+        wheels[i] = w;
+        wheel_colliders[i] = c;
+    }
+
+    (
+        body,
+        body_collider,
+        wheels,
+        wheel_colliders,
+        wheel_joints.try_into().unwrap(),
+        ground_joints.try_into().unwrap(),
+    )
 }
