@@ -15,14 +15,49 @@ use std::process::Command;
 const SHIPPED: &[&str] = &["fmu_controller", "fmu_framework", "fmu_plant"];
 /// FMU crates used only by tests and benchmarks (→ `target/fmu-test`).
 const TEST_ONLY: &[&str] = &["test_fmu", "test_plant"];
-/// The FMI 3.0 test FMUs written in C (`tests/test_fmu3_c/<source>.c` + `<id>.xml`, →
-/// `target/fmu3-test/<id>.fmu`): independent of the Rust export layer, so they referee the import.
-const C_FMUS3: &[(&str, &str)] = &[
-    ("AllTypes3", "alltypes3"),
-    ("Discard3", "discard3"),
-    ("Terminate3", "terminate3"),
-    ("Clock3", "clock3"),
-];
+/// One set of test FMUs written in C: `tests/<src>/<source>.c` + `<id>.xml` with the shared
+/// `<common>.c` → `target/<out>/<id>.fmu`. Independent of the Rust export layer, so they
+/// referee the import.
+struct CFmus {
+    src: &'static str,
+    common: &'static str,
+    out: &'static str,
+    /// The platform folder under `binaries/` (FMI 2.0 section 2.4, FMI 3.0 section 2.5.1).
+    platform: &'static str,
+    fmus: &'static [(&'static str, &'static str)],
+}
+
+/// The FMI 3.0 Co-Simulation test FMUs (`target/fmu3-test`).
+const C_FMUS3: CFmus = CFmus {
+    src: "test_fmu3_c",
+    common: "fmu3",
+    out: "fmu3-test",
+    platform: "x86_64-linux",
+    fmus: &[
+        ("AllTypes3", "alltypes3"),
+        ("Discard3", "discard3"),
+        ("Terminate3", "terminate3"),
+        ("Clock3", "clock3"),
+    ],
+};
+
+/// The FMI 2.0 Model Exchange test FMUs (`target/fmu-me-test`), each checking the master's
+/// calls against the ME state machine.
+const C_FMUS_ME: CFmus = CFmus {
+    src: "test_fmu_me_c",
+    common: "fmume",
+    out: "fmu-me-test",
+    platform: "linux64",
+    fmus: &[
+        ("Decay", "decay"),
+        ("BouncingBall", "bouncing"),
+        ("Sampled", "sampled"),
+        ("Robertson", "robertson"),
+        ("VanDerPol", "vanderpol"),
+        ("TerminateME", "terminate"),
+        ("NoConverge", "noconverge"),
+    ],
+};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -215,21 +250,21 @@ fn fmus(check: bool, channels: Option<&str>) -> Result<Vec<PathBuf>> {
     ssp(&target_dir().join("fmu"), &target_dir().join("ssp"))?;
     // The same systems of FMI 3.0 components (SSP 1.0 does not mind the FMI version).
     ssp(&target_dir().join("fmu3"), &target_dir().join("ssp3"))?;
-    written.extend(c_fmus3()?);
+    written.extend(c_fmus(&C_FMUS3)?);
+    written.extend(c_fmus(&C_FMUS_ME)?);
     Ok(written)
 }
 
-/// Compiles the C test FMUs of FMI 3.0 with the system C compiler (`$CC`, else `cc`) and packs
-/// each with its hand-written model description as `target/fmu3-test/<id>.fmu`
-/// (`binaries/x86_64-linux/<id>.so`, FMI 3.0 section 2.5.1).
-fn c_fmus3() -> Result<Vec<PathBuf>> {
-    let src = root().join("tests").join("test_fmu3_c");
-    let out_dir = target_dir().join("fmu3-test");
+/// Compiles one set of C test FMUs with the system C compiler (`$CC`, else `cc`) and packs
+/// each with its hand-written model description as `target/<out>/<id>.fmu`.
+fn c_fmus(set: &CFmus) -> Result<Vec<PathBuf>> {
+    let src = root().join("tests").join(set.src);
+    let out_dir = target_dir().join(set.out);
     let build = out_dir.join("build");
     fs::create_dir_all(&build)?;
     let cc = std::env::var_os("CC").unwrap_or_else(|| "cc".into());
     let mut written = Vec::new();
-    for (id, source) in C_FMUS3 {
+    for (id, source) in set.fmus {
         let so = build.join(format!("{id}.so"));
         run(Command::new(&cc)
             .args([
@@ -242,14 +277,14 @@ fn c_fmus3() -> Result<Vec<PathBuf>> {
             .args(["-Wall", "-Wextra", "-Werror", "-fvisibility=hidden"])
             .arg("-o")
             .arg(&so)
-            .arg(src.join("fmu3.c"))
+            .arg(src.join(format!("{}.c", set.common)))
             .arg(src.join(format!("{source}.c")))
             .arg("-lm"))?;
         let xml_path = src.join(format!("{id}.xml"));
         let xml = fs::read_to_string(&xml_path)
             .with_context(|| format!("reading {}", xml_path.display()))?;
         let fmu = out_dir.join(format!("{id}.fmu"));
-        write_fmu(&fmu, id, &xml, &so, "x86_64-linux")?;
+        write_fmu(&fmu, id, &xml, &so, set.platform)?;
         eprintln!("xtask: wrote {}", fmu.display());
         written.push(fmu);
     }
@@ -796,7 +831,8 @@ fn main() -> Result<()> {
             fmus(true, channels.map(String::as_str)).map(|_| ())
         }
         // Only the C FMUs of FMI 3.0 (seconds; `fmus` builds them too).
-        Some("fmus3-c") => c_fmus3().map(|_| ()),
+        Some("fmus3-c") => c_fmus(&C_FMUS3).map(|_| ()),
+        Some("fmus-me-c") => c_fmus(&C_FMUS_ME).map(|_| ()),
         Some("update-descriptions") => fmus(false, None).map(|_| ()),
         Some("ssp") => ssp(&target_dir().join("fmu"), &target_dir().join("ssp")),
         Some("dist") => {
@@ -820,6 +856,7 @@ fn main() -> Result<()> {
                 "usage: cargo xtask <command>\n\
                  \n  fmus [--channels K,...]\n                  build every FMU (release) into target/fmu/<id>.fmu and the paper's\n                  systems into target/ssp/<name>.ssp; fails when a modelDescription/*.xml or fmi3/*.xml differs\n                  from what its binary writes; the FMI 3.0 FMUs into target/fmu3/<id>.fmu; --channels 3,7 also builds Homeokinesis3, ... 7\n  \
                  fmus3-c         only the C test FMUs of FMI 3.0 into target/fmu3-test/<id>.fmu\n  \
+                 fmus-me-c       only the C Model Exchange test FMUs (FMI 2.0) into target/fmu-me-test/<id>.fmu\n  \
                  update-descriptions\n                  build the FMUs and rewrite modelDescription/*.xml from the binaries (commit them)\n  \
                  ssp             package master/systems/*.ssd with their FMUs\n  \
                  venv            create or update the pinned Python venv under target/venv\n  \

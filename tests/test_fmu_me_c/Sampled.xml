@@ -1,0 +1,32 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Sampled"
+  description="x' = u, u := -k x sampled every T (time events) (C test FMU of gos-fmi)"
+  generationTool="gos-fmi tests/test_fmu_me_c"
+  guid="{8c4e4b1a-2f6e-4a35-9d0b-6e1f0c2a3b03}"
+  variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Sampled" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <LogCategories>
+    <Category name="logStatusError"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" causality="output" variability="continuous" initial="exact"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="1" causality="local" variability="continuous" initial="calculated"><Real derivative="1"/></ScalarVariable>
+    <ScalarVariable name="u" valueReference="2" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="3" causality="parameter" variability="fixed"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="T" valueReference="4" causality="parameter" variability="fixed"><Real start="0.1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1"/>
+      <Unknown index="3"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="2"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
