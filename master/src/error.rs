@@ -38,18 +38,15 @@ pub enum Error {
         messages: Vec<String>,
     },
     /// An FMU ended the simulation: `fmi2DoStep` returned `fmi2Discard` and
-    /// `fmi2GetBooleanStatus(fmi2Terminated)` is true (FMI 2.0, 4.2.3), or `fmi3DoStep` set
-    /// terminateSimulation (FMI 3.0, 4.2.1). Not a failure: the run ends normally at `time`
-    /// (the last successful time).
-    #[error("{instance} ended the simulation at t = {time} ({}){}", if *fmi3 {
-        "fmi3DoStep returned terminateSimulation = true"
-    } else {
-        "fmi2DoStep returned fmi2Discard, fmi2Terminated is true"
-    }, detail(messages))]
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` is true (FMI 2.0, 4.2.3), `fmi3DoStep` set
+    /// terminateSimulation (FMI 3.0, 4.2.1), or a Model Exchange FMU set terminateSimulation
+    /// (FMI 2.0, 3.2.2). Not a failure: the run ends normally at `time` (the last successful
+    /// time).
+    #[error("{instance} ended the simulation at t = {time} ({}){}", by.what(), detail(messages))]
     Terminated {
         instance: String,
-        /// Ended by an FMI 3.0 FMU.
-        fmi3: bool,
+        /// The call that ended it.
+        by: TerminatedBy,
         time: f64,
         /// What the FMU logged with the Discard.
         messages: Vec<String>,
@@ -116,6 +113,41 @@ impl Error {
         Error::Archive {
             path: path.into(),
             message: message.into(),
+        }
+    }
+}
+
+/// The call by which an FMU ended the simulation ([`Error::Terminated`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum TerminatedBy {
+    Fmi2DoStep = 0,
+    Fmi3DoStep = 1,
+    Fmi2NewDiscreteStates = 2,
+    Fmi2CompletedIntegratorStep = 3,
+}
+
+impl TerminatedBy {
+    fn what(self) -> &'static str {
+        match self {
+            TerminatedBy::Fmi2DoStep => "fmi2DoStep returned fmi2Discard, fmi2Terminated is true",
+            TerminatedBy::Fmi3DoStep => "fmi3DoStep returned terminateSimulation = true",
+            TerminatedBy::Fmi2NewDiscreteStates => {
+                "fmi2NewDiscreteStates returned terminateSimulation = true"
+            }
+            TerminatedBy::Fmi2CompletedIntegratorStep => {
+                "fmi2CompletedIntegratorStep returned terminateSimulation = true"
+            }
+        }
+    }
+
+    /// From its byte (the isolation protocol); unknown bytes are `Fmi2DoStep`.
+    pub fn from_u8(b: u8) -> TerminatedBy {
+        match b {
+            1 => TerminatedBy::Fmi3DoStep,
+            2 => TerminatedBy::Fmi2NewDiscreteStates,
+            3 => TerminatedBy::Fmi2CompletedIntegratorStep,
+            _ => TerminatedBy::Fmi2DoStep,
         }
     }
 }

@@ -31,8 +31,8 @@ mod xmltree;
 pub use error::{Error, Result};
 pub use fmi2_abi::{Causality, Value, VarType, Variability};
 pub use import::{
-    preload_library, Fmu, FmuState, Instance, LoadOptions, LogLevel, ModelDescription,
-    ScalarVariable,
+    preload_library, Fmu, FmuState, Instance, InterfaceType, LoadOptions, LogLevel, MeOptions,
+    ModelDescription, ScalarVariable, Solver,
 };
 pub use isolate::{IsolateOptions, Isolation};
 pub use results::{CsvWriter, NoRecorder, Recorder, Results, Tee};

@@ -51,6 +51,11 @@ pub struct SimulateOptions {
     pub stop: Option<StopToken>,
     /// Which instances run in child processes (see [`crate::isolate`]).
     pub isolate: crate::IsolateOptions,
+    /// The interface of every FMU (fmpy's `fmi_type`; default: Co-Simulation if the FMU has
+    /// it, else Model Exchange).
+    pub interface_type: Option<crate::InterfaceType>,
+    /// How Model Exchange instances are integrated (their relative tolerance is `tolerance`).
+    pub model_exchange: crate::MeOptions,
 }
 
 /// How a run that returned no error ended.
@@ -107,6 +112,10 @@ impl Simulation {
         if let Some(t) = opts.tolerance {
             b.tolerance(t);
         }
+        if let Some(t) = opts.interface_type {
+            b.interface_type(t);
+        }
+        b.model_exchange(opts.model_exchange);
         if let Some(alg) = &opts.algorithm {
             b.algorithm(alg.clone());
         }

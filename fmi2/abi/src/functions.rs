@@ -163,3 +163,31 @@ pub type GetStringStatusFn =
 /// that the modelDescription.xml shipped in an FMU is always the one the binary was built
 /// with; NULL past the last model of the binary.
 pub type GosFmuModelDescriptionFn = unsafe extern "C" fn(usize) -> *const c_char;
+
+/// The Model Exchange functions (FMI 2.0 section 3.2, `fmi2FunctionTypes.h`).
+pub mod model_exchange {
+    use crate::types::*;
+
+    /// `fmi2EnterEventMode`.
+    pub type EnterEventModeFn = unsafe extern "C" fn(Fmi2Component) -> RawStatus;
+    /// `fmi2NewDiscreteStates`.
+    pub type NewDiscreteStatesFn =
+        unsafe extern "C" fn(Fmi2Component, *mut Fmi2EventInfo) -> RawStatus;
+    /// `fmi2EnterContinuousTimeMode`.
+    pub type EnterContinuousTimeModeFn = unsafe extern "C" fn(Fmi2Component) -> RawStatus;
+    /// `fmi2CompletedIntegratorStep`.
+    pub type CompletedIntegratorStepFn = unsafe extern "C" fn(
+        Fmi2Component,
+        Fmi2Boolean,
+        *mut Fmi2Boolean,
+        *mut Fmi2Boolean,
+    ) -> RawStatus;
+    /// `fmi2SetTime`.
+    pub type SetTimeFn = unsafe extern "C" fn(Fmi2Component, Fmi2Real) -> RawStatus;
+    /// `fmi2SetContinuousStates`.
+    pub type SetContinuousStatesFn =
+        unsafe extern "C" fn(Fmi2Component, *const Fmi2Real, usize) -> RawStatus;
+    /// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates` and
+    /// `fmi2GetNominalsOfContinuousStates`: one vector out.
+    pub type GetVectorFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2Real, usize) -> RawStatus;
+}

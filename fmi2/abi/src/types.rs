@@ -74,6 +74,18 @@ pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
 
+/// `fmi2EventInfo` (FMI 2.0 section 3.2.2): what `fmi2NewDiscreteStates` reports.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Fmi2EventInfo {
+    pub new_discrete_states_needed: Fmi2Boolean,
+    pub terminate_simulation: Fmi2Boolean,
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    pub next_event_time_defined: Fmi2Boolean,
+    pub next_event_time: Fmi2Real,
+}
+
 /// `fmi2StatusKind`.
 pub type Fmi2StatusKind = c_int;
 /// `fmi2DoStepStatus`.

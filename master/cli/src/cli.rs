@@ -94,10 +94,18 @@ struct SimArgs {
     /// Result CSV file (default: <model or system name>_out.csv in the current folder).
     #[arg(long, short)]
     output: Option<PathBuf>,
-    /// Relative tolerance for every FMU's fmi2SetupExperiment (default: each FMU's
-    /// DefaultExperiment tolerance; none if it has none).
-    #[arg(long, value_parser = parse_tolerance)]
+    /// Relative tolerance for every FMU's fmi2SetupExperiment and of the Model Exchange
+    /// solver (default: each FMU's DefaultExperiment tolerance; none if it has none, and 1e-5
+    /// for the solver).
+    #[arg(long, alias = "relative-tolerance", value_parser = parse_tolerance)]
     tolerance: Option<f64>,
+    /// The FMUs' interface (default: CoSimulation if the FMU has it, else ModelExchange).
+    #[arg(long, value_parser = ["CoSimulation", "ModelExchange"])]
+    interface_type: Option<String>,
+    /// Model Exchange solver: cvode (variable-step BDF of the diffsol crate) or euler
+    /// (fixed-step, one step per communication step as fmpy's Euler).
+    #[arg(long, default_value = "cvode", value_parser = ["cvode", "euler"])]
+    solver: String,
     /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
     #[arg(long, value_name = "SIZE", value_parser = master::import::parse_size)]
     unpack_limit: Option<u64>,
@@ -256,6 +264,14 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         order: a.order.clone(),
         record: a.record.as_deref().map(RecordSelection::parse),
         tolerance: a.tolerance,
+        interface_type: a
+            .interface_type
+            .as_deref()
+            .and_then(master::InterfaceType::from_name),
+        model_exchange: master::MeOptions {
+            solver: master::Solver::from_name(&a.solver).unwrap_or_default(),
+            ..Default::default()
+        },
         replace: a.replace.clone(),
         input,
         output_interval: a.output_interval,

@@ -17,6 +17,7 @@ impl std::error::Error for MissingSymbol {}
 
 macro_rules! function_table {
     (required { $($req:ident : $rty:ty = $rname:literal),* $(,)? }
+     co_simulation { $($cs:ident : $cty:ty = $cname:literal => $stub:expr),* $(,)? }
      optional { $($opt:ident : $oty:ty = $oname:literal),* $(,)? }) => {
         /// The FMI 2.0 CS functions of one loaded binary. Required functions must exist;
         /// optional ones (FMU state, derivatives, status queries) may be missing in foreign FMUs.
@@ -24,6 +25,7 @@ macro_rules! function_table {
         #[derive(Clone, Copy, Debug)]
         pub struct Fmi2Functions {
             $(pub $req: $rty,)*
+            $(pub $cs: $cty,)*
             $(pub $opt: Option<$oty>,)*
         }
 
@@ -33,20 +35,38 @@ macro_rules! function_table {
             /// # Safety
             /// `lib` must be an FMI 2.0 binary whose symbols have the standard's signatures.
             pub unsafe fn load(lib: &libloading::Library) -> Result<Self, MissingSymbol> {
+                Self::load_for(lib, true)
+            }
+
+            /// [`Fmi2Functions::load`] for a Co-Simulation FMU (`co_simulation`) or a Model
+            /// Exchange only one, whose missing Co-Simulation functions are stand-ins that
+            /// return fmi2Error (its instances never call them).
+            ///
+            /// # Safety
+            /// As [`Fmi2Functions::load`].
+            pub unsafe fn load_for(
+                lib: &libloading::Library,
+                co_simulation: bool,
+            ) -> Result<Self, MissingSymbol> {
                 Ok(Fmi2Functions {
                     $($req: *lib
                         .get::<$rty>(concat!($rname, "\0").as_bytes())
                         .map_err(|_| MissingSymbol($rname))?,)*
+                    $($cs: match lib.get::<$cty>(concat!($cname, "\0").as_bytes()) {
+                        Ok(f) => *f,
+                        Err(_) if !co_simulation => $stub,
+                        Err(_) => return Err(MissingSymbol($cname)),
+                    },)*
                     $($opt: lib.get::<$oty>(concat!($oname, "\0").as_bytes()).ok().map(|s| *s),)*
                 })
             }
 
             /// Names of all 34 functions of FMI 2.0 CS, in the order of the standard's header.
-            pub const ALL_NAMES: &'static [&'static str] = &[$($rname,)* $($oname,)*];
+            pub const ALL_NAMES: &'static [&'static str] = &[$($rname,)* $($cname,)* $($oname,)*];
 
             /// The functions every run calls (`fmi2Instantiate` to `fmi2FreeInstance`): a
             /// binary without one of them is refused.
-            pub const REQUIRED_NAMES: &'static [&'static str] = &[$($rname,)*];
+            pub const REQUIRED_NAMES: &'static [&'static str] = &[$($rname,)* $($cname,)*];
         }
     };
 }
@@ -71,7 +91,9 @@ function_table! {
         set_integer: SetIntegerFn = "fmi2SetInteger",
         set_boolean: SetBooleanFn = "fmi2SetBoolean",
         set_string: SetStringFn = "fmi2SetString",
-        do_step: DoStepFn = "fmi2DoStep",
+    }
+    co_simulation {
+        do_step: DoStepFn = "fmi2DoStep" => no_do_step,
     }
     optional {
         get_fmu_state: GetFmuStateFn = "fmi2GetFMUstate",
@@ -89,6 +111,87 @@ function_table! {
         get_integer_status: GetIntegerStatusFn = "fmi2GetIntegerStatus",
         get_boolean_status: GetBooleanStatusFn = "fmi2GetBooleanStatus",
         get_string_status: GetStringStatusFn = "fmi2GetStringStatus",
+    }
+}
+
+/// The stand-in `fmi2DoStep` of a Model Exchange only FMU.
+unsafe extern "C" fn no_do_step(_: Fmi2Component, _: f64, _: f64, _: Fmi2Boolean) -> RawStatus {
+    Fmi2Status::Error as RawStatus
+}
+
+/// The Co-Simulation-only functions (FMI 2.0 section 4.2), which a Model Exchange only FMU
+/// need not export.
+pub(crate) const CO_SIMULATION_FUNCTIONS: &[&str] = &[
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// The Model Exchange functions of a loaded binary (FMI 2.0 section 3.2.1).
+#[derive(Clone, Copy, Debug)]
+pub struct Fmi2MeFunctions {
+    pub enter_event_mode: me::EnterEventModeFn,
+    pub new_discrete_states: me::NewDiscreteStatesFn,
+    pub enter_continuous_time_mode: me::EnterContinuousTimeModeFn,
+    pub completed_integrator_step: me::CompletedIntegratorStepFn,
+    pub set_time: me::SetTimeFn,
+    pub set_continuous_states: me::SetContinuousStatesFn,
+    pub get_derivatives: me::GetVectorFn,
+    pub get_event_indicators: me::GetVectorFn,
+    pub get_continuous_states: me::GetVectorFn,
+    pub get_nominals_of_continuous_states: me::GetVectorFn,
+}
+
+use fmi2_abi::functions::model_exchange as me;
+
+impl Fmi2MeFunctions {
+    /// Their names, in the order of the standard's header.
+    pub const NAMES: &'static [&'static str] = &[
+        "fmi2EnterEventMode",
+        "fmi2NewDiscreteStates",
+        "fmi2EnterContinuousTimeMode",
+        "fmi2CompletedIntegratorStep",
+        "fmi2SetTime",
+        "fmi2SetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2GetEventIndicators",
+        "fmi2GetContinuousStates",
+        "fmi2GetNominalsOfContinuousStates",
+    ];
+
+    /// Resolves all of them; the error names the first missing one.
+    ///
+    /// # Safety
+    /// `lib` must be an FMI 2.0 binary whose symbols have the standard's signatures.
+    pub unsafe fn load(lib: &libloading::Library) -> Result<Self, MissingSymbol> {
+        unsafe fn get<T: Copy>(
+            lib: &libloading::Library,
+            name: &'static str,
+        ) -> Result<T, MissingSymbol> {
+            let sym = format!("{name}\0");
+            lib.get::<T>(sym.as_bytes())
+                .map(|s| *s)
+                .map_err(|_| MissingSymbol(name))
+        }
+        let n = Self::NAMES;
+        Ok(Fmi2MeFunctions {
+            enter_event_mode: get(lib, n[0])?,
+            new_discrete_states: get(lib, n[1])?,
+            enter_continuous_time_mode: get(lib, n[2])?,
+            completed_integrator_step: get(lib, n[3])?,
+            set_time: get(lib, n[4])?,
+            set_continuous_states: get(lib, n[5])?,
+            get_derivatives: get(lib, n[6])?,
+            get_event_indicators: get(lib, n[7])?,
+            get_continuous_states: get(lib, n[8])?,
+            get_nominals_of_continuous_states: get(lib, n[9])?,
+        })
     }
 }
 

@@ -11,14 +11,20 @@ use fmi2_abi::*;
 use std::ffi::{c_void, CString};
 use std::sync::Arc;
 
+#[path = "instance_me.rs"]
+mod me;
 #[path = "instance3.rs"]
 mod v3;
+pub use me::{InterfaceType, MeOptions, Solver};
 
 /// An FMU state held by the FMU (`fmi2GetFMUstate`); free it with [`Instance::free_fmu_state`].
 #[derive(Debug)]
 pub struct FmuState {
     ptr: Fmi2FmuState,
     owner: usize,
+    /// Model Exchange: the next time event when the state was taken (the master's, not the
+    /// FMU's, to remember).
+    next_event: Option<f64>,
 }
 
 // SAFETY: an FMU state is an opaque token; it is only used through its owning instance.
@@ -52,6 +58,8 @@ pub struct Instance {
     claimed: Option<crate::isolate::Claim>,
     /// FMI 3.0 (in-process): its functions and experiment; `None` for FMI 2.0.
     v3: Option<Box<v3::V3>>,
+    /// FMI 2.0 Model Exchange: the integrator; `None` for Co-Simulation.
+    me: Option<Box<me::Me>>,
 }
 
 // SAFETY: FMI 2.0 allows calling a component from another thread than the one that created it;
@@ -102,6 +110,38 @@ impl Fmu {
         ))
     }
 
+    /// A Model Exchange instance (`fmi2Instantiate` with fmi2ModelExchange) that steps like
+    /// a Co-Simulation one: [`Instance::do_step`] integrates with `opts.solver`.
+    pub fn instantiate_me(
+        self: &Arc<Self>,
+        name: &str,
+        log_level: LogLevel,
+        opts: MeOptions,
+    ) -> Result<Instance> {
+        let Some(f) = self.fns_me else {
+            return Err(Error::system(format!(
+                "{}: {name}: not a Model Exchange FMU{}",
+                self.path.display(),
+                match &self.md.model_exchange {
+                    _ if self.is_fmi3() => " (FMI 3.0 Model Exchange is not supported)",
+                    None => " (no <ModelExchange> element)",
+                    Some(m) if m.model_identifier != self.md.co_simulation.model_identifier =>
+                        " (its <ModelExchange> modelIdentifier differs from <CoSimulation>'s: not supported)",
+                    Some(_) => " (the binary lacks Model Exchange functions)",
+                }
+            )));
+        };
+        let mut inst = Instance::new_as(
+            self.clone(),
+            name,
+            &self.md.guid.clone(),
+            log_level,
+            FMI2_MODEL_EXCHANGE,
+        )?;
+        inst.attach_me(f, opts);
+        Ok(inst)
+    }
+
     /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
     pub fn instantiate_with_guid(
         self: &Arc<Self>,
@@ -127,6 +167,23 @@ impl Instance {
         if fmu.is_fmi3() {
             return Instance::new3(fmu, name, guid, level);
         }
+        if !fmu.md.has_co_simulation {
+            return Err(Error::system(format!(
+                "{}: {name}: no <CoSimulation> element: a Model Exchange only FMU (run it as ModelExchange)",
+                fmu.path.display()
+            )));
+        }
+        Instance::new_as(fmu, name, guid, level, FMI2_CO_SIMULATION)
+    }
+
+    /// `fmi2Instantiate` as `kind` (fmi2CoSimulation or fmi2ModelExchange).
+    fn new_as(
+        fmu: Arc<Fmu>,
+        name: &str,
+        guid: &str,
+        level: LogLevel,
+        kind: Fmi2Type,
+    ) -> Result<Instance> {
         fmu.warn_missing(level);
         let log = LogSink::new(name, level);
         let callbacks = Box::new(Fmi2CallbackFunctions {
@@ -142,7 +199,7 @@ impl Instance {
         let c = unsafe {
             (fmu.fns().instantiate)(
                 cname.as_ptr(),
-                FMI2_CO_SIMULATION,
+                kind,
                 cguid.as_ptr(),
                 fmu.resource_uri.as_ptr(),
                 &*callbacks,
@@ -206,6 +263,7 @@ impl Instance {
             remote,
             claimed: None,
             v3: None,
+            me: None,
         }
     }
 
@@ -324,6 +382,9 @@ impl Instance {
         let s = unsafe { (self.fmu.fns().exit_initialization_mode)(self.c) };
         self.initialized = true;
         check!(self, "fmi2ExitInitializationMode", s);
+        if self.me.is_some() {
+            self.me_after_initialization()?;
+        }
         Ok(())
     }
 
@@ -511,6 +572,9 @@ impl Instance {
         if self.v3.is_some() {
             return self.do_step3(t, h);
         }
+        if self.me.is_some() {
+            return self.do_step_me(t, h);
+        }
         let commit = if self.may_restore {
             FMI2_FALSE
         } else {
@@ -523,7 +587,7 @@ impl Instance {
                 self.time = t_end;
                 return Err(Error::Terminated {
                     instance: self.name.clone(),
-                    fmi3: false,
+                    by: crate::error::TerminatedBy::Fmi2DoStep,
                     time: t_end,
                     messages: self.log.take_errors(),
                 });
@@ -596,6 +660,9 @@ impl Instance {
             // SAFETY: valid component.
             let s = unsafe { (self.fmu.fns().reset)(self.c) };
             check!(self, "fmi2Reset", s);
+            if let Some(me) = self.me.as_deref_mut() {
+                me.reset();
+            }
         }
         self.initialized = false;
         self.terminated = false;
@@ -630,6 +697,7 @@ impl Instance {
             return Ok(FmuState {
                 ptr: id as usize as Fmi2FmuState,
                 owner: self.owner_id(),
+                next_event: None,
             });
         }
         if self.v3.is_some() {
@@ -648,6 +716,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            next_event: self.me_next_event(),
         })
     }
 
@@ -669,6 +738,9 @@ impl Instance {
         // SAFETY: a state of this instance.
         let s = unsafe { f(self.c, state.ptr) };
         check!(self, "fmi2SetFMUstate", s);
+        if self.me.is_some() {
+            self.me_restored(state.next_event)?;
+        }
         Ok(())
     }
 
@@ -720,6 +792,11 @@ impl Instance {
         // SAFETY: buffer of the announced size.
         let s = unsafe { ser_f(self.c, state.ptr, buf.as_mut_ptr() as *mut Fmi2Byte, size) };
         check!(self, "fmi2SerializeFMUstate", s);
+        if self.me.is_some() {
+            // The next time event travels with the FMU's bytes: a flag and the time.
+            buf.push(state.next_event.is_some() as u8);
+            buf.extend_from_slice(&state.next_event.unwrap_or(0.0).to_le_bytes());
+        }
         Ok(buf)
     }
 
@@ -730,6 +807,7 @@ impl Instance {
             return Ok(FmuState {
                 ptr: id as usize as Fmi2FmuState,
                 owner: self.owner_id(),
+                next_event: None,
             });
         }
         if self.v3.is_some() {
@@ -740,6 +818,14 @@ impl Instance {
             .fns()
             .de_serialize_fmu_state
             .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
+        let (bytes, next_event) = match self.me.is_some() {
+            true if bytes.len() >= 9 => {
+                let (fmu, tail) = bytes.split_at(bytes.len() - 9);
+                let t = f64::from_le_bytes(tail[1..].try_into().expect("8 bytes"));
+                (fmu, (tail[0] != 0).then_some(t))
+            }
+            _ => (bytes, None),
+        };
         let mut ptr: Fmi2FmuState = std::ptr::null_mut();
         self.may_restore = true;
         // SAFETY: buffer and length match.
@@ -755,6 +841,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            next_event,
         })
     }
 

@@ -779,7 +779,7 @@ impl Instance {
             self.time = t_end;
             return Err(Error::Terminated {
                 instance: self.name.clone(),
-                fmi3: true,
+                by: crate::error::TerminatedBy::Fmi3DoStep,
                 time: t_end,
                 messages: self.log.take_errors(),
             });
@@ -837,6 +837,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            next_event: None,
         })
     }
 
@@ -885,6 +886,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            next_event: None,
         })
     }
 

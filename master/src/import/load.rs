@@ -6,7 +6,8 @@ use super::archive::{
     LoadOptions,
 };
 use super::functions::{
-    missing_functions, Fmi2Functions, REQUIRED_FUNCTIONS, SERIALIZE_FUNCTIONS, STATE_FUNCTIONS,
+    missing_functions, Fmi2Functions, Fmi2MeFunctions, CO_SIMULATION_FUNCTIONS, REQUIRED_FUNCTIONS,
+    SERIALIZE_FUNCTIONS, STATE_FUNCTIONS,
 };
 use super::functions3::Fmi3Functions;
 use super::logger::LogLevel;
@@ -53,6 +54,9 @@ pub struct Fmu {
     pub missing_functions: Vec<&'static str>,
     warned_missing: AtomicBool,
     pub(super) fns2: Option<Fmi2Functions>,
+    /// FMI 2.0 Model Exchange: its functions, if the FMU declares `<ModelExchange>` (with the
+    /// binary of the Co-Simulation one) and exports them all.
+    pub(super) fns_me: Option<Fmi2MeFunctions>,
     /// FMI 3.0: the functions (then `fns2` is `None`).
     pub(super) fns3: Option<Fmi3Functions>,
     /// FMI 3.0: per scalar-view value reference, the type and FMI 3.0 value reference of a
@@ -186,12 +190,16 @@ impl Fmu {
         if md.is_fmi3() {
             return Fmu::load3(path, md, lib, dir, root);
         }
-        let absent = missing_functions(&lib);
+        let mut absent = missing_functions(&lib);
+        if !md.has_co_simulation {
+            absent.retain(|f| !CO_SIMULATION_FUNCTIONS.contains(f));
+        }
         let cs = &md.co_simulation;
         // Refused: what the master calls in every run, and the FMU-state functions the
         // capability flags promise (the master relies on the flags).
         let needed = |f: &str| {
-            REQUIRED_FUNCTIONS.contains(&f)
+            (REQUIRED_FUNCTIONS.contains(&f) && !CO_SIMULATION_FUNCTIONS.contains(&f))
+                || (md.has_co_simulation && f == "fmi2DoStep")
                 || (cs.can_get_and_set_fmu_state && STATE_FUNCTIONS.contains(&f))
                 || (cs.can_serialize_fmu_state && SERIALIZE_FUNCTIONS.contains(&f))
         };
@@ -216,8 +224,25 @@ impl Fmu {
             ));
         }
         // SAFETY: the binary claims to be an FMI 2.0 FMU; symbols are typed by the standard.
-        let fns = unsafe { Fmi2Functions::load(&lib) }
+        let fns = unsafe { Fmi2Functions::load_for(&lib, md.has_co_simulation) }
             .map_err(|e| Error::archive(path, format!("binaries/linux64/{id}.so: {e}")))?;
+        // The ME functions come from the same binary only if both elements name it.
+        let fns_me = match &md.model_exchange {
+            Some(me) if me.model_identifier == *id => {
+                // SAFETY: as above.
+                match unsafe { Fmi2MeFunctions::load(&lib) } {
+                    Ok(f) => Some(f),
+                    Err(e) if !md.has_co_simulation => {
+                        return Err(Error::archive(
+                            path,
+                            format!("binaries/linux64/{id}.so: {e} (a Model Exchange FMU)"),
+                        ))
+                    }
+                    Err(_) => None,
+                }
+            }
+            _ => None,
+        };
         // SAFETY: fmi2GetVersion returns a static C string.
         let version = unsafe { CStr::from_ptr((fns.get_version)()) }
             .to_string_lossy()
@@ -236,6 +261,7 @@ impl Fmu {
             missing_functions: absent,
             warned_missing: AtomicBool::new(false),
             fns2: Some(fns),
+            fns_me,
             fns3: None,
             scalars3: Vec::new(),
             resource_path: CString::default(),
@@ -326,6 +352,7 @@ impl Fmu {
             missing_functions: absent,
             warned_missing: AtomicBool::new(true),
             fns2: None,
+            fns_me: None,
             fns3: Some(fns),
             scalars3,
             resource_path: CString::new(resource_path)

@@ -1,4 +1,4 @@
-//! Parser of FMI 2.0 `modelDescription.xml` for Co-Simulation, lenient about everything it
+//! Parser of FMI 2.0 `modelDescription.xml` for Co-Simulation and Model Exchange, lenient about everything it
 //! does not need (vendor attributes and elements, annotations, namespaces).
 
 use crate::error::{Error, Result};
@@ -18,6 +18,18 @@ pub struct CoSimulation {
     pub can_run_asynchronuously: bool,
     pub can_be_instantiated_only_once_per_process: bool,
     pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// The `<ModelExchange>` element (FMI 2.0 section 3.3.1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelExchange {
+    pub model_identifier: String,
+    /// `completedIntegratorStepNotNeeded` false: `fmi2CompletedIntegratorStep` is called
+    /// after every integrator step.
+    pub needs_completed_integrator_step: bool,
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
     pub provides_directional_derivative: bool,
@@ -98,7 +110,19 @@ pub struct ModelDescription {
     pub guid: String,
     pub description: String,
     pub generation_tool: String,
+    /// The `<CoSimulation>` element; of a Model Exchange only FMU, the attributes both
+    /// elements share (FMI 2.0 section 2.2.1: modelIdentifier, the FMU-state and
+    /// instantiation flags) taken from `<ModelExchange>`, and `has_co_simulation` false.
     pub co_simulation: CoSimulation,
+    /// A `<CoSimulation>` element was there.
+    pub has_co_simulation: bool,
+    /// The `<ModelExchange>` element, if any.
+    pub model_exchange: Option<ModelExchange>,
+    /// `numberOfEventIndicators` of the root (Model Exchange).
+    pub number_of_event_indicators: usize,
+    /// Indices into `variables` of `<ModelStructure><Derivatives>`: the derivatives of the
+    /// continuous states, in the order of the state vector (FMI 2.0 section 3.3.2).
+    pub derivatives: Vec<usize>,
     pub default_experiment: DefaultExperiment,
     /// Names of `<UnitDefinitions><Unit name=...>`.
     pub units: Vec<String>,
@@ -242,18 +266,27 @@ impl Parser {
         if !version.starts_with("2.") && version != "2" {
             return Err(self.err(root, format!("fmiVersion=\"{version}\" is not FMI 2.0")));
         }
-        let cs_el = root.child("CoSimulation").ok_or_else(|| {
-            let what = if root.child("ModelExchange").is_some() {
-                " (it is a Model Exchange FMU)"
-            } else {
-                ""
-            };
+        let me_el = root.child("ModelExchange");
+        let model_exchange = match me_el {
+            None => None,
+            Some(me) => Some(ModelExchange {
+                model_identifier: self.required(me, "modelIdentifier")?.to_string(),
+                needs_completed_integrator_step: !self
+                    .bool_attr(me, "completedIntegratorStepNotNeeded")?,
+                can_get_and_set_fmu_state: self.bool_attr(me, "canGetAndSetFMUstate")?,
+                can_serialize_fmu_state: self.bool_attr(me, "canSerializeFMUstate")?,
+                provides_directional_derivative: self
+                    .bool_attr(me, "providesDirectionalDerivative")?,
+            }),
+        };
+        let cs_el = root.child("CoSimulation").or(me_el).ok_or_else(|| {
             self.err(
                 root,
-                format!("not a Co-Simulation FMU: no <CoSimulation> element{what}"),
+                "neither a Co-Simulation nor a Model Exchange FMU: no <CoSimulation> and no <ModelExchange> element".into(),
             )
         })?;
-        let co_simulation = CoSimulation {
+        let has_co_simulation = cs_el.name == "CoSimulation";
+        let mut co_simulation = CoSimulation {
             model_identifier: self.required(cs_el, "modelIdentifier")?.to_string(),
             needs_execution_tool: self.bool_attr(cs_el, "needsExecutionTool")?,
             can_handle_variable_communication_step_size: self
@@ -278,6 +311,10 @@ impl Parser {
             provides_directional_derivative: self
                 .bool_attr(cs_el, "providesDirectionalDerivative")?,
         };
+        if !has_co_simulation {
+            // The master's integrator takes communication steps of any length.
+            co_simulation.can_handle_variable_communication_step_size = true;
+        }
         let default_experiment = self.default_experiment(root)?;
         let (units, log_categories) = names_of_units_and_categories(root);
         let mut variables = Vec::new();
@@ -301,24 +338,27 @@ impl Parser {
             .and_then(|m| m.child("Outputs"))
         {
             for u in outs.children_named("Unknown") {
-                let idx = self.required(u, "index")?;
-                let i: usize = idx
-                    .trim()
-                    .parse()
-                    .ok()
-                    .filter(|&i| i >= 1 && i <= variables.len())
-                    .ok_or_else(|| {
-                        self.err(
-                            u,
-                            format!(
-                                "<Unknown index=\"{idx}\"> is not a variable index (1..={})",
-                                variables.len()
-                            ),
-                        )
-                    })?;
-                outputs.push(i - 1);
+                outputs.push(self.unknown_index(u, variables.len())?);
             }
         }
+        let mut derivatives = Vec::new();
+        if let Some(ders) = root
+            .child("ModelStructure")
+            .and_then(|m| m.child("Derivatives"))
+        {
+            for u in ders.children_named("Unknown") {
+                derivatives.push(self.unknown_index(u, variables.len())?);
+            }
+        }
+        let number_of_event_indicators = match root.attr("numberOfEventIndicators") {
+            None => 0,
+            Some(v) => v.trim().parse().map_err(|_| {
+                self.err(
+                    root,
+                    format!("numberOfEventIndicators=\"{v}\" is not an unsigned integer"),
+                )
+            })?,
+        };
         let mut enumerations = Vec::new();
         if let Some(td) = root.child("TypeDefinitions") {
             for st in td.children_named("SimpleType") {
@@ -348,6 +388,10 @@ impl Parser {
             description: root.attr("description").unwrap_or("").to_string(),
             generation_tool: root.attr("generationTool").unwrap_or("").to_string(),
             co_simulation,
+            has_co_simulation,
+            model_exchange,
+            number_of_event_indicators,
+            derivatives,
             default_experiment,
             units,
             log_categories,
@@ -356,6 +400,23 @@ impl Parser {
             outputs,
             fmi3: None,
         })
+    }
+
+    /// The 0-based variable index of a `<ModelStructure>` `<Unknown index>` (1-based there).
+    fn unknown_index(&self, u: &Element, n: usize) -> Result<usize> {
+        let idx = self.required(u, "index")?;
+        let i: usize = idx
+            .trim()
+            .parse()
+            .ok()
+            .filter(|&i| i >= 1 && i <= n)
+            .ok_or_else(|| {
+                self.err(
+                    u,
+                    format!("<Unknown index=\"{idx}\"> is not a variable index (1..={n})"),
+                )
+            })?;
+        Ok(i - 1)
     }
 
     fn variable(&self, sv: &Element) -> Result<ScalarVariable> {

@@ -176,13 +176,10 @@ impl Writer {
                 self.strs(messages);
             }
             Error::Terminated {
-                time,
-                messages,
-                fmi3,
-                ..
+                time, messages, by, ..
             } => {
                 self.u8(1);
-                self.u8(*fmi3 as u8);
+                self.u8(*by as u8);
                 self.f64(*time);
                 self.strs(messages);
             }
@@ -317,7 +314,7 @@ impl<'a> Reader<'a> {
             }
             1 => Error::Terminated {
                 instance: instance.to_string(),
-                fmi3: self.u8() != 0,
+                by: crate::error::TerminatedBy::from_u8(self.u8()),
                 time: self.f64(),
                 messages: self.strs(),
             },

@@ -410,6 +410,26 @@ impl SystemBuilder {
     /// an FMU that declares `canBeInstantiatedOnlyOncePerProcess` (FMI 2.0, 4.3.1).
     fn instance(&self, name: &str, fmu: &std::sync::Arc<crate::Fmu>) -> Result<crate::Instance> {
         let o = &self.isolate;
+        let chosen = self
+            .interfaces
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .map(|(_, t)| *t)
+            .or(self.interface);
+        let me = match chosen {
+            Some(t) => t == crate::InterfaceType::ModelExchange,
+            None => !fmu.md.has_co_simulation && !fmu.is_fmi3(),
+        };
+        if me {
+            if o.chosen(name) {
+                return Err(crate::Error::system(format!(
+                    "{name}: a Model Exchange instance cannot be isolated (--isolate carries \
+                     only Co-Simulation calls)"
+                )));
+            }
+            return fmu.instantiate_me(name, self.log_level, self.me);
+        }
         let once = fmu
             .md
             .co_simulation

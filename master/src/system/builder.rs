@@ -32,6 +32,12 @@ pub struct SystemBuilder {
     pub(super) tolerance: Option<f64>,
     pub(super) stop: Option<crate::StopToken>,
     pub(super) isolate: crate::IsolateOptions,
+    /// The interface every component uses (default: Co-Simulation if the FMU has it).
+    pub(super) interface: Option<crate::InterfaceType>,
+    /// Per component (SSP `implementation`): overrides `interface`.
+    pub(super) interfaces: Vec<(String, crate::InterfaceType)>,
+    /// How Model Exchange components are integrated.
+    pub(super) me: crate::MeOptions,
 }
 
 impl Default for SystemBuilder {
@@ -59,6 +65,9 @@ impl SystemBuilder {
             tolerance: None,
             stop: None,
             isolate: crate::IsolateOptions::default(),
+            interface: None,
+            interfaces: Vec::new(),
+            me: crate::MeOptions::default(),
         }
     }
 
@@ -187,6 +196,27 @@ impl SystemBuilder {
     /// the automatic isolation of single-instance FMUs).
     pub fn isolate(&mut self, opts: crate::IsolateOptions) -> &mut Self {
         self.isolate = opts;
+        self
+    }
+
+    /// The interface of every component (fmpy's `fmi_type`); default: Co-Simulation if the
+    /// FMU has it, else Model Exchange.
+    pub fn interface_type(&mut self, t: crate::InterfaceType) -> &mut Self {
+        self.interface = Some(t);
+        self
+    }
+
+    /// The interface of one component (SSP 1.0 `<Component implementation>`); wins over
+    /// [`SystemBuilder::interface_type`].
+    pub fn component_interface(&mut self, name: &str, t: crate::InterfaceType) -> &mut Self {
+        self.interfaces.push((name.to_string(), t));
+        self
+    }
+
+    /// How Model Exchange components are integrated (solver; their relative tolerance is
+    /// [`SystemBuilder::tolerance`]).
+    pub fn model_exchange(&mut self, opts: crate::MeOptions) -> &mut Self {
+        self.me = opts;
         self
     }
 

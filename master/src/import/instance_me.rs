@@ -1,0 +1,556 @@
+//! FMI 2.0 Model Exchange (section 3): an ME instance that the rest of the master steps like a
+//! Co-Simulation one. `do_step(t, h)` integrates from t to t + h with the chosen solver and
+//! handles the events on the way: time events (`nextEventTime`), state events (a sign change of
+//! an event indicator, located by the solver's root finding), step events
+//! (`fmi2CompletedIntegratorStep`) and `terminateSimulation`.
+
+use super::{Instance, Result};
+use crate::error::{Error, TerminatedBy};
+use crate::import::functions::Fmi2MeFunctions;
+use diffsol::{
+    BdfState, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
+    OdeSolverStopReason, Vector,
+};
+use fmi2_abi::*;
+use std::cell::Cell;
+
+/// Which of an FMU's interfaces an instance uses (SSP 1.0's `implementation`, fmpy's
+/// `fmi_type`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InterfaceType {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl InterfaceType {
+    /// `CoSimulation` or `ModelExchange`, as FMI and SSP spell them.
+    pub fn from_name(s: &str) -> Option<InterfaceType> {
+        match s {
+            "CoSimulation" => Some(InterfaceType::CoSimulation),
+            "ModelExchange" => Some(InterfaceType::ModelExchange),
+            _ => None,
+        }
+    }
+}
+
+/// The integration method of a Model Exchange instance.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Solver {
+    /// Variable-step, variable-order BDF (the `diffsol` crate), with the event indicators'
+    /// roots located by its root finding; fmpy's and the CLI's name for it is `cvode`.
+    #[default]
+    Bdf,
+    /// Fixed-step explicit Euler with fmpy's `Euler` call sequence: one step per
+    /// communication step (cut at time events), state events at the step's end.
+    Euler,
+}
+
+impl Solver {
+    /// `cvode`/`bdf` or `euler` (any case), as fmpy's `solver=` names them.
+    pub fn from_name(s: &str) -> Option<Solver> {
+        match s.to_ascii_lowercase().as_str() {
+            "cvode" | "bdf" => Some(Solver::Bdf),
+            "euler" => Some(Solver::Euler),
+            _ => None,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Solver::Bdf => "BDF (diffsol)",
+            Solver::Euler => "Euler",
+        }
+    }
+}
+
+/// How a Model Exchange instance is integrated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeOptions {
+    /// The solver; the variable-step one's relative tolerance is the instance's tolerance
+    /// ([`Instance::set_tolerance`]; 1e-5 if none, as fmpy), its absolute tolerances that
+    /// times each state's nominal (as fmpy's CVode).
+    pub solver: Solver,
+    /// `fmi2NewDiscreteStates` calls of one event before it is an error.
+    pub max_event_iterations: usize,
+}
+
+impl Default for MeOptions {
+    fn default() -> Self {
+        MeOptions {
+            solver: Solver::Bdf,
+            max_event_iterations: 1000,
+        }
+    }
+}
+
+type V = <NalgebraMat<f64> as diffsol::MatrixCommon>::V;
+
+/// The integrator's side of a Model Exchange instance.
+pub(super) struct Me {
+    f: Fmi2MeFunctions,
+    opts: MeOptions,
+    nx: usize,
+    /// Event indicators at the end of the last step (or event).
+    z: Vec<f64>,
+    z_new: Vec<f64>,
+    next_event: Option<f64>,
+    needs_completed_step: bool,
+    /// The BDF history, kept across communication steps; `None` after an event (or a
+    /// restored FMU state): the next step starts afresh from the FMU's states.
+    bdf: Option<BdfState<V>>,
+}
+
+impl Me {
+    /// After `fmi2Reset`: no time event, no solver history.
+    pub(super) fn reset(&mut self) {
+        self.next_event = None;
+        self.bdf = None;
+    }
+}
+
+/// Where a BDF integration ended: the time, whether at a root, the states there and the
+/// solver history to go on with (none after a root).
+type Reached = (f64, bool, Vec<f64>, Option<BdfState<V>>);
+
+/// The first failed FMU call inside a solver callback.
+#[derive(Clone, Copy)]
+struct Failed {
+    function: &'static str,
+    raw: RawStatus,
+    time: f64,
+}
+
+/// `math.isclose` with its defaults, as fmpy compares times.
+fn isclose(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
+}
+
+impl Instance {
+    /// Becomes a Model Exchange instance (right after `fmi2Instantiate` with
+    /// fmi2ModelExchange).
+    pub(super) fn attach_me(&mut self, f: Fmi2MeFunctions, opts: MeOptions) {
+        let md = &self.fmu.md;
+        let nz = md.number_of_event_indicators;
+        self.me = Some(Box::new(Me {
+            f,
+            opts,
+            nx: md.derivatives.len(),
+            z: vec![0.0; nz],
+            z_new: vec![0.0; nz],
+            next_event: None,
+            needs_completed_step: md
+                .model_exchange
+                .as_ref()
+                .is_none_or(|m| m.needs_completed_integrator_step),
+            bdf: None,
+        }));
+    }
+
+    /// True for a Model Exchange instance.
+    pub fn is_model_exchange(&self) -> bool {
+        self.me.is_some()
+    }
+
+    fn me(&mut self) -> &mut Me {
+        self.me.as_deref_mut().expect("a Model Exchange instance")
+    }
+
+    /// After `fmi2ExitInitializationMode` (now in Event Mode): the event iteration, then
+    /// Continuous-Time Mode (FMI 2.0 section 3.2.3).
+    pub(super) fn me_after_initialization(&mut self) -> Result<()> {
+        let t = self.time;
+        self.me_event_iteration(t)
+    }
+
+    /// `fmi2NewDiscreteStates` until no new discrete states are needed (at most
+    /// `max_event_iterations` times), then `fmi2EnterContinuousTimeMode`; the solver restarts.
+    fn me_event_iteration(&mut self, t: f64) -> Result<()> {
+        let (f, max) = {
+            let me = self.me();
+            (me.f, me.opts.max_event_iterations)
+        };
+        let mut info = Fmi2EventInfo::default();
+        let mut converged = false;
+        for _ in 0..max {
+            info = Fmi2EventInfo::default();
+            // SAFETY: valid component, out pointer.
+            let s = unsafe { (f.new_discrete_states)(self.c, &mut info) };
+            if s != 0 {
+                self.status(s, "fmi2NewDiscreteStates")?;
+            }
+            if info.terminate_simulation != FMI2_FALSE {
+                return Err(Error::Terminated {
+                    instance: self.name.clone(),
+                    by: TerminatedBy::Fmi2NewDiscreteStates,
+                    time: t,
+                    messages: self.log.take_errors(),
+                });
+            }
+            if info.new_discrete_states_needed == FMI2_FALSE {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            self.failed = true;
+            return Err(Error::system(format!(
+                "{}: the event iteration at t = {t} did not converge: fmi2NewDiscreteStates \
+                 still needs new discrete states after {max} calls",
+                self.name
+            )));
+        }
+        // SAFETY: valid component.
+        let s = unsafe { (f.enter_continuous_time_mode)(self.c) };
+        if s != 0 {
+            self.status(s, "fmi2EnterContinuousTimeMode")?;
+        }
+        let next = (info.next_event_time_defined != FMI2_FALSE).then_some(info.next_event_time);
+        {
+            let me = self.me();
+            me.next_event = next;
+            me.bdf = None;
+        }
+        self.me_read_indicators(true)
+    }
+
+    /// `fmi2GetEventIndicators` into `z` (`current`) or `z_new`.
+    fn me_read_indicators(&mut self, current: bool) -> Result<()> {
+        let c = self.c;
+        let me = self.me.as_deref_mut().expect("a Model Exchange instance");
+        if me.z.is_empty() {
+            return Ok(());
+        }
+        let out = if current { &mut me.z } else { &mut me.z_new };
+        // SAFETY: valid component, a buffer of nz values.
+        let s = unsafe { (me.f.get_event_indicators)(c, out.as_mut_ptr(), out.len()) };
+        if s != 0 {
+            self.status(s, "fmi2GetEventIndicators")?;
+        }
+        Ok(())
+    }
+
+    /// An event at `t`: Event Mode, the event iteration, back to Continuous-Time Mode.
+    fn me_event(&mut self, t: f64) -> Result<()> {
+        let f = self.me().f;
+        // SAFETY: valid component.
+        let s = unsafe { (f.enter_event_mode)(self.c) };
+        if s != 0 {
+            self.status(s, "fmi2EnterEventMode")?;
+        }
+        self.me_event_iteration(t)
+    }
+
+    /// `fmi2SetTime`.
+    fn me_set_time(&mut self, t: f64) -> Result<()> {
+        let f = self.me().f;
+        // SAFETY: valid component.
+        let s = unsafe { (f.set_time)(self.c, t) };
+        if s != 0 {
+            self.status(s, "fmi2SetTime")?;
+        }
+        Ok(())
+    }
+
+    /// Integrates from `t` to `t + h` (the communication step of a Co-Simulation instance).
+    pub(super) fn do_step_me(&mut self, t: f64, h: f64) -> Result<()> {
+        let t_end = t + h;
+        let mut time = t;
+        while time < t_end && !isclose(time, t_end) {
+            // fmpy's choice of the next point: the step's end, or a time event before it.
+            let mut target = t_end;
+            let mut time_event = false;
+            if let Some(te) = self.me().next_event {
+                if target > te && !isclose(target, te) {
+                    target = te.max(time);
+                }
+                time_event = isclose(target, te) || te <= time;
+            }
+            let solver = self.me().opts.solver;
+            let (reached, state_event) = match solver {
+                Solver::Euler => self.me_euler(time, target)?,
+                Solver::Bdf => self.me_bdf(time, target)?,
+            };
+            self.time = reached;
+            let step_event = self.me_completed_step(reached)?;
+            let time_event = time_event && reached == target;
+            if time_event || state_event || step_event {
+                self.me_event(reached)?;
+            }
+            time = reached;
+        }
+        self.time = t_end;
+        Ok(())
+    }
+
+    /// `fmi2CompletedIntegratorStep` if the FMU needs it: true if it asks for an event;
+    /// its terminateSimulation is [`Error::Terminated`].
+    fn me_completed_step(&mut self, t: f64) -> Result<bool> {
+        if !self.me().needs_completed_step {
+            return Ok(false);
+        }
+        let f = self.me().f;
+        let (mut enter, mut terminate) = (FMI2_FALSE, FMI2_FALSE);
+        let no_prior = if self.may_restore {
+            FMI2_FALSE
+        } else {
+            FMI2_TRUE
+        };
+        // SAFETY: valid component, out pointers.
+        let s =
+            unsafe { (f.completed_integrator_step)(self.c, no_prior, &mut enter, &mut terminate) };
+        if s != 0 {
+            self.status(s, "fmi2CompletedIntegratorStep")?;
+        }
+        if terminate != FMI2_FALSE {
+            return Err(Error::Terminated {
+                instance: self.name.clone(),
+                by: TerminatedBy::Fmi2CompletedIntegratorStep,
+                time: t,
+                messages: self.log.take_errors(),
+            });
+        }
+        Ok(enter != FMI2_FALSE)
+    }
+
+    /// The error of a derivative that is NaN or infinite, naming it.
+    fn me_bad_derivative(&mut self, i: usize, value: f64, t: f64, solver: Solver) -> Error {
+        self.failed = true;
+        let md = &self.fmu.md;
+        let name = md.derivatives.get(i).map_or_else(
+            || format!("derivative {}", i + 1),
+            |&k| md.variables[k].name.clone(),
+        );
+        Error::system(format!(
+            "{}: solver {}: {name} = {value} at t = {t} (fmi2GetDerivatives)",
+            self.name,
+            solver.name()
+        ))
+    }
+
+    /// One explicit Euler step from `t` to `t1` in fmpy's order (`ForwardEuler.step`, then
+    /// `fmi2SetTime`): states and derivatives, x + dt dx, the new states, the event indicators.
+    /// A state event is a sign change of an indicator (fmpy's rule: from < 0 to >= 0 or from
+    /// > 0 to <= 0), at `t1`.
+    fn me_euler(&mut self, t: f64, t1: f64) -> Result<(f64, bool)> {
+        let c = self.c;
+        let (f, nx) = {
+            let me = self.me();
+            (me.f, me.nx)
+        };
+        let mut x = vec![0.0; nx];
+        let mut dx = vec![0.0; nx];
+        // SAFETY: valid component, buffers of nx values.
+        let s = unsafe { (f.get_continuous_states)(c, x.as_mut_ptr(), nx) };
+        if s != 0 {
+            self.status(s, "fmi2GetContinuousStates")?;
+        }
+        // SAFETY: as above.
+        let s = unsafe { (f.get_derivatives)(c, dx.as_mut_ptr(), nx) };
+        if s != 0 {
+            self.status(s, "fmi2GetDerivatives")?;
+        }
+        if let Some(i) = dx.iter().position(|d| !d.is_finite()) {
+            return Err(self.me_bad_derivative(i, dx[i], t, Solver::Euler));
+        }
+        let dt = t1 - t;
+        for (x, dx) in x.iter_mut().zip(&dx) {
+            *x += dt * *dx;
+        }
+        // SAFETY: as above.
+        let s = unsafe { (f.set_continuous_states)(c, x.as_ptr(), nx) };
+        if s != 0 {
+            self.status(s, "fmi2SetContinuousStates")?;
+        }
+        self.me_read_indicators(false)?;
+        let me = self.me();
+        let crossed =
+            me.z.iter()
+                .zip(&me.z_new)
+                .any(|(&a, &b)| (a < 0.0 && b >= 0.0) || (a > 0.0 && b <= 0.0));
+        std::mem::swap(&mut me.z, &mut me.z_new);
+        self.me_set_time(t1)?;
+        Ok((t1, crossed))
+    }
+
+    /// Integrates with BDF from `t` towards `t1`, stopping early at a root of an event
+    /// indicator. The FMU is left at the time reached with the solver's states there.
+    fn me_bdf(&mut self, t: f64, t1: f64) -> Result<(f64, bool)> {
+        let c = self.c;
+        let rtol = self.tolerance.unwrap_or(1e-5);
+        let (f, nx, nz) = {
+            let me = self.me();
+            (me.f, me.nx, me.z.len())
+        };
+        let mut x0 = vec![0.0; nx];
+        let mut nominals = vec![1.0; nx];
+        // SAFETY: valid component, buffers of nx values.
+        let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
+        if s != 0 {
+            self.status(s, "fmi2GetContinuousStates")?;
+        }
+        if nx > 0 {
+            // SAFETY: as above.
+            let s = unsafe { (f.get_nominals_of_continuous_states)(c, nominals.as_mut_ptr(), nx) };
+            if s != 0 {
+                self.status(s, "fmi2GetNominalsOfContinuousStates")?;
+            }
+        }
+        if nx == 0 || t1 <= t {
+            // Nothing to integrate: the indicators may still change with time.
+            self.me_set_time(t1)?;
+            return Ok((t1, false));
+        }
+        let failed: Cell<Option<Failed>> = Cell::new(None);
+        let bad: Cell<Option<(usize, f64, f64)>> = Cell::new(None);
+        let note = |function: &'static str, raw: RawStatus, time: f64| {
+            if raw != 0 && raw != Fmi2Status::Warning as RawStatus && failed.get().is_none() {
+                failed.set(Some(Failed {
+                    function,
+                    raw,
+                    time,
+                }));
+            }
+        };
+        // The FMU at (t, y): fmi2SetTime, fmi2SetContinuousStates, then `get` (derivatives or
+        // indicators) into `out`.
+        let eval = |get: fmi2_abi::functions::model_exchange::GetVectorFn,
+                    name: &'static str,
+                    y: &[f64],
+                    t: f64,
+                    out: &mut [f64]| {
+            // SAFETY: valid component; slices of the FMU's sizes.
+            unsafe {
+                note("fmi2SetTime", (f.set_time)(c, t), t);
+                note(
+                    "fmi2SetContinuousStates",
+                    (f.set_continuous_states)(c, y.as_ptr(), y.len()),
+                    t,
+                );
+                note(name, get(c, out.as_mut_ptr(), out.len()), t);
+            }
+        };
+        let rhs = |y: &[f64], t: f64, dy: &mut [f64]| {
+            eval(f.get_derivatives, "fmi2GetDerivatives", y, t, dy);
+            if let Some(i) = dy.iter().position(|d| !d.is_finite()) {
+                if bad.get().is_none() {
+                    bad.set(Some((i, dy[i], t)));
+                }
+            }
+        };
+        let problem = OdeBuilder::<NalgebraMat<f64>>::new()
+            .t0(t)
+            .rtol(rtol)
+            .atol(
+                nominals
+                    .iter()
+                    .map(|n| rtol * n.abs().max(f64::MIN_POSITIVE)),
+            )
+            .rhs_implicit(
+                |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs(y, t, dy),
+                // J v by a forward difference (the FMU's directional derivatives are not used).
+                |y: &[f64], _p: &[f64], t: f64, v: &[f64], jv: &mut [f64]| {
+                    let vmax = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+                    if vmax == 0.0 {
+                        jv.fill(0.0);
+                        return;
+                    }
+                    let ymax = y.iter().fold(1.0f64, |m, a| m.max(a.abs()));
+                    let eps = f64::EPSILON.sqrt() * ymax / vmax;
+                    let yp: Vec<f64> = y.iter().zip(v).map(|(a, b)| a + eps * b).collect();
+                    let mut f0 = vec![0.0; y.len()];
+                    rhs(y, t, &mut f0);
+                    rhs(&yp, t, jv);
+                    for (j, f0) in jv.iter_mut().zip(&f0) {
+                        *j = (*j - f0) / eps;
+                    }
+                },
+            )
+            .init(
+                |_p: &[f64], _t: f64, y: &mut [f64]| y.copy_from_slice(&x0),
+                nx,
+            )
+            .root(
+                |y: &[f64], _p: &[f64], t: f64, g: &mut [f64]| {
+                    if nz == 0 {
+                        // diffsol's root function needs one value; this one never crosses.
+                        g[0] = 1.0;
+                    } else {
+                        eval(f.get_event_indicators, "fmi2GetEventIndicators", y, t, g)
+                    }
+                },
+                nz.max(1),
+            )
+            .build();
+        let name = self.name.clone();
+        let solver_error = |e: String| {
+            Error::system(format!(
+                "{name}: solver {}: {e} (integrating from t = {t} to {t1})",
+                Solver::Bdf.name()
+            ))
+        };
+        let problem = problem.map_err(|e| solver_error(e.to_string()))?;
+        let kept = self.me().bdf.take().filter(|s| s.as_ref().t == t);
+        let outcome = (|| -> std::result::Result<Reached, String> {
+            let mut s = match kept {
+                Some(state) => problem.bdf_solver::<NalgebraLU<f64>>(state),
+                None => problem.bdf::<NalgebraLU<f64>>(),
+            }
+            .map_err(|e| e.to_string())?;
+            s.set_stop_time(t1).map_err(|e| e.to_string())?;
+            loop {
+                let r = s.step().map_err(|e| e.to_string());
+                if failed.get().is_some() || bad.get().is_some() {
+                    return Err(String::new());
+                }
+                match r? {
+                    OdeSolverStopReason::InternalTimestep => {}
+                    OdeSolverStopReason::RootFound(tr, _) if nz > 0 => {
+                        let y = s.interpolate(tr).map_err(|e| e.to_string())?;
+                        return Ok((tr, true, y.clone_as_vec(), None));
+                    }
+                    OdeSolverStopReason::RootFound(..) => {}
+                    OdeSolverStopReason::TstopReached => {
+                        let y = s.state().y.clone_as_vec();
+                        return Ok((t1, false, y, Some(s.into_state())));
+                    }
+                }
+            }
+        })();
+        drop(problem);
+        if let Some(fl) = failed.get() {
+            self.time = fl.time;
+            self.status(fl.raw, fl.function)?;
+        }
+        if let Some((i, value, time)) = bad.get() {
+            return Err(self.me_bad_derivative(i, value, time, Solver::Bdf));
+        }
+        let (reached, root, y, state) = outcome.map_err(|e| {
+            self.failed = true;
+            solver_error(e)
+        })?;
+        self.me().bdf = state;
+        self.me_set_time(reached)?;
+        // SAFETY: valid component, nx values.
+        let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
+        if s != 0 {
+            self.status(s, "fmi2SetContinuousStates")?;
+        }
+        if root {
+            self.me_read_indicators(true)?;
+        }
+        Ok((reached, root))
+    }
+
+    /// After the FMU state was restored: the solver restarts from the FMU's states.
+    pub(super) fn me_restored(&mut self, next_event: Option<f64>) -> Result<()> {
+        let me = self.me();
+        me.bdf = None;
+        me.next_event = next_event;
+        self.me_read_indicators(true)
+    }
+
+    /// The next time event, kept with an FMU state (the FMU does not repeat it).
+    pub(super) fn me_next_event(&self) -> Option<f64> {
+        self.me.as_ref().and_then(|m| m.next_event)
+    }
+}
