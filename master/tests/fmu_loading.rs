@@ -103,7 +103,11 @@ fn malformed_xml_and_versions_inside_an_fmu() {
         ("modelDescription.xml", x.as_bytes()),
         ("binaries/linux64/Passthrough.so", &so),
     ]);
-    assert!(load_err(&b.path).contains("not a Co-Simulation FMU"));
+    let e = load_err(&b.path);
+    assert!(
+        e.contains("neither a Co-Simulation nor a Model Exchange FMU"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -142,15 +142,33 @@ fn fmi1_is_rejected_and_fmi3_parsed_by_its_rules() {
     assert!(parse(&xml).unwrap_err().contains("is not FMI 2.0"));
 }
 
+/// FMI 2.0 sections 2.2.1 and 3.3.1: a Model Exchange only description is read with its
+/// `<ModelExchange>` flags, the event indicators and the state derivatives; one with neither
+/// element is refused.
 #[test]
-fn missing_cosimulation_is_not_a_cs_fmu() {
-    let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g">
-  <ModelExchange modelIdentifier="m"/>
-  <ModelVariables/>
+fn model_exchange_only_descriptions_are_read() {
+    let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="m" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0"><Real/></ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="1"><Real derivative="1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Derivatives><Unknown index="2"/></Derivatives></ModelStructure>
 </fmiModelDescription>"#;
-    let e = parse(xml).unwrap_err();
-    assert!(e.contains("not a Co-Simulation FMU"), "{e}");
-    assert!(e.contains("Model Exchange"), "{e}");
+    let md = master::ModelDescription::parse(xml, std::path::Path::new("m.xml")).unwrap();
+    assert!(!md.has_co_simulation);
+    let me = md.model_exchange.as_ref().unwrap();
+    assert!(!me.needs_completed_integrator_step && me.can_get_and_set_fmu_state);
+    assert_eq!(md.co_simulation.model_identifier, "m");
+    assert!(md.co_simulation.can_get_and_set_fmu_state);
+    assert_eq!(md.number_of_event_indicators, 2);
+    assert_eq!(md.derivatives, vec![1]);
+    let e = parse(&xml.replace(r#"<ModelExchange modelIdentifier="m" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true"/>"#, ""))
+        .unwrap_err();
+    assert!(
+        e.contains("neither a Co-Simulation nor a Model Exchange FMU"),
+        "{e}"
+    );
 }
 
 #[test]

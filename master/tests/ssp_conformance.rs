@@ -543,8 +543,8 @@ fn unsupported_binding_and_component_attributes_are_refused() {
         ),
         (
             r#"source="Passthrough.fmu""#,
-            r#"source="Passthrough.fmu" implementation="ModelExchange""#,
-            "implementation=\"ModelExchange\" is not supported",
+            r#"source="Passthrough.fmu" implementation="ScheduledExecution""#,
+            "implementation=\"ScheduledExecution\" is not supported",
         ),
     ] {
         let e = err_of(&d.ssd(&body.replace(from, to)));

@@ -22,9 +22,8 @@ pub use me::{InterfaceType, MeOptions, Solver};
 pub struct FmuState {
     ptr: Fmi2FmuState,
     owner: usize,
-    /// Model Exchange: the next time event when the state was taken (the master's, not the
-    /// FMU's, to remember).
-    next_event: Option<f64>,
+    /// Model Exchange: what the master, not the FMU, remembers of the integration.
+    me: Option<me::MeMark>,
 }
 
 // SAFETY: an FMU state is an opaque token; it is only used through its owning instance.
@@ -697,7 +696,7 @@ impl Instance {
             return Ok(FmuState {
                 ptr: id as usize as Fmi2FmuState,
                 owner: self.owner_id(),
-                next_event: None,
+                me: None,
             });
         }
         if self.v3.is_some() {
@@ -716,7 +715,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
-            next_event: self.me_next_event(),
+            me: self.me_mark(),
         })
     }
 
@@ -739,7 +738,7 @@ impl Instance {
         let s = unsafe { f(self.c, state.ptr) };
         check!(self, "fmi2SetFMUstate", s);
         if self.me.is_some() {
-            self.me_restored(state.next_event)?;
+            self.me_restored(state.me)?;
         }
         Ok(())
     }
@@ -793,9 +792,8 @@ impl Instance {
         let s = unsafe { ser_f(self.c, state.ptr, buf.as_mut_ptr() as *mut Fmi2Byte, size) };
         check!(self, "fmi2SerializeFMUstate", s);
         if self.me.is_some() {
-            // The next time event travels with the FMU's bytes: a flag and the time.
-            buf.push(state.next_event.is_some() as u8);
-            buf.extend_from_slice(&state.next_event.unwrap_or(0.0).to_le_bytes());
+            // The integration's mark travels with the FMU's bytes.
+            buf.extend_from_slice(&state.me.unwrap_or_default().to_bytes());
         }
         Ok(buf)
     }
@@ -807,7 +805,7 @@ impl Instance {
             return Ok(FmuState {
                 ptr: id as usize as Fmi2FmuState,
                 owner: self.owner_id(),
-                next_event: None,
+                me: None,
             });
         }
         if self.v3.is_some() {
@@ -818,11 +816,10 @@ impl Instance {
             .fns()
             .de_serialize_fmu_state
             .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
-        let (bytes, next_event) = match self.me.is_some() {
-            true if bytes.len() >= 9 => {
-                let (fmu, tail) = bytes.split_at(bytes.len() - 9);
-                let t = f64::from_le_bytes(tail[1..].try_into().expect("8 bytes"));
-                (fmu, (tail[0] != 0).then_some(t))
+        let (bytes, mark) = match self.me.is_some() {
+            true if bytes.len() >= me::MeMark::BYTES => {
+                let (fmu, tail) = bytes.split_at(bytes.len() - me::MeMark::BYTES);
+                (fmu, Some(me::MeMark::from_bytes(tail)))
             }
             _ => (bytes, None),
         };
@@ -841,7 +838,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
-            next_event,
+            me: mark,
         })
     }
 

@@ -837,7 +837,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
-            next_event: None,
+            me: None,
         })
     }
 
@@ -886,7 +886,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
-            next_event: None,
+            me: None,
         })
     }
 

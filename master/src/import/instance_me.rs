@@ -98,6 +98,43 @@ pub(super) struct Me {
     /// The BDF history, kept across communication steps; `None` after an event (or a
     /// restored FMU state): the next step starts afresh from the FMU's states.
     bdf: Option<BdfState<V>>,
+    /// Solver histories kept for FMU states ([`MeMark::solver`]), the newest last.
+    saved: Vec<(u64, BdfState<V>)>,
+    next_id: u64,
+}
+
+/// How many solver histories an instance keeps for its FMU states; restoring an older one
+/// restarts the solver (a result within the tolerance, not bit for bit).
+const KEPT_HISTORIES: usize = 64;
+
+/// What an FMU state of a Model Exchange instance carries besides the FMU's own state: the
+/// next time event and the solver's history.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(super) struct MeMark {
+    next_event: Option<f64>,
+    /// Key of the solver history in `Me::saved` (0: none).
+    solver: u64,
+}
+
+impl MeMark {
+    /// Its size appended to serialized FMU bytes.
+    pub(super) const BYTES: usize = 17;
+
+    pub(super) fn to_bytes(self) -> [u8; Self::BYTES] {
+        let mut b = [0u8; Self::BYTES];
+        b[0] = self.next_event.is_some() as u8;
+        b[1..9].copy_from_slice(&self.next_event.unwrap_or(0.0).to_le_bytes());
+        b[9..].copy_from_slice(&self.solver.to_le_bytes());
+        b
+    }
+
+    pub(super) fn from_bytes(b: &[u8]) -> MeMark {
+        let t = f64::from_le_bytes(b[1..9].try_into().expect("8 bytes"));
+        MeMark {
+            next_event: (b[0] != 0).then_some(t),
+            solver: u64::from_le_bytes(b[9..17].try_into().expect("8 bytes")),
+        }
+    }
 }
 
 impl Me {
@@ -143,6 +180,8 @@ impl Instance {
                 .as_ref()
                 .is_none_or(|m| m.needs_completed_integrator_step),
             bdf: None,
+            saved: Vec::new(),
+            next_id: 1,
         }));
     }
 
@@ -541,16 +580,38 @@ impl Instance {
         Ok((reached, root))
     }
 
-    /// After the FMU state was restored: the solver restarts from the FMU's states.
-    pub(super) fn me_restored(&mut self, next_event: Option<f64>) -> Result<()> {
+    /// After the FMU state was restored: the next time event and the solver history of the
+    /// mark (a restart from the FMU's states if the history is gone).
+    pub(super) fn me_restored(&mut self, mark: Option<MeMark>) -> Result<()> {
+        let mark = mark.unwrap_or_default();
         let me = self.me();
-        me.bdf = None;
-        me.next_event = next_event;
+        me.next_event = mark.next_event;
+        me.bdf = me
+            .saved
+            .iter()
+            .find(|(id, _)| *id == mark.solver && mark.solver != 0)
+            .map(|(_, s)| s.clone());
         self.me_read_indicators(true)
     }
 
-    /// The next time event, kept with an FMU state (the FMU does not repeat it).
-    pub(super) fn me_next_event(&self) -> Option<f64> {
-        self.me.as_ref().and_then(|m| m.next_event)
+    /// The mark of an FMU state taken now (its solver history kept).
+    pub(super) fn me_mark(&mut self) -> Option<MeMark> {
+        let me = self.me.as_deref_mut()?;
+        let solver = match &me.bdf {
+            Some(s) => {
+                let id = me.next_id;
+                me.next_id += 1;
+                if me.saved.len() == KEPT_HISTORIES {
+                    me.saved.remove(0);
+                }
+                me.saved.push((id, s.clone()));
+                id
+            }
+            None => 0,
+        };
+        Some(MeMark {
+            next_event: me.next_event,
+            solver,
+        })
     }
 }

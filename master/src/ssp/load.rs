@@ -210,6 +210,9 @@ pub fn load_with(
             fmus.insert(r.fmu.display().to_string(), fmu.clone());
             comp_fmu.insert(c.name.clone(), fmu.clone());
             builder.component(&c.name, fmu.clone());
+            if let Some(t) = c.implementation {
+                builder.component_interface(&c.name, t);
+            }
             bind_parameters(&mut builder, &kept, &fmu, &mut unresolved)?;
             continue;
         }
@@ -235,6 +238,9 @@ pub fn load_with(
         check_connectors(c, &fmu)?;
         comp_fmu.insert(c.name.clone(), fmu.clone());
         builder.component(&c.name, fmu.clone());
+        if let Some(t) = c.implementation {
+            builder.component_interface(&c.name, t);
+        }
         bind_parameters(&mut builder, c, &fmu, &mut unresolved)?;
     }
     let ignored = IgnoredParameters::group(unresolved);

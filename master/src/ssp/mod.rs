@@ -219,6 +219,8 @@ pub struct SsdComponent {
     /// Parameter values from its bindings, the bindings of the systems around it and
     /// system parameter connectors connected to it, in the order they apply (later wins).
     pub parameters: Vec<SsdParameter>,
+    /// `implementation` (SSP 1.0 section 5.3.2): `None` for "any" (or none given).
+    pub implementation: Option<crate::InterfaceType>,
     pub line: usize,
 }
 

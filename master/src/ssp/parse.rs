@@ -272,15 +272,17 @@ impl P<'_> {
                 ));
             }
         }
-        // SSP 1.0 section 5.3.2: this master runs FMUs as Co-Simulation.
-        if let Some(i) = el.attr("implementation") {
-            if i != "any" && i != "CoSimulation" {
-                return Err(self.err(
+        // SSP 1.0 section 5.3.2: CoSimulation, ModelExchange (integrated by the master between
+        // communication points) or any; ScheduledExecution is FMI 3.0's.
+        let implementation = match el.attr("implementation") {
+            None | Some("any") => None,
+            Some(i) => Some(crate::InterfaceType::from_name(i).ok_or_else(|| {
+                self.err(
                     el.line,
-                    format!("component {name}: implementation=\"{i}\" is not supported (only CoSimulation)"),
-                ));
-            }
-        }
+                    format!("component {name}: implementation=\"{i}\" is not supported (only CoSimulation, ModelExchange or any)"),
+                )
+            })?),
+        };
         let mut connectors = Vec::new();
         if let Some(cs) = el.child("Connectors") {
             for c in cs.children_named("Connector") {
@@ -303,6 +305,7 @@ impl P<'_> {
             source,
             connectors,
             parameters,
+            implementation,
             line: el.line,
         })
     }

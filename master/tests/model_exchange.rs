@@ -1,0 +1,294 @@
+//! FMI 2.0 Model Exchange import: the C test FMUs of tests/test_fmu_me_c (`cargo xtask
+//! fmus-me-c` → target/fmu-me-test), each with an exact solution or known event times, and
+//! each checking every call against the ME state machine (FMI 2.0 section 3.2.3: a call in a
+//! wrong state is fmi2Error with a log line naming it).
+
+mod common;
+use common::*;
+use master::{
+    Error, Fmu, InterfaceType, LogLevel, MeOptions, Recorder, Results, RunEnd, SimulateOptions,
+    Simulation, Solver, SystemBuilder,
+};
+use std::path::PathBuf;
+
+fn me_fmu(id: &str) -> PathBuf {
+    let p = workspace().join(format!("target/fmu-me-test/{id}.fmu"));
+    assert!(
+        p.is_file(),
+        "{} is missing: run `cargo xtask fmus-me-c`",
+        p.display()
+    );
+    p
+}
+
+fn opts(solver: Solver, starts: &[&str]) -> SimulateOptions {
+    SimulateOptions {
+        model_exchange: MeOptions {
+            solver,
+            ..Default::default()
+        },
+        start_values: starts.iter().map(|s| s.to_string()).collect(),
+        ..Default::default()
+    }
+}
+
+/// Runs `id` to its stop time: the rows, and the end (or the error).
+fn run(id: &str, o: &SimulateOptions) -> (Results, Result<RunEnd, Error>) {
+    let mut sim = Simulation::prepare(&me_fmu(id), o).unwrap();
+    let mut r = Results::new();
+    let end = sim.run(&mut r, None);
+    (r, end)
+}
+
+fn col(r: &Results, name: &str) -> Vec<f64> {
+    r.column(name).unwrap_or_else(|| panic!("no column {name}"))
+}
+
+#[test]
+fn decay_with_bdf_is_within_the_tolerance_of_the_exact_solution() {
+    let mut o = opts(Solver::Bdf, &[]);
+    o.tolerance = Some(1e-8);
+    let (r, end) = run("Decay", &o);
+    assert_eq!(end.unwrap(), RunEnd::Completed);
+    let (t, x) = (r.times(), col(&r, "x"));
+    assert_eq!(t.len(), 201);
+    for (t, x) in t.iter().zip(&x) {
+        assert!((x - (-t).exp()).abs() < 1e-6, "x({t}) = {x}");
+    }
+}
+
+#[test]
+fn euler_is_one_explicit_euler_step_per_communication_step() {
+    let (r, end) = run("Decay", &opts(Solver::Euler, &[]));
+    assert_eq!(end.unwrap(), RunEnd::Completed);
+    // x += dt * (-k x) with dt the difference of the communication points, bit for bit
+    // (fmpy's ForwardEuler: x += dt * dx, dt = tNext - t).
+    let t = r.times();
+    let mut x = 1.0f64;
+    for (i, got) in col(&r, "x").iter().enumerate() {
+        assert_eq!(*got, x, "row {i}");
+        if i + 1 < t.len() {
+            x += (t[i + 1] - t[i]) * -x;
+        }
+    }
+}
+
+/// State events: each bounce located by root finding. After the first impact at
+/// t1 = sqrt(2 h0 / g) the velocity is exactly e g t1 - g (t - t1) until the second one.
+#[test]
+fn bouncing_ball_impact_is_found_within_1e_6() {
+    let mut o = opts(Solver::Bdf, &[]);
+    o.tolerance = Some(1e-8);
+    let (r, end) = run("BouncingBall", &o);
+    assert_eq!(end.unwrap(), RunEnd::Completed);
+    let (g, e) = (9.81f64, 0.7f64);
+    let t1 = (2.0 / g).sqrt();
+    let t2 = t1 + 2.0 * e * g * t1 / g;
+    let (t, v) = (r.times(), col(&r, "v"));
+    let mut checked = 0;
+    for (t, v) in t.iter().zip(&v) {
+        if *t > t1 + 0.01 && *t < t2 - 0.01 {
+            let impact = (v / g + t) / (1.0 + e);
+            assert!(
+                (impact - t1).abs() < 1e-6,
+                "impact from v({t}) = {v}: {impact}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 50, "{checked} rows between the first two impacts");
+    // The ball never falls through the ground by more than the tolerance.
+    assert!(col(&r, "h").iter().all(|h| *h > -1e-6));
+}
+
+/// Time events (nextEventTime): x(n T) = (1 - k T)^n for both solvers.
+#[test]
+fn sampled_system_takes_its_samples_at_the_time_events() {
+    for solver in [Solver::Euler, Solver::Bdf] {
+        let (r, end) = run("Sampled", &opts(solver, &[]));
+        assert_eq!(end.unwrap(), RunEnd::Completed);
+        let (t, x) = (r.times(), col(&r, "x"));
+        for (t, x) in t.iter().zip(&x) {
+            let n = (t / 0.1).round();
+            if (t - n * 0.1).abs() < 1e-12 {
+                let exact = 0.9f64.powi(n as i32);
+                assert!(
+                    (x - exact).abs() < 1e-9,
+                    "{solver:?}: x({t}) = {x}, not {exact}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn robertson_with_bdf_conserves_mass_and_stays_positive() {
+    let mut o = opts(Solver::Bdf, &[]);
+    o.tolerance = Some(1e-6);
+    let (r, end) = run("Robertson", &o);
+    assert_eq!(end.unwrap(), RunEnd::Completed);
+    let (y1, y2, y3) = (col(&r, "y1"), col(&r, "y2"), col(&r, "y3"));
+    for i in 0..y1.len() {
+        assert!((y1[i] + y2[i] + y3[i] - 1.0).abs() < 1e-6, "row {i}");
+        assert!(y2[i] > -1e-8, "row {i}: y2 = {}", y2[i]);
+    }
+    // The classic reference value y1(10) = 0.8413... (tolerance-limited).
+    assert!((y1.last().unwrap() - 0.841_3).abs() < 1e-3);
+}
+
+/// FMI 2.0 section 3.2.2: terminateSimulation in the event iteration ends the run normally,
+/// the row at that time kept.
+#[test]
+fn terminate_simulation_ends_the_run_at_the_event() {
+    for solver in [Solver::Euler, Solver::Bdf] {
+        let (r, end) = run("TerminateME", &opts(solver, &[]));
+        match end.unwrap() {
+            RunEnd::Terminated(m) => assert!(
+                m.contains("t = 0.5") && m.contains("fmi2NewDiscreteStates"),
+                "{m}"
+            ),
+            e => panic!("{e:?}"),
+        }
+        assert_eq!(*r.times().last().unwrap(), 0.5);
+    }
+}
+
+#[test]
+fn an_event_iteration_that_never_converges_is_a_named_error_with_the_rows_before() {
+    let (r, end) = run("NoConverge", &opts(Solver::Bdf, &[]));
+    let e = end.unwrap_err().to_string();
+    assert!(
+        e.contains("NoConverge")
+            && e.contains("t = 0.3")
+            && e.contains("fmi2NewDiscreteStates")
+            && e.contains("did not converge"),
+        "{e}"
+    );
+    assert!((r.times().last().unwrap() - 0.29).abs() < 1e-12);
+}
+
+#[test]
+fn a_nan_derivative_is_a_named_error_for_both_solvers() {
+    for (solver, name) in [(Solver::Euler, "Euler"), (Solver::Bdf, "BDF")] {
+        let (r, end) = run("Decay", &opts(solver, &["nan_at=0.5"]));
+        let e = end.unwrap_err().to_string();
+        assert!(
+            e.contains("Decay")
+                && e.contains(name)
+                && e.contains("der(x) = NaN")
+                && e.contains("t = 0.5"),
+            "{e}"
+        );
+        assert!(*r.times().last().unwrap() >= 0.49);
+    }
+}
+
+/// FMI 2.0 section 3.2.3: the test FMU refuses a call in the wrong state with fmi2Error, and
+/// the master's error names the call (integrating before initialization here).
+#[test]
+fn a_call_in_the_wrong_state_fails_with_its_name() {
+    let fmu = Fmu::load(&me_fmu("Decay")).unwrap();
+    let mut inst = fmu
+        .instantiate_me("decay", LogLevel::Quiet, MeOptions::default())
+        .unwrap();
+    assert!(inst.is_model_exchange());
+    let e = inst.do_step(0.0, 0.1).unwrap_err().to_string();
+    assert!(
+        e.contains("fmi2GetContinuousStates") && e.contains("not allowed in Instantiated"),
+        "{e}"
+    );
+}
+
+#[test]
+fn interfaces_are_chosen_by_name_or_refused_by_name() {
+    // A Co-Simulation only FMU asked for Model Exchange.
+    let mut o = opts(Solver::Bdf, &[]);
+    o.interface_type = Some(InterfaceType::ModelExchange);
+    let e = Simulation::prepare(&passthrough(), &o)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not a Model Exchange FMU"), "{e}");
+    // A Model Exchange only FMU asked for Co-Simulation.
+    o.interface_type = Some(InterfaceType::CoSimulation);
+    let e = Simulation::prepare(&me_fmu("Decay"), &o)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no <CoSimulation> element"), "{e}");
+}
+
+/// A snapshot restores the FMU and the integrator (the next time event included): the steps
+/// after a restore repeat those after the save, value for value.
+#[test]
+fn snapshots_restore_the_integration() {
+    for (id, solver) in [
+        ("BouncingBall", Solver::Bdf),
+        ("Sampled", Solver::Bdf),
+        ("Sampled", Solver::Euler),
+    ] {
+        let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu(id)).unwrap());
+        b.model_exchange(MeOptions {
+            solver,
+            ..Default::default()
+        });
+        let mut sys = b.build().unwrap();
+        sys.run_steps(37).unwrap();
+        let snap = sys.save_state().unwrap();
+        let mut first = Results::new();
+        first.start(sys.columns()).unwrap();
+        for _ in 0..60 {
+            sys.step().unwrap();
+            sys.record(&mut first).unwrap();
+        }
+        sys.restore_state(&snap).unwrap();
+        let mut again = Results::new();
+        again.start(sys.columns()).unwrap();
+        for _ in 0..60 {
+            sys.step().unwrap();
+            sys.record(&mut again).unwrap();
+        }
+        let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
+        assert_eq!(a, b, "{id} {solver:?}");
+    }
+}
+
+/// SSP 1.0 section 5.3.2: a component with implementation="ModelExchange" is integrated by
+/// the master between communication points, next to a Co-Simulation one.
+#[test]
+fn an_ssp_component_runs_as_model_exchange() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(me_fmu("Sampled"), dir.path().join("Sampled.fmu")).unwrap();
+    std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
+    let ssd = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="mixed">
+  <ssd:System name="sys">
+    <ssd:Elements>
+      <ssd:Component name="s" source="Sampled.fmu" implementation="ModelExchange">
+        <ssd:Connectors><ssd:Connector name="x" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="p" source="Passthrough.fmu" implementation="CoSimulation">
+        <ssd:Connectors><ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="s" startConnector="x" endElement="p" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+</ssd:SystemStructureDescription>
+"#;
+    let path = dir.path().join("mixed.ssd");
+    std::fs::write(&path, ssd).unwrap();
+    let mut o = opts(Solver::Bdf, &[]);
+    o.step_size = Some(0.1);
+    o.record = Some(master::RecordSelection::parse("s.x,p.u"));
+    let mut sim = Simulation::prepare(&path, &o).unwrap();
+    let mut r = Results::new();
+    assert_eq!(sim.run(&mut r, None).unwrap(), RunEnd::Completed);
+    let x = col(&r, "s.x");
+    for (n, x) in x.iter().enumerate() {
+        assert!((x - 0.9f64.powi(n as i32)).abs() < 1e-9, "s.x row {n}: {x}");
+    }
+    // The Co-Simulation component got the Model Exchange one's output (Jacobi: a step late).
+    let u = col(&r, "p.u");
+    assert_eq!(u[5], x[4]);
+}
