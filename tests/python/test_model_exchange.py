@@ -1,0 +1,118 @@
+"""`master simulate --interface-type ModelExchange` against fmpy.simulate_fmu(fmi_type="ModelExchange"), the
+independent referee, on the C test FMUs of tests/test_fmu_me_c (built by `cargo xtask fmus` into
+target/fmu-me-test; each checks every call against the FMI 2.0 ME state machine, section 3.2.3).
+
+- Euler: fmpy's ForwardEuler steps from output point to output point (cut at time events) in the order
+  get x, get dx, x + dt dx, set x, get z, fmi2SetTime; ours does the same, so the rows are the same bit for bit.
+- Variable step: fmpy's CVode and our BDF (diffsol) at rtol 1e-6 are each within the tolerance of a reference at
+  rtol 1e-10 (fmpy's CVode), and so are the bounce times of the ball.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+import xcheck
+from conftest import TARGET
+
+ME_DIR = TARGET / "fmu-me-test"
+IDS = ["Decay", "BouncingBall", "Sampled", "Robertson", "VanDerPol", "TerminateME", "NoConverge"]
+
+
+def me_fmu(name):
+    return xcheck.need(ME_DIR / f"{name}.fmu", f"the Model Exchange test FMU {name}")
+
+
+def ours(tmp_path, name, *extra):
+    return xcheck.master_simulate(me_fmu(name), tmp_path / f"{name}.csv", "--interface-type", "ModelExchange",
+                                  "-q", *extra)
+
+
+def theirs(name, **kw):
+    return simulate_fmu(str(me_fmu(name)), fmi_type="ModelExchange", record_events=False, **kw)
+
+
+@pytest.mark.parametrize("name", IDS)
+def test_fmpy_validation_reports_nothing(name):
+    assert validate_fmu(str(me_fmu(name))) == []
+
+
+@pytest.mark.parametrize("name", ["Decay", "BouncingBall", "Sampled", "VanDerPol", "TerminateME"])
+def test_euler_rows_are_fmpys_bit_for_bit(tmp_path, name):
+    ref = theirs(name, solver="Euler", step_size=0.01, output_interval=0.01)
+    got = ours(tmp_path, name, "--solver", "euler", "--step-size", "0.01")
+    columns = [c for c in ref.dtype.names if c != "time"]
+    if name == "TerminateME":
+        # fmpy ends the loop at the terminating event before it records that point; ours keeps the row at the
+        # time the FMU ended the run (as for Co-Simulation FMUs that terminate), one row more.
+        assert len(got["time"]) == len(ref) + 1 and got["time"][-1] == 0.5
+    else:
+        assert len(got["time"]) == len(ref)
+    xcheck.assert_bit_identical(got, {c: list(ref[c]) for c in ref.dtype.names}, columns, "master", "fmpy")
+
+
+def reference(name, **kw):
+    return theirs(name, solver="CVode", relative_tolerance=1e-10, output_interval=0.01, **kw)
+
+
+@pytest.mark.parametrize("name", ["Decay", "BouncingBall", "Sampled", "Robertson", "VanDerPol"])
+def test_bdf_is_within_the_tolerance_of_a_tight_reference_as_fmpys_cvode(tmp_path, name):
+    ref = reference(name)
+    cv = theirs(name, solver="CVode", relative_tolerance=1e-6, output_interval=0.01)
+    got = ours(tmp_path, name, "--solver", "cvode", "--relative-tolerance", "1e-6", "--step-size", "0.01")
+    assert len(got["time"]) == len(ref) == len(cv)
+    worst = {"master": 0.0, "fmpy CVode": 0.0}
+    for c in ref.dtype.names[1:]:
+        scale = max(1.0, float(np.max(np.abs(ref[c]))))
+        worst["master"] = max(worst["master"], float(np.max(np.abs(np.array(got[c]) - ref[c]))) / scale)
+        worst["fmpy CVode"] = max(worst["fmpy CVode"], float(np.max(np.abs(cv[c] - ref[c]))) / scale)
+    # A global error of a few hundred times the local tolerance (the bouncing ball's error grows at each
+    # impact); fmpy's CVode at the same tolerance is the yardstick.
+    assert worst["master"] < 1e-3 and worst["master"] < 20 * max(worst["fmpy CVode"], 1e-6), worst
+
+
+def impacts(t, v):
+    """The first row after each bounce (where v jumps up)."""
+    return [i for i in range(1, len(t)) if v[i] > v[i - 1] + 1e-3]
+
+
+def test_bouncing_ball_impact_times_match_the_reference_within_1e_6(tmp_path):
+    g, e = 9.81, 0.7
+    got = ours(tmp_path, "BouncingBall", "--solver", "cvode", "--relative-tolerance", "1e-8", "--step-size",
+               "0.01")
+    # The exact impacts: t1 = sqrt(2 h0 / g), then flights of 2 e^k v1 / g.
+    t1 = math.sqrt(2 / g)
+    exact = [t1]
+    for k in range(1, 4):
+        exact.append(exact[-1] + 2 * e ** k * g * t1 / g)
+    t, v = got["time"], got["v"]
+    rows = impacts(t, v)
+    assert len(rows) >= 4, rows
+    # After impact k (speed up: e^k v1) v is linear: v(t) = e^k g t1 - g (t - t_k), so t_k = t + v/g - e^k t1.
+    for k, i in enumerate(rows[:4]):
+        t_k = t[i] + v[i] / g - e ** (k + 1) * t1
+        assert abs(t_k - exact[k]) < 1e-6, (k, t_k, exact[k])
+
+
+def test_non_converging_event_iteration_is_one_error_line_with_the_rows_before(tmp_path):
+    out = tmp_path / "nc.csv"
+    p = xcheck.run_master(["simulate", me_fmu("NoConverge"), "--output", out], check=False)
+    assert p.returncode == 1
+    lines = [line for line in p.stderr.splitlines() if line.startswith("error:")]
+    assert len(lines) == 1 and "NoConverge" in lines[0] and "t = 0.3" in lines[0] \
+        and "fmi2NewDiscreteStates" in lines[0], p.stderr
+    rows = xcheck.read_csv(out)
+    assert abs(rows["time"][-1] - 0.29) < 1e-12
+
+
+def test_nan_derivative_is_one_error_line_naming_it(tmp_path):
+    out = tmp_path / "nan.csv"
+    p = xcheck.run_master(["simulate", me_fmu("Decay"), "--start-value", "nan_at=0.5", "--solver", "euler",
+                           "--output", out], check=False)
+    assert p.returncode == 1
+    assert "error: Decay: solver Euler: der(x) = NaN at t = 0.51 (fmi2GetDerivatives)" in p.stderr, p.stderr
+    # The row at 0.51 came from the derivative at 0.5 (finite); the one at 0.51 is NaN.
+    assert xcheck.read_csv(out)["time"][-1] == 0.51
