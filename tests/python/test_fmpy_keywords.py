@@ -100,12 +100,12 @@ def test_logger_gets_what_fmpys_logger_gets(venv, tmp_path):
     assert r["ours"] == r["theirs"], r
 
 
-def test_fmpys_other_keywords_and_model_exchange_are_refused_by_name(venv, tmp_path):
+def test_fmpys_other_keywords_and_model_exchange_of_a_cs_fmu_are_refused_by_name(venv, tmp_path):
     r = json_py(venv, """
         import json, gos_fmi
         f = gos_fmi.fmu("Homeokinesis1")
         out = {}
-        for kw in ("solver", "visible", "fmi_call_logger", "model_description", "fmu_instance",
+        for kw in ("visible", "fmi_call_logger", "model_description", "fmu_instance",
                    "set_input_derivatives", "remote_platform", "early_return_allowed", "use_event_mode",
                    "initialize", "terminate", "fmu_state", "set_stop_time", "no_such_keyword"):
             for where, call in (("simulate", gos_fmi.simulate), ("System", gos_fmi.System)):
@@ -116,8 +116,12 @@ def test_fmpys_other_keywords_and_model_exchange_are_refused_by_name(venv, tmp_p
                     out[f"{where} {kw}"] = "TypeError" if kw in str(e) else str(e)
         try:
             gos_fmi.simulate(f, fmi_type="ModelExchange")
-        except ValueError as e:
+        except gos_fmi.MasterError as e:
             out["ModelExchange"] = str(e)
+        try:
+            gos_fmi.simulate(f, solver="RK45")
+        except ValueError as e:
+            out["solver"] = str(e)
         try:
             gos_fmi.simulate(f, False, 0.0, 1.0, "CVode")   # fmpy's fifth positional is its solver
         except TypeError as e:
@@ -125,7 +129,8 @@ def test_fmpys_other_keywords_and_model_exchange_are_refused_by_name(venv, tmp_p
         out["fmpy's four positions"] = len(gos_fmi.simulate(f, False, 0.0, 1.0))
         print(json.dumps(out))
     """, cwd=tmp_path)
-    assert r.pop("ModelExchange") == "fmi_type='ModelExchange': this master runs Co-Simulation only"
+    assert "not a Model Exchange FMU (no <ModelExchange> element)" in r.pop("ModelExchange")
+    assert r.pop("solver") == "solver must be 'CVode' or 'Euler', not 'RK45'"
     assert r.pop("positional") == "TypeError"
     assert r.pop("fmpy's four positions") == 11
     assert set(r.values()) == {"TypeError"}, r

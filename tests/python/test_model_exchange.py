@@ -16,6 +16,7 @@ from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 import xcheck
+from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 from conftest import TARGET
 
 ME_DIR = TARGET / "fmu-me-test"
@@ -116,3 +117,25 @@ def test_nan_derivative_is_one_error_line_naming_it(tmp_path):
     assert "error: Decay: solver Euler: der(x) = NaN at t = 0.51 (fmi2GetDerivatives)" in p.stderr, p.stderr
     # The row at 0.51 came from the derivative at 0.5 (finite); the one at 0.51 is NaN.
     assert xcheck.read_csv(out)["time"][-1] == 0.51
+
+
+def test_python_simulate_is_fmpys_model_exchange_run(venv, tmp_path):
+    """gos_fmi.simulate(fmi_type="ModelExchange", solver="Euler") returns fmpy.simulate_fmu's array, field for
+    field and bit for bit; with CVode both are within 1e-4 of each other (rtol 1e-6); an ME-only FMU runs as
+    Model Exchange without fmi_type."""
+    r = json_py(venv, """
+        import json, sys, numpy as np, fmpy, gos_fmi
+        f = sys.argv[1]
+        kw = dict(stop_time=1.0, step_size=0.01, record_events=False)
+        ours = gos_fmi.simulate(f, fmi_type="ModelExchange", solver="Euler", **kw)
+        theirs = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", **kw)
+        cv = gos_fmi.simulate(f, solver="CVode", relative_tolerance=1e-6, **kw)
+        ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6, **kw)
+        print(json.dumps({"names": [ours.dtype.names, theirs.dtype.names],
+                          "same": bool(ours.tobytes() == theirs.tobytes()),
+                          "rows": [len(ours), len(theirs), len(cv)],
+                          "cvode": float(max(np.max(np.abs(cv[c] - ref[c])) for c in ("h", "v")))}))
+    """, str(me_fmu("BouncingBall")), cwd=tmp_path)
+    assert r["names"][0] == r["names"][1] == ["time", "h", "v"], r
+    assert r["same"] and r["rows"] == [101, 101, 101], r
+    assert r["cvode"] < 1e-4, r

@@ -27,6 +27,10 @@ pub struct RunArgs {
     pub algorithm: Option<String>,
     pub order: Option<Vec<String>>,
     pub relative_tolerance: Option<f64>,
+    /// `"CoSimulation"`, `"ModelExchange"` or none (fmpy's `fmi_type`).
+    pub fmi_type: Option<String>,
+    /// The Model Exchange solver: `"CVode"` (the BDF of diffsol) or `"Euler"` (fmpy's names).
+    pub solver: Option<String>,
     pub replace: Vec<(String, PathBuf)>,
     /// `"quiet"`, `"normal"` or `"verbose"` (the FMUs' debug logging on).
     pub log_level: String,
@@ -64,7 +68,26 @@ impl RunArgs {
                 )))
             }
         };
+        let interface_type = match self.fmi_type.as_deref() {
+            None => None,
+            Some(t) => Some(master::InterfaceType::from_name(t).ok_or_else(|| {
+                PyValueError::new_err(format!(
+                    "fmi_type must be 'CoSimulation' or 'ModelExchange', not {t:?}"
+                ))
+            })?),
+        };
+        let solver = match self.solver.as_deref() {
+            None => master::Solver::default(),
+            Some(s) => master::Solver::from_name(s).ok_or_else(|| {
+                PyValueError::new_err(format!("solver must be 'CVode' or 'Euler', not {s:?}"))
+            })?,
+        };
         Ok(SimulateOptions {
+            interface_type,
+            model_exchange: master::MeOptions {
+                solver,
+                ..Default::default()
+            },
             start_time: self.start_time,
             stop_time: self.stop_time,
             step_size: self.step_size,

@@ -18,8 +18,8 @@ pub mod model_description3;
 
 pub(crate) use archive::unzip;
 pub use archive::{parse_size, remove_unpacked, LoadOptions, DEFAULT_UNPACK_LIMIT};
-pub(crate) use functions::missing_functions;
-pub use functions::{Fmi2Functions, MissingSymbol};
+pub(crate) use functions::{missing_functions, CO_SIMULATION_FUNCTIONS};
+pub use functions::{Fmi2Functions, Fmi2MeFunctions, MissingSymbol};
 pub use functions3::Fmi3Functions;
 pub use instance::{FmuState, Instance, InterfaceType, MeOptions, Solver};
 pub use load::{preload_library, preloaded, Fmu};

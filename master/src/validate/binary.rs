@@ -35,6 +35,7 @@ pub fn validate_fmu(path: &Path) -> Vec<String> {
             .ok()
             .and_then(|r| {
                 r.child("CoSimulation")
+                    .or(r.child("ModelExchange"))
                     .and_then(|c| c.attr("modelIdentifier").map(str::to_string))
             })
     };
@@ -138,13 +139,20 @@ pub fn validate_fmu(path: &Path) -> Vec<String> {
         binary3::check_binary3(&so, &xml, resources.as_deref(), md_ok, &mut p);
         return p;
     }
-    let binary_ok = check_binary(&so, &mut p);
+    // A Model Exchange only FMU (FMI 2.0 section 3) exports the common and the ME functions.
+    let me_only = xmltree::parse(&xml, Path::new("modelDescription.xml"))
+        .is_ok_and(|r| r.child("CoSimulation").is_none() && r.child("ModelExchange").is_some());
+    let binary_ok = check_binary(&so, me_only, &mut p);
     let md_ok = p.is_empty();
     if binary_ok && md_ok {
         // The master's own loader: unpacks, loads, and instantiates with the GUID.
         match Fmu::load(path) {
             Err(e) => p.push(format!("loading as a master would: {e}")),
-            Ok(fmu) => match fmu.instantiate("validate", LogLevel::Quiet) {
+            Ok(fmu) => match if me_only {
+                fmu.instantiate_me("validate", LogLevel::Quiet, Default::default())
+            } else {
+                fmu.instantiate("validate", LogLevel::Quiet)
+            } {
                 Ok(inst) => drop(inst),
                 Err(e) => p.push(format!(
                     "fmi2Instantiate with the model description's GUID failed: {e}"
@@ -156,7 +164,7 @@ pub fn validate_fmu(path: &Path) -> Vec<String> {
 }
 
 /// The binary's exported functions and version strings; true if instantiation can be tried.
-fn check_binary(so: &Path, p: &mut Vec<String>) -> bool {
+fn check_binary(so: &Path, me_only: bool, p: &mut Vec<String>) -> bool {
     // SAFETY: loading an FMU binary runs its initialisers, as any master does.
     let lib = match unsafe { libloading::Library::new(so) } {
         Ok(l) => l,
@@ -176,7 +184,14 @@ fn check_binary(so: &Path, p: &mut Vec<String>) -> bool {
         }
     };
     // Every function must be exported, supported or not (FMI 2.0 sections 2.1 and 4.2).
-    let missing = crate::import::missing_functions(&lib);
+    let mut missing = crate::import::missing_functions(&lib);
+    if me_only {
+        missing.retain(|f| !crate::import::CO_SIMULATION_FUNCTIONS.contains(f));
+        missing.extend(crate::import::Fmi2MeFunctions::NAMES.iter().filter(|f| {
+            // SAFETY: only looked up, never called through this type.
+            unsafe { lib.get::<unsafe extern "C" fn()>(format!("{f}\0").as_bytes()) }.is_err()
+        }));
+    }
     if !missing.is_empty() {
         p.push(format!(
             "the binary does not export {} (FMI 2.0 requires every function, supported or not)",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import math
 import os
 import pathlib
 import re
@@ -140,9 +141,9 @@ def _replace(value: Mapping | None) -> list[tuple[str, str]]:
     return [(str(c), _path(f"replace[{c!r}]", f)) for c, f in value.items()]
 
 
-# fmpy.simulate_fmu's keywords for what this master does not do (Model Exchange solvers, FMI
-# call plumbing, instances made elsewhere): given, they are a TypeError naming them, never ignored.
-_FMPY_NOT_HERE = ("solver", "visible", "fmi_call_logger", "model_description", "fmu_instance",
+# fmpy.simulate_fmu's keywords for what this master does not do (FMI call plumbing,
+# instances made elsewhere): given, they are a TypeError naming them, never ignored.
+_FMPY_NOT_HERE = ("visible", "fmi_call_logger", "model_description", "fmu_instance",
                   "set_input_derivatives", "remote_platform", "early_return_allowed", "use_event_mode",
                   "initialize", "terminate", "fmu_state", "set_stop_time")
 
@@ -158,26 +159,31 @@ def _refuse_fmpy_only(extra: Mapping[str, Any], where: str) -> None:
         return
     names = ", ".join(sorted(extra))
     known = [n for n in extra if n in _FMPY_NOT_HERE]
-    why = (" (fmpy.simulate_fmu's, for what this master does not do: Model Exchange solvers, FMI call "
-           "logging, instances made elsewhere)") if known else ""
+    why = (" (fmpy.simulate_fmu's, for what this master does not do: FMI call logging, instances made "
+           "elsewhere)") if known else ""
     raise TypeError(f"{where} got unexpected keyword argument(s) {names}{why}")
 
 
 def _options(filename, *, start_time, stop_time, step_size, output_interval, relative_tolerance,
-             fmi_type, start_values, input, output, algorithm, order, replace, quiet, debug_logging,
+             fmi_type, solver, start_values, input, output, algorithm, order, replace, quiet, debug_logging,
              isolate, isolate_memory, unpack_limit) -> tuple[str, dict]:
     """The path and the native options of a run, checked once for `simulate` and `System` alike."""
     path = _path("filename", filename)
-    if fmi_type not in (None, "CoSimulation"):
-        if fmi_type == "ModelExchange":
-            raise ValueError("fmi_type='ModelExchange': this master runs Co-Simulation only")
+    if fmi_type not in (None, "CoSimulation", "ModelExchange"):
         raise ValueError(f"fmi_type must be 'CoSimulation' or 'ModelExchange', not {fmi_type!r}")
+    if solver not in (None, "CVode", "Euler"):
+        raise ValueError(f"solver must be 'CVode' or 'Euler', not {solver!r}")
     starts = start_values or {}
     if not isinstance(starts, Mapping):
         raise TypeError("start_values must be a dict {name: value}")
     step = _number("step_size", step_size)
     interval = _number("output_interval", output_interval)
-    if step is None and interval is not None:
+    if fmi_type == "ModelExchange":
+        # fmpy's meaning for Model Exchange: the solver steps (Euler) and the results are recorded at the
+        # output interval, by default the step size, doubled while there would be more than 1000 points.
+        step, interval = _fmpy_me_interval(path, _number("start_time", start_time),
+                                           _number("stop_time", stop_time), step, interval), None
+    elif step is None and interval is not None:
         # fmpy's meaning for Co-Simulation: the output interval is the communication step.
         step, interval = interval, None
     if step is None and not path.lower().endswith((".ssp", ".ssd")):
@@ -190,7 +196,7 @@ def _options(filename, *, start_time, stop_time, step_size, output_interval, rel
         input_csv=csv, input_table=table, output=_str_list("output", output),
         algorithm=_opt_str("algorithm", algorithm), order=_str_list("order", order),
         relative_tolerance=_number("relative_tolerance", relative_tolerance),
-        replace=_replace(replace),
+        fmi_type=fmi_type, solver=solver, replace=_replace(replace),
         log_level="quiet" if quiet else "verbose" if debug_logging else "normal",
         unpack_limit=_size("unpack_limit", unpack_limit),
         **_isolation(isolate, isolate_memory))
@@ -207,6 +213,22 @@ def _fmpy_default_step(path: str, start: float | None, stop: float | None) -> fl
     while (stop - start) / h > 1000:
         h *= 2
     return h
+
+
+def _fmpy_me_interval(path: str, start: float | None, stop: float | None, step: float | None,
+                      interval: float | None) -> float:
+    """fmpy's output interval of a Model Exchange run (fmpy.simulation.simulate_fmu and simulateME)."""
+    t0, t1, _ = _native.default_experiment(path)
+    start = start if start is not None else (t0 if t0 is not None else 0.0)
+    stop = stop if stop is not None else (t1 if t1 is not None else start + 1.0)
+    if interval is not None:
+        return interval
+    if step is None:
+        step = 10 ** (round(math.log10(stop - start)) - 3)
+    interval = step
+    while (stop - start) / interval > 1000:
+        interval *= 2
+    return interval
 
 
 def _check_description(path: str, validate: bool) -> None:
@@ -256,7 +278,7 @@ class _FmuLogger(logging.Handler):
 def simulate(filename, validate: bool = True, start_time: float | None = None,
              stop_time: float | None = None, *, step_size: float | None = None,
              relative_tolerance: float | None = None, output_interval: float | None = None,
-             record_events: bool = True, fmi_type: str | None = None,
+             record_events: bool = True, fmi_type: str | None = None, solver: str | None = None,
              start_values: Mapping[str, Any] | None = None, apply_default_start_values: bool = False,
              input=None, output: Sequence[str] | None = None, timeout: float | None = None,
              debug_logging: bool = False, logger=None, step_finished=None,
@@ -278,8 +300,12 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
     relative_tolerance: the tolerance of every FMU's fmi2SetupExperiment (default: the FMU's).
     output_interval: without ``step_size``, the communication step (as in fmpy); with it, record
         only every multiple of this (a multiple of the step size).
-    record_events: Model Exchange only in fmpy; no effect on Co-Simulation, as there.
-    fmi_type: ``None`` or ``"CoSimulation"`` (Model Exchange is not run by this master).
+    record_events: no effect (the rows just before and after events are not recorded).
+    fmi_type: ``None`` (Co-Simulation if the FMU has it, else Model Exchange), ``"CoSimulation"`` or
+        ``"ModelExchange"`` (integrated by the master; then step_size and output_interval mean what they mean to
+        fmpy: the solver's step and the points recorded are the output interval, default the step size).
+    solver: Model Exchange: ``"CVode"`` (default: the variable-step BDF of the diffsol crate, with
+        relative_tolerance, default 1e-5) or ``"Euler"`` (fmpy's fixed-step Euler, its rows bit for bit).
     start_values: {name: value} set before initialization (``component.variable`` in a system),
         converted by the variable's type as fmpy does (``"0.3"`` for a Real is 0.3).
     apply_default_start_values: no effect: the FMUs apply their own start values (fmpy
@@ -315,7 +341,8 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
         raise TypeError("logger must be a callable logger(component, instance, status, category, message)")
     path, opts = _options(filename, start_time=start_time, stop_time=stop_time, step_size=step_size,
                           output_interval=output_interval, relative_tolerance=relative_tolerance,
-                          fmi_type=fmi_type, start_values=start_values, input=input, output=output,
+                          fmi_type=fmi_type, solver=solver, start_values=start_values, input=input,
+                          output=output,
                           algorithm=algorithm, order=order, replace=replace, quiet=quiet,
                           debug_logging=debug_logging, isolate=isolate, isolate_memory=isolate_memory,
                           unpack_limit=unpack_limit)
@@ -368,8 +395,8 @@ class System:
     def __init__(self, filename, *, start_time: float | None = None,
                  stop_time: float | None = None, step_size: float | None = None,
                  relative_tolerance: float | None = None, output_interval: float | None = None,
-                 fmi_type: str | None = None, start_values: Mapping[str, Any] | None = None,
-                 input=None, algorithm: str | None = None, order: Sequence[str] | None = None,
+                 fmi_type: str | None = None, solver: str | None = None,
+                 start_values: Mapping[str, Any] | None = None, input=None, algorithm: str | None = None, order: Sequence[str] | None = None,
                  replace: Mapping[str, Any] | None = None, validate: bool = True,
                  quiet: bool = False, debug_logging: bool = False, isolate=None,
                  isolate_memory=None, unpack_limit=None, **others):
@@ -379,7 +406,7 @@ class System:
         _refuse_fmpy_only(others, "System()")
         path, opts = _options(filename, start_time=start_time, stop_time=stop_time,
                               step_size=step_size, output_interval=output_interval,
-                              relative_tolerance=relative_tolerance, fmi_type=fmi_type,
+                              relative_tolerance=relative_tolerance, fmi_type=fmi_type, solver=solver,
                               start_values=start_values, input=input, output=None, algorithm=algorithm,
                               order=order, replace=replace, quiet=quiet, debug_logging=debug_logging,
                               isolate=isolate, isolate_memory=isolate_memory, unpack_limit=unpack_limit)

@@ -1,11 +1,13 @@
-//! The description's header: the root's attributes, `<CoSimulation>`, `<DefaultExperiment>`,
+//! The description's header: the root's attributes, `<CoSimulation>` and `<ModelExchange>`,
+//! `<DefaultExperiment>`,
 //! the units, the simple types and the log categories.
 
 use super::{at, type_element};
 use crate::xmltree::Element;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-/// The root's attributes, `<CoSimulation>` and `<DefaultExperiment>`.
+/// The root's attributes, `<CoSimulation>` and `<ModelExchange>` (at least one, FMI 2.0
+/// section 2.2.1) and `<DefaultExperiment>`.
 pub(super) fn check_root(root: &Element, p: &mut Vec<String>) {
     match root.attr("fmiVersion") {
         Some("2.0") => {}
@@ -20,19 +22,25 @@ pub(super) fn check_root(root: &Element, p: &mut Vec<String>) {
             p.push(format!("{}: no {a} attribute", at(root)));
         }
     }
-    match root.child("CoSimulation") {
-        None => p.push(format!(
-            "{}: no <CoSimulation> element: not a Co-Simulation FMU",
+    let kinds: Vec<&Element> = ["CoSimulation", "ModelExchange"]
+        .iter()
+        .filter_map(|k| root.child(k))
+        .collect();
+    if kinds.is_empty() {
+        p.push(format!(
+            "{}: no <CoSimulation> element: not a Co-Simulation FMU (nor a Model Exchange one)",
             at(root)
-        )),
-        Some(cs) => match cs.attr("modelIdentifier") {
-            None => p.push(format!("{}: <CoSimulation> has no modelIdentifier", at(cs))),
+        ));
+    }
+    for cs in kinds {
+        match cs.attr("modelIdentifier") {
+            None => p.push(format!("{}: <{}> has no modelIdentifier", at(cs), cs.name)),
             Some(id) if !is_c_identifier(id) => p.push(format!(
                 "{}: modelIdentifier \"{id}\" is not a valid C identifier (FMI 2.0 2.2.1)",
                 at(cs)
             )),
             Some(_) => {}
-        },
+        }
     }
     check_default_experiment(root, p);
 }
