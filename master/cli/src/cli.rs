@@ -168,11 +168,22 @@ fn info(file: &Path) -> master::Result<()> {
         w!(out, "Description:      {}", md.description);
     }
     w!(out, "FMI version:      {}", md.fmi_version);
-    w!(
-        out,
-        "FMI type:         Co-Simulation (modelIdentifier {})",
-        cs.model_identifier
-    );
+    let kinds: Vec<String> = [
+        md.has_co_simulation
+            .then(|| format!("Co-Simulation (modelIdentifier {})", cs.model_identifier)),
+        md.model_exchange.as_ref().map(|me| {
+            format!(
+                "Model Exchange (modelIdentifier {}, {} states, {} event indicators)",
+                me.model_identifier,
+                md.derivatives.len(),
+                md.number_of_event_indicators
+            )
+        }),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    w!(out, "FMI type:         {}", kinds.join("; "));
     w!(out, "GUID:             {}", md.guid);
     if !md.generation_tool.is_empty() {
         w!(out, "Generation tool:  {}", md.generation_tool);

@@ -1,0 +1,101 @@
+"""Model Exchange benchmark: the master's BDF (diffsol) against fmpy's CVode on the C test FMUs of
+tests/test_fmu_me_c (Van der Pol mu = 1 and mu = 1000, Robertson), 10 s at relative_tolerance 1e-6, a row every
+0.01 s, repeated interleaved runs.
+
+For each: wall time of `master simulate` (the whole process: unpack, load, run, CSV) and the run alone as the
+master reports it, wall time of `fmpy.simulate_fmu(..., fmi_type="ModelExchange")` (the whole call, its
+extraction included), min/median/max; and each one's largest error against fmpy's CVode at rtol 1e-10 (relative
+to each signal's largest magnitude).
+
+    target/venv/bin/python tests/bench/bench_me.py [--repeats N] [--json FILE]
+"""
+
+import argparse
+import json
+import pathlib
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from fmpy import simulate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+MASTER = ROOT / "target" / "release" / "master"
+ME = ROOT / "target" / "fmu-me-test"
+CASES = [("Van der Pol mu=1", "VanDerPol", {"mu": 1.0}), ("Van der Pol mu=1000", "VanDerPol", {"mu": 1000.0}),
+         ("Robertson", "Robertson", {})]
+RUN = re.compile(r"in \d+ steps \(([\d.]+) s\)")
+
+
+def read_csv(path):
+    data = np.genfromtxt(path, delimiter=",", names=True, deletechars="")
+    return {n.strip('"'): data[n] for n in data.dtype.names}
+
+
+def master(fmu, starts, out):
+    args = [str(MASTER), "simulate", str(fmu), "--interface-type", "ModelExchange", "--solver", "cvode",
+            "--relative-tolerance", "1e-6", "--step-size", "0.01", "--stop-time", "10", "--output", str(out)]
+    for k, v in starts.items():
+        args += ["--start-value", f"{k}={v!r}"]
+    t0 = time.perf_counter()
+    p = subprocess.run(args, capture_output=True, text=True, check=True)
+    wall = time.perf_counter() - t0
+    m = RUN.search(p.stdout + p.stderr)
+    return wall, float(m.group(1)) if m else float("nan"), read_csv(out)
+
+
+def fmpy_run(fmu, starts, rtol):
+    t0 = time.perf_counter()
+    r = simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
+                     output_interval=0.01, stop_time=10.0, start_values=starts, record_events=False)
+    return time.perf_counter() - t0, r
+
+
+def error(got, ref):
+    worst = 0.0
+    for c in ref.dtype.names[1:]:
+        scale = max(1e-300, float(np.max(np.abs(ref[c]))))
+        worst = max(worst, float(np.max(np.abs(np.asarray(got[c]) - ref[c]))) / scale)
+    return worst
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--json", type=pathlib.Path)
+    a = ap.parse_args()
+    for p in [MASTER] + [ME / f"{c[1]}.fmu" for c in CASES]:
+        if not p.exists():
+            sys.exit(f"{p} is missing: cargo build --release -p master_cli && cargo xtask fmus-me-c")
+    samples = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for label, model, starts in CASES:
+            fmu = ME / f"{model}.fmu"
+            _, ref = fmpy_run(fmu, starts, 1e-10)
+            s = samples[label] = {"master process": [], "master run": [], "fmpy": [], "error": {}}
+            for _ in range(a.repeats):
+                wall, run, ours = master(fmu, starts, pathlib.Path(tmp) / "out.csv")
+                s["master process"].append(wall)
+                s["master run"].append(run)
+                t, theirs = fmpy_run(fmu, starts, 1e-6)
+                s["fmpy"].append(t)
+            s["error"] = {"master": error(ours, ref), "fmpy": error(theirs, ref)}
+    print(f"{'case':<22}{'what':<18}{'min s':>10}{'median s':>10}{'max s':>10}")
+    for label, s in samples.items():
+        for what in ("master process", "master run", "fmpy"):
+            xs = s[what]
+            print(f"{label:<22}{what:<18}{min(xs):>10.4f}{statistics.median(xs):>10.4f}{max(xs):>10.4f}")
+        med = statistics.median
+        print(f"{label:<22}{'fmpy / master':<18}{med(s['fmpy']) / med(s['master process']):>10.1f} (process)"
+              f"{med(s['fmpy']) / max(med(s['master run']), 1e-9):>10.1f} (run)")
+        print(f"{label:<22}{'error vs 1e-10':<18} master {s['error']['master']:.2e}  fmpy {s['error']['fmpy']:.2e}")
+    if a.json:
+        a.json.write_text(json.dumps(samples, indent=1))
+
+
+if __name__ == "__main__":
+    main()
