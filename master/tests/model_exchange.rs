@@ -292,3 +292,30 @@ fn an_ssp_component_runs_as_model_exchange() {
     let u = col(&r, "p.u");
     assert_eq!(u[5], x[4]);
 }
+
+/// The isolation protocol carries Co-Simulation calls only: isolating a Model Exchange
+/// instance is refused by name, not run in-process behind the user's back.
+#[test]
+fn isolating_a_model_exchange_instance_is_refused_by_name() {
+    let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu("Decay")).unwrap());
+    b.isolate(master::IsolateOptions {
+        isolation: master::Isolation::All,
+        memory_limit: None,
+        executable: None,
+    });
+    let e = b.build().unwrap_err().to_string();
+    assert!(
+        e.contains("Decay") && e.contains("cannot be isolated"),
+        "{e}"
+    );
+}
+
+/// `master validate`'s checks (FMI 2.0 sections 2.2 and 3): a Model Exchange only FMU
+/// exports the common and the ME functions, not the Co-Simulation ones, and has no problem.
+#[test]
+fn model_exchange_only_fmus_validate_without_problems() {
+    for id in ["Decay", "BouncingBall", "NoConverge"] {
+        let p = master::validate::validate(&me_fmu(id)).problems;
+        assert!(p.is_empty(), "{id}: {p:?}");
+    }
+}

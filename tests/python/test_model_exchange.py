@@ -139,3 +139,16 @@ def test_python_simulate_is_fmpys_model_exchange_run(venv, tmp_path):
     assert r["names"][0] == r["names"][1] == ["time", "h", "v"], r
     assert r["same"] and r["rows"] == [101, 101, 101], r
     assert r["cvode"] < 1e-4, r
+
+
+def test_python_defaults_of_a_model_exchange_only_fmu_are_fmpys(venv, tmp_path):
+    """Without fmi_type an FMU with only <ModelExchange> runs as Model Exchange with fmpy's defaults (output
+    interval from the run's length), and its Euler rows are fmpy's."""
+    r = json_py(venv, """
+        import json, sys, fmpy, gos_fmi
+        f = sys.argv[1]
+        ours = gos_fmi.simulate(f, solver="Euler")
+        theirs = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", record_events=False)
+        print(json.dumps({"rows": [len(ours), len(theirs)], "same": bool(ours.tobytes() == theirs.tobytes())}))
+    """, str(me_fmu("Decay")), cwd=tmp_path)
+    assert r == {"rows": [1001, 1001], "same": True}, r

@@ -8,6 +8,7 @@ import os
 import pathlib
 import re
 import warnings
+import zipfile
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -178,7 +179,7 @@ def _options(filename, *, start_time, stop_time, step_size, output_interval, rel
         raise TypeError("start_values must be a dict {name: value}")
     step = _number("step_size", step_size)
     interval = _number("output_interval", output_interval)
-    if fmi_type == "ModelExchange":
+    if fmi_type == "ModelExchange" or (fmi_type is None and _model_exchange_only(path)):
         # fmpy's meaning for Model Exchange: the solver steps (Euler) and the results are recorded at the
         # output interval, by default the step size, doubled while there would be more than 1000 points.
         step, interval = _fmpy_me_interval(path, _number("start_time", start_time),
@@ -213,6 +214,22 @@ def _fmpy_default_step(path: str, start: float | None, stop: float | None) -> fl
     while (stop - start) / h > 1000:
         h *= 2
     return h
+
+
+def _model_exchange_only(path: str) -> bool:
+    """An FMU (archive or folder) whose model description has <ModelExchange> and no <CoSimulation>: the
+    master runs it as Model Exchange, so fmpy's Model Exchange defaults apply."""
+    if path.lower().endswith((".ssp", ".ssd")):
+        return False
+    try:
+        if os.path.isdir(path):
+            xml = pathlib.Path(path, "modelDescription.xml").read_bytes()
+        else:
+            with zipfile.ZipFile(path) as z:
+                xml = z.read("modelDescription.xml")
+    except (OSError, KeyError, zipfile.BadZipFile):
+        return False
+    return b"<ModelExchange" in xml and b"<CoSimulation" not in xml
 
 
 def _fmpy_me_interval(path: str, start: float | None, stop: float | None, step: float | None,
