@@ -152,3 +152,56 @@ def test_python_defaults_of_a_model_exchange_only_fmu_are_fmpys(venv, tmp_path):
         print(json.dumps({"rows": [len(ours), len(theirs)], "same": bool(ours.tobytes() == theirs.tobytes())}))
     """, str(me_fmu("Decay")), cwd=tmp_path)
     assert r == {"rows": [1001, 1001], "same": True}, r
+
+
+SAMPLED_LAG = """<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="sampled_lag">
+  <ssd:System name="sys">
+    <ssd:Elements>
+      <ssd:Component name="s" source="Sampled.fmu" implementation="ModelExchange">
+        <ssd:Connectors><ssd:Connector name="x" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="lag" source="Lag.fmu" implementation="ModelExchange">
+        <ssd:Connectors><ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="x" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="s" startConnector="x" endElement="lag" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+</ssd:SystemStructureDescription>
+"""
+
+
+@pytest.mark.parametrize("solver", ["euler", "cvode"])
+def test_ssp_model_exchange_component_is_fmpys_integration_over_each_interval(tmp_path, solver):
+    """SSP 1.0 section 5.3.2, implementation="ModelExchange": the Lag component (x' = (u - x) / tau), fed by the
+    Sampled one, is what fmpy computes when it integrates Lag alone over each communication interval from the
+    state the master had, with the input the master gave it for that interval (the row after it records it).
+    Euler: equal to the last ulp (fmpy's own end time start + (stop - start) can round one ulp away from the
+    master's grid time, which moves dt by an ulp); CVode against the master's BDF: within the tolerance."""
+    import shutil
+    for n in ("Sampled", "Lag"):
+        shutil.copy(me_fmu(n), tmp_path / f"{n}.fmu")
+    (tmp_path / "sys.ssd").write_text(SAMPLED_LAG)
+    got = xcheck.master_simulate(tmp_path / "sys.ssd", tmp_path / "out.csv", "--solver", solver, "--step-size",
+                                 "0.01", "--relative-tolerance", "1e-8", "--record", "lag.u,lag.x", "-q")
+    t, u, x = got["time"], got["lag.u"], got["lag.x"]
+    assert len(t) == 101
+    exact = 0
+    for k in range(len(t) - 1):
+        r = simulate_fmu(str(tmp_path / "Lag.fmu"), fmi_type="ModelExchange", solver=solver.replace("cvode", "CVode")
+                         .replace("euler", "Euler"), start_time=t[k], stop_time=t[k + 1], step_size=t[k + 1] - t[k],
+                         output_interval=t[k + 1] - t[k], relative_tolerance=1e-8,
+                         start_values={"x": x[k], "u": u[k + 1]}, record_events=False)
+        ref = float(r["x"][-1])
+        if solver == "euler":
+            assert abs(ref - x[k + 1]) <= 2 * math.ulp(x[k + 1]), (k, ref, x[k + 1])
+            exact += ref == x[k + 1]
+        else:
+            assert abs(ref - x[k + 1]) < 1e-6, (k, ref, x[k + 1])
+    if solver == "euler":
+        assert exact >= 80, exact

@@ -56,6 +56,7 @@ const C_FMUS_ME: CFmus = CFmus {
         ("VanDerPol", "vanderpol"),
         ("TerminateME", "terminate"),
         ("NoConverge", "noconverge"),
+        ("Lag", "lag"),
     ],
 };
 
