@@ -20,7 +20,7 @@ from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 from conftest import TARGET
 
 ME_DIR = TARGET / "fmu-me-test"
-IDS = ["Decay", "BouncingBall", "Sampled", "Robertson", "VanDerPol", "TerminateME", "NoConverge"]
+IDS = ["Decay", "BouncingBall", "Sampled", "Robertson", "VanDerPol", "TerminateME", "NoConverge", "Lag"]
 
 
 def me_fmu(name):
