@@ -319,3 +319,21 @@ fn model_exchange_only_fmus_validate_without_problems() {
         assert!(p.is_empty(), "{id}: {p:?}");
     }
 }
+
+/// FMI 2.0 section 3.2.2: the BDF takes its Jacobian from fmi2GetDirectionalDerivative when
+/// the FMU provides it (VanDerPol counts the Jacobians it was asked for); Euler needs none.
+#[test]
+fn the_bdf_uses_the_fmus_directional_derivatives() {
+    // (Explicit Euler at 0.01 s diverges for the stiff mu = 1000.)
+    for (solver, mu, used) in [
+        (Solver::Bdf, "mu=1000", true),
+        (Solver::Euler, "mu=1", false),
+    ] {
+        let mut o = opts(solver, &[mu]);
+        o.record = Some(master::RecordSelection::parse("x0,jacobians"));
+        let (r, end) = run("VanDerPol", &o);
+        assert_eq!(end.unwrap(), RunEnd::Completed);
+        let n = *col(&r, "jacobians").last().unwrap();
+        assert_eq!(n > 0.0, used, "{solver:?}: {n} Jacobians");
+    }
+}

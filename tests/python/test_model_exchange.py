@@ -59,11 +59,15 @@ def reference(name, **kw):
     return theirs(name, solver="CVode", relative_tolerance=1e-10, output_interval=0.01, **kw)
 
 
-@pytest.mark.parametrize("name", ["Decay", "BouncingBall", "Sampled", "Robertson", "VanDerPol"])
-def test_bdf_is_within_the_tolerance_of_a_tight_reference_as_fmpys_cvode(tmp_path, name):
-    ref = reference(name)
-    cv = theirs(name, solver="CVode", relative_tolerance=1e-6, output_interval=0.01)
-    got = ours(tmp_path, name, "--solver", "cvode", "--relative-tolerance", "1e-6", "--step-size", "0.01")
+@pytest.mark.parametrize("name,mu", [("Decay", None), ("BouncingBall", None), ("Sampled", None), ("Robertson", None),
+                                     ("VanDerPol", 1.0), ("VanDerPol", 1000.0)])
+def test_bdf_is_within_the_tolerance_of_a_tight_reference_as_fmpys_cvode(tmp_path, name, mu):
+    """VanDerPol provides directional derivatives (the BDF's Jacobian); the others get forward differences."""
+    starts = {} if mu is None else {"mu": mu}
+    extra = [] if mu is None else ["--start-value", f"mu={mu!r}"]
+    ref = reference(name, start_values=starts)
+    cv = theirs(name, solver="CVode", relative_tolerance=1e-6, output_interval=0.01, start_values=starts)
+    got = ours(tmp_path, name, "--solver", "cvode", "--relative-tolerance", "1e-6", "--step-size", "0.01", *extra)
     assert len(got["time"]) == len(ref) == len(cv)
     worst = {"master": 0.0, "fmpy CVode": 0.0}
     for c in ref.dtype.names[1:]:

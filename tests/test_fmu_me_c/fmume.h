@@ -38,6 +38,9 @@ void model_indicators(const Inst *m, double *z);
 void model_compute(Inst *m);
 /* Called once at the end of initialization. */
 void model_initialize(Inst *m);
+/* Optional (weak: a model without it provides no directional derivatives): the Jacobian
+ * d(derivative i)/d(state j) into J[i * MODEL_NX + j]; may count its calls in m. */
+void model_jacobian(Inst *m, double *J) __attribute__((weak));
 /* One fmi2NewDiscreteStates: the model fills *info (zeroed before). */
 void model_event(Inst *m, fmi2EventInfo *info);
 

@@ -37,7 +37,8 @@ impl InterfaceType {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Solver {
     /// Variable-step, variable-order BDF (the `diffsol` crate), with the event indicators'
-    /// roots located by its root finding; fmpy's and the CLI's name for it is `cvode`.
+    /// roots located by its root finding and the Jacobian from the FMU's directional
+    /// derivatives where it provides them; fmpy's and the CLI's name for it is `cvode`.
     #[default]
     Bdf,
     /// Fixed-step explicit Euler with fmpy's `Euler` call sequence: one step per
@@ -439,6 +440,24 @@ impl Instance {
             self.me_set_time(t1)?;
             return Ok((t1, false));
         }
+        // FMI 2.0 section 3.2.2: d(derivatives)/d(states) by fmi2GetDirectionalDerivative.
+        let md = &self.fmu.md;
+        let directional = match (
+            self.fmu.fns().get_directional_derivative,
+            &md.model_exchange,
+        ) {
+            (Some(gdd), Some(me))
+                if me.provides_directional_derivative && md.states.len() == nx =>
+            {
+                let vr = |i: &usize| md.variables[*i].value_reference;
+                Some((
+                    gdd,
+                    md.states.iter().map(vr).collect::<Vec<u32>>(),
+                    md.derivatives.iter().map(vr).collect::<Vec<u32>>(),
+                ))
+            }
+            _ => None,
+        };
         let failed: Cell<Option<Failed>> = Cell::new(None);
         let bad: Cell<Option<(usize, f64, f64)>> = Cell::new(None);
         let note = |function: &'static str, raw: RawStatus, time: f64| {
@@ -486,8 +505,34 @@ impl Instance {
             )
             .rhs_implicit(
                 |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs(y, t, dy),
-                // J v by a forward difference (the FMU's directional derivatives are not used).
+                // J v: the FMU's directional derivatives where it provides them, else a
+                // forward difference.
                 |y: &[f64], _p: &[f64], t: f64, v: &[f64], jv: &mut [f64]| {
+                    if let Some((gdd, x_vrs, dx_vrs)) = &directional {
+                        // SAFETY: valid component; slices of nx values and references.
+                        unsafe {
+                            note("fmi2SetTime", (f.set_time)(c, t), t);
+                            note(
+                                "fmi2SetContinuousStates",
+                                (f.set_continuous_states)(c, y.as_ptr(), y.len()),
+                                t,
+                            );
+                            note(
+                                "fmi2GetDirectionalDerivative",
+                                gdd(
+                                    c,
+                                    dx_vrs.as_ptr(),
+                                    nx,
+                                    x_vrs.as_ptr(),
+                                    nx,
+                                    v.as_ptr(),
+                                    jv.as_mut_ptr(),
+                                ),
+                                t,
+                            );
+                        }
+                        return;
+                    }
                     let vmax = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
                     if vmax == 0.0 {
                         jv.fill(0.0);

@@ -123,6 +123,9 @@ pub struct ModelDescription {
     /// Indices into `variables` of `<ModelStructure><Derivatives>`: the derivatives of the
     /// continuous states, in the order of the state vector (FMI 2.0 section 3.3.2).
     pub derivatives: Vec<usize>,
+    /// Indices into `variables` of the continuous states, parallel to `derivatives` (each
+    /// derivative's `<Real derivative>`); empty if a derivative names no state.
+    pub states: Vec<usize>,
     pub default_experiment: DefaultExperiment,
     /// Names of `<UnitDefinitions><Unit name=...>`.
     pub units: Vec<String>,
@@ -350,6 +353,29 @@ impl Parser {
                 derivatives.push(self.unknown_index(u, variables.len())?);
             }
         }
+        // FMI 2.0 section 2.2.7: a derivative's <Real derivative="i"> is its state's index.
+        let elements: Vec<&Element> = root
+            .child("ModelVariables")
+            .map(|mv| mv.children_named("ScalarVariable").collect())
+            .unwrap_or_default();
+        let states: Vec<usize> = derivatives
+            .iter()
+            .map_while(|&d| {
+                let i: usize = elements
+                    .get(d)?
+                    .child("Real")?
+                    .attr("derivative")?
+                    .trim()
+                    .parse()
+                    .ok()?;
+                (i >= 1 && i <= variables.len()).then(|| i - 1)
+            })
+            .collect();
+        let states = if states.len() == derivatives.len() {
+            states
+        } else {
+            Vec::new()
+        };
         let number_of_event_indicators = match root.attr("numberOfEventIndicators") {
             None => 0,
             Some(v) => v.trim().parse().map_err(|_| {
@@ -392,6 +418,7 @@ impl Parser {
             model_exchange,
             number_of_event_indicators,
             derivatives,
+            states,
             default_experiment,
             units,
             log_categories,

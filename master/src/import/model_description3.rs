@@ -339,6 +339,7 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
         model_exchange: None,
         number_of_event_indicators: 0,
         derivatives: Vec::new(),
+        states: Vec::new(),
         default_experiment,
         units,
         log_categories,
