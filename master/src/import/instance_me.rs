@@ -295,6 +295,8 @@ impl Instance {
     pub(super) fn do_step_me(&mut self, t: f64, h: f64) -> Result<()> {
         let t_end = t + h;
         let mut time = t;
+        // Events at one instant, one after the other (a chattering indicator) end the run.
+        let mut stuck = 0;
         while time < t_end && !isclose(time, t_end) {
             // fmpy's choice of the next point: the step's end, or a time event before it.
             let mut target = t_end;
@@ -315,6 +317,15 @@ impl Instance {
             let time_event = time_event && reached == target;
             if time_event || state_event || step_event {
                 self.me_event(reached)?;
+            }
+            stuck = if reached > time { 0 } else { stuck + 1 };
+            if stuck > 100 {
+                self.failed = true;
+                return Err(Error::system(format!(
+                    "{}: solver {}: no progress at t = {time}: {stuck} events at that time",
+                    self.name,
+                    solver.name()
+                )));
             }
             time = reached;
         }
