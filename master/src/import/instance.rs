@@ -11,8 +11,11 @@ use fmi2_abi::*;
 use std::ffi::{c_void, CString};
 use std::sync::Arc;
 
+#[path = "instance_me.rs"]
+mod me;
 #[path = "instance3.rs"]
 mod v3;
+pub use me::{InterfaceType, MeOptions, Solver};
 pub use v3::PreparedReals;
 
 /// An FMU state held by the FMU (`fmi2GetFMUstate`); free it with [`Instance::free_fmu_state`].
@@ -20,6 +23,8 @@ pub use v3::PreparedReals;
 pub struct FmuState {
     ptr: Fmi2FmuState,
     owner: usize,
+    /// Model Exchange: what the master, not the FMU, remembers of the integration.
+    me: Option<me::MeMark>,
 }
 
 // SAFETY: an FMU state is an opaque token; it is only used through its owning instance.
@@ -53,6 +58,8 @@ pub struct Instance {
     claimed: Option<crate::isolate::Claim>,
     /// FMI 3.0 (in-process): its functions and experiment; `None` for FMI 2.0.
     v3: Option<Box<v3::V3>>,
+    /// FMI 2.0 Model Exchange: the integrator; `None` for Co-Simulation.
+    me: Option<Box<me::Me>>,
 }
 
 // SAFETY: FMI 2.0 allows calling a component from another thread than the one that created it;
@@ -103,6 +110,38 @@ impl Fmu {
         ))
     }
 
+    /// A Model Exchange instance (`fmi2Instantiate` with fmi2ModelExchange) that steps like
+    /// a Co-Simulation one: [`Instance::do_step`] integrates with `opts.solver`.
+    pub fn instantiate_me(
+        self: &Arc<Self>,
+        name: &str,
+        log_level: LogLevel,
+        opts: MeOptions,
+    ) -> Result<Instance> {
+        let Some(f) = self.fns_me else {
+            return Err(Error::system(format!(
+                "{}: {name}: not a Model Exchange FMU{}",
+                self.path.display(),
+                match &self.md.model_exchange {
+                    _ if self.is_fmi3() => " (FMI 3.0 Model Exchange is not supported)",
+                    None => " (no <ModelExchange> element)",
+                    Some(m) if m.model_identifier != self.md.co_simulation.model_identifier =>
+                        " (its <ModelExchange> modelIdentifier differs from <CoSimulation>'s: not supported)",
+                    Some(_) => " (the binary lacks Model Exchange functions)",
+                }
+            )));
+        };
+        let mut inst = Instance::new_as(
+            self.clone(),
+            name,
+            &self.md.guid.clone(),
+            log_level,
+            FMI2_MODEL_EXCHANGE,
+        )?;
+        inst.attach_me(f, opts);
+        Ok(inst)
+    }
+
     /// Like [`Fmu::instantiate`] but with an explicit GUID (tests of GUID checks).
     pub fn instantiate_with_guid(
         self: &Arc<Self>,
@@ -128,6 +167,23 @@ impl Instance {
         if fmu.is_fmi3() {
             return Instance::new3(fmu, name, guid, level);
         }
+        if !fmu.md.has_co_simulation {
+            return Err(Error::system(format!(
+                "{}: {name}: no <CoSimulation> element: a Model Exchange only FMU (run it as ModelExchange)",
+                fmu.path.display()
+            )));
+        }
+        Instance::new_as(fmu, name, guid, level, FMI2_CO_SIMULATION)
+    }
+
+    /// `fmi2Instantiate` as `kind` (fmi2CoSimulation or fmi2ModelExchange).
+    fn new_as(
+        fmu: Arc<Fmu>,
+        name: &str,
+        guid: &str,
+        level: LogLevel,
+        kind: Fmi2Type,
+    ) -> Result<Instance> {
         fmu.warn_missing(level);
         let log = LogSink::new(name, level);
         let callbacks = Box::new(Fmi2CallbackFunctions {
@@ -143,7 +199,7 @@ impl Instance {
         let c = unsafe {
             (fmu.fns().instantiate)(
                 cname.as_ptr(),
-                FMI2_CO_SIMULATION,
+                kind,
                 cguid.as_ptr(),
                 fmu.resource_uri.as_ptr(),
                 &*callbacks,
@@ -207,6 +263,7 @@ impl Instance {
             remote,
             claimed: None,
             v3: None,
+            me: None,
         }
     }
 
@@ -325,6 +382,9 @@ impl Instance {
         let s = unsafe { (self.fmu.fns().exit_initialization_mode)(self.c) };
         self.initialized = true;
         check!(self, "fmi2ExitInitializationMode", s);
+        if self.me.is_some() {
+            self.me_after_initialization()?;
+        }
         Ok(())
     }
 
@@ -512,6 +572,9 @@ impl Instance {
         if self.v3.is_some() {
             return self.do_step3(t, h);
         }
+        if self.me.is_some() {
+            return self.do_step_me(t, h);
+        }
         let commit = if self.may_restore {
             FMI2_FALSE
         } else {
@@ -524,7 +587,7 @@ impl Instance {
                 self.time = t_end;
                 return Err(Error::Terminated {
                     instance: self.name.clone(),
-                    fmi3: false,
+                    by: crate::error::TerminatedBy::Fmi2DoStep,
                     time: t_end,
                     messages: self.log.take_errors(),
                 });
@@ -597,6 +660,9 @@ impl Instance {
             // SAFETY: valid component.
             let s = unsafe { (self.fmu.fns().reset)(self.c) };
             check!(self, "fmi2Reset", s);
+            if let Some(me) = self.me.as_deref_mut() {
+                me.reset();
+            }
         }
         self.initialized = false;
         self.terminated = false;
@@ -631,6 +697,7 @@ impl Instance {
             return Ok(FmuState {
                 ptr: id as usize as Fmi2FmuState,
                 owner: self.owner_id(),
+                me: None,
             });
         }
         if self.v3.is_some() {
@@ -649,6 +716,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            me: self.me_mark(),
         })
     }
 
@@ -670,6 +738,9 @@ impl Instance {
         // SAFETY: a state of this instance.
         let s = unsafe { f(self.c, state.ptr) };
         check!(self, "fmi2SetFMUstate", s);
+        if self.me.is_some() {
+            self.me_restored(state.me)?;
+        }
         Ok(())
     }
 
@@ -721,6 +792,10 @@ impl Instance {
         // SAFETY: buffer of the announced size.
         let s = unsafe { ser_f(self.c, state.ptr, buf.as_mut_ptr() as *mut Fmi2Byte, size) };
         check!(self, "fmi2SerializeFMUstate", s);
+        if self.me.is_some() {
+            // The integration's mark travels with the FMU's bytes.
+            buf.extend_from_slice(&state.me.unwrap_or_default().to_bytes());
+        }
         Ok(buf)
     }
 
@@ -731,6 +806,7 @@ impl Instance {
             return Ok(FmuState {
                 ptr: id as usize as Fmi2FmuState,
                 owner: self.owner_id(),
+                me: None,
             });
         }
         if self.v3.is_some() {
@@ -741,6 +817,13 @@ impl Instance {
             .fns()
             .de_serialize_fmu_state
             .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
+        let (bytes, mark) = match self.me.is_some() {
+            true if bytes.len() >= me::MeMark::BYTES => {
+                let (fmu, tail) = bytes.split_at(bytes.len() - me::MeMark::BYTES);
+                (fmu, Some(me::MeMark::from_bytes(tail)))
+            }
+            _ => (bytes, None),
+        };
         let mut ptr: Fmi2FmuState = std::ptr::null_mut();
         self.may_restore = true;
         // SAFETY: buffer and length match.
@@ -756,6 +839,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            me: mark,
         })
     }
 

@@ -877,7 +877,7 @@ impl Instance {
             self.time = t_end;
             return Err(Error::Terminated {
                 instance: self.name.clone(),
-                fmi3: true,
+                by: crate::error::TerminatedBy::Fmi3DoStep,
                 time: t_end,
                 messages: self.log.take_errors(),
             });
@@ -935,6 +935,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            me: None,
         })
     }
 
@@ -983,6 +984,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
+            me: None,
         })
     }
 
