@@ -3,11 +3,11 @@
 
 use crate::experiment::command::{ExperimentCommand, JOB_OPTIONS};
 use crate::experiment::sweep::SweepCommand;
-use crate::isolate_args::IsolateArgs;
+use crate::run_args::RunArgs;
 use clap::{Parser, Subcommand};
 use master::{
-    CsvWriter, Fmu, LoadOptions, LogLevel, NoRecorder, RecordSelection, Recorder, RunEnd,
-    SimulateOptions, Simulation, Value,
+    CsvWriter, Fmu, NoRecorder, RecordSelection, Recorder, RunEnd, SimulateOptions, Simulation,
+    Value,
 };
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -70,82 +70,20 @@ enum Command {
 struct SimArgs {
     /// FILE.fmu, FILE.ssp or FILE.ssd.
     file: PathBuf,
-    /// Start time (default: DefaultExperiment, else 0).
-    #[arg(long)]
-    start_time: Option<f64>,
-    /// Stop time (default: DefaultExperiment).
-    #[arg(long)]
-    stop_time: Option<f64>,
-    /// Macro step size (default: DefaultExperiment / SSD annotation).
-    #[arg(long)]
-    step_size: Option<f64>,
-    /// NAME=VALUE set before initialization ends (NAME = variable, or component.variable in a system).
-    #[arg(long = "start-value", value_name = "NAME=VALUE")]
-    start_values: Vec<String>,
-    /// Master algorithm (default: the SSD annotation, else jacobi).
-    #[arg(long, value_parser = ["jacobi", "gauss-seidel"])]
-    algorithm: Option<String>,
-    /// Gauss–Seidel order: component names separated by commas.
-    #[arg(long, value_delimiter = ',')]
-    order: Option<Vec<String>>,
-    /// Recorded variables: NAME,... | all | none | outputs (default: every output).
-    #[arg(long)]
-    record: Option<String>,
+    #[command(flatten)]
+    run: RunArgs,
     /// Result CSV file (default: <model or system name>_out.csv in the current folder).
     #[arg(long, short)]
     output: Option<PathBuf>,
-    /// Relative tolerance for every FMU's fmi2SetupExperiment and of the Model Exchange
-    /// solver (default: each FMU's DefaultExperiment tolerance; none if it has none, and 1e-5
-    /// for the solver).
-    #[arg(long, alias = "relative-tolerance", value_parser = parse_tolerance)]
-    tolerance: Option<f64>,
-    /// The FMUs' interface (default: CoSimulation if the FMU has it, else ModelExchange).
-    #[arg(long, value_parser = ["CoSimulation", "ModelExchange"])]
-    interface_type: Option<String>,
-    /// Model Exchange solver: cvode (variable-step BDF of the diffsol crate) or euler
-    /// (fixed-step, one step per communication step as fmpy's Euler).
-    #[arg(long, default_value = "cvode", value_parser = ["cvode", "euler"])]
-    solver: String,
-    /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
-    #[arg(long, value_name = "SIZE", value_parser = master::import::parse_size)]
-    unpack_limit: Option<u64>,
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
-    /// COMPONENT=OTHER.fmu: run the system with that component's FMU replaced (repeatable).
-    /// Its connections are kept (each connected variable must exist in the replacement);
-    /// bindings and start values of variables it lacks are dropped with a warning.
-    #[arg(long, value_name = "COMP=FILE.fmu")]
-    replace: Vec<master::ssp::Replacement>,
-    /// Input signals: a CSV with `time` first, then columns named like unconnected inputs
-    /// (Real interpolated linearly, Integer and Boolean held).
-    #[arg(long, value_name = "FILE.csv")]
-    input: Option<PathBuf>,
-    /// Record only the communication points on multiples of DT (a multiple of the step size),
-    /// and the last one.
-    #[arg(long, value_name = "DT")]
-    output_interval: Option<f64>,
     /// Stop after this many seconds of wall time, as on SIGINT (rows kept, exit status 124).
     #[arg(long, value_name = "SECONDS", value_parser = parse_timeout)]
     timeout: Option<f64>,
-    #[command(flatten)]
-    isolate: IsolateArgs,
-    /// Print everything the FMUs log (and switch on their debug logging).
-    #[arg(short, long, conflicts_with = "quiet")]
-    verbose: bool,
-    /// Print nothing but errors.
-    #[arg(short, long)]
-    quiet: bool,
     /// Also write the signal viewer page of the result CSV (as `master report`).
     #[arg(long, value_name = "FILE.html")]
     report: Option<PathBuf>,
-}
-
-fn parse_tolerance(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(t) if t > 0.0 && t.is_finite() => Ok(t),
-        _ => Err(format!("\"{s}\" is not a positive number")),
-    }
 }
 
 fn fmt_value(v: &Value) -> String {
@@ -261,45 +199,9 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     if let Some(t) = a.timeout {
         crate::signals::start_timeout(std::time::Duration::from_secs_f64(t));
     }
-    let input = a
-        .input
-        .as_deref()
-        .map(master::input::InputFile::read)
-        .transpose()?;
     let opts = SimulateOptions {
-        start_time: a.start_time,
-        stop_time: a.stop_time,
-        step_size: a.step_size,
-        start_values: a.start_values.clone(),
-        algorithm: a.algorithm.as_deref().map(str::parse).transpose()?,
-        order: a.order.clone(),
-        record: a.record.as_deref().map(RecordSelection::parse),
-        tolerance: a.tolerance,
-        interface_type: a
-            .interface_type
-            .as_deref()
-            .and_then(master::InterfaceType::from_name),
-        model_exchange: master::MeOptions {
-            solver: master::Solver::from_name(&a.solver).unwrap_or_default(),
-            ..Default::default()
-        },
-        replace: a.replace.clone(),
-        input,
-        output_interval: a.output_interval,
-        log_level: if a.quiet {
-            LogLevel::Quiet
-        } else if a.verbose {
-            LogLevel::Verbose
-        } else {
-            LogLevel::Normal
-        },
-        load: LoadOptions {
-            unpack_limit: a
-                .unpack_limit
-                .unwrap_or(master::import::DEFAULT_UNPACK_LIMIT),
-        },
         stop: Some(crate::signals::token().clone()),
-        isolate: a.isolate.options()?,
+        ..a.run.options().map_err(master::Error::from)?
     };
     let mut sim = Simulation::prepare(&a.file, &opts)?;
     let output = a
@@ -307,7 +209,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         .clone()
         .unwrap_or_else(|| master::default_output(&a.file, &sim.name));
     // `--record none` writes no file at all: the run is for its side effects or timing.
-    let record_nothing = a.record.as_deref().map(str::trim) == Some("none");
+    let record_nothing = matches!(a.run.record, Some(RecordSelection::None));
     if record_nothing && a.report.is_some() {
         return Err(master::Error::system(
             "--report draws the result CSV, and --record none writes none",
@@ -324,7 +226,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         format!("results in {}", output.display())
     };
     let (t0, t1) = (sim.system.time(), sim.system.stop_time());
-    let show_bar = !a.quiet && std::io::stderr().is_terminal();
+    let show_bar = !a.run.quiet && std::io::stderr().is_terminal();
     let started = std::time::Instant::now();
     let mut bar: Option<indicatif::ProgressBar> = None;
     let mut progress = |t: f64| {
@@ -358,12 +260,12 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     match r? {
         RunEnd::Terminated(e) => {
             // An FMU ended the run (FMI 2.0, 4.2.3): a normal end, one line.
-            if !a.quiet {
+            if !a.run.quiet {
                 eprintln!("{}: {e}; {where_to}", a.file.display());
             }
         }
         RunEnd::Completed => {
-            if !a.quiet {
+            if !a.run.quiet {
                 eprintln!(
                     "simulated {} from {t0} to {} in {} steps ({:.3} s); {where_to}",
                     a.file.display(),

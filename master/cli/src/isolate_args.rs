@@ -1,7 +1,8 @@
 //! The isolation options every command that runs FMUs takes (simulate, experiment, sweep).
 
 /// `--isolate` and `--isolate-memory` (simulate, experiment, sweep).
-#[derive(clap::Args, Debug, Clone, Default)]
+#[derive(clap::Args, serde::Deserialize, Debug, Clone, Default)]
+#[serde(default, deny_unknown_fields)]
 pub struct IsolateArgs {
     /// Run instances in child processes: all, none (default; still every instance beyond the
     /// first of an FMU declaring canBeInstantiatedOnlyOncePerProcess), off (not even those),

@@ -9,5 +9,6 @@ pub mod experiment;
 pub mod isolate_args;
 pub mod logging;
 pub mod pages;
+pub mod run_args;
 pub mod signals;
 pub mod table;

@@ -308,6 +308,36 @@ fn system_problems_each_give_their_line() {
         err.contains("connector gain2 has kind parameter but the FMU variable has causality calculatedParameter"),
         "{err}"
     );
+    // A connection ends at an input, by the one rule validate and simulate share: a
+    // parameter connector takes no value from a connection in this master.
+    let into_parameter = write(
+        "into_parameter.ssd",
+        ssd.replacen(
+            r#"<ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector>"#,
+            r#"<ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector><ssd:Connector name="offset" kind="parameter"><ssc:Real/></ssd:Connector>"#,
+            1,
+        )
+        .replacen(
+            "</ssd:Connections>",
+            r#"<ssd:Connection startElement="p2" startConnector="y" endElement="p1" endConnector="offset"/></ssd:Connections>"#,
+            1,
+        ),
+    );
+    assert_problem(
+        &into_parameter,
+        "connection p2.y → p1.offset ends at a connector of kind parameter, which takes no value here",
+    );
+    let (code, _, err) = run_master(&[
+        "simulate",
+        into_parameter.to_str().unwrap(),
+        "-o",
+        "/dev/null",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("p1.offset has causality parameter, a connection must end at an input"),
+        "{err}"
+    );
     let bad_binding = write(
         "bad_binding.ssd",
         ssd.replacen(

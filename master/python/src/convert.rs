@@ -1,6 +1,6 @@
 //! Python values ↔ FMI values, by the variable's type (as fmpy converts start values).
 
-use master::{Algorithm, Value, VarType};
+use master::{Value, VarType};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
@@ -99,25 +99,4 @@ pub fn positive(name: &str, value: Option<f64>) -> PyResult<()> {
         ))),
         _ => Ok(()),
     }
-}
-
-/// The `algorithm` argument: `"jacobi"` or `"gauss-seidel"`, else a `ValueError`.
-pub fn algorithm(value: Option<String>) -> PyResult<Option<Algorithm>> {
-    value
-        .map(|a| {
-            a.parse::<Algorithm>().map_err(|_| {
-                PyValueError::new_err(format!(
-                    "algorithm must be 'jacobi' or 'gauss-seidel', got {a:?}"
-                ))
-            })
-        })
-        .transpose()
-}
-
-/// The `replace` argument, `[(component, fmu path)]`, as the master's replacements.
-pub fn replacements(value: Vec<(String, std::path::PathBuf)>) -> Vec<master::ssp::Replacement> {
-    value
-        .into_iter()
-        .map(|(component, fmu)| master::ssp::Replacement { component, fmu })
-        .collect()
 }

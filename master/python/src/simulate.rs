@@ -1,7 +1,7 @@
 //! `simulate`: one run of an FMU or a system, as `master simulate` does it, recorded in memory.
 
 use crate::convert::{dtype_code, positive};
-use crate::options::RunArgs;
+use crate::options::{run_options, InputTable};
 use crate::{master_err, SIGNAL_POLL};
 use master::simulation::{RunEnd, SimulateOptions, Simulation};
 use master::{Results, StopToken, VarType};
@@ -230,12 +230,13 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
 /// arguments (`gos_fmi._run._options`); `step_hook` an object with `start(columns, dtypes)`
 /// and `row(time, values) -> bool` (fmpy's `step_finished`); `timeout` seconds of wall time.
 #[pyfunction]
-#[pyo3(signature = (path, options, *, step_hook=None, timeout=None))]
+#[pyo3(signature = (path, options, input_table=None, *, step_hook=None, timeout=None))]
 #[allow(clippy::type_complexity)]
 pub fn simulate<'py>(
     py: Python<'py>,
     path: PathBuf,
-    options: RunArgs,
+    options: &str,
+    input_table: Option<InputTable>,
     step_hook: Option<Py<PyAny>>,
     timeout: Option<f64>,
 ) -> PyResult<(
@@ -250,7 +251,7 @@ pub fn simulate<'py>(
     let stop = StopToken::new();
     let opts = SimulateOptions {
         stop: Some(stop.clone()),
-        ..options.into_options()?
+        ..run_options(options, input_table)?
     };
     let done = Arc::new(Done::default());
     let signal_done = done.clone();

@@ -4,7 +4,7 @@
 
 use crate::convert::{from_value, to_value};
 use crate::master_err;
-use crate::options::RunArgs;
+use crate::options::{run_options, InputTable};
 use master::simulation::{SimulateOptions, Simulation};
 use master::{SystemBuilder, VarType};
 use pyo3::exceptions::PyTypeError;
@@ -98,9 +98,15 @@ impl System {
     /// Loads `path` and configures it with `options`, the arguments `gos_fmi.simulate` takes
     /// (`gos_fmi._run._options`): the same start values, inputs, isolation and limits.
     #[new]
-    fn new(py: Python<'_>, path: PathBuf, options: RunArgs) -> PyResult<System> {
+    #[pyo3(signature = (path, options, input_table=None))]
+    fn new(
+        py: Python<'_>,
+        path: PathBuf,
+        options: &str,
+        input_table: Option<InputTable>,
+    ) -> PyResult<System> {
         crate::log_bridge::install();
-        let options = options.into_options()?;
+        let options = run_options(options, input_table)?;
         let (builder, name) = py
             .detach(|| Simulation::configure(&path, &options))
             .map_err(master_err)?;

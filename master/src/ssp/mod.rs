@@ -60,21 +60,61 @@ impl ConnectorKind {
         Self::ALL.into_iter().find(|k| k.name() == s)
     }
 
-    /// Whether a component's connector of this kind may stand for an FMU variable of
-    /// causality `c`: the kind is the causality's (SSP 1.0 section 5.3.4); no FMI 2.0
-    /// variable is an inout.
-    pub fn fits(self, c: Causality) -> bool {
-        matches!(
-            (self, c),
-            (ConnectorKind::Input, Causality::Input)
-                | (ConnectorKind::Output, Causality::Output)
-                | (ConnectorKind::Parameter, Causality::Parameter)
-                | (
-                    ConnectorKind::CalculatedParameter,
-                    Causality::CalculatedParameter
-                )
-        )
+    /// The causality of the FMU variables a component's connector of this kind stands for
+    /// (SSP 1.0 section 5.3.4); no FMI 2.0 variable is an inout.
+    fn causality(self) -> Option<Causality> {
+        match self {
+            ConnectorKind::Input => Some(Causality::Input),
+            ConnectorKind::Output => Some(Causality::Output),
+            ConnectorKind::Parameter => Some(Causality::Parameter),
+            ConnectorKind::CalculatedParameter => Some(Causality::CalculatedParameter),
+            ConnectorKind::InOut => None,
+        }
     }
+
+    /// Whether a component's connector of this kind may stand for an FMU variable of
+    /// causality `c`.
+    pub fn fits(self, c: Causality) -> bool {
+        self.causality() == Some(c)
+    }
+
+    /// Whether a connection may start at a connector of this kind of `owner`: where it gives
+    /// a value (SSP 1.0 section 5.3.5: a system's own inputs and parameters feed its inside;
+    /// a subsystem's outputs its outside; a component's connectors by the engine's rule).
+    pub fn gives_value(self, owner: ConnectorOwner) -> bool {
+        use ConnectorKind::*;
+        match owner {
+            ConnectorOwner::System => matches!(self, Input | Parameter | InOut),
+            ConnectorOwner::Subsystem => matches!(self, Output | CalculatedParameter | InOut),
+            ConnectorOwner::Component => self
+                .causality()
+                .is_some_and(crate::system::connection_starts_at),
+        }
+    }
+
+    /// Whether a connection may end at a connector of this kind of `owner`: where it takes a
+    /// value.
+    pub fn takes_value(self, owner: ConnectorOwner) -> bool {
+        use ConnectorKind::*;
+        match owner {
+            ConnectorOwner::System => matches!(self, Output | CalculatedParameter | InOut),
+            ConnectorOwner::Subsystem => matches!(self, Input | Parameter | InOut),
+            ConnectorOwner::Component => self
+                .causality()
+                .is_some_and(crate::system::connection_ends_at),
+        }
+    }
+}
+
+/// Whose connector a connection's end names, seen from the system that holds the connection.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConnectorOwner {
+    /// The system's own connector (no `startElement`/`endElement`).
+    System,
+    /// A component's (an FMU's variable).
+    Component,
+    /// A nested system's.
+    Subsystem,
 }
 
 /// One `<Connector>`.

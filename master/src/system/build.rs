@@ -132,16 +132,13 @@ impl SystemBuilder {
             let (ei, evar) = self
                 .find(ec, ev)
                 .map_err(|e| Error::system(format!("{label}: {e}")))?;
-            if !matches!(
-                svar.causality,
-                Causality::Output | Causality::Parameter | Causality::CalculatedParameter
-            ) {
+            if !super::connection_starts_at(svar.causality) {
                 return Err(Error::system(format!(
                     "{label}: {sc}.{sv} has causality {}, a connection must start at an output",
                     svar.causality.name()
                 )));
             }
-            if evar.causality != Causality::Input {
+            if !super::connection_ends_at(evar.causality) {
                 return Err(Error::system(format!(
                     "{label}: {ec}.{ev} has causality {}, a connection must end at an input",
                     evar.causality.name()

@@ -16,6 +16,19 @@ mod run;
 mod snapshot;
 mod values;
 
+/// The engine's rule for where a connection starts: at a variable that gives a value (an
+/// output, a parameter or a calculated parameter).
+pub fn connection_starts_at(c: fmi2_abi::Causality) -> bool {
+    use fmi2_abi::Causality::*;
+    matches!(c, Output | Parameter | CalculatedParameter)
+}
+
+/// The engine's rule for where a connection ends: at an input (the master sets no parameter
+/// from a connection).
+pub fn connection_ends_at(c: fmi2_abi::Causality) -> bool {
+    c == fmi2_abi::Causality::Input
+}
+
 pub use builder::SystemBuilder;
 pub use snapshot::Snapshot;
 

@@ -4,6 +4,7 @@
 use super::binary::read_limited;
 use super::model_description::type_element;
 use super::*;
+use crate::ssp::{ConnectorKind, ConnectorOwner};
 
 /// Validates a `.ssp` archive or a bare `.ssd` (next to its FMUs). Parameters of a parameter
 /// set that name nothing of the system are warnings, every one listed (SSP 1.0 section 5.3.5:
@@ -233,7 +234,7 @@ impl SystemCheck {
                     }
                     // The loader's rule: the kind is the causality's.
                     let fits = match (
-                        crate::ssp::ConnectorKind::from_name(kind),
+                        ConnectorKind::from_name(kind),
                         fmi2_abi::Causality::from_name(vc),
                     ) {
                         (Some(k), Some(c)) => k.fits(c),
@@ -338,14 +339,13 @@ impl SystemCheck {
                     ));
                 }
             }
-            let source_ok = match sw {
-                "own" => matches!(sk.kind.as_str(), "input" | "parameter" | "inout"),
-                "system" => matches!(sk.kind.as_str(), "output" | "calculatedParameter" | "inout"),
-                _ => matches!(
-                    sk.kind.as_str(),
-                    "output" | "parameter" | "calculatedParameter" | "inout"
-                ),
+            let owner = |w: &str| match w {
+                "own" => ConnectorOwner::System,
+                "system" => ConnectorOwner::Subsystem,
+                _ => ConnectorOwner::Component,
             };
+            let source_ok =
+                ConnectorKind::from_name(&sk.kind).is_some_and(|k| k.gives_value(owner(sw)));
             if !source_ok {
                 self.problems.push(format!(
                     "{}: connection {sn} → {dn} starts at a connector of kind {}, which gives no value here",
@@ -353,10 +353,8 @@ impl SystemCheck {
                     if sk.kind.is_empty() { "(none)" } else { &sk.kind }
                 ));
             }
-            let sink_ok = match dw {
-                "own" => matches!(dk.kind.as_str(), "output" | "calculatedParameter" | "inout"),
-                _ => matches!(dk.kind.as_str(), "input" | "parameter" | "inout"),
-            };
+            let sink_ok =
+                ConnectorKind::from_name(&dk.kind).is_some_and(|k| k.takes_value(owner(dw)));
             if !sink_ok {
                 self.problems.push(format!(
                     "{}: connection {sn} → {dn} ends at a connector of kind {}, which takes no value here",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import logging
 import math
 import os
@@ -31,11 +32,14 @@ def _path(name: str, value) -> str:
 
 
 def _number(name: str, value) -> float | None:
-    """None, or the float of a real number (not a bool, not a str): a TypeError naming the argument."""
+    """None, or the float of a finite real number (not a bool, not a str): a TypeError or ValueError
+    naming the argument."""
     if value is None:
         return None
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise TypeError(f"{name} must be a number, not {type(value).__name__}")
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be a finite number, not {value}")
     return float(value)
 
 
@@ -140,7 +144,7 @@ def _replace(value: Mapping | None) -> list[tuple[str, str]]:
         return []
     if not isinstance(value, Mapping):
         raise TypeError("replace must be a dict {component: 'Other.fmu'}")
-    return [(str(c), _path(f"replace[{c!r}]", f)) for c, f in value.items()]
+    return [f"{c}={_path(f'replace[{c!r}]', f)}" for c, f in value.items()]
 
 
 # fmpy.simulate_fmu's keywords for what this master does not do (FMI call plumbing,
@@ -168,8 +172,9 @@ def _refuse_fmpy_only(extra: Mapping[str, Any], where: str) -> None:
 
 def _options(filename, *, start_time, stop_time, step_size, output_interval, relative_tolerance,
              fmi_type, solver, start_values, input, output, algorithm, order, replace, quiet, debug_logging,
-             isolate, isolate_memory, unpack_limit) -> tuple[str, dict]:
-    """The path and the native options of a run, checked once for `simulate` and `System` alike."""
+             isolate, isolate_memory, unpack_limit) -> tuple[str, str, tuple | None]:
+    """The path, the native options (JSON) and the input table of a run, checked once for
+    `simulate` and `System` alike."""
     path = _path("filename", filename)
     if fmi_type not in (None, "CoSimulation", "ModelExchange"):
         raise ValueError(f"fmi_type must be 'CoSimulation' or 'ModelExchange', not {fmi_type!r}")
@@ -191,17 +196,20 @@ def _options(filename, *, start_time, stop_time, step_size, output_interval, rel
     if step is None and not path.lower().endswith((".ssp", ".ssd")):
         step = _fmpy_default_step(path, _number("start_time", start_time), _number("stop_time", stop_time))
     csv, table = _input(input)
-    return path, dict(
+    options = dict(
         start_time=_number("start_time", start_time), stop_time=_number("stop_time", stop_time),
         step_size=step, output_interval=interval,
         start_values=[f"{n}={_text(n, v)}" for n, v in starts.items()],
-        input_csv=csv, input_table=table, output=_str_list("output", output),
+        input=csv, record=_str_list("output", output),
         algorithm=_opt_str("algorithm", algorithm), order=_str_list("order", order),
         relative_tolerance=_number("relative_tolerance", relative_tolerance),
         fmi_type=fmi_type, solver=solver, replace=_replace(replace),
-        log_level="quiet" if quiet else "verbose" if debug_logging else "normal",
+        quiet=bool(quiet), verbose=bool(debug_logging) and not quiet,
         unpack_limit=_size("unpack_limit", unpack_limit),
-        **_isolation(isolate, isolate_memory))
+        isolate=_isolation(isolate, isolate_memory))
+    # The master's own options type reads them (`RunArgs`, the command line's names); floats
+    # cross as their shortest repr, which the master parses back to the same bits.
+    return path, json.dumps(options, allow_nan=False), table
 
 
 def _fmpy_default_step(path: str, start: float | None, stop: float | None) -> float | None:
@@ -357,7 +365,7 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
         raise TypeError("step_finished must be a callable step_finished(time, recorder) -> bool")
     if logger is not None and not callable(logger):
         raise TypeError("logger must be a callable logger(component, instance, status, category, message)")
-    path, opts = _options(filename, start_time=start_time, stop_time=stop_time, step_size=step_size,
+    path, opts, table = _options(filename, start_time=start_time, stop_time=stop_time, step_size=step_size,
                           output_interval=output_interval, relative_tolerance=relative_tolerance,
                           fmi_type=fmi_type, solver=solver, start_values=start_values, input=input,
                           output=output,
@@ -375,7 +383,7 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
         fmu_log.setLevel(logging.DEBUG)
     try:
         columns, dtypes, data, ended, crashed = _native.simulate(
-            path, opts, step_hook=hook, timeout=_number("timeout", timeout))
+            path, opts, table, step_hook=hook, timeout=_number("timeout", timeout))
     finally:
         if handler is not None:
             fmu_log.removeHandler(handler)
@@ -422,14 +430,14 @@ class System:
         every step), except what only a whole run has (``output``, ``timeout``,
         ``step_finished``, ``logger``)."""
         _refuse_fmpy_only(others, "System()")
-        path, opts = _options(filename, start_time=start_time, stop_time=stop_time,
+        path, opts, table = _options(filename, start_time=start_time, stop_time=stop_time,
                               step_size=step_size, output_interval=output_interval,
                               relative_tolerance=relative_tolerance, fmi_type=fmi_type, solver=solver,
                               start_values=start_values, input=input, output=None, algorithm=algorithm,
                               order=order, replace=replace, quiet=quiet, debug_logging=debug_logging,
                               isolate=isolate, isolate_memory=isolate_memory, unpack_limit=unpack_limit)
         _check_description(path, validate)
-        self._sys = _native.System(path, opts)
+        self._sys = _native.System(path, opts, table)
         # The native methods themselves: no Python frame between the caller and the master.
         self.set = self._sys.set
         self.get = self._sys.get
