@@ -157,8 +157,51 @@ pub fn load_with(
     opts: &LoadOptions,
 ) -> Result<LoadedSsp> {
     let file = SsdFile::open(path, opts.unpack_limit)?;
-    let (text, shown, base) = (&file.text, &file.shown, &file.base);
-    let ssd = Ssd::parse(text, shown, base)?;
+    let ssd = Ssd::parse(&file.text, &file.shown, &file.base)?;
+    check_replaced_components(&ssd, replacements)?;
+    let mut fmus: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
+    // Each component's FMU (a replaced component no longer shares its source's).
+    let mut comp_fmu: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
+    let mut builder = SystemBuilder::new();
+    let mut unresolved: Vec<(ParameterSetOrigin, String)> = ssd
+        .unresolved
+        .iter()
+        .map(|p| (p.set.clone(), p.name.clone()))
+        .collect();
+    for c in &ssd.components {
+        let (fmu, kept) = match replacements.iter().find(|r| r.component == c.name) {
+            Some(r) => {
+                let (fmu, kept) = load_replacement(&ssd, c, r, opts)?;
+                fmus.insert(r.fmu.display().to_string(), fmu.clone());
+                (fmu, kept)
+            }
+            None => (load_source(c, &file.base, opts, &mut fmus)?, c.clone()),
+        };
+        comp_fmu.insert(c.name.clone(), fmu.clone());
+        builder.component(&c.name, fmu.clone());
+        if let Some(t) = c.implementation {
+            builder.component_interface(&c.name, t);
+        }
+        bind_parameters(&mut builder, &kept, &fmu, &mut unresolved)?;
+    }
+    let ignored = IgnoredParameters::group(unresolved);
+    for g in &ignored {
+        log::warn!(target: "master", "{}", g.warning());
+    }
+    for con in &ssd.connections {
+        connect(&mut builder, con, &comp_fmu, &file.shown)?;
+    }
+    apply_experiment(&mut builder, &ssd);
+    Ok(LoadedSsp {
+        ssd,
+        fmus,
+        builder,
+        ignored,
+    })
+}
+
+/// Every replaced component exists in the system.
+fn check_replaced_components(ssd: &Ssd, replacements: &[Replacement]) -> Result<()> {
     for r in replacements {
         if !ssd.components.iter().any(|c| c.name == r.component) {
             return Err(Error::system(format!(
@@ -174,175 +217,152 @@ pub fn load_with(
             )));
         }
     }
-    let mut fmus: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
-    // Each component's FMU (a replaced component no longer shares its source's).
-    let mut comp_fmu: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
-    let mut builder = SystemBuilder::new();
-    let mut unresolved: Vec<(ParameterSetOrigin, String)> = ssd
-        .unresolved
+    Ok(())
+}
+
+/// The FMU replacing component `c`, and `c` with the connectors and parameter bindings the
+/// replacement has (a dropped binding is a warning).
+fn load_replacement(
+    ssd: &Ssd,
+    c: &SsdComponent,
+    r: &Replacement,
+    opts: &LoadOptions,
+) -> Result<(Arc<Fmu>, SsdComponent)> {
+    let label = format!("replacing {} by {}", r.component, r.fmu.display());
+    let fmu = Fmu::load_with(&r.fmu, opts).map_err(|e| Error::system(format!("{label}: {e}")))?;
+    // Every variable of this component that a connection names must exist in the
+    // replacement (SSP connections name connectors, but the master accepts variables).
+    let missing: Vec<&str> = ssd
+        .connections
         .iter()
-        .map(|p| (p.set.clone(), p.name.clone()))
+        .flat_map(|k| {
+            [
+                (k.start_element == c.name).then_some(k.start_connector.as_str()),
+                (k.end_element == c.name).then_some(k.end_connector.as_str()),
+            ]
+        })
+        .flatten()
+        .filter(|v| fmu.md.variable(v).is_none())
+        .collect::<BTreeSet<_>>()
+        .into_iter()
         .collect();
-    for c in &ssd.components {
-        if let Some(r) = replacements.iter().find(|r| r.component == c.name) {
-            let label = format!("replacing {} by {}", r.component, r.fmu.display());
-            let fmu =
-                Fmu::load_with(&r.fmu, opts).map_err(|e| Error::system(format!("{label}: {e}")))?;
-            // Every variable of this component that a connection names must exist in the
-            // replacement (SSP connections name connectors, but the master accepts variables).
-            let missing: Vec<&str> = ssd
-                .connections
-                .iter()
-                .flat_map(|k| {
-                    [
-                        (k.start_element == c.name).then_some(k.start_connector.as_str()),
-                        (k.end_element == c.name).then_some(k.end_connector.as_str()),
-                    ]
-                })
-                .flatten()
-                .filter(|v| fmu.md.variable(v).is_none())
-                .collect::<BTreeSet<_>>()
-                .into_iter()
-                .collect();
-            if !missing.is_empty() {
-                return Err(Error::system(format!(
-                    "{label}: FMU {} lacks the connected variables {} of component {}",
-                    fmu.md.model_name,
-                    missing.join(", "),
-                    c.name
-                )));
-            }
-            let mut kept = c.clone();
-            kept.connectors
-                .retain(|k| fmu.md.variable(&k.name).is_some());
-            check_connectors(&kept, &fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
-            kept.parameters.retain(|prm| {
-                let has = fmu.md.variable(&prm.name).is_some();
-                if !has {
-                    log::warn!(
-                        target: "master",
-                        "{label}: parameter binding {}.{} dropped: FMU {} has no variable {}",
-                        c.name, prm.name, fmu.md.model_name, prm.name
-                    );
-                }
-                has
-            });
-            fmus.insert(r.fmu.display().to_string(), fmu.clone());
-            comp_fmu.insert(c.name.clone(), fmu.clone());
-            builder.component(&c.name, fmu.clone());
-            if let Some(t) = c.implementation {
-                builder.component_interface(&c.name, t);
-            }
-            bind_parameters(&mut builder, &kept, &fmu, &mut unresolved)?;
-            continue;
-        }
-        let fmu = match fmus.get(&c.source) {
-            Some(f) => f.clone(),
-            None => {
-                let src = c.source.strip_prefix("file:").unwrap_or(&c.source);
-                let file = base.join(src);
-                if !file.exists() {
-                    return Err(Error::system(format!(
-                        "component {}: source \"{}\" not found ({})",
-                        c.name,
-                        c.source,
-                        file.display()
-                    )));
-                }
-                let f = Fmu::load_with(&file, opts)
-                    .map_err(|e| Error::system(format!("component {}: {e}", c.name)))?;
-                fmus.insert(c.source.clone(), f.clone());
-                f
-            }
-        };
-        check_connectors(c, &fmu)?;
-        comp_fmu.insert(c.name.clone(), fmu.clone());
-        builder.component(&c.name, fmu.clone());
-        if let Some(t) = c.implementation {
-            builder.component_interface(&c.name, t);
-        }
-        bind_parameters(&mut builder, c, &fmu, &mut unresolved)?;
+    if !missing.is_empty() {
+        return Err(Error::system(format!(
+            "{label}: FMU {} lacks the connected variables {} of component {}",
+            fmu.md.model_name,
+            missing.join(", "),
+            c.name
+        )));
     }
-    let ignored = IgnoredParameters::group(unresolved);
-    for g in &ignored {
-        log::warn!(target: "master", "{}", g.warning());
-    }
-    let fmu_of = |el: &str| comp_fmu.get(el);
-    for con in &ssd.connections {
-        let label = format!(
-            "connection {}.{} -> {}.{} (line {})",
-            con.start_element, con.start_connector, con.end_element, con.end_connector, con.line
-        );
-        for (el, conn) in [
-            (&con.start_element, &con.start_connector),
-            (&con.end_element, &con.end_connector),
-        ] {
-            let fmu = fmu_of(el)
-                .ok_or_else(|| Error::system(format!("{label}: unknown component \"{el}\"")))?;
-            if fmu.md.variable(conn).is_none() {
-                return Err(Error::system(format!(
-                    "{label}: component {el} has no variable \"{conn}\""
-                )));
-            }
-        }
-        // SSP 1.0 section 5.3.4: values between connectors of different units are converted
-        // unless suppressUnitConversion; this master does not convert, so it refuses.
-        {
-            let unit = |el: &str, conn: &str| {
-                fmu_of(el)
-                    .unwrap()
-                    .md
-                    .variable(conn)
-                    .and_then(|v| v.unit.clone())
-            };
-            let (su, eu) = (
-                unit(&con.start_element, &con.start_connector),
-                unit(&con.end_element, &con.end_connector),
+    let mut kept = c.clone();
+    kept.connectors
+        .retain(|k| fmu.md.variable(&k.name).is_some());
+    check_connectors(&kept, &fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
+    kept.parameters.retain(|prm| {
+        let has = fmu.md.variable(&prm.name).is_some();
+        if !has {
+            log::warn!(
+                target: "master",
+                "{label}: parameter binding {}.{} dropped: FMU {} has no variable {}",
+                c.name, prm.name, fmu.md.model_name, prm.name
             );
-            if let (Some(a), Some(b)) = (&su, &eu) {
-                if a != b && !con.suppress_unit_conversion {
-                    return Err(Error::Xml {
-                        path: shown.clone(),
-                        line: Some(con.line),
-                        message: format!(
-                            "{label}: the units differ ({a} and {b}); unit conversion is not supported (with suppressUnitConversion=\"true\" the values pass unconverted, a LinearTransformation can convert them)"
-                        ),
-                    });
-                }
-            }
         }
-        match &con.transformation {
-            None => {
-                builder.connect(
-                    &con.start_element,
-                    &con.start_connector,
-                    &con.end_element,
-                    &con.end_connector,
-                );
+        has
+    });
+    Ok((fmu, kept))
+}
+
+/// The FMU of component `c`'s `source` (loaded once per source), its connectors checked.
+fn load_source(
+    c: &SsdComponent,
+    base: &Path,
+    opts: &LoadOptions,
+    fmus: &mut BTreeMap<String, Arc<Fmu>>,
+) -> Result<Arc<Fmu>> {
+    let fmu = match fmus.get(&c.source) {
+        Some(f) => f.clone(),
+        None => {
+            let src = c.source.strip_prefix("file:").unwrap_or(&c.source);
+            let file = base.join(src);
+            if !file.exists() {
+                return Err(Error::system(format!(
+                    "component {}: source \"{}\" not found ({})",
+                    c.name,
+                    c.source,
+                    file.display()
+                )));
             }
-            Some((t, line)) => {
-                let var = |el: &str, conn: &str| {
-                    let fmu = fmu_of(el).unwrap();
-                    (fmu.md.variable(conn).unwrap().clone(), fmu.clone())
-                };
-                let at = |m: String| Error::Xml {
-                    path: shown.clone(),
+            let f = Fmu::load_with(&file, opts)
+                .map_err(|e| Error::system(format!("component {}: {e}", c.name)))?;
+            fmus.insert(c.source.clone(), f.clone());
+            f
+        }
+    };
+    check_connectors(c, &fmu)?;
+    Ok(fmu)
+}
+
+/// Adds connection `con` to the builder: both ends exist, their units agree (SSP 1.0
+/// section 5.3.4: the master does not convert units), its transformation fits their types.
+fn connect(
+    builder: &mut SystemBuilder,
+    con: &SsdConnection,
+    comp_fmu: &BTreeMap<String, Arc<Fmu>>,
+    shown: &Path,
+) -> Result<()> {
+    let label = format!(
+        "connection {}.{} -> {}.{} (line {})",
+        con.start_element, con.start_connector, con.end_element, con.end_connector, con.line
+    );
+    let end = |el: &str, conn: &str| -> Result<(ScalarVariable, Arc<Fmu>)> {
+        let fmu = comp_fmu
+            .get(el)
+            .ok_or_else(|| Error::system(format!("{label}: unknown component \"{el}\"")))?;
+        let v = fmu.md.variable(conn).ok_or_else(|| {
+            Error::system(format!(
+                "{label}: component {el} has no variable \"{conn}\""
+            ))
+        })?;
+        Ok((v.clone(), fmu.clone()))
+    };
+    let (sv, sf) = end(&con.start_element, &con.start_connector)?;
+    let (ev, ef) = end(&con.end_element, &con.end_connector)?;
+    if let (Some(a), Some(b)) = (&sv.unit, &ev.unit) {
+        if a != b && !con.suppress_unit_conversion {
+            return Err(Error::Xml {
+                path: shown.to_path_buf(),
+                line: Some(con.line),
+                message: format!(
+                    "{label}: the units differ ({a} and {b}); unit conversion is not supported (with suppressUnitConversion=\"true\" the values pass unconverted, a LinearTransformation can convert them)"
+                ),
+            });
+        }
+    }
+    let (sc, sn, ec, en) = (
+        &con.start_element,
+        &con.start_connector,
+        &con.end_element,
+        &con.end_connector,
+    );
+    match &con.transformation {
+        None => {
+            builder.connect(sc, sn, ec, en);
+        }
+        Some((t, line)) => {
+            let resolved =
+                resolve_transformation(t, (&sv, &sf), (&ev, &ef)).map_err(|m| Error::Xml {
+                    path: shown.to_path_buf(),
                     line: Some(*line),
                     message: format!("{label}: {}: {m}", t.element()),
-                };
-                let (sv, sf) = var(&con.start_element, &con.start_connector);
-                let (ev, ef) = var(&con.end_element, &con.end_connector);
-                let resolved = resolve_transformation(t, (&sv, &sf), (&ev, &ef)).map_err(at)?;
-                builder.connect_with(
-                    &con.start_element,
-                    &con.start_connector,
-                    &con.end_element,
-                    &con.end_connector,
-                    resolved,
-                );
-            }
+                })?;
+            builder.connect_with(sc, sn, ec, en, resolved);
         }
     }
+    Ok(())
+}
+
+/// The system's DefaultExperiment and execution annotation as the builder's defaults.
+fn apply_experiment(builder: &mut SystemBuilder, ssd: &Ssd) {
     if let Some(t) = ssd.start_time {
         builder.start_time(t);
     }
@@ -358,12 +378,6 @@ pub fn load_with(
     if let Some(o) = &ssd.execution.order {
         builder.order(o.clone());
     }
-    Ok(LoadedSsp {
-        ssd,
-        fmus,
-        builder,
-        ignored,
-    })
 }
 
 /// The engine's form of a connection's transformation, checked against the types of the

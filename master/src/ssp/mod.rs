@@ -92,16 +92,27 @@ impl ConnectorKind {
         }
     }
 
-    /// Whether a connection may end at a connector of this kind of `owner`: where it takes a
-    /// value.
-    pub fn takes_value(self, owner: ConnectorOwner) -> bool {
+    /// Whether a connection from a connector of kind `from` of `from_owner` may end at a
+    /// connector of this kind of `owner`: where it takes a value. A component's parameter
+    /// takes one only from a system's parameter connector, whose bound value is handed on
+    /// before initialization; at run time a connection ends at an input (the engine's rule).
+    pub fn takes_value(
+        self,
+        owner: ConnectorOwner,
+        from: ConnectorKind,
+        from_owner: ConnectorOwner,
+    ) -> bool {
         use ConnectorKind::*;
         match owner {
             ConnectorOwner::System => matches!(self, Output | CalculatedParameter | InOut),
             ConnectorOwner::Subsystem => matches!(self, Input | Parameter | InOut),
-            ConnectorOwner::Component => self
-                .causality()
-                .is_some_and(crate::system::connection_ends_at),
+            ConnectorOwner::Component => match self.causality() {
+                Some(Causality::Parameter) => {
+                    from == Parameter && from_owner != ConnectorOwner::Component
+                }
+                Some(c) => crate::system::connection_ends_at(c),
+                None => false,
+            },
         }
     }
 }

@@ -353,8 +353,15 @@ impl SystemCheck {
                     if sk.kind.is_empty() { "(none)" } else { &sk.kind }
                 ));
             }
-            let sink_ok =
-                ConnectorKind::from_name(&dk.kind).is_some_and(|k| k.takes_value(owner(dw)));
+            let sink_ok = match (
+                ConnectorKind::from_name(&sk.kind),
+                ConnectorKind::from_name(&dk.kind),
+            ) {
+                (Some(from), Some(to)) => to.takes_value(owner(dw), from, owner(sw)),
+                // A source of no kind is reported above, once.
+                (None, Some(_)) => true,
+                (_, None) => false,
+            };
             if !sink_ok {
                 self.problems.push(format!(
                     "{}: connection {sn} → {dn} ends at a connector of kind {}, which takes no value here",
