@@ -78,9 +78,6 @@ struct SimArgs {
     /// Shared library to load with RTLD_GLOBAL before the FMUs (e.g. libpython3.11.so).
     #[arg(long)]
     preload: Vec<PathBuf>,
-    /// Stop after this many seconds of wall time, as on SIGINT (rows kept, exit status 124).
-    #[arg(long, value_name = "SECONDS", value_parser = parse_timeout)]
-    timeout: Option<f64>,
     /// Also write the signal viewer page of the result CSV (as `master report`).
     #[arg(long, value_name = "FILE.html")]
     report: Option<PathBuf>,
@@ -196,7 +193,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
     for lib in &a.preload {
         master::preload_library(lib)?;
     }
-    if let Some(t) = a.timeout {
+    if let Some(t) = a.run.timeout {
         crate::signals::start_timeout(std::time::Duration::from_secs_f64(t));
     }
     let opts = SimulateOptions {
@@ -277,13 +274,6 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         }
     }
     Ok(())
-}
-
-fn parse_timeout(s: &str) -> Result<f64, String> {
-    match s.trim().parse::<f64>() {
-        Ok(t) if t > 0.0 && t.is_finite() => Ok(t),
-        _ => Err(format!("{s} is not a positive number of seconds")),
-    }
 }
 
 /// Parses the process's command line, runs the command and returns its exit status.

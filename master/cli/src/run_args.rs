@@ -67,6 +67,10 @@ pub struct RunArgs {
     /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
     #[arg(long, value_name = "SIZE", value_parser = master::import::parse_size)]
     pub unpack_limit: Option<u64>,
+    /// Stop after this many seconds of wall time, as on SIGINT (rows kept; `master simulate`
+    /// exits with status 124).
+    #[arg(long, value_name = "SECONDS", value_parser = positive_arg)]
+    pub timeout: Option<f64>,
     /// The isolation options (in JSON an object of their own).
     #[command(flatten)]
     pub isolate: IsolateArgs,
@@ -90,7 +94,7 @@ pub enum OptionsError {
     Master(#[from] master::Error),
 }
 
-/// The rule of the step size, the output interval and the tolerance.
+/// The rule of the step size, the output interval, the tolerance and the timeout.
 fn positive(x: f64) -> bool {
     x > 0.0 && x.is_finite()
 }
@@ -137,6 +141,7 @@ impl RunArgs {
             ("step_size", self.step_size),
             ("output_interval", self.output_interval),
             ("relative_tolerance", self.tolerance),
+            ("timeout", self.timeout),
         ] {
             match value {
                 Some(x) if !positive(x) => {

@@ -8,16 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 mod common;
 
-const SHORT: [&str; 8] = [
-    "--adapt",
-    "5",
-    "--learn",
-    "10",
-    "--task",
-    "15",
-    "--setups",
-    "framework,direct",
-];
+use common::SHORT;
 
 fn master(args: &[&str]) -> Output {
     common::child::output(

@@ -387,22 +387,8 @@ fn an_experiment_with_task_branching_gives_the_same_files_isolated() {
         let out = tempfile::tempdir().unwrap();
         let o = common::child::output(
             Command::new(MASTER)
-                .args([
-                    "experiment",
-                    "wheeled",
-                    "--trials",
-                    "2",
-                    "--adapt",
-                    "5",
-                    "--learn",
-                    "10",
-                    "--task",
-                    "15",
-                    "--setups",
-                    "framework,direct",
-                    "--jobs",
-                    "2",
-                ])
+                .args(["experiment", "wheeled", "--trials", "2", "--jobs", "2"])
+                .args(common::SHORT)
                 .args(iso)
                 .arg("--out")
                 .arg(out.path())

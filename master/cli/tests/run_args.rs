@@ -55,6 +55,8 @@ fn the_command_line_and_json_give_the_same_options() {
         "7",
         "--isolate-exe",
         "/usr/bin/master",
+        "--timeout",
+        "30",
         "-v",
     ]);
     // What `gos_fmi._run._options` writes for the same run (Python's names where fmpy's differ).
@@ -62,10 +64,11 @@ fn the_command_line_and_json_give_the_same_options() {
         "start_values": ["a.k=3", "b.x=0.30000000000000004"], "input": null,
         "record": ["a.y", "b.z"], "algorithm": "gauss-seidel", "order": ["b", "a"],
         "relative_tolerance": 1e-06, "fmi_type": "ModelExchange", "solver": "Euler",
-        "replace": ["a=/x/Other.fmu"], "quiet": false, "verbose": true, "unpack_limit": 2147483648,
+        "replace": ["a=/x/Other.fmu"], "quiet": false, "verbose": true, "unpack_limit": 2147483648, "timeout": 30.0,
         "isolate": {"isolate": "a", "isolate_memory": 536870912, "isolate_exe": "/usr/bin/master",
                     "isolate_spin_us": 7}}"#;
     let py = RunArgs::from_json(json).unwrap();
+    assert_eq!((cli.timeout, py.timeout), (Some(30.0), Some(30.0)));
     let (a, b) = (cli.options().unwrap(), py.options().unwrap());
     assert_eq!(format!("{a:?}"), format!("{b:?}"));
     assert_eq!(a.step_size, Some(0.1));
@@ -87,6 +90,7 @@ fn an_unknown_or_wrong_option_is_an_invalid_option_naming_it() {
         (r#"{"step_size": -0.1}"#, "step_size"),
         (r#"{"output_interval": 0.0}"#, "output_interval"),
         (r#"{"relative_tolerance": -1.0}"#, "relative_tolerance"),
+        (r#"{"timeout": 0.0}"#, "timeout"),
         (r#"{"fmi_type": "Both"}"#, "fmi_type"),
         (r#"{"solver": "rk4"}"#, "solver"),
         (r#"{"algorithm": "random"}"#, "algorithm"),

@@ -90,13 +90,3 @@ pub fn dtype_code(ty: VarType) -> &'static str {
         VarType::String => "O",
     }
 }
-
-/// `None`, or an argument that must be a positive finite number: a `ValueError` naming it.
-pub fn positive(name: &str, value: Option<f64>) -> PyResult<()> {
-    match value {
-        Some(x) if !(x > 0.0 && x.is_finite()) => Err(PyValueError::new_err(format!(
-            "{name} must be a positive number, got {x}"
-        ))),
-        _ => Ok(()),
-    }
-}

@@ -10,20 +10,23 @@ use pyo3::prelude::*;
 /// fmpy's structured input array as (names, times, one column per name).
 pub type InputTable = (Vec<String>, Vec<f64>, Vec<Vec<f64>>);
 
-/// The engine's options of the JSON `options` (no stop token: the caller adds its own); a
-/// wrong value is a `ValueError`, an input that cannot be read a `MasterError`.
-pub fn run_options(options: &str, input_table: Option<InputTable>) -> PyResult<SimulateOptions> {
+/// The engine's options of the JSON `options` (no stop token: the caller adds its own), and
+/// its wall-time limit; a wrong value is a `ValueError`, an input that cannot be read a
+/// `MasterError`.
+pub fn run_options(
+    options: &str,
+    input_table: Option<InputTable>,
+) -> PyResult<(SimulateOptions, Option<std::time::Duration>)> {
     let py_err = |e: OptionsError| match e {
         OptionsError::Invalid(m) => PyValueError::new_err(m),
         OptionsError::Master(e) => master_err(e),
     };
-    let mut opts = RunArgs::from_json(options)
-        .and_then(|a| a.options())
-        .map_err(py_err)?;
+    let args = RunArgs::from_json(options).map_err(py_err)?;
+    let mut opts = args.options().map_err(py_err)?;
     if let Some((names, times, columns)) = input_table {
         opts.input = Some(
             master::input::InputFile::from_columns(names, times, columns).map_err(master_err)?,
         );
     }
-    Ok(opts)
+    Ok((opts, args.timeout.map(std::time::Duration::from_secs_f64)))
 }

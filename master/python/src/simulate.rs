@@ -1,6 +1,6 @@
 //! `simulate`: one run of an FMU or a system, as `master simulate` does it, recorded in memory.
 
-use crate::convert::{dtype_code, positive};
+use crate::convert::dtype_code;
 use crate::options::{run_options, InputTable};
 use crate::{master_err, SIGNAL_POLL};
 use master::simulation::{RunEnd, SimulateOptions, Simulation};
@@ -230,7 +230,7 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
 /// arguments (`gos_fmi._run._options`); `step_hook` an object with `start(columns, dtypes)`
 /// and `row(time, values) -> bool` (fmpy's `step_finished`); `timeout` seconds of wall time.
 #[pyfunction]
-#[pyo3(signature = (path, options, input_table=None, *, step_hook=None, timeout=None))]
+#[pyo3(signature = (path, options, input_table=None, *, step_hook=None))]
 #[allow(clippy::type_complexity)]
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -238,7 +238,6 @@ pub fn simulate<'py>(
     options: &str,
     input_table: Option<InputTable>,
     step_hook: Option<Py<PyAny>>,
-    timeout: Option<f64>,
 ) -> PyResult<(
     Vec<String>,
     Vec<&'static str>,
@@ -247,11 +246,11 @@ pub fn simulate<'py>(
     Option<String>,
 )> {
     crate::log_bridge::install();
-    positive("timeout", timeout)?;
     let stop = StopToken::new();
+    let (opts, limit) = run_options(options, input_table)?;
     let opts = SimulateOptions {
         stop: Some(stop.clone()),
-        ..run_options(options, input_table)?
+        ..opts
     };
     let done = Arc::new(Done::default());
     let signal_done = done.clone();
@@ -272,7 +271,6 @@ pub fn simulate<'py>(
             crate::MasterError::new_err(format!("cannot start the simulation thread: {e}"))
         })?;
     let started = Instant::now();
-    let limit = timeout.map(Duration::from_secs_f64);
     loop {
         if py.detach(|| done.wait(SIGNAL_POLL)) {
             break;

@@ -106,7 +106,7 @@ impl System {
         input_table: Option<InputTable>,
     ) -> PyResult<System> {
         crate::log_bridge::install();
-        let options = run_options(options, input_table)?;
+        let (options, _) = run_options(options, input_table)?;
         let (builder, name) = py
             .detach(|| Simulation::configure(&path, &options))
             .map_err(master_err)?;

@@ -6,6 +6,18 @@
 mod shared;
 pub use shared::*;
 
+/// A wheeled experiment short enough for a test: phases in seconds, two setups.
+pub const SHORT: [&str; 8] = [
+    "--adapt",
+    "5",
+    "--learn",
+    "10",
+    "--task",
+    "15",
+    "--setups",
+    "framework,direct",
+];
+
 /// Runs the `master` binary.
 pub fn run_master(args: &[&str]) -> (i32, String, String) {
     let out = child::output(std::process::Command::new(env!("CARGO_BIN_EXE_master")).args(args));

@@ -172,7 +172,7 @@ def _refuse_fmpy_only(extra: Mapping[str, Any], where: str) -> None:
 
 def _options(filename, *, start_time, stop_time, step_size, output_interval, relative_tolerance,
              fmi_type, solver, start_values, input, output, algorithm, order, replace, quiet, debug_logging,
-             isolate, isolate_memory, unpack_limit) -> tuple[str, str, tuple | None]:
+             isolate, isolate_memory, unpack_limit, timeout=None) -> tuple[str, str, tuple | None]:
     """The path, the native options (JSON) and the input table of a run, checked once for
     `simulate` and `System` alike."""
     path = _path("filename", filename)
@@ -205,7 +205,7 @@ def _options(filename, *, start_time, stop_time, step_size, output_interval, rel
         relative_tolerance=_number("relative_tolerance", relative_tolerance),
         fmi_type=fmi_type, solver=solver, replace=_replace(replace),
         quiet=bool(quiet), verbose=bool(debug_logging) and not quiet,
-        unpack_limit=_size("unpack_limit", unpack_limit),
+        unpack_limit=_size("unpack_limit", unpack_limit), timeout=_number("timeout", timeout),
         isolate=_isolation(isolate, isolate_memory))
     # The master's own options type reads them (`RunArgs`, the command line's names); floats
     # cross as their shortest repr, which the master parses back to the same bits.
@@ -371,7 +371,7 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
                           output=output,
                           algorithm=algorithm, order=order, replace=replace, quiet=quiet,
                           debug_logging=debug_logging, isolate=isolate, isolate_memory=isolate_memory,
-                          unpack_limit=unpack_limit)
+                          unpack_limit=unpack_limit, timeout=timeout)
     _check_description(path, validate)
     hook = None if step_finished is None else StepRecorder(step_finished)
     handler = None if logger is None else _FmuLogger(logger)
@@ -383,7 +383,7 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
         fmu_log.setLevel(logging.DEBUG)
     try:
         columns, dtypes, data, ended, crashed = _native.simulate(
-            path, opts, table, step_hook=hook, timeout=_number("timeout", timeout))
+            path, opts, table, step_hook=hook)
     finally:
         if handler is not None:
             fmu_log.removeHandler(handler)
