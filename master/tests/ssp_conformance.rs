@@ -8,22 +8,12 @@ use common::*;
 use master::{ssp, LogLevel, Results};
 use std::path::{Path, PathBuf};
 
-struct Dir {
-    dir: tempfile::TempDir,
+/// An SSD with `body` inside `<ssd:System name="top">`, in the folder.
+trait SsdBody {
+    fn ssd(&self, body: &str) -> PathBuf;
 }
 
-impl Dir {
-    fn new() -> Dir {
-        let dir = tempfile::tempdir().unwrap();
-        std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
-        Dir { dir }
-    }
-    fn file(&self, name: &str, text: &str) -> PathBuf {
-        let p = self.dir.path().join(name);
-        std::fs::write(&p, text).unwrap();
-        p
-    }
-    /// An SSD with `body` inside `<ssd:System name="top">`.
+impl SsdBody for PassthroughDir {
     fn ssd(&self, body: &str) -> PathBuf {
         self.file(
             "sys.ssd",
@@ -113,7 +103,7 @@ fn last(r: &Results, col: &str) -> f64 {
 /// b.y = 3.25; without the transformation b.u would be 1.5.
 #[test]
 fn linear_transformation_scales_and_offsets_the_value() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let body = format!(
         r#"<ssd:Elements>{}{}</ssd:Elements>
 <ssd:Connections><ssd:Connection startElement="a" startConnector="y" endElement="b" endConnector="u"><ssc:LinearTransformation factor="2" offset="0.25"/></ssd:Connection></ssd:Connections>{GS_AB}"#,
@@ -141,7 +131,7 @@ fn linear_transformation_scales_and_offsets_the_value() {
 /// A LinearTransformation on a non-Real connection is refused with the element's line.
 #[test]
 fn linear_transformation_on_integers_is_an_error_naming_the_line() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let body = format!(
         r#"<ssd:Elements>{}{}</ssd:Elements>
 <ssd:Connections>
@@ -165,7 +155,7 @@ fn linear_transformation_on_integers_is_an_error_naming_the_line() {
 /// becomes 5 in step 1, and b's input for step 1 cannot be set.
 #[test]
 fn integer_mapping_maps_values_and_refuses_unmapped_ones() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let body = |ak: &str| {
         format!(
             r#"<ssd:Elements>{}{}</ssd:Elements>
@@ -193,7 +183,7 @@ fn integer_mapping_maps_values_and_refuses_unmapped_ones() {
 /// mapping b.flag = false and b.flag_out = true).
 #[test]
 fn boolean_mapping_maps_values() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let body = format!(
         r#"<ssd:Elements>{}{}</ssd:Elements>
 <ssd:Connections><ssd:Connection startElement="a" startConnector="flag_out" endElement="b" endConnector="flag"><ssc:BooleanMappingTransformation><ssc:MapEntry source="false" target="true"/><ssc:MapEntry source="true" target="false"/></ssc:BooleanMappingTransformation></ssd:Connection></ssd:Connections>{GS_AB}"#,
@@ -246,7 +236,7 @@ fn enum_fmu(dir: &Path) {
 /// a.k_out = Low → High: b.k = 3. With a.k bound to "Mid": a.k_out = Mid → Low: b.k = 1.
 #[test]
 fn enumeration_mapping_and_values_go_by_item_name() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     enum_fmu(d.dir.path());
     let body = |a_params: &[(&str, &str)]| {
         format!(
@@ -289,7 +279,7 @@ fn enumeration_mapping_and_values_go_by_item_name() {
 /// An inline mapping with an IntegerMappingTransformation works the same way.
 #[test]
 fn parameter_mapping_renames_and_transforms() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     d.file(
         "b.ssv",
         r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="b">
@@ -359,7 +349,7 @@ fn parameter_mapping_renames_and_transforms() {
 /// work (c.offset = 7).
 #[test]
 fn top_level_parameters_are_handed_on_through_connections() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let body = format!(
         r#"<ssd:Connectors><ssd:Connector name="G" kind="parameter"><ssc:Real/></ssd:Connector><ssd:Connector name="out" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors>
 <ssd:Elements>{}{}{}</ssd:Elements>
@@ -412,7 +402,7 @@ fn top_level_parameters_are_handed_on_through_connections() {
 /// `inner.p` = 4 overrides the inner one: 30.
 #[test]
 fn nested_systems_are_flattened() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let inner = |outer_binding: &str| {
         format!(
             r#"<ssd:Elements>{}
@@ -502,7 +492,7 @@ fn unit_fmu(dir: &Path) {
 /// with suppressUnitConversion the value passes unconverted (b.u = a.y = 1.5).
 #[test]
 fn differing_units_without_conversion_are_refused() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     unit_fmu(d.dir.path());
     let body = |attr: &str| {
         format!(
@@ -525,7 +515,7 @@ fn differing_units_without_conversion_are_refused() {
 /// applied, and that the master does not implement, are refused with their line.
 #[test]
 fn unsupported_binding_and_component_attributes_are_refused() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let body = format!(
         "<ssd:Elements>{}</ssd:Elements>",
         comp("a", &[("offset", &real(1.5))])

@@ -4,27 +4,9 @@
 mod common;
 use common::*;
 use master::{ssp, Algorithm, LogLevel, RecordSelection, Results, SystemBuilder, Value};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 const GS: &str = r#"<ssc:Annotations><ssc:Annotation type="org.gos.execution"><gos:Execution algorithm="gauss-seidel" order="p1,p2,p3,p4,p5,p6" stepSize="0.1"/></ssc:Annotation></ssc:Annotations>"#;
-
-/// A folder with Passthrough.fmu and an SSD next to it.
-struct Dir {
-    dir: tempfile::TempDir,
-}
-
-impl Dir {
-    fn new() -> Dir {
-        let dir = tempfile::tempdir().unwrap();
-        std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
-        Dir { dir }
-    }
-    fn ssd(&self, name: &str, text: &str) -> PathBuf {
-        let p = self.dir.path().join(name);
-        std::fs::write(&p, text).unwrap();
-        p
-    }
-}
 
 fn load(path: &Path) -> SystemBuilder {
     let mut b = ssp::load(path).unwrap().builder;
@@ -54,8 +36,8 @@ fn jacobi_closed_form(k: usize, n: usize, big_n: usize, o: f64) -> f64 {
 
 #[test]
 fn ring_gauss_seidel_and_jacobi_match_closed_forms() {
-    let d = Dir::new();
-    let path = d.ssd("ring.ssd", &ring_ssd(6, true, 0.5, "Passthrough.fmu", GS));
+    let d = PassthroughDir::new();
+    let path = d.file("ring.ssd", &ring_ssd(6, true, 0.5, "Passthrough.fmu", GS));
     let steps = 20;
 
     let mut b = load(&path);
@@ -122,7 +104,7 @@ fn ring_gauss_seidel_and_jacobi_match_closed_forms() {
 
 #[test]
 fn integer_and_boolean_connections() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     // p1.flag_out -> p2.flag, p2.flag_out -> p1.flag ; p1.k_out -> p2.k.
     let xml = ring_ssd(2, false, 0.0, "Passthrough.fmu", "").replace(
         "</ssd:Connections>",
@@ -131,7 +113,7 @@ fn integer_and_boolean_connections() {
 <ssd:Connection startElement="p1" startConnector="k_out" endElement="p2" endConnector="k"/>
 </ssd:Connections>"#,
     );
-    let path = d.ssd("flags.ssd", &xml);
+    let path = d.file("flags.ssd", &xml);
     for alg in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
         let mut b = load(&path);
         b.algorithm(alg.clone())
@@ -167,8 +149,8 @@ fn integer_and_boolean_connections() {
 
 #[test]
 fn fault_in_the_middle_keeps_earlier_rows() {
-    let d = Dir::new();
-    let path = d.ssd(
+    let d = PassthroughDir::new();
+    let path = d.file(
         "ring.ssd",
         &ring_ssd(
             3,
@@ -275,8 +257,8 @@ fn fault_in_the_middle_keeps_earlier_rows() {
 
 #[test]
 fn snapshot_restore_continues_identically() {
-    let d = Dir::new();
-    let path = d.ssd("ring.ssd", &ring_ssd(6, true, 0.25, "Passthrough.fmu", GS));
+    let d = PassthroughDir::new();
+    let path = d.file("ring.ssd", &ring_ssd(6, true, 0.25, "Passthrough.fmu", GS));
     let mut b = load(&path);
     b.stop_time(100.0);
     let mut sys = b.build().unwrap();
@@ -334,8 +316,8 @@ fn snapshot_restore_continues_identically() {
 
 #[test]
 fn reading_and_setting_by_name() {
-    let d = Dir::new();
-    let path = d.ssd("ring.ssd", &ring_ssd(2, false, 0.0, "Passthrough.fmu", ""));
+    let d = PassthroughDir::new();
+    let path = d.file("ring.ssd", &ring_ssd(2, false, 0.0, "Passthrough.fmu", ""));
     let mut b = load(&path);
     b.step_size(0.5).record(RecordSelection::None);
     let mut sys = b.build().unwrap();
@@ -392,7 +374,7 @@ fn with_connection(extra: &str) -> String {
 
 #[test]
 fn connection_errors_name_component_and_variable() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let cases = [
         (
             r#"<ssd:Connection startElement="p9" startConnector="y" endElement="p1" endConnector="u"/>"#,
@@ -426,13 +408,13 @@ fn connection_errors_name_component_and_variable() {
         ),
     ];
     for (i, (con, a, b)) in cases.iter().enumerate() {
-        let p = d.ssd(&format!("c{i}.ssd"), &with_connection(con));
+        let p = d.file(&format!("c{i}.ssd"), &with_connection(con));
         let e = err_of(&p);
         assert!(e.contains(a) && e.contains(b), "case {i}: {e}");
     }
     // Connector kind and type are checked against the FMU.
     let base = ring_ssd(2, false, 0.0, "Passthrough.fmu", "");
-    let p = d.ssd(
+    let p = d.file(
         "k.ssd",
         &base.replacen(r#"name="u" kind="input""#, r#"name="u" kind="output""#, 1),
     );
@@ -443,7 +425,7 @@ fn connection_errors_name_component_and_variable() {
         ),
         "{e}"
     );
-    let p = d.ssd(
+    let p = d.file(
         "t.ssd",
         &base.replacen(
             r#"kind="input"><ssc:Real/>"#,
@@ -456,16 +438,16 @@ fn connection_errors_name_component_and_variable() {
         e.contains("component p1: connector u has type Integer but the FMU variable is Real"),
         "{e}"
     );
-    let p = d.ssd(
+    let p = d.file(
         "n.ssd",
         &base.replacen(r#"name="u" kind="input""#, r#"name="uu" kind="input""#, 1),
     );
     assert!(err_of(&p).contains("connector uu is not a variable of FMU Passthrough"));
-    let p = d.ssd("s.ssd", &base.replace("Passthrough.fmu", "Missing.fmu"));
+    let p = d.file("s.ssd", &base.replace("Passthrough.fmu", "Missing.fmu"));
     assert!(err_of(&p).contains("component p1: source \"Missing.fmu\" not found"));
-    let p = d.ssd("o.ssd", &ring_ssd(2, false, 0.0, "Passthrough.fmu", GS));
+    let p = d.file("o.ssd", &ring_ssd(2, false, 0.0, "Passthrough.fmu", GS));
     assert!(err_of(&p).contains("execution order: unknown component \"p3\""));
-    let p = d.ssd(
+    let p = d.file(
         "pb.ssd",
         &base.replace(r#"name="offset""#, r#"name="offsett""#),
     );
@@ -479,7 +461,7 @@ fn connection_errors_name_component_and_variable() {
 
 #[test]
 fn ssp_archive_and_bad_parameter_value() {
-    let d = Dir::new();
+    let d = PassthroughDir::new();
     let ssd = ring_ssd(3, true, 2.0, "resources/Passthrough.fmu", "");
     let ssp = d.dir.path().join("ring.ssp");
     let fmu = std::fs::read(passthrough()).unwrap();
@@ -510,7 +492,7 @@ fn ssp_archive_and_bad_parameter_value() {
         .contains("no SystemStructure.ssd"));
 
     // Out-of-range parameter: the FMU rejects it, the message names instance and call.
-    let p = d.ssd(
+    let p = d.file(
         "g.ssd",
         &ring_ssd(2, false, 0.0, "Passthrough.fmu", "").replace(
             r#"<ssv:Parameter name="offset"><ssv:Real value="0"/></ssv:Parameter>"#,
@@ -526,8 +508,8 @@ fn ssp_archive_and_bad_parameter_value() {
 
 #[test]
 fn systems_run_in_parallel_threads() {
-    let d = Dir::new();
-    let path = d.ssd("ring.ssd", &ring_ssd(6, true, 1.0, "Passthrough.fmu", GS));
+    let d = PassthroughDir::new();
+    let path = d.file("ring.ssd", &ring_ssd(6, true, 1.0, "Passthrough.fmu", GS));
     let handles: Vec<_> = (0..4)
         .map(|i| {
             let path = path.clone();

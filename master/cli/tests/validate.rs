@@ -4,42 +4,14 @@
 
 mod common;
 use common::*;
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-
-/// The entries of a zip archive, in order.
-fn entries(path: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
-    (0..z.len())
-        .map(|i| {
-            let mut f = z.by_index(i).unwrap();
-            let mut b = Vec::new();
-            f.read_to_end(&mut b).unwrap();
-            (f.name().to_string(), b)
-        })
-        .collect()
-}
-
-fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) {
-    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
-    let opts = zip::write::SimpleFileOptions::default().unix_permissions(0o755);
-    for (name, bytes) in entries {
-        if name.ends_with('/') {
-            z.add_directory(name.trim_end_matches('/'), opts).unwrap();
-        } else {
-            z.start_file(name, opts).unwrap();
-            z.write_all(bytes).unwrap();
-        }
-    }
-    z.finish().unwrap();
-}
 
 /// Passthrough.fmu with its model description and files changed by `edit`.
 fn variant(dir: &Path, name: &str, edit: impl Fn(&mut Vec<(String, Vec<u8>)>)) -> PathBuf {
-    let mut e = entries(&passthrough());
+    let mut e = zip_entries(&passthrough());
     edit(&mut e);
     let out = dir.join(format!("{name}.fmu"));
-    write_zip(&out, &e);
+    write_zip_entries(&out, &e);
     out
 }
 
@@ -363,7 +335,7 @@ fn system_problems_each_give_their_line() {
 fn a_system_without_its_ssd_is_one_line_naming_the_file() {
     let dir = tempfile::tempdir().unwrap();
     let ssp = dir.path().join("empty.ssp");
-    write_zip(&ssp, &[("resources/x.txt".into(), b"x".to_vec())]);
+    write_zip_entries(&ssp, &[("resources/x.txt".into(), b"x".to_vec())]);
     for command in ["validate", "simulate"] {
         let (code, out, err) = run_master(&[command, ssp.to_str().unwrap()]);
         assert_eq!(code, 1, "{command}: {out}{err}");

@@ -5,7 +5,6 @@
 
 mod common;
 use common::*;
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 const IDS: [&str; 4] = ["AllTypes3", "Discard3", "Terminate3", "Clock3"];
@@ -24,32 +23,6 @@ fn fmu3(id: &str) -> PathBuf {
     p
 }
 
-fn entries(path: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
-    (0..z.len())
-        .map(|i| {
-            let mut f = z.by_index(i).unwrap();
-            let mut b = Vec::new();
-            f.read_to_end(&mut b).unwrap();
-            (f.name().to_string(), b)
-        })
-        .collect()
-}
-
-fn write_entries(path: &Path, entries: &[(String, Vec<u8>)]) {
-    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
-    let opts = zip::write::SimpleFileOptions::default().unix_permissions(0o755);
-    for (name, bytes) in entries {
-        if name.ends_with('/') {
-            z.add_directory(name.trim_end_matches('/'), opts).unwrap();
-        } else {
-            z.start_file(name, opts).unwrap();
-            z.write_all(bytes).unwrap();
-        }
-    }
-    z.finish().unwrap();
-}
-
 fn xml_of(e: &[(String, Vec<u8>)]) -> String {
     let (_, b) = e.iter().find(|(n, _)| n == "modelDescription.xml").unwrap();
     String::from_utf8(b.clone()).unwrap()
@@ -65,7 +38,7 @@ fn line_of(text: &str, needle: &str) -> usize {
 
 /// AllTypes3.fmu with `from` (which must occur) replaced by `to` in its model description.
 fn xml_variant(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
-    let mut e = entries(&fmu3("AllTypes3"));
+    let mut e = zip_entries(&fmu3("AllTypes3"));
     let (_, xml) = e
         .iter_mut()
         .find(|(n, _)| n == "modelDescription.xml")
@@ -74,7 +47,7 @@ fn xml_variant(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
     assert!(text.contains(from), "{from} not in the model description");
     *xml = text.replacen(from, to, 1).into_bytes();
     let out = dir.join(format!("{name}.fmu"));
-    write_entries(&out, &e);
+    write_zip_entries(&out, &e);
     out
 }
 
@@ -82,7 +55,7 @@ fn xml_variant(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
 /// them) replaced by `to` of the same length: a real ELF file without that exported name.
 fn binary_variant(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
     assert_eq!(from.len(), to.len());
-    let mut e = entries(&fmu3("AllTypes3"));
+    let mut e = zip_entries(&fmu3("AllTypes3"));
     let (_, so) = e
         .iter_mut()
         .find(|(n, _)| n == "binaries/x86_64-linux/AllTypes3.so")
@@ -97,7 +70,7 @@ fn binary_variant(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
     }
     assert!(hits > 0);
     let out = dir.join(format!("{name}.fmu"));
-    write_entries(&out, &e);
+    write_zip_entries(&out, &e);
     out
 }
 
@@ -152,7 +125,7 @@ fn an_unpacked_fmu_folder_passes_and_its_binary_is_looked_for_under_x86_64_linux
 fn model_description_problems_each_give_their_line() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let xml = xml_of(&entries(&fmu3("AllTypes3")));
+    let xml = xml_of(&zip_entries(&fmu3("AllTypes3")));
     let line = |needle: &str| Some(line_of(&xml, needle));
     let cases: Vec<(PathBuf, &str, Option<usize>)> = vec![
         // Section 2.4.7.5 (and the XSD): an Int32 has no unit.
@@ -331,14 +304,14 @@ fn binary_problems_each_give_one_line() {
         None,
     );
     // Section 2.5.1: the binary of x86_64 Linux is in binaries/x86_64-linux.
-    let mut e = entries(&fmu3("AllTypes3"));
+    let mut e = zip_entries(&fmu3("AllTypes3"));
     for (n, _) in e.iter_mut() {
         if n.starts_with("binaries/x86_64-linux/") {
             *n = n.replace("x86_64-linux", "linux64");
         }
     }
     let old_platform = d.join("old_platform.fmu");
-    write_entries(&old_platform, &e);
+    write_zip_entries(&old_platform, &e);
     assert_one_line(
         &old_platform,
         "no binary binaries/x86_64-linux/AllTypes3.so for modelIdentifier \"AllTypes3\" (binaries found: binaries/linux64/AllTypes3.so)",

@@ -40,6 +40,55 @@ pub fn write_zip(path: &Path, files: &[(&str, &[u8])]) {
     z.finish().unwrap();
 }
 
+/// The entries of a zip archive, in order.
+pub fn zip_entries(path: &Path) -> Vec<(String, Vec<u8>)> {
+    use std::io::Read;
+    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    (0..z.len())
+        .map(|i| {
+            let mut f = z.by_index(i).unwrap();
+            let mut b = Vec::new();
+            f.read_to_end(&mut b).unwrap();
+            (f.name().to_string(), b)
+        })
+        .collect()
+}
+
+/// Writes the entries of [`zip_entries`] back (a name ending in `/` is a folder).
+pub fn write_zip_entries(path: &Path, entries: &[(String, Vec<u8>)]) {
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    let opts = zip::write::SimpleFileOptions::default().unix_permissions(0o755);
+    for (name, bytes) in entries {
+        if name.ends_with('/') {
+            z.add_directory(name.trim_end_matches('/'), opts).unwrap();
+        } else {
+            z.start_file(name, opts).unwrap();
+            z.write_all(bytes).unwrap();
+        }
+    }
+    z.finish().unwrap();
+}
+
+/// A temporary folder with Passthrough.fmu in it, for SSDs that name it.
+pub struct PassthroughDir {
+    pub dir: tempfile::TempDir,
+}
+
+impl PassthroughDir {
+    pub fn new() -> PassthroughDir {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::copy(passthrough(), dir.path().join("Passthrough.fmu")).unwrap();
+        PassthroughDir { dir }
+    }
+
+    /// Writes `text` to the file `name` in the folder.
+    pub fn file(&self, name: &str, text: &str) -> PathBuf {
+        let p = self.dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+}
+
 /// The compiled test_fmu library (built in release mode if needed) and the XML of each of
 /// its models.
 pub fn test_fmu_lib() -> &'static (PathBuf, Vec<String>) {
