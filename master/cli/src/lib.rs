@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod experiment;
 pub mod isolate_args;
+pub mod layout;
 pub mod logging;
 pub mod pages;
 pub mod run_args;

@@ -51,7 +51,7 @@ impl CommonOptions {
         if self.first_trial != 0 {
             summary["first_trial"] = serde_json::json!(self.first_trial);
         }
-        report::write_json(&self.out.join("summary.json"), &summary)
+        report::write_json(&self.out.join(crate::layout::SUMMARY_JSON), &summary)
     }
 
     /// The defaults of experiment `name` with `trials` trials: output into

@@ -8,6 +8,7 @@
 //! was split (wall time, threads) goes into `run.json`, which is not part of the result.
 
 use super::{CommonOptions, Report};
+use crate::layout;
 use master::{Error, Result};
 use serde_json::{json, Value as Json};
 use std::path::{Path, PathBuf};
@@ -48,7 +49,7 @@ pub fn remove_part(out: &Path) -> Result<()> {
 
 /// Writes `run.json`: how this folder was produced (not compared by merges).
 pub fn write_run(out: &Path, info: Json) -> Result<()> {
-    super::report::write_json(&out.join("run.json"), &info)
+    super::report::write_json(&out.join(layout::RUN_JSON), &info)
 }
 
 /// One part found on disk.
@@ -257,15 +258,14 @@ pub fn finish_merge(
     parts: &[Part],
     identity: &Json,
     c: &CommonOptions,
-    files: &[(PathBuf, String)],
+    files: &[PathBuf],
     started: std::time::Instant,
     summarize: impl FnOnce() -> Result<Report>,
 ) -> Result<Report> {
-    let dst = c.out.join("trials");
+    let dst = layout::trials_dir(&c.out);
     std::fs::create_dir_all(&dst).map_err(|e| Error::io(&dst, e))?;
-    for (dir, name) in files {
-        let src = dir.join("trials").join(name);
-        std::fs::copy(&src, dst.join(name)).map_err(|e| Error::io(&src, e))?;
+    for src in files {
+        std::fs::copy(src, dst.join(layout::file_name(src))).map_err(|e| Error::io(src, e))?;
     }
     write_part(&c.out, identity, c.first_trial, c.trials)?;
     let report = summarize()?;

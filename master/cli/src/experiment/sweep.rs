@@ -287,7 +287,7 @@ fn read_point(
     setups: &[String],
     tasks: &[String],
 ) -> Result<Vec<Vec<Stat>>> {
-    let path = dir.join("summary.json");
+    let path = dir.join(crate::layout::SUMMARY_JSON);
     let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
     let v: Json = serde_json::from_str(&text)
         .map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
@@ -431,7 +431,7 @@ impl Collected<'_> {
                 }
             }
         }
-        write_table(&self.out.join("sweep.csv"), &columns, &rows)
+        write_table(&self.out.join(crate::layout::SWEEP_CSV), &columns, &rows)
     }
 
     /// The series' names: one per setup and task.

@@ -47,7 +47,7 @@ pub trait Protocol: Sync {
 pub fn run<P: Protocol>(p: &P) -> Result<Outcome<P::Trial>> {
     let o = p.common();
     let started = std::time::Instant::now();
-    super::out_dir(&o.out.join("trials"))?;
+    super::out_dir(&crate::layout::trials_dir(&o.out))?;
     let mut builders = Vec::new();
     for s in p.systems() {
         builders.push(load_system(&o.systems, s, p.recorded(), &o.replace)?);

@@ -3,6 +3,7 @@
 use super::csvdata::read_table;
 use super::html::{data_block, esc, write_page};
 use super::replay;
+use crate::layout;
 use master::{Error, Result};
 use serde_json::Value as Json;
 use std::fmt::Write;
@@ -16,7 +17,7 @@ const SUMMARY_ID: &str = "summary-data";
 /// `out`: `summary.json`, the per-trial table (`goals.csv` or `placements.csv`), the figures
 /// (`*.png`) and the trial files under `trials/`. Does nothing where there is no `summary.json`.
 pub fn experiment_pages(out: &Path) -> Result<()> {
-    let path = out.join("summary.json");
+    let path = out.join(layout::SUMMARY_JSON);
     let Ok(text) = std::fs::read_to_string(&path) else {
         return Ok(());
     };
@@ -36,21 +37,26 @@ pub fn experiment_pages(out: &Path) -> Result<()> {
     match experiment {
         "wheeled" => {
             let replays = replay::wheeled_replays(out)?;
-            trial_table(&mut body, &out.join("goals.csv"), "goals", |row, col| {
-                let setup = row.first()?;
-                let trial: usize = row.get(1)?.parse().ok()?;
-                let task = col;
-                replays
-                    .iter()
-                    .find(|r| r.trial == trial && r.task == task && r.setups.contains(setup))
-                    .map(|r| r.file.clone())
-            })?;
+            trial_table(
+                &mut body,
+                &out.join(layout::GOALS_CSV),
+                "goals",
+                |row, col| {
+                    let setup = row.first()?;
+                    let trial: usize = row.get(1)?.parse().ok()?;
+                    let task = col;
+                    replays
+                        .iter()
+                        .find(|r| r.trial == trial && r.task == task && r.setups.contains(setup))
+                        .map(|r| r.file.clone())
+                },
+            )?;
         }
         _ => {
             let replays = replay::hand_replays(out)?;
             trial_table(
                 &mut body,
-                &out.join("placements.csv"),
+                &out.join(layout::PLACEMENTS_CSV),
                 "placements",
                 |row, col| {
                     let setup = row.first()?;
@@ -90,7 +96,7 @@ fn stat_columns(results: &serde_json::Map<String, Json>) -> Vec<String> {
             }
         }
     }
-    let order = ["normal", "obstacle", "defective", "placed"];
+    let order: Vec<&str> = layout::TASKS.into_iter().chain(["placed"]).collect();
     cols.sort_by_key(|c| order.iter().position(|o| o == c).unwrap_or(order.len()));
     cols
 }
@@ -319,7 +325,7 @@ pub fn sweep_page(out: &Path) -> Result<()> {
         "<h1>Sweep</h1>\n<p class=\"note\">Every point is a whole experiment with the same \
          seeds; its page has its trials and replays.</p>\n",
     );
-    let csv = out.join("sweep.csv");
+    let csv = out.join(layout::SWEEP_CSV);
     if csv.is_file() {
         let (header, rows) = read_table(&csv)?;
         body.push_str("<h2>Points</h2>\n<table id=\"sweep\">\n<thead><tr><th>page</th>");

@@ -3,6 +3,7 @@
 
 use super::csvdata::{read_table, CsvData};
 use super::html::{data_block, esc, json_str, push_array, write_page};
+use crate::layout;
 use master::{Error, Result};
 use serde_json::Value as Json;
 use std::fmt::Write;
@@ -15,7 +16,7 @@ const PLAYER_HTML: &str = include_str!("player.html");
 const PLAYER_JS: &str = include_str!("player.js");
 
 /// The wheeled tasks (as in `experiment::wheeled::TASKS`).
-const TASKS: [&str; 3] = crate::experiment::wheeled::TASKS;
+const TASKS: [&str; 3] = layout::TASKS;
 
 /// One written replay page: which trial and task it shows, its setups, its file (relative to
 /// the output folder).
@@ -47,7 +48,7 @@ fn hand_digits(column: &str) -> usize {
 
 /// Writes the replay of every trial and task listed in `goals.csv`; returns the pages.
 pub(super) fn wheeled_replays(out: &Path) -> Result<Vec<ReplayPage>> {
-    let goals = out.join("goals.csv");
+    let goals = out.join(layout::GOALS_CSV);
     if !goals.is_file() {
         return Ok(Vec::new());
     }
@@ -99,9 +100,8 @@ fn write_wheeled(
     );
     let mut n = 0;
     for setup in setups {
-        let base = format!("{setup}_trial{trial:02}");
-        let csv = out.join("trials").join(format!("{base}_{task}.csv"));
-        let record = out.join("trials").join(format!("{base}.json"));
+        let csv = layout::wheeled_trace(out, setup, trial, task);
+        let record = layout::wheeled_record(out, setup, trial);
         if !csv.is_file() || !record.is_file() {
             continue;
         }
@@ -173,7 +173,7 @@ const HAND_JS: &str = include_str!("hand.js");
 /// Writes the replay of every placement trial listed in `placements.csv`
 /// (`replay/hand_trial<NN>.html`, both setups side by side); returns the pages.
 pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
-    let table = out.join("placements.csv");
+    let table = out.join(layout::PLACEMENTS_CSV);
     if !table.is_file() {
         return Ok(Vec::new());
     }
@@ -201,16 +201,12 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
             let [setup, _, dropped, placed] = row else {
                 continue;
             };
-            let csv = out
-                .join("trials")
-                .join(format!("placement_{setup}_trial{trial:02}.csv"));
+            let csv = layout::placement_trace(out, setup, *trial);
             if !csv.is_file() {
                 continue;
             }
             let trace = CsvData::read(&csv)?;
-            let record = out
-                .join("trials")
-                .join(format!("placement_{setup}_trial{trial:02}.json"));
+            let record = layout::placement_record(out, setup, *trial);
             let text = std::fs::read_to_string(&record).map_err(|e| Error::io(&record, e))?;
             let rec: Json = serde_json::from_str(&text)
                 .map_err(|e| Error::system(format!("{}: {e}", record.display())))?;
@@ -236,9 +232,7 @@ pub(super) fn hand_replays(out: &Path) -> Result<Vec<ReplayPage>> {
             data.push('}');
             // The segments' poses at their own (fewer) rows, in thousandths: the pose CSV's
             // precision, two characters a value shorter than decimals.
-            let poses = out
-                .join("trials")
-                .join(crate::experiment::hand::poses_csv_name(setup, *trial));
+            let poses = layout::placement_poses(out, setup, *trial);
             if poses.is_file() {
                 let p = CsvData::read(&poses)?;
                 data.push_str(",\"poses\":{\"scale\":1000,");

@@ -21,14 +21,14 @@ mod trace;
 pub use options::{identity, HandOptions, OBJECTS, SETTLE_S, SETUPS, TRIALS, WINDOW_S};
 pub use records::{PlacementResult, TransparencyResult};
 pub use summary::PAPER;
-pub use trace::poses_csv_name;
 
 use super::trial::{self, Protocol};
 use super::{parts, CommonOptions, Outcome, Report};
+use crate::layout;
 use master::{Error, Result, System, SystemBuilder, Value};
 use options::{from_identity, model_entry, transparency_trials};
 use protocol::{placement, seed_of, transparency, RECORD};
-use records::{record_path, transparency_csv, TransparencyRecord};
+use records::TransparencyRecord;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use summary::write_summary;
@@ -148,7 +148,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
     for t in first..first + n {
         let dir = &parts::part_of(&ps, t).dir;
         for setup in SETUPS {
-            let path = record_path(dir, &format!("placement_{setup}"), t);
+            let path = layout::placement_record(dir, setup, t);
             let p: PlacementResult = parts::read_json(&path)?;
             if p.setup != setup || p.trial != t {
                 return Err(Error::system(format!(
@@ -157,15 +157,15 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
                 )));
             }
             places.push(p);
-            files.push((dir.clone(), file_name(&path)));
-            files.push((dir.clone(), format!("placement_{setup}_trial{t:02}.csv")));
-            files.push((dir.clone(), poses_csv_name(setup, t)));
+            files.push(path);
+            files.push(layout::placement_trace(dir, setup, t));
+            files.push(layout::placement_poses(dir, setup, t));
         }
     }
     let mut trans = Vec::new();
     for t in transparency_trials(&o) {
         let dir = &parts::part_of(&ps, t).dir;
-        let path = record_path(dir, "transparency", t);
+        let path = layout::transparency_record(dir, t);
         let r: TransparencyRecord = parts::read_json(&path)?;
         if r.trial != t {
             return Err(Error::system(format!(
@@ -177,19 +177,16 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
             trial: t,
             before: r.before,
             after: r.after,
-            series: parts::read_columns(&transparency_csv(dir, t), ["time", &model_entry(&o)])?,
+            series: parts::read_columns(
+                &layout::transparency_csv(dir, t),
+                ["time", &model_entry(&o)],
+            )?,
         });
-        files.push((dir.clone(), file_name(&path)));
+        files.push(path);
     }
     parts::finish_merge(&ps, &id, &o.common, &files, started, || {
         write_summary(&o, &places, &trans)
     })
-}
-
-fn file_name(path: &Path) -> String {
-    path.file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default()
 }
 
 /// Runs the hand experiment and writes `summary.json`, `summary.md`, `fig1.svg/.png`,

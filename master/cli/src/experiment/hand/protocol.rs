@@ -2,10 +2,11 @@
 //! model entry around the moment the framework is switched on).
 
 use super::options::{model_entry, HandOptions};
-use super::records::{record_path, PlacementResult, TransparencyRecord, TransparencyResult};
+use super::records::{PlacementResult, TransparencyRecord, TransparencyResult};
 use super::trace::{Trace, TRACE_EVERY};
 use crate::experiment::report::Stat;
 use crate::experiment::{parts, trial};
+use crate::layout;
 use master::{Recorder, Result, System, Value};
 
 /// The plant's variables recorded in every step, read back by name.
@@ -102,10 +103,7 @@ pub(super) fn placement(
         placed: sys.buffered(placed).unwrap_or(0.0),
         geometry,
     };
-    parts::write_json(
-        &record_path(&o.common.out, &format!("placement_{setup}"), trial),
-        &p,
-    )?;
+    parts::write_json(&layout::placement_record(&o.common.out, setup, trial), &p)?;
     Ok(p)
 }
 
@@ -157,6 +155,6 @@ pub(super) fn transparency(
         before: t.before,
         after: t.after,
     };
-    parts::write_json(&record_path(&o.common.out, "transparency", trial), &record)?;
+    parts::write_json(&layout::transparency_record(&o.common.out, trial), &record)?;
     Ok(t)
 }

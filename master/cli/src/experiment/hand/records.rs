@@ -1,8 +1,6 @@
 //! The per-trial records: `placement_<setup>_trial<NN>.json` and
 //! `transparency_trial<NN>.json` in `trials/`, and where the files of a trial are.
 
-use std::path::{Path, PathBuf};
-
 /// One placement trial (also its record `placement_<setup>_trial<NN>.json`).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -33,13 +31,4 @@ pub(super) struct TransparencyRecord {
     pub(super) trial: usize,
     pub(super) before: (f64, f64),
     pub(super) after: (f64, f64),
-}
-
-pub(super) fn record_path(out: &Path, what: &str, trial: usize) -> PathBuf {
-    out.join("trials")
-        .join(format!("{what}_trial{trial:02}.json"))
-}
-
-pub(super) fn transparency_csv(out: &Path, trial: usize) -> PathBuf {
-    out.join(format!("transparency_trial{trial:02}.csv"))
 }

@@ -2,9 +2,10 @@
 //! `placements.csv`, the transparency CSVs and Fig. 1.
 
 use super::options::{model_entry, HandOptions};
-use super::records::{transparency_csv, PlacementResult, TransparencyResult};
+use super::records::{PlacementResult, TransparencyResult};
 use crate::experiment::report::{self, Bar, Stat};
 use crate::experiment::Report;
+use crate::layout;
 use crate::table::{write_table, Cell};
 use master::{CsvWriter, Recorder, Result};
 use serde_json::json;
@@ -91,7 +92,7 @@ fn placements_csv(o: &HandOptions, places: &[PlacementResult]) -> Result<()> {
         })
         .collect();
     write_table(
-        &o.common.out.join("placements.csv"),
+        &o.common.out.join(layout::PLACEMENTS_CSV),
         &["setup", "trial", "dropped", "placed"],
         &rows,
     )
@@ -101,7 +102,7 @@ fn placements_csv(o: &HandOptions, places: &[PlacementResult]) -> Result<()> {
 fn transparency_csvs(o: &HandOptions, trans: &[TransparencyResult]) -> Result<()> {
     let columns = [model_entry(o)];
     for t in trans {
-        let mut csv = CsvWriter::create(&transparency_csv(&o.common.out, t.trial))?;
+        let mut csv = CsvWriter::create(&layout::transparency_csv(&o.common.out, t.trial))?;
         csv.start(&columns)?;
         for &(time, v) in &t.series {
             csv.row(time, &[v])?;

@@ -2,6 +2,7 @@
 //! draws.
 
 use super::protocol::{DROPPED, PLACED, PRESENT};
+use crate::layout;
 use master::{CsvWriter, Recorder, Result, System, Value};
 use std::path::Path;
 
@@ -27,11 +28,6 @@ const POSE: [&str; 7] = [
 /// (at every row 2.7 times).
 const POSE_EVERY: u64 = 2;
 
-/// The pose CSV of a placement trial, beside its trace.
-pub fn poses_csv_name(setup: &str, trial: usize) -> String {
-    format!("placement_{setup}_trial{trial:02}_poses.csv")
-}
-
 /// The plant's variables of the ball whose changes are events (a row at each step they change),
 /// as many of them as the plant has.
 const EVENTS: [&str; 5] = [
@@ -47,7 +43,7 @@ const EVENTS: [&str; 5] = [
 /// `object_in_play`, the ball's centre `object_x/y/z`, and where the setup has the framework,
 /// the schedule's p and q (`post.p[1]`, `post.q[1]`: the schedule gives every channel the same,
 /// docs/design.md §4.6); and beside it the segments' poses at every [`POSE_EVERY`]-th row
-/// ([`poses_csv_name`]; to 1e-3, a thousandth of the palm's half width, below a pixel). What
+/// ([`layout::placement_poses`]; to 1e-3, a thousandth of the palm's half width, below a pixel). What
 /// the hand replay draws.
 pub(super) struct Trace {
     pub(super) csv: CsvWriter,
@@ -106,12 +102,10 @@ impl Trace {
                 n => n.split_once('.').map_or(n, |(_, v)| v).to_string(),
             })
             .collect();
-        let path = out
-            .join("trials")
-            .join(format!("placement_{setup}_trial{trial:02}.csv"));
+        let path = layout::placement_trace(out, setup, trial);
         let mut csv = CsvWriter::create(&path)?;
         csv.start(&columns[..pose_start])?;
-        let mut poses = CsvWriter::create(&out.join("trials").join(poses_csv_name(setup, trial)))?;
+        let mut poses = CsvWriter::create(&layout::placement_poses(out, setup, trial))?;
         poses.start(&columns[pose_start..])?;
         Ok(Trace {
             csv,

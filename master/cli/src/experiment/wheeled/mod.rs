@@ -25,10 +25,11 @@ pub use summary::PAPER;
 
 use super::trial::{self, Protocol};
 use super::{parts, CommonOptions, Outcome, Report};
+use crate::layout;
 use master::{Result, System, SystemBuilder, Value};
 use options::from_identity;
 use protocol::{run_trial, RECORD};
-use records::{read_trial, record_name, write_record};
+use records::{read_trial, write_record};
 use setups::{setup, Setup};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -120,12 +121,11 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Report> {
         let dir = &parts::part_of(&ps, t).dir;
         for s in &setups {
             done.push(read_trial(dir, &s.name, t)?);
-            let name = record_name(&s.name, t);
-            files.push((dir.clone(), format!("{name}.json")));
+            files.push(layout::wheeled_record(dir, &s.name, t));
             files.extend(
                 TASKS
                     .iter()
-                    .map(|task| (dir.clone(), format!("{name}_{task}.csv"))),
+                    .map(|task| layout::wheeled_trace(dir, &s.name, t, task)),
             );
         }
     }

@@ -5,10 +5,10 @@ use super::arena::Arena;
 use super::options::WheeledOptions;
 use super::setups::Setup;
 use crate::experiment::trial;
+use crate::layout;
 use master::{CsvWriter, Error, Recorder, Result, System, Value};
 
-/// The three tasks, in the order they are run from the saved state.
-pub const TASKS: [&str; 3] = ["normal", "obstacle", "defective"];
+pub use crate::layout::TASKS;
 
 /// What one task of one trial produced.
 #[derive(Clone, Debug)]
@@ -155,7 +155,6 @@ pub(super) fn run_trial(
     trial::steps(&mut sys, ((o.adapt + o.learn) / h).round() as u64)?;
     let snapshot = sys.save_state()?;
     let task_steps = (o.task / h).round() as u64;
-    let dir = o.common.out.join("trials");
     let (extra_columns, extra) = replay_columns(&sys, wheels)?;
     let mut columns: Vec<String> = TRACE_COLUMNS.iter().map(|c| c.to_string()).collect();
     columns.extend(extra_columns.iter().cloned());
@@ -176,7 +175,7 @@ pub(super) fn run_trial(
             sys.time(),
         ];
         let g0 = value(&sys, r.goals_reached);
-        let path = dir.join(format!("{}_trial{:02}_{task}.csv", setup.name, trial));
+        let path = layout::wheeled_trace(&o.common.out, &setup.name, trial, task);
         let mut csv = CsvWriter::create(&path)?;
         csv.start(&columns)?;
         let mut trace = Vec::with_capacity((task_steps / o.trace_every + 2) as usize);

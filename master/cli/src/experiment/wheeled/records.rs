@@ -5,12 +5,9 @@ use super::arena::Arena;
 use super::options::WheeledOptions;
 use super::protocol::{TaskResult, TrialResult, TASKS};
 use crate::experiment::parts;
+use crate::layout;
 use master::{Error, Result};
 use std::path::Path;
-
-pub(super) fn record_name(setup: &str, trial: usize) -> String {
-    format!("{setup}_trial{trial:02}")
-}
 
 /// A trial record, `trials/<setup>_trial<NN>.json`: the trial's numbers (its traces are in the
 /// task CSVs).
@@ -56,17 +53,15 @@ pub(super) fn write_record(o: &WheeledOptions, t: &TrialResult) -> Result<()> {
             })
             .collect(),
     };
-    let name = record_name(&t.setup, t.trial);
     parts::write_json(
-        &o.common.out.join("trials").join(format!("{name}.json")),
+        &layout::wheeled_record(&o.common.out, &t.setup, t.trial),
         &record,
     )
 }
 
 /// Reads a trial's record and its task traces back.
 pub(super) fn read_trial(dir: &Path, setup: &str, trial: usize) -> Result<TrialResult> {
-    let name = record_name(setup, trial);
-    let path = dir.join("trials").join(format!("{name}.json"));
+    let path = layout::wheeled_record(dir, setup, trial);
     let r: TrialRecord = parts::read_json(&path)?;
     let bad = |what: &str| Error::system(format!("{}: {what}", path.display()));
     if r.setup != setup || r.trial != trial {
@@ -84,7 +79,7 @@ pub(super) fn read_trial(dir: &Path, setup: &str, trial: usize) -> Result<TrialR
         if t.task != *task {
             return Err(bad(&format!("task {k} is not \"{task}\"")));
         }
-        let csv = dir.join("trials").join(format!("{name}_{task}.csv"));
+        let csv = layout::wheeled_trace(dir, setup, trial, task);
         tasks.push(TaskResult {
             goals: t.goals,
             start: t.start,

@@ -68,10 +68,8 @@ fn summary_json(
     let paper: serde_json::Map<String, serde_json::Value> = PAPER
         .iter()
         .map(|(s, v)| {
-            (
-                s.to_string(),
-                json!({"normal": v[0], "obstacle": v[1], "defective": v[2]}),
-            )
+            let per_task = TASKS.iter().zip(v).map(|(t, x)| (t.to_string(), json!(x)));
+            (s.to_string(), serde_json::Value::Object(per_task.collect()))
         })
         .collect();
     // The plant's wheel count as the trials read it (4 for WheeledRobot).
@@ -112,7 +110,11 @@ fn goals_csv(o: &WheeledOptions, done: &[TrialResult]) -> Result<()> {
         .collect();
     let mut columns = vec!["setup", "trial", "seed", "defect_wheel"];
     columns.extend(TASKS);
-    write_table(&o.common.out.join("goals.csv"), &columns, &rows)
+    write_table(
+        &o.common.out.join(crate::layout::GOALS_CSV),
+        &columns,
+        &rows,
+    )
 }
 
 /// The text of `summary.md`: the table of goals against the paper's.
