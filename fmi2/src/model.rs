@@ -74,7 +74,10 @@ impl Values {
             match (var.ty, &var.start) {
                 (VarType::Real, Some(Value::Real(x))) => v.reals.push(*x),
                 (VarType::Real, _) => v.reals.push(0.0),
-                (VarType::Integer, Some(Value::Integer(x))) => v.integers.push(*x),
+                // Declared by `int_start(i32)`: always in range.
+                (VarType::Integer, Some(Value::Integer(x))) => v
+                    .integers
+                    .push(i32::try_from(*x).expect("an Integer start is an i32")),
                 (VarType::Integer, _) => v.integers.push(0),
                 (VarType::Boolean, Some(Value::Boolean(x))) => v.booleans.push(*x),
                 (VarType::Boolean, _) => v.booleans.push(false),
@@ -522,7 +525,7 @@ impl<'b> VarDecl<'b> {
         IntVar(self.push(Value::Integer(0)))
     }
     pub fn int_start(self, x: i32) -> IntVar {
-        self.start(Value::Integer(x)).int()
+        self.start(Value::Integer(x.into())).int()
     }
     pub fn bool(self) -> BoolVar {
         assert_eq!(

@@ -239,7 +239,9 @@ impl InputFile {
                     }
                 }
                 VarType::Integer => {
-                    if let Some(r) = bad_row(&|x| x == x.trunc() && x.abs() <= i32::MAX as f64) {
+                    // Integers up to 2^53 are exact in the file's f64 values; the variable's own range is
+                    // checked when it is set.
+                    if let Some(r) = bad_row(&|x| x == x.trunc() && x.abs() <= 2f64.powi(53)) {
                         return Err(self.at(j, format!("row {r}: not an Integer")));
                     }
                 }
@@ -248,7 +250,7 @@ impl InputFile {
             let x = self.values[k][j];
             let value = match v.ty {
                 VarType::Real => Value::Real(x),
-                VarType::Integer => Value::Integer(x as i32),
+                VarType::Integer => Value::Integer(x as i128),
                 _ => Value::Boolean(x != 0.0),
             };
             // An empty component: the builder resolves `component.variable` itself.
@@ -291,7 +293,7 @@ impl Inputs for InputTable {
             let x = self.file.value(j, ty, t, self.cursor);
             let v = match ty {
                 VarType::Real => Value::Real(x),
-                VarType::Integer => Value::Integer(x as i32),
+                VarType::Integer => Value::Integer(x as i128),
                 _ => Value::Boolean(x != 0.0),
             };
             sys.set(r, &v)?;

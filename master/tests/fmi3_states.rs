@@ -5,11 +5,11 @@
 
 mod common;
 use common::*;
-use master::{Fmu, IsolateOptions, Isolation, Recorder, Results, SystemBuilder, Value};
+use master::{Fmu, IsolateOptions, Isolation, Results, SystemBuilder, Value};
 
 fn run(sys: &mut master::System, n: usize) -> Results {
     let mut r = Results::new();
-    r.start(sys.columns()).unwrap();
+    sys.start_recording(&mut r).unwrap();
     for _ in 0..n {
         sys.step().unwrap();
         sys.record(&mut r).unwrap();
@@ -26,16 +26,8 @@ fn check_restore(isolate: bool) {
     );
     let mut b = SystemBuilder::single_fmu(Fmu::load(&p).unwrap());
     b.stop_time(100.0);
-    // Defaults beyond the master's 32-bit Integer storage replaced by values that fit.
-    for a in [
-        "p_UInt32=7",
-        "p_Int64=-3",
-        "u_Int64=5",
-        "p_UInt64=11",
-        "u_UInt64=2",
-    ] {
-        b.set_text(a).unwrap();
-    }
+    // The 64-bit defaults lie beyond f64's exact integers (2^53); UInt64's beyond i64.
+    b.set_text("u_UInt64=18446744073709551615").unwrap();
     if isolate {
         // The child is the master's executable (it serves isolated instances).
         let exe = workspace().join("target/release/master");
@@ -62,7 +54,24 @@ fn check_restore(isolate: bool) {
     assert_eq!(first, second);
     // Scalars of each type and array elements continue from step 3: y = u + p*n.
     assert_eq!(first.column("y_Float64").unwrap()[0], 2.5 + 0.1 * 4.0);
-    assert_eq!(first.column("y_Int64").unwrap()[4], (5 - 3 * 8) as f64);
+    // The 64-bit integers exactly, wrapping around in the FMU's arithmetic.
+    let int64 =
+        |n: i64| (-9223372036854775000i64).wrapping_add((-9007199254740993i64).wrapping_mul(n));
+    let uint64 = |n: u64| u64::MAX.wrapping_add(9223372036854775809u64.wrapping_mul(n));
+    let y_int64 = first.integer_column("y_Int64").unwrap();
+    let y_uint64 = first.integer_column("y_UInt64").unwrap();
+    for (k, n) in (4..9).enumerate() {
+        assert_eq!(y_int64[k], int64(n).into(), "y_Int64 after step {n}");
+        assert_eq!(
+            y_uint64[k],
+            uint64(n as u64).into(),
+            "y_UInt64 after step {n}"
+        );
+    }
+    assert_eq!(
+        first.integer_column("y_UInt32").unwrap()[0],
+        (300000000u32.wrapping_add(4000000000u32.wrapping_mul(4))).into()
+    );
     assert_eq!(first.column("y_vec[2]").unwrap()[0], -2.25 + 0.1 * 4.0);
     assert_eq!(first.column("y_mat[1,1]").unwrap()[4], 8.0);
 }

@@ -17,7 +17,7 @@ struct Run {
 
 fn run(seed: i32) -> Run {
     let mut b = ssp::load(&ssp_path("wheeled_direct")).unwrap().builder;
-    b.set("plant", "seed", Value::Integer(seed));
+    b.set("plant", "seed", Value::Integer(seed.into()));
     b.set("plant", "goal_timeout", Value::Real(0.0));
     b.record(master::RecordSelection::Names(
         [

@@ -40,10 +40,14 @@ pub enum Initial {
 }
 
 /// A typed value (start values, generic access).
+///
+/// `Integer` is wide enough for every integer type of FMI 2.0 and 3.0 (Int8 to UInt64, and
+/// Enumeration): each face narrows it to its C type and refuses, never wraps, a value that
+/// does not fit (an FMI 2.0 `fmi2Integer` is 32 bits).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     Real(f64),
-    Integer(i32),
+    Integer(i128),
     Boolean(bool),
     String(String),
 }

@@ -420,7 +420,7 @@ fn an_experiment_with_task_branching_gives_the_same_files_isolated() {
 }
 
 /// Two instances of `Single` stepped 3 times: each one's `n` after every step.
-fn two_singles(isolation: Isolation) -> Vec<[i32; 2]> {
+fn two_singles(isolation: Isolation) -> Vec<[i128; 2]> {
     let fmu = master::Fmu::load(&common::test_fmu("Single")).unwrap();
     assert!(
         fmu.md

@@ -1,6 +1,6 @@
 //! Python values ↔ FMI values, by the variable's type (as fmpy converts start values).
 
-use master::{Algorithm, Value, VarType};
+use master::{Algorithm, ScalarVariable, Value, VarType};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
@@ -34,19 +34,17 @@ pub fn to_value(name: &str, ty: VarType, value: &Bound<'_, PyAny>) -> PyResult<V
             if value.is_instance_of::<PyBool>() || value.is_instance_of::<PyString>() {
                 return Err(wrong("an int"));
             }
-            if let Ok(i) = value.extract::<i64>() {
-                let i = i32::try_from(i).map_err(|_| {
-                    PyValueError::new_err(format!("{name}: {i} does not fit a 32-bit Integer"))
-                })?;
+            // Any Python int: the variable's type checks its range when it is set.
+            if let Ok(i) = value.extract::<i128>() {
                 Value::Integer(i)
             } else {
                 let x: f64 = value.extract().map_err(|_| wrong("an int"))?;
-                if x.fract() != 0.0 || !(i32::MIN as f64..=i32::MAX as f64).contains(&x) {
+                if x.fract() != 0.0 || x.abs() > 2f64.powi(53) {
                     return Err(PyValueError::new_err(format!(
-                        "{name}: {x} is not a 32-bit integer value"
+                        "{name}: {x} is not an integer value (a float is exact up to 2**53)"
                     )));
                 }
-                Value::Integer(x as i32)
+                Value::Integer(x as i128)
             }
         }
         VarType::Boolean => {
@@ -80,14 +78,44 @@ pub fn from_value(py: Python<'_>, v: Value) -> PyResult<Py<PyAny>> {
     }
 }
 
-/// The dtype letter the Python side uses for a recorded column: `d` float64 (Real), `i` int32
-/// (Integer, Enumeration), `?` bool (Boolean), as fmpy's recorder types them.
-pub fn dtype_code(ty: VarType) -> &'static str {
-    match ty {
+/// The dtype code the Python side uses for a recorded column, as fmpy's recorder types it:
+/// `d` float64 (Real, Float32/64), `?` bool, `i` int32 (FMI 2.0 Integer and Enumeration, FMI
+/// 3.0 Int32), and for the other FMI 3.0 integer types numpy's `i1` `u1` `i2` `u2` `u4` `i8`
+/// `u8` (an FMI 3.0 Enumeration is `i8`: fmpy reads it with fmi3GetInt64).
+pub fn dtype_code(v: &ScalarVariable) -> &'static str {
+    match v.ty {
         VarType::Real => "d",
-        VarType::Integer => "i",
         VarType::Boolean => "?",
         VarType::String => "O",
+        VarType::Integer => match v.fmi3.as_ref().map(|e| e.ty.xml_name()) {
+            Some("Int8") => "i1",
+            Some("UInt8") => "u1",
+            Some("Int16") => "i2",
+            Some("UInt16") => "u2",
+            Some("UInt32") => "u4",
+            Some("Int64" | "Enumeration") => "i8",
+            Some("UInt64") => "u8",
+            _ => "i",
+        },
+    }
+}
+
+/// Appends a recorded value in the little-endian bytes of its dtype code (see [`dtype_code`]):
+/// integers from their exact value (`int`), never through f64.
+pub fn push_value(out: &mut Vec<u8>, code: &str, x: f64, int: Option<i128>) {
+    let i = int.unwrap_or(x as i128);
+    match code {
+        "?" => out.push((x != 0.0) as u8),
+        // The FMU gave a value of the variable's type: each narrowing is exact.
+        "i1" => out.extend_from_slice(&(i as i8).to_le_bytes()),
+        "u1" => out.extend_from_slice(&(i as u8).to_le_bytes()),
+        "i2" => out.extend_from_slice(&(i as i16).to_le_bytes()),
+        "u2" => out.extend_from_slice(&(i as u16).to_le_bytes()),
+        "i" => out.extend_from_slice(&(i as i32).to_le_bytes()),
+        "u4" => out.extend_from_slice(&(i as u32).to_le_bytes()),
+        "i8" => out.extend_from_slice(&(i as i64).to_le_bytes()),
+        "u8" => out.extend_from_slice(&(i as u64).to_le_bytes()),
+        _ => out.extend_from_slice(&x.to_le_bytes()),
     }
 }
 

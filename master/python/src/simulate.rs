@@ -1,12 +1,13 @@
 //! `simulate`: one run of an FMU or a system, as `master simulate` does it, recorded in memory.
 
-use crate::convert::{dtype_code, positive};
+use crate::convert::{dtype_code, positive, push_value};
 use crate::options::RunArgs;
 use crate::{master_err, SIGNAL_POLL};
 use master::simulation::{RunEnd, SimulateOptions, Simulation};
 use master::{Results, StopToken, VarType};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
+use pyo3::IntoPyObjectExt;
 use std::path::PathBuf;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
@@ -39,7 +40,8 @@ impl Done {
 struct Table {
     columns: Vec<String>,
     dtypes: Vec<&'static str>,
-    /// Row-major, `1 + columns` float64 values per row (little-endian bytes), the time first.
+    /// Row-major, the time (float64) and each column in its dtype's little-endian bytes
+    /// (packed, as numpy lays out a structured array).
     data: Vec<u8>,
     /// Why the run ended early: an FMU terminated it (`fmi2Terminated`), or the timeout.
     ended: Option<String>,
@@ -86,6 +88,8 @@ struct StepHook<'a> {
     inner: &'a mut Results,
     hook: Py<PyAny>,
     order: Vec<usize>,
+    /// Per column (the run's order), its index among the integer columns, if it is one.
+    int_at: Vec<Option<usize>>,
     stop: StopToken,
     /// Set when the hook asked to stop (the run then ends normally, as in fmpy).
     stopped: bool,
@@ -98,13 +102,34 @@ impl master::Recorder for StepHook<'_> {
         self.inner.start(columns)
     }
 
+    fn integer_columns(&mut self, columns: &[usize]) -> master::Result<()> {
+        for (k, &j) in columns.iter().enumerate() {
+            if let Some(a) = self.int_at.get_mut(j) {
+                *a = Some(k);
+            }
+        }
+        self.inner.integer_columns(columns)
+    }
+
     fn row(&mut self, time: f64, values: &[f64]) -> master::Result<()> {
-        self.inner.row(time, values)?;
+        self.row_exact(time, values, &[])
+    }
+
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> master::Result<()> {
+        self.inner.row_exact(time, values, ints)?;
         if self.stopped || self.error.is_some() {
             return Ok(());
         }
-        let ordered: Vec<f64> = self.order.iter().map(|&i| values[i]).collect();
         let answer = Python::attach(|py| {
+            // Integers as Python ints, exactly (fmpy's rows hold them in their own dtype).
+            let ordered = self
+                .order
+                .iter()
+                .map(|&i| match self.int_at.get(i).copied().flatten() {
+                    Some(k) if k < ints.len() => ints[k].into_py_any(py),
+                    _ => values[i].into_py_any(py),
+                })
+                .collect::<PyResult<Vec<Py<PyAny>>>>()?;
             self.hook
                 .call_method1(py, "row", (time, ordered))
                 .and_then(|r| r.is_truthy(py))
@@ -151,7 +176,7 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
                 .map(|c| {
                     sim.system
                         .variable(c)
-                        .map(|(r, _)| dtype_code(r.ty()))
+                        .map(|(_, v)| dtype_code(v))
                         .unwrap_or("d")
                 })
                 .collect();
@@ -163,6 +188,7 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
                 inner: &mut results,
                 hook,
                 order: order.clone(),
+                int_at: vec![None; sim.system.columns().len()],
                 stop,
                 stopped: false,
                 error: None,
@@ -199,19 +225,20 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
     let columns: Vec<String> = order.iter().map(|&i| results.columns[i].clone()).collect();
     let dtypes = columns
         .iter()
-        .map(|c| {
-            sys.variable(c)
-                .map(|(r, _)| dtype_code(r.ty()))
-                .unwrap_or("d")
-        })
-        .collect();
+        .map(|c| sys.variable(c).map(|(_, v)| dtype_code(v)).unwrap_or("d"))
+        .collect::<Vec<_>>();
     // The rows go once, reordered, into the little-endian bytes NumPy reads.
     let width = results.columns.len() + 1;
+    let mut int_at = vec![None; results.columns.len()];
+    for (k, &j) in results.integer_columns.iter().enumerate() {
+        int_at[j] = Some(k);
+    }
     let mut data = Vec::with_capacity(results.data.len() * 8);
-    for row in results.data.chunks_exact(width) {
+    for (r, row) in results.data.chunks_exact(width).enumerate() {
         data.extend_from_slice(&row[0].to_le_bytes());
-        for &i in &order {
-            data.extend_from_slice(&row[1 + i].to_le_bytes());
+        let ints = results.row_ints(r);
+        for (&i, code) in order.iter().zip(&dtypes) {
+            push_value(&mut data, code, row[1 + i], int_at[i].map(|k| ints[k]));
         }
     }
     Outcome::Table(Table {

@@ -60,6 +60,8 @@ pub struct Instance {
     v3: Option<Box<v3::V3>>,
     /// FMI 2.0 Model Exchange: the integrator; `None` for Co-Simulation.
     me: Option<Box<me::Me>>,
+    /// FMI 2.0 Integers of the current call as `fmi2Integer` (reused: no allocation once warm).
+    ints: Vec<i32>,
 }
 
 // SAFETY: FMI 2.0 allows calling a component from another thread than the one that created it;
@@ -264,6 +266,7 @@ impl Instance {
             claimed: None,
             v3: None,
             me: None,
+            ints: Vec::new(),
         }
     }
 
@@ -432,40 +435,78 @@ impl Instance {
         Ok(())
     }
 
-    /// `fmi2GetInteger`.
+    /// `fmi2GetInteger`, or an FMI 3.0 integer or Enumeration of any width (into the
+    /// master's one integer type).
     #[inline]
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i128]) -> Result<()> {
         self.lengths("fmi2GetInteger", vrs.len(), out.len())?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.get_ints(Op::GetInteger, vrs, out);
+            return r.get_integer(vrs, out);
         }
         if self.v3.is_some() {
             return self.get_integer3(vrs, out);
         }
+        let mut ints = std::mem::take(&mut self.ints);
+        ints.clear();
+        ints.resize(vrs.len(), 0);
         // SAFETY: slices of equal length.
         let s = unsafe {
-            (self.fmu.fns().get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+            (self.fmu.fns().get_integer)(self.c, vrs.as_ptr(), vrs.len(), ints.as_mut_ptr())
         };
+        for (o, &x) in out.iter_mut().zip(&ints) {
+            *o = x.into();
+        }
+        self.ints = ints;
         check!(self, "fmi2GetInteger", s);
         Ok(())
     }
 
-    /// `fmi2SetInteger`.
+    /// `fmi2SetInteger`, or an FMI 3.0 integer or Enumeration. A value that does not fit the
+    /// variable's type (32 bits for FMI 2.0) is an error naming it, never wrapped.
     #[inline]
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i128]) -> Result<()> {
         self.lengths("fmi2SetInteger", vrs.len(), values.len())?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.set_ints(Op::SetInteger, vrs, values);
+            return r.set_integer(vrs, values);
         }
         if self.v3.is_some() {
             return self.set_integer3(vrs, values);
         }
+        let mut ints = std::mem::take(&mut self.ints);
+        ints.clear();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            match i32::try_from(x) {
+                Ok(x) => ints.push(x),
+                Err(_) => {
+                    self.ints = ints;
+                    return Err(self.integer_range_error(vr, x));
+                }
+            }
+        }
         // SAFETY: slices of equal length.
-        let s = unsafe {
-            (self.fmu.fns().set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
-        };
+        let s =
+            unsafe { (self.fmu.fns().set_integer)(self.c, vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
+        self.ints = ints;
         check!(self, "fmi2SetInteger", s);
         Ok(())
+    }
+
+    /// `x` does not fit the FMI 2.0 Integer variable `vr` (FMI 2.0 section 2.2.6: fmi2Integer
+    /// is a 32-bit int).
+    #[cold]
+    fn integer_range_error(&self, vr: u32, x: i128) -> Error {
+        let name = self
+            .fmu
+            .md
+            .variables
+            .iter()
+            .find(|v| v.ty == VarType::Integer && v.value_reference == vr)
+            .map(|v| v.name.as_str())
+            .unwrap_or("?");
+        Error::system(format!(
+            "{}: {x} does not fit the FMI 2.0 Integer variable {name} (32 bits) at t = {}",
+            self.name, self.time
+        ))
     }
 
     /// `fmi2GetBoolean`; values are fmi2Boolean ints (0 = false).
@@ -473,7 +514,7 @@ impl Instance {
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         self.lengths("fmi2GetBoolean", vrs.len(), out.len())?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.get_ints(Op::GetBoolean, vrs, out);
+            return r.get_boolean(vrs, out);
         }
         if self.v3.is_some() {
             return self.get_boolean3(vrs, out);
@@ -491,7 +532,7 @@ impl Instance {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         self.lengths("fmi2SetBoolean", vrs.len(), values.len())?;
         if let Some(r) = self.remote.as_deref_mut() {
-            return r.set_ints(Op::SetBoolean, vrs, values);
+            return r.set_boolean(vrs, values);
         }
         if self.v3.is_some() {
             return self.set_boolean3(vrs, values);

@@ -9,7 +9,7 @@
 
 use super::super::functions3::Fmi3Functions;
 use super::super::logger::{gos_master_logger3, lossy, LogLevel};
-use super::super::model_description3::{hex_decode, hex_encode, integer_storage};
+use super::super::model_description3::{hex_decode, hex_encode};
 use super::{Fmu, FmuState, Instance, LogSink};
 use crate::error::{Error, Result};
 use fmi2_abi::fmi3::functions::{GetFn, SetFn};
@@ -39,6 +39,8 @@ pub(in crate::import) struct V3 {
     refs: Vec<u32>,
     /// Booleans of the current call as FMI 3.0 passes them (one byte each).
     bools: Vec<u8>,
+    /// Int32 scalars of the current call.
+    ints: Vec<i32>,
 }
 
 /// The values of one FMI 3.0 type requested in one call: the variables (FMI 3.0 value
@@ -146,6 +148,7 @@ impl Instance {
             stop: None,
             refs: Vec::new(),
             bools: Vec::new(),
+            ints: Vec::new(),
         }));
         if verbose {
             // SAFETY: valid instance; 0 categories means all.
@@ -677,32 +680,30 @@ impl Instance {
         )
     }
 
-    pub(super) fn get_integer3(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+    pub(super) fn get_integer3(&mut self, vrs: &[u32], out: &mut [i128]) -> Result<()> {
         if self.scalar_refs(vrs, Fmi3Type::Int32) {
             let f = self.f3().get_int32;
-            return self.call_scalars(f, "fmi3GetInt32", out.as_mut_ptr(), vrs.len());
+            let mut ints = std::mem::take(&mut self.v3.as_deref_mut().expect("FMI 3.0").ints);
+            ints.clear();
+            ints.resize(vrs.len(), 0);
+            let r = self.call_scalars(f, "fmi3GetInt32", ints.as_mut_ptr(), vrs.len());
+            for (o, &x) in out.iter_mut().zip(&ints) {
+                *o = x.into();
+            }
+            self.v3.as_deref_mut().expect("FMI 3.0").ints = ints;
+            return r;
         }
         let (vals, pos) = self.get3(vrs)?;
         for (k, &(g, p)) in pos.iter().enumerate() {
             let Nums::I(x) = &vals[g] else {
                 return Err(self.kind_error(vrs[k], "an integer or Enumeration"));
             };
-            let ty = self.fmu.md.variables[vrs[k] as usize]
-                .fmi3
-                .as_ref()
-                .map(|e| e.ty)
-                .unwrap_or(Fmi3Type::Int64);
-            out[k] = integer_storage(ty, x[p]).map_err(|m| {
-                Error::system(format!(
-                    "{}: {}: {m}",
-                    self.name, self.fmu.md.variables[vrs[k] as usize].name
-                ))
-            })?;
+            out[k] = x[p];
         }
         Ok(())
     }
 
-    pub(super) fn set_integer3(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+    pub(super) fn set_integer3(&mut self, vrs: &[u32], values: &[i128]) -> Result<()> {
         for (&vr, &x) in vrs.iter().zip(values) {
             // The scalar view's arrays have the sizes of modelDescription.xml (2.4.7.1).
             let v = self.fmu.md.variables.get(vr as usize);
@@ -727,13 +728,27 @@ impl Instance {
         }
         if self.scalar_refs(vrs, Fmi3Type::Int32) {
             let f = self.f3().set_int32;
-            return self.call_scalars(f, "fmi3SetInt32", values.as_ptr(), vrs.len());
+            let mut ints = std::mem::take(&mut self.v3.as_deref_mut().expect("FMI 3.0").ints);
+            ints.clear();
+            let fit = values
+                .iter()
+                .try_for_each(|&x| i32::try_from(x).map(|x| ints.push(x)).map_err(|_| x));
+            let r = match fit {
+                Ok(()) => self.call_scalars(f, "fmi3SetInt32", ints.as_ptr(), vrs.len()),
+                Err(x) => Err(Error::system(format!(
+                    "{}: {x} does not fit the Int32 variable {}",
+                    self.name,
+                    self.fmu.md.variables[vrs[ints.len()] as usize].name
+                ))),
+            };
+            self.v3.as_deref_mut().expect("FMI 3.0").ints = ints;
+            return r;
         }
         self.set3(
             vrs,
             |k, v, p| {
                 if let Nums::I(x) = v {
-                    x[p] = values[k].into();
+                    x[p] = values[k];
                 }
                 Ok(())
             },

@@ -134,7 +134,7 @@ pub struct ModelDescription {
     pub variables: Vec<ScalarVariable>,
     /// `<TypeDefinitions><SimpleType name=...><Enumeration>`: type name and its items
     /// (name, value), in file order (FMI 2.0 section 2.2.3).
-    pub enumerations: Vec<(String, Vec<(String, i32)>)>,
+    pub enumerations: Vec<(String, Vec<(String, i128)>)>,
     /// Indices into `variables` (0-based) of `<ModelStructure><Outputs>`.
     pub outputs: Vec<usize>,
     /// FMI 3.0 only (then `guid` holds the instantiationToken and the variables are the
@@ -176,7 +176,7 @@ impl ModelDescription {
     }
 
     /// The items (name, value) of an Enumeration variable's declared type.
-    pub fn enumeration_items(&self, v: &ScalarVariable) -> Option<&[(String, i32)]> {
+    pub fn enumeration_items(&self, v: &ScalarVariable) -> Option<&[(String, i128)]> {
         let t = v.declared_type.as_deref()?;
         self.enumerations
             .iter()
@@ -396,7 +396,7 @@ impl Parser {
                 for it in en.children_named("Item") {
                     let iname = self.required(it, "name")?.to_string();
                     let text = self.required(it, "value")?;
-                    let value = text.trim().parse::<i32>().map_err(|_| {
+                    let value = text.trim().parse::<i32>().map(i128::from).map_err(|_| {
                         self.err(
                             it,
                             format!("enumeration {name}: item {iname}: value=\"{text}\" is not an integer"),
@@ -489,7 +489,15 @@ impl Parser {
         };
         let start = match type_el.attr("start") {
             None => None,
-            Some(s) => Some(parse_value(ty, s).map_err(|m| ctx(format!("start: {m}")))?),
+            Some(s) => match parse_value(ty, s).map_err(|m| ctx(format!("start: {m}")))? {
+                // FMI 2.0 section 2.2.7: an Integer is an fmi2Integer (32 bits).
+                Value::Integer(x) if i32::try_from(x).is_err() => {
+                    return Err(ctx(format!(
+                        "start: {x} does not fit an FMI 2.0 Integer (32 bits)"
+                    )))
+                }
+                v => Some(v),
+            },
         };
         let bound = |attr: &str| -> Result<Option<f64>> {
             match type_el.attr(attr) {
@@ -540,7 +548,7 @@ pub fn parse_value(ty: VarType, s: &str) -> std::result::Result<Value, String> {
             .map_err(|_| format!("\"{s}\" is not a Real")),
         VarType::Integer => s
             .trim()
-            .parse::<i32>()
+            .parse::<i128>()
             .map(Value::Integer)
             .map_err(|_| format!("\"{s}\" is not an Integer")),
         VarType::Boolean => parse_bool(s)

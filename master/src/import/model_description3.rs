@@ -4,8 +4,8 @@
 //! exact type and FMI 3.0 value reference in [`Fmi3Element`].
 //!
 //! Storage in the master: Float32/Float64 as Real (f64 holds a Float32 exactly), every
-//! integer type and Enumeration as Integer (i32; a value outside its range is an error, never
-//! truncated), Boolean as Boolean, String as String, Binary as String holding hex digits (as
+//! integer type and Enumeration as Integer (i128 holds Int64 and UInt64 alike; a value outside
+//! its type's range is an error, never truncated), Boolean as Boolean, String as String, Binary as String holding hex digits (as
 //! the standard writes Binary start values). Refused here, with one error naming the
 //! feature: an FMU without `<CoSimulation>` (Model Exchange or Scheduled Execution only) and
 //! Clock variables.
@@ -104,16 +104,16 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
                 for it in t.children_named("Item") {
                     let iname = p.required(it, "name")?.to_string();
                     let text = p.required(it, "value")?;
-                    let value = text.trim().parse::<i32>().map_err(|_| {
+                    // Item values are Int64 (FMI 3.0 section 2.4.4).
+                    let value = text.trim().parse::<i64>().map_err(|_| {
                         p.err(
                             it,
                             format!(
-                                "enumeration {name}: item {iname}: value=\"{text}\" is not an \
-                                 integer the master can store (32 bits)"
+                                "enumeration {name}: item {iname}: value=\"{text}\" is not an Int64"
                             ),
                         )
                     })?;
-                    items.push((iname, value));
+                    items.push((iname, i128::from(value)));
                 }
                 enumerations.push((name.to_string(), items));
             }
@@ -270,7 +270,7 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
                 None => None,
                 Some(s) => {
                     let text = if s.len() == 1 { &s[0] } else { &s[index] };
-                    start_value(ty, text).map_err(|m| ctx(format!("start: {m}")))?
+                    Some(start_value(ty, text).map_err(|m| ctx(format!("start: {m}")))?)
                 }
             };
             indices.push(variables.len());
@@ -365,25 +365,9 @@ pub fn element_name(name: &str, dims: &[usize], index: usize) -> String {
     format!("{name}[{}]", sub.join(","))
 }
 
-/// A start value of an FMI 3.0 type as the master stores it; `None` for an integer in its
-/// type's range but outside the master's 32-bit storage (the FMU keeps it; reading it is an
-/// error naming the variable, setting it with `--set` replaces it).
-pub fn start_value(ty: Fmi3Type, s: &str) -> std::result::Result<Option<Value>, String> {
-    if ty.integer_range().is_some() {
-        let t = s.trim();
-        let v = t
-            .parse::<i128>()
-            .map_err(|_| format!("\"{s}\" is not an {}", ty.xml_name()))?;
-        let (lo, hi) = ty.integer_range().expect("an integer type");
-        if v < lo || v > hi {
-            return Err(format!("{v} is outside the range of {}", ty.xml_name()));
-        }
-        return Ok(i32::try_from(v).ok().map(Value::Integer));
-    }
-    start_value_of(ty, s).map(Some)
-}
-
-fn start_value_of(ty: Fmi3Type, s: &str) -> std::result::Result<Value, String> {
+/// A start value of an FMI 3.0 type as the master stores it (every integer type whole in
+/// the master's `i128` Integer; outside its type's range it is an error).
+pub fn start_value(ty: Fmi3Type, s: &str) -> std::result::Result<Value, String> {
     let t = s.trim();
     match ty {
         Fmi3Type::Float64 => t
@@ -408,26 +392,21 @@ fn start_value_of(ty: Fmi3Type, s: &str) -> std::result::Result<Value, String> {
             let v = t
                 .parse::<i128>()
                 .map_err(|_| format!("\"{s}\" is not an {}", ty.xml_name()))?;
-            integer_storage(ty, v).map(Value::Integer)
+            in_range(ty, v).map(Value::Integer)
         }
     }
 }
 
-/// An integer of type `ty` in the master's 32-bit Integer storage: an error (never a
-/// truncation) if it is outside the type's range or outside i32.
-pub fn integer_storage(ty: Fmi3Type, v: i128) -> std::result::Result<i32, String> {
+/// `v` if it lies in the range of the integer type `ty` (Enumeration: Int64's, FMI 3.0
+/// section 2.4.4), else an error; never a truncation.
+pub fn in_range(ty: Fmi3Type, v: i128) -> std::result::Result<i128, String> {
     let (lo, hi) = ty
         .integer_range()
-        .unwrap_or((i32::MIN.into(), i32::MAX.into()));
+        .unwrap_or((i64::MIN.into(), i64::MAX.into()));
     if v < lo || v > hi {
         return Err(format!("{v} is outside the range of {}", ty.xml_name()));
     }
-    i32::try_from(v).map_err(|_| {
-        format!(
-            "{v} ({}) does not fit the master's 32-bit Integer storage",
-            ty.xml_name()
-        )
-    })
+    Ok(v)
 }
 
 /// Hex digits (2.4.7.6: Binary start values; `0x` prefix allowed) as bytes.

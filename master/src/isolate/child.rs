@@ -242,7 +242,8 @@ fn run_batch(
 ) -> Result<()> {
     let n = r.u32();
     let h = shm.header();
-    let mut ints: Vec<i32> = Vec::new();
+    let mut ints: Vec<i128> = Vec::new();
+    let mut bools: Vec<i32> = Vec::new();
     let mut reals: Vec<f64> = Vec::new();
     for _ in 0..n {
         let Some(op) = Op::from_u8(r.u8()) else {
@@ -271,24 +272,27 @@ fn run_batch(
                 let v = r.f64s();
                 inst.set_real(&vrs, &v)?;
             }
-            Op::GetInteger | Op::GetBoolean => {
+            Op::GetInteger => {
                 let vrs = r.u32s();
                 ints.resize(vrs.len(), 0);
-                if op == Op::GetInteger {
-                    inst.get_integer(&vrs, &mut ints)?;
-                } else {
-                    inst.get_boolean(&vrs, &mut ints)?;
-                }
-                out.i32s(&ints);
+                inst.get_integer(&vrs, &mut ints)?;
+                out.i128s(&ints);
             }
-            Op::SetInteger | Op::SetBoolean => {
+            Op::GetBoolean => {
+                let vrs = r.u32s();
+                bools.resize(vrs.len(), 0);
+                inst.get_boolean(&vrs, &mut bools)?;
+                out.i32s(&bools);
+            }
+            Op::SetInteger => {
+                let vrs = r.u32s();
+                let v = r.i128s();
+                inst.set_integer(&vrs, &v)?;
+            }
+            Op::SetBoolean => {
                 let vrs = r.u32s();
                 let v = r.i32s();
-                if op == Op::SetInteger {
-                    inst.set_integer(&vrs, &v)?;
-                } else {
-                    inst.set_boolean(&vrs, &v)?;
-                }
+                inst.set_boolean(&vrs, &v)?;
             }
             Op::GetString => {
                 let vrs = r.u32s();

@@ -146,6 +146,14 @@ impl Writer {
             self.u32(*x as u32);
         }
     }
+    /// Integers as 16 little-endian bytes each (the master's integer type: every FMI 3.0
+    /// integer type crosses whole).
+    pub fn i128s(&mut self, v: &[i128]) {
+        self.u64(v.len() as u64);
+        for x in v {
+            self.buf.extend_from_slice(&x.to_le_bytes());
+        }
+    }
     pub fn f64s(&mut self, v: &[f64]) {
         self.u64(v.len() as u64);
         for x in v {
@@ -267,6 +275,33 @@ impl<'a> Reader<'a> {
         let n = self.len(4);
         (0..n).map(|_| self.u32() as i32).collect()
     }
+    fn i128(&mut self) -> i128 {
+        let b = self.take(16);
+        let mut a = [0u8; 16];
+        if b.len() == 16 {
+            a.copy_from_slice(b);
+        }
+        i128::from_le_bytes(a)
+    }
+    pub fn i128s_into(&mut self, out: &mut [i128]) {
+        let n = self.len(16);
+        if n != out.len() {
+            self.ok = false;
+        }
+        for x in out.iter_mut().take(n) {
+            *x = self.i128();
+        }
+    }
+    pub fn i128s(&mut self) -> Vec<i128> {
+        let n = self.len(16);
+        (0..n).map(|_| self.i128()).collect()
+    }
+    /// Appends a list of i128 to `v`; returns its length.
+    pub fn i128s_extend(&mut self, v: &mut Vec<i128>) -> usize {
+        let n = self.len(16);
+        v.extend((0..n).map(|_| self.i128()));
+        n
+    }
     pub fn f64s_into(&mut self, out: &mut [f64]) {
         let n = self.len(8);
         if n != out.len() {
@@ -282,10 +317,10 @@ impl<'a> Reader<'a> {
         v.extend((0..n).map(|_| self.f64()));
         n
     }
-    /// Appends a list of i32 to `v`; returns its length.
-    pub fn i32s_extend(&mut self, v: &mut Vec<i32>) -> usize {
+    /// Appends a list of i32 to `v` (widened); returns its length.
+    pub fn i32s_extend(&mut self, v: &mut Vec<i128>) -> usize {
         let n = self.len(4);
-        v.extend((0..n).map(|_| self.u32() as i32));
+        v.extend((0..n).map(|_| i128::from(self.u32() as i32)));
         n
     }
     pub fn f64s(&mut self) -> Vec<f64> {

@@ -78,7 +78,7 @@ pub(crate) struct Remote {
     cached: usize,
     cache_at: Vec<(usize, usize)>,
     cache_f: Vec<f64>,
-    cache_i: Vec<i32>,
+    cache_i: Vec<i128>,
     /// The step [`Remote::start_step`] sent.
     started: Option<(f64, f64)>,
 }
@@ -415,19 +415,39 @@ impl Remote {
         Ok(())
     }
 
-    pub fn get_ints(&mut self, op: Op, vrs: &[u32], out: &mut [i32]) -> Result<()> {
-        if self.after_step(op, vrs) {
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i128]) -> Result<()> {
+        if self.after_step(Op::GetInteger, vrs) {
             let (a, n) = self.cache_at[self.seen - 1];
             out.copy_from_slice(&self.cache_i[a..a + n]);
             return Ok(());
         }
-        self.push(op).u32s(vrs);
+        self.push(Op::GetInteger).u32s(vrs);
+        self.flush(|r| r.i128s_into(out))
+    }
+
+    /// Sent with the next call that returns something.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i128]) -> Result<()> {
+        let w = self.push(Op::SetInteger);
+        w.u32s(vrs);
+        w.i128s(values);
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        if self.after_step(Op::GetBoolean, vrs) {
+            let (a, n) = self.cache_at[self.seen - 1];
+            for (o, &x) in out.iter_mut().zip(&self.cache_i[a..a + n]) {
+                *o = x as i32;
+            }
+            return Ok(());
+        }
+        self.push(Op::GetBoolean).u32s(vrs);
         self.flush(|r| r.i32s_into(out))
     }
 
     /// Sent with the next call that returns something.
-    pub fn set_ints(&mut self, op: Op, vrs: &[u32], values: &[i32]) -> Result<()> {
-        let w = self.push(op);
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        let w = self.push(Op::SetBoolean);
         w.u32s(vrs);
         w.i32s(values);
         Ok(())
@@ -481,10 +501,10 @@ impl Remote {
         i.clear();
         let r = self.receive(None, |r| {
             for (op, _) in &pattern {
-                at.push(if *op == Op::GetReal {
-                    (f.len(), r.f64s_extend(&mut f))
-                } else {
-                    (i.len(), r.i32s_extend(&mut i))
+                at.push(match op {
+                    Op::GetReal => (f.len(), r.f64s_extend(&mut f)),
+                    Op::GetInteger => (i.len(), r.i128s_extend(&mut i)),
+                    _ => (i.len(), r.i32s_extend(&mut i)),
                 });
             }
         });

@@ -35,6 +35,10 @@ struct Handover {
     /// Rows not yet taken by the writer: time, then `width` values, row after row.
     pending: Vec<f64>,
     width: usize,
+    /// The exact integers of the pending rows, `int_cols.len()` per row.
+    pending_ints: Vec<i128>,
+    /// The integer columns (indices into the row's values): written from `pending_ints`.
+    int_cols: Vec<usize>,
     /// A header to write before the pending rows.
     header: Option<Vec<u8>>,
     /// Flush requests made and answered (`start`, `finish`): the requester waits until its
@@ -85,7 +89,9 @@ impl RowFormatter {
         &mut self,
         header: Option<Vec<u8>>,
         rows: &[f64],
+        ints: &[i128],
         width: usize,
+        int_cols: &[usize],
     ) -> std::io::Result<()> {
         if let Some(h) = header {
             self.out.write_all(&h)?;
@@ -94,13 +100,37 @@ impl RowFormatter {
             self.last = vec![CachedNumber::EMPTY; width];
         }
         self.text.clear();
-        for row in rows.chunks_exact(width + 1) {
-            write_time(&mut self.text, row[0]).expect("writing to memory");
-            for (&v, c) in row[1..].iter().zip(self.last.iter_mut()) {
-                self.text.push(b',');
-                c.append(v, &mut self.text);
+        if int_cols.is_empty() {
+            for row in rows.chunks_exact(width + 1) {
+                write_time(&mut self.text, row[0]).expect("writing to memory");
+                for (&v, c) in row[1..].iter().zip(self.last.iter_mut()) {
+                    self.text.push(b',');
+                    c.append(v, &mut self.text);
+                }
+                self.text.push(b'\n');
             }
-            self.text.push(b'\n');
+        } else {
+            // Integers are written from their exact values, never through f64.
+            let mut at = vec![usize::MAX; width];
+            for (k, &j) in int_cols.iter().enumerate() {
+                if let Some(a) = at.get_mut(j) {
+                    *a = k;
+                }
+            }
+            let n = int_cols.len();
+            for (row, ints) in rows.chunks_exact(width + 1).zip(ints.chunks_exact(n)) {
+                write_time(&mut self.text, row[0]).expect("writing to memory");
+                for ((&v, c), &k) in row[1..].iter().zip(self.last.iter_mut()).zip(&at) {
+                    self.text.push(b',');
+                    if k == usize::MAX {
+                        c.append(v, &mut self.text);
+                    } else {
+                        self.text
+                            .extend_from_slice(itoa::Buffer::new().format(ints[k]).as_bytes());
+                    }
+                }
+                self.text.push(b'\n');
+            }
         }
         self.out.write_all(&self.text)
     }
@@ -109,6 +139,8 @@ impl RowFormatter {
     /// [`WAKE_INTERVAL`] passed, and writes them outside the lock.
     fn run(mut self, pipe: &Pipe) {
         let mut rows: Vec<f64> = Vec::new();
+        let mut ints: Vec<i128> = Vec::new();
+        let mut int_cols: Vec<usize> = Vec::new();
         let mut last_flush = std::time::Instant::now();
         let mut dirty = false;
         loop {
@@ -126,6 +158,8 @@ impl RowFormatter {
                 }
             }
             std::mem::swap(&mut s.pending, &mut rows);
+            std::mem::swap(&mut s.pending_ints, &mut ints);
+            int_cols.clone_from(&s.int_cols);
             let header = s.header.take();
             let (width, requested, closing) = (s.width, s.requested, s.closing);
             let asked = s.requested > s.answered;
@@ -135,10 +169,11 @@ impl RowFormatter {
             pipe.done.notify_all();
             let mut r = Ok(());
             if !failed && (header.is_some() || !rows.is_empty()) {
-                r = self.write(header, &rows, width);
+                r = self.write(header, &rows, &ints, width, &int_cols);
                 dirty = true;
             }
             rows.clear();
+            ints.clear();
             if r.is_ok()
                 && dirty
                 && (woke_by_time || closing || asked || last_flush.elapsed() >= WAKE_INTERVAL)
@@ -175,6 +210,8 @@ impl CsvWriter {
             state: std::sync::Mutex::new(Handover {
                 pending: Vec::with_capacity(2 * BATCH_VALUES),
                 width: 0,
+                pending_ints: Vec::new(),
+                int_cols: Vec::new(),
                 header: None,
                 requested: 0,
                 answered: 0,
@@ -277,11 +314,24 @@ impl Recorder for CsvWriter {
         line.push('\n');
         // Rows of an earlier start go out with their own width first.
         self.sync(None, None)?;
+        self.pipe.lock().int_cols.clear();
         self.sync(Some(line.into_bytes()), Some(columns.len()))
+    }
+
+    fn integer_columns(&mut self, columns: &[usize]) -> Result<()> {
+        // Rows handed over before (none since `start`, as a system records) keep their text.
+        self.sync(None, None)?;
+        self.pipe.lock().int_cols = columns.to_vec();
+        Ok(())
     }
 
     #[inline]
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.row_exact(time, values, &[])
+    }
+
+    #[inline]
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
         let mut s = self.pipe.lock();
         if s.error.is_some() || s.writer_gone || values.len() != s.width {
             drop(s);
@@ -298,6 +348,19 @@ impl Recorder for CsvWriter {
         let before = s.pending.len();
         s.pending.push(time);
         s.pending.extend_from_slice(values);
+        if !s.int_cols.is_empty() {
+            if ints.len() == s.int_cols.len() {
+                s.pending_ints.extend_from_slice(ints);
+            } else {
+                // A row handed over as f64 only: its integers as they came.
+                let Handover {
+                    pending_ints,
+                    int_cols,
+                    ..
+                } = &mut *s;
+                pending_ints.extend(int_cols.iter().map(|&j| values[j] as i128));
+            }
+        }
         // One wake per batch: a notification is a system call.
         if before < BATCH_VALUES && s.pending.len() >= BATCH_VALUES {
             self.pipe.work.notify_one();
@@ -332,6 +395,27 @@ impl CsvWriter {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn integer_columns_are_written_from_their_exact_values() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("i.csv");
+        let mut w = CsvWriter::create(&path).unwrap();
+        w.start(&["x".into(), "u".into(), "i".into()]).unwrap();
+        w.integer_columns(&[1, 2]).unwrap();
+        // As f64 both would be 2^64 and -2^63 + 1024: the text must not come from them.
+        let (u, i) = (u64::MAX as i128, i64::MIN as i128 + 1000);
+        w.row_exact(0.0, &[0.5, u as f64, i as f64], &[u, i])
+            .unwrap();
+        // A row without its integers writes them as the f64 values say.
+        w.row(0.1, &[0.25, 3.0, -4.0]).unwrap();
+        w.finish().unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(
+            text,
+            "\"time\",\"x\",\"u\",\"i\"\n0,0.5,18446744073709551615,-9223372036854774808\n0.1,0.25,3,-4\n"
+        );
+    }
 
     #[test]
     fn repeated_values_are_written_as_the_same_text() {

@@ -21,6 +21,20 @@ pub trait Recorder {
     fn start(&mut self, columns: &[String]) -> Result<()>;
     /// One row: the time and one value per column (Integer and Boolean values as f64).
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()>;
+    /// Called after `start` with the columns (indices into its list) that hold integers:
+    /// their exact values then come with every row to [`Recorder::row_exact`].
+    fn integer_columns(&mut self, columns: &[usize]) -> Result<()> {
+        let _ = columns;
+        Ok(())
+    }
+    /// A row whose integer columns also come exactly: `ints[k]` is the value of column
+    /// `integer_columns[k]` (in `values` it is rounded to f64, inexact above 2^53). The default
+    /// passes `values` on to [`Recorder::row`]: a recorder that writes or keeps integers
+    /// overrides it (CSV files and [`Results`] do), one that reads f64 need not.
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        let _ = ints;
+        self.row(time, values)
+    }
     /// Called at the end of a run and after an error; flushes buffers.
     fn finish(&mut self) -> Result<()> {
         Ok(())
@@ -47,6 +61,12 @@ impl<R: Recorder + ?Sized> Recorder for Box<R> {
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
         (**self).row(time, values)
     }
+    fn integer_columns(&mut self, columns: &[usize]) -> Result<()> {
+        (**self).integer_columns(columns)
+    }
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        (**self).row_exact(time, values, ints)
+    }
     fn finish(&mut self) -> Result<()> {
         (**self).finish()
     }
@@ -60,6 +80,12 @@ impl<R: Recorder + ?Sized> Recorder for &mut R {
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
         (**self).row(time, values)
     }
+    fn integer_columns(&mut self, columns: &[usize]) -> Result<()> {
+        (**self).integer_columns(columns)
+    }
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        (**self).row_exact(time, values, ints)
+    }
     fn finish(&mut self) -> Result<()> {
         (**self).finish()
     }
@@ -71,8 +97,8 @@ pub struct EveryNth<R: Recorder> {
     inner: R,
     n: u64,
     seen: u64,
-    /// The last row, if it was not passed on (written at `finish`).
-    held: Option<(f64, Vec<f64>)>,
+    /// The last row and its integers, if it was not passed on (written at `finish`).
+    held: Option<(f64, Vec<f64>, Vec<i128>)>,
 }
 
 impl<R: Recorder> EveryNth<R> {
@@ -93,27 +119,35 @@ impl<R: Recorder> Recorder for EveryNth<R> {
         self.held = None;
         self.inner.start(columns)
     }
+    fn integer_columns(&mut self, columns: &[usize]) -> Result<()> {
+        self.inner.integer_columns(columns)
+    }
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.row_exact(time, values, &[])
+    }
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
         let pass = self.seen.is_multiple_of(self.n);
         self.seen += 1;
         if pass {
             self.held = None;
-            self.inner.row(time, values)
+            self.inner.row_exact(time, values, ints)
         } else {
             match &mut self.held {
-                Some((t, v)) => {
+                Some((t, v, i)) => {
                     *t = time;
                     v.clear();
                     v.extend_from_slice(values);
+                    i.clear();
+                    i.extend_from_slice(ints);
                 }
-                None => self.held = Some((time, values.to_vec())),
+                None => self.held = Some((time, values.to_vec(), ints.to_vec())),
             }
             Ok(())
         }
     }
     fn finish(&mut self) -> Result<()> {
-        if let Some((t, v)) = self.held.take() {
-            self.inner.row(t, &v)?;
+        if let Some((t, v, i)) = self.held.take() {
+            self.inner.row_exact(t, &v, &i)?;
         }
         self.inner.finish()
     }
@@ -130,6 +164,14 @@ impl Recorder for Tee<'_> {
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
         self.0.row(time, values)?;
         self.1.row(time, values)
+    }
+    fn integer_columns(&mut self, columns: &[usize]) -> Result<()> {
+        self.0.integer_columns(columns)?;
+        self.1.integer_columns(columns)
+    }
+    fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        self.0.row_exact(time, values, ints)?;
+        self.1.row_exact(time, values, ints)
     }
     fn finish(&mut self) -> Result<()> {
         let a = self.0.finish();

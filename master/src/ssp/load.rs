@@ -424,7 +424,7 @@ fn resolve_transformation(
                 })
             };
             let (si, ei) = (items(sv, sf)?, items(ev, ef)?);
-            let value = |items: &[(String, i32)], v: &ScalarVariable, name: &str| {
+            let value = |items: &[(String, i128)], v: &ScalarVariable, name: &str| {
                 items
                     .iter()
                     .find(|(n, _)| n == name)

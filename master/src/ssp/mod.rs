@@ -97,7 +97,7 @@ pub enum Transformation {
     /// `ssc:BooleanMappingTransformation`: `ssc:MapEntry` source → target.
     Boolean(Vec<(bool, bool)>),
     /// `ssc:IntegerMappingTransformation`.
-    Integer(Vec<(i32, i32)>),
+    Integer(Vec<(i128, i128)>),
     /// `ssc:EnumerationMappingTransformation`: item names of the start connector's
     /// enumeration → item names of the end connector's.
     Enumeration(Vec<(String, String)>),

@@ -23,7 +23,7 @@ impl P<'_> {
                 }
                 "IntegerMappingTransformation" => {
                     Transformation::Integer(self.map_entries(t, |s| {
-                        s.trim().parse::<i32>().map_err(|_| "not an Integer")
+                        s.trim().parse::<i128>().map_err(|_| "not an Integer")
                     })?)
                 }
                 "EnumerationMappingTransformation" => {

@@ -87,7 +87,7 @@ pub enum Transform {
     Linear { factor: f64, offset: f64 },
     /// Integer (also Enumeration values): the target of the entry whose source is `x`
     /// (ssc:IntegerMappingTransformation, ssc:EnumerationMappingTransformation).
-    IntegerMap(Vec<(i32, i32)>),
+    IntegerMap(Vec<(i128, i128)>),
     /// Boolean: the target of the entry whose source is `x` (ssc:BooleanMappingTransformation).
     BooleanMap(Vec<(bool, bool)>),
 }
@@ -103,7 +103,7 @@ impl Transform {
     }
 
     #[inline]
-    fn map_int(&self, x: i32) -> Option<i32> {
+    fn map_int(&self, x: i128) -> Option<i128> {
         match self {
             Transform::IntegerMap(m) => m.iter().find(|e| e.0 == x).map(|e| e.1),
             _ => None,
@@ -119,18 +119,34 @@ impl Transform {
     }
 }
 
-/// Flat value buffers of one base type. Reals use `out_f`/`in_f`; Integers and Booleans use
-/// `out_vals`/`in_vals` (fmi2Boolean is an int).
+/// Flat value buffers of one base type. Reals use `out_f`/`in_f`; Integers (`T` = i128, the
+/// master's one integer type) and Booleans (`T` = i32: fmi2Boolean is an int) use
+/// `out_vals`/`in_vals`.
 #[derive(Default, Clone, Debug)]
-struct TypedBuffers {
+struct TypedBuffers<T = i32> {
     out_f: Vec<f64>,
     in_f: Vec<f64>,
-    out_vals: Vec<i32>,
-    in_vals: Vec<i32>,
+    out_vals: Vec<T>,
+    in_vals: Vec<T>,
     /// For every input slot, the output slot it copies.
     in_src: Vec<usize>,
     /// Inputs whose connection transforms the value (applied after the copy).
     xf: Vec<XfSlot>,
+}
+
+impl TypedBuffers {
+    /// The same layout holding the master's integers (the builder lays out all three types
+    /// alike).
+    fn widened(self) -> TypedBuffers<i128> {
+        TypedBuffers {
+            out_f: self.out_f,
+            in_f: self.in_f,
+            out_vals: self.out_vals.into_iter().map(i128::from).collect(),
+            in_vals: self.in_vals.into_iter().map(i128::from).collect(),
+            in_src: self.in_src,
+            xf: self.xf,
+        }
+    }
 }
 
 /// A transformed input slot and its connection (named in errors).
@@ -196,7 +212,7 @@ pub struct System {
     single: bool,
     comps: Vec<Comp>,
     real: TypedBuffers,
-    int: TypedBuffers,
+    int: TypedBuffers<i128>,
     boolean: TypedBuffers,
     str_conns: Vec<StrConn>,
     algorithm: Algorithm,
@@ -210,6 +226,8 @@ pub struct System {
     columns: Vec<String>,
     record_src: RecordSources,
     row: Vec<f64>,
+    /// The recorded integers of the current row, exactly.
+    row_ints: Vec<i128>,
     /// FMU states held by the FMUs for handle snapshots: (component, state); freed on drop.
     handles: Vec<Option<(usize, FmuState)>>,
     define_stop_time: bool,

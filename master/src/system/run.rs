@@ -41,7 +41,12 @@ impl System {
         // same inputs again (String connections are not compared: then all rounds run).
         let outputs = |s: &System| {
             let mut v: Vec<u64> = s.real.out_f.iter().map(|x| x.to_bits()).collect();
-            v.extend(s.int.out_vals.iter().map(|&x| x as u64));
+            v.extend(
+                s.int
+                    .out_vals
+                    .iter()
+                    .flat_map(|&x| [x as u64, (x >> 64) as u64]),
+            );
             v.extend(s.boolean.out_vals.iter().map(|&x| x as u64));
             v
         };
@@ -229,19 +234,31 @@ impl System {
         self.step_to(next - self.time, next)
     }
 
-    /// Fills the row buffer from the value buffers and hands it to `rec`.
+    /// Hands `rec` the recorded columns and which of them hold integers: then [`System::record`]
+    /// gives it every integer exactly (call it before the first row).
+    pub fn start_recording(&self, rec: &mut dyn Recorder) -> Result<()> {
+        rec.start(&self.columns)?;
+        let ints: Vec<usize> = self.record_src[1].iter().map(|&(j, _)| j).collect();
+        rec.integer_columns(&ints)
+    }
+
+    /// Fills the row buffer from the value buffers and hands it to `rec`, the integer columns
+    /// also exactly (in the order [`System::start_recording`] announced them).
     pub fn record(&mut self, rec: &mut dyn Recorder) -> Result<()> {
         let [real, int, boolean] = &self.record_src;
         for &(j, s) in real {
             self.row[j] = self.real.out_f[s];
         }
+        self.row_ints.clear();
         for &(j, s) in int {
-            self.row[j] = self.int.out_vals[s] as f64;
+            let x = self.int.out_vals[s];
+            self.row[j] = x as f64;
+            self.row_ints.push(x);
         }
         for &(j, s) in boolean {
             self.row[j] = (self.boolean.out_vals[s] != 0) as i32 as f64;
         }
-        rec.row(self.time, &self.row)
+        rec.row_exact(self.time, &self.row, &self.row_ints)
     }
 
     /// Steps until `t_end` (the last step is shortened if the FMUs allow variable steps and
@@ -323,7 +340,7 @@ impl System {
         progress: Option<&mut dyn FnMut(f64)>,
         inputs: Option<&mut dyn Inputs>,
     ) -> Result<()> {
-        rec.start(&self.columns)?;
+        self.start_recording(rec)?;
         let stop = self.stop_time;
         let r = self
             .record(rec)
@@ -356,15 +373,19 @@ fn linear_inputs(b: &mut TypedBuffers, xf: Range<usize>) {
 /// without a map entry stops the run with an error naming the connection.
 #[cold]
 #[inline(never)]
-fn map_inputs(b: &mut TypedBuffers, xf: Range<usize>, time: f64) -> Result<()> {
+fn map_inputs<T>(b: &mut TypedBuffers<T>, xf: Range<usize>, time: f64) -> Result<()>
+where
+    T: Copy + Into<i128> + TryFrom<i128>,
+{
     for x in &b.xf[xf] {
-        let v = b.in_vals[x.slot];
+        let v: i128 = b.in_vals[x.slot].into();
         let mapped = match &x.t {
             Transform::IntegerMap(_) => x.t.map_int(v),
-            Transform::BooleanMap(_) => x.t.map_bool(v != 0).map(i32::from),
+            Transform::BooleanMap(_) => x.t.map_bool(v != 0).map(i128::from),
             Transform::Linear { .. } => Some(v),
         };
-        b.in_vals[x.slot] = mapped.ok_or_else(|| {
+        // Booleans map to 0 or 1, Integers to an i128: the conversion back always succeeds.
+        b.in_vals[x.slot] = mapped.and_then(|m| T::try_from(m).ok()).ok_or_else(|| {
             Error::system(format!(
                 "{}: at t = {time} the output value {} has no entry in the connection's mapping transformation",
                 x.label,

@@ -16,7 +16,7 @@ pub struct Snapshot {
     steps: u64,
     origin: (f64, u64),
     real: (Vec<f64>, Vec<f64>),
-    int: (Vec<i32>, Vec<i32>),
+    int: (Vec<i128>, Vec<i128>),
     boolean: (Vec<i32>, Vec<i32>),
 }
 

@@ -18,8 +18,10 @@ from gos_fmi import _native
 MasterError = _native.MasterError
 State = _native.State
 
-# The dtype codes `_native` gives each column: as fmpy's recorder types FMI 2.0 variables.
-_DTYPES = {"d": np.float64, "i": np.int32, "?": np.bool_}
+# The dtype codes `_native` gives each column: as fmpy's recorder types the variables (FMI 3.0
+# integers in their own width: Int64 and UInt64 exactly).
+_DTYPES = {"d": np.float64, "i": np.int32, "?": np.bool_, "i1": np.int8, "u1": np.uint8,
+           "i2": np.int16, "u2": np.uint16, "u4": np.uint32, "i8": np.int64, "u8": np.uint64}
 
 
 def _path(name: str, value) -> str:
@@ -382,12 +384,12 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
             fmu_log.setLevel(level)
     if ended is not None:
         warnings.warn(ended, RuntimeWarning, stacklevel=2)
-    flat = np.frombuffer(data, dtype="<f8").reshape(-1, 1 + len(columns))
-    result = np.empty(len(flat), dtype=[("time", np.float64)]
-                      + [(c, _DTYPES[d]) for c, d in zip(columns, dtypes)])
-    result["time"] = flat[:, 0]
-    for i, c in enumerate(columns):
-        result[c] = flat[:, 1 + i]
+    # The rows come packed in the result's own (little-endian) layout: integers never pass
+    # through float64.
+    layout = np.dtype([("time", "<f8")] + [(c, np.dtype(_DTYPES[d]).newbyteorder("<"))
+                                           for c, d in zip(columns, dtypes)])
+    result = np.frombuffer(data, dtype=layout).astype(
+        [("time", np.float64)] + [(c, _DTYPES[d]) for c, d in zip(columns, dtypes)])
     if crashed is not None:
         e = MasterError(crashed)
         e.result = result

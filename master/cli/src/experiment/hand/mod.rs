@@ -100,7 +100,7 @@ impl Protocol for Hand<'_> {
                 b.set(
                     "plant",
                     "objects_per_trial",
-                    Value::Integer(o.objects as i32),
+                    Value::Integer(o.objects as i128),
                 );
                 b.set("plant", "drops_enabled", Value::Boolean(true));
             }

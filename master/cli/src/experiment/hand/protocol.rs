@@ -54,7 +54,7 @@ fn geometry(sys: &mut System) -> Result<std::collections::BTreeMap<String, f64>>
 }
 
 pub(super) fn seed_of(o: &HandOptions, trial: usize) -> Value {
-    Value::Integer(trial::seed_of(o.common.seed, trial))
+    Value::Integer(trial::seed_of(o.common.seed, trial).into())
 }
 
 /// Settles, then drops the objects one after the other until the last one's place window is

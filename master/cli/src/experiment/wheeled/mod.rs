@@ -74,7 +74,7 @@ impl Protocol for Wheeled<'_> {
         for (c, var, v) in &setup.settings {
             b.set(c, var, v.clone());
         }
-        let seed = Value::Integer(trial::seed_of(o.common.seed, trial));
+        let seed = Value::Integer(trial::seed_of(o.common.seed, trial).into());
         b.set("plant", "seed", seed.clone());
         b.set("plant", "goal_timeout", Value::Real(o.learn_goal_timeout));
         if setup.framework {

@@ -167,7 +167,11 @@ pub(super) fn run_trial(
         sys.set_value("plant.obstacles", Value::Boolean(task == "obstacle"))?;
         sys.set_value(
             "plant.defect_wheel",
-            Value::Integer(if task == "defective" { defect_wheel } else { 0 }),
+            Value::Integer(if task == "defective" {
+                defect_wheel.into()
+            } else {
+                0
+            }),
         )?;
         let start = [
             value(&sys, r.x),
