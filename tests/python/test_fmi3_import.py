@@ -16,8 +16,8 @@ from fmpy.fmi1 import FMICallException
 
 import xcheck
 
-# AllTypes3's defaults of UInt32, Int64 and UInt64 lie beyond the master's 32-bit Integer storage (tested below);
-# these values fit it, and the outputs computed from them too (y = u + p*n over 10 steps).
+# Small values for the wide integer types, so that this file's float comparisons are exact (the defaults at
+# the ends of the 64-bit ranges: test_fmi3_int64.py, compared as text).
 FIT = {"p_UInt32": 7, "p_Int64": -3, "u_Int64": 5, "p_UInt64": 11, "u_UInt64": 2}
 # Inputs other than their start values, so that the master's set calls of each type count.
 INPUTS = {"u_Float32": 1.25, "u_Float64": -0.5, "u_Int8": -7, "u_UInt8": 9, "u_Int16": -300, "u_UInt16": 7,
@@ -59,14 +59,6 @@ def test_isolated_instance_makes_the_fmi3_calls(tmp_path):
     xcheck.run_master(["simulate", fmu, "-o", tmp_path / "in.csv", *args])
     xcheck.run_master(["simulate", fmu, "-o", tmp_path / "iso.csv", "--isolate", "all", *args])
     assert (tmp_path / "in.csv").read_bytes() == (tmp_path / "iso.csv").read_bytes()
-
-
-def test_integer_beyond_the_masters_storage_is_one_error(tmp_path):
-    """AllTypes3's defaults (u_Int64 = -9223372036854775000): never truncated, one line naming the variable."""
-    fmu = xcheck.test_fmu3("AllTypes3")
-    p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", *_start_args({"p_UInt32": 7})], check=False)
-    line = _one_error_line(p)
-    assert "y_Int64" in line and "-9223372036854775000" in line and "32-bit" in line, line
 
 
 def test_changing_a_structural_parameter_is_refused(tmp_path):
