@@ -521,7 +521,8 @@ def test_the_isolation_spin_comes_from_the_environment_as_for_the_master_program
 FMI3_CODE = """
     import json, sys, numpy as np, fmpy, gos_fmi
     path = sys.argv[1]
-    # AllTypes3's defaults of UInt32, Int64, UInt64 lie beyond the master's 32-bit Integer storage.
+    # Small values for the wide integers, so that the float comparison below is exact (the 64-bit extremes:
+    # FMI3_INT64_CODE).
     starts = {"p_UInt32": 7, "p_Int64": -3, "u_Int64": 5, "p_UInt64": 11, "u_UInt64": 2, "u_Float64": 1.5}
     ours = gos_fmi.simulate(path, start_values=starts)
     ref = fmpy.simulate_fmu(path, start_values=starts)
@@ -549,6 +550,37 @@ FMI3_CODE = """
     print(json.dumps({"same": same, "rows": [len(ours), len(ref)], "repeat": end.tobytes() == again.tobytes(),
                       "end": [float(x) for x in end]}))
 """
+
+
+FMI3_INT64_CODE = """
+    import json, sys, numpy as np, fmpy, gos_fmi
+    path = sys.argv[1]
+    starts = {"u_UInt64": 2**64 - 1, "p_Int64": -2**63, "u_UInt32": 2**32 - 1}
+    ours = gos_fmi.simulate(path, start_values=starts)
+    ref = fmpy.simulate_fmu(path, start_values=starts)
+    hooked = {}
+    def finished(time, recorder):
+        hooked["r"] = recorder.result()
+        return True
+    gos_fmi.simulate(path, start_values=starts, step_finished=finished)
+    names = [f"y_{t}" for t in ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")]
+    print(json.dumps({
+        "dtypes": {n: [ours[n].dtype.str, ref[n].dtype.str, hooked["r"][n].dtype.str] for n in names},
+        "same": {n: ours[n].tolist() == ref[n].tolist() == hooked["r"][n].tolist() for n in names},
+        "first": [str(ours["y_UInt64"][0]), str(ours["y_Int64"][0])]}))
+"""
+
+
+def test_simulate_gives_fmpys_integer_dtypes_and_64_bit_values_exactly(venv, tmp_path):
+    """`gos_fmi.simulate` on AllTypes3 with its 64-bit inputs at the ends of their ranges: every integer column
+    has fmpy's dtype (int8 ... uint64, FMI 3.0 section 2.4.7.4's types) and fmpy's values exactly, also the
+    rows `step_finished`'s recorder holds (no float64 on the way, which is exact only up to 2^53)."""
+    r = json_py(venv, FMI3_INT64_CODE, xcheck.test_fmu3("AllTypes3"), cwd=tmp_path)
+    for n, (ours, ref, hooked) in r["dtypes"].items():
+        assert ours == ref == hooked, (n, ours, ref, hooked)
+    assert r["dtypes"]["y_Int64"][0] == "<i8" and r["dtypes"]["y_UInt64"][0] == "<u8", r
+    assert all(r["same"].values()), r
+    assert r["first"] == ["18446744073709551615", "-9223372036854775000"], r
 
 
 def test_simulate_and_system_run_an_fmi3_fmu(venv, tmp_path):
