@@ -81,7 +81,7 @@ def test_a_value_outside_its_type_is_one_error_naming_it(tmp_path):
         p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", *_start_args({name: value})],
                               check=False)
         line = _one_error_line(p)
-        assert f"{value} does not fit the {ty} variable {name}" in line, line
+        assert line.endswith(f"AllTypes3: {value} does not fit the {ty} variable {name} at t = 0"), line
 
 
 def _system(tmp_path, name, components, connections, stop_time=1.0):
@@ -148,5 +148,5 @@ def test_an_int64_that_does_not_fit_an_fmi2_integer_is_an_error_at_its_step(tmp_
     p = xcheck.run_master(["simulate", ssp, "-o", tmp_path / "n.csv", "--record", "a.y_Int64,p.k_out"],
                           check=False)
     line = _one_error_line(p)
-    assert line.endswith("p: 2147483648 does not fit the FMI 2.0 Integer variable k (32 bits) at t = 0.1"), line
+    assert line.endswith("p: 2147483648 does not fit the 32-bit FMI 2.0 Integer variable k at t = 0.1"), line
     assert _text_rows(tmp_path / "n.csv")["a.y_Int64"] == ["0", "2147483648"]

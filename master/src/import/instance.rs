@@ -503,8 +503,15 @@ impl Instance {
             .find(|v| v.ty == VarType::Integer && v.value_reference == vr)
             .map(|v| v.name.as_str())
             .unwrap_or("?");
+        self.does_not_fit(x, "32-bit FMI 2.0 Integer", name)
+    }
+
+    /// The error of every face that narrows the master's integers to a C type it does not fit
+    /// (never a wrap): instance, value, the variable's type and name, and the time.
+    #[cold]
+    pub(super) fn does_not_fit(&self, x: i128, ty: &str, var: &str) -> Error {
         Error::system(format!(
-            "{}: {x} does not fit the FMI 2.0 Integer variable {name} (32 bits) at t = {}",
+            "{}: {x} does not fit the {ty} variable {var} at t = {}",
             self.name, self.time
         ))
     }

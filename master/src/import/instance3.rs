@@ -399,23 +399,17 @@ impl Instance {
     /// One `fmi3Set<Type>` call for a group.
     fn set_group(&mut self, g: &Group, vals: Nums) -> Result<()> {
         let f = *self.f3();
-        let name = self.name.clone();
-        let range = |ty: Fmi3Type| {
-            let vname = self.var_name(g.vrs[0]);
-            move |v: i128| {
-                Error::system(format!(
-                    "{name}: {v} does not fit the {} variable {vname}",
-                    ty.xml_name()
-                ))
-            }
+        // Element i of the group's values belongs to the variable whose offset is the last <= i.
+        let unfit = |i: usize, x: i128| {
+            let j = g.offsets.partition_point(|&o| o <= i).saturating_sub(1);
+            self.does_not_fit(x, g.ty.xml_name(), &self.var_name(g.vrs[j]))
         };
         macro_rules! ints {
             ($f:ident, $n:literal, $t:ty, $v:ident) => {{
-                let v = $v;
-                let e = range(g.ty);
-                let v: Vec<$t> = v
+                let v: Vec<$t> = $v
                     .into_iter()
-                    .map(|x| <$t>::try_from(x).map_err(|_| e(x)))
+                    .enumerate()
+                    .map(|(i, x)| <$t>::try_from(x).map_err(|_| unfit(i, x)))
                     .collect::<Result<_>>()?;
                 self.set_raw(f.$f, $n, g, &v)
             }};
@@ -735,11 +729,11 @@ impl Instance {
                 .try_for_each(|&x| i32::try_from(x).map(|x| ints.push(x)).map_err(|_| x));
             let r = match fit {
                 Ok(()) => self.call_scalars(f, "fmi3SetInt32", ints.as_ptr(), vrs.len()),
-                Err(x) => Err(Error::system(format!(
-                    "{}: {x} does not fit the Int32 variable {}",
-                    self.name,
-                    self.fmu.md.variables[vrs[ints.len()] as usize].name
-                ))),
+                Err(x) => Err(self.does_not_fit(
+                    x,
+                    "Int32",
+                    &self.fmu.md.variables[vrs[ints.len()] as usize].name,
+                )),
             };
             self.v3.as_deref_mut().expect("FMI 3.0").ints = ints;
             return r;
