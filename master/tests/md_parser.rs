@@ -224,3 +224,65 @@ fn missing_type_element_is_an_error() {
         "{e}"
     );
 }
+
+/// An FMI 3.0 description with the wide integer types at the ends of their ranges (FMI 3.0
+/// section 2.4.7.4: Int64 and UInt64 start values; 2.4.4: enumeration item values are Int64).
+fn fmi3_wide(start_u64: &str) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Wide" instantiationToken="{{1}}">
+  <CoSimulation modelIdentifier="Wide"/>
+  <TypeDefinitions>
+    <EnumerationType name="Big"><Item name="low" value="-9223372036854775808"/><Item name="high" value="1099511627776"/></EnumerationType>
+  </TypeDefinitions>
+  <ModelVariables>
+    <Int64 name="i" valueReference="1" causality="parameter" variability="fixed" start="-9223372036854775808"/>
+    <UInt64 name="u" valueReference="2" causality="parameter" variability="fixed" start="{start_u64}"/>
+    <UInt32 name="w" valueReference="3" causality="parameter" variability="fixed" start="4294967295"/>
+    <Enumeration name="e" valueReference="4" causality="parameter" variability="fixed" declaredType="Big" start="1099511627776"/>
+  </ModelVariables>
+</fmiModelDescription>
+"#
+    )
+}
+
+#[test]
+fn fmi3_integers_keep_their_whole_range() {
+    let md = parse(&fmi3_wide("18446744073709551615")).unwrap();
+    let start = |n: &str| md.variable(n).unwrap().start.clone();
+    assert_eq!(start("i"), Some(Value::Integer(i64::MIN.into())));
+    assert_eq!(start("u"), Some(Value::Integer(u64::MAX.into())));
+    assert_eq!(start("w"), Some(Value::Integer(u32::MAX.into())));
+    assert_eq!(start("e"), Some(Value::Integer(1 << 40)));
+    let items = md.enumeration_items(md.variable("e").unwrap()).unwrap();
+    assert_eq!(items[0], ("low".to_string(), i64::MIN.into()));
+    // One past UInt64's range: an error naming the file, line and variable, never a wrap.
+    let e = parse(&fmi3_wide("18446744073709551616")).unwrap_err();
+    assert!(
+        e.contains("modelDescription.xml:9")
+            && e.contains("variable u")
+            && e.contains("18446744073709551616 is outside the range of UInt64"),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_fmi2_integer_start_beyond_32_bits_is_an_error() {
+    // FMI 2.0 section 2.2.7: an Integer is an fmi2Integer (a 32-bit int).
+    let xml = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{1}">
+  <CoSimulation modelIdentifier="M"/>
+  <ModelVariables>
+    <ScalarVariable name="n" valueReference="0" causality="parameter" variability="fixed">
+      <Integer start="2147483648"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>
+"#;
+    let e = parse(xml).unwrap_err();
+    assert!(
+        e.contains("variable n") && e.contains("2147483648 does not fit an FMI 2.0 Integer"),
+        "{e}"
+    );
+}

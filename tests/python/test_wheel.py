@@ -563,7 +563,8 @@ FMI3_INT64_CODE = """
         hooked["r"] = recorder.result()
         return True
     gos_fmi.simulate(path, start_values=starts, step_finished=finished)
-    names = [f"y_{t}" for t in ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")]
+    names = [f"y_{t}" for t in ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
+                                "Enumeration")]
     print(json.dumps({
         "dtypes": {n: [ours[n].dtype.str, ref[n].dtype.str, hooked["r"][n].dtype.str] for n in names},
         "same": {n: ours[n].tolist() == ref[n].tolist() == hooked["r"][n].tolist() for n in names},
@@ -573,12 +574,14 @@ FMI3_INT64_CODE = """
 
 def test_simulate_gives_fmpys_integer_dtypes_and_64_bit_values_exactly(venv, tmp_path):
     """`gos_fmi.simulate` on AllTypes3 with its 64-bit inputs at the ends of their ranges: every integer column
-    has fmpy's dtype (int8 ... uint64, FMI 3.0 section 2.4.7.4's types) and fmpy's values exactly, also the
+    has fmpy's dtype (int8 ... uint64, FMI 3.0 section 2.4.7.4's types; an Enumeration int64, as fmpy reads it
+    with fmi3GetInt64) and fmpy's values exactly, also the
     rows `step_finished`'s recorder holds (no float64 on the way, which is exact only up to 2^53)."""
     r = json_py(venv, FMI3_INT64_CODE, xcheck.test_fmu3("AllTypes3"), cwd=tmp_path)
     for n, (ours, ref, hooked) in r["dtypes"].items():
         assert ours == ref == hooked, (n, ours, ref, hooked)
     assert r["dtypes"]["y_Int64"][0] == "<i8" and r["dtypes"]["y_UInt64"][0] == "<u8", r
+    assert r["dtypes"]["y_Enumeration"][0] == "<i8", r
     assert all(r["same"].values()), r
     assert r["first"] == ["18446744073709551615", "-9223372036854775000"], r
 
