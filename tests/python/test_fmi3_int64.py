@@ -46,8 +46,8 @@ def test_extremes_are_recorded_exactly_as_fmpy(tmp_path):
     the ends of their ranges; fmpy's columns have their FMI 3.0 types (int64, uint64, uint32), and the
     values are those of the model's formula y = u + p*n in 64-bit wrap-around arithmetic."""
     fmu = xcheck.test_fmu3("AllTypes3")
-    ours = _text_rows(xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", "-q",
-                                         *_start_args(EXTREMES)]) and tmp_path / "a.csv")
+    xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", "-q", *_start_args(EXTREMES)])
+    ours = _text_rows(tmp_path / "a.csv")
     theirs = simulate_fmu(str(fmu), start_values=EXTREMES)
     assert theirs["y_Int64"].dtype == np.int64 and theirs["y_UInt64"].dtype == np.uint64
     assert theirs["y_UInt32"].dtype == np.uint32
@@ -124,8 +124,9 @@ def test_fmi2_integer_and_fmi3_int64_connect_where_the_value_fits(tmp_path):
     fmu = xcheck.test_fmu3("AllTypes3")
     ssp = _system(tmp_path, "mixed", [("p", p2, {}), ("a", fmu, {"u_Int64": -2, "p_Int64": 1})],
                   [("p", "steps", "a", "u_UInt64"), ("a", "y_Int64", "p", "k")], stop_time=0.5)
-    r = _text_rows(xcheck.run_master(["simulate", ssp, "-o", tmp_path / "m.csv", "-q", "--record",
-                                      "p.steps,p.k_out,a.y_Int64,a.y_UInt64"]) and tmp_path / "m.csv")
+    xcheck.run_master(["simulate", ssp, "-o", tmp_path / "m.csv", "-q", "--record",
+                       "p.steps,p.k_out,a.y_Int64,a.y_UInt64"])
+    r = _text_rows(tmp_path / "m.csv")
     assert len(r["time"]) == 6
     for n in range(6):
         steps = int(r["p.steps"][n])
