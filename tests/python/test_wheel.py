@@ -565,7 +565,12 @@ FMI3_INT64_CODE = """
     gos_fmi.simulate(path, start_values=starts, step_finished=finished)
     names = [f"y_{t}" for t in ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
                                 "Enumeration")]
+    with gos_fmi.System(path, stop_time=1.0, start_values=starts) as s:
+        s.initialize()
+        s.step()
+        stepped = [s.get("y_UInt64"), s.get("y_Int64")]
     print(json.dumps({
+        "system": [str(x) for x in stepped] == [str(ours["y_UInt64"][1]), str(ours["y_Int64"][1])],
         "dtypes": {n: [ours[n].dtype.str, ref[n].dtype.str, hooked["r"][n].dtype.str] for n in names},
         "same": {n: ours[n].tolist() == ref[n].tolist() == hooked["r"][n].tolist() for n in names},
         "first": [str(ours["y_UInt64"][0]), str(ours["y_Int64"][0])]}))
@@ -576,7 +581,8 @@ def test_simulate_gives_fmpys_integer_dtypes_and_64_bit_values_exactly(venv, tmp
     """`gos_fmi.simulate` on AllTypes3 with its 64-bit inputs at the ends of their ranges: every integer column
     has fmpy's dtype (int8 ... uint64, FMI 3.0 section 2.4.7.4's types; an Enumeration int64, as fmpy reads it
     with fmi3GetInt64) and fmpy's values exactly, also the
-    rows `step_finished`'s recorder holds (no float64 on the way, which is exact only up to 2^53)."""
+    rows `step_finished`'s recorder holds and `System.get` (no float64 on the way, which is exact only up to
+    2^53)."""
     r = json_py(venv, FMI3_INT64_CODE, xcheck.test_fmu3("AllTypes3"), cwd=tmp_path)
     for n, (ours, ref, hooked) in r["dtypes"].items():
         assert ours == ref == hooked, (n, ours, ref, hooked)
@@ -584,6 +590,8 @@ def test_simulate_gives_fmpys_integer_dtypes_and_64_bit_values_exactly(venv, tmp
     assert r["dtypes"]["y_Enumeration"][0] == "<i8", r
     assert all(r["same"].values()), r
     assert r["first"] == ["18446744073709551615", "-9223372036854775000"], r
+    # System.get gives the same Python ints as the recorded row after the step.
+    assert r["system"], r
 
 
 def test_simulate_and_system_run_an_fmi3_fmu(venv, tmp_path):
