@@ -121,6 +121,61 @@ fn sampled_system_takes_its_samples_at_the_time_events() {
     }
 }
 
+/// fmpy's record_events: a row just before and one just after each event, at its time. The
+/// samples of Sampled at n T = 0.1 n fall inside the steps of 0.03: u before is -k x((n-1) T),
+/// after -k x(n T); with an output interval the event rows are kept and so is the row just
+/// after an event at a communication point that the interval skips.
+#[test]
+fn event_rows_are_recorded_before_and_after_each_event() {
+    for (solver, h, every) in [
+        (Solver::Bdf, 0.03, None),
+        (Solver::Euler, 0.03, None),
+        (Solver::Euler, 0.02, Some(0.06)),
+    ] {
+        let mut o = opts(solver, &[]);
+        o.step_size = Some(h);
+        o.output_interval = every;
+        o.model_exchange.record_events = true;
+        let (r, end) = run("Sampled", &o);
+        assert_eq!(end.unwrap(), RunEnd::Completed);
+        let (t, x, u) = (r.times(), col(&r, "x"), col(&r, "u"));
+        let events: Vec<f64> = (1..=10).map(|n| n as f64 * 0.1).collect();
+        for (n, &tn) in (1..).zip(&events) {
+            // At a communication point the event takes the point's time (fmpy's isclose).
+            let rows: Vec<usize> = (0..t.len())
+                .filter(|&i| (t[i] - tn).abs() < 1e-12)
+                .collect();
+            assert_eq!(rows.len(), 2, "{solver:?} h {h}: rows at {tn}: {t:?}");
+            let (b, a) = (rows[0], rows[1]);
+            assert_eq!(a, b + 1);
+            assert_eq!(x[a], x[b], "{solver:?}: x is continuous at {tn}");
+            assert!(
+                (x[a] - 0.9f64.powi(n)).abs() < 1e-9,
+                "{solver:?}: x({tn}) = {}",
+                x[a]
+            );
+            assert!(
+                (u[b] + 0.9f64.powi(n - 1)).abs() < 1e-9,
+                "{solver:?}: u before {tn}"
+            );
+            assert!(
+                (u[a] + 0.9f64.powi(n)).abs() < 1e-9,
+                "{solver:?}: u after {tn}"
+            );
+        }
+        // Besides them, one row at each output point.
+        let grid = every.unwrap_or(h);
+        let mut distinct = t.clone();
+        distinct.dedup();
+        for t in &distinct {
+            let on_grid = ((t / grid).round() * grid - t).abs() < 1e-9;
+            let event = events.iter().any(|e| (e - t).abs() < 1e-12);
+            assert!(on_grid || event, "{solver:?} h {h}: a row at {t}");
+        }
+        assert_eq!(t.len(), distinct.len() + events.len(), "{t:?}");
+    }
+}
+
 #[test]
 fn robertson_with_bdf_conserves_mass_and_stays_positive() {
     let mut o = opts(Solver::Bdf, &[]);
@@ -165,6 +220,32 @@ fn an_event_iteration_that_never_converges_is_a_named_error_with_the_rows_before
         "{e}"
     );
     assert!((r.times().last().unwrap() - 0.29).abs() < 1e-12);
+}
+
+/// x' = x^2 from x(0) = 1 blows up at t = 1: the BDF's step size falls below its minimum there,
+/// a named error with the time; the rows before (x = 1 / (1 - t)) are kept.
+#[test]
+fn a_step_size_below_the_minimum_is_a_named_error_with_the_rows_before() {
+    let mut o = opts(Solver::Bdf, &["k=0", "q=1"]);
+    o.tolerance = Some(1e-8);
+    let (r, end) = run("Decay", &o);
+    let e = end.unwrap_err().to_string();
+    assert!(
+        e.starts_with("Decay: solver BDF (diffsol): the step size fell below the minimum")
+            && e.contains("at t = 0.99")
+            && e.contains("(integrating from t = 0.99 to 1)"),
+        "{e}"
+    );
+    let t = r.times();
+    assert_eq!(t.len(), 100);
+    assert!((t.last().unwrap() - 0.99).abs() < 1e-12);
+    for (t, x) in t.iter().zip(col(&r, "x")) {
+        let exact = 1.0 / (1.0 - t);
+        assert!(
+            (x - exact).abs() < 1e-5 * exact,
+            "x({t}) = {x}, not {exact}"
+        );
+    }
 }
 
 #[test]
@@ -281,9 +362,12 @@ fn an_ssp_component_runs_as_model_exchange() {
     let mut o = opts(Solver::Bdf, &[]);
     o.step_size = Some(0.1);
     o.record = Some(master::RecordSelection::parse("s.x,p.u"));
+    // A system's rows are its communication points: no event rows of its components.
+    o.model_exchange.record_events = true;
     let mut sim = Simulation::prepare(&path, &o).unwrap();
     let mut r = Results::new();
     assert_eq!(sim.run(&mut r, None).unwrap(), RunEnd::Completed);
+    assert_eq!(r.times().len(), 11);
     let x = col(&r, "s.x");
     for (n, x) in x.iter().enumerate() {
         assert!((x - 0.9f64.powi(n as i32)).abs() < 1e-9, "s.x row {n}: {x}");

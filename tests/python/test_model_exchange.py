@@ -3,7 +3,8 @@ independent referee, on the C test FMUs of tests/test_fmu_me_c (built by `cargo 
 target/fmu-me-test; each checks every call against the FMI 2.0 ME state machine, section 3.2.3).
 
 - Euler: fmpy's ForwardEuler steps from output point to output point (cut at time events) in the order
-  get x, get dx, x + dt dx, set x, get z, fmi2SetTime; ours does the same, so the rows are the same bit for bit.
+  get x, get dx, x + dt dx, set x, get z, fmi2SetTime; ours does the same, so the rows are the same bit for bit,
+  with record_events too (the rows just before and after each event; fmpy's default, and the master's).
 - Variable step: fmpy's CVode and our BDF (diffsol) at rtol 1e-6 are each within the tolerance of a reference at
   rtol 1e-10 (fmpy's CVode), and so are the bounce times of the ball.
 """
@@ -27,13 +28,13 @@ def me_fmu(name):
     return xcheck.need(ME_DIR / f"{name}.fmu", f"the Model Exchange test FMU {name}")
 
 
-def ours(tmp_path, name, *extra):
+def ours(tmp_path, name, *extra, events=False):
     return xcheck.master_simulate(me_fmu(name), tmp_path / f"{name}.csv", "--interface-type", "ModelExchange",
-                                  "-q", *extra)
+                                  "-q", "--record-events", str(events).lower(), *extra)
 
 
-def theirs(name, **kw):
-    return simulate_fmu(str(me_fmu(name)), fmi_type="ModelExchange", record_events=False, **kw)
+def theirs(name, events=False, **kw):
+    return simulate_fmu(str(me_fmu(name)), fmi_type="ModelExchange", record_events=events, **kw)
 
 
 @pytest.mark.parametrize("name", IDS)
@@ -41,17 +42,27 @@ def test_fmpy_validation_reports_nothing(name):
     assert validate_fmu(str(me_fmu(name))) == []
 
 
+@pytest.mark.parametrize("events", [False, True])
 @pytest.mark.parametrize("name", ["Decay", "BouncingBall", "Sampled", "VanDerPol", "TerminateME"])
-def test_euler_rows_are_fmpys_bit_for_bit(tmp_path, name):
-    ref = theirs(name, solver="Euler", step_size=0.01, output_interval=0.01)
-    got = ours(tmp_path, name, "--solver", "euler", "--step-size", "0.01")
+def test_euler_rows_are_fmpys_bit_for_bit(tmp_path, name, events):
+    """With events (record_events): also the rows just before and after each event. The ball has two more
+    events than bounces, as in fmpy: Euler compares the indicators after an event with those before it
+    (fmpy's ForwardEuler.reset does nothing), so the bounce that sets h < 0 to 0 is followed by a state event
+    at the next step."""
+    ref = theirs(name, events, solver="Euler", step_size=0.01, output_interval=0.01)
+    got = ours(tmp_path, name, "--solver", "euler", "--step-size", "0.01", events=events)
     columns = [c for c in ref.dtype.names if c != "time"]
-    if name == "TerminateME":
+    if name == "TerminateME" and not events:
         # fmpy ends the loop at the terminating event before it records that point; ours keeps the row at the
-        # time the FMU ended the run (as for Co-Simulation FMUs that terminate), one row more.
+        # time the FMU ended the run (as for Co-Simulation FMUs that terminate), one row more. With events,
+        # the row just before that event is the last, in both.
         assert len(got["time"]) == len(ref) + 1 and got["time"][-1] == 0.5
     else:
         assert len(got["time"]) == len(ref)
+    if events and name in ("BouncingBall", "Sampled"):
+        # One more row at each event (the ball's 4 bounces and the 4 events after them, Sampled's 10 samples).
+        extra = {"BouncingBall": 8, "Sampled": 10}[name]
+        assert len(ref) == len(theirs(name, solver="Euler", step_size=0.01, output_interval=0.01)) + extra
     xcheck.assert_bit_identical(got, {c: list(ref[c]) for c in ref.dtype.names}, columns, "master", "fmpy")
 
 
@@ -102,15 +113,33 @@ def test_bouncing_ball_impact_times_match_the_reference_within_1e_6(tmp_path):
         assert abs(t_k - exact[k]) < 1e-6, (k, t_k, exact[k])
 
 
-def test_non_converging_event_iteration_is_one_error_line_with_the_rows_before(tmp_path):
+@pytest.mark.parametrize("events", ["false", "true"])
+def test_non_converging_event_iteration_is_one_error_line_with_the_rows_before(tmp_path, events):
     out = tmp_path / "nc.csv"
-    p = xcheck.run_master(["simulate", me_fmu("NoConverge"), "--output", out], check=False)
+    p = xcheck.run_master(["simulate", me_fmu("NoConverge"), "--output", out, "--record-events", events],
+                          check=False)
     assert p.returncode == 1
     lines = [line for line in p.stderr.splitlines() if line.startswith("error:")]
     assert len(lines) == 1 and "NoConverge" in lines[0] and "t = 0.3" in lines[0] \
         and "fmi2NewDiscreteStates" in lines[0], p.stderr
     rows = xcheck.read_csv(out)
-    assert abs(rows["time"][-1] - 0.29) < 1e-12
+    # With event rows, the row just before the event that failed is the last.
+    assert abs(rows["time"][-1] - (0.3 if events == "true" else 0.29)) < 1e-12
+
+
+def test_step_size_below_the_minimum_is_one_error_line_with_the_rows_before(tmp_path):
+    """x' = x^2, x(0) = 1 (Decay with k = 0, q = 1) blows up at t = 1: the BDF cannot proceed there."""
+    out = tmp_path / "blow.csv"
+    p = xcheck.run_master(["simulate", me_fmu("Decay"), "--start-value", "k=0", "--start-value", "q=1",
+                           "--relative-tolerance", "1e-8", "--output", out], check=False)
+    assert p.returncode == 1
+    lines = [line for line in p.stderr.splitlines() if line.startswith("error:")]
+    assert len(lines) == 1, p.stderr
+    assert lines[0].startswith("error: Decay: solver BDF (diffsol): the step size fell below the minimum") \
+        and "at t = 0.99" in lines[0], lines[0]
+    rows = xcheck.read_csv(out)
+    assert len(rows["time"]) == 100 and abs(rows["time"][-1] - 0.99) < 1e-12
+    assert all(abs(x - 1 / (1 - t)) < 1e-5 / (1 - t) for t, x in zip(rows["time"], rows["x"]))
 
 
 def test_nan_derivative_is_one_error_line_naming_it(tmp_path):
@@ -125,8 +154,8 @@ def test_nan_derivative_is_one_error_line_naming_it(tmp_path):
 
 def test_python_simulate_is_fmpys_model_exchange_run(venv, tmp_path):
     """gos_fmi.simulate(fmi_type="ModelExchange", solver="Euler") returns fmpy.simulate_fmu's array, field for
-    field and bit for bit; with CVode both are within 1e-4 of each other (rtol 1e-6); an ME-only FMU runs as
-    Model Exchange without fmi_type."""
+    field and bit for bit, with record_events False and with its default True; with CVode both are within 1e-4
+    of each other (rtol 1e-6); an ME-only FMU runs as Model Exchange without fmi_type."""
     r = json_py(venv, """
         import json, sys, numpy as np, fmpy, gos_fmi
         f = sys.argv[1]
@@ -135,13 +164,18 @@ def test_python_simulate_is_fmpys_model_exchange_run(venv, tmp_path):
         theirs = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", **kw)
         cv = gos_fmi.simulate(f, solver="CVode", relative_tolerance=1e-6, **kw)
         ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6, **kw)
+        kw.pop("record_events")
+        ev = gos_fmi.simulate(f, fmi_type="ModelExchange", solver="Euler", **kw)
+        ev_ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", **kw)
         print(json.dumps({"names": [ours.dtype.names, theirs.dtype.names],
                           "same": bool(ours.tobytes() == theirs.tobytes()),
+                          "events": [len(ev), bool(ev.tobytes() == ev_ref.tobytes())],
                           "rows": [len(ours), len(theirs), len(cv)],
                           "cvode": float(max(np.max(np.abs(cv[c] - ref[c])) for c in ("h", "v")))}))
     """, str(me_fmu("BouncingBall")), cwd=tmp_path)
     assert r["names"][0] == r["names"][1] == ["time", "h", "v"], r
     assert r["same"] and r["rows"] == [101, 101, 101], r
+    assert r["events"] == [103, True], r
     assert r["cvode"] < 1e-4, r
 
 
@@ -152,7 +186,7 @@ def test_python_defaults_of_a_model_exchange_only_fmu_are_fmpys(venv, tmp_path):
         import json, sys, fmpy, gos_fmi
         f = sys.argv[1]
         ours = gos_fmi.simulate(f, solver="Euler")
-        theirs = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", record_events=False)
+        theirs = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler")
         print(json.dumps({"rows": [len(ours), len(theirs)], "same": bool(ours.tobytes() == theirs.tobytes())}))
     """, str(me_fmu("Decay")), cwd=tmp_path)
     assert r == {"rows": [1001, 1001], "same": True}, r

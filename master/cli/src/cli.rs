@@ -106,6 +106,12 @@ struct SimArgs {
     /// (fixed-step, one step per communication step as fmpy's Euler).
     #[arg(long, default_value = "cvode", value_parser = ["cvode", "euler"])]
     solver: String,
+    /// Model Exchange, a single FMU: also record the rows just before and just after each
+    /// event, at its time (fmpy's record_events; default true as fmpy; a system records
+    /// only its communication points).
+    #[arg(long, value_name = "BOOL", default_value_t = true, num_args = 0..=1,
+          default_missing_value = "true", action = clap::ArgAction::Set)]
+    record_events: bool,
     /// Most bytes unpacking one FMU or SSP archive may write (e.g. 500M, 4G; default 1G).
     #[arg(long, value_name = "SIZE", value_parser = master::import::parse_size)]
     unpack_limit: Option<u64>,
@@ -281,6 +287,7 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
             .and_then(master::InterfaceType::from_name),
         model_exchange: master::MeOptions {
             solver: master::Solver::from_name(&a.solver).unwrap_or_default(),
+            record_events: a.record_events,
             ..Default::default()
         },
         replace: a.replace.clone(),

@@ -31,6 +31,8 @@ pub struct RunArgs {
     pub fmi_type: Option<String>,
     /// The Model Exchange solver: `"CVode"` (the BDF of diffsol) or `"Euler"` (fmpy's names).
     pub solver: Option<String>,
+    /// fmpy's `record_events` (Model Exchange, a single FMU); absent: false (`System`).
+    pub record_events: Option<bool>,
     pub replace: Vec<(String, PathBuf)>,
     /// `"quiet"`, `"normal"` or `"verbose"` (the FMUs' debug logging on).
     pub log_level: String,
@@ -87,6 +89,7 @@ impl RunArgs {
             interface_type,
             model_exchange: master::MeOptions {
                 solver,
+                record_events: self.record_events.unwrap_or(false),
                 ..Default::default()
             },
             start_time: self.start_time,

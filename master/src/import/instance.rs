@@ -15,7 +15,7 @@ use std::sync::Arc;
 mod me;
 #[path = "instance3.rs"]
 mod v3;
-pub use me::{InterfaceType, MeOptions, Solver};
+pub use me::{EventRow, InterfaceType, MeOptions, Solver};
 pub use v3::PreparedReals;
 
 /// An FMU state held by the FMU (`fmi2GetFMUstate`); free it with [`Instance::free_fmu_state`].

@@ -7,8 +7,9 @@
 use super::{Instance, Result};
 use crate::error::{Error, TerminatedBy};
 use crate::import::functions::Fmi2MeFunctions;
+use diffsol::error::OdeSolverError;
 use diffsol::{
-    BdfState, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
+    BdfState, DiffsolError, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
     OdeSolverStopReason, Vector,
 };
 use fmi2_abi::*;
@@ -73,6 +74,11 @@ pub struct MeOptions {
     pub solver: Solver,
     /// `fmi2NewDiscreteStates` calls of one event before it is an error.
     pub max_event_iterations: usize,
+    /// fmpy's `record_events`: a run of one FMU records a row just before and just after
+    /// each event, at its time, besides the rows of the communication points (the CLI and
+    /// Python default it to true, as fmpy). Rows of a system are its communication points
+    /// only: its Model Exchange components record no event rows.
+    pub record_events: bool,
 }
 
 impl Default for MeOptions {
@@ -80,6 +86,7 @@ impl Default for MeOptions {
         MeOptions {
             solver: Solver::Bdf,
             max_event_iterations: 1000,
+            record_events: false,
         }
     }
 }
@@ -102,6 +109,19 @@ pub(super) struct Me {
     /// Solver histories kept for FMU states ([`MeMark::solver`]), the newest last.
     saved: Vec<(u64, BdfState<V>)>,
     next_id: u64,
+    /// The variables of event rows (Real, Integer, Boolean) and the rows taken since the
+    /// last [`Instance::take_event_rows`]; `None`: no event rows.
+    events: Option<([Vec<u32>; 3], Vec<EventRow>)>,
+}
+
+/// The values of an instance's recorded variables at an event (see
+/// [`MeOptions::record_events`]), in the order of [`Instance::record_events`]' references.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EventRow {
+    pub time: f64,
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<i32>,
 }
 
 /// How many solver histories an instance keeps for its FMU states; restoring an older one
@@ -183,6 +203,7 @@ impl Instance {
             bdf: None,
             saved: Vec::new(),
             next_id: 1,
+            events: None,
         }));
     }
 
@@ -199,12 +220,13 @@ impl Instance {
     /// Continuous-Time Mode (FMI 2.0 section 3.2.3).
     pub(super) fn me_after_initialization(&mut self) -> Result<()> {
         let t = self.time;
-        self.me_event_iteration(t)
+        self.me_event_iteration(t, true)
     }
 
     /// `fmi2NewDiscreteStates` until no new discrete states are needed (at most
-    /// `max_event_iterations` times), then `fmi2EnterContinuousTimeMode`; the solver restarts.
-    fn me_event_iteration(&mut self, t: f64) -> Result<()> {
+    /// `max_event_iterations` times), then `fmi2EnterContinuousTimeMode`; the solver restarts,
+    /// with the event indicators read anew if `indicators`.
+    fn me_event_iteration(&mut self, t: f64, indicators: bool) -> Result<()> {
         let (f, max) = {
             let me = self.me();
             (me.f, me.opts.max_event_iterations)
@@ -250,6 +272,9 @@ impl Instance {
             me.next_event = next;
             me.bdf = None;
         }
+        if !indicators {
+            return Ok(());
+        }
         self.me_read_indicators(true)
     }
 
@@ -277,7 +302,12 @@ impl Instance {
         if s != 0 {
             self.status(s, "fmi2EnterEventMode")?;
         }
-        self.me_event_iteration(t)
+        // Euler, as fmpy's ForwardEuler (whose reset does nothing), compares the next step's
+        // indicators with those before the event: an event that moves an indicator across
+        // zero (the ball's h < 0 set to 0) is followed by a state event at the next step, so
+        // that the recorded event rows are fmpy's.
+        let indicators = self.me().opts.solver != Solver::Euler;
+        self.me_event_iteration(t, indicators)
     }
 
     /// `fmi2SetTime`.
@@ -316,7 +346,13 @@ impl Instance {
             let step_event = self.me_completed_step(reached)?;
             let time_event = time_event && reached == target;
             if time_event || state_event || step_event {
+                // fmpy's record_events: the row before the event, and the one after it
+                // unless the communication point's row is that one.
+                self.me_event_row(reached)?;
                 self.me_event(reached)?;
+                if !isclose(reached, t_end) {
+                    self.me_event_row(reached)?;
+                }
             }
             stuck = if reached > time { 0 } else { stuck + 1 };
             if stuck > 100 {
@@ -331,6 +367,52 @@ impl Instance {
         }
         self.time = t_end;
         Ok(())
+    }
+
+    /// Records the event row at `t` if event rows are recorded.
+    fn me_event_row(&mut self, t: f64) -> Result<()> {
+        let Some((vrs, mut rows)) = self.me().events.take() else {
+            return Ok(());
+        };
+        let mut row = EventRow {
+            time: t,
+            real: vec![0.0; vrs[0].len()],
+            integer: vec![0; vrs[1].len()],
+            boolean: vec![0; vrs[2].len()],
+        };
+        let read = (|| {
+            if !vrs[0].is_empty() {
+                self.get_real(&vrs[0], &mut row.real)?;
+            }
+            if !vrs[1].is_empty() {
+                self.get_integer(&vrs[1], &mut row.integer)?;
+            }
+            if !vrs[2].is_empty() {
+                self.get_boolean(&vrs[2], &mut row.boolean)?;
+            }
+            Ok(())
+        })();
+        if read.is_ok() {
+            rows.push(row);
+        }
+        self.me().events = Some((vrs, rows));
+        read
+    }
+
+    /// From now on, event rows of these variables (Real, Integer, Boolean value references)
+    /// are taken (see [`MeOptions::record_events`]); none for a Co-Simulation instance.
+    pub fn record_events(&mut self, vrs: [Vec<u32>; 3]) {
+        if let Some(me) = self.me.as_deref_mut() {
+            me.events = Some((vrs, Vec::new()));
+        }
+    }
+
+    /// The event rows taken since the last call, oldest first.
+    pub fn take_event_rows(&mut self) -> Vec<EventRow> {
+        match self.me.as_deref_mut().and_then(|m| m.events.as_mut()) {
+            Some((_, rows)) => std::mem::take(rows),
+            None => Vec::new(),
+        }
     }
 
     /// `fmi2CompletedIntegratorStep` if the FMU needs it: true if it asks for an event;
@@ -584,6 +666,7 @@ impl Instance {
             ))
         };
         let problem = problem.map_err(|e| solver_error(e.to_string()))?;
+        let min_step = problem.ode_options.min_timestep;
         let kept = self.me().bdf.take().filter(|s| s.as_ref().t == t);
         let outcome = (|| -> std::result::Result<Reached, String> {
             let mut s = match kept {
@@ -593,7 +676,15 @@ impl Instance {
             .map_err(|e| e.to_string())?;
             s.set_stop_time(t1).map_err(|e| e.to_string())?;
             loop {
-                let r = s.step().map_err(|e| e.to_string());
+                let r = s.step().map_err(|e| match e {
+                    DiffsolError::OdeSolverError(OdeSolverError::StepSizeTooSmall { time }) => {
+                        format!(
+                            "the step size fell below the minimum ({min_step:e}) at t = {time}: \
+                             it cannot proceed"
+                        )
+                    }
+                    e => e.to_string(),
+                });
                 if failed.get().is_some() || bad.get().is_some() {
                     return Err(String::new());
                 }

@@ -21,7 +21,7 @@ pub use archive::{parse_size, remove_unpacked, LoadOptions, DEFAULT_UNPACK_LIMIT
 pub(crate) use functions::{missing_functions, CO_SIMULATION_FUNCTIONS};
 pub use functions::{Fmi2Functions, Fmi2MeFunctions, MissingSymbol};
 pub use functions3::Fmi3Functions;
-pub use instance::{FmuState, Instance, InterfaceType, MeOptions, PreparedReals, Solver};
+pub use instance::{EventRow, FmuState, Instance, InterfaceType, MeOptions, PreparedReals, Solver};
 pub use load::{preload_library, preloaded, Fmu};
 pub use logger::LogLevel;
 pub use model_description::{ModelDescription, ModelExchange, ScalarVariable};

@@ -21,6 +21,11 @@ pub trait Recorder {
     fn start(&mut self, columns: &[String]) -> Result<()>;
     /// One row: the time and one value per column (Integer and Boolean values as f64).
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()>;
+    /// A row just before or just after an event of a Model Exchange FMU, between the rows
+    /// of communication points ([`crate::MeOptions::record_events`]); by default a row.
+    fn event_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.row(time, values)
+    }
     /// Called at the end of a run and after an error; flushes buffers.
     fn finish(&mut self) -> Result<()> {
         Ok(())
@@ -47,6 +52,9 @@ impl<R: Recorder + ?Sized> Recorder for Box<R> {
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
         (**self).row(time, values)
     }
+    fn event_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        (**self).event_row(time, values)
+    }
     fn finish(&mut self) -> Result<()> {
         (**self).finish()
     }
@@ -59,6 +67,9 @@ impl<R: Recorder + ?Sized> Recorder for &mut R {
     }
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
         (**self).row(time, values)
+    }
+    fn event_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        (**self).event_row(time, values)
     }
     fn finish(&mut self) -> Result<()> {
         (**self).finish()
@@ -73,6 +84,8 @@ pub struct EveryNth<R: Recorder> {
     seen: u64,
     /// The last row, if it was not passed on (written at `finish`).
     held: Option<(f64, Vec<f64>)>,
+    /// The time of the last event row: a row at that time is the one just after the event.
+    event: Option<f64>,
 }
 
 impl<R: Recorder> EveryNth<R> {
@@ -83,6 +96,7 @@ impl<R: Recorder> EveryNth<R> {
             n: n.max(1),
             seen: 0,
             held: None,
+            event: None,
         }
     }
 }
@@ -94,7 +108,8 @@ impl<R: Recorder> Recorder for EveryNth<R> {
         self.inner.start(columns)
     }
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
-        let pass = self.seen.is_multiple_of(self.n);
+        let after_event = self.event.take() == Some(time);
+        let pass = self.seen.is_multiple_of(self.n) || after_event;
         self.seen += 1;
         if pass {
             self.held = None;
@@ -110,6 +125,10 @@ impl<R: Recorder> Recorder for EveryNth<R> {
             }
             Ok(())
         }
+    }
+    fn event_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.event = Some(time);
+        self.inner.event_row(time, values)
     }
     fn finish(&mut self) -> Result<()> {
         if let Some((t, v)) = self.held.take() {
@@ -130,6 +149,10 @@ impl Recorder for Tee<'_> {
     fn row(&mut self, time: f64, values: &[f64]) -> Result<()> {
         self.0.row(time, values)?;
         self.1.row(time, values)
+    }
+    fn event_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.0.event_row(time, values)?;
+        self.1.event_row(time, values)
     }
     fn finish(&mut self) -> Result<()> {
         let a = self.0.finish();

@@ -494,6 +494,9 @@ impl SystemBuilder {
             }
             comp.real_out = comp.inst.prepare_reals(&comp.out_vrs[0]);
             comp.real_in = comp.inst.prepare_reals(&comp.in_vrs[0]);
+            if self.single && self.me.record_events {
+                comp.inst.record_events(comp.out_vrs.clone());
+            }
             comps.push(comp);
         }
         let variable_step = self.components.iter().all(|(_, f)| {
@@ -524,6 +527,7 @@ impl SystemBuilder {
             origin: (r.start_time, 0),
             stop: self.stop.clone(),
             isolated: false,
+            events: self.single && self.me.record_events,
         };
         sys.isolated = sys.comps.iter().any(|c| c.inst.is_isolated());
         sys.initialize(&r.settings)?;

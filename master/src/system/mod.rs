@@ -219,6 +219,8 @@ pub struct System {
     stop: Option<crate::StopToken>,
     /// Some instance is isolated: Jacobi starts their steps before waiting for any.
     isolated: bool,
+    /// A single Model Exchange FMU's event rows are recorded ([`crate::MeOptions::record_events`]).
+    events: bool,
 }
 
 /// Per buffer (Real, Integer, Boolean): the recorded variables as (column, index in that

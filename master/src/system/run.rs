@@ -244,6 +244,28 @@ impl System {
         rec.row(self.time, &self.row)
     }
 
+    /// Hands the event rows of the step just made to `rec` (a single FMU's: its columns are
+    /// the row's); gives the time of the last one.
+    #[cold]
+    fn record_event_rows(&mut self, rec: &mut dyn Recorder) -> Result<Option<f64>> {
+        let rows = self.comps[0].inst.take_event_rows();
+        let c = &self.comps[0];
+        let [real, int, boolean] = &self.record_src;
+        for e in &rows {
+            for &(j, s) in real {
+                self.row[j] = e.real[s - c.out[0].start];
+            }
+            for &(j, s) in int {
+                self.row[j] = e.integer[s - c.out[1].start] as f64;
+            }
+            for &(j, s) in boolean {
+                self.row[j] = (e.boolean[s - c.out[2].start] != 0) as i32 as f64;
+            }
+            rec.event_row(e.time, &self.row)?;
+        }
+        Ok(rows.last().map(|e| e.time))
+    }
+
     /// Steps until `t_end` (the last step is shortened if the FMUs allow variable steps and
     /// `t_end` is not on the grid), recording a row after every step. `progress` is called
     /// every 256 steps with the current time.
@@ -282,9 +304,17 @@ impl System {
             } else {
                 self.step()
             };
+            let event = if self.events {
+                self.record_event_rows(rec)?
+            } else {
+                None
+            };
             if let Err(e @ Error::Terminated { .. }) = r {
-                // The row at fmi2LastSuccessfulTime, as fmpy records it.
-                self.record(rec)?;
+                // The row at fmi2LastSuccessfulTime, as fmpy records it; with event rows, as
+                // fmpy, the row before the event that ended the run is the last one.
+                if event != Some(self.time) {
+                    self.record(rec)?;
+                }
                 return Err(e);
             }
             r?;

@@ -168,7 +168,7 @@ def _refuse_fmpy_only(extra: Mapping[str, Any], where: str) -> None:
 
 def _options(filename, *, start_time, stop_time, step_size, output_interval, relative_tolerance,
              fmi_type, solver, start_values, input, output, algorithm, order, replace, quiet, debug_logging,
-             isolate, isolate_memory, unpack_limit) -> tuple[str, dict]:
+             isolate, isolate_memory, unpack_limit, record_events=False) -> tuple[str, dict]:
     """The path and the native options of a run, checked once for `simulate` and `System` alike."""
     path = _path("filename", filename)
     if fmi_type not in (None, "CoSimulation", "ModelExchange"):
@@ -198,7 +198,7 @@ def _options(filename, *, start_time, stop_time, step_size, output_interval, rel
         input_csv=csv, input_table=table, output=_str_list("output", output),
         algorithm=_opt_str("algorithm", algorithm), order=_str_list("order", order),
         relative_tolerance=_number("relative_tolerance", relative_tolerance),
-        fmi_type=fmi_type, solver=solver, replace=_replace(replace),
+        fmi_type=fmi_type, solver=solver, record_events=record_events, replace=_replace(replace),
         log_level="quiet" if quiet else "verbose" if debug_logging else "normal",
         unpack_limit=_size("unpack_limit", unpack_limit),
         **_isolation(isolate, isolate_memory))
@@ -318,7 +318,8 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
     relative_tolerance: the tolerance of every FMU's fmi2SetupExperiment (default: the FMU's).
     output_interval: without ``step_size``, the communication step (as in fmpy); with it, record
         only every multiple of this (a multiple of the step size).
-    record_events: no effect (the rows just before and after events are not recorded).
+    record_events: Model Exchange: also a row just before and just after each event, at its time, as
+        fmpy (no effect on a Co-Simulation run or a system, whose rows are its communication points).
     fmi_type: ``None`` (Co-Simulation if the FMU has it, else Model Exchange), ``"CoSimulation"`` or
         ``"ModelExchange"`` (integrated by the master; then step_size and output_interval mean what they mean to
         fmpy: the solver's step and the points recorded are the output interval, default the step size).
@@ -363,7 +364,7 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
                           output=output,
                           algorithm=algorithm, order=order, replace=replace, quiet=quiet,
                           debug_logging=debug_logging, isolate=isolate, isolate_memory=isolate_memory,
-                          unpack_limit=unpack_limit)
+                          unpack_limit=unpack_limit, record_events=record_events)
     _check_description(path, validate)
     hook = None if step_finished is None else StepRecorder(step_finished)
     handler = None if logger is None else _FmuLogger(logger)
