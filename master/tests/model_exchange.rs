@@ -377,20 +377,82 @@ fn an_ssp_component_runs_as_model_exchange() {
     assert_eq!(u[5], x[4]);
 }
 
-/// The isolation protocol carries Co-Simulation calls only: isolating a Model Exchange
-/// instance is refused by name, not run in-process behind the user's back.
-#[test]
-fn isolating_a_model_exchange_instance_is_refused_by_name() {
-    let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu("Decay")).unwrap());
-    b.isolate(master::IsolateOptions {
-        isolation: master::Isolation::All,
-        ..Default::default()
-    });
-    let e = b.build().unwrap_err().to_string();
+/// The child serving isolated instances: the master's executable.
+fn isolation() -> master::IsolateOptions {
+    let exe = workspace().join("target/release/master");
     assert!(
-        e.contains("Decay") && e.contains("cannot be isolated"),
-        "{e}"
+        exe.is_file(),
+        "{} is missing: cargo build --release -p master_cli",
+        exe.display()
     );
+    master::IsolateOptions {
+        isolation: master::Isolation::All,
+        executable: Some(exe),
+        ..Default::default()
+    }
+}
+
+/// `--isolate`: a Model Exchange instance runs in the child with its integrator, so the rows
+/// (event rows too) are the in-process ones bit for bit, for both solvers, and so are the
+/// errors (a step size below the minimum, a non-converging event iteration).
+#[test]
+fn an_isolated_model_exchange_instance_gives_the_in_process_rows_and_errors() {
+    let cases: [(&str, &[&str]); 4] = [
+        ("BouncingBall", &[]),
+        ("Sampled", &[]),
+        ("Decay", &["k=0", "q=1"]),
+        ("NoConverge", &[]),
+    ];
+    for (id, starts) in cases {
+        for solver in [Solver::Euler, Solver::Bdf] {
+            let mut o = opts(solver, starts);
+            o.model_exchange.record_events = true;
+            let (here, end_here) = run(id, &o);
+            o.isolate = isolation();
+            let (there, end_there) = run(id, &o);
+            let what = format!("{id} {solver:?}");
+            assert_eq!(
+                end_here.map_err(|e| e.to_string()),
+                end_there.map_err(|e| e.to_string()),
+                "{what}"
+            );
+            assert_eq!(here.times(), there.times(), "{what}");
+            for c in ["h", "v", "x", "u"] {
+                if let Some(a) = here.column(c) {
+                    let b = col(&there, c);
+                    let same = a.iter().zip(&b).all(|(a, b)| a.to_bits() == b.to_bits());
+                    assert!(same && a.len() == b.len(), "{what}: column {c}");
+                }
+            }
+        }
+    }
+}
+
+/// An `fmi2Error` of the FMU in the child is named as in-process: instance, call, time and
+/// the FMU's log line (here a call in a wrong state of FMI 2.0 section 3.2.3).
+#[test]
+fn an_fmu_error_in_an_isolated_model_exchange_instance_is_named_as_in_process() {
+    let fmu = Fmu::load(&me_fmu("Decay")).unwrap();
+    let mut here = fmu
+        .instantiate_me("decay", LogLevel::Quiet, MeOptions::default())
+        .unwrap();
+    let mut there = fmu
+        .instantiate_isolated_as(
+            "decay",
+            LogLevel::Quiet,
+            &isolation(),
+            None,
+            Some(MeOptions::default()),
+        )
+        .unwrap();
+    assert!(there.is_model_exchange() && there.is_isolated());
+    let a = here.do_step(0.0, 0.1).unwrap_err().to_string();
+    let b = there.do_step(0.0, 0.1).unwrap_err().to_string();
+    assert!(
+        a.contains("fmi2GetContinuousStates") && a.contains("not allowed in Instantiated"),
+        "{a}"
+    );
+    assert_eq!(a, b);
 }
 
 /// `master validate`'s checks (FMI 2.0 sections 2.2 and 3): a Model Exchange only FMU

@@ -142,6 +142,23 @@ def test_step_size_below_the_minimum_is_one_error_line_with_the_rows_before(tmp_
     assert all(abs(x - 1 / (1 - t)) < 1e-5 / (1 - t) for t, x in zip(rows["time"], rows["x"]))
 
 
+@pytest.mark.parametrize("solver", ["euler", "cvode"])
+def test_isolated_model_exchange_run_writes_the_same_file_and_errors(tmp_path, solver):
+    """--isolate all: the ME instance and its integrator run in the child; the CSV (event rows included) and
+    the error lines are the in-process ones."""
+    for name, extra in [("BouncingBall", []), ("Sampled", []), ("NoConverge", []),
+                        ("Decay", ["--start-value", "k=0", "--start-value", "q=1"])]:
+        runs = []
+        for iso in ([], ["--isolate", "all"]):
+            out = tmp_path / f"{name}{len(iso)}.csv"
+            p = xcheck.run_master(["simulate", me_fmu(name), "--solver", solver, "--output", out, *extra, *iso],
+                                  check=False)
+            runs.append((p.returncode, [line for line in p.stderr.splitlines() if line.startswith("error:")],
+                         out.read_bytes()))
+        assert runs[0] == runs[1], name
+        assert runs[0][0] == (0 if name in ("BouncingBall", "Sampled") else 1), (name, runs[0][:2])
+
+
 def test_nan_derivative_is_one_error_line_naming_it(tmp_path):
     out = tmp_path / "nan.csv"
     p = xcheck.run_master(["simulate", me_fmu("Decay"), "--start-value", "nan_at=0.5", "--solver", "euler",

@@ -91,8 +91,21 @@ impl Fmu {
         opts: &IsolateOptions,
         stop: Option<crate::StopToken>,
     ) -> Result<Instance> {
+        self.instantiate_isolated_as(name, log_level, opts, stop, None)
+    }
+
+    /// [`Fmu::instantiate_isolated`], as a Model Exchange instance if `me` is given (see
+    /// [`Fmu::instantiate_me`]): the child integrates it.
+    pub fn instantiate_isolated_as(
+        self: &Arc<Self>,
+        name: &str,
+        log_level: LogLevel,
+        opts: &IsolateOptions,
+        stop: Option<crate::StopToken>,
+        me: Option<MeOptions>,
+    ) -> Result<Instance> {
         let guid = self.md.guid.clone();
-        let remote = Remote::spawn(self, name, &guid, log_level, opts, stop)?;
+        let remote = Remote::spawn(self, name, &guid, log_level, opts, stop, me)?;
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: None,
             allocate_memory: None,

@@ -209,7 +209,7 @@ impl Instance {
 
     /// True for a Model Exchange instance.
     pub fn is_model_exchange(&self) -> bool {
-        self.me.is_some()
+        self.me.is_some() || self.remote.as_ref().is_some_and(|r| r.is_me())
     }
 
     fn me(&mut self) -> &mut Me {
@@ -404,15 +404,22 @@ impl Instance {
     pub fn record_events(&mut self, vrs: [Vec<u32>; 3]) {
         if let Some(me) = self.me.as_deref_mut() {
             me.events = Some((vrs, Vec::new()));
+        } else if let Some(r) = self.remote.as_deref_mut().filter(|r| r.is_me()) {
+            r.record_events(&vrs);
         }
     }
 
     /// The event rows taken since the last call, oldest first.
-    pub fn take_event_rows(&mut self) -> Vec<EventRow> {
-        match self.me.as_deref_mut().and_then(|m| m.events.as_mut()) {
-            Some((_, rows)) => std::mem::take(rows),
-            None => Vec::new(),
+    pub fn take_event_rows(&mut self) -> Result<Vec<EventRow>> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.take_event_rows();
         }
+        Ok(
+            match self.me.as_deref_mut().and_then(|m| m.events.as_mut()) {
+                Some((_, rows)) => std::mem::take(rows),
+                None => Vec::new(),
+            },
+        )
     }
 
     /// `fmi2CompletedIntegratorStep` if the FMU needs it: true if it asks for an event;

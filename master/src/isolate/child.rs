@@ -206,6 +206,15 @@ fn start(init: &[u8]) -> Result<Instance> {
     let limit = r.u64();
     let limit = has_limit.then_some(limit);
     let preloads = r.strs();
+    let me = (r.u8() != 0).then(|| crate::MeOptions {
+        solver: if r.u8() != 0 {
+            crate::Solver::Euler
+        } else {
+            crate::Solver::Bdf
+        },
+        max_event_iterations: r.u64() as usize,
+        ..Default::default()
+    });
     if !r.ok {
         return Err(Error::system("isolation: a malformed first message"));
     }
@@ -227,7 +236,10 @@ fn start(init: &[u8]) -> Result<Instance> {
     }
     let fmu = Fmu::load_with(Path::new(&root), &LoadOptions::default())
         .map_err(|e| Error::system(format!("{shown}: in the isolated instance's process: {e}")))?;
-    fmu.instantiate_with_guid(&name, &guid, level)
+    match me {
+        Some(opts) => fmu.instantiate_me(&name, level, opts),
+        None => fmu.instantiate_with_guid(&name, &guid, level),
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -340,6 +352,17 @@ fn run_batch(
             Op::RestoreBytes => inst.restore_state_bytes(r.bytes())?,
             Op::SetTime => inst.set_time(r.f64()),
             Op::Free => *free = true,
+            Op::RecordEvents => inst.record_events([r.u32s(), r.u32s(), r.u32s()]),
+            Op::TakeEventRows => {
+                let rows = inst.take_event_rows()?;
+                out.u64(rows.len() as u64);
+                for e in rows {
+                    out.f64(e.time);
+                    out.f64s(&e.real);
+                    out.i32s(&e.integer);
+                    out.i32s(&e.boolean);
+                }
+            }
         }
         if !r.ok {
             return Err(Error::system("isolation: a malformed call"));

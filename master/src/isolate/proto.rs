@@ -61,6 +61,8 @@ ops! {
     RestoreBytes => "fmi2SetFMUstate",
     SetTime => "fmi2DoStep",
     Free => "fmi2FreeInstance",
+    RecordEvents => "fmi2DoStep",
+    TakeEventRows => "fmi2DoStep",
 }
 
 /// The `&'static` name of an FMI function the child reported (errors keep `&'static str`).
@@ -93,6 +95,8 @@ pub(super) fn static_function(name: &str) -> &'static str {
     ];
     [
         FMI2,
+        crate::import::Fmi2MeFunctions::NAMES,
+        &["fmi2GetDirectionalDerivative"],
         names::CO_SIMULATION,
         names::FMU_STATE,
         names::SERIALIZE_FMU_STATE,

@@ -81,6 +81,10 @@ pub(crate) struct Remote {
     cache_i: Vec<i32>,
     /// The step [`Remote::start_step`] sent.
     started: Option<(f64, f64)>,
+    /// A Model Exchange instance (the child integrates it).
+    me: bool,
+    /// It takes event rows ([`Remote::record_events`]).
+    events: bool,
 }
 
 impl std::fmt::Debug for Remote {
@@ -111,7 +115,7 @@ fn signal_name(sig: i32) -> String {
 
 impl Remote {
     /// Starts the child and has it load `fmu` (from the folder it is unpacked in) and
-    /// instantiate it.
+    /// instantiate it: as Model Exchange, integrated in the child, if `me` is given.
     pub fn spawn(
         fmu: &Fmu,
         name: &str,
@@ -119,6 +123,7 @@ impl Remote {
         level: LogLevel,
         opts: &IsolateOptions,
         stop: Option<StopToken>,
+        me: Option<crate::MeOptions>,
     ) -> Result<Remote> {
         let exe = child_executable(opts)?;
         let (shm, ends) = Shm::create()
@@ -182,6 +187,8 @@ impl Remote {
             cache_f: Vec::new(),
             cache_i: Vec::new(),
             started: None,
+            me: me.is_some(),
+            events: false,
         };
         r.batch.u32(0);
         // The first message: what to load and instantiate (not a batch).
@@ -199,6 +206,11 @@ impl Remote {
             .map(|p| p.to_string_lossy().into_owned())
             .collect();
         w.strs(&pre);
+        w.u8(me.is_some() as u8);
+        if let Some(m) = me {
+            w.u8((m.solver == crate::Solver::Euler) as u8);
+            w.u64(m.max_event_iterations as u64);
+        }
         r.exchange(&w.buf, None, |_| ())?;
         Ok(r)
     }
@@ -528,6 +540,40 @@ impl Remote {
             w.u64(id);
         }
         self.flush(|r| r.bytes().to_vec())
+    }
+
+    /// True for a Model Exchange instance.
+    pub fn is_me(&self) -> bool {
+        self.me
+    }
+
+    /// [`crate::Instance::record_events`] in the child; sent with the next call that
+    /// returns something.
+    pub fn record_events(&mut self, vrs: &[Vec<u32>; 3]) {
+        self.events = true;
+        let w = self.push(Op::RecordEvents);
+        for v in vrs {
+            w.u32s(v);
+        }
+    }
+
+    /// [`crate::Instance::take_event_rows`] in the child (nothing to ask if it takes none).
+    pub fn take_event_rows(&mut self) -> Result<Vec<crate::import::EventRow>> {
+        if !self.events {
+            return Ok(Vec::new());
+        }
+        self.push(Op::TakeEventRows);
+        self.flush(|r| {
+            let n = r.u64();
+            (0..n)
+                .map(|_| crate::import::EventRow {
+                    time: r.f64(),
+                    real: r.f64s(),
+                    integer: r.i32s(),
+                    boolean: r.i32s(),
+                })
+                .collect()
+        })
     }
 
     /// Sent with the next call that returns something.

@@ -423,10 +423,14 @@ impl SystemBuilder {
         };
         if me {
             if o.chosen(name) {
-                return Err(crate::Error::system(format!(
-                    "{name}: a Model Exchange instance cannot be isolated (--isolate carries \
-                     only Co-Simulation calls)"
-                )));
+                // The integrator lives in the child, next to the FMU.
+                return fmu.instantiate_isolated_as(
+                    name,
+                    self.log_level,
+                    o,
+                    self.stop.clone(),
+                    Some(self.me),
+                );
             }
             return fmu.instantiate_me(name, self.log_level, self.me);
         }

@@ -248,7 +248,7 @@ impl System {
     /// the row's); gives the time of the last one.
     #[cold]
     fn record_event_rows(&mut self, rec: &mut dyn Recorder) -> Result<Option<f64>> {
-        let rows = self.comps[0].inst.take_event_rows();
+        let rows = self.comps[0].inst.take_event_rows()?;
         let c = &self.comps[0];
         let [real, int, boolean] = &self.record_src;
         for e in &rows {
@@ -304,10 +304,14 @@ impl System {
             } else {
                 self.step()
             };
-            let event = if self.events {
-                self.record_event_rows(rec)?
-            } else {
-                None
+            let event = match self.events {
+                false => None,
+                // After an error, the rows before it if they can still be had.
+                true => match self.record_event_rows(rec) {
+                    Ok(t) => t,
+                    Err(e) if r.is_ok() => return Err(e),
+                    Err(_) => None,
+                },
             };
             if let Err(e @ Error::Terminated { .. }) = r {
                 // The row at fmi2LastSuccessfulTime, as fmpy records it; with event rows, as
