@@ -4,14 +4,17 @@ tests/test_fmu_me_c (Van der Pol mu = 1 and mu = 1000, Robertson), 10 s at relat
 
 For each: wall time of `master simulate` (the whole process: unpack, load, run, CSV) and the run alone as the
 master reports it, wall time of `fmpy.simulate_fmu(..., fmi_type="ModelExchange")` (the whole call, its
-extraction included), min/median/max; and each one's largest error against fmpy's CVode at rtol 1e-10 (relative
-to each signal's largest magnitude).
+extraction included), min/median/max; each one's largest error against fmpy's CVode at rtol 1e-10 (relative
+to each signal's largest magnitude); and each one's number of FMI calls, counted by the test FMU itself (it
+appends them to $GOS_FMU_CALL_COUNTS at fmi2FreeInstance), the same counter for both (for fmpy it equals the
+count of its fmi_call_logger, checked once per case).
 
     target/venv/bin/python tests/bench/bench_me.py [--repeats N] [--json FILE]
 """
 
 import argparse
 import json
+import os
 import pathlib
 import re
 import statistics
@@ -36,6 +39,21 @@ def read_csv(path):
     return {n.strip('"'): data[n] for n in data.dtype.names}
 
 
+def counted(run):
+    """Runs `run()` with the test FMU counting its calls; gives run()'s value and the count."""
+    with tempfile.TemporaryDirectory() as d:
+        path = pathlib.Path(d) / "calls"
+        os.environ["GOS_FMU_CALL_COUNTS"] = str(path)
+        try:
+            value = run()
+        finally:
+            del os.environ["GOS_FMU_CALL_COUNTS"]
+        lines = path.read_text().split() if path.exists() else []
+    if len(lines) != 2:
+        sys.exit(f"the FMU reported no call count ({lines}): cargo xtask fmus-me-c")
+    return value, int(lines[1])
+
+
 def master(fmu, starts, out):
     args = [str(MASTER), "simulate", str(fmu), "--interface-type", "ModelExchange", "--solver", "cvode",
             "--relative-tolerance", "1e-6", "--step-size", "0.01", "--stop-time", "10", "--output", str(out)]
@@ -48,11 +66,21 @@ def master(fmu, starts, out):
     return wall, float(m.group(1)) if m else float("nan"), read_csv(out)
 
 
-def fmpy_run(fmu, starts, rtol):
+def fmpy_run(fmu, starts, rtol, **kw):
     t0 = time.perf_counter()
     r = simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
-                     output_interval=0.01, stop_time=10.0, start_values=starts, record_events=False)
+                     output_interval=0.01, stop_time=10.0, start_values=starts, record_events=False, **kw)
     return time.perf_counter() - t0, r
+
+
+def fmpy_logged_calls(fmu, starts):
+    """fmpy's own count of its FMI calls (fmi_call_logger), to check the FMU's counter."""
+    n = [0]
+
+    def log(_):
+        n[0] += 1
+    fmpy_run(fmu, starts, 1e-6, fmi_call_logger=log)
+    return n[0]
 
 
 def error(got, ref):
@@ -76,14 +104,18 @@ def main():
         for label, model, starts in CASES:
             fmu = ME / f"{model}.fmu"
             _, ref = fmpy_run(fmu, starts, 1e-10)
-            s = samples[label] = {"master process": [], "master run": [], "fmpy": [], "error": {}}
+            s = samples[label] = {"master process": [], "master run": [], "fmpy": [], "error": {}, "calls": {}}
             for _ in range(a.repeats):
-                wall, run, ours = master(fmu, starts, pathlib.Path(tmp) / "out.csv")
+                (wall, run, ours), calls_master = counted(lambda: master(fmu, starts, pathlib.Path(tmp) / "out.csv"))
                 s["master process"].append(wall)
                 s["master run"].append(run)
-                t, theirs = fmpy_run(fmu, starts, 1e-6)
+                (t, theirs), calls_fmpy = counted(lambda: fmpy_run(fmu, starts, 1e-6))
                 s["fmpy"].append(t)
             s["error"] = {"master": error(ours, ref), "fmpy": error(theirs, ref)}
+            logged = fmpy_logged_calls(fmu, starts)
+            if logged != calls_fmpy:
+                sys.exit(f"{label}: the FMU counted {calls_fmpy} calls of fmpy, its fmi_call_logger {logged}")
+            s["calls"] = {"master": calls_master, "fmpy": calls_fmpy}
     print(f"{'case':<22}{'what':<18}{'min s':>10}{'median s':>10}{'max s':>10}")
     for label, s in samples.items():
         for what in ("master process", "master run", "fmpy"):
@@ -93,6 +125,7 @@ def main():
         print(f"{label:<22}{'fmpy / master':<18}{med(s['fmpy']) / med(s['master process']):>10.1f} (process)"
               f"{med(s['fmpy']) / max(med(s['master run']), 1e-9):>10.1f} (run)")
         print(f"{label:<22}{'error vs 1e-10':<18} master {s['error']['master']:.2e}  fmpy {s['error']['fmpy']:.2e}")
+        print(f"{label:<22}{'FMI calls':<18} master {s['calls']['master']}  fmpy {s['calls']['fmpy']}")
     if a.json:
         a.json.write_text(json.dumps(samples, indent=1))
 

@@ -32,9 +32,11 @@ static void logf_(const Inst *m, fmi2Status s, const char *cat, const char *fmt,
     if (m->log) m->log(m->env, m->name, s, cat, fmt, a, b);
 }
 
-/* False (and the instance in Error) if `fn` is not allowed in the current state. */
+/* False (and the instance in Error) if `fn` is not allowed in the current state. Every call
+ * on an instance passes here: it is counted. */
 static bool allowed(Inst *m, const char *fn, int mask) {
     if (!m) return false;
+    m->calls++;
     if ((1 << m->state) & mask) return true;
     logf_(m, fmi2Error, "logStatusError",
           "%s: not allowed in %s (FMI 2.0 section 3.2.3)", fn, STATE_NAMES[m->state]);
@@ -85,12 +87,21 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
     m->log = cb->logger;
     m->env = cb->componentEnvironment;
     reset_values(m);
+    m->calls = 1;
     return m;
 }
 
+/* With $GOS_FMU_CALL_COUNTS set to a file, fmi2FreeInstance appends "<instance> <calls>" to it,
+ * so that a benchmark counts the FMI calls of any importer (tests/bench/bench_me.py). */
 EXPORT void fmi2FreeInstance(fmi2Component c) {
     Inst *m = c;
     if (!m) return;
+    const char *path = getenv("GOS_FMU_CALL_COUNTS");
+    FILE *f = path && *path ? fopen(path, "a") : NULL;
+    if (f) {
+        fprintf(f, "%s %lu\n", m->name, m->calls + 1);
+        fclose(f);
+    }
     free(m->name);
     free(m);
 }

@@ -21,6 +21,7 @@ typedef struct {
     double time;
     double r[MAX_REALS];
     int counter; /* free for the model (Sampled: samples taken) */
+    unsigned long calls; /* FMI calls on the instance, fmi2Instantiate and fmi2FreeInstance included */
 } Inst;
 
 /* Supplied by the model file. */
