@@ -13,7 +13,7 @@ use diffsol::{
     OdeSolverStopReason, Vector,
 };
 use fmi2_abi::*;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 /// Which of an FMU's interfaces an instance uses (SSP 1.0's `implementation`, fmpy's
 /// `fmi_type`).
@@ -106,6 +106,8 @@ pub(super) struct Me {
     /// The BDF history, kept across communication steps; `None` after an event (or a
     /// restored FMU state): the next step starts afresh from the FMU's states.
     bdf: Option<BdfState<V>>,
+    /// The nominals of the states, read once after each event.
+    nominals: Option<Vec<f64>>,
     /// Solver histories kept for FMU states ([`MeMark::solver`]), the newest last.
     saved: Vec<(u64, BdfState<V>)>,
     next_id: u64,
@@ -163,6 +165,7 @@ impl Me {
     pub(super) fn reset(&mut self) {
         self.next_event = None;
         self.bdf = None;
+        self.nominals = None;
     }
 }
 
@@ -201,6 +204,7 @@ impl Instance {
                 .as_ref()
                 .is_none_or(|m| m.needs_completed_integrator_step),
             bdf: None,
+            nominals: None,
             saved: Vec::new(),
             next_id: 1,
             events: None,
@@ -271,6 +275,7 @@ impl Instance {
             let me = self.me();
             me.next_event = next;
             me.bdf = None;
+            me.nominals = None;
         }
         if !indicators {
             return Ok(());
@@ -521,25 +526,35 @@ impl Instance {
             let me = self.me();
             (me.f, me.nx, me.z.len())
         };
-        let mut x0 = vec![0.0; nx];
-        let mut nominals = vec![1.0; nx];
-        // SAFETY: valid component, buffers of nx values.
-        let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
-        if s != 0 {
-            self.status(s, "fmi2GetContinuousStates")?;
-        }
-        if nx > 0 {
-            // SAFETY: as above.
-            let s = unsafe { (f.get_nominals_of_continuous_states)(c, nominals.as_mut_ptr(), nx) };
-            if s != 0 {
-                self.status(s, "fmi2GetNominalsOfContinuousStates")?;
-            }
-        }
         if nx == 0 || t1 <= t {
             // Nothing to integrate: the indicators may still change with time.
             self.me_set_time(t1)?;
             return Ok((t1, false));
         }
+        // The history goes on from the FMU's states (set from it at the last step's end);
+        // without one the solver starts from them.
+        let kept = self.me().bdf.take().filter(|s| s.as_ref().t == t);
+        let mut x0 = vec![0.0; nx];
+        if kept.is_none() {
+            // SAFETY: valid component, a buffer of nx values.
+            let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
+            if s != 0 {
+                self.status(s, "fmi2GetContinuousStates")?;
+            }
+        }
+        // They change only at events (nominalsOfContinuousStatesChanged, FMI 2.0 3.2.2).
+        let nominals = match self.me().nominals.take() {
+            Some(n) => n,
+            None => {
+                let mut n = vec![1.0; nx];
+                // SAFETY: valid component, a buffer of nx values.
+                let s = unsafe { (f.get_nominals_of_continuous_states)(c, n.as_mut_ptr(), nx) };
+                if s != 0 {
+                    self.status(s, "fmi2GetNominalsOfContinuousStates")?;
+                }
+                n
+            }
+        };
         // FMI 2.0 section 3.2.2: d(derivatives)/d(states) by fmi2GetDirectionalDerivative.
         let md = &self.fmu.md;
         let directional = match (
@@ -569,14 +584,19 @@ impl Instance {
                 }));
             }
         };
-        // The FMU at (t, y): fmi2SetTime, fmi2SetContinuousStates, then `get` (derivatives or
-        // indicators) into `out`.
-        let eval = |get: fmi2_abi::functions::model_exchange::GetVectorFn,
-                    name: &'static str,
-                    y: &[f64],
-                    t: f64,
-                    out: &mut [f64]| {
-            // SAFETY: valid component; slices of the FMU's sizes.
+        // The (t, y) the FMU was last set to in this integration (nothing else sets it
+        // meanwhile): setting the same values again is skipped.
+        let at: RefCell<Option<(f64, Vec<f64>)>> = RefCell::new(None);
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits());
+        // fmi2SetTime and fmi2SetContinuousStates unless the FMU is at (t, y) already.
+        let set_point = |y: &[f64], t: f64| {
+            let mut at = at.borrow_mut();
+            if let Some((t0, y0)) = at.as_mut() {
+                if t0.to_bits() == t.to_bits() && same(y0, y) {
+                    return;
+                }
+            }
+            // SAFETY: valid component; a slice of nx values.
             unsafe {
                 note("fmi2SetTime", (f.set_time)(c, t), t);
                 note(
@@ -584,8 +604,24 @@ impl Instance {
                     (f.set_continuous_states)(c, y.as_ptr(), y.len()),
                     t,
                 );
-                note(name, get(c, out.as_mut_ptr(), out.len()), t);
             }
+            match at.as_mut() {
+                Some((t0, y0)) => {
+                    *t0 = t;
+                    y0.copy_from_slice(y);
+                }
+                None => *at = Some((t, y.to_vec())),
+            }
+        };
+        // The FMU at (t, y), then `get` (derivatives or indicators) into `out`.
+        let eval = |get: fmi2_abi::functions::model_exchange::GetVectorFn,
+                    name: &'static str,
+                    y: &[f64],
+                    t: f64,
+                    out: &mut [f64]| {
+            set_point(y, t);
+            // SAFETY: valid component; a slice of the FMU's size.
+            note(name, unsafe { get(c, out.as_mut_ptr(), out.len()) }, t);
         };
         let rhs = |y: &[f64], t: f64, dy: &mut [f64]| {
             eval(f.get_derivatives, "fmi2GetDerivatives", y, t, dy);
@@ -594,6 +630,22 @@ impl Instance {
                     bad.set(Some((i, dy[i], t)));
                 }
             }
+        };
+        // The last derivatives the solver asked for, for the forward differences' base point
+        // (the solver forms its Jacobian at the point it evaluated last: one evaluation less
+        // per column).
+        let last: RefCell<(f64, Vec<f64>, Vec<f64>)> =
+            RefCell::new((f64::NAN, vec![f64::NAN; nx], vec![0.0; nx]));
+        let rhs_kept = |y: &[f64], t: f64, dy: &mut [f64]| {
+            let mut l = last.borrow_mut();
+            if l.0.to_bits() == t.to_bits() && same(&l.1, y) {
+                dy.copy_from_slice(&l.2);
+                return;
+            }
+            rhs(y, t, dy);
+            l.0 = t;
+            l.1.copy_from_slice(y);
+            l.2.copy_from_slice(dy);
         };
         let problem = OdeBuilder::<NalgebraMat<f64>>::new()
             .t0(t)
@@ -604,19 +656,14 @@ impl Instance {
                     .map(|n| rtol * n.abs().max(f64::MIN_POSITIVE)),
             )
             .rhs_implicit(
-                |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs(y, t, dy),
+                |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs_kept(y, t, dy),
                 // J v: the FMU's directional derivatives where it provides them, else a
                 // forward difference.
                 |y: &[f64], _p: &[f64], t: f64, v: &[f64], jv: &mut [f64]| {
                     if let Some((gdd, x_vrs, dx_vrs)) = &directional {
+                        set_point(y, t);
                         // SAFETY: valid component; slices of nx values and references.
                         unsafe {
-                            note("fmi2SetTime", (f.set_time)(c, t), t);
-                            note(
-                                "fmi2SetContinuousStates",
-                                (f.set_continuous_states)(c, y.as_ptr(), y.len()),
-                                t,
-                            );
                             note(
                                 "fmi2GetDirectionalDerivative",
                                 gdd(
@@ -642,7 +689,7 @@ impl Instance {
                     let eps = f64::EPSILON.sqrt() * ymax / vmax;
                     let yp: Vec<f64> = y.iter().zip(v).map(|(a, b)| a + eps * b).collect();
                     let mut f0 = vec![0.0; y.len()];
-                    rhs(y, t, &mut f0);
+                    rhs_kept(y, t, &mut f0);
                     rhs(&yp, t, jv);
                     for (j, f0) in jv.iter_mut().zip(&f0) {
                         *j = (*j - f0) / eps;
@@ -674,7 +721,7 @@ impl Instance {
         };
         let problem = problem.map_err(|e| solver_error(e.to_string()))?;
         let min_step = problem.ode_options.min_timestep;
-        let kept = self.me().bdf.take().filter(|s| s.as_ref().t == t);
+        self.me().nominals = Some(nominals);
         let outcome = (|| -> std::result::Result<Reached, String> {
             let mut s = match kept {
                 Some(state) => problem.bdf_solver::<NalgebraLU<f64>>(state),
@@ -722,11 +769,16 @@ impl Instance {
             solver_error(e)
         })?;
         self.me().bdf = state;
-        self.me_set_time(reached)?;
-        // SAFETY: valid component, nx values.
-        let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
-        if s != 0 {
-            self.status(s, "fmi2SetContinuousStates")?;
+        let there = at
+            .into_inner()
+            .is_some_and(|(t0, y0)| t0.to_bits() == reached.to_bits() && same(&y0, &y));
+        if !there {
+            self.me_set_time(reached)?;
+            // SAFETY: valid component, nx values.
+            let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
+            if s != 0 {
+                self.status(s, "fmi2SetContinuousStates")?;
+            }
         }
         if root {
             self.me_read_indicators(true)?;
@@ -740,6 +792,7 @@ impl Instance {
         let mark = mark.unwrap_or_default();
         let me = self.me();
         me.next_event = mark.next_event;
+        me.nominals = None;
         me.bdf = me
             .saved
             .iter()
