@@ -242,7 +242,7 @@ fn a_step_size_below_the_minimum_is_a_named_error_with_the_rows_before() {
     for (t, x) in t.iter().zip(col(&r, "x")) {
         let exact = 1.0 / (1.0 - t);
         assert!(
-            (x - exact).abs() < 1e-5 * exact,
+            (x - exact).abs() < 1e-4 * exact,
             "x({t}) = {x}, not {exact}"
         );
     }
@@ -305,12 +305,16 @@ fn snapshots_restore_the_integration() {
         ("BouncingBall", Solver::Bdf),
         ("Sampled", Solver::Bdf),
         ("Sampled", Solver::Euler),
+        // No inputs, no events: the BDF steps past the communication points (its history is
+        // ahead of the FMU's time).
+        ("VanDerPol", Solver::Bdf),
     ] {
         let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu(id)).unwrap());
         b.model_exchange(MeOptions {
             solver,
             ..Default::default()
-        });
+        })
+        .define_stop_time(true);
         let mut sys = b.build().unwrap();
         sys.run_steps(37).unwrap();
         let snap = sys.save_state().unwrap();

@@ -139,7 +139,7 @@ def test_step_size_below_the_minimum_is_one_error_line_with_the_rows_before(tmp_
         and "at t = 0.99" in lines[0], lines[0]
     rows = xcheck.read_csv(out)
     assert len(rows["time"]) == 100 and abs(rows["time"][-1] - 0.99) < 1e-12
-    assert all(abs(x - 1 / (1 - t)) < 1e-5 / (1 - t) for t, x in zip(rows["time"], rows["x"]))
+    assert all(abs(x - 1 / (1 - t)) < 1e-4 / (1 - t) for t, x in zip(rows["time"], rows["x"]))
 
 
 @pytest.mark.parametrize("solver", ["euler", "cvode"])

@@ -346,6 +346,9 @@ impl Instance {
     /// `fmi2SetupExperiment` with the instance's tolerance ([`Instance::set_tolerance`]).
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.time = start_time;
+        if let Some(me) = self.me.as_deref_mut() {
+            me.stop = stop_time;
+        }
         if let Some(r) = self.remote.as_deref_mut() {
             return r.setup_experiment(self.tolerance, start_time, stop_time);
         }

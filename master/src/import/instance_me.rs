@@ -105,11 +105,17 @@ pub(super) struct Me {
     needs_completed_step: bool,
     /// The BDF history, kept across communication steps; `None` after an event (or a
     /// restored FMU state): the next step starts afresh from the FMU's states.
-    bdf: Option<BdfState<V>>,
+    bdf: Option<Kept>,
+    /// Nothing but the states and time changes the derivatives in Continuous-Time Mode (no
+    /// inputs: FMI 2.0 3.2.3 allows setting only continuous inputs there), so the BDF may
+    /// step past a communication point and interpolate there, as CVode's CV_NORMAL in fmpy.
+    no_inputs: bool,
+    /// The stop time given to `fmi2SetupExperiment`: the BDF never steps past it.
+    pub(super) stop: Option<f64>,
     /// The nominals of the states, read once after each event.
     nominals: Option<Vec<f64>>,
     /// Solver histories kept for FMU states ([`MeMark::solver`]), the newest last.
-    saved: Vec<(u64, BdfState<V>)>,
+    saved: Vec<(u64, Kept)>,
     next_id: u64,
     /// The variables of event rows (Real, Integer, Boolean) and the rows taken since the
     /// last [`Instance::take_event_rows`]; `None`: no event rows.
@@ -125,6 +131,10 @@ pub struct EventRow {
     pub integer: Vec<i32>,
     pub boolean: Vec<i32>,
 }
+
+/// A BDF history and the time of the FMU's states it gave: its own time, or an earlier one
+/// where it was interpolated.
+type Kept = (BdfState<V>, f64);
 
 /// How many solver histories an instance keeps for its FMU states; restoring an older one
 /// restarts the solver (a result within the tolerance, not bit for bit).
@@ -204,6 +214,11 @@ impl Instance {
                 .as_ref()
                 .is_none_or(|m| m.needs_completed_integrator_step),
             bdf: None,
+            no_inputs: !md
+                .variables
+                .iter()
+                .any(|v| v.causality == fmi2_abi::Causality::Input),
+            stop: None,
             nominals: None,
             saved: Vec::new(),
             next_id: 1,
@@ -531,9 +546,21 @@ impl Instance {
             self.me_set_time(t1)?;
             return Ok((t1, false));
         }
+        // Past the communication point only where nothing can change the derivatives there,
+        // and never past the stop time.
+        let stop = {
+            let me = self.me();
+            let free = me.no_inputs && nz == 0 && me.next_event.is_none();
+            me.stop.filter(|&s| free && t1 <= s)
+        };
         // The history goes on from the FMU's states (set from it at the last step's end);
         // without one the solver starts from them.
-        let kept = self.me().bdf.take().filter(|s| s.as_ref().t == t);
+        let kept = self
+            .me()
+            .bdf
+            .take()
+            .filter(|(s, at)| *at == t && (stop.is_some() || s.as_ref().t == t))
+            .map(|(s, _)| s);
         let mut x0 = vec![0.0; nx];
         if kept.is_none() {
             // SAFETY: valid component, a buffer of nx values.
@@ -728,8 +755,22 @@ impl Instance {
                 None => problem.bdf::<NalgebraLU<f64>>(),
             }
             .map_err(|e| e.to_string())?;
-            s.set_stop_time(t1).map_err(|e| e.to_string())?;
+            match stop {
+                Some(end) if s.state().t < end => s.set_stop_time(end),
+                Some(_) => Ok(()),
+                None => s.set_stop_time(t1),
+            }
+            .map_err(|e| e.to_string())?;
             loop {
+                if stop.is_some() && s.state().t >= t1 {
+                    // t1 is within the last step.
+                    let y = if s.state().t == t1 {
+                        s.state().y.clone_as_vec()
+                    } else {
+                        s.interpolate(t1).map_err(|e| e.to_string())?.clone_as_vec()
+                    };
+                    return Ok((t1, false, y, Some(s.into_state())));
+                }
                 let r = s.step().map_err(|e| match e {
                     DiffsolError::OdeSolverError(OdeSolverError::StepSizeTooSmall { time }) => {
                         format!(
@@ -749,6 +790,8 @@ impl Instance {
                         return Ok((tr, true, y.clone_as_vec(), None));
                     }
                     OdeSolverStopReason::RootFound(..) => {}
+                    // At the stop time: the loop's start interpolates.
+                    OdeSolverStopReason::TstopReached if stop.is_some() => {}
                     OdeSolverStopReason::TstopReached => {
                         let y = s.state().y.clone_as_vec();
                         return Ok((t1, false, y, Some(s.into_state())));
@@ -768,7 +811,7 @@ impl Instance {
             self.failed = true;
             solver_error(e)
         })?;
-        self.me().bdf = state;
+        self.me().bdf = state.map(|s| (s, reached));
         let there = at
             .into_inner()
             .is_some_and(|(t0, y0)| t0.to_bits() == reached.to_bits() && same(&y0, &y));
