@@ -503,6 +503,9 @@ impl SystemBuilder {
             }
             comps.push(comp);
         }
+        let events = self.single
+            && self.me.record_events
+            && comps.first().is_some_and(|c| c.inst.is_model_exchange());
         let variable_step = self.components.iter().all(|(_, f)| {
             f.md.co_simulation
                 .can_handle_variable_communication_step_size
@@ -531,7 +534,7 @@ impl SystemBuilder {
             origin: (r.start_time, 0),
             stop: self.stop.clone(),
             isolated: false,
-            events: self.single && self.me.record_events,
+            events,
         };
         sys.isolated = sys.comps.iter().any(|c| c.inst.is_isolated());
         sys.initialize(&r.settings)?;

@@ -231,16 +231,13 @@ impl System {
 
     /// Fills the row buffer from the value buffers and hands it to `rec`.
     pub fn record(&mut self, rec: &mut dyn Recorder) -> Result<()> {
-        let [real, int, boolean] = &self.record_src;
-        for &(j, s) in real {
-            self.row[j] = self.real.out_f[s];
-        }
-        for &(j, s) in int {
-            self.row[j] = self.int.out_vals[s] as f64;
-        }
-        for &(j, s) in boolean {
-            self.row[j] = (self.boolean.out_vals[s] != 0) as i32 as f64;
-        }
+        fill_row(
+            &mut self.row,
+            &self.record_src,
+            |s| self.real.out_f[s],
+            |s| self.int.out_vals[s],
+            |s| self.boolean.out_vals[s],
+        );
         rec.row(self.time, &self.row)
     }
 
@@ -249,18 +246,15 @@ impl System {
     #[cold]
     fn record_event_rows(&mut self, rec: &mut dyn Recorder) -> Result<Option<f64>> {
         let rows = self.comps[0].inst.take_event_rows()?;
-        let c = &self.comps[0];
-        let [real, int, boolean] = &self.record_src;
+        let out = &self.comps[0].out;
         for e in &rows {
-            for &(j, s) in real {
-                self.row[j] = e.real[s - c.out[0].start];
-            }
-            for &(j, s) in int {
-                self.row[j] = e.integer[s - c.out[1].start] as f64;
-            }
-            for &(j, s) in boolean {
-                self.row[j] = (e.boolean[s - c.out[2].start] != 0) as i32 as f64;
-            }
+            fill_row(
+                &mut self.row,
+                &self.record_src,
+                |s| e.real[s - out[0].start],
+                |s| e.integer[s - out[1].start],
+                |s| e.boolean[s - out[2].start],
+            );
             rec.event_row(e.time, &self.row)?;
         }
         Ok(rows.last().map(|e| e.time))
@@ -372,6 +366,28 @@ impl System {
             c.inst.terminate()?;
         }
         Ok(())
+    }
+}
+
+/// Fills `row` with the recorded values (`real`, `int`, `boolean`: the value of an output
+/// slot of each buffer), one loop per type.
+#[inline(always)]
+fn fill_row(
+    row: &mut [f64],
+    src: &super::RecordSources,
+    real: impl Fn(usize) -> f64,
+    int: impl Fn(usize) -> i32,
+    boolean: impl Fn(usize) -> i32,
+) {
+    let [r, i, b] = src;
+    for &(j, s) in r {
+        row[j] = real(s);
+    }
+    for &(j, s) in i {
+        row[j] = int(s) as f64;
+    }
+    for &(j, s) in b {
+        row[j] = (boolean(s) != 0) as i32 as f64;
     }
 }
 
