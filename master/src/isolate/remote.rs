@@ -565,14 +565,17 @@ impl Remote {
         self.push(Op::TakeEventRows);
         self.flush(|r| {
             let n = r.u64();
-            (0..n)
-                .map(|_| crate::import::EventRow {
+            let mut rows = Vec::new();
+            // A short reply reads as zeros: no row beyond its end.
+            while (rows.len() as u64) < n && r.ok {
+                rows.push(crate::import::EventRow {
                     time: r.f64(),
                     real: r.f64s(),
                     integer: r.i32s(),
                     boolean: r.i32s(),
-                })
-                .collect()
+                });
+            }
+            rows
         })
     }
 
