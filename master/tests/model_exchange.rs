@@ -336,6 +336,44 @@ fn snapshots_restore_the_integration() {
     }
 }
 
+/// A value set between steps takes effect at once, also where the BDF had stepped past the
+/// communication point (Van der Pol: no inputs, no events): after mu := 3 at t = 5 the run is
+/// within the tolerance of a fresh run from the states at t = 5 with mu = 3.
+#[test]
+fn a_value_set_between_steps_takes_effect_where_the_bdf_stepped_ahead() {
+    let build = |starts: &[(&str, f64)], t0: f64| {
+        let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu("VanDerPol")).unwrap());
+        b.model_exchange(MeOptions::default())
+            .define_stop_time(true)
+            .tolerance(1e-8)
+            .start_time(t0)
+            .stop_time(6.0)
+            .step_size(0.01);
+        for (n, v) in starts {
+            b.set_text(&format!("{n}={v:?}")).unwrap();
+        }
+        b.build().unwrap()
+    };
+    let mut a = build(&[], 0.0);
+    a.run_steps(500).unwrap();
+    let x = |s: &mut master::System| [s.real("x0").unwrap(), s.real("x1").unwrap()];
+    let at5 = x(&mut a);
+    a.set_value("mu", master::Value::Real(3.0)).unwrap();
+    a.run_steps(100).unwrap();
+    assert_eq!(a.time(), 6.0);
+    let mut b = build(&[("mu", 3.0), ("x0", at5[0]), ("x1", at5[1])], 5.0);
+    b.run_steps(100).unwrap();
+    let (xa, xb) = (x(&mut a), x(&mut b));
+    for k in 0..2 {
+        assert!(
+            (xa[k] - xb[k]).abs() < 1e-5,
+            "x{k}(6): {} against {}",
+            xa[k],
+            xb[k]
+        );
+    }
+}
+
 /// SSP 1.0 section 5.3.2: a component with implementation="ModelExchange" is integrated by
 /// the master between communication points, next to a Co-Simulation one.
 #[test]

@@ -441,6 +441,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_real3(vrs, values);
         }
+        self.me_values_set();
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns().set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -476,6 +477,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_integer3(vrs, values);
         }
+        self.me_values_set();
         // SAFETY: slices of equal length.
         let s = unsafe {
             (self.fmu.fns().set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
@@ -512,6 +514,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_boolean3(vrs, values);
         }
+        self.me_values_set();
         // SAFETY: slices of equal length.
         let s = unsafe {
             (self.fmu.fns().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
@@ -546,6 +549,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_string3(vrs, values);
         }
+        self.me_values_set();
         let owned: Vec<CString> = values
             .iter()
             .map(|v| {

@@ -419,6 +419,17 @@ impl Instance {
         read
     }
 
+    /// A value was set: a history that went past the FMU's time (computed with the old
+    /// values) is no longer the solution there.
+    #[inline]
+    pub(super) fn me_values_set(&mut self) {
+        if let Some(me) = self.me.as_deref_mut() {
+            if me.bdf.as_ref().is_some_and(|(s, at)| s.as_ref().t != *at) {
+                me.bdf = None;
+            }
+        }
+    }
+
     /// From now on, event rows of these variables (Real, Integer, Boolean value references)
     /// are taken (see [`MeOptions::record_events`]); none for a Co-Simulation instance.
     pub fn record_events(&mut self, vrs: [Vec<u32>; 3]) {
