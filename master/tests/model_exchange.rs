@@ -121,6 +121,61 @@ fn sampled_system_takes_its_samples_at_the_time_events() {
     }
 }
 
+/// fmpy's record_events: a row just before and one just after each event, at its time. The
+/// samples of Sampled at n T = 0.1 n fall inside the steps of 0.03: u before is -k x((n-1) T),
+/// after -k x(n T); with an output interval the event rows are kept and so is the row just
+/// after an event at a communication point that the interval skips.
+#[test]
+fn event_rows_are_recorded_before_and_after_each_event() {
+    for (solver, h, every) in [
+        (Solver::Bdf, 0.03, None),
+        (Solver::Euler, 0.03, None),
+        (Solver::Euler, 0.02, Some(0.06)),
+    ] {
+        let mut o = opts(solver, &[]);
+        o.step_size = Some(h);
+        o.output_interval = every;
+        o.model_exchange.record_events = true;
+        let (r, end) = run("Sampled", &o);
+        assert_eq!(end.unwrap(), RunEnd::Completed);
+        let (t, x, u) = (r.times(), col(&r, "x"), col(&r, "u"));
+        let events: Vec<f64> = (1..=10).map(|n| n as f64 * 0.1).collect();
+        for (n, &tn) in (1..).zip(&events) {
+            // At a communication point the event takes the point's time (fmpy's isclose).
+            let rows: Vec<usize> = (0..t.len())
+                .filter(|&i| (t[i] - tn).abs() < 1e-12)
+                .collect();
+            assert_eq!(rows.len(), 2, "{solver:?} h {h}: rows at {tn}: {t:?}");
+            let (b, a) = (rows[0], rows[1]);
+            assert_eq!(a, b + 1);
+            assert_eq!(x[a], x[b], "{solver:?}: x is continuous at {tn}");
+            assert!(
+                (x[a] - 0.9f64.powi(n)).abs() < 1e-9,
+                "{solver:?}: x({tn}) = {}",
+                x[a]
+            );
+            assert!(
+                (u[b] + 0.9f64.powi(n - 1)).abs() < 1e-9,
+                "{solver:?}: u before {tn}"
+            );
+            assert!(
+                (u[a] + 0.9f64.powi(n)).abs() < 1e-9,
+                "{solver:?}: u after {tn}"
+            );
+        }
+        // Besides them, one row at each output point.
+        let grid = every.unwrap_or(h);
+        let mut distinct = t.clone();
+        distinct.dedup();
+        for t in &distinct {
+            let on_grid = ((t / grid).round() * grid - t).abs() < 1e-9;
+            let event = events.iter().any(|e| (e - t).abs() < 1e-12);
+            assert!(on_grid || event, "{solver:?} h {h}: a row at {t}");
+        }
+        assert_eq!(t.len(), distinct.len() + events.len(), "{t:?}");
+    }
+}
+
 #[test]
 fn robertson_with_bdf_conserves_mass_and_stays_positive() {
     let mut o = opts(Solver::Bdf, &[]);
@@ -165,6 +220,32 @@ fn an_event_iteration_that_never_converges_is_a_named_error_with_the_rows_before
         "{e}"
     );
     assert!((r.times().last().unwrap() - 0.29).abs() < 1e-12);
+}
+
+/// x' = x^2 from x(0) = 1 blows up at t = 1: the BDF's step size falls below its minimum there,
+/// a named error with the time; the rows before (x = 1 / (1 - t)) are kept.
+#[test]
+fn a_step_size_below_the_minimum_is_a_named_error_with_the_rows_before() {
+    let mut o = opts(Solver::Bdf, &["k=0", "q=1"]);
+    o.tolerance = Some(1e-8);
+    let (r, end) = run("Decay", &o);
+    let e = end.unwrap_err().to_string();
+    assert!(
+        e.starts_with("Decay: solver BDF (diffsol): the step size fell below the minimum")
+            && e.contains("at t = 0.99")
+            && e.contains("(integrating from t = 0.99 to 1)"),
+        "{e}"
+    );
+    let t = r.times();
+    assert_eq!(t.len(), 100);
+    assert!((t.last().unwrap() - 0.99).abs() < 1e-12);
+    for (t, x) in t.iter().zip(col(&r, "x")) {
+        let exact = 1.0 / (1.0 - t);
+        assert!(
+            (x - exact).abs() < 1e-4 * exact,
+            "x({t}) = {x}, not {exact}"
+        );
+    }
 }
 
 #[test]
@@ -224,12 +305,16 @@ fn snapshots_restore_the_integration() {
         ("BouncingBall", Solver::Bdf),
         ("Sampled", Solver::Bdf),
         ("Sampled", Solver::Euler),
+        // No inputs, no events: the BDF steps past the communication points (its history is
+        // ahead of the FMU's time).
+        ("VanDerPol", Solver::Bdf),
     ] {
         let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu(id)).unwrap());
         b.model_exchange(MeOptions {
             solver,
             ..Default::default()
-        });
+        })
+        .define_stop_time(true);
         let mut sys = b.build().unwrap();
         sys.run_steps(37).unwrap();
         let snap = sys.save_state().unwrap();
@@ -248,6 +333,44 @@ fn snapshots_restore_the_integration() {
         }
         let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
         assert_eq!(a, b, "{id} {solver:?}");
+    }
+}
+
+/// A value set between steps takes effect at once, also where the BDF had stepped past the
+/// communication point (Van der Pol: no inputs, no events): after mu := 3 at t = 5 the run is
+/// within the tolerance of a fresh run from the states at t = 5 with mu = 3.
+#[test]
+fn a_value_set_between_steps_takes_effect_where_the_bdf_stepped_ahead() {
+    let build = |starts: &[(&str, f64)], t0: f64| {
+        let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu("VanDerPol")).unwrap());
+        b.model_exchange(MeOptions::default())
+            .define_stop_time(true)
+            .tolerance(1e-8)
+            .start_time(t0)
+            .stop_time(6.0)
+            .step_size(0.01);
+        for (n, v) in starts {
+            b.set_text(&format!("{n}={v:?}")).unwrap();
+        }
+        b.build().unwrap()
+    };
+    let mut a = build(&[], 0.0);
+    a.run_steps(500).unwrap();
+    let x = |s: &mut master::System| [s.real("x0").unwrap(), s.real("x1").unwrap()];
+    let at5 = x(&mut a);
+    a.set_value("mu", master::Value::Real(3.0)).unwrap();
+    a.run_steps(100).unwrap();
+    assert_eq!(a.time(), 6.0);
+    let mut b = build(&[("mu", 3.0), ("x0", at5[0]), ("x1", at5[1])], 5.0);
+    b.run_steps(100).unwrap();
+    let (xa, xb) = (x(&mut a), x(&mut b));
+    for k in 0..2 {
+        assert!(
+            (xa[k] - xb[k]).abs() < 1e-5,
+            "x{k}(6): {} against {}",
+            xa[k],
+            xb[k]
+        );
     }
 }
 
@@ -281,9 +404,12 @@ fn an_ssp_component_runs_as_model_exchange() {
     let mut o = opts(Solver::Bdf, &[]);
     o.step_size = Some(0.1);
     o.record = Some(master::RecordSelection::parse("s.x,p.u"));
+    // A system's rows are its communication points: no event rows of its components.
+    o.model_exchange.record_events = true;
     let mut sim = Simulation::prepare(&path, &o).unwrap();
     let mut r = Results::new();
     assert_eq!(sim.run(&mut r, None).unwrap(), RunEnd::Completed);
+    assert_eq!(r.times().len(), 11);
     let x = col(&r, "s.x");
     for (n, x) in x.iter().enumerate() {
         assert!((x - 0.9f64.powi(n as i32)).abs() < 1e-9, "s.x row {n}: {x}");
@@ -293,20 +419,82 @@ fn an_ssp_component_runs_as_model_exchange() {
     assert_eq!(u[5], x[4]);
 }
 
-/// The isolation protocol carries Co-Simulation calls only: isolating a Model Exchange
-/// instance is refused by name, not run in-process behind the user's back.
-#[test]
-fn isolating_a_model_exchange_instance_is_refused_by_name() {
-    let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu("Decay")).unwrap());
-    b.isolate(master::IsolateOptions {
-        isolation: master::Isolation::All,
-        ..Default::default()
-    });
-    let e = b.build().unwrap_err().to_string();
+/// The child serving isolated instances: the master's executable.
+fn isolation() -> master::IsolateOptions {
+    let exe = workspace().join("target/release/master");
     assert!(
-        e.contains("Decay") && e.contains("cannot be isolated"),
-        "{e}"
+        exe.is_file(),
+        "{} is missing: cargo build --release -p master_cli",
+        exe.display()
     );
+    master::IsolateOptions {
+        isolation: master::Isolation::All,
+        executable: Some(exe),
+        ..Default::default()
+    }
+}
+
+/// `--isolate`: a Model Exchange instance runs in the child with its integrator, so the rows
+/// (event rows too) are the in-process ones bit for bit, for both solvers, and so are the
+/// errors (a step size below the minimum, a non-converging event iteration).
+#[test]
+fn an_isolated_model_exchange_instance_gives_the_in_process_rows_and_errors() {
+    let cases: [(&str, &[&str]); 4] = [
+        ("BouncingBall", &[]),
+        ("Sampled", &[]),
+        ("Decay", &["k=0", "q=1"]),
+        ("NoConverge", &[]),
+    ];
+    for (id, starts) in cases {
+        for solver in [Solver::Euler, Solver::Bdf] {
+            let mut o = opts(solver, starts);
+            o.model_exchange.record_events = true;
+            let (here, end_here) = run(id, &o);
+            o.isolate = isolation();
+            let (there, end_there) = run(id, &o);
+            let what = format!("{id} {solver:?}");
+            assert_eq!(
+                end_here.map_err(|e| e.to_string()),
+                end_there.map_err(|e| e.to_string()),
+                "{what}"
+            );
+            assert_eq!(here.times(), there.times(), "{what}");
+            for c in ["h", "v", "x", "u"] {
+                if let Some(a) = here.column(c) {
+                    let b = col(&there, c);
+                    let same = a.iter().zip(&b).all(|(a, b)| a.to_bits() == b.to_bits());
+                    assert!(same && a.len() == b.len(), "{what}: column {c}");
+                }
+            }
+        }
+    }
+}
+
+/// An `fmi2Error` of the FMU in the child is named as in-process: instance, call, time and
+/// the FMU's log line (here a call in a wrong state of FMI 2.0 section 3.2.3).
+#[test]
+fn an_fmu_error_in_an_isolated_model_exchange_instance_is_named_as_in_process() {
+    let fmu = Fmu::load(&me_fmu("Decay")).unwrap();
+    let mut here = fmu
+        .instantiate_me("decay", LogLevel::Quiet, MeOptions::default())
+        .unwrap();
+    let mut there = fmu
+        .instantiate_isolated_as(
+            "decay",
+            LogLevel::Quiet,
+            &isolation(),
+            None,
+            Some(MeOptions::default()),
+        )
+        .unwrap();
+    assert!(there.is_model_exchange() && there.is_isolated());
+    let a = here.do_step(0.0, 0.1).unwrap_err().to_string();
+    let b = there.do_step(0.0, 0.1).unwrap_err().to_string();
+    assert!(
+        a.contains("fmi2GetContinuousStates") && a.contains("not allowed in Instantiated"),
+        "{a}"
+    );
+    assert_eq!(a, b);
 }
 
 /// `master validate`'s checks (FMI 2.0 sections 2.2 and 3): a Model Exchange only FMU

@@ -58,6 +58,12 @@ pub struct RunArgs {
     /// Euler too.
     #[arg(long, value_name = "cvode|euler")]
     pub solver: Option<String>,
+    /// Model Exchange, a single FMU: also record the rows just before and just after each
+    /// event, at its time (fmpy's record_events; default true as fmpy; a system records only
+    /// its communication points; absent from JSON: false).
+    #[arg(long, value_name = "BOOL", default_value_t = true, num_args = 0..=1,
+          default_missing_value = "true", action = clap::ArgAction::Set)]
+    pub record_events: bool,
     /// COMPONENT=OTHER.fmu: run the system with that component's FMU replaced (repeatable).
     /// Its connections are kept (each connected variable must exist in the replacement);
     /// bindings and start values of variables it lacks are dropped with a warning.
@@ -216,6 +222,7 @@ impl RunArgs {
             interface_type,
             model_exchange: master::MeOptions {
                 solver,
+                record_events: self.record_events,
                 ..Default::default()
             },
         })

@@ -15,7 +15,7 @@ use std::sync::Arc;
 mod me;
 #[path = "instance3.rs"]
 mod v3;
-pub use me::{InterfaceType, MeOptions, Solver};
+pub use me::{EventRow, InterfaceType, MeOptions, Solver};
 pub use v3::PreparedReals;
 
 /// An FMU state held by the FMU (`fmi2GetFMUstate`); free it with [`Instance::free_fmu_state`].
@@ -93,8 +93,21 @@ impl Fmu {
         opts: &IsolateOptions,
         stop: Option<crate::StopToken>,
     ) -> Result<Instance> {
+        self.instantiate_isolated_as(name, log_level, opts, stop, None)
+    }
+
+    /// [`Fmu::instantiate_isolated`], as a Model Exchange instance if `me` is given (see
+    /// [`Fmu::instantiate_me`]): the child integrates it.
+    pub fn instantiate_isolated_as(
+        self: &Arc<Self>,
+        name: &str,
+        log_level: LogLevel,
+        opts: &IsolateOptions,
+        stop: Option<crate::StopToken>,
+        me: Option<MeOptions>,
+    ) -> Result<Instance> {
         let guid = self.md.guid.clone();
-        let remote = Remote::spawn(self, name, &guid, log_level, opts, stop)?;
+        let remote = Remote::spawn(self, name, &guid, log_level, opts, stop, me)?;
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: None,
             allocate_memory: None,
@@ -336,6 +349,9 @@ impl Instance {
     /// `fmi2SetupExperiment` with the instance's tolerance ([`Instance::set_tolerance`]).
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.time = start_time;
+        if let Some(me) = self.me.as_deref_mut() {
+            me.stop = stop_time;
+        }
         if let Some(r) = self.remote.as_deref_mut() {
             return r.setup_experiment(self.tolerance, start_time, stop_time);
         }
@@ -428,6 +444,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_real3(vrs, values);
         }
+        self.me_values_set();
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns().set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -483,6 +500,7 @@ impl Instance {
                 }
             }
         }
+        self.me_values_set();
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns().set_integer)(self.c, vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
@@ -544,6 +562,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_boolean3(vrs, values);
         }
+        self.me_values_set();
         // SAFETY: slices of equal length.
         let s = unsafe {
             (self.fmu.fns().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
@@ -578,6 +597,7 @@ impl Instance {
         if self.v3.is_some() {
             return self.set_string3(vrs, values);
         }
+        self.me_values_set();
         let owned: Vec<CString> = values
             .iter()
             .map(|v| {

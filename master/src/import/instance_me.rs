@@ -7,12 +7,13 @@
 use super::{Instance, Result};
 use crate::error::{Error, TerminatedBy};
 use crate::import::functions::Fmi2MeFunctions;
+use diffsol::error::OdeSolverError;
 use diffsol::{
-    BdfState, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
+    BdfState, DiffsolError, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
     OdeSolverStopReason, Vector,
 };
 use fmi2_abi::*;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 /// Which of an FMU's interfaces an instance uses (SSP 1.0's `implementation`, fmpy's
 /// `fmi_type`).
@@ -73,6 +74,11 @@ pub struct MeOptions {
     pub solver: Solver,
     /// `fmi2NewDiscreteStates` calls of one event before it is an error.
     pub max_event_iterations: usize,
+    /// fmpy's `record_events`: a run of one FMU records a row just before and just after
+    /// each event, at its time, besides the rows of the communication points (the CLI and
+    /// Python default it to true, as fmpy). Rows of a system are its communication points
+    /// only: its Model Exchange components record no event rows.
+    pub record_events: bool,
 }
 
 impl Default for MeOptions {
@@ -80,6 +86,7 @@ impl Default for MeOptions {
         MeOptions {
             solver: Solver::Bdf,
             max_event_iterations: 1000,
+            record_events: false,
         }
     }
 }
@@ -98,11 +105,36 @@ pub(super) struct Me {
     needs_completed_step: bool,
     /// The BDF history, kept across communication steps; `None` after an event (or a
     /// restored FMU state): the next step starts afresh from the FMU's states.
-    bdf: Option<BdfState<V>>,
+    bdf: Option<Kept>,
+    /// Nothing but the states and time changes the derivatives in Continuous-Time Mode (no
+    /// inputs: FMI 2.0 3.2.3 allows setting only continuous inputs there), so the BDF may
+    /// step past a communication point and interpolate there, as CVode's CV_NORMAL in fmpy.
+    no_inputs: bool,
+    /// The stop time given to `fmi2SetupExperiment`: the BDF never steps past it.
+    pub(super) stop: Option<f64>,
+    /// The nominals of the states, read once after each event.
+    nominals: Option<Vec<f64>>,
     /// Solver histories kept for FMU states ([`MeMark::solver`]), the newest last.
-    saved: Vec<(u64, BdfState<V>)>,
+    saved: Vec<(u64, Kept)>,
     next_id: u64,
+    /// The variables of event rows (Real, Integer, Boolean) and the rows taken since the
+    /// last [`Instance::take_event_rows`]; `None`: no event rows.
+    events: Option<([Vec<u32>; 3], Vec<EventRow>)>,
 }
+
+/// The values of an instance's recorded variables at an event (see
+/// [`MeOptions::record_events`]), in the order of [`Instance::record_events`]' references.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EventRow {
+    pub time: f64,
+    pub real: Vec<f64>,
+    pub integer: Vec<i128>,
+    pub boolean: Vec<i32>,
+}
+
+/// A BDF history and the time of the FMU's states it gave: its own time, or an earlier one
+/// where it was interpolated.
+type Kept = (BdfState<V>, f64);
 
 /// How many solver histories an instance keeps for its FMU states; restoring an older one
 /// restarts the solver (a result within the tolerance, not bit for bit).
@@ -143,6 +175,7 @@ impl Me {
     pub(super) fn reset(&mut self) {
         self.next_event = None;
         self.bdf = None;
+        self.nominals = None;
     }
 }
 
@@ -181,14 +214,21 @@ impl Instance {
                 .as_ref()
                 .is_none_or(|m| m.needs_completed_integrator_step),
             bdf: None,
+            no_inputs: !md
+                .variables
+                .iter()
+                .any(|v| v.causality == fmi2_abi::Causality::Input),
+            stop: None,
+            nominals: None,
             saved: Vec::new(),
             next_id: 1,
+            events: None,
         }));
     }
 
     /// True for a Model Exchange instance.
     pub fn is_model_exchange(&self) -> bool {
-        self.me.is_some()
+        self.me.is_some() || self.remote.as_ref().is_some_and(|r| r.is_me())
     }
 
     fn me(&mut self) -> &mut Me {
@@ -199,12 +239,13 @@ impl Instance {
     /// Continuous-Time Mode (FMI 2.0 section 3.2.3).
     pub(super) fn me_after_initialization(&mut self) -> Result<()> {
         let t = self.time;
-        self.me_event_iteration(t)
+        self.me_event_iteration(t, true)
     }
 
     /// `fmi2NewDiscreteStates` until no new discrete states are needed (at most
-    /// `max_event_iterations` times), then `fmi2EnterContinuousTimeMode`; the solver restarts.
-    fn me_event_iteration(&mut self, t: f64) -> Result<()> {
+    /// `max_event_iterations` times), then `fmi2EnterContinuousTimeMode`; the solver restarts,
+    /// with the event indicators read anew if `indicators`.
+    fn me_event_iteration(&mut self, t: f64, indicators: bool) -> Result<()> {
         let (f, max) = {
             let me = self.me();
             (me.f, me.opts.max_event_iterations)
@@ -249,6 +290,10 @@ impl Instance {
             let me = self.me();
             me.next_event = next;
             me.bdf = None;
+            me.nominals = None;
+        }
+        if !indicators {
+            return Ok(());
         }
         self.me_read_indicators(true)
     }
@@ -277,7 +322,12 @@ impl Instance {
         if s != 0 {
             self.status(s, "fmi2EnterEventMode")?;
         }
-        self.me_event_iteration(t)
+        // Euler, as fmpy's ForwardEuler (whose reset does nothing), compares the next step's
+        // indicators with those before the event: an event that moves an indicator across
+        // zero (the ball's h < 0 set to 0) is followed by a state event at the next step, so
+        // that the recorded event rows are fmpy's.
+        let indicators = self.me().opts.solver != Solver::Euler;
+        self.me_event_iteration(t, indicators)
     }
 
     /// `fmi2SetTime`.
@@ -316,7 +366,13 @@ impl Instance {
             let step_event = self.me_completed_step(reached)?;
             let time_event = time_event && reached == target;
             if time_event || state_event || step_event {
+                // fmpy's record_events: the row before the event, and the one after it
+                // unless the communication point's row is that one.
+                self.me_event_row(reached)?;
                 self.me_event(reached)?;
+                if !isclose(reached, t_end) {
+                    self.me_event_row(reached)?;
+                }
             }
             stuck = if reached > time { 0 } else { stuck + 1 };
             if stuck > 100 {
@@ -331,6 +387,70 @@ impl Instance {
         }
         self.time = t_end;
         Ok(())
+    }
+
+    /// Records the event row at `t` if event rows are recorded.
+    fn me_event_row(&mut self, t: f64) -> Result<()> {
+        let Some((vrs, mut rows)) = self.me().events.take() else {
+            return Ok(());
+        };
+        let mut row = EventRow {
+            time: t,
+            real: vec![0.0; vrs[0].len()],
+            integer: vec![0; vrs[1].len()],
+            boolean: vec![0; vrs[2].len()],
+        };
+        let read = (|| {
+            if !vrs[0].is_empty() {
+                self.get_real(&vrs[0], &mut row.real)?;
+            }
+            if !vrs[1].is_empty() {
+                self.get_integer(&vrs[1], &mut row.integer)?;
+            }
+            if !vrs[2].is_empty() {
+                self.get_boolean(&vrs[2], &mut row.boolean)?;
+            }
+            Ok(())
+        })();
+        if read.is_ok() {
+            rows.push(row);
+        }
+        self.me().events = Some((vrs, rows));
+        read
+    }
+
+    /// A value was set: a history that went past the FMU's time (computed with the old
+    /// values) is no longer the solution there.
+    #[inline]
+    pub(super) fn me_values_set(&mut self) {
+        if let Some(me) = self.me.as_deref_mut() {
+            if me.bdf.as_ref().is_some_and(|(s, at)| s.as_ref().t != *at) {
+                me.bdf = None;
+            }
+        }
+    }
+
+    /// From now on, event rows of these variables (Real, Integer, Boolean value references)
+    /// are taken (see [`MeOptions::record_events`]); none for a Co-Simulation instance.
+    pub fn record_events(&mut self, vrs: [Vec<u32>; 3]) {
+        if let Some(me) = self.me.as_deref_mut() {
+            me.events = Some((vrs, Vec::new()));
+        } else if let Some(r) = self.remote.as_deref_mut().filter(|r| r.is_me()) {
+            r.record_events(&vrs);
+        }
+    }
+
+    /// The event rows taken since the last call, oldest first.
+    pub fn take_event_rows(&mut self) -> Result<Vec<EventRow>> {
+        if let Some(r) = self.remote.as_deref_mut() {
+            return r.take_event_rows();
+        }
+        Ok(
+            match self.me.as_deref_mut().and_then(|m| m.events.as_mut()) {
+                Some((_, rows)) => std::mem::take(rows),
+                None => Vec::new(),
+            },
+        )
     }
 
     /// `fmi2CompletedIntegratorStep` if the FMU needs it: true if it asks for an event;
@@ -432,25 +552,47 @@ impl Instance {
             let me = self.me();
             (me.f, me.nx, me.z.len())
         };
-        let mut x0 = vec![0.0; nx];
-        let mut nominals = vec![1.0; nx];
-        // SAFETY: valid component, buffers of nx values.
-        let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
-        if s != 0 {
-            self.status(s, "fmi2GetContinuousStates")?;
-        }
-        if nx > 0 {
-            // SAFETY: as above.
-            let s = unsafe { (f.get_nominals_of_continuous_states)(c, nominals.as_mut_ptr(), nx) };
-            if s != 0 {
-                self.status(s, "fmi2GetNominalsOfContinuousStates")?;
-            }
-        }
         if nx == 0 || t1 <= t {
             // Nothing to integrate: the indicators may still change with time.
             self.me_set_time(t1)?;
             return Ok((t1, false));
         }
+        // Past the communication point only where nothing can change the derivatives there,
+        // and never past the stop time.
+        let stop = {
+            let me = self.me();
+            let free = me.no_inputs && nz == 0 && me.next_event.is_none();
+            me.stop.filter(|&s| free && t1 <= s)
+        };
+        // The history goes on from the FMU's states (set from it at the last step's end);
+        // without one the solver starts from them.
+        let kept = self
+            .me()
+            .bdf
+            .take()
+            .filter(|(s, at)| *at == t && (stop.is_some() || s.as_ref().t == t))
+            .map(|(s, _)| s);
+        let mut x0 = vec![0.0; nx];
+        if kept.is_none() {
+            // SAFETY: valid component, a buffer of nx values.
+            let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
+            if s != 0 {
+                self.status(s, "fmi2GetContinuousStates")?;
+            }
+        }
+        // They change only at events (nominalsOfContinuousStatesChanged, FMI 2.0 3.2.2).
+        let nominals = match self.me().nominals.take() {
+            Some(n) => n,
+            None => {
+                let mut n = vec![1.0; nx];
+                // SAFETY: valid component, a buffer of nx values.
+                let s = unsafe { (f.get_nominals_of_continuous_states)(c, n.as_mut_ptr(), nx) };
+                if s != 0 {
+                    self.status(s, "fmi2GetNominalsOfContinuousStates")?;
+                }
+                n
+            }
+        };
         // FMI 2.0 section 3.2.2: d(derivatives)/d(states) by fmi2GetDirectionalDerivative.
         let md = &self.fmu.md;
         let directional = match (
@@ -480,14 +622,19 @@ impl Instance {
                 }));
             }
         };
-        // The FMU at (t, y): fmi2SetTime, fmi2SetContinuousStates, then `get` (derivatives or
-        // indicators) into `out`.
-        let eval = |get: fmi2_abi::functions::model_exchange::GetVectorFn,
-                    name: &'static str,
-                    y: &[f64],
-                    t: f64,
-                    out: &mut [f64]| {
-            // SAFETY: valid component; slices of the FMU's sizes.
+        // The (t, y) the FMU was last set to in this integration (nothing else sets it
+        // meanwhile): setting the same values again is skipped.
+        let at: RefCell<Option<(f64, Vec<f64>)>> = RefCell::new(None);
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits());
+        // fmi2SetTime and fmi2SetContinuousStates unless the FMU is at (t, y) already.
+        let set_point = |y: &[f64], t: f64| {
+            let mut at = at.borrow_mut();
+            if let Some((t0, y0)) = at.as_mut() {
+                if t0.to_bits() == t.to_bits() && same(y0, y) {
+                    return;
+                }
+            }
+            // SAFETY: valid component; a slice of nx values.
             unsafe {
                 note("fmi2SetTime", (f.set_time)(c, t), t);
                 note(
@@ -495,8 +642,24 @@ impl Instance {
                     (f.set_continuous_states)(c, y.as_ptr(), y.len()),
                     t,
                 );
-                note(name, get(c, out.as_mut_ptr(), out.len()), t);
             }
+            match at.as_mut() {
+                Some((t0, y0)) => {
+                    *t0 = t;
+                    y0.copy_from_slice(y);
+                }
+                None => *at = Some((t, y.to_vec())),
+            }
+        };
+        // The FMU at (t, y), then `get` (derivatives or indicators) into `out`.
+        let eval = |get: fmi2_abi::functions::model_exchange::GetVectorFn,
+                    name: &'static str,
+                    y: &[f64],
+                    t: f64,
+                    out: &mut [f64]| {
+            set_point(y, t);
+            // SAFETY: valid component; a slice of the FMU's size.
+            note(name, unsafe { get(c, out.as_mut_ptr(), out.len()) }, t);
         };
         let rhs = |y: &[f64], t: f64, dy: &mut [f64]| {
             eval(f.get_derivatives, "fmi2GetDerivatives", y, t, dy);
@@ -505,6 +668,22 @@ impl Instance {
                     bad.set(Some((i, dy[i], t)));
                 }
             }
+        };
+        // The last derivatives the solver asked for, for the forward differences' base point
+        // (the solver forms its Jacobian at the point it evaluated last: one evaluation less
+        // per column).
+        let last: RefCell<(f64, Vec<f64>, Vec<f64>)> =
+            RefCell::new((f64::NAN, vec![f64::NAN; nx], vec![0.0; nx]));
+        let rhs_kept = |y: &[f64], t: f64, dy: &mut [f64]| {
+            let mut l = last.borrow_mut();
+            if l.0.to_bits() == t.to_bits() && same(&l.1, y) {
+                dy.copy_from_slice(&l.2);
+                return;
+            }
+            rhs(y, t, dy);
+            l.0 = t;
+            l.1.copy_from_slice(y);
+            l.2.copy_from_slice(dy);
         };
         let problem = OdeBuilder::<NalgebraMat<f64>>::new()
             .t0(t)
@@ -515,19 +694,14 @@ impl Instance {
                     .map(|n| rtol * n.abs().max(f64::MIN_POSITIVE)),
             )
             .rhs_implicit(
-                |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs(y, t, dy),
+                |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs_kept(y, t, dy),
                 // J v: the FMU's directional derivatives where it provides them, else a
                 // forward difference.
                 |y: &[f64], _p: &[f64], t: f64, v: &[f64], jv: &mut [f64]| {
                     if let Some((gdd, x_vrs, dx_vrs)) = &directional {
+                        set_point(y, t);
                         // SAFETY: valid component; slices of nx values and references.
                         unsafe {
-                            note("fmi2SetTime", (f.set_time)(c, t), t);
-                            note(
-                                "fmi2SetContinuousStates",
-                                (f.set_continuous_states)(c, y.as_ptr(), y.len()),
-                                t,
-                            );
                             note(
                                 "fmi2GetDirectionalDerivative",
                                 gdd(
@@ -553,7 +727,7 @@ impl Instance {
                     let eps = f64::EPSILON.sqrt() * ymax / vmax;
                     let yp: Vec<f64> = y.iter().zip(v).map(|(a, b)| a + eps * b).collect();
                     let mut f0 = vec![0.0; y.len()];
-                    rhs(y, t, &mut f0);
+                    rhs_kept(y, t, &mut f0);
                     rhs(&yp, t, jv);
                     for (j, f0) in jv.iter_mut().zip(&f0) {
                         *j = (*j - f0) / eps;
@@ -584,16 +758,39 @@ impl Instance {
             ))
         };
         let problem = problem.map_err(|e| solver_error(e.to_string()))?;
-        let kept = self.me().bdf.take().filter(|s| s.as_ref().t == t);
+        let min_step = problem.ode_options.min_timestep;
+        self.me().nominals = Some(nominals);
         let outcome = (|| -> std::result::Result<Reached, String> {
             let mut s = match kept {
                 Some(state) => problem.bdf_solver::<NalgebraLU<f64>>(state),
                 None => problem.bdf::<NalgebraLU<f64>>(),
             }
             .map_err(|e| e.to_string())?;
-            s.set_stop_time(t1).map_err(|e| e.to_string())?;
+            match stop {
+                Some(end) if s.state().t < end => s.set_stop_time(end),
+                Some(_) => Ok(()),
+                None => s.set_stop_time(t1),
+            }
+            .map_err(|e| e.to_string())?;
             loop {
-                let r = s.step().map_err(|e| e.to_string());
+                if stop.is_some() && s.state().t >= t1 {
+                    // t1 is within the last step.
+                    let y = if s.state().t == t1 {
+                        s.state().y.clone_as_vec()
+                    } else {
+                        s.interpolate(t1).map_err(|e| e.to_string())?.clone_as_vec()
+                    };
+                    return Ok((t1, false, y, Some(s.into_state())));
+                }
+                let r = s.step().map_err(|e| match e {
+                    DiffsolError::OdeSolverError(OdeSolverError::StepSizeTooSmall { time }) => {
+                        format!(
+                            "the step size fell below the minimum ({min_step:e}) at t = {time}: \
+                             it cannot proceed"
+                        )
+                    }
+                    e => e.to_string(),
+                });
                 if failed.get().is_some() || bad.get().is_some() {
                     return Err(String::new());
                 }
@@ -604,6 +801,8 @@ impl Instance {
                         return Ok((tr, true, y.clone_as_vec(), None));
                     }
                     OdeSolverStopReason::RootFound(..) => {}
+                    // At the stop time: the loop's start interpolates.
+                    OdeSolverStopReason::TstopReached if stop.is_some() => {}
                     OdeSolverStopReason::TstopReached => {
                         let y = s.state().y.clone_as_vec();
                         return Ok((t1, false, y, Some(s.into_state())));
@@ -623,12 +822,17 @@ impl Instance {
             self.failed = true;
             solver_error(e)
         })?;
-        self.me().bdf = state;
-        self.me_set_time(reached)?;
-        // SAFETY: valid component, nx values.
-        let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
-        if s != 0 {
-            self.status(s, "fmi2SetContinuousStates")?;
+        self.me().bdf = state.map(|s| (s, reached));
+        let there = at
+            .into_inner()
+            .is_some_and(|(t0, y0)| t0.to_bits() == reached.to_bits() && same(&y0, &y));
+        if !there {
+            self.me_set_time(reached)?;
+            // SAFETY: valid component, nx values.
+            let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
+            if s != 0 {
+                self.status(s, "fmi2SetContinuousStates")?;
+            }
         }
         if root {
             self.me_read_indicators(true)?;
@@ -642,6 +846,7 @@ impl Instance {
         let mark = mark.unwrap_or_default();
         let me = self.me();
         me.next_event = mark.next_event;
+        me.nominals = None;
         me.bdf = me
             .saved
             .iter()

@@ -35,6 +35,11 @@ pub trait Recorder {
         let _ = ints;
         self.row(time, values)
     }
+    /// A row just before or just after an event of a Model Exchange FMU, between the rows
+    /// of communication points ([`crate::MeOptions::record_events`]); by default a row.
+    fn event_row(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        self.row_exact(time, values, ints)
+    }
     /// Called at the end of a run and after an error; flushes buffers.
     fn finish(&mut self) -> Result<()> {
         Ok(())
@@ -67,6 +72,9 @@ impl<R: Recorder + ?Sized> Recorder for Box<R> {
     fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
         (**self).row_exact(time, values, ints)
     }
+    fn event_row(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        (**self).event_row(time, values, ints)
+    }
     fn finish(&mut self) -> Result<()> {
         (**self).finish()
     }
@@ -86,6 +94,9 @@ impl<R: Recorder + ?Sized> Recorder for &mut R {
     fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
         (**self).row_exact(time, values, ints)
     }
+    fn event_row(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        (**self).event_row(time, values, ints)
+    }
     fn finish(&mut self) -> Result<()> {
         (**self).finish()
     }
@@ -99,6 +110,8 @@ pub struct EveryNth<R: Recorder> {
     seen: u64,
     /// The last row and its integers, if it was not passed on (written at `finish`).
     held: Option<(f64, Vec<f64>, Vec<i128>)>,
+    /// The time of the last event row: a row at that time is the one just after the event.
+    event: Option<f64>,
 }
 
 impl<R: Recorder> EveryNth<R> {
@@ -109,6 +122,7 @@ impl<R: Recorder> EveryNth<R> {
             n: n.max(1),
             seen: 0,
             held: None,
+            event: None,
         }
     }
 }
@@ -126,7 +140,8 @@ impl<R: Recorder> Recorder for EveryNth<R> {
         self.row_exact(time, values, &[])
     }
     fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
-        let pass = self.seen.is_multiple_of(self.n);
+        let after_event = self.event.take() == Some(time);
+        let pass = self.seen.is_multiple_of(self.n) || after_event;
         self.seen += 1;
         if pass {
             self.held = None;
@@ -144,6 +159,10 @@ impl<R: Recorder> Recorder for EveryNth<R> {
             }
             Ok(())
         }
+    }
+    fn event_row(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        self.event = Some(time);
+        self.inner.event_row(time, values, ints)
     }
     fn finish(&mut self) -> Result<()> {
         if let Some((t, v, i)) = self.held.take() {
@@ -172,6 +191,10 @@ impl Recorder for Tee<'_> {
     fn row_exact(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
         self.0.row_exact(time, values, ints)?;
         self.1.row_exact(time, values, ints)
+    }
+    fn event_row(&mut self, time: f64, values: &[f64], ints: &[i128]) -> Result<()> {
+        self.0.event_row(time, values, ints)?;
+        self.1.event_row(time, values, ints)
     }
     fn finish(&mut self) -> Result<()> {
         let a = self.0.finish();

@@ -420,10 +420,14 @@ impl SystemBuilder {
         };
         if me {
             if o.chosen(name) {
-                return Err(crate::Error::system(format!(
-                    "{name}: a Model Exchange instance cannot be isolated (--isolate carries \
-                     only Co-Simulation calls)"
-                )));
+                // The integrator lives in the child, next to the FMU.
+                return fmu.instantiate_isolated_as(
+                    name,
+                    self.log_level,
+                    o,
+                    self.stop.clone(),
+                    Some(self.me),
+                );
             }
             return fmu.instantiate_me(name, self.log_level, self.me);
         }
@@ -491,8 +495,14 @@ impl SystemBuilder {
             }
             comp.real_out = comp.inst.prepare_reals(&comp.out_vrs[0]);
             comp.real_in = comp.inst.prepare_reals(&comp.in_vrs[0]);
+            if self.single && self.me.record_events {
+                comp.inst.record_events(comp.out_vrs.clone());
+            }
             comps.push(comp);
         }
+        let events = self.single
+            && self.me.record_events
+            && comps.first().is_some_and(|c| c.inst.is_model_exchange());
         let variable_step = self.components.iter().all(|(_, f)| {
             f.md.co_simulation
                 .can_handle_variable_communication_step_size
@@ -522,6 +532,7 @@ impl SystemBuilder {
             origin: (r.start_time, 0),
             stop: self.stop.clone(),
             isolated: false,
+            events,
         };
         sys.isolated = sys.comps.iter().any(|c| c.inst.is_isolated());
         sys.initialize(&r.settings)?;

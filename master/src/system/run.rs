@@ -245,20 +245,35 @@ impl System {
     /// Fills the row buffer from the value buffers and hands it to `rec`, the integer columns
     /// also exactly (in the order [`System::start_recording`] announced them).
     pub fn record(&mut self, rec: &mut dyn Recorder) -> Result<()> {
-        let [real, int, boolean] = &self.record_src;
-        for &(j, s) in real {
-            self.row[j] = self.real.out_f[s];
-        }
-        self.row_ints.clear();
-        for &(j, s) in int {
-            let x = self.int.out_vals[s];
-            self.row[j] = x as f64;
-            self.row_ints.push(x);
-        }
-        for &(j, s) in boolean {
-            self.row[j] = (self.boolean.out_vals[s] != 0) as i32 as f64;
-        }
+        fill_row(
+            &mut self.row,
+            &mut self.row_ints,
+            &self.record_src,
+            |s| self.real.out_f[s],
+            |s| self.int.out_vals[s],
+            |s| self.boolean.out_vals[s],
+        );
         rec.row_exact(self.time, &self.row, &self.row_ints)
+    }
+
+    /// Hands the event rows of the step just made to `rec` (a single FMU's: its columns are
+    /// the row's); gives the time of the last one.
+    #[cold]
+    fn record_event_rows(&mut self, rec: &mut dyn Recorder) -> Result<Option<f64>> {
+        let rows = self.comps[0].inst.take_event_rows()?;
+        let out = &self.comps[0].out;
+        for e in &rows {
+            fill_row(
+                &mut self.row,
+                &mut self.row_ints,
+                &self.record_src,
+                |s| e.real[s - out[0].start],
+                |s| e.integer[s - out[1].start],
+                |s| e.boolean[s - out[2].start],
+            );
+            rec.event_row(e.time, &self.row, &self.row_ints)?;
+        }
+        Ok(rows.last().map(|e| e.time))
     }
 
     /// Steps until `t_end` (the last step is shortened if the FMUs allow variable steps and
@@ -299,9 +314,21 @@ impl System {
             } else {
                 self.step()
             };
+            let event = match self.events {
+                false => None,
+                // After an error, the rows before it if they can still be had.
+                true => match self.record_event_rows(rec) {
+                    Ok(t) => t,
+                    Err(e) if r.is_ok() => return Err(e),
+                    Err(_) => None,
+                },
+            };
             if let Err(e @ Error::Terminated { .. }) = r {
-                // The row at fmi2LastSuccessfulTime, as fmpy records it.
-                self.record(rec)?;
+                // The row at fmi2LastSuccessfulTime, as fmpy records it; with event rows, as
+                // fmpy, the row before the event that ended the run is the last one.
+                if event != Some(self.time) {
+                    self.record(rec)?;
+                }
                 return Err(e);
             }
             r?;
@@ -355,6 +382,32 @@ impl System {
             c.inst.terminate()?;
         }
         Ok(())
+    }
+}
+
+/// Fills `row` with the recorded values (`real`, `int`, `boolean`: the value of an output
+/// slot of each buffer), one loop per type.
+#[inline(always)]
+fn fill_row(
+    row: &mut [f64],
+    ints: &mut Vec<i128>,
+    src: &super::RecordSources,
+    real: impl Fn(usize) -> f64,
+    int: impl Fn(usize) -> i128,
+    boolean: impl Fn(usize) -> i32,
+) {
+    let [r, i, b] = src;
+    for &(j, s) in r {
+        row[j] = real(s);
+    }
+    ints.clear();
+    for &(j, s) in i {
+        let x = int(s);
+        row[j] = x as f64;
+        ints.push(x);
+    }
+    for &(j, s) in b {
+        row[j] = (boolean(s) != 0) as i32 as f64;
     }
 }
 

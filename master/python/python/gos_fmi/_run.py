@@ -174,7 +174,8 @@ def _refuse_fmpy_only(extra: Mapping[str, Any], where: str) -> None:
 
 def _options(filename, *, start_time, stop_time, step_size, output_interval, relative_tolerance,
              fmi_type, solver, start_values, input, output, algorithm, order, replace, quiet, debug_logging,
-             isolate, isolate_memory, unpack_limit, timeout=None) -> tuple[str, str, tuple | None]:
+             isolate, isolate_memory, unpack_limit, timeout=None,
+             record_events=False) -> tuple[str, str, tuple | None]:
     """The path, the native options (JSON) and the input table of a run, checked once for
     `simulate` and `System` alike."""
     path = _path("filename", filename)
@@ -205,7 +206,7 @@ def _options(filename, *, start_time, stop_time, step_size, output_interval, rel
         input=csv, record=_str_list("output", output),
         algorithm=_opt_str("algorithm", algorithm), order=_str_list("order", order),
         relative_tolerance=_number("relative_tolerance", relative_tolerance),
-        fmi_type=fmi_type, solver=solver, replace=_replace(replace),
+        fmi_type=fmi_type, solver=solver, record_events=bool(record_events), replace=_replace(replace),
         quiet=bool(quiet), verbose=bool(debug_logging) and not quiet,
         unpack_limit=_size("unpack_limit", unpack_limit), timeout=_number("timeout", timeout),
         isolate=_isolation(isolate, isolate_memory))
@@ -328,7 +329,8 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
     relative_tolerance: the tolerance of every FMU's fmi2SetupExperiment (default: the FMU's).
     output_interval: without ``step_size``, the communication step (as in fmpy); with it, record
         only every multiple of this (a multiple of the step size).
-    record_events: no effect (the rows just before and after events are not recorded).
+    record_events: Model Exchange: also a row just before and just after each event, at its time, as
+        fmpy (no effect on a Co-Simulation run or a system, whose rows are its communication points).
     fmi_type: ``None`` (Co-Simulation if the FMU has it, else Model Exchange), ``"CoSimulation"`` or
         ``"ModelExchange"`` (integrated by the master; then step_size and output_interval mean what they mean to
         fmpy: the solver's step and the points recorded are the output interval, default the step size).
@@ -373,7 +375,7 @@ def simulate(filename, validate: bool = True, start_time: float | None = None,
                           output=output,
                           algorithm=algorithm, order=order, replace=replace, quiet=quiet,
                           debug_logging=debug_logging, isolate=isolate, isolate_memory=isolate_memory,
-                          unpack_limit=unpack_limit, timeout=timeout)
+                          unpack_limit=unpack_limit, timeout=timeout, record_events=record_events)
     _check_description(path, validate)
     hook = None if step_finished is None else StepRecorder(step_finished)
     handler = None if logger is None else _FmuLogger(logger)
