@@ -63,7 +63,7 @@ fn the_command_line_and_json_give_the_same_options() {
     let json = r#"{"start_time": 0.5, "stop_time": 10.0, "step_size": 0.1, "output_interval": 0.2,
         "start_values": ["a.k=3", "b.x=0.30000000000000004"], "input": null,
         "record": ["a.y", "b.z"], "algorithm": "gauss-seidel", "order": ["b", "a"],
-        "relative_tolerance": 1e-06, "fmi_type": "ModelExchange", "solver": "Euler",
+        "relative_tolerance": 1e-06, "fmi_type": "ModelExchange", "solver": "Euler", "record_events": true,
         "replace": ["a=/x/Other.fmu"], "quiet": false, "verbose": true, "unpack_limit": 2147483648, "timeout": 30.0,
         "isolate": {"isolate": "a", "isolate_memory": 536870912, "isolate_exe": "/usr/bin/master",
                     "isolate_spin_us": 7}}"#;
