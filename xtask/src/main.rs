@@ -306,46 +306,55 @@ fn ssp(fmu_dir: &Path, out_dir: &Path) -> Result<()> {
         .collect();
     paths.sort();
     for ssd in paths {
-        let text = fs::read_to_string(&ssd)?;
         let name = ssd.file_stem().unwrap().to_string_lossy().into_owned();
         let out = out_dir.join(format!("{name}.ssp"));
-        let file = fs::File::create(&out)?;
-        let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .last_modified_time(zip::DateTime::default());
-        zip.start_file("SystemStructure.ssd", opts)?;
-        zip.write_all(text.as_bytes())?;
-        let (fmus, files) = ssd_sources(&text).with_context(|| ssd.display().to_string())?;
-        for source in fmus {
-            let Some(file_name) = source.strip_prefix("resources/") else {
-                bail!(
-                    "{}: component source {source} is not under resources/",
-                    ssd.display()
-                );
-            };
-            let fmu = fmu_dir.join(file_name);
-            let bytes =
-                fs::read(&fmu).with_context(|| format!("{}: {}", ssd.display(), fmu.display()))?;
-            zip.start_file(&source, opts)?;
-            zip.write_all(&bytes)?;
-        }
-        // Parameter files (.ssv) and other bound files come from beside the .ssd.
-        for source in files {
-            let file = systems.join(&source);
-            let bytes = fs::read(&file)
-                .with_context(|| format!("{}: {}", ssd.display(), file.display()))?;
-            zip.start_file(&source, opts)?;
-            zip.write_all(&bytes)?;
-        }
-        zip.finish()?;
+        pack_ssp(&ssd, fmu_dir, &out)?;
         eprintln!("xtask: wrote {}", out.display());
     }
     Ok(())
 }
 
+/// Writes the archive `out` of the system `ssd`: `SystemStructure.ssd`, the FMUs its components
+/// name (`resources/X.fmu`, taken from `fmu_dir`) and the files its parameter bindings and
+/// mappings name (`.ssv`, `.ssm`, taken from beside the `.ssd`).
+fn pack_ssp(ssd: &Path, fmu_dir: &Path, out: &Path) -> Result<()> {
+    let text = fs::read_to_string(ssd)?;
+    let beside = ssd.parent().context("an .ssd has a folder")?;
+    let file = fs::File::create(out)?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("SystemStructure.ssd", opts)?;
+    zip.write_all(text.as_bytes())?;
+    let (fmus, files) = ssd_sources(&text).with_context(|| ssd.display().to_string())?;
+    for source in fmus {
+        let Some(file_name) = source.strip_prefix("resources/") else {
+            bail!(
+                "{}: component source {source} is not under resources/",
+                ssd.display()
+            );
+        };
+        let fmu = fmu_dir.join(file_name);
+        let bytes =
+            fs::read(&fmu).with_context(|| format!("{}: {}", ssd.display(), fmu.display()))?;
+        zip.start_file(&source, opts)?;
+        zip.write_all(&bytes)?;
+    }
+    for source in files {
+        let file = beside.join(&source);
+        let bytes =
+            fs::read(&file).with_context(|| format!("{}: {}", ssd.display(), file.display()))?;
+        zip.start_file(&source, opts)?;
+        zip.write_all(&bytes)?;
+    }
+    zip.finish()?;
+    Ok(())
+}
+
 /// The files an SSD refers to, each once: the components' FMUs (`<Component source>`) and the
-/// other files it binds (`<ParameterBinding source>`, e.g. `.ssv` parameter files).
+/// other files it binds (`<ParameterBinding source>`, `.ssv` parameter files, and
+/// `<ParameterMapping source>`, `.ssm` mappings).
 fn ssd_sources(text: &str) -> Result<(Vec<String>, Vec<String>)> {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(text);
@@ -355,7 +364,7 @@ fn ssd_sources(text: &str) -> Result<(Vec<String>, Vec<String>)> {
             Event::Start(e) | Event::Empty(e) => {
                 let which = match e.local_name().as_ref() {
                     "Component" => &mut fmus,
-                    "ParameterBinding" => &mut files,
+                    "ParameterBinding" | "ParameterMapping" => &mut files,
                     _ => continue,
                 };
                 for a in e.attributes() {
@@ -892,5 +901,58 @@ fn main() -> Result<()> {
                 .args(&args)
                 .current_dir(root()))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A system whose binding names a parameter file and a mapping file: the archive holds
+    /// both beside the SSD and the FMU (SSP 1.0 sections 5.3.5 and 5.3.6: `source` of
+    /// `ssd:ParameterBinding` and of `ssd:ParameterMapping`), each once.
+    #[test]
+    fn a_system_is_packed_with_its_parameter_and_mapping_files() {
+        let dir = tempfile::tempdir().unwrap();
+        let (systems, fmus) = (dir.path().join("systems"), dir.path().join("fmu"));
+        fs::create_dir_all(systems.join("params")).unwrap();
+        fs::create_dir_all(&fmus).unwrap();
+        fs::write(fmus.join("P.fmu"), b"fmu bytes").unwrap();
+        fs::write(systems.join("params/p.ssv"), b"<ssv/>").unwrap();
+        fs::write(systems.join("params/p.ssm"), b"<ssm/>").unwrap();
+        let ssd = systems.join("s.ssd");
+        fs::write(
+            &ssd,
+            r#"<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="s">
+<ssd:System name="s"><ssd:Elements>
+<ssd:Component name="a" source="resources/P.fmu"><ssd:ParameterBindings>
+<ssd:ParameterBinding source="params/p.ssv"><ssd:ParameterMapping source="params/p.ssm"/></ssd:ParameterBinding>
+</ssd:ParameterBindings></ssd:Component>
+<ssd:Component name="b" source="resources/P.fmu"><ssd:ParameterBindings>
+<ssd:ParameterBinding source="params/p.ssv"/></ssd:ParameterBindings></ssd:Component>
+</ssd:Elements></ssd:System></ssd:SystemStructureDescription>"#,
+        )
+        .unwrap();
+        let out = dir.path().join("s.ssp");
+        pack_ssp(&ssd, &fmus, &out).unwrap();
+        let mut z = zip::ZipArchive::new(fs::File::open(&out).unwrap()).unwrap();
+        let mut names: Vec<String> = z.file_names().map(String::from).collect();
+        names.sort();
+        assert_eq!(
+            names,
+            [
+                "SystemStructure.ssd",
+                "params/p.ssm",
+                "params/p.ssv",
+                "resources/P.fmu"
+            ]
+        );
+        let mut ssv = String::new();
+        std::io::Read::read_to_string(&mut z.by_name("params/p.ssv").unwrap(), &mut ssv).unwrap();
+        assert_eq!(ssv, "<ssv/>");
+        // A file the SSD names but that is missing is an error naming both.
+        fs::remove_file(systems.join("params/p.ssm")).unwrap();
+        let e = pack_ssp(&ssd, &fmus, &out).unwrap_err();
+        assert!(format!("{e:#}").contains("p.ssm"), "{e:#}");
     }
 }
