@@ -28,6 +28,9 @@ pub struct PreparedReals {
     native: Option<Vec<u32>>,
 }
 
+/// An FMI 3.0 get or set of scalars: instance, references, values, their count.
+type ScalarFn<T> = unsafe extern "C" fn(*mut c_void, *const u32, usize, T, usize) -> RawStatus;
+
 /// FMI 3.0 bookkeeping of an instance.
 pub(in crate::import) struct V3 {
     pub(super) fns: Fmi3Functions,
@@ -548,7 +551,7 @@ impl Instance {
     /// `f` on the scratch references and `values` (`values.len()` of them, all scalars).
     fn call_scalars<T>(
         &mut self,
-        f: unsafe extern "C" fn(*mut c_void, *const u32, usize, T, usize) -> RawStatus,
+        f: ScalarFn<T>,
         name: &'static str,
         values: T,
         n: usize,
@@ -556,10 +559,30 @@ impl Instance {
         let refs = &self.v3.as_ref().expect("an FMI 3.0 instance").refs;
         // SAFETY: one value per reference, each a scalar of the function's type.
         let s = unsafe { f(self.c, refs.as_ptr(), refs.len(), values, n) };
+        self.scalars_status(s, name)
+    }
+
+    #[inline]
+    fn scalars_status(&mut self, s: RawStatus, name: &'static str) -> Result<()> {
         if s != 0 {
             self.status3(s, name)?;
         }
         Ok(())
+    }
+
+    /// `f` on `refs` (FMI 3.0 references of scalars of its type) and `n` values.
+    #[inline]
+    fn call_refs<T>(
+        &mut self,
+        f: ScalarFn<T>,
+        name: &'static str,
+        refs: &[u32],
+        values: T,
+        n: usize,
+    ) -> Result<()> {
+        // SAFETY: one value per reference, each a scalar of the function's type.
+        let s = unsafe { f(self.c, refs.as_ptr(), refs.len(), values, n) };
+        self.scalars_status(s, name)
     }
 
     /// The references of a Real get or set repeated every step, translated once: see
@@ -587,20 +610,7 @@ impl Instance {
         match &p.native {
             Some(refs) if out.len() == refs.len() => {
                 let f = self.f3().get_float64;
-                // SAFETY: one Float64 scalar per reference, `out` as long.
-                let s = unsafe {
-                    f(
-                        self.c,
-                        refs.as_ptr(),
-                        refs.len(),
-                        out.as_mut_ptr(),
-                        out.len(),
-                    )
-                };
-                if s != 0 {
-                    self.status3(s, "fmi3GetFloat64")?;
-                }
-                Ok(())
+                self.call_refs(f, "fmi3GetFloat64", refs, out.as_mut_ptr(), out.len())
             }
             _ => self.get_real(&p.vrs, out),
         }
@@ -612,20 +622,7 @@ impl Instance {
         match &p.native {
             Some(refs) if values.len() == refs.len() => {
                 let f = self.f3().set_float64;
-                // SAFETY: one Float64 scalar per reference, `values` as long.
-                let s = unsafe {
-                    f(
-                        self.c,
-                        refs.as_ptr(),
-                        refs.len(),
-                        values.as_ptr(),
-                        values.len(),
-                    )
-                };
-                if s != 0 {
-                    self.status3(s, "fmi3SetFloat64")?;
-                }
-                Ok(())
+                self.call_refs(f, "fmi3SetFloat64", refs, values.as_ptr(), values.len())
             }
             _ => self.set_real(&p.vrs, values),
         }
