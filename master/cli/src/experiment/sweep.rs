@@ -14,6 +14,7 @@ use crate::table::{write_table, Cell};
 use master::SystemBuilder;
 use master::{Error, Result};
 use serde_json::{json, Value as Json};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// `master sweep ...`.
@@ -280,6 +281,33 @@ pub fn command(cmd: &SweepCommand) -> Result<()> {
     Ok(())
 }
 
+/// What a sweep reads of a point's `summary.json` (the rest of the file is ignored).
+#[derive(serde::Deserialize)]
+struct PointSummary {
+    #[serde(default)]
+    overrides: Vec<String>,
+    /// Per setup, per task: its statistics (and `trials`, a count, beside them).
+    results: BTreeMap<String, BTreeMap<String, TaskEntry>>,
+}
+
+/// An entry of a setup's results: a task's statistics, or another field (the trial count).
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum TaskEntry {
+    Stat(StatEntry),
+    Other(serde::de::IgnoredAny),
+}
+
+/// A task's statistics as the summary writes them (NaN is written as null).
+#[derive(serde::Deserialize)]
+struct StatEntry {
+    mean: Option<f64>,
+    std: Option<f64>,
+    sem: Option<f64>,
+    #[serde(default)]
+    per_trial: Vec<Option<f64>>,
+}
+
 /// One point's statistics per setup and task, read from its `summary.json`.
 fn read_point(
     dir: &Path,
@@ -289,42 +317,31 @@ fn read_point(
 ) -> Result<Vec<Vec<Stat>>> {
     let path = dir.join(crate::layout::SUMMARY_JSON);
     let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-    let v: Json = serde_json::from_str(&text)
+    let v: PointSummary = serde_json::from_str(&text)
         .map_err(|e| Error::system(format!("{}: {e}", path.display())))?;
-    let overrides: Vec<String> = v["overrides"]
-        .as_array()
-        .map(|a| {
-            a.iter()
-                .filter_map(|x| x.as_str().map(String::from))
-                .collect()
-        })
-        .unwrap_or_default();
-    if overrides != expected_overrides {
+    if v.overrides != expected_overrides {
         return Err(Error::system(format!(
-            "{}: a run with the settings {overrides:?}, not this point's {expected_overrides:?}",
-            path.display()
+            "{}: a run with the settings {:?}, not this point's {expected_overrides:?}",
+            path.display(),
+            v.overrides
         )));
     }
-    let f = |x: &Json| x.as_f64().unwrap_or(f64::NAN);
+    let f = |x: Option<f64>| x.unwrap_or(f64::NAN);
     let mut out = Vec::new();
     for s in setups {
         let mut row = Vec::new();
         for t in tasks {
-            let r = &v["results"][s][t];
-            if !r.is_object() {
+            let Some(TaskEntry::Stat(r)) = v.results.get(s).and_then(|r| r.get(t)) else {
                 return Err(Error::system(format!(
                     "{}: no results for setup {s}, {t}",
                     path.display()
                 )));
-            }
+            };
             row.push(Stat {
-                mean: f(&r["mean"]),
-                std: f(&r["std"]),
-                sem: f(&r["sem"]),
-                per_trial: r["per_trial"]
-                    .as_array()
-                    .map(|a| a.iter().map(f).collect())
-                    .unwrap_or_default(),
+                mean: f(r.mean),
+                std: f(r.std),
+                sem: f(r.sem),
+                per_trial: r.per_trial.iter().map(|&x| f(x)).collect(),
             });
         }
         out.push(row);
