@@ -41,8 +41,12 @@ sources, and checked by the tests below):
   venv, and the test command puts the venv's lib/ on LD_LIBRARY_PATH.
 """
 
+import json
 import math
 import pathlib
+import signal
+import subprocess
+import sys
 
 import pytest
 from fmpy import read_model_description
@@ -51,6 +55,7 @@ import pymaster
 import xcheck
 
 NS = 1_000_000_000
+ECOS_CHILD = pathlib.Path(__file__).with_name("ecos_child.py")
 
 
 def _types(sspf):
@@ -135,36 +140,20 @@ def run_libcosim(sspf, h, n_steps, columns, series=False):
 
 
 def run_ecos(sspf, h, n_steps, columns, tmp_path, rename=True):
-    """ecos: {"time", column: [...]} after init and after each step (see the module docs on parameter sets)."""
-    from ecospy.EcosSimulation import EcosSimulation
-    from ecospy.lib import EcosLib
-
-    EcosLib.set_log_level("err")
+    """ecos: {"time", column: [...]} after init and after each step (see the module docs on parameter sets), run in
+    a child process (ecos_child.py). The child may die of SIGSEGV at exit after printing its complete result: that
+    is oneTBB's race at exit (test_ecospy_exit_race.py), accepted here and only then."""
     types = _types(sspf)
     if rename:
         sspf = xcheck.rename_parameter_sets(sspf, pathlib.Path(tmp_path) / "ecos.ssp", "xcheck_initial")
-    sim = EcosSimulation(ssp_path=str(sspf), step_size=h)
-    try:
-        assert sim.init(parameter_set="xcheck_initial" if rename else None), "ecos init failed"
-        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
-        plan = [(c, c.replace(".", "::", 1), get[types[c][0]]) for c in columns]
-        out = {"time": []}
-        for c in columns:
-            out[c] = []
-
-        def sample():
-            out["time"].append(sim.get_time())
-            for c, ident, g in plan:
-                out[c].append(float(g(ident)))
-
-        sample()
-        for _ in range(n_steps):
-            sim.step()
-            sample()
-        sim.terminate()
-        return out
-    finally:
-        sim.free()
+    spec = {"ssp": str(sspf), "h": h, "n": n_steps, "parameter_set": "xcheck_initial" if rename else None,
+            "plan": [(c, c.replace(".", "::", 1), types[c][0]) for c in columns]}
+    p = subprocess.run([sys.executable, str(ECOS_CHILD)], input=json.dumps(spec), capture_output=True, text=True,
+                       timeout=600)
+    results = [line for line in p.stdout.splitlines() if line.startswith("RESULT ")]
+    assert len(results) == 1 and p.returncode in (0, -signal.SIGSEGV), \
+        f"ecos child: exit status {p.returncode}\nstdout:\n{p.stdout[-4000:]}\nstderr:\n{p.stderr[-4000:]}"
+    return json.loads(results[0][len("RESULT "):])
 
 
 def _ring_start(n, rounds):
