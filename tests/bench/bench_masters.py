@@ -54,6 +54,7 @@ import os
 import pathlib
 import re
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -245,7 +246,10 @@ def child_env():
 def bench_child(name, sspf, steps):
     p = subprocess.run([sys.executable, __file__, "--child", name, str(sspf), str(steps)], capture_output=True,
                        text=True, env=child_env(), timeout=1800)
-    if p.returncode != 0:
+    # ecospy's child may die at exit after printing its figure: oneTBB's race at exit
+    # (tests/python/test_ecospy_exit_race.py).
+    died_at_exit = name == "ecospy" and p.returncode in (-signal.SIGSEGV, -signal.SIGABRT) and p.stdout.strip()
+    if p.returncode != 0 and not died_at_exit:
         raise RuntimeError(f"{name} failed:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
     return float(p.stdout.strip().splitlines()[-1])
 
@@ -305,7 +309,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if a.child:
         name, sspf, steps = a.child
-        print(repr(CHILDREN[name](pathlib.Path(sspf), int(steps))))
+        print(repr(CHILDREN[name](pathlib.Path(sspf), int(steps))), flush=True)
         return None
 
     steps = max(a.steps, 20)

@@ -56,6 +56,8 @@ import xcheck
 
 NS = 1_000_000_000
 ECOS_CHILD = pathlib.Path(__file__).with_name("ecos_child.py")
+# A clean exit, or the two ends of oneTBB's race at exit (test_ecospy_exit_race.py).
+ECOS_EXIT_STATUSES = (0, -signal.SIGSEGV, -signal.SIGABRT)
 
 
 def _types(sspf):
@@ -141,8 +143,8 @@ def run_libcosim(sspf, h, n_steps, columns, series=False):
 
 def run_ecos(sspf, h, n_steps, columns, tmp_path, rename=True):
     """ecos: {"time", column: [...]} after init and after each step (see the module docs on parameter sets), run in
-    a child process (ecos_child.py). The child may die of SIGSEGV at exit after printing its complete result: that
-    is oneTBB's race at exit (test_ecospy_exit_race.py), accepted here and only then."""
+    a child process (ecos_child.py). The child may die of SIGSEGV or SIGABRT at exit after printing its complete
+    result: that is oneTBB's race at exit (test_ecospy_exit_race.py), accepted here and only then."""
     types = _types(sspf)
     if rename:
         sspf = xcheck.rename_parameter_sets(sspf, pathlib.Path(tmp_path) / "ecos.ssp", "xcheck_initial")
@@ -151,7 +153,7 @@ def run_ecos(sspf, h, n_steps, columns, tmp_path, rename=True):
     p = subprocess.run([sys.executable, str(ECOS_CHILD)], input=json.dumps(spec), capture_output=True, text=True,
                        timeout=600)
     results = [line for line in p.stdout.splitlines() if line.startswith("RESULT ")]
-    assert len(results) == 1 and p.returncode in (0, -signal.SIGSEGV), \
+    assert len(results) == 1 and p.returncode in ECOS_EXIT_STATUSES, \
         f"ecos child: exit status {p.returncode}\nstdout:\n{p.stdout[-4000:]}\nstderr:\n{p.stderr[-4000:]}"
     return json.loads(results[0][len("RESULT "):])
 
