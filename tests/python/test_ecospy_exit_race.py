@@ -8,7 +8,7 @@ them: now and then the process ends with glibc's "corrupted double-linked list" 
 libtcm's static hwloc topology destructor (libtcm and libhwloc unmapped under it), after everything was printed.
 What the core files showed is in docs/testing.md. This is why the tests run ecospy in child processes only
 (ecos_child.py). The test shows the race: in one of at most 20 runs the loader's debug output (`LD_DEBUG=files`)
-has TBB's dlclose after exit began calling destructors. It fails once oneTBB finishes (or skips) that work
+has TBB's dlclose after exit began calling destructors and before it called libtbb's. It fails once oneTBB finishes (or skips) that work
 before exit, and then the child processes can go."""
 
 import os
@@ -37,10 +37,12 @@ print("done", flush=True)
 
 
 def dlclose_after_exit_began(loader_log: str) -> list[str]:
-    """The files closed after the first destructor call of exit's _dl_fini, from LD_DEBUG=files output."""
+    """The files closed (LD_DEBUG=files output) after exit's _dl_fini called its first destructor and before it
+    called libtbb's own: so not by libtbb's destructor, by another thread while the main one runs _dl_fini."""
     lines = loader_log.splitlines()
-    first_fini = next((i for i, line in enumerate(lines) if "calling fini:" in line), len(lines))
-    return [line.split("closing file=", 1)[1] for line in lines[first_fini:] if "closing file=" in line]
+    first = next((i for i, line in enumerate(lines) if "calling fini:" in line), len(lines))
+    tbb = next((i for i, line in enumerate(lines) if "calling fini:" in line and "/libtbb.so" in line), len(lines))
+    return [line.split("closing file=", 1)[1] for line in lines[first:tbb] if "closing file=" in line]
 
 
 def test_ecospys_tbb_worker_dlcloses_while_the_process_exits(tmp_path):
@@ -55,3 +57,20 @@ def test_ecospys_tbb_worker_dlcloses_while_the_process_exits(tmp_path):
             break
     # TBB's own libraries, closed by its worker while the main thread runs the destructors of exit.
     assert any("libtbbmalloc" in c or "libtcm" in c for _, closed in outcomes for c in closed), outcomes
+
+
+def test_no_test_imports_ecospy_in_the_pytest_process():
+    """ecospy is imported only by its child scripts (ecos_child.py, or code passed to `python -c`), never by a
+    module pytest imports."""
+    import ast
+    import pathlib
+
+    found = []
+    for path in sorted(pathlib.Path(__file__).parent.glob("*.py")):
+        if path.name == "ecos_child.py":
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            found += [f"{path.name}:{node.lineno}: {n}" for n in names if n.split(".")[0] == "ecospy"]
+    assert not found, found
