@@ -7,9 +7,9 @@ releases TBB's resources (`private_worker::run` -> `__TBB_InitOnce::remove_ref` 
 them: now and then the process ends with glibc's "corrupted double-linked list" (SIGABRT) or with SIGSEGV in
 libtcm's static hwloc topology destructor (libtcm and libhwloc unmapped under it), after everything was printed.
 What the core files showed is in docs/testing.md. This is why the tests run ecospy in child processes only
-(ecos_child.py). The test shows the race: in one of at most 20 runs the loader's debug output (`LD_DEBUG=files`)
-has TBB's dlclose after exit began calling destructors and before it called libtbb's. It fails once oneTBB finishes (or skips) that work
-before exit, and then the child processes can go."""
+(ecos_child.py). The test shows the race: in one of at most 20 runs the loader's debug output
+(`LD_DEBUG=files`) has TBB's dlclose after exit began calling destructors and before it called libtbb's. It
+fails once oneTBB finishes (or skips) that work before exit, and then the child processes can go."""
 
 import os
 import subprocess
