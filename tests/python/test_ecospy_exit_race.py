@@ -7,7 +7,7 @@ releases TBB's resources (`private_worker::run` -> `__TBB_InitOnce::remove_ref` 
 them: now and then the process ends with glibc's "corrupted double-linked list" (SIGABRT) or with SIGSEGV in
 libtcm's static hwloc topology destructor (libtcm and libhwloc unmapped under it), after everything was printed.
 What the core files showed is in docs/testing.md. This is why the tests run ecospy in child processes only
-(ecos_child.py). The test shows the race: in one of at most 20 runs the loader's debug output
+(ecos_child.py). The test shows the race: in one of at most 40 runs the loader's debug output
 (`LD_DEBUG=files`) has TBB's dlclose after exit began calling destructors and before it called libtbb's. It
 fails once oneTBB finishes (or skips) that work before exit, and then the child processes can go."""
 
@@ -46,8 +46,9 @@ def dlclose_after_exit_began(loader_log: str) -> list[str]:
 
 
 def test_ecospys_tbb_worker_dlcloses_while_the_process_exits(tmp_path):
+    # About one child in four shows it here (12 runs of this test needed 1 to 8), so 40 leave no real chance to miss.
     outcomes = []
-    for _ in range(20):
+    for _ in range(40):
         p = subprocess.run([sys.executable, "-c", REPRO], capture_output=True, text=True, timeout=120, cwd=tmp_path,
                            env={**os.environ, "LD_DEBUG": "files"})
         assert p.stdout.splitlines()[:1] == ["done"], (p.returncode, p.stdout, p.stderr[-4000:])
