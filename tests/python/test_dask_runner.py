@@ -92,13 +92,6 @@ def assert_same(a: pathlib.Path, b: pathlib.Path):
     assert not differ, f"differ: {differ}"
 
 
-def one_error_line(p):
-    assert p.returncode == 1, p.stderr
-    lines = [l for l in p.stderr.splitlines() if l.strip()]
-    assert len(lines) == 1 and lines[0].startswith("error: "), p.stderr
-    return lines[0]
-
-
 def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -283,7 +276,7 @@ def test_installed_without_gos_fmi_on_the_workers_is_one_line(shared_cluster, wh
     out = tmp_path / "out"
     p = runner(wheel_python, client_dir, "--scheduler", shared_cluster.address, "--installed",
                "--retries", "0", "experiment", "wheeled", "--trials", "1", *SHORT, "--out", str(out))
-    line = one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert "gos-fmi is not installed on this worker" in line, line
     assert not out.exists()
 
@@ -313,7 +306,7 @@ def test_bad_input_is_one_line_and_exit_1(wheel_python, client_dir, tmp_path, wh
         where = ["--scheduler", f"tcp://127.0.0.1:{free_port()}", "--connect-timeout", "2"]
     t0 = time.monotonic()
     p = runner(wheel_python, client_dir, *where, *args, "--out", str(out))
-    line = one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert needle in line, line
     assert not out.exists(), "nothing may be written"
     assert not list(tmp_path.iterdir()), list(tmp_path.iterdir())

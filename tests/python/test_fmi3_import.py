@@ -28,13 +28,6 @@ def _start_args(values):
     return [a for k, v in values.items() for a in ("--start-value", f"{k}={str(v).lower()}")]
 
 
-def _one_error_line(p):
-    lines = [l for l in p.stderr.splitlines() if l.strip()]
-    assert p.returncode == 1, (p.returncode, p.stderr)
-    assert len(lines) == 1 and lines[0].startswith("error: "), p.stderr
-    return lines[0]
-
-
 def test_every_type_and_array_as_fmpy(tmp_path):
     """Every output of AllTypes3 (Float32/64, Int8..UInt64, Boolean, Enumeration, a vector, a 2x3 matrix, an
     array sized by the structural parameter n_dyn): the same columns as fmpy's (arrays split row-major as
@@ -67,7 +60,7 @@ def test_changing_a_structural_parameter_is_refused(tmp_path):
     fmu = xcheck.test_fmu3("AllTypes3")
     p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", *_start_args({**FIT, "n_dyn": 2})],
                           check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert "n_dyn" in line and "structural parameter" in line, line
 
 
@@ -91,7 +84,7 @@ def test_discard_ends_the_run_as_fmpy(tmp_path):
     with pytest.raises(FMICallException, match="fmi3DoStep failed with status 2"):
         simulate_fmu(str(fmu))
     p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "d.csv", "-q"], check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert "Discard3: fmi3DoStep returned fmi3Discard at t = 0.5" in line, line
     ours = xcheck.read_csv(tmp_path / "d.csv")
     theirs = xcheck.flat_columns(simulate_fmu(str(fmu), stop_time=0.5))
@@ -105,7 +98,7 @@ def test_discard_ends_the_run_as_fmpy(tmp_path):
 def test_clock_is_refused_at_load(tmp_path):
     """Clock3 declares a Clock (FMI 3.0 section 2.4.7.5): one line naming the feature, the file and line."""
     p = xcheck.run_master(["simulate", xcheck.test_fmu3("Clock3"), "-o", tmp_path / "c.csv"], check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert re.search(r"Clock3\.fmu/modelDescription\.xml:\d+: variable tick: Clock variables are not supported",
                      line), line
     assert not (tmp_path / "c.csv").exists()
@@ -120,7 +113,7 @@ def test_model_exchange_or_scheduled_execution_only_is_refused(tmp_path, interfa
     fmu = _with_xml(xcheck.test_fmu3("Discard3"), tmp_path / "Other.fmu",
                     lambda t: re.sub(r"<CoSimulation [^>]*/>", interface, t))
     p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "o.csv"], check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert "Other.fmu/modelDescription.xml:" in line and feature in line, line
 
 
@@ -159,7 +152,7 @@ def test_malformed_description_is_one_line(tmp_path, case, edit, needle, message
     with zipfile.ZipFile(fmu) as z:
         line_no = _line_of(z.read("modelDescription.xml").decode(), needle)
     p = xcheck.run_master(["info", fmu], check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert f"Bad.fmu/modelDescription.xml:{line_no}:" in line and message in line, (case, line)
 
 
@@ -178,7 +171,7 @@ def test_binary_lacking_a_function_is_one_line(tmp_path):
             data = so.read_bytes() if item.filename.endswith(".so") else zin.read(item)
             zout.writestr(item, data)
     p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "l.csv"], check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert "Lacking.fmu" in line and "binaries/x86_64-linux/AllTypes3.so" in line and "fmi3" in line, line
 
 

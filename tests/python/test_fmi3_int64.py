@@ -34,13 +34,6 @@ def _text_rows(path):
     return {h: [r[j] for r in rows[1:]] for j, h in enumerate(rows[0])}
 
 
-def _one_error_line(p):
-    lines = [l for l in p.stderr.splitlines() if l.strip()]
-    assert p.returncode == 1, (p.returncode, p.stderr)
-    assert len(lines) == 1 and lines[0].startswith("error: "), p.stderr
-    return lines[0]
-
-
 def test_extremes_are_recorded_exactly_as_fmpy(tmp_path):
     """Every integer output of AllTypes3 equals fmpy's at every step, digit for digit, with the 64-bit inputs at
     the ends of their ranges; fmpy's columns have their FMI 3.0 types (int64, uint64, uint32), and the
@@ -80,7 +73,7 @@ def test_a_value_outside_its_type_is_one_error_naming_it(tmp_path):
                             ("u_UInt32", -1, "UInt32")):
         p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", *_start_args({name: value})],
                               check=False)
-        line = _one_error_line(p)
+        line = xcheck.one_error_line(p)
         assert line.endswith(f"AllTypes3: {value} does not fit the {ty} variable {name} at t = 0"), line
 
 
@@ -148,6 +141,6 @@ def test_an_int64_that_does_not_fit_an_fmi2_integer_is_an_error_at_its_step(tmp_
                   [("a", "y_Int64", "p", "k")])
     p = xcheck.run_master(["simulate", ssp, "-o", tmp_path / "n.csv", "--record", "a.y_Int64,p.k_out"],
                           check=False)
-    line = _one_error_line(p)
+    line = xcheck.one_error_line(p)
     assert line.endswith("p: 2147483648 does not fit the 32-bit FMI 2.0 Integer variable k at t = 0.1"), line
     assert _text_rows(tmp_path / "n.csv")["a.y_Int64"] == ["0", "2147483648"]

@@ -102,6 +102,14 @@ def _number(text):
     return float(t)
 
 
+def one_error_line(p):
+    """The one `error:` line of a run that failed with exit status 1 (the master's promise for bad input)."""
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    assert p.returncode == 1, (p.returncode, p.stderr)
+    assert len(lines) == 1 and lines[0].startswith("error: "), p.stderr
+    return lines[0]
+
+
 def master_simulate(target, out_csv, *extra, **kw):
     """`master simulate TARGET --output OUT ...` and the CSV it wrote."""
     run_master(["simulate", target, "--output", out_csv, *extra], **kw)
