@@ -60,6 +60,20 @@ const C_FMUS_ME: CFmus = CFmus {
     ],
 };
 
+/// The FMI 3.0 Model Exchange faces of some of them (`target/fmu3-me-test`): the same model
+/// code behind `fmume3.c`, checking the FMI 3.0 ME state machine.
+const C_FMUS_ME3: CFmus = CFmus {
+    src: "test_fmu_me_c",
+    common: "fmume3",
+    out: "fmu3-me-test",
+    platform: "x86_64-linux",
+    fmus: &[
+        ("Decay3", "decay"),
+        ("BouncingBall3", "bouncing"),
+        ("Sampled3", "sampled"),
+    ],
+};
+
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
@@ -253,6 +267,7 @@ fn fmus(check: bool, channels: Option<&str>) -> Result<Vec<PathBuf>> {
     ssp(&target_dir().join("fmu3"), &target_dir().join("ssp3"))?;
     written.extend(c_fmus(&C_FMUS3)?);
     written.extend(c_fmus(&C_FMUS_ME)?);
+    written.extend(c_fmus(&C_FMUS_ME3)?);
     Ok(written)
 }
 
@@ -833,7 +848,8 @@ enum Cmd {
     /// Only the C test FMUs of FMI 3.0 into target/fmu3-test/<id>.fmu (seconds; `fmus` builds
     /// them too)
     Fmus3C,
-    /// Only the C Model Exchange test FMUs (FMI 2.0) into target/fmu-me-test/<id>.fmu
+    /// Only the C Model Exchange test FMUs: FMI 2.0 into target/fmu-me-test/<id>.fmu, FMI 3.0
+    /// into target/fmu3-me-test/<id>3.fmu
     FmusMeC,
     /// Build the FMUs and rewrite modelDescription/*.xml from the binaries (commit them)
     UpdateDescriptions,
@@ -875,7 +891,7 @@ fn main() -> Result<()> {
     match <Cmd as clap::Parser>::parse() {
         Cmd::Fmus { channels, .. } => fmus(true, channels.as_deref()).map(|_| ()),
         Cmd::Fmus3C => c_fmus(&C_FMUS3).map(|_| ()),
-        Cmd::FmusMeC => c_fmus(&C_FMUS_ME).map(|_| ()),
+        Cmd::FmusMeC => c_fmus(&C_FMUS_ME).and(c_fmus(&C_FMUS_ME3)).map(|_| ()),
         Cmd::UpdateDescriptions => fmus(false, None).map(|_| ()),
         Cmd::Ssp => ssp(&target_dir().join("fmu"), &target_dir().join("ssp")),
         Cmd::Dist => {
