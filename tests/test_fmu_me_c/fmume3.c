@@ -384,3 +384,76 @@ FMI3_EXPORT fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance c, size_t *n
     *n = MODEL_NX;
     return fmi3OK;
 }
+
+static fmi3Status unsupported(fmi3Instance c, const char *fn) {
+    if (!allowed(c, fn, M_ANY)) return fmi3Error;
+    log3(c, fmi3Error, "%s: not supported by this Model Exchange FMU%s", fn, "");
+    return fmi3Error;
+}
+
+/* The rest of the common API (FMI 3.0 section 2.3), declared by the header: not supported. */
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#define UNSUPPORTED(NAME, ...)                                                                  \
+    FMI3_EXPORT fmi3Status NAME(fmi3Instance c, __VA_ARGS__) { return unsupported(c, #NAME); }
+UNSUPPORTED(fmi3GetClock, const fmi3ValueReference vr[], size_t n, fmi3Clock v[])
+UNSUPPORTED(fmi3SetClock, const fmi3ValueReference vr[], size_t n, const fmi3Clock v[])
+UNSUPPORTED(fmi3GetNumberOfVariableDependencies, fmi3ValueReference vr, size_t *n)
+UNSUPPORTED(fmi3GetVariableDependencies, fmi3ValueReference dep, size_t ei[],
+            fmi3ValueReference ind[], size_t eii[], fmi3DependencyKind k[], size_t n)
+UNSUPPORTED(fmi3GetDirectionalDerivative, const fmi3ValueReference u[], size_t nu,
+            const fmi3ValueReference k[], size_t nk, const fmi3Float64 s[], size_t ns,
+            fmi3Float64 out[], size_t no)
+UNSUPPORTED(fmi3GetAdjointDerivative, const fmi3ValueReference u[], size_t nu,
+            const fmi3ValueReference k[], size_t nk, const fmi3Float64 s[], size_t ns,
+            fmi3Float64 out[], size_t no)
+UNSUPPORTED(fmi3GetIntervalDecimal, const fmi3ValueReference vr[], size_t n, fmi3Float64 i[],
+            fmi3IntervalQualifier q[])
+UNSUPPORTED(fmi3GetIntervalFraction, const fmi3ValueReference vr[], size_t n, fmi3UInt64 i[],
+            fmi3UInt64 r[], fmi3IntervalQualifier q[])
+UNSUPPORTED(fmi3GetShiftDecimal, const fmi3ValueReference vr[], size_t n, fmi3Float64 s[])
+UNSUPPORTED(fmi3GetShiftFraction, const fmi3ValueReference vr[], size_t n, fmi3UInt64 s[],
+            fmi3UInt64 r[])
+UNSUPPORTED(fmi3SetIntervalDecimal, const fmi3ValueReference vr[], size_t n,
+            const fmi3Float64 i[])
+UNSUPPORTED(fmi3SetIntervalFraction, const fmi3ValueReference vr[], size_t n,
+            const fmi3UInt64 i[], const fmi3UInt64 r[])
+UNSUPPORTED(fmi3SetShiftDecimal, const fmi3ValueReference vr[], size_t n, const fmi3Float64 s[])
+UNSUPPORTED(fmi3SetShiftFraction, const fmi3ValueReference vr[], size_t n, const fmi3UInt64 s[],
+            const fmi3UInt64 r[])
+UNSUPPORTED(fmi3ActivateModelPartition, fmi3ValueReference clock, fmi3Float64 t)
+
+#define UNSUPPORTED0(NAME)                                                                      \
+    FMI3_EXPORT fmi3Status NAME(fmi3Instance c) { return unsupported(c, #NAME); }
+UNSUPPORTED0(fmi3EnterConfigurationMode)
+UNSUPPORTED0(fmi3ExitConfigurationMode)
+UNSUPPORTED0(fmi3EvaluateDiscreteStates)
+
+/* Co-Simulation and Scheduled Execution (sections 4 and 5): exported because the header
+ * declares them (fmpy resolves every function), never instantiated. */
+UNSUPPORTED0(fmi3EnterStepMode)
+UNSUPPORTED(fmi3GetOutputDerivatives, const fmi3ValueReference vr[], size_t n,
+            const fmi3Int32 orders[], fmi3Float64 v[], size_t nv)
+UNSUPPORTED(fmi3DoStep, fmi3Float64 t, fmi3Float64 h, fmi3Boolean no_prior, fmi3Boolean *event,
+            fmi3Boolean *terminate, fmi3Boolean *early, fmi3Float64 *last)
+
+FMI3_EXPORT fmi3Instance fmi3InstantiateCoSimulation(
+    fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible,
+    fmi3Boolean logging, fmi3Boolean event_mode, fmi3Boolean early,
+    const fmi3ValueReference req[], size_t n_req, fmi3InstanceEnvironment env,
+    fmi3LogMessageCallback logger, fmi3IntermediateUpdateCallback update) {
+    Inst3 tmp = {.log = logger, .env = env};
+    log3(&tmp, fmi3Error, "fmi3InstantiateCoSimulation: %s: a Model Exchange only FMU%s",
+         name ? name : "", "");
+    return NULL;
+}
+
+FMI3_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(
+    fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible,
+    fmi3Boolean logging, fmi3InstanceEnvironment env, fmi3LogMessageCallback logger,
+    fmi3ClockUpdateCallback clock, fmi3LockPreemptionCallback lock,
+    fmi3UnlockPreemptionCallback unlock) {
+    Inst3 tmp = {.log = logger, .env = env};
+    log3(&tmp, fmi3Error, "fmi3InstantiateScheduledExecution: %s: a Model Exchange only FMU%s",
+         name ? name : "", "");
+    return NULL;
+}
