@@ -125,6 +125,8 @@ pub enum TerminatedBy {
     Fmi3DoStep = 1,
     Fmi2NewDiscreteStates = 2,
     Fmi2CompletedIntegratorStep = 3,
+    Fmi3UpdateDiscreteStates = 4,
+    Fmi3CompletedIntegratorStep = 5,
 }
 
 impl TerminatedBy {
@@ -138,6 +140,12 @@ impl TerminatedBy {
             TerminatedBy::Fmi2CompletedIntegratorStep => {
                 "fmi2CompletedIntegratorStep returned terminateSimulation = true"
             }
+            TerminatedBy::Fmi3UpdateDiscreteStates => {
+                "fmi3UpdateDiscreteStates returned terminateSimulation = true"
+            }
+            TerminatedBy::Fmi3CompletedIntegratorStep => {
+                "fmi3CompletedIntegratorStep returned terminateSimulation = true"
+            }
         }
     }
 
@@ -147,6 +155,8 @@ impl TerminatedBy {
             1 => TerminatedBy::Fmi3DoStep,
             2 => TerminatedBy::Fmi2NewDiscreteStates,
             3 => TerminatedBy::Fmi2CompletedIntegratorStep,
+            4 => TerminatedBy::Fmi3UpdateDiscreteStates,
+            5 => TerminatedBy::Fmi3CompletedIntegratorStep,
             _ => TerminatedBy::Fmi2DoStep,
         }
     }

@@ -58,7 +58,7 @@ pub struct Instance {
     claimed: Option<crate::isolate::Claim>,
     /// FMI 3.0 (in-process): its functions and experiment; `None` for FMI 2.0.
     v3: Option<Box<v3::V3>>,
-    /// FMI 2.0 Model Exchange: the integrator; `None` for Co-Simulation.
+    /// Model Exchange (FMI 2.0 or 3.0): the integrator; `None` for Co-Simulation.
     me: Option<Box<me::Me>>,
     /// FMI 2.0 Integers of the current call as `fmi2Integer` (reused: no allocation once warm).
     ints: Vec<i32>,
@@ -125,20 +125,25 @@ impl Fmu {
         ))
     }
 
-    /// A Model Exchange instance (`fmi2Instantiate` with fmi2ModelExchange) that steps like
-    /// a Co-Simulation one: [`Instance::do_step`] integrates with `opts.solver`.
+    /// A Model Exchange instance (`fmi2Instantiate` with fmi2ModelExchange, or
+    /// `fmi3InstantiateModelExchange`) that steps like a Co-Simulation one: [`Instance::do_step`] integrates with `opts.solver`.
     pub fn instantiate_me(
         self: &Arc<Self>,
         name: &str,
         log_level: LogLevel,
         opts: MeOptions,
     ) -> Result<Instance> {
+        if let Some(f) = self.fns_me3 {
+            let mut inst =
+                Instance::new3_me(self.clone(), name, &self.md.guid.clone(), log_level, &f)?;
+            inst.attach_me(me::MeCalls::fmi3(f), opts);
+            return Ok(inst);
+        }
         let Some(f) = self.fns_me else {
             return Err(Error::system(format!(
                 "{}: {name}: not a Model Exchange FMU{}",
                 self.path.display(),
                 match &self.md.model_exchange {
-                    _ if self.is_fmi3() => " (FMI 3.0 Model Exchange is not supported)",
                     None => " (no <ModelExchange> element)",
                     Some(m) if m.model_identifier != self.md.co_simulation.model_identifier =>
                         " (its <ModelExchange> modelIdentifier differs from <CoSimulation>'s: not supported)",
@@ -153,6 +158,7 @@ impl Fmu {
             log_level,
             FMI2_MODEL_EXCHANGE,
         )?;
+        let f = me::MeCalls::fmi2(f);
         inst.attach_me(f, opts);
         Ok(inst)
     }
@@ -179,14 +185,14 @@ macro_rules! check {
 
 impl Instance {
     fn new(fmu: Arc<Fmu>, name: &str, guid: &str, level: LogLevel) -> Result<Instance> {
-        if fmu.is_fmi3() {
-            return Instance::new3(fmu, name, guid, level);
-        }
         if !fmu.md.has_co_simulation {
             return Err(Error::system(format!(
                 "{}: {name}: no <CoSimulation> element: a Model Exchange only FMU (run it as ModelExchange)",
                 fmu.path.display()
             )));
+        }
+        if fmu.is_fmi3() {
+            return Instance::new3(fmu, name, guid, level);
         }
         Instance::new_as(fmu, name, guid, level, FMI2_CO_SIMULATION)
     }
@@ -441,10 +447,10 @@ impl Instance {
         if let Some(r) = self.remote.as_deref_mut() {
             return r.set_real(vrs, values);
         }
+        self.me_values_set();
         if self.v3.is_some() {
             return self.set_real3(vrs, values);
         }
-        self.me_values_set();
         // SAFETY: slices of equal length.
         let s =
             unsafe { (self.fmu.fns().set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -559,10 +565,10 @@ impl Instance {
         if let Some(r) = self.remote.as_deref_mut() {
             return r.set_boolean(vrs, values);
         }
+        self.me_values_set();
         if self.v3.is_some() {
             return self.set_boolean3(vrs, values);
         }
-        self.me_values_set();
         // SAFETY: slices of equal length.
         let s = unsafe {
             (self.fmu.fns().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
@@ -594,10 +600,10 @@ impl Instance {
         if let Some(r) = self.remote.as_deref_mut() {
             return r.set_string(vrs, values);
         }
+        self.me_values_set();
         if self.v3.is_some() {
             return self.set_string3(vrs, values);
         }
-        self.me_values_set();
         let owned: Vec<CString> = values
             .iter()
             .map(|v| {
@@ -637,11 +643,11 @@ impl Instance {
                 }
             };
         }
-        if self.v3.is_some() {
-            return self.do_step3(t, h);
-        }
         if self.me.is_some() {
             return self.do_step_me(t, h);
+        }
+        if self.v3.is_some() {
+            return self.do_step3(t, h);
         }
         let commit = if self.may_restore {
             FMI2_FALSE
@@ -728,9 +734,9 @@ impl Instance {
             // SAFETY: valid component.
             let s = unsafe { (self.fmu.fns().reset)(self.c) };
             check!(self, "fmi2Reset", s);
-            if let Some(me) = self.me.as_deref_mut() {
-                me.reset();
-            }
+        }
+        if let Some(me) = self.me.as_deref_mut() {
+            me.reset();
         }
         self.initialized = false;
         self.terminated = false;
@@ -840,7 +846,9 @@ impl Instance {
             return r.state_bytes(Op::Serialize, Some(state.ptr as usize as u64));
         }
         if self.v3.is_some() {
-            return self.serialize_fmu_state3(state);
+            let mut buf = self.serialize_fmu_state3(state)?;
+            self.append_me_mark(&mut buf, state);
+            return Ok(buf);
         }
         let size_f = self
             .fmu
@@ -860,11 +868,15 @@ impl Instance {
         // SAFETY: buffer of the announced size.
         let s = unsafe { ser_f(self.c, state.ptr, buf.as_mut_ptr() as *mut Fmi2Byte, size) };
         check!(self, "fmi2SerializeFMUstate", s);
+        self.append_me_mark(&mut buf, state);
+        Ok(buf)
+    }
+
+    /// Model Exchange: the integration's mark travels with the FMU's bytes.
+    fn append_me_mark(&self, buf: &mut Vec<u8>, state: &FmuState) {
         if self.me.is_some() {
-            // The integration's mark travels with the FMU's bytes.
             buf.extend_from_slice(&state.me.unwrap_or_default().to_bytes());
         }
-        Ok(buf)
     }
 
     /// `fmi2DeSerializeFMUstate`: a new state owned by the FMU.
@@ -877,14 +889,6 @@ impl Instance {
                 me: None,
             });
         }
-        if self.v3.is_some() {
-            return self.deserialize_fmu_state3(bytes);
-        }
-        let f = self
-            .fmu
-            .fns()
-            .de_serialize_fmu_state
-            .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
         let (bytes, mark) = match self.me.is_some() {
             true if bytes.len() >= me::MeMark::BYTES => {
                 let (fmu, tail) = bytes.split_at(bytes.len() - me::MeMark::BYTES);
@@ -892,6 +896,16 @@ impl Instance {
             }
             _ => (bytes, None),
         };
+        if self.v3.is_some() {
+            let mut state = self.deserialize_fmu_state3(bytes)?;
+            state.me = mark;
+            return Ok(state);
+        }
+        let f = self
+            .fmu
+            .fns()
+            .de_serialize_fmu_state
+            .ok_or_else(|| self.missing("fmi2DeSerializeFMUstate"))?;
         let mut ptr: Fmi2FmuState = std::ptr::null_mut();
         self.may_restore = true;
         // SAFETY: buffer and length match.

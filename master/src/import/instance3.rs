@@ -7,7 +7,7 @@
 //! are set whole: an array of which only some elements are set is read first, so the others
 //! keep their values.
 
-use super::super::functions3::Fmi3Functions;
+use super::super::functions3::{Fmi3Functions, Fmi3MeFunctions};
 use super::super::logger::{gos_master_logger3, lossy, LogLevel};
 use super::super::model_description3::{hex_decode, hex_encode};
 use super::{Fmu, FmuState, Instance, LogSink};
@@ -98,6 +98,73 @@ impl Instance {
         token: &str,
         level: LogLevel,
     ) -> Result<Instance> {
+        let f = fmu
+            .fns3()
+            .expect("an FMI 3.0 FMU")
+            .instantiate_co_simulation;
+        Instance::instantiate3(
+            fmu,
+            name,
+            token,
+            level,
+            "fmi3InstantiateCoSimulation",
+            // SAFETY: NUL-terminated strings; the environment outlives the instance.
+            |n, t, r, logging, env| unsafe {
+                f(
+                    n,
+                    t,
+                    r,
+                    0,
+                    logging,
+                    0,
+                    0,
+                    std::ptr::null(),
+                    0,
+                    env,
+                    Some(gos_master_logger3),
+                    None,
+                )
+            },
+        )
+    }
+
+    /// `fmi3InstantiateModelExchange` (FMI 3.0 section 3.2.1).
+    pub(super) fn new3_me(
+        fmu: Arc<Fmu>,
+        name: &str,
+        token: &str,
+        level: LogLevel,
+        me: &Fmi3MeFunctions,
+    ) -> Result<Instance> {
+        let f = me.instantiate_model_exchange;
+        Instance::instantiate3(
+            fmu,
+            name,
+            token,
+            level,
+            "fmi3InstantiateModelExchange",
+            // SAFETY: NUL-terminated strings; the environment outlives the instance.
+            |n, t, r, logging, env| unsafe {
+                f(n, t, r, 0, logging, env, Some(gos_master_logger3))
+            },
+        )
+    }
+
+    /// An FMI 3.0 instance made by `make(name, token, resource path, loggingOn, environment)`.
+    fn instantiate3(
+        fmu: Arc<Fmu>,
+        name: &str,
+        token: &str,
+        level: LogLevel,
+        function: &'static str,
+        make: impl FnOnce(
+            *const std::ffi::c_char,
+            *const std::ffi::c_char,
+            *const std::ffi::c_char,
+            u8,
+            *mut c_void,
+        ) -> *mut c_void,
+    ) -> Result<Instance> {
         let fns = *fmu.fns3().expect("an FMI 3.0 FMU");
         let mut log = LogSink::new(name, level);
         log.fmi3 = true;
@@ -105,27 +172,18 @@ impl Instance {
         let ctoken =
             CString::new(token).map_err(|_| Error::system("instantiation token contains NUL"))?;
         let verbose = level == LogLevel::Verbose;
-        // SAFETY: NUL-terminated strings; the sink outlives the instance (dropped after it).
-        let c = unsafe {
-            (fns.instantiate_co_simulation)(
-                cname.as_ptr(),
-                ctoken.as_ptr(),
-                fmu.resource_path.as_ptr(),
-                0,
-                verbose as u8,
-                0,
-                0,
-                std::ptr::null(),
-                0,
-                &*log as *const LogSink as *mut c_void,
-                Some(gos_master_logger3),
-                None,
-            )
-        };
+        // The sink outlives the instance (dropped after it).
+        let c = make(
+            cname.as_ptr(),
+            ctoken.as_ptr(),
+            fmu.resource_path.as_ptr(),
+            verbose as u8,
+            &*log as *const LogSink as *mut c_void,
+        );
         if c.is_null() {
             return Err(Error::Fmi {
                 instance: name.to_string(),
-                function: "fmi3InstantiateCoSimulation",
+                function,
                 time: 0.0,
                 status: Fmi2Status::Error,
                 messages: {
@@ -235,6 +293,10 @@ impl Instance {
         let s = unsafe { f(self.c) };
         self.initialized = true;
         check3!(self, "fmi3ExitInitializationMode", s);
+        if self.me.is_some() {
+            // FMI 3.0 section 3.2.1: Model Exchange goes on in Event Mode.
+            self.me_after_initialization()?;
+        }
         Ok(())
     }
 
@@ -619,6 +681,7 @@ impl Instance {
     /// [`Instance::set_real`] of prepared references.
     #[inline]
     pub fn set_reals(&mut self, p: &PreparedReals, values: &[f64]) -> Result<()> {
+        self.me_values_set();
         match &p.native {
             Some(refs) if values.len() == refs.len() => {
                 let f = self.f3().set_float64;
@@ -941,7 +1004,7 @@ impl Instance {
         Ok(FmuState {
             ptr,
             owner: self.owner_id(),
-            me: None,
+            me: self.me_mark(),
         })
     }
 
@@ -951,6 +1014,9 @@ impl Instance {
         // SAFETY: a state of this instance.
         let s = unsafe { f(self.c, state.ptr) };
         check3!(self, "fmi3SetFMUState", s);
+        if self.me.is_some() {
+            self.me_restored(state.me)?;
+        }
         Ok(())
     }
 

@@ -7,6 +7,7 @@
 use super::{Instance, Result};
 use crate::error::{Error, TerminatedBy};
 use crate::import::functions::Fmi2MeFunctions;
+use crate::import::functions3::Fmi3MeFunctions;
 use diffsol::error::OdeSolverError;
 use diffsol::{
     BdfState, DiffsolError, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
@@ -91,11 +92,233 @@ impl Default for MeOptions {
     }
 }
 
+/// The Model Exchange calls of one FMI version (FMI 2.0 section 3.2, FMI 3.0 section 3.2),
+/// behind which the one integrator below works. The vector, time and mode calls have the
+/// same C signatures in both versions; the event iteration's and the completed step's differ.
+#[derive(Clone, Copy)]
+pub(super) struct MeCalls {
+    enter_event_mode: me2::EnterEventModeFn,
+    enter_continuous_time_mode: me2::EnterContinuousTimeModeFn,
+    set_time: me2::SetTimeFn,
+    set_continuous_states: me2::SetContinuousStatesFn,
+    get_derivatives: me2::GetVectorFn,
+    get_event_indicators: me2::GetVectorFn,
+    get_continuous_states: me2::GetVectorFn,
+    get_nominals_of_continuous_states: me2::GetVectorFn,
+    version: MeVersion,
+    names: &'static MeNames,
+}
+
+#[derive(Clone, Copy)]
+enum MeVersion {
+    Fmi2 {
+        new_discrete_states: me2::NewDiscreteStatesFn,
+        completed_integrator_step: me2::CompletedIntegratorStepFn,
+    },
+    Fmi3 {
+        update_discrete_states: fmi2_abi::fmi3::functions::UpdateDiscreteStatesFn,
+        completed_integrator_step: fmi2_abi::fmi3::functions::CompletedIntegratorStepFn,
+        counts: [(
+            fmi2_abi::fmi3::functions::GetNumberOfContinuousStatesFn,
+            &'static str,
+        ); 2],
+    },
+}
+
+/// The names of a version's calls (for errors) and how its terminateSimulation is reported.
+struct MeNames {
+    enter_event_mode: &'static str,
+    new_discrete_states: &'static str,
+    enter_continuous_time_mode: &'static str,
+    completed_integrator_step: &'static str,
+    set_time: &'static str,
+    set_continuous_states: &'static str,
+    get_derivatives: &'static str,
+    get_event_indicators: &'static str,
+    get_continuous_states: &'static str,
+    get_nominals_of_continuous_states: &'static str,
+    terminated_in_event: TerminatedBy,
+    terminated_in_step: TerminatedBy,
+}
+
+const NAMES2: MeNames = MeNames {
+    enter_event_mode: "fmi2EnterEventMode",
+    new_discrete_states: "fmi2NewDiscreteStates",
+    enter_continuous_time_mode: "fmi2EnterContinuousTimeMode",
+    completed_integrator_step: "fmi2CompletedIntegratorStep",
+    set_time: "fmi2SetTime",
+    set_continuous_states: "fmi2SetContinuousStates",
+    get_derivatives: "fmi2GetDerivatives",
+    get_event_indicators: "fmi2GetEventIndicators",
+    get_continuous_states: "fmi2GetContinuousStates",
+    get_nominals_of_continuous_states: "fmi2GetNominalsOfContinuousStates",
+    terminated_in_event: TerminatedBy::Fmi2NewDiscreteStates,
+    terminated_in_step: TerminatedBy::Fmi2CompletedIntegratorStep,
+};
+
+const NAMES3: MeNames = MeNames {
+    enter_event_mode: "fmi3EnterEventMode",
+    new_discrete_states: "fmi3UpdateDiscreteStates",
+    enter_continuous_time_mode: "fmi3EnterContinuousTimeMode",
+    completed_integrator_step: "fmi3CompletedIntegratorStep",
+    set_time: "fmi3SetTime",
+    set_continuous_states: "fmi3SetContinuousStates",
+    get_derivatives: "fmi3GetContinuousStateDerivatives",
+    get_event_indicators: "fmi3GetEventIndicators",
+    get_continuous_states: "fmi3GetContinuousStates",
+    get_nominals_of_continuous_states: "fmi3GetNominalsOfContinuousStates",
+    terminated_in_event: TerminatedBy::Fmi3UpdateDiscreteStates,
+    terminated_in_step: TerminatedBy::Fmi3CompletedIntegratorStep,
+};
+
+/// What one call of the event iteration reported (`fmi2EventInfo`, or the out arguments of
+/// `fmi3UpdateDiscreteStates`). The solver restarts after every event, so the nominals and
+/// values of the states are read anew whether or not they changed.
+#[derive(Clone, Copy, Default)]
+struct Discrete {
+    needed: bool,
+    terminate: bool,
+    next: Option<f64>,
+}
+
+impl MeCalls {
+    /// The FMI 2.0 calls.
+    pub(super) fn fmi2(f: Fmi2MeFunctions) -> MeCalls {
+        MeCalls {
+            enter_event_mode: f.enter_event_mode,
+            enter_continuous_time_mode: f.enter_continuous_time_mode,
+            set_time: f.set_time,
+            set_continuous_states: f.set_continuous_states,
+            get_derivatives: f.get_derivatives,
+            get_event_indicators: f.get_event_indicators,
+            get_continuous_states: f.get_continuous_states,
+            get_nominals_of_continuous_states: f.get_nominals_of_continuous_states,
+            version: MeVersion::Fmi2 {
+                new_discrete_states: f.new_discrete_states,
+                completed_integrator_step: f.completed_integrator_step,
+            },
+            names: &NAMES2,
+        }
+    }
+
+    /// The FMI 3.0 calls.
+    pub(super) fn fmi3(f: Fmi3MeFunctions) -> MeCalls {
+        MeCalls {
+            enter_event_mode: f.enter_event_mode,
+            enter_continuous_time_mode: f.enter_continuous_time_mode,
+            set_time: f.set_time,
+            set_continuous_states: f.set_continuous_states,
+            get_derivatives: f.get_continuous_state_derivatives,
+            get_event_indicators: f.get_event_indicators,
+            get_continuous_states: f.get_continuous_states,
+            get_nominals_of_continuous_states: f.get_nominals_of_continuous_states,
+            version: MeVersion::Fmi3 {
+                update_discrete_states: f.update_discrete_states,
+                completed_integrator_step: f.completed_integrator_step,
+                counts: [
+                    (
+                        f.get_number_of_continuous_states,
+                        "fmi3GetNumberOfContinuousStates",
+                    ),
+                    (
+                        f.get_number_of_event_indicators,
+                        "fmi3GetNumberOfEventIndicators",
+                    ),
+                ],
+            },
+            names: &NAMES3,
+        }
+    }
+
+    /// `fmi2NewDiscreteStates` or `fmi3UpdateDiscreteStates`.
+    ///
+    /// # Safety
+    /// `c` is a valid instance of this version in Event Mode.
+    unsafe fn update_discrete_states(&self, c: Fmi2Component) -> (RawStatus, Discrete) {
+        match self.version {
+            MeVersion::Fmi2 {
+                new_discrete_states,
+                ..
+            } => {
+                let mut info = Fmi2EventInfo::default();
+                let s = new_discrete_states(c, &mut info);
+                let d = Discrete {
+                    needed: info.new_discrete_states_needed != FMI2_FALSE,
+                    terminate: info.terminate_simulation != FMI2_FALSE,
+                    next: (info.next_event_time_defined != FMI2_FALSE)
+                        .then_some(info.next_event_time),
+                };
+                (s, d)
+            }
+            MeVersion::Fmi3 {
+                update_discrete_states,
+                ..
+            } => {
+                let (mut needed, mut terminate, mut nominals, mut values, mut defined) =
+                    (0u8, 0u8, 0u8, 0u8, 0u8);
+                let mut next = 0.0;
+                let s = update_discrete_states(
+                    c,
+                    &mut needed,
+                    &mut terminate,
+                    &mut nominals,
+                    &mut values,
+                    &mut defined,
+                    &mut next,
+                );
+                let d = Discrete {
+                    needed: needed != 0,
+                    terminate: terminate != 0,
+                    next: (defined != 0).then_some(next),
+                };
+                (s, d)
+            }
+        }
+    }
+
+    /// `fmi2CompletedIntegratorStep` or `fmi3CompletedIntegratorStep`: status, enterEventMode,
+    /// terminateSimulation.
+    ///
+    /// # Safety
+    /// `c` is a valid instance of this version in Continuous-Time Mode.
+    unsafe fn completed_integrator_step(
+        &self,
+        c: Fmi2Component,
+        no_prior: bool,
+    ) -> (RawStatus, bool, bool) {
+        match self.version {
+            MeVersion::Fmi2 {
+                completed_integrator_step,
+                ..
+            } => {
+                let (mut enter, mut terminate) = (FMI2_FALSE, FMI2_FALSE);
+                let s = completed_integrator_step(
+                    c,
+                    no_prior as Fmi2Boolean,
+                    &mut enter,
+                    &mut terminate,
+                );
+                (s, enter != FMI2_FALSE, terminate != FMI2_FALSE)
+            }
+            MeVersion::Fmi3 {
+                completed_integrator_step,
+                ..
+            } => {
+                let (mut enter, mut terminate) = (0u8, 0u8);
+                let s = completed_integrator_step(c, no_prior as u8, &mut enter, &mut terminate);
+                (s, enter != 0, terminate != 0)
+            }
+        }
+    }
+}
+
+use fmi2_abi::functions::model_exchange as me2;
+
 type V = <NalgebraMat<f64> as diffsol::MatrixCommon>::V;
 
 /// The integrator's side of a Model Exchange instance.
 pub(super) struct Me {
-    f: Fmi2MeFunctions,
+    f: MeCalls,
     opts: MeOptions,
     nx: usize,
     /// Event indicators at the end of the last step (or event).
@@ -198,8 +421,8 @@ fn isclose(a: f64, b: f64) -> bool {
 
 impl Instance {
     /// Becomes a Model Exchange instance (right after `fmi2Instantiate` with
-    /// fmi2ModelExchange).
-    pub(super) fn attach_me(&mut self, f: Fmi2MeFunctions, opts: MeOptions) {
+    /// fmi2ModelExchange or `fmi3InstantiateModelExchange`).
+    pub(super) fn attach_me(&mut self, f: MeCalls, opts: MeOptions) {
         let md = &self.fmu.md;
         let nz = md.number_of_event_indicators;
         self.me = Some(Box::new(Me {
@@ -231,6 +454,16 @@ impl Instance {
         self.me.is_some() || self.remote.as_ref().is_some_and(|r| r.is_me())
     }
 
+    /// A failed call's status, as its FMI version reads it.
+    #[cold]
+    fn me_status(&mut self, raw: RawStatus, function: &'static str) -> Result<()> {
+        if self.v3.is_some() {
+            self.status3(raw, function)
+        } else {
+            self.status(raw, function)
+        }
+    }
+
     fn me(&mut self) -> &mut Me {
         self.me.as_deref_mut().expect("a Model Exchange instance")
     }
@@ -239,6 +472,28 @@ impl Instance {
     /// Continuous-Time Mode (FMI 2.0 section 3.2.3).
     pub(super) fn me_after_initialization(&mut self) -> Result<()> {
         let t = self.time;
+        let (f, nx, nz) = {
+            let me = self.me();
+            (me.f, me.nx, me.z.len())
+        };
+        // FMI 3.0 section 3.2.1: the FMU's own counts, which the master's vectors must match.
+        if let MeVersion::Fmi3 { counts, .. } = f.version {
+            for ((get, name), want) in counts.into_iter().zip([nx, nz]) {
+                let mut n = 0usize;
+                // SAFETY: valid instance, out pointer.
+                let s = unsafe { get(self.c, &mut n) };
+                if s != 0 {
+                    self.me_status(s, name)?;
+                }
+                if n != want {
+                    self.failed = true;
+                    return Err(Error::system(format!(
+                        "{}: {name} returned {n}, the modelDescription.xml declares {want}",
+                        self.name
+                    )));
+                }
+            }
+        }
         self.me_event_iteration(t, true)
     }
 
@@ -250,24 +505,24 @@ impl Instance {
             let me = self.me();
             (me.f, me.opts.max_event_iterations)
         };
-        let mut info = Fmi2EventInfo::default();
+        let mut info = Discrete::default();
         let mut converged = false;
         for _ in 0..max {
-            info = Fmi2EventInfo::default();
-            // SAFETY: valid component, out pointer.
-            let s = unsafe { (f.new_discrete_states)(self.c, &mut info) };
+            // SAFETY: valid component.
+            let (s, i) = unsafe { f.update_discrete_states(self.c) };
+            info = i;
             if s != 0 {
-                self.status(s, "fmi2NewDiscreteStates")?;
+                self.me_status(s, f.names.new_discrete_states)?;
             }
-            if info.terminate_simulation != FMI2_FALSE {
+            if info.terminate {
                 return Err(Error::Terminated {
                     instance: self.name.clone(),
-                    by: TerminatedBy::Fmi2NewDiscreteStates,
+                    by: f.names.terminated_in_event,
                     time: t,
                     messages: self.log.take_errors(),
                 });
             }
-            if info.new_discrete_states_needed == FMI2_FALSE {
+            if !info.needed {
                 converged = true;
                 break;
             }
@@ -275,20 +530,19 @@ impl Instance {
         if !converged {
             self.failed = true;
             return Err(Error::system(format!(
-                "{}: the event iteration at t = {t} did not converge: fmi2NewDiscreteStates \
-                 still needs new discrete states after {max} calls",
-                self.name
+                "{}: the event iteration at t = {t} did not converge: {} still needs an \
+                 update of the discrete states after {max} calls",
+                self.name, f.names.new_discrete_states
             )));
         }
         // SAFETY: valid component.
         let s = unsafe { (f.enter_continuous_time_mode)(self.c) };
         if s != 0 {
-            self.status(s, "fmi2EnterContinuousTimeMode")?;
+            self.me_status(s, f.names.enter_continuous_time_mode)?;
         }
-        let next = (info.next_event_time_defined != FMI2_FALSE).then_some(info.next_event_time);
         {
             let me = self.me();
-            me.next_event = next;
+            me.next_event = info.next;
             me.bdf = None;
             me.nominals = None;
         }
@@ -305,11 +559,12 @@ impl Instance {
         if me.z.is_empty() {
             return Ok(());
         }
+        let f = me.f;
         let out = if current { &mut me.z } else { &mut me.z_new };
         // SAFETY: valid component, a buffer of nz values.
-        let s = unsafe { (me.f.get_event_indicators)(c, out.as_mut_ptr(), out.len()) };
+        let s = unsafe { (f.get_event_indicators)(c, out.as_mut_ptr(), out.len()) };
         if s != 0 {
-            self.status(s, "fmi2GetEventIndicators")?;
+            self.me_status(s, f.names.get_event_indicators)?;
         }
         Ok(())
     }
@@ -320,7 +575,7 @@ impl Instance {
         // SAFETY: valid component.
         let s = unsafe { (f.enter_event_mode)(self.c) };
         if s != 0 {
-            self.status(s, "fmi2EnterEventMode")?;
+            self.me_status(s, f.names.enter_event_mode)?;
         }
         // Euler, as fmpy's ForwardEuler (whose reset does nothing), compares the next step's
         // indicators with those before the event: an event that moves an indicator across
@@ -336,7 +591,7 @@ impl Instance {
         // SAFETY: valid component.
         let s = unsafe { (f.set_time)(self.c, t) };
         if s != 0 {
-            self.status(s, "fmi2SetTime")?;
+            self.me_status(s, f.names.set_time)?;
         }
         Ok(())
     }
@@ -460,39 +715,34 @@ impl Instance {
             return Ok(false);
         }
         let f = self.me().f;
-        let (mut enter, mut terminate) = (FMI2_FALSE, FMI2_FALSE);
-        let no_prior = if self.may_restore {
-            FMI2_FALSE
-        } else {
-            FMI2_TRUE
-        };
-        // SAFETY: valid component, out pointers.
-        let s =
-            unsafe { (f.completed_integrator_step)(self.c, no_prior, &mut enter, &mut terminate) };
+        // SAFETY: valid component.
+        let (s, enter, terminate) =
+            unsafe { f.completed_integrator_step(self.c, !self.may_restore) };
         if s != 0 {
-            self.status(s, "fmi2CompletedIntegratorStep")?;
+            self.me_status(s, f.names.completed_integrator_step)?;
         }
-        if terminate != FMI2_FALSE {
+        if terminate {
             return Err(Error::Terminated {
                 instance: self.name.clone(),
-                by: TerminatedBy::Fmi2CompletedIntegratorStep,
+                by: f.names.terminated_in_step,
                 time: t,
                 messages: self.log.take_errors(),
             });
         }
-        Ok(enter != FMI2_FALSE)
+        Ok(enter)
     }
 
     /// The error of a derivative that is NaN or infinite, naming it.
     fn me_bad_derivative(&mut self, i: usize, value: f64, t: f64, solver: Solver) -> Error {
         self.failed = true;
+        let call = self.me().f.names.get_derivatives;
         let md = &self.fmu.md;
         let name = md.derivatives.get(i).map_or_else(
             || format!("derivative {}", i + 1),
             |&k| md.variables[k].name.clone(),
         );
         Error::system(format!(
-            "{}: solver {}: {name} = {value} at t = {t} (fmi2GetDerivatives)",
+            "{}: solver {}: {name} = {value} at t = {t} ({call})",
             self.name,
             solver.name()
         ))
@@ -513,12 +763,12 @@ impl Instance {
         // SAFETY: valid component, buffers of nx values.
         let s = unsafe { (f.get_continuous_states)(c, x.as_mut_ptr(), nx) };
         if s != 0 {
-            self.status(s, "fmi2GetContinuousStates")?;
+            self.me_status(s, f.names.get_continuous_states)?;
         }
         // SAFETY: as above.
         let s = unsafe { (f.get_derivatives)(c, dx.as_mut_ptr(), nx) };
         if s != 0 {
-            self.status(s, "fmi2GetDerivatives")?;
+            self.me_status(s, f.names.get_derivatives)?;
         }
         if let Some(i) = dx.iter().position(|d| !d.is_finite()) {
             return Err(self.me_bad_derivative(i, dx[i], t, Solver::Euler));
@@ -530,7 +780,7 @@ impl Instance {
         // SAFETY: as above.
         let s = unsafe { (f.set_continuous_states)(c, x.as_ptr(), nx) };
         if s != 0 {
-            self.status(s, "fmi2SetContinuousStates")?;
+            self.me_status(s, f.names.set_continuous_states)?;
         }
         self.me_read_indicators(false)?;
         let me = self.me();
@@ -577,7 +827,7 @@ impl Instance {
             // SAFETY: valid component, a buffer of nx values.
             let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
             if s != 0 {
-                self.status(s, "fmi2GetContinuousStates")?;
+                self.me_status(s, f.names.get_continuous_states)?;
             }
         }
         // They change only at events (nominalsOfContinuousStatesChanged, FMI 2.0 3.2.2).
@@ -588,15 +838,19 @@ impl Instance {
                 // SAFETY: valid component, a buffer of nx values.
                 let s = unsafe { (f.get_nominals_of_continuous_states)(c, n.as_mut_ptr(), nx) };
                 if s != 0 {
-                    self.status(s, "fmi2GetNominalsOfContinuousStates")?;
+                    self.me_status(s, f.names.get_nominals_of_continuous_states)?;
                 }
                 n
             }
         };
         // FMI 2.0 section 3.2.2: d(derivatives)/d(states) by fmi2GetDirectionalDerivative.
         let md = &self.fmu.md;
+        // (FMI 3.0's fmi3GetDirectionalDerivative is not used: forward differences.)
         let directional = match (
-            self.fmu.fns().get_directional_derivative,
+            self.fmu
+                .fns2
+                .as_ref()
+                .and_then(|f| f.get_directional_derivative),
             &md.model_exchange,
         ) {
             (Some(gdd), Some(me))
@@ -636,9 +890,9 @@ impl Instance {
             }
             // SAFETY: valid component; a slice of nx values.
             unsafe {
-                note("fmi2SetTime", (f.set_time)(c, t), t);
+                note(f.names.set_time, (f.set_time)(c, t), t);
                 note(
-                    "fmi2SetContinuousStates",
+                    f.names.set_continuous_states,
                     (f.set_continuous_states)(c, y.as_ptr(), y.len()),
                     t,
                 );
@@ -662,7 +916,7 @@ impl Instance {
             note(name, unsafe { get(c, out.as_mut_ptr(), out.len()) }, t);
         };
         let rhs = |y: &[f64], t: f64, dy: &mut [f64]| {
-            eval(f.get_derivatives, "fmi2GetDerivatives", y, t, dy);
+            eval(f.get_derivatives, f.names.get_derivatives, y, t, dy);
             if let Some(i) = dy.iter().position(|d| !d.is_finite()) {
                 if bad.get().is_none() {
                     bad.set(Some((i, dy[i], t)));
@@ -744,7 +998,13 @@ impl Instance {
                         // diffsol's root function needs one value; this one never crosses.
                         g[0] = 1.0;
                     } else {
-                        eval(f.get_event_indicators, "fmi2GetEventIndicators", y, t, g)
+                        eval(
+                            f.get_event_indicators,
+                            f.names.get_event_indicators,
+                            y,
+                            t,
+                            g,
+                        )
                     }
                 },
                 nz.max(1),
@@ -813,7 +1073,7 @@ impl Instance {
         drop(problem);
         if let Some(fl) = failed.get() {
             self.time = fl.time;
-            self.status(fl.raw, fl.function)?;
+            self.me_status(fl.raw, fl.function)?;
         }
         if let Some((i, value, time)) = bad.get() {
             return Err(self.me_bad_derivative(i, value, time, Solver::Bdf));
@@ -831,7 +1091,7 @@ impl Instance {
             // SAFETY: valid component, nx values.
             let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
             if s != 0 {
-                self.status(s, "fmi2SetContinuousStates")?;
+                self.me_status(s, f.names.set_continuous_states)?;
             }
         }
         if root {

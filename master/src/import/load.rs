@@ -9,7 +9,7 @@ use super::functions::{
     missing_functions, Fmi2Functions, Fmi2MeFunctions, CO_SIMULATION_FUNCTIONS, REQUIRED_FUNCTIONS,
     SERIALIZE_FUNCTIONS, STATE_FUNCTIONS,
 };
-use super::functions3::Fmi3Functions;
+use super::functions3::{Fmi3Functions, Fmi3MeFunctions};
 use super::logger::LogLevel;
 use super::model_description::ModelDescription;
 use crate::error::{Error, Result};
@@ -59,6 +59,8 @@ pub struct Fmu {
     pub(super) fns_me: Option<Fmi2MeFunctions>,
     /// FMI 3.0: the functions (then `fns2` is `None`).
     pub(super) fns3: Option<Fmi3Functions>,
+    /// FMI 3.0 Model Exchange functions (from the same binary as the Co-Simulation ones).
+    pub(super) fns_me3: Option<Fmi3MeFunctions>,
     /// FMI 3.0: per scalar-view value reference, the type and FMI 3.0 value reference of a
     /// scalar variable (`None` for an array element): what a step's get and set calls look
     /// up, kept compact.
@@ -263,6 +265,7 @@ impl Fmu {
             fns2: Some(fns),
             fns_me,
             fns3: None,
+            fns_me3: None,
             scalars3: Vec::new(),
             resource_path: CString::default(),
             resource_uri: CString::new(uri).expect("paths have no NUL"),
@@ -295,8 +298,24 @@ impl Fmu {
     ) -> Result<Arc<Fmu>> {
         let id = md.co_simulation.model_identifier.clone();
         // SAFETY: the model description says FMI 3.0; symbols are typed by the standard.
-        let fns = unsafe { Fmi3Functions::load(&lib) }
+        let fns = unsafe { Fmi3Functions::load(&lib, md.has_co_simulation) }
             .map_err(|e| Error::archive(path, format!("binaries/x86_64-linux/{id}.so: {e}")))?;
+        let fns_me3 = match &md.model_exchange {
+            Some(me) if me.model_identifier == id => {
+                // SAFETY: as above.
+                match unsafe { Fmi3MeFunctions::load(&lib) } {
+                    Ok(f) => Some(f),
+                    Err(e) if !md.has_co_simulation => {
+                        return Err(Error::archive(
+                            path,
+                            format!("binaries/x86_64-linux/{id}.so: {e} (a Model Exchange FMU)"),
+                        ))
+                    }
+                    Err(_) => None,
+                }
+            }
+            _ => None,
+        };
         let cs = &md.co_simulation;
         let promised = |f: &str| {
             (cs.can_get_and_set_fmu_state
@@ -354,6 +373,7 @@ impl Fmu {
             fns2: None,
             fns_me: None,
             fns3: Some(fns),
+            fns_me3,
             scalars3,
             resource_path: CString::new(resource_path)
                 .map_err(|_| Error::archive(path, "the FMU's path contains NUL"))?,

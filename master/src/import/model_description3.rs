@@ -6,13 +6,14 @@
 //! Storage in the master: Float32/Float64 as Real (f64 holds a Float32 exactly), every
 //! integer type and Enumeration as Integer (i128 holds Int64 and UInt64 alike; a value outside
 //! its type's range is an error, never truncated), Boolean as Boolean, String as String, Binary as String holding hex digits (as
-//! the standard writes Binary start values). Refused here, with one error naming the
-//! feature: an FMU without `<CoSimulation>` (Model Exchange or Scheduled Execution only) and
-//! Clock variables.
+//! the standard writes Binary start values). `<ModelExchange>` (section 3.3) and the
+//! continuous states, derivatives and event indicators of `<ModelStructure>` are read for the
+//! Model Exchange import. Refused here, with one error naming the feature: a Scheduled
+//! Execution only FMU and Clock variables.
 
 use super::model_description::{
     names_of_units_and_categories, parse_bool, CoSimulation, Fmi3Element, Fmi3Facts,
-    ModelDescription, Parser, ScalarVariable,
+    ModelDescription, ModelExchange, Parser, ScalarVariable,
 };
 use crate::error::{Error, Result};
 use crate::xmltree::Element;
@@ -41,30 +42,41 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
     if !version.starts_with("3.") && version != "3" {
         return Err(p.err(root, format!("fmiVersion=\"{version}\" is not FMI 3.0")));
     }
-    let cs_el = root.child("CoSimulation").ok_or_else(|| {
-        let what = match (
-            root.child("ModelExchange").is_some(),
-            root.child("ScheduledExecution").is_some(),
-        ) {
-            (true, true) => " (it declares Model Exchange and Scheduled Execution only)",
-            (true, false) => {
-                " (it is a Model Exchange FMU: FMI 3.0 Model Exchange is not supported)"
-            }
-            (false, true) => {
-                " (it is a Scheduled Execution FMU: FMI 3.0 Scheduled Execution is not supported)"
-            }
-            _ => "",
+    let me_el = root.child("ModelExchange");
+    // FMI 3.0 section 3.3: <ModelExchange> carries the attributes it shares with
+    // <CoSimulation> (2.4.1); a Model Exchange only FMU takes them from there.
+    let cs_el = root.child("CoSimulation").or(me_el).ok_or_else(|| {
+        let what = if root.child("ScheduledExecution").is_some() {
+            " (it is a Scheduled Execution FMU: FMI 3.0 Scheduled Execution is not supported)"
+        } else {
+            ""
         };
         p.err(
             root,
-            format!("not a Co-Simulation FMU: no <CoSimulation> element{what}"),
+            format!(
+                "neither a Co-Simulation nor a Model Exchange FMU: no <CoSimulation> and no \
+                 <ModelExchange> element{what}"
+            ),
         )
     })?;
+    let has_co_simulation = cs_el.name == "CoSimulation";
+    let model_exchange = match me_el {
+        None => None,
+        Some(me) => Some(ModelExchange {
+            model_identifier: p.required(me, "modelIdentifier")?.to_string(),
+            // FMI 3.0 section 3.3: needsCompletedIntegratorStep, false by default.
+            needs_completed_integrator_step: p.bool_attr(me, "needsCompletedIntegratorStep")?,
+            can_get_and_set_fmu_state: p.bool_attr(me, "canGetAndSetFMUState")?,
+            can_serialize_fmu_state: p.bool_attr(me, "canSerializeFMUState")?,
+            provides_directional_derivative: p.bool_attr(me, "providesDirectionalDerivatives")?,
+        }),
+    };
     let co_simulation = CoSimulation {
         model_identifier: p.required(cs_el, "modelIdentifier")?.to_string(),
         needs_execution_tool: p.bool_attr(cs_el, "needsExecutionTool")?,
-        can_handle_variable_communication_step_size: p
-            .bool_attr(cs_el, "canHandleVariableCommunicationStepSize")?,
+        // The master's integrator takes communication steps of any length.
+        can_handle_variable_communication_step_size: !has_co_simulation
+            || p.bool_attr(cs_el, "canHandleVariableCommunicationStepSize")?,
         can_interpolate_inputs: p.bool_attr(cs_el, "canInterpolateInputs")?,
         max_output_derivative_order: match cs_el.attr("maxOutputDerivativeOrder") {
             None => 0,
@@ -87,7 +99,7 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
         has_event_mode: p.bool_attr(cs_el, "hasEventMode")?,
         provides_intermediate_update: p.bool_attr(cs_el, "providesIntermediateUpdate")?,
         can_return_early: p.bool_attr(cs_el, "canReturnEarlyAfterIntermediateUpdate")?,
-        has_model_exchange: root.child("ModelExchange").is_some(),
+        has_model_exchange: me_el.is_some(),
         ..Fmi3Facts::default()
     };
     let default_experiment = p.default_experiment(root)?;
@@ -142,6 +154,8 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
     }
     let mut variables: Vec<ScalarVariable> = Vec::new();
     let mut by_vr: HashMap<u32, Vec<usize>> = HashMap::new();
+    // Each derivative's `derivative` attribute: its state's value reference (2.4.7.4).
+    let mut state_of: HashMap<u32, u32> = HashMap::new();
     for el in &vars_el {
         let Some(ty) = Fmi3Type::from_xml_name(&el.name) else {
             continue;
@@ -300,6 +314,13 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
             });
         }
         by_vr.insert(vr, indices);
+        if let Some(d) = el.attr("derivative") {
+            let d: u32 = d
+                .trim()
+                .parse()
+                .map_err(|_| ctx(format!("derivative=\"{d}\" is not a value reference")))?;
+            state_of.insert(vr, d);
+        }
     }
     for (i, a) in variables.iter().enumerate() {
         if variables[..i].iter().any(|b| b.name == a.name) {
@@ -310,24 +331,47 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
             });
         }
     }
-    let mut outputs = Vec::new();
-    if let Some(ms) = root.child("ModelStructure") {
-        for o in ms.children_named("Output") {
-            let text = p.required(o, "valueReference")?;
-            let idx = text
-                .trim()
-                .parse::<u32>()
-                .ok()
-                .and_then(|vr| by_vr.get(&vr))
-                .ok_or_else(|| {
+    // <Output>, <ContinuousStateDerivative> and <EventIndicator> of <ModelStructure>
+    // (2.4.8): the variables they name, each element of an array one.
+    let structure = |kind: &str| -> Result<Vec<(u32, Vec<usize>)>> {
+        let mut out = Vec::new();
+        if let Some(ms) = root.child("ModelStructure") {
+            for o in ms.children_named(kind) {
+                let text = p.required(o, "valueReference")?;
+                let found = text
+                    .trim()
+                    .parse::<u32>()
+                    .ok()
+                    .and_then(|vr| Some((vr, by_vr.get(&vr)?.clone())));
+                out.push(found.ok_or_else(|| {
                     p.err(
                         o,
-                        format!("<Output valueReference=\"{text}\"> names no variable"),
+                        format!("<{kind} valueReference=\"{text}\"> names no variable"),
                     )
-                })?;
-            outputs.extend(idx.iter().copied());
+                })?);
+            }
+        }
+        Ok(out)
+    };
+    let outputs: Vec<usize> = structure("Output")?
+        .into_iter()
+        .flat_map(|(_, i)| i)
+        .collect();
+    let mut derivatives = Vec::new();
+    let mut states = Vec::new();
+    for (vr, idx) in structure("ContinuousStateDerivative")? {
+        derivatives.extend(idx.iter().copied());
+        if let Some(s) = state_of.get(&vr).and_then(|s| by_vr.get(s)) {
+            states.extend(s.iter().copied());
         }
     }
+    if states.len() != derivatives.len() {
+        states.clear();
+    }
+    let number_of_event_indicators = structure("EventIndicator")?
+        .iter()
+        .map(|(_, i)| i.len())
+        .sum();
     Ok(ModelDescription {
         fmi_version: version,
         model_name: p.required(root, "modelName")?.to_string(),
@@ -335,11 +379,11 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
         description: root.attr("description").unwrap_or("").to_string(),
         generation_tool: root.attr("generationTool").unwrap_or("").to_string(),
         co_simulation,
-        has_co_simulation: true,
-        model_exchange: None,
-        number_of_event_indicators: 0,
-        derivatives: Vec::new(),
-        states: Vec::new(),
+        has_co_simulation,
+        model_exchange,
+        number_of_event_indicators,
+        derivatives,
+        states,
         default_experiment,
         units,
         log_categories,

@@ -416,7 +416,7 @@ impl SystemBuilder {
             .or(self.interface);
         let me = match chosen {
             Some(t) => t == crate::InterfaceType::ModelExchange,
-            None => !fmu.md.has_co_simulation && !fmu.is_fmi3(),
+            None => !fmu.md.has_co_simulation,
         };
         if me {
             if o.chosen(name) {
