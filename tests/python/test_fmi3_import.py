@@ -112,11 +112,11 @@ def test_clock_is_refused_at_load(tmp_path):
 
 
 @pytest.mark.parametrize("interface, feature", [
-    ('<ModelExchange modelIdentifier="Discard3"/>', "FMI 3.0 Model Exchange is not supported"),
     ('<ScheduledExecution modelIdentifier="Discard3"/>', "FMI 3.0 Scheduled Execution is not supported"),
 ])
-def test_model_exchange_or_scheduled_execution_only_is_refused(tmp_path, interface, feature):
-    """An FMU without <CoSimulation> (FMI 3.0 sections 3 and 5 only): one line naming the feature and file."""
+def test_scheduled_execution_only_is_refused(tmp_path, interface, feature):
+    """An FMU with neither <CoSimulation> nor <ModelExchange> (FMI 3.0 section 5 only): one line naming the
+    feature and file (Model Exchange only FMUs run: test_model_exchange3.py)."""
     fmu = _with_xml(xcheck.test_fmu3("Discard3"), tmp_path / "Other.fmu",
                     lambda t: re.sub(r"<CoSimulation [^>]*/>", interface, t))
     p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "o.csv"], check=False)

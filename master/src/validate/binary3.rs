@@ -1,9 +1,12 @@
 //! FMI 3.0 binaries: what only loading the binary shows. Every FMI 3.0 function is exported
 //! (the lists of `fmi2_abi::fmi3::names`), `fmi3GetVersion` says "3.0", and
-//! `fmi3InstantiateCoSimulation` accepts the model description's instantiationToken.
+//! `fmi3InstantiateCoSimulation` (of a Model Exchange only FMU `fmi3InstantiateModelExchange`)
+//! accepts the model description's instantiationToken.
 
 use super::*;
-use fmi2_abi::fmi3::functions::{FreeInstanceFn, GetVersionFn, InstantiateCoSimulationFn};
+use fmi2_abi::fmi3::functions::{
+    FreeInstanceFn, GetVersionFn, InstantiateCoSimulationFn, InstantiateModelExchangeFn,
+};
 use fmi2_abi::fmi3::{names, Fmi3InstanceEnvironment, Fmi3String, FMI3_FALSE};
 use fmi2_abi::RawStatus;
 use std::ffi::CString;
@@ -31,7 +34,9 @@ pub(super) fn check_binary3(
     let Ok(root) = xmltree::parse(xml, Path::new("modelDescription.xml")) else {
         return;
     };
-    let cs = root.child("CoSimulation");
+    // A Model Exchange only FMU's flags are on <ModelExchange> (FMI 3.0 section 3.3).
+    let me_only = root.child("CoSimulation").is_none();
+    let cs = root.child("CoSimulation").or(root.child("ModelExchange"));
     // SAFETY: loading an FMU binary runs its initialisers, as any master does.
     let lib = match unsafe { libloading::Library::new(so) } {
         Ok(l) => l,
@@ -109,9 +114,14 @@ pub(super) fn check_binary3(
         return;
     }
     let token = root.attr("instantiationToken").unwrap_or("");
-    if let Err(why) = instantiate3(&lib, token, resources) {
+    if let Err(why) = instantiate3(&lib, token, resources, me_only) {
+        let f = if me_only {
+            "fmi3InstantiateModelExchange"
+        } else {
+            "fmi3InstantiateCoSimulation"
+        };
         p.push(format!(
-            "fmi3InstantiateCoSimulation with the model description's instantiationToken failed: {why}"
+            "{f} with the model description's instantiationToken failed: {why}"
         ));
     }
 }
@@ -141,16 +151,19 @@ unsafe extern "C" fn collect_log(
 }
 
 /// One `fmi3InstantiateCoSimulation` (no event mode, no early return, no intermediate
-/// variables) and `fmi3FreeInstance`.
+/// variables), or `fmi3InstantiateModelExchange` if `me`, and `fmi3FreeInstance`.
 fn instantiate3(
     lib: &libloading::Library,
     token: &str,
     resources: Option<&Path>,
+    me: bool,
 ) -> Result<(), String> {
-    // SAFETY: both symbols exist (checked by the caller) with the standard's signatures.
-    let (inst_fn, free_fn) = unsafe {
+    // SAFETY: the symbols exist (checked by the caller) with the standard's signatures.
+    let (inst_fn, me_fn, free_fn) = unsafe {
         (
             *lib.get::<InstantiateCoSimulationFn>(b"fmi3InstantiateCoSimulation\0")
+                .map_err(|e| e.to_string())?,
+            *lib.get::<InstantiateModelExchangeFn>(b"fmi3InstantiateModelExchange\0")
                 .map_err(|e| e.to_string())?,
             *lib.get::<FreeInstanceFn>(b"fmi3FreeInstance\0")
                 .map_err(|e| e.to_string())?,
@@ -165,22 +178,36 @@ fn instantiate3(
         .map(|r| c(&r))
         .transpose()?;
     let mut log: Vec<String> = Vec::new();
+    let env = &mut log as *mut Vec<String> as Fmi3InstanceEnvironment;
+    let res_ptr = res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr());
     // SAFETY: valid C strings and a logger whose environment outlives the instance.
     let inst = unsafe {
-        inst_fn(
-            name.as_ptr(),
-            token_c.as_ptr(),
-            res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
-            FMI3_FALSE,
-            FMI3_FALSE,
-            FMI3_FALSE,
-            FMI3_FALSE,
-            std::ptr::null(),
-            0,
-            &mut log as *mut Vec<String> as Fmi3InstanceEnvironment,
-            Some(collect_log),
-            None,
-        )
+        if me {
+            me_fn(
+                name.as_ptr(),
+                token_c.as_ptr(),
+                res_ptr,
+                FMI3_FALSE,
+                FMI3_FALSE,
+                env,
+                Some(collect_log),
+            )
+        } else {
+            inst_fn(
+                name.as_ptr(),
+                token_c.as_ptr(),
+                res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
+                FMI3_FALSE,
+                FMI3_FALSE,
+                FMI3_FALSE,
+                FMI3_FALSE,
+                std::ptr::null(),
+                0,
+                env,
+                Some(collect_log),
+                None,
+            )
+        }
     };
     if inst.is_null() {
         return Err(if log.is_empty() {

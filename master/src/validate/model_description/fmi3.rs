@@ -57,7 +57,8 @@ fn is_boolean(s: &str) -> bool {
     BOOLEAN_NAMES.contains(&s.trim())
 }
 
-/// The root's attributes and `<CoSimulation>` (FMI 3.0 sections 2.4.1 and 4.2.4).
+/// The root's attributes, `<CoSimulation>` and `<ModelExchange>` (FMI 3.0 sections 2.4.1, 3.3
+/// and 4.2.4).
 fn check_root3(root: &Element, p: &mut Vec<String>) {
     match root.attr("fmiVersion").map(str::trim) {
         Some(v) if v == "3.0" || v.starts_with("3.0.") || v.starts_with("3.0-") => {}
@@ -83,31 +84,35 @@ fn check_root3(root: &Element, p: &mut Vec<String>) {
             ));
         }
     }
-    match root.child("CoSimulation") {
-        None => p.push(format!(
-            "{}: no <CoSimulation> element: not a Co-Simulation FMU",
+    // FMI 3.0 sections 3.3 and 4.2.4: the interface elements share modelIdentifier and the
+    // capability flags; the master runs Co-Simulation and Model Exchange.
+    let interfaces: Vec<&Element> = ["CoSimulation", "ModelExchange"]
+        .iter()
+        .filter_map(|n| root.child(n))
+        .collect();
+    if interfaces.is_empty() {
+        p.push(format!(
+            "{}: neither <CoSimulation> nor <ModelExchange>: not an FMU this master runs",
             at(root)
-        )),
-        Some(cs) => {
-            match cs.attr("modelIdentifier") {
-                None => p.push(format!("{}: <CoSimulation> has no modelIdentifier", at(cs))),
-                Some(id) if !is_c_identifier(id) => p.push(format!(
-                    "{}: modelIdentifier \"{id}\" is not a valid C identifier (FMI 3.0 section 2.4.1)",
-                    at(cs)
-                )),
-                Some(_) => {}
-            }
-            for (k, v) in &cs.attrs {
-                // The capability flags (FMI 3.0 section 4.2.4) are the booleans.
-                let flag = ["can", "provides", "needs", "has", "might"]
-                    .iter()
-                    .any(|pre| k.starts_with(pre));
-                if flag && !is_boolean(v) {
-                    p.push(format!(
-                        "{}: <CoSimulation> {k}=\"{v}\" is not a boolean",
-                        at(cs)
-                    ));
-                }
+        ));
+    }
+    for el in interfaces {
+        let name = &el.name;
+        match el.attr("modelIdentifier") {
+            None => p.push(format!("{}: <{name}> has no modelIdentifier", at(el))),
+            Some(id) if !is_c_identifier(id) => p.push(format!(
+                "{}: modelIdentifier \"{id}\" is not a valid C identifier (FMI 3.0 section 2.4.1)",
+                at(el)
+            )),
+            Some(_) => {}
+        }
+        for (k, v) in &el.attrs {
+            // The capability flags are the booleans.
+            let flag = ["can", "provides", "needs", "has", "might"]
+                .iter()
+                .any(|pre| k.starts_with(pre));
+            if flag && !is_boolean(v) {
+                p.push(format!("{}: <{name}> {k}=\"{v}\" is not a boolean", at(el)));
             }
         }
     }
