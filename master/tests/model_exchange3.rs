@@ -1,0 +1,175 @@
+//! FMI 3.0 Model Exchange import: the FMI 3.0 faces of the C test models (tests/test_fmu_me_c
+//! fmume3.c, `cargo xtask fmus-me-c` → target/fmu3-me-test), each checking every call against
+//! the FMI 3.0 ME state machine (FMI 3.0 section 3.2: a call in a wrong state is fmi3Error with
+//! a log line naming it). The model code is that of the FMI 2.0 faces and the integrator is
+//! one: the rows are those of the FMI 2.0 faces.
+
+mod common;
+use common::*;
+use master::{
+    Error, Fmu, LogLevel, MeOptions, Recorder, Results, RunEnd, SimulateOptions, Simulation,
+    Solver, SystemBuilder,
+};
+use std::path::PathBuf;
+
+fn fmu_in(dir: &str, id: &str) -> PathBuf {
+    let p = workspace().join(format!("target/{dir}/{id}.fmu"));
+    assert!(
+        p.is_file(),
+        "{} is missing: run `cargo xtask fmus-me-c`",
+        p.display()
+    );
+    p
+}
+
+fn me3(id: &str) -> PathBuf {
+    fmu_in("fmu3-me-test", &format!("{id}3"))
+}
+
+fn run(path: &PathBuf, solver: Solver, starts: &[&str]) -> (Results, Result<RunEnd, Error>) {
+    let o = SimulateOptions {
+        model_exchange: MeOptions {
+            solver,
+            record_events: true,
+            ..Default::default()
+        },
+        start_values: starts.iter().map(|s| s.to_string()).collect(),
+        ..Default::default()
+    };
+    let mut sim = Simulation::prepare(path, &o).unwrap();
+    let mut r = Results::new();
+    let end = sim.run(&mut r, None);
+    (r, end)
+}
+
+#[test]
+fn the_model_structure_gives_states_derivatives_and_event_indicators() {
+    // FMI 3.0 section 2.4.8: <ContinuousStateDerivative> in the order of the state vector, each
+    // derivative's `derivative` naming its state; <EventIndicator> one per indicator.
+    let fmu = Fmu::load(&me3("BouncingBall")).unwrap();
+    let md = &fmu.md;
+    assert!(!md.has_co_simulation);
+    let me = md.model_exchange.as_ref().unwrap();
+    assert_eq!(me.model_identifier, "BouncingBall3");
+    // needsCompletedIntegratorStep is false by default in FMI 3.0 (section 3.3).
+    assert!(!me.needs_completed_integrator_step);
+    let names = |idx: &[usize]| -> Vec<String> {
+        idx.iter().map(|&i| md.variables[i].name.clone()).collect()
+    };
+    assert_eq!(names(&md.derivatives), ["der(h)", "der(v)"]);
+    assert_eq!(names(&md.states), ["h", "v"]);
+    assert_eq!(md.number_of_event_indicators, 1);
+}
+
+#[test]
+fn the_fmi3_faces_give_the_fmi2_faces_rows_bit_for_bit() {
+    for id in ["Decay", "BouncingBall", "Sampled"] {
+        for solver in [Solver::Euler, Solver::Bdf] {
+            let (a, end_a) = run(&fmu_in("fmu-me-test", id), solver, &[]);
+            let (b, end_b) = run(&me3(id), solver, &[]);
+            assert_eq!(end_a.unwrap(), RunEnd::Completed);
+            assert_eq!(end_b.unwrap(), RunEnd::Completed);
+            let (ra, rb): (Vec<_>, Vec<_>) = (a.rows().collect(), b.rows().collect());
+            assert!(ra.len() > 100, "{id}");
+            assert_eq!(ra, rb, "{id} {solver:?}");
+        }
+    }
+}
+
+#[test]
+fn a_call_in_the_wrong_state_fails_with_its_fmi3_name() {
+    let fmu = Fmu::load(&me3("Decay")).unwrap();
+    let mut inst = fmu
+        .instantiate_me("decay", LogLevel::Quiet, MeOptions::default())
+        .unwrap();
+    assert!(inst.is_model_exchange());
+    let e = inst.do_step(0.0, 0.1).unwrap_err().to_string();
+    assert!(
+        e.contains("fmi3GetContinuousStates") && e.contains("not allowed in Instantiated"),
+        "{e}"
+    );
+}
+
+#[test]
+fn errors_name_the_fmi3_calls() {
+    let (r, end) = run(&me3("Decay"), Solver::Euler, &["nan_at=0.5"]);
+    let e = end.unwrap_err().to_string();
+    assert!(
+        e.contains("der(x) = NaN at t = 0.51 (fmi3GetContinuousStateDerivatives)"),
+        "{e}"
+    );
+    assert_eq!(*r.times().last().unwrap(), 0.51);
+    let e = Fmu::load(&me3("Decay"))
+        .unwrap()
+        .instantiate("cs", LogLevel::Quiet)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no <CoSimulation> element"), "{e}");
+}
+
+/// A snapshot (FMU state and the integrator's mark, also through serialized bytes) restores
+/// the integration: the steps after a restore repeat those after the save.
+#[test]
+fn snapshots_restore_the_integration() {
+    for (id, solver) in [
+        ("BouncingBall", Solver::Bdf),
+        ("Sampled", Solver::Bdf),
+        ("Sampled", Solver::Euler),
+    ] {
+        let mut b = SystemBuilder::single_fmu(Fmu::load(&me3(id)).unwrap());
+        b.model_exchange(MeOptions {
+            solver,
+            ..Default::default()
+        })
+        .define_stop_time(true);
+        let mut sys = b.build().unwrap();
+        sys.run_steps(37).unwrap();
+        let snap = sys.save_state().unwrap();
+        let mut first = Results::new();
+        first.start(sys.columns()).unwrap();
+        for _ in 0..60 {
+            sys.step().unwrap();
+            sys.record(&mut first).unwrap();
+        }
+        sys.restore_state(&snap).unwrap();
+        let mut again = Results::new();
+        again.start(sys.columns()).unwrap();
+        for _ in 0..60 {
+            sys.step().unwrap();
+            sys.record(&mut again).unwrap();
+        }
+        let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
+        assert_eq!(a, b, "{id} {solver:?}");
+    }
+}
+
+/// `--isolate`: the FMI 3.0 ME instance and its integrator in the child give the in-process
+/// rows bit for bit.
+#[test]
+fn an_isolated_fmi3_model_exchange_instance_gives_the_in_process_rows() {
+    let exe = workspace().join("target/release/master");
+    assert!(exe.is_file(), "{} is missing", exe.display());
+    for id in ["BouncingBall", "Sampled"] {
+        for solver in [Solver::Euler, Solver::Bdf] {
+            let (here, _) = run(&me3(id), solver, &[]);
+            let o = SimulateOptions {
+                model_exchange: MeOptions {
+                    solver,
+                    record_events: true,
+                    ..Default::default()
+                },
+                isolate: master::IsolateOptions {
+                    isolation: master::Isolation::All,
+                    executable: Some(exe.clone()),
+                    ..Default::default()
+                },
+                ..Default::default()
+            };
+            let mut sim = Simulation::prepare(&me3(id), &o).unwrap();
+            let mut there = Results::new();
+            assert_eq!(sim.run(&mut there, None).unwrap(), RunEnd::Completed);
+            let (a, b): (Vec<_>, Vec<_>) = (here.rows().collect(), there.rows().collect());
+            assert_eq!(a, b, "{id} {solver:?}");
+        }
+    }
+}
