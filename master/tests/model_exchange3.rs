@@ -10,7 +10,7 @@ use master::{
     Error, Fmu, LogLevel, MeOptions, Recorder, Results, RunEnd, SimulateOptions, Simulation,
     Solver, SystemBuilder,
 };
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 fn fmu_in(dir: &str, id: &str) -> PathBuf {
     let p = workspace().join(format!("target/{dir}/{id}.fmu"));
@@ -26,7 +26,7 @@ fn me3(id: &str) -> PathBuf {
     fmu_in("fmu3-me-test", &format!("{id}3"))
 }
 
-fn run(path: &PathBuf, solver: Solver, starts: &[&str]) -> (Results, Result<RunEnd, Error>) {
+fn run(path: &Path, solver: Solver, starts: &[&str]) -> (Results, Result<RunEnd, Error>) {
     let o = SimulateOptions {
         model_exchange: MeOptions {
             solver,
