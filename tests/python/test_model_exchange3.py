@@ -21,6 +21,7 @@ from fmpy.validation import validate_fmu
 import xcheck
 from conftest import TARGET
 from test_model_exchange import SAMPLED_LAG, impacts
+from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 
 ME3_DIR = TARGET / "fmu3-me-test"
 ME_DIR = TARGET / "fmu-me-test"
@@ -150,3 +151,28 @@ def test_co_simulation_of_a_model_exchange_only_fmu_is_one_error_line(tmp_path):
     lines = [line for line in p.stderr.splitlines() if line.startswith("error:")]
     assert p.returncode == 1 and len(lines) == 1, p.stderr
     assert "Decay3.fmu" in lines[0] and "no <CoSimulation> element" in lines[0], lines[0]
+
+
+def test_python_simulate_is_fmpys_fmi3_model_exchange_run(venv, tmp_path):
+    """gos_fmi.simulate on an FMI 3.0 ME-only FMU: with fmi_type="ModelExchange" and Euler fmpy's array byte for
+    byte, record_events False and (without fmi_type, its default) True; with CVode within 1e-4 of fmpy's."""
+    r = json_py(venv, """
+        import json, sys, numpy as np, fmpy, gos_fmi
+        f = sys.argv[1]
+        kw = dict(stop_time=1.0, step_size=0.01, record_events=False)
+        ours = gos_fmi.simulate(f, fmi_type="ModelExchange", solver="Euler", **kw)
+        theirs = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", **kw)
+        ev = gos_fmi.simulate(f, solver="Euler", stop_time=1.0, step_size=0.01)
+        ev_ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", stop_time=1.0, step_size=0.01)
+        cv = gos_fmi.simulate(f, solver="CVode", relative_tolerance=1e-6, **kw)
+        ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6, **kw)
+        print(json.dumps({"names": [ours.dtype.names, theirs.dtype.names],
+                          "same": bool(ours.tobytes() == theirs.tobytes()),
+                          "events": [len(ev), bool(ev.tobytes() == ev_ref.tobytes())],
+                          "rows": [len(ours), len(theirs), len(cv)],
+                          "cvode": float(max(np.max(np.abs(cv[c] - ref[c])) for c in ("h", "v")))}))
+    """, str(me3_fmu("BouncingBall")), cwd=tmp_path)
+    assert r["names"][0] == r["names"][1] == ["time", "h", "v"], r
+    assert r["same"] and r["rows"] == [101, 101, 101], r
+    assert r["events"] == [103, True], r
+    assert r["cvode"] < 1e-4, r
