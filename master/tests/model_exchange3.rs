@@ -63,7 +63,9 @@ fn the_model_structure_gives_states_derivatives_and_event_indicators() {
 
 #[test]
 fn the_fmi3_faces_give_the_fmi2_faces_rows_bit_for_bit() {
-    for id in ["Decay", "BouncingBall", "Sampled"] {
+    // VanDerPol: the BDF's Jacobian from fmi3GetDirectionalDerivative as from
+    // fmi2GetDirectionalDerivative (FMI 3.0 section 3.2.2), or the rows would differ.
+    for id in ["Decay", "BouncingBall", "Sampled", "VanDerPol"] {
         for solver in [Solver::Euler, Solver::Bdf] {
             let (a, end_a) = run(&fmu_in("fmu-me-test", id), solver, &[]);
             let (b, end_b) = run(&me3(id), solver, &[]);
@@ -141,6 +143,20 @@ fn snapshots_restore_the_integration() {
         let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
         assert_eq!(a, b, "{id} {solver:?}");
     }
+}
+
+/// The FMU's directional derivatives are the BDF's Jacobian (the model counts them).
+#[test]
+fn the_bdf_takes_its_jacobian_from_fmi3_get_directional_derivative() {
+    let mut b = SystemBuilder::single_fmu(Fmu::load(&me3("VanDerPol")).unwrap());
+    b.model_exchange(MeOptions::default())
+        .set_text("mu=1000")
+        .unwrap();
+    let mut sys = b.build().unwrap();
+    sys.run_steps(100).unwrap();
+    let r = sys.var("jacobians").unwrap();
+    let j = sys.get(r).unwrap();
+    assert!(matches!(j, master::Value::Real(x) if x > 0.0), "{j:?}");
 }
 
 /// `--isolate`: the FMI 3.0 ME instance and its integrator in the child give the in-process

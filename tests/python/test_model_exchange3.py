@@ -6,6 +6,7 @@ state machine, section 3.2) against fmpy.simulate_fmu(fmi_type="ModelExchange") 
 - Euler: fmpy's ForwardEuler in the same call order as for FMI 2.0 (get x, get dx, x + dt dx, set x, get z,
   fmi3SetTime), so the rows are fmpy's bit for bit, with record_events too; and the master's FMI 3.0 rows are its
   FMI 2.0 rows of the same model (one integrator behind both faces).
+- VanDerPol3 provides fmi3GetDirectionalDerivative: the BDF's Jacobian, as VanDerPol's FMI 2.0 one.
 - Variable step: the master's BDF at rtol 1e-6 within the tolerance of fmpy's CVode at rtol 1e-10, and the bounce
   times of the ball within 1e-6 of the exact ones.
 """
@@ -25,7 +26,7 @@ from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 
 ME3_DIR = TARGET / "fmu3-me-test"
 ME_DIR = TARGET / "fmu-me-test"
-IDS = ["Decay", "BouncingBall", "Sampled"]
+IDS = ["Decay", "BouncingBall", "Sampled", "VanDerPol"]
 
 
 def me3_fmu(name):

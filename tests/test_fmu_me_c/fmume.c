@@ -237,35 +237,14 @@ EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], s
     return fmi2OK;
 }
 
-/* The index of `vr` in MODEL_X (a state), or -1. */
-static int state_index(fmi2ValueReference vr) {
-    for (size_t i = 0; i < MODEL_NX; i++)
-        if (MODEL_X[i] == vr) return (int)i;
-    return -1;
-}
-
-/* Directional derivatives of the state derivatives with respect to the states (FMI 2.0
- * section 3.2.2: the ME Jacobian); a derivative is named by its own value reference, which
- * is that of its state plus MODEL_NX (the models that provide a Jacobian declare them so). */
+/* The ME Jacobian (FMI 2.0 section 3.2.2), see me_directional. */
 EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[],
                                                size_t nu, const fmi2ValueReference z[],
                                                size_t nz, const fmi2Real dz[], fmi2Real du[]) {
     Inst *m = c;
     if (!allowed(m, "fmi2GetDirectionalDerivative", M_READ)) return fmi2Error;
-    if (!model_jacobian) return fail(m, "fmi2GetDirectionalDerivative", "not provided");
-    double J[MAX_REALS * MAX_REALS];
-    model_jacobian(m, J);
-    for (size_t i = 0; i < nu; i++) {
-        int row = u[i] >= MODEL_NX ? state_index(u[i] - (fmi2ValueReference)MODEL_NX) : -1;
-        if (row < 0) return fail(m, "fmi2GetDirectionalDerivative", "an unknown is not a derivative");
-        du[i] = 0;
-        for (size_t j = 0; j < nz; j++) {
-            int col = state_index(z[j]);
-            if (col < 0) return fail(m, "fmi2GetDirectionalDerivative", "a known is not a state");
-            du[i] += J[row * MODEL_NX + (size_t)col] * dz[j];
-        }
-    }
-    return fmi2OK;
+    const char *why = me_directional(m, u, nu, z, nz, dz, du);
+    return why ? fail(m, "fmi2GetDirectionalDerivative", why) : fmi2OK;
 }
 
 EXPORT fmi2Status fmi2EnterEventMode(fmi2Component c) {

@@ -45,4 +45,34 @@ void model_jacobian(Inst *m, double *J) __attribute__((weak));
 /* One fmi2NewDiscreteStates: the model fills *info (zeroed before). */
 void model_event(Inst *m, fmi2EventInfo *info);
 
+/* The index of `vr` in MODEL_X (a state), or -1. */
+static inline int state_index(fmi2ValueReference vr) {
+    for (size_t i = 0; i < MODEL_NX; i++)
+        if (MODEL_X[i] == vr) return (int)i;
+    return -1;
+}
+
+/* Directional derivatives of the state derivatives with respect to the states (the ME
+ * Jacobian of FMI 2.0 section 3.2.2 and FMI 3.0 section 3.2.2: du = J dz); a derivative is
+ * named by its own value reference, that of its state plus MODEL_NX (the models that provide
+ * a Jacobian declare them so). NULL, or why the request is refused. */
+static inline const char *me_directional(Inst *m, const fmi2ValueReference u[], size_t nu,
+                                         const fmi2ValueReference z[], size_t nz,
+                                         const double dz[], double du[]) {
+    if (!model_jacobian) return "not provided";
+    double J[MAX_REALS * MAX_REALS];
+    model_jacobian(m, J);
+    for (size_t i = 0; i < nu; i++) {
+        int row = u[i] >= MODEL_NX ? state_index(u[i] - (fmi2ValueReference)MODEL_NX) : -1;
+        if (row < 0) return "an unknown is not a derivative";
+        du[i] = 0;
+        for (size_t j = 0; j < nz; j++) {
+            int col = state_index(z[j]);
+            if (col < 0) return "a known is not a state";
+            du[i] += J[row * MODEL_NX + (size_t)col] * dz[j];
+        }
+    }
+    return NULL;
+}
+
 #endif

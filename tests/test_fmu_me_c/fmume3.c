@@ -279,6 +279,19 @@ FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3Byte b[
     return fmi3OK;
 }
 
+/* The ME Jacobian (FMI 3.0 section 3.2.2), see me_directional. */
+FMI3_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference u[],
+                                                    size_t nu, const fmi3ValueReference k[],
+                                                    size_t nk, const fmi3Float64 seed[],
+                                                    size_t nseed, fmi3Float64 out[],
+                                                    size_t nout) {
+    Inst3 *w = c;
+    if (!allowed(c, "fmi3GetDirectionalDerivative", M_READ)) return fmi3Error;
+    if (nseed != nk || nout != nu) return fail(c, "fmi3GetDirectionalDerivative", "wrong sizes");
+    const char *why = me_directional(&w->m, u, nu, k, nk, seed, out);
+    return why ? fail(c, "fmi3GetDirectionalDerivative", why) : fmi3OK;
+}
+
 FMI3_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance c, fmi3Boolean *update_needed,
                                                 fmi3Boolean *terminate,
                                                 fmi3Boolean *nominals_changed,
@@ -400,9 +413,6 @@ UNSUPPORTED(fmi3SetClock, const fmi3ValueReference vr[], size_t n, const fmi3Clo
 UNSUPPORTED(fmi3GetNumberOfVariableDependencies, fmi3ValueReference vr, size_t *n)
 UNSUPPORTED(fmi3GetVariableDependencies, fmi3ValueReference dep, size_t ei[],
             fmi3ValueReference ind[], size_t eii[], fmi3DependencyKind k[], size_t n)
-UNSUPPORTED(fmi3GetDirectionalDerivative, const fmi3ValueReference u[], size_t nu,
-            const fmi3ValueReference k[], size_t nk, const fmi3Float64 s[], size_t ns,
-            fmi3Float64 out[], size_t no)
 UNSUPPORTED(fmi3GetAdjointDerivative, const fmi3ValueReference u[], size_t nu,
             const fmi3ValueReference k[], size_t nk, const fmi3Float64 s[], size_t ns,
             fmi3Float64 out[], size_t no)

@@ -71,6 +71,7 @@ const C_FMUS_ME3: CFmus = CFmus {
         ("Decay3", "decay"),
         ("BouncingBall3", "bouncing"),
         ("Sampled3", "sampled"),
+        ("VanDerPol3", "vanderpol"),
     ],
 };
 

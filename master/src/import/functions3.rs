@@ -100,6 +100,7 @@ function_table3! {
         serialized_fmu_state_size: SerializedFmuStateSizeFn = "fmi3SerializedFMUStateSize",
         serialize_fmu_state: SerializeFmuStateFn = "fmi3SerializeFMUState",
         deserialize_fmu_state: DeserializeFmuStateFn = "fmi3DeserializeFMUState",
+        get_directional_derivative: GetDirectionalDerivativeFn = "fmi3GetDirectionalDerivative",
     }
 }
 

@@ -314,6 +314,60 @@ impl MeCalls {
 
 use fmi2_abi::functions::model_exchange as me2;
 
+/// The FMU's directional derivatives (FMI 2.0 and 3.0 section 3.2.2), for the BDF's Jacobian.
+#[derive(Clone, Copy)]
+enum Jacobian {
+    Fmi2(fmi2_abi::functions::GetDirectionalDerivativeFn),
+    Fmi3(fmi2_abi::fmi3::functions::GetDirectionalDerivativeFn),
+}
+
+impl Jacobian {
+    fn name(self) -> &'static str {
+        match self {
+            Jacobian::Fmi2(_) => "fmi2GetDirectionalDerivative",
+            Jacobian::Fmi3(_) => "fmi3GetDirectionalDerivative",
+        }
+    }
+
+    /// `out` = d(unknowns)/d(knowns) `seed`.
+    ///
+    /// # Safety
+    /// `c` is a valid instance of the function's version; `out` has one value per unknown,
+    /// `seed` one per known.
+    unsafe fn call(
+        self,
+        c: Fmi2Component,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> RawStatus {
+        let (u, k) = (unknowns.as_ptr(), knowns.as_ptr());
+        match self {
+            Jacobian::Fmi2(f) => f(
+                c,
+                u,
+                unknowns.len(),
+                k,
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            ),
+            Jacobian::Fmi3(f) => f(
+                c,
+                u,
+                unknowns.len(),
+                k,
+                knowns.len(),
+                seed.as_ptr(),
+                seed.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            ),
+        }
+    }
+}
+
 type V = <NalgebraMat<f64> as diffsol::MatrixCommon>::V;
 
 /// The integrator's side of a Model Exchange instance.
@@ -845,23 +899,25 @@ impl Instance {
         };
         // FMI 2.0 section 3.2.2: d(derivatives)/d(states) by fmi2GetDirectionalDerivative.
         let md = &self.fmu.md;
-        // (FMI 3.0's fmi3GetDirectionalDerivative is not used: forward differences.)
-        let directional = match (
-            self.fmu
-                .fns2
-                .as_ref()
-                .and_then(|f| f.get_directional_derivative),
-            &md.model_exchange,
-        ) {
-            (Some(gdd), Some(me))
-                if me.provides_directional_derivative && md.states.len() == nx =>
-            {
-                let vr = |i: &usize| md.variables[*i].value_reference;
-                Some((
-                    gdd,
-                    md.states.iter().map(vr).collect::<Vec<u32>>(),
-                    md.derivatives.iter().map(vr).collect::<Vec<u32>>(),
-                ))
+        // FMI 3.0 section 3.2.2: fmi3GetDirectionalDerivative, on the FMI 3.0 value references
+        // of scalar states and derivatives.
+        let jacobian = match (self.fmu.fns2.as_ref(), self.fmu.fns3()) {
+            (Some(f), _) => f.get_directional_derivative.map(Jacobian::Fmi2),
+            (_, Some(f)) => f.get_directional_derivative.map(Jacobian::Fmi3),
+            _ => None,
+        };
+        let vr = |i: &usize| {
+            let v = &md.variables[*i];
+            match &v.fmi3 {
+                None => Some(v.value_reference),
+                Some(e) => (e.len == 1).then_some(e.vr),
+            }
+        };
+        let directional = match (jacobian, &md.model_exchange) {
+            (Some(j), Some(me)) if me.provides_directional_derivative && md.states.len() == nx => {
+                let x: Option<Vec<u32>> = md.states.iter().map(vr).collect();
+                let dx: Option<Vec<u32>> = md.derivatives.iter().map(vr).collect();
+                x.zip(dx).map(|(x, dx)| (j, x, dx))
             }
             _ => None,
         };
@@ -952,24 +1008,11 @@ impl Instance {
                 // J v: the FMU's directional derivatives where it provides them, else a
                 // forward difference.
                 |y: &[f64], _p: &[f64], t: f64, v: &[f64], jv: &mut [f64]| {
-                    if let Some((gdd, x_vrs, dx_vrs)) = &directional {
+                    if let Some((j, x_vrs, dx_vrs)) = &directional {
                         set_point(y, t);
                         // SAFETY: valid component; slices of nx values and references.
-                        unsafe {
-                            note(
-                                "fmi2GetDirectionalDerivative",
-                                gdd(
-                                    c,
-                                    dx_vrs.as_ptr(),
-                                    nx,
-                                    x_vrs.as_ptr(),
-                                    nx,
-                                    v.as_ptr(),
-                                    jv.as_mut_ptr(),
-                                ),
-                                t,
-                            );
-                        }
+                        let s = unsafe { j.call(c, dx_vrs, x_vrs, v, jv) };
+                        note(j.name(), s, t);
                         return;
                     }
                     let vmax = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
