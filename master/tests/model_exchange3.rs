@@ -109,6 +109,58 @@ fn errors_name_the_fmi3_calls() {
     assert!(e.contains("no <CoSimulation> element"), "{e}");
 }
 
+/// terminateSimulation of fmi3UpdateDiscreteStates ends the run normally at the event; an event
+/// iteration that never converges is a named error with the rows before; both as the FMI 2.0
+/// faces, in process and isolated.
+#[test]
+fn terminate_and_a_non_converging_event_iteration_name_fmi3_update_discrete_states() {
+    let exe = workspace().join("target/release/master");
+    for solver in [Solver::Euler, Solver::Bdf] {
+        let (r, end) = run(&me3("TerminateME"), solver, &[]);
+        match end.unwrap() {
+            RunEnd::Terminated(m) => assert!(
+                m.contains("t = 0.5") && m.contains("fmi3UpdateDiscreteStates"),
+                "{m}"
+            ),
+            e => panic!("{e:?}"),
+        }
+        assert_eq!(*r.times().last().unwrap(), 0.5);
+        let (r, end) = run(&me3("NoConverge"), solver, &[]);
+        let e = end.unwrap_err().to_string();
+        assert!(
+            e.contains("NoConverge")
+                && e.contains("t = 0.3")
+                && e.contains("fmi3UpdateDiscreteStates")
+                && e.contains("did not converge"),
+            "{e}"
+        );
+        assert!((r.times().last().unwrap() - 0.3).abs() < 1e-12);
+        for id in ["TerminateME", "NoConverge"] {
+            let o = SimulateOptions {
+                model_exchange: MeOptions {
+                    solver,
+                    record_events: true,
+                    ..Default::default()
+                },
+                isolate: master::IsolateOptions {
+                    isolation: master::Isolation::All,
+                    executable: Some(exe.clone()),
+                    ..Default::default()
+                },
+                ..Default::default()
+            };
+            let (_, here) = run(&me3(id), solver, &[]);
+            let mut sim = Simulation::prepare(&me3(id), &o).unwrap();
+            let there = sim.run(&mut Results::new(), None);
+            assert_eq!(
+                here.map_err(|e| e.to_string()),
+                there.map_err(|e| e.to_string()),
+                "{id} {solver:?}"
+            );
+        }
+    }
+}
+
 /// A snapshot (FMU state and the integrator's mark, also through serialized bytes) restores
 /// the integration: the steps after a restore repeat those after the save.
 #[test]

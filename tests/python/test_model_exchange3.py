@@ -27,6 +27,7 @@ from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 ME3_DIR = TARGET / "fmu3-me-test"
 ME_DIR = TARGET / "fmu-me-test"
 IDS = ["Decay", "BouncingBall", "Sampled", "VanDerPol"]
+ALL = IDS + ["TerminateME", "NoConverge"]
 
 
 def me3_fmu(name):
@@ -42,7 +43,7 @@ def theirs(name, events=False, **kw):
     return simulate_fmu(str(me3_fmu(name)), fmi_type="ModelExchange", record_events=events, **kw)
 
 
-@pytest.mark.parametrize("name", IDS)
+@pytest.mark.parametrize("name", ALL)
 def test_fmpy_validation_and_master_validate_report_nothing(name):
     assert validate_fmu(str(me3_fmu(name))) == []
     p = xcheck.run_master(["validate", me3_fmu(name)])
@@ -177,3 +178,10 @@ def test_python_simulate_is_fmpys_fmi3_model_exchange_run(venv, tmp_path):
     assert r["same"] and r["rows"] == [101, 101, 101], r
     assert r["events"] == [103, True], r
     assert r["cvode"] < 1e-4, r
+
+
+def test_a_non_converging_event_iteration_is_one_error_line_naming_fmi3_update_discrete_states(tmp_path):
+    p = xcheck.run_master(["simulate", me3_fmu("NoConverge"), "--output", tmp_path / "nc.csv"], check=False)
+    lines = [line for line in p.stderr.splitlines() if line.startswith("error:")]
+    assert p.returncode == 1 and len(lines) == 1, p.stderr
+    assert "NoConverge" in lines[0] and "t = 0.3" in lines[0] and "fmi3UpdateDiscreteStates" in lines[0], lines[0]

@@ -72,6 +72,8 @@ const C_FMUS_ME3: CFmus = CFmus {
         ("BouncingBall3", "bouncing"),
         ("Sampled3", "sampled"),
         ("VanDerPol3", "vanderpol"),
+        ("TerminateME3", "terminate"),
+        ("NoConverge3", "noconverge"),
     ],
 };
 
