@@ -157,7 +157,8 @@ def test_co_simulation_of_a_model_exchange_only_fmu_is_one_error_line(tmp_path):
 
 def test_python_simulate_is_fmpys_fmi3_model_exchange_run(venv, tmp_path):
     """gos_fmi.simulate on an FMI 3.0 ME-only FMU: with fmi_type="ModelExchange" and Euler fmpy's array byte for
-    byte, record_events False and (without fmi_type, its default) True; with CVode within 1e-4 of fmpy's."""
+    byte, record_events False and (without fmi_type, its default) True; with CVode within 1e-4 of fmpy's; System
+    stepped to the end holds simulate's last row."""
     r = json_py(venv, """
         import json, sys, numpy as np, fmpy, gos_fmi
         f = sys.argv[1]
@@ -168,7 +169,12 @@ def test_python_simulate_is_fmpys_fmi3_model_exchange_run(venv, tmp_path):
         ev_ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="Euler", stop_time=1.0, step_size=0.01)
         cv = gos_fmi.simulate(f, solver="CVode", relative_tolerance=1e-6, **kw)
         ref = fmpy.simulate_fmu(f, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6, **kw)
-        print(json.dumps({"names": [ours.dtype.names, theirs.dtype.names],
+        with gos_fmi.System(f, fmi_type="ModelExchange", solver="Euler", stop_time=1.0, step_size=0.01) as s:
+            s.initialize()
+            while s.time < 1.0 - 1e-9:
+                s.step()
+            end = [float(x) for x in s.get_values(["h", "v"])]
+        print(json.dumps({"system": end == [float(ours["h"][-1]), float(ours["v"][-1])],"names": [ours.dtype.names, theirs.dtype.names],
                           "same": bool(ours.tobytes() == theirs.tobytes()),
                           "events": [len(ev), bool(ev.tobytes() == ev_ref.tobytes())],
                           "rows": [len(ours), len(theirs), len(cv)],
@@ -178,6 +184,7 @@ def test_python_simulate_is_fmpys_fmi3_model_exchange_run(venv, tmp_path):
     assert r["same"] and r["rows"] == [101, 101, 101], r
     assert r["events"] == [103, True], r
     assert r["cvode"] < 1e-4, r
+    assert r["system"], r
 
 
 def test_a_non_converging_event_iteration_is_one_error_line_naming_fmi3_update_discrete_states(tmp_path):
