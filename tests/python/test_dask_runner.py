@@ -24,6 +24,7 @@ import time
 import psutil
 import pytest
 
+import xcheck
 from conftest import MASTER, ROOT, SSP_DIR, TARGET
 
 WHEELS = sorted((TARGET / "dist").glob("gos_fmi-*.whl"), key=lambda p: p.stat().st_mtime)
