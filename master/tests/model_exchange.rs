@@ -6,8 +6,8 @@
 mod common;
 use common::*;
 use master::{
-    Error, Fmu, InterfaceType, LogLevel, MeOptions, Recorder, Results, RunEnd, SimulateOptions,
-    Simulation, Solver, SystemBuilder,
+    Error, Fmu, InterfaceType, LogLevel, MeOptions, Results, RunEnd, SimulateOptions, Simulation,
+    Solver, SystemBuilder,
 };
 use std::path::PathBuf;
 
@@ -309,30 +309,7 @@ fn snapshots_restore_the_integration() {
         // ahead of the FMU's time).
         ("VanDerPol", Solver::Bdf),
     ] {
-        let mut b = SystemBuilder::single_fmu(Fmu::load(&me_fmu(id)).unwrap());
-        b.model_exchange(MeOptions {
-            solver,
-            ..Default::default()
-        })
-        .define_stop_time(true);
-        let mut sys = b.build().unwrap();
-        sys.run_steps(37).unwrap();
-        let snap = sys.save_state().unwrap();
-        let mut first = Results::new();
-        first.start(sys.columns()).unwrap();
-        for _ in 0..60 {
-            sys.step().unwrap();
-            sys.record(&mut first).unwrap();
-        }
-        sys.restore_state(&snap).unwrap();
-        let mut again = Results::new();
-        again.start(sys.columns()).unwrap();
-        for _ in 0..60 {
-            sys.step().unwrap();
-            sys.record(&mut again).unwrap();
-        }
-        let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
-        assert_eq!(a, b, "{id} {solver:?}");
+        assert_steps_repeat_after_restore(&me_fmu(id), solver, &format!("{id} {solver:?}"));
     }
 }
 

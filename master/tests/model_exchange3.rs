@@ -7,8 +7,8 @@
 mod common;
 use common::*;
 use master::{
-    Error, Fmu, LogLevel, MeOptions, Recorder, Results, RunEnd, SimulateOptions, Simulation,
-    Solver, SystemBuilder,
+    Error, Fmu, LogLevel, MeOptions, Results, RunEnd, SimulateOptions, Simulation, Solver,
+    SystemBuilder,
 };
 use std::path::{Path, PathBuf};
 
@@ -170,30 +170,7 @@ fn snapshots_restore_the_integration() {
         ("Sampled", Solver::Bdf),
         ("Sampled", Solver::Euler),
     ] {
-        let mut b = SystemBuilder::single_fmu(Fmu::load(&me3(id)).unwrap());
-        b.model_exchange(MeOptions {
-            solver,
-            ..Default::default()
-        })
-        .define_stop_time(true);
-        let mut sys = b.build().unwrap();
-        sys.run_steps(37).unwrap();
-        let snap = sys.save_state().unwrap();
-        let mut first = Results::new();
-        first.start(sys.columns()).unwrap();
-        for _ in 0..60 {
-            sys.step().unwrap();
-            sys.record(&mut first).unwrap();
-        }
-        sys.restore_state(&snap).unwrap();
-        let mut again = Results::new();
-        again.start(sys.columns()).unwrap();
-        for _ in 0..60 {
-            sys.step().unwrap();
-            sys.record(&mut again).unwrap();
-        }
-        let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
-        assert_eq!(a, b, "{id} {solver:?}");
+        assert_steps_repeat_after_restore(&me3(id), solver, &format!("{id} {solver:?}"));
     }
 }
 

@@ -237,3 +237,32 @@ pub fn ssp_dir() -> PathBuf {
 pub fn ssp_path(name: &str) -> PathBuf {
     ssp_dir().join(format!("{name}.ssp"))
 }
+
+/// The Model Exchange FMU `fmu` run alone with `solver`: after 37 steps its state is saved, 60
+/// steps are recorded, the state is restored and the 60 steps again: both records are equal.
+pub fn assert_steps_repeat_after_restore(fmu: &Path, solver: master::Solver, label: &str) {
+    use master::Recorder;
+    let mut b = master::SystemBuilder::single_fmu(master::Fmu::load(fmu).unwrap());
+    b.model_exchange(master::MeOptions {
+        solver,
+        ..Default::default()
+    })
+    .define_stop_time(true);
+    let mut sys = b.build().unwrap();
+    sys.run_steps(37).unwrap();
+    let snap = sys.save_state().unwrap();
+    let record = |sys: &mut master::System| {
+        let mut r = master::Results::new();
+        r.start(sys.columns()).unwrap();
+        for _ in 0..60 {
+            sys.step().unwrap();
+            sys.record(&mut r).unwrap();
+        }
+        r
+    };
+    let first = record(&mut sys);
+    sys.restore_state(&snap).unwrap();
+    let again = record(&mut sys);
+    let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
+    assert_eq!(a, b, "{label}");
+}
