@@ -29,12 +29,11 @@ def me_fmu(name):
 
 
 def ours(tmp_path, name, *extra, events=False):
-    return xcheck.master_simulate(me_fmu(name), tmp_path / f"{name}.csv", "--interface-type", "ModelExchange",
-                                  "-q", "--record-events", str(events).lower(), *extra)
+    return xcheck.master_me(tmp_path, me_fmu(name), *extra, events=events)
 
 
 def theirs(name, events=False, **kw):
-    return simulate_fmu(str(me_fmu(name)), fmi_type="ModelExchange", record_events=events, **kw)
+    return xcheck.fmpy_me(me_fmu(name), events, **kw)
 
 
 @pytest.mark.parametrize("name", IDS)

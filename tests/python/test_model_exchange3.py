@@ -16,7 +16,6 @@ import shutil
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 import xcheck
@@ -34,13 +33,11 @@ def me3_fmu(name):
     return xcheck.need(ME3_DIR / f"{name}3.fmu", f"the FMI 3.0 Model Exchange test FMU {name}3")
 
 
-def ours(tmp_path, fmu, *extra, events=False):
-    return xcheck.master_simulate(fmu, tmp_path / f"{fmu.stem}.csv", "--interface-type", "ModelExchange",
-                                  "-q", "--record-events", str(events).lower(), *extra)
+ours = xcheck.master_me
 
 
 def theirs(name, events=False, **kw):
-    return simulate_fmu(str(me3_fmu(name)), fmi_type="ModelExchange", record_events=events, **kw)
+    return xcheck.fmpy_me(me3_fmu(name), events, **kw)
 
 
 @pytest.mark.parametrize("name", ALL)

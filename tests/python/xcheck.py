@@ -110,6 +110,19 @@ def one_error_line(p):
     return lines[0]
 
 
+def master_me(tmp_path, fmu, *extra, events=False):
+    """The master's Model Exchange run of `fmu` into `tmp_path/<stem>.csv`, read back; the rows just
+    before and after each event too if `events` (fmpy's record_events)."""
+    return master_simulate(fmu, tmp_path / f"{pathlib.Path(fmu).stem}.csv", "--interface-type", "ModelExchange",
+                           "-q", "--record-events", str(events).lower(), *extra)
+
+
+def fmpy_me(fmu, events=False, **kw):
+    """fmpy's Model Exchange run of `fmu`, the referee of `master_me`."""
+    from fmpy import simulate_fmu
+    return simulate_fmu(str(fmu), fmi_type="ModelExchange", record_events=events, **kw)
+
+
 def master_simulate(target, out_csv, *extra, **kw):
     """`master simulate TARGET --output OUT ...` and the CSV it wrote."""
     run_master(["simulate", target, "--output", out_csv, *extra], **kw)
