@@ -15,6 +15,20 @@ impl std::fmt::Display for MissingSymbol {
 
 impl std::error::Error for MissingSymbol {}
 
+/// The function `name` of `lib` as the pointer type `T`.
+///
+/// # Safety
+/// `T` must be the symbol's C signature.
+pub(super) unsafe fn symbol<T: Copy>(
+    lib: &libloading::Library,
+    name: &'static str,
+) -> Result<T, MissingSymbol> {
+    let sym = format!("{name}\0");
+    lib.get::<T>(sym.as_bytes())
+        .map(|s| *s)
+        .map_err(|_| MissingSymbol(name))
+}
+
 macro_rules! function_table {
     (required { $($req:ident : $rty:ty = $rname:literal),* $(,)? }
      co_simulation { $($cs:ident : $cty:ty = $cname:literal => $stub:expr),* $(,)? }
@@ -170,15 +184,7 @@ impl Fmi2MeFunctions {
     /// # Safety
     /// `lib` must be an FMI 2.0 binary whose symbols have the standard's signatures.
     pub unsafe fn load(lib: &libloading::Library) -> Result<Self, MissingSymbol> {
-        unsafe fn get<T: Copy>(
-            lib: &libloading::Library,
-            name: &'static str,
-        ) -> Result<T, MissingSymbol> {
-            let sym = format!("{name}\0");
-            lib.get::<T>(sym.as_bytes())
-                .map(|s| *s)
-                .map_err(|_| MissingSymbol(name))
-        }
+        use symbol as get;
         let n = Self::NAMES;
         Ok(Fmi2MeFunctions {
             enter_event_mode: get(lib, n[0])?,

@@ -162,15 +162,7 @@ impl Fmi3MeFunctions {
     /// # Safety
     /// `lib` must be an FMI 3.0 binary whose symbols have the standard's signatures.
     pub unsafe fn load(lib: &libloading::Library) -> Result<Self, MissingSymbol> {
-        unsafe fn get<T: Copy>(
-            lib: &libloading::Library,
-            name: &'static str,
-        ) -> Result<T, MissingSymbol> {
-            let sym = format!("{name}\0");
-            lib.get::<T>(sym.as_bytes())
-                .map(|s| *s)
-                .map_err(|_| MissingSymbol(name))
-        }
+        use super::functions::symbol as get;
         Ok(Fmi3MeFunctions {
             instantiate_model_exchange: get(lib, "fmi3InstantiateModelExchange")?,
             enter_event_mode: get(lib, "fmi3EnterEventMode")?,
