@@ -254,13 +254,24 @@ fn a_nan_derivative_is_a_named_error_for_both_solvers() {
         let (r, end) = run("Decay", &opts(solver, &["nan_at=0.5"]));
         let e = end.unwrap_err().to_string();
         assert!(
-            e.contains("Decay")
-                && e.contains(name)
-                && e.contains("der(x) = NaN")
-                && e.contains("t = 0.5"),
+            e.contains("Decay") && e.contains(name) && e.contains("der(x) = NaN"),
             "{e}"
         );
+        // The time where the solver met the NaN: Euler at its step, the BDF wherever its
+        // step reached past t = 0.5 (it steps past communication points).
+        let at: f64 = e
+            .split("at t = ")
+            .nth(1)
+            .and_then(|s| s.split(' ').next())
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| panic!("no time in {e}"));
+        assert!((0.5..1.0).contains(&at), "{e}");
         assert!(*r.times().last().unwrap() >= 0.49);
+        assert!(
+            *r.times().last().unwrap() <= at,
+            "{name}: rows to {:?}, {e}",
+            r.times().last()
+        );
     }
 }
 

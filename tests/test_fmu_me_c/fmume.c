@@ -36,7 +36,7 @@ static void logf_(const Inst *m, fmi2Status s, const char *cat, const char *fmt,
  * on an instance passes here: it is counted. */
 static bool allowed(Inst *m, const char *fn, int mask) {
     if (!m) return false;
-    m->calls++;
+    count_call(m, fn);
     if ((1 << m->state) & mask) return true;
     logf_(m, fmi2Error, "logStatusError",
           "%s: not allowed in %s (FMI 2.0 section 3.2.3)", fn, STATE_NAMES[m->state]);
@@ -87,21 +87,14 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
     m->log = cb->logger;
     m->env = cb->componentEnvironment;
     reset_values(m);
-    m->calls = 1;
+    count_call(m, "fmi2Instantiate");
     return m;
 }
 
-/* With $GOS_FMU_CALL_COUNTS set to a file, fmi2FreeInstance appends "<instance> <calls>" to it,
- * so that a benchmark counts the FMI calls of any importer (tests/bench/bench_me.py). */
 EXPORT void fmi2FreeInstance(fmi2Component c) {
     Inst *m = c;
     if (!m) return;
-    const char *path = getenv("GOS_FMU_CALL_COUNTS");
-    FILE *f = path && *path ? fopen(path, "a") : NULL;
-    if (f) {
-        fprintf(f, "%s %lu\n", m->name, m->calls + 1);
-        fclose(f);
-    }
+    write_call_counts(m);
     free(m->name);
     free(m);
 }
@@ -197,8 +190,10 @@ EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) {
     if (!allowed(m, "fmi2SetFMUstate", M_ANY)) return fmi2Error;
     if (!s) return fail(m, "fmi2SetFMUstate", "NULL state");
     char *name = m->name;
+    CallCounts calls = m->calls;
     *m = *(Inst *)s;
     m->name = name;
+    m->calls = calls;
     return fmi2OK;
 }
 

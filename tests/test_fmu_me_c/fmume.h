@@ -5,6 +5,8 @@
 
 #include "fmi2me.h"
 #include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 /* The states of the Model Exchange state machine (FMI 2.0 section 3.2.3). */
 typedef enum {
@@ -12,6 +14,15 @@ typedef enum {
 } State;
 
 #define MAX_REALS 16
+#define MAX_FUNCTIONS 40
+
+/* The FMI calls on an instance, the instantiate and free functions included; by function
+ * (names are the faces' string literals) for the benchmark. */
+typedef struct {
+    unsigned long total;
+    const char *fn_name[MAX_FUNCTIONS];
+    unsigned long fn_calls[MAX_FUNCTIONS];
+} CallCounts;
 
 typedef struct {
     char *name;
@@ -21,8 +32,39 @@ typedef struct {
     double time;
     double r[MAX_REALS];
     int counter; /* free for the model (Sampled: samples taken) */
-    unsigned long calls; /* FMI calls on the instance, fmi2Instantiate and fmi2FreeInstance included */
+    CallCounts calls; /* not part of an FMU state: restoring one keeps them */
 } Inst;
+
+/* Counts one call of `fn` on m. */
+static inline void count_call(Inst *m, const char *fn) {
+    m->calls.total++;
+    for (size_t i = 0; i < MAX_FUNCTIONS; i++) {
+        if (m->calls.fn_name[i] == fn || !m->calls.fn_name[i]) {
+            m->calls.fn_name[i] = fn;
+            m->calls.fn_calls[i]++;
+            return;
+        }
+    }
+}
+
+/* With $GOS_FMU_CALL_COUNTS set to a file, the free function appends "<instance> <calls>" to
+ * it, so that a benchmark counts the FMI calls of any importer (tests/bench/bench_me.py); with
+ * $GOS_FMU_CALL_TABLE set to a file, it appends "<instance> <function> <calls>" lines. */
+static inline void write_call_counts(const Inst *m) {
+    const char *path = getenv("GOS_FMU_CALL_COUNTS");
+    FILE *f = path && *path ? fopen(path, "a") : NULL;
+    if (f) {
+        fprintf(f, "%s %lu\n", m->name, m->calls.total + 1);
+        fclose(f);
+    }
+    path = getenv("GOS_FMU_CALL_TABLE");
+    f = path && *path ? fopen(path, "a") : NULL;
+    if (f) {
+        for (size_t i = 0; i < MAX_FUNCTIONS && m->calls.fn_name[i]; i++)
+            fprintf(f, "%s %s %lu\n", m->name, m->calls.fn_name[i], m->calls.fn_calls[i]);
+        fclose(f);
+    }
+}
 
 /* Supplied by the model file. */
 extern const char *const MODEL_GUID;

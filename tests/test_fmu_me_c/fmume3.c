@@ -50,7 +50,7 @@ static void log3(const Inst3 *w, fmi3Status s, const char *fmt, const char *a, c
 static bool allowed(fmi3Instance c, const char *fn, int mask) {
     Inst3 *w = c;
     if (!w) return false;
-    w->m.calls++;
+    count_call(&w->m, fn);
     if ((1 << w->m.state) & mask) return true;
     log3(w, fmi3Error, "%s: not allowed in %s (FMI 3.0 section 3.2)", fn,
          STATE_NAMES[w->m.state]);
@@ -97,20 +97,14 @@ FMI3_EXPORT fmi3Instance fmi3InstantiateModelExchange(
     w->log = logger;
     w->env = env;
     reset_values(&w->m);
-    w->m.calls = 1;
+    count_call(&w->m, "fmi3InstantiateModelExchange");
     return w;
 }
 
-/* With $GOS_FMU_CALL_COUNTS set to a file, fmi3FreeInstance appends "<instance> <calls>". */
 FMI3_EXPORT void fmi3FreeInstance(fmi3Instance c) {
     Inst3 *w = c;
     if (!w) return;
-    const char *path = getenv("GOS_FMU_CALL_COUNTS");
-    FILE *f = path && *path ? fopen(path, "a") : NULL;
-    if (f) {
-        fprintf(f, "%s %lu\n", w->m.name, w->m.calls + 1);
-        fclose(f);
-    }
+    write_call_counts(&w->m);
     free(w->m.name);
     free(w);
 }
@@ -237,7 +231,7 @@ FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance c, fmi3FMUState s) {
     if (!allowed(c, "fmi3SetFMUState", M_ANY)) return fmi3Error;
     if (!s) return fail(c, "fmi3SetFMUState", "NULL state");
     char *name = w->m.name;
-    unsigned long calls = w->m.calls;
+    CallCounts calls = w->m.calls;
     *w = *(Inst3 *)s;
     w->m.name = name;
     w->m.calls = calls;

@@ -13,6 +13,8 @@ use std::sync::Arc;
 
 #[path = "instance_me.rs"]
 mod me;
+#[path = "instance_me_bdf.rs"]
+mod me_bdf;
 #[path = "instance3.rs"]
 mod v3;
 pub use me::{EventRow, InterfaceType, MeOptions, Solver};

@@ -4,17 +4,14 @@
 //! an event indicator, located by the solver's root finding), step events
 //! (`fmi2CompletedIntegratorStep`) and `terminateSimulation`.
 
+use super::me_bdf::{Callbacks, History, V};
 use super::{Instance, Result};
 use crate::error::{Error, TerminatedBy};
 use crate::import::functions::Fmi2MeFunctions;
 use crate::import::functions3::Fmi3MeFunctions;
-use diffsol::error::OdeSolverError;
-use diffsol::{
-    BdfState, DiffsolError, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverState,
-    OdeSolverStopReason, Vector,
-};
+use diffsol::BdfState;
 use fmi2_abi::*;
-use std::cell::{Cell, RefCell};
+use std::rc::Rc;
 
 /// Which of an FMU's interfaces an instance uses (SSP 1.0's `implementation`, fmpy's
 /// `fmi_type`).
@@ -58,7 +55,7 @@ impl Solver {
         }
     }
 
-    fn name(self) -> &'static str {
+    pub(super) fn name(self) -> &'static str {
         match self {
             Solver::Bdf => "BDF (diffsol)",
             Solver::Euler => "Euler",
@@ -99,14 +96,14 @@ impl Default for MeOptions {
 pub(super) struct MeCalls {
     enter_event_mode: me2::EnterEventModeFn,
     enter_continuous_time_mode: me2::EnterContinuousTimeModeFn,
-    set_time: me2::SetTimeFn,
-    set_continuous_states: me2::SetContinuousStatesFn,
-    get_derivatives: me2::GetVectorFn,
-    get_event_indicators: me2::GetVectorFn,
-    get_continuous_states: me2::GetVectorFn,
-    get_nominals_of_continuous_states: me2::GetVectorFn,
+    pub(super) set_time: me2::SetTimeFn,
+    pub(super) set_continuous_states: me2::SetContinuousStatesFn,
+    pub(super) get_derivatives: me2::GetVectorFn,
+    pub(super) get_event_indicators: me2::GetVectorFn,
+    pub(super) get_continuous_states: me2::GetVectorFn,
+    pub(super) get_nominals_of_continuous_states: me2::GetVectorFn,
     version: MeVersion,
-    names: &'static MeNames,
+    pub(super) names: &'static MeNames,
 }
 
 #[derive(Clone, Copy)]
@@ -126,17 +123,17 @@ enum MeVersion {
 }
 
 /// The names of a version's calls (for errors) and how its terminateSimulation is reported.
-struct MeNames {
+pub(super) struct MeNames {
     enter_event_mode: &'static str,
     new_discrete_states: &'static str,
     enter_continuous_time_mode: &'static str,
     completed_integrator_step: &'static str,
-    set_time: &'static str,
-    set_continuous_states: &'static str,
-    get_derivatives: &'static str,
-    get_event_indicators: &'static str,
-    get_continuous_states: &'static str,
-    get_nominals_of_continuous_states: &'static str,
+    pub(super) set_time: &'static str,
+    pub(super) set_continuous_states: &'static str,
+    pub(super) get_derivatives: &'static str,
+    pub(super) get_event_indicators: &'static str,
+    pub(super) get_continuous_states: &'static str,
+    pub(super) get_nominals_of_continuous_states: &'static str,
     terminated_in_event: TerminatedBy,
     terminated_in_step: TerminatedBy,
 }
@@ -314,83 +311,29 @@ impl MeCalls {
 
 use fmi2_abi::functions::model_exchange as me2;
 
-/// The FMU's directional derivatives (FMI 2.0 and 3.0 section 3.2.2), for the BDF's Jacobian.
-#[derive(Clone, Copy)]
-enum Jacobian {
-    Fmi2(fmi2_abi::functions::GetDirectionalDerivativeFn),
-    Fmi3(fmi2_abi::fmi3::functions::GetDirectionalDerivativeFn),
-}
-
-impl Jacobian {
-    fn name(self) -> &'static str {
-        match self {
-            Jacobian::Fmi2(_) => "fmi2GetDirectionalDerivative",
-            Jacobian::Fmi3(_) => "fmi3GetDirectionalDerivative",
-        }
-    }
-
-    /// `out` = d(unknowns)/d(knowns) `seed`.
-    ///
-    /// # Safety
-    /// `c` is a valid instance of the function's version; `out` has one value per unknown,
-    /// `seed` one per known.
-    unsafe fn call(
-        self,
-        c: Fmi2Component,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> RawStatus {
-        let (u, k) = (unknowns.as_ptr(), knowns.as_ptr());
-        match self {
-            Jacobian::Fmi2(f) => f(
-                c,
-                u,
-                unknowns.len(),
-                k,
-                knowns.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            ),
-            Jacobian::Fmi3(f) => f(
-                c,
-                u,
-                unknowns.len(),
-                k,
-                knowns.len(),
-                seed.as_ptr(),
-                seed.len(),
-                out.as_mut_ptr(),
-                out.len(),
-            ),
-        }
-    }
-}
-
-type V = <NalgebraMat<f64> as diffsol::MatrixCommon>::V;
-
 /// The integrator's side of a Model Exchange instance.
 pub(super) struct Me {
-    f: MeCalls,
+    pub(super) f: MeCalls,
     opts: MeOptions,
-    nx: usize,
+    pub(super) nx: usize,
     /// Event indicators at the end of the last step (or event).
-    z: Vec<f64>,
+    pub(super) z: Vec<f64>,
     z_new: Vec<f64>,
-    next_event: Option<f64>,
+    pub(super) next_event: Option<f64>,
     needs_completed_step: bool,
-    /// The BDF history, kept across communication steps; `None` after an event (or a
-    /// restored FMU state): the next step starts afresh from the FMU's states.
-    bdf: Option<Kept>,
+    /// The BDF, kept across communication steps; `None` after an event: the next step
+    /// starts afresh from the FMU's states.
+    pub(super) bdf: Option<History>,
+    /// The BDF's callbacks, made at the first BDF step.
+    pub(super) callbacks: Option<Rc<Callbacks>>,
     /// Nothing but the states and time changes the derivatives in Continuous-Time Mode (no
     /// inputs: FMI 2.0 3.2.3 allows setting only continuous inputs there), so the BDF may
     /// step past a communication point and interpolate there, as CVode's CV_NORMAL in fmpy.
-    no_inputs: bool,
+    pub(super) no_inputs: bool,
     /// The stop time given to `fmi2SetupExperiment`: the BDF never steps past it.
     pub(super) stop: Option<f64>,
     /// The nominals of the states, read once after each event.
-    nominals: Option<Vec<f64>>,
+    pub(super) nominals: Option<Vec<f64>>,
     /// Solver histories kept for FMU states ([`MeMark::solver`]), the newest last.
     saved: Vec<(u64, Kept)>,
     next_id: u64,
@@ -409,8 +352,8 @@ pub struct EventRow {
     pub boolean: Vec<i32>,
 }
 
-/// A BDF history and the time of the FMU's states it gave: its own time, or an earlier one
-/// where it was interpolated.
+/// A saved BDF history and the time of the FMU's states it gave: its own time, or an earlier
+/// one where it was interpolated.
 type Kept = (BdfState<V>, f64);
 
 /// How many solver histories an instance keeps for its FMU states; restoring an older one
@@ -456,16 +399,12 @@ impl Me {
     }
 }
 
-/// Where a BDF integration ended: the time, whether at a root, the states there and the
-/// solver history to go on with (none after a root).
-type Reached = (f64, bool, Vec<f64>, Option<BdfState<V>>);
-
 /// The first failed FMU call inside a solver callback.
 #[derive(Clone, Copy)]
-struct Failed {
-    function: &'static str,
-    raw: RawStatus,
-    time: f64,
+pub(super) struct Failed {
+    pub(super) function: &'static str,
+    pub(super) raw: RawStatus,
+    pub(super) time: f64,
 }
 
 /// `math.isclose` with its defaults, as fmpy compares times.
@@ -491,6 +430,7 @@ impl Instance {
                 .as_ref()
                 .is_none_or(|m| m.needs_completed_integrator_step),
             bdf: None,
+            callbacks: None,
             no_inputs: !md
                 .variables
                 .iter()
@@ -510,7 +450,7 @@ impl Instance {
 
     /// A failed call's status, as its FMI version reads it.
     #[cold]
-    fn me_status(&mut self, raw: RawStatus, function: &'static str) -> Result<()> {
+    pub(super) fn me_status(&mut self, raw: RawStatus, function: &'static str) -> Result<()> {
         if self.v3.is_some() {
             self.status3(raw, function)
         } else {
@@ -518,7 +458,7 @@ impl Instance {
         }
     }
 
-    fn me(&mut self) -> &mut Me {
+    pub(super) fn me(&mut self) -> &mut Me {
         self.me.as_deref_mut().expect("a Model Exchange instance")
     }
 
@@ -607,7 +547,7 @@ impl Instance {
     }
 
     /// `fmi2GetEventIndicators` into `z` (`current`) or `z_new`.
-    fn me_read_indicators(&mut self, current: bool) -> Result<()> {
+    pub(super) fn me_read_indicators(&mut self, current: bool) -> Result<()> {
         let c = self.c;
         let me = self.me.as_deref_mut().expect("a Model Exchange instance");
         if me.z.is_empty() {
@@ -640,7 +580,7 @@ impl Instance {
     }
 
     /// `fmi2SetTime`.
-    fn me_set_time(&mut self, t: f64) -> Result<()> {
+    pub(super) fn me_set_time(&mut self, t: f64) -> Result<()> {
         let f = self.me().f;
         // SAFETY: valid component.
         let s = unsafe { (f.set_time)(self.c, t) };
@@ -733,8 +673,13 @@ impl Instance {
     #[inline]
     pub(super) fn me_values_set(&mut self) {
         if let Some(me) = self.me.as_deref_mut() {
-            if me.bdf.as_ref().is_some_and(|(s, at)| s.as_ref().t != *at) {
-                me.bdf = None;
+            match me.bdf.take() {
+                // A history that went past the FMU's time is no longer the solution there.
+                Some(h) if h.t() != h.at() => {}
+                // A running solver's root finding and Jacobian saw the old values: it starts
+                // anew from its history (as after a restored FMU state).
+                Some(mut h) => me.bdf = Some(History::Saved(Box::new(h.save().0), h.at())),
+                None => {}
             }
         }
     }
@@ -787,7 +732,13 @@ impl Instance {
     }
 
     /// The error of a derivative that is NaN or infinite, naming it.
-    fn me_bad_derivative(&mut self, i: usize, value: f64, t: f64, solver: Solver) -> Error {
+    pub(super) fn me_bad_derivative(
+        &mut self,
+        i: usize,
+        value: f64,
+        t: f64,
+        solver: Solver,
+    ) -> Error {
         self.failed = true;
         let call = self.me().f.names.get_derivatives;
         let md = &self.fmu.md;
@@ -847,302 +798,6 @@ impl Instance {
         Ok((t1, crossed))
     }
 
-    /// Integrates with BDF from `t` towards `t1`, stopping early at a root of an event
-    /// indicator. The FMU is left at the time reached with the solver's states there.
-    fn me_bdf(&mut self, t: f64, t1: f64) -> Result<(f64, bool)> {
-        let c = self.c;
-        let rtol = self.tolerance.unwrap_or(1e-5);
-        let (f, nx, nz) = {
-            let me = self.me();
-            (me.f, me.nx, me.z.len())
-        };
-        if nx == 0 || t1 <= t {
-            // Nothing to integrate: the indicators may still change with time.
-            self.me_set_time(t1)?;
-            return Ok((t1, false));
-        }
-        // Past the communication point only where nothing can change the derivatives there,
-        // and never past the stop time.
-        let stop = {
-            let me = self.me();
-            let free = me.no_inputs && nz == 0 && me.next_event.is_none();
-            me.stop.filter(|&s| free && t1 <= s)
-        };
-        // The history goes on from the FMU's states (set from it at the last step's end);
-        // without one the solver starts from them.
-        let kept = self
-            .me()
-            .bdf
-            .take()
-            .filter(|(s, at)| *at == t && (stop.is_some() || s.as_ref().t == t))
-            .map(|(s, _)| s);
-        let mut x0 = vec![0.0; nx];
-        if kept.is_none() {
-            // SAFETY: valid component, a buffer of nx values.
-            let s = unsafe { (f.get_continuous_states)(c, x0.as_mut_ptr(), nx) };
-            if s != 0 {
-                self.me_status(s, f.names.get_continuous_states)?;
-            }
-        }
-        // They change only at events (nominalsOfContinuousStatesChanged, FMI 2.0 3.2.2).
-        let nominals = match self.me().nominals.take() {
-            Some(n) => n,
-            None => {
-                let mut n = vec![1.0; nx];
-                // SAFETY: valid component, a buffer of nx values.
-                let s = unsafe { (f.get_nominals_of_continuous_states)(c, n.as_mut_ptr(), nx) };
-                if s != 0 {
-                    self.me_status(s, f.names.get_nominals_of_continuous_states)?;
-                }
-                n
-            }
-        };
-        // FMI 2.0 section 3.2.2: d(derivatives)/d(states) by fmi2GetDirectionalDerivative.
-        let md = &self.fmu.md;
-        // FMI 3.0 section 3.2.2: fmi3GetDirectionalDerivative, on the FMI 3.0 value references
-        // of scalar states and derivatives.
-        let jacobian = match (self.fmu.fns2.as_ref(), self.fmu.fns3()) {
-            (Some(f), _) => f.get_directional_derivative.map(Jacobian::Fmi2),
-            (_, Some(f)) => f.get_directional_derivative.map(Jacobian::Fmi3),
-            _ => None,
-        };
-        let vr = |i: &usize| {
-            let v = &md.variables[*i];
-            match &v.fmi3 {
-                None => Some(v.value_reference),
-                Some(e) => (e.len == 1).then_some(e.vr),
-            }
-        };
-        let directional = match (jacobian, &md.model_exchange) {
-            (Some(j), Some(me)) if me.provides_directional_derivative && md.states.len() == nx => {
-                let x: Option<Vec<u32>> = md.states.iter().map(vr).collect();
-                let dx: Option<Vec<u32>> = md.derivatives.iter().map(vr).collect();
-                x.zip(dx).map(|(x, dx)| (j, x, dx))
-            }
-            _ => None,
-        };
-        let failed: Cell<Option<Failed>> = Cell::new(None);
-        let bad: Cell<Option<(usize, f64, f64)>> = Cell::new(None);
-        let note = |function: &'static str, raw: RawStatus, time: f64| {
-            if raw != 0 && raw != Fmi2Status::Warning as RawStatus && failed.get().is_none() {
-                failed.set(Some(Failed {
-                    function,
-                    raw,
-                    time,
-                }));
-            }
-        };
-        // The (t, y) the FMU was last set to in this integration (nothing else sets it
-        // meanwhile): setting the same values again is skipped.
-        let at: RefCell<Option<(f64, Vec<f64>)>> = RefCell::new(None);
-        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits());
-        // fmi2SetTime and fmi2SetContinuousStates unless the FMU is at (t, y) already.
-        let set_point = |y: &[f64], t: f64| {
-            let mut at = at.borrow_mut();
-            if let Some((t0, y0)) = at.as_mut() {
-                if t0.to_bits() == t.to_bits() && same(y0, y) {
-                    return;
-                }
-            }
-            // SAFETY: valid component; a slice of nx values.
-            unsafe {
-                note(f.names.set_time, (f.set_time)(c, t), t);
-                note(
-                    f.names.set_continuous_states,
-                    (f.set_continuous_states)(c, y.as_ptr(), y.len()),
-                    t,
-                );
-            }
-            match at.as_mut() {
-                Some((t0, y0)) => {
-                    *t0 = t;
-                    y0.copy_from_slice(y);
-                }
-                None => *at = Some((t, y.to_vec())),
-            }
-        };
-        // The FMU at (t, y), then `get` (derivatives or indicators) into `out`.
-        let eval = |get: fmi2_abi::functions::model_exchange::GetVectorFn,
-                    name: &'static str,
-                    y: &[f64],
-                    t: f64,
-                    out: &mut [f64]| {
-            set_point(y, t);
-            // SAFETY: valid component; a slice of the FMU's size.
-            note(name, unsafe { get(c, out.as_mut_ptr(), out.len()) }, t);
-        };
-        let rhs = |y: &[f64], t: f64, dy: &mut [f64]| {
-            eval(f.get_derivatives, f.names.get_derivatives, y, t, dy);
-            if let Some(i) = dy.iter().position(|d| !d.is_finite()) {
-                if bad.get().is_none() {
-                    bad.set(Some((i, dy[i], t)));
-                }
-            }
-        };
-        // The last derivatives the solver asked for, for the forward differences' base point
-        // (the solver forms its Jacobian at the point it evaluated last: one evaluation less
-        // per column).
-        let last: RefCell<(f64, Vec<f64>, Vec<f64>)> =
-            RefCell::new((f64::NAN, vec![f64::NAN; nx], vec![0.0; nx]));
-        let rhs_kept = |y: &[f64], t: f64, dy: &mut [f64]| {
-            let mut l = last.borrow_mut();
-            if l.0.to_bits() == t.to_bits() && same(&l.1, y) {
-                dy.copy_from_slice(&l.2);
-                return;
-            }
-            rhs(y, t, dy);
-            l.0 = t;
-            l.1.copy_from_slice(y);
-            l.2.copy_from_slice(dy);
-        };
-        let problem = OdeBuilder::<NalgebraMat<f64>>::new()
-            .t0(t)
-            .rtol(rtol)
-            .atol(
-                nominals
-                    .iter()
-                    .map(|n| rtol * n.abs().max(f64::MIN_POSITIVE)),
-            )
-            .rhs_implicit(
-                |y: &[f64], _p: &[f64], t: f64, dy: &mut [f64]| rhs_kept(y, t, dy),
-                // J v: the FMU's directional derivatives where it provides them, else a
-                // forward difference.
-                |y: &[f64], _p: &[f64], t: f64, v: &[f64], jv: &mut [f64]| {
-                    if let Some((j, x_vrs, dx_vrs)) = &directional {
-                        set_point(y, t);
-                        // SAFETY: valid component; slices of nx values and references.
-                        let s = unsafe { j.call(c, dx_vrs, x_vrs, v, jv) };
-                        note(j.name(), s, t);
-                        return;
-                    }
-                    let vmax = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-                    if vmax == 0.0 {
-                        jv.fill(0.0);
-                        return;
-                    }
-                    let ymax = y.iter().fold(1.0f64, |m, a| m.max(a.abs()));
-                    let eps = f64::EPSILON.sqrt() * ymax / vmax;
-                    let yp: Vec<f64> = y.iter().zip(v).map(|(a, b)| a + eps * b).collect();
-                    let mut f0 = vec![0.0; y.len()];
-                    rhs_kept(y, t, &mut f0);
-                    rhs(&yp, t, jv);
-                    for (j, f0) in jv.iter_mut().zip(&f0) {
-                        *j = (*j - f0) / eps;
-                    }
-                },
-            )
-            .init(
-                |_p: &[f64], _t: f64, y: &mut [f64]| y.copy_from_slice(&x0),
-                nx,
-            )
-            .root(
-                |y: &[f64], _p: &[f64], t: f64, g: &mut [f64]| {
-                    if nz == 0 {
-                        // diffsol's root function needs one value; this one never crosses.
-                        g[0] = 1.0;
-                    } else {
-                        eval(
-                            f.get_event_indicators,
-                            f.names.get_event_indicators,
-                            y,
-                            t,
-                            g,
-                        )
-                    }
-                },
-                nz.max(1),
-            )
-            .build();
-        let name = self.name.clone();
-        let solver_error = |e: String| {
-            Error::system(format!(
-                "{name}: solver {}: {e} (integrating from t = {t} to {t1})",
-                Solver::Bdf.name()
-            ))
-        };
-        let problem = problem.map_err(|e| solver_error(e.to_string()))?;
-        let min_step = problem.ode_options.min_timestep;
-        self.me().nominals = Some(nominals);
-        let outcome = (|| -> std::result::Result<Reached, String> {
-            let mut s = match kept {
-                Some(state) => problem.bdf_solver::<NalgebraLU<f64>>(state),
-                None => problem.bdf::<NalgebraLU<f64>>(),
-            }
-            .map_err(|e| e.to_string())?;
-            match stop {
-                Some(end) if s.state().t < end => s.set_stop_time(end),
-                Some(_) => Ok(()),
-                None => s.set_stop_time(t1),
-            }
-            .map_err(|e| e.to_string())?;
-            loop {
-                if stop.is_some() && s.state().t >= t1 {
-                    // t1 is within the last step.
-                    let y = if s.state().t == t1 {
-                        s.state().y.clone_as_vec()
-                    } else {
-                        s.interpolate(t1).map_err(|e| e.to_string())?.clone_as_vec()
-                    };
-                    return Ok((t1, false, y, Some(s.into_state())));
-                }
-                let r = s.step().map_err(|e| match e {
-                    DiffsolError::OdeSolverError(OdeSolverError::StepSizeTooSmall { time }) => {
-                        format!(
-                            "the step size fell below the minimum ({min_step:e}) at t = {time}: \
-                             it cannot proceed"
-                        )
-                    }
-                    e => e.to_string(),
-                });
-                if failed.get().is_some() || bad.get().is_some() {
-                    return Err(String::new());
-                }
-                match r? {
-                    OdeSolverStopReason::InternalTimestep => {}
-                    OdeSolverStopReason::RootFound(tr, _) if nz > 0 => {
-                        let y = s.interpolate(tr).map_err(|e| e.to_string())?;
-                        return Ok((tr, true, y.clone_as_vec(), None));
-                    }
-                    OdeSolverStopReason::RootFound(..) => {}
-                    // At the stop time: the loop's start interpolates.
-                    OdeSolverStopReason::TstopReached if stop.is_some() => {}
-                    OdeSolverStopReason::TstopReached => {
-                        let y = s.state().y.clone_as_vec();
-                        return Ok((t1, false, y, Some(s.into_state())));
-                    }
-                }
-            }
-        })();
-        drop(problem);
-        if let Some(fl) = failed.get() {
-            self.time = fl.time;
-            self.me_status(fl.raw, fl.function)?;
-        }
-        if let Some((i, value, time)) = bad.get() {
-            return Err(self.me_bad_derivative(i, value, time, Solver::Bdf));
-        }
-        let (reached, root, y, state) = outcome.map_err(|e| {
-            self.failed = true;
-            solver_error(e)
-        })?;
-        self.me().bdf = state.map(|s| (s, reached));
-        let there = at
-            .into_inner()
-            .is_some_and(|(t0, y0)| t0.to_bits() == reached.to_bits() && same(&y0, &y));
-        if !there {
-            self.me_set_time(reached)?;
-            // SAFETY: valid component, nx values.
-            let s = unsafe { (f.set_continuous_states)(c, y.as_ptr(), nx) };
-            if s != 0 {
-                self.me_status(s, f.names.set_continuous_states)?;
-            }
-        }
-        if root {
-            self.me_read_indicators(true)?;
-        }
-        Ok((reached, root))
-    }
-
     /// After the FMU state was restored: the next time event and the solver history of the
     /// mark (a restart from the FMU's states if the history is gone).
     pub(super) fn me_restored(&mut self, mark: Option<MeMark>) -> Result<()> {
@@ -1154,21 +809,22 @@ impl Instance {
             .saved
             .iter()
             .find(|(id, _)| *id == mark.solver && mark.solver != 0)
-            .map(|(_, s)| s.clone());
+            .map(|(_, (s, at))| History::Saved(Box::new(s.clone()), *at));
         self.me_read_indicators(true)
     }
 
     /// The mark of an FMU state taken now (its solver history kept).
     pub(super) fn me_mark(&mut self) -> Option<MeMark> {
         let me = self.me.as_deref_mut()?;
-        let solver = match &me.bdf {
-            Some(s) => {
+        let solver = match me.bdf.as_mut() {
+            Some(h) => {
+                let s = h.save();
                 let id = me.next_id;
                 me.next_id += 1;
                 if me.saved.len() == KEPT_HISTORIES {
                     me.saved.remove(0);
                 }
-                me.saved.push((id, s.clone()));
+                me.saved.push((id, s));
                 id
             }
             None => 0,
