@@ -263,12 +263,14 @@ fn simulate(a: &SimArgs) -> master::Result<()> {
         }
         RunEnd::Completed => {
             if !a.run.quiet {
+                // Three significant digits also for runs shorter than a millisecond.
+                let secs = started.elapsed().as_secs_f64();
+                let digits = (2.0 - secs.log10().floor()).clamp(3.0, 7.0) as usize;
                 eprintln!(
-                    "simulated {} from {t0} to {} in {} steps ({:.3} s); {where_to}",
+                    "simulated {} from {t0} to {} in {} steps ({secs:.digits$} s); {where_to}",
                     a.file.display(),
                     sim.system.time(),
                     sim.system.steps(),
-                    started.elapsed().as_secs_f64(),
                 );
             }
         }
