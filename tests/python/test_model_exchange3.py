@@ -26,7 +26,9 @@ from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 ME3_DIR = TARGET / "fmu3-me-test"
 ME_DIR = TARGET / "fmu-me-test"
 IDS = ["Decay", "BouncingBall", "Sampled", "VanDerPol"]
-ALL = IDS + ["TerminateME", "NoConverge"]
+# Robertson is stiff: explicit Euler at the step of the others diverges, so it runs with the BDF only.
+BDF_IDS = IDS + ["Robertson"]
+ALL = BDF_IDS + ["TerminateME", "NoConverge", "Lag"]
 
 
 def me3_fmu(name):
@@ -63,8 +65,7 @@ def test_euler_rows_are_fmpys_bit_for_bit(tmp_path, name, events):
     xcheck.assert_bit_identical(got, {c: list(ref[c]) for c in ref.dtype.names}, columns, "master", "fmpy")
 
 
-@pytest.mark.parametrize("solver", ["euler", "cvode"])
-@pytest.mark.parametrize("name", IDS)
+@pytest.mark.parametrize("name,solver", [(n, s) for n in IDS for s in ("euler", "cvode")] + [("Robertson", "cvode")])
 def test_fmi3_face_gives_the_fmi2_faces_rows(tmp_path, name, solver):
     """The same model code behind both faces and one integrator: the same file, byte for byte."""
     (tmp_path / "2").mkdir()
@@ -76,7 +77,7 @@ def test_fmi3_face_gives_the_fmi2_faces_rows(tmp_path, name, solver):
     assert len(v2["time"]) == len(v3["time"]) > 100
 
 
-@pytest.mark.parametrize("name", IDS)
+@pytest.mark.parametrize("name", BDF_IDS)
 def test_bdf_is_within_the_tolerance_of_a_tight_reference_as_fmpys_cvode(tmp_path, name):
     ref = theirs(name, solver="CVode", relative_tolerance=1e-10, output_interval=0.01)
     cv = theirs(name, solver="CVode", relative_tolerance=1e-6, output_interval=0.01)
@@ -117,21 +118,24 @@ def test_sampled_time_events_are_exact(tmp_path):
         assert abs(x - exact) < 1e-12, (t, x, exact)
 
 
-def test_ssp_component_of_an_fmi3_model_exchange_fmu_runs_as_its_fmi2_face(tmp_path):
-    """SSP 1.0 implementation="ModelExchange" with the FMI 3.0 Sampled3 feeding the FMI 2.0 Lag: the file the
-    same system writes with the FMI 2.0 Sampled."""
+def test_ssp_components_of_fmi3_model_exchange_fmus_run_as_their_fmi2_faces(tmp_path):
+    """SSP 1.0 implementation="ModelExchange" with Sampled feeding Lag: the FMI 3.0 Sampled3 with the FMI 2.0 Lag,
+    and both FMI 3.0 (Sampled3, Lag3: an FMI 3.0 ME input set between communication points), write the file the
+    all-FMI-2.0 system writes."""
     for n in ("Sampled", "Lag"):
         shutil.copy(xcheck.need(ME_DIR / f"{n}.fmu", n), tmp_path / f"{n}.fmu")
-    shutil.copy(me3_fmu("Sampled"), tmp_path / "Sampled3.fmu")
+        shutil.copy(me3_fmu(n), tmp_path / f"{n}3.fmu")
     (tmp_path / "sys2.ssd").write_text(SAMPLED_LAG)
-    (tmp_path / "sys3.ssd").write_text(SAMPLED_LAG.replace('source="Sampled.fmu"', 'source="Sampled3.fmu"'))
+    mixed = SAMPLED_LAG.replace('source="Sampled.fmu"', 'source="Sampled3.fmu"')
+    (tmp_path / "sys3.ssd").write_text(mixed)
+    (tmp_path / "sys33.ssd").write_text(mixed.replace('source="Lag.fmu"', 'source="Lag3.fmu"'))
     outs = []
-    for v in ("2", "3"):
+    for v in ("2", "3", "33"):
         out = tmp_path / f"out{v}.csv"
         xcheck.master_simulate(tmp_path / f"sys{v}.ssd", out, "--solver", "cvode", "--step-size", "0.01",
                                "--record", "s.x,lag.u,lag.x", "-q")
         outs.append(out.read_bytes())
-    assert outs[0] == outs[1]
+    assert outs[0] == outs[1] == outs[2]
     assert len(outs[0].splitlines()) == 102
 
 

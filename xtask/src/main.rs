@@ -74,6 +74,8 @@ const C_FMUS_ME3: CFmus = CFmus {
         ("VanDerPol3", "vanderpol"),
         ("TerminateME3", "terminate"),
         ("NoConverge3", "noconverge"),
+        ("Robertson3", "robertson"),
+        ("Lag3", "lag"),
     ],
 };
 
