@@ -29,6 +29,7 @@ pub mod validate;
 mod xmltree;
 
 pub use error::{Error, Result};
+pub use fmi2_abi::fmi3::Fmi3Type;
 pub use fmi2_abi::{Causality, Value, VarType, Variability};
 pub use import::{
     preload_library, Fmu, FmuState, Instance, InterfaceType, LoadOptions, LogLevel, MeOptions,

@@ -52,12 +52,13 @@ fn do_step_lets_the_fmu_commit_its_steps() {
     assert_eq!(code, 0, "{err}");
     let rows = csv_rows(&csv);
     assert_eq!(rows.len(), 12, "{rows:?}");
+    // Columns in fmpy's order (Real `time`, then Integer `steps`), not --record's.
     assert_eq!(
         rows[11],
-        ["1", "10", "1"],
+        ["1", "1", "10"],
         "the 10th step was not committed"
     );
-    assert_eq!(rows[6], ["0.5", "5", "0.5"]);
+    assert_eq!(rows[6], ["0.5", "0.5", "5"]);
 }
 
 /// Once an FMU state was taken, an earlier state may be restored (the experiments branch
@@ -155,7 +156,7 @@ fn discard_with_terminated_ends_the_run_normally() {
     let rows = csv_rows(&csv);
     assert_eq!(rows.len(), 1 + 6 + 1, "{rows:?}");
     // The row at fmi2LastSuccessfulTime (fmpy records it too, after the row at 0.5).
-    assert_eq!(rows.last().unwrap(), &["0.5", "5", "0.5"]);
+    assert_eq!(rows.last().unwrap(), &["0.5", "0.5", "5"]);
 
     // A Discard without Terminated (retry with a smaller step) stays an error.
     let mut args = faults.to_vec();

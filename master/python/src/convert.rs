@@ -1,6 +1,6 @@
 //! Python values ↔ FMI values, by the variable's type (as fmpy converts start values).
 
-use master::{ScalarVariable, Value, VarType};
+use master::{Fmi3Type, ScalarVariable, Value, VarType};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
@@ -78,25 +78,23 @@ pub fn from_value(py: Python<'_>, v: Value) -> PyResult<Py<PyAny>> {
     }
 }
 
-/// The dtype code the Python side uses for a recorded column, as fmpy's recorder types it:
-/// `d` float64 (Real, Float32/64), `?` bool, `i` int32 (FMI 2.0 Integer and Enumeration, FMI
-/// 3.0 Int32), and for the other FMI 3.0 integer types numpy's `i1` `u1` `i2` `u2` `u4` `i8`
-/// `u8` (an FMI 3.0 Enumeration is `i8`: fmpy reads it with fmi3GetInt64).
+/// The dtype code the Python side uses for a recorded column, numpy's name of the type of
+/// [`ScalarVariable::record_type`] (fmpy's recorder's types): `f` float32, `d` float64, `i1`
+/// `u1` `i2` `u2` `i` (int32) `u4` `i8` `u8`, `?` bool.
 pub fn dtype_code(v: &ScalarVariable) -> &'static str {
-    match v.ty {
-        VarType::Real => "d",
-        VarType::Boolean => "?",
-        VarType::String => "O",
-        VarType::Integer => match v.fmi3.as_ref().map(|e| e.ty.xml_name()) {
-            Some("Int8") => "i1",
-            Some("UInt8") => "u1",
-            Some("Int16") => "i2",
-            Some("UInt16") => "u2",
-            Some("UInt32") => "u4",
-            Some("Int64" | "Enumeration") => "i8",
-            Some("UInt64") => "u8",
-            _ => "i",
-        },
+    match v.record_type() {
+        Fmi3Type::Float32 => "f",
+        Fmi3Type::Int8 => "i1",
+        Fmi3Type::UInt8 => "u1",
+        Fmi3Type::Int16 => "i2",
+        Fmi3Type::UInt16 => "u2",
+        Fmi3Type::Int32 => "i",
+        Fmi3Type::UInt32 => "u4",
+        Fmi3Type::Int64 => "i8",
+        Fmi3Type::UInt64 => "u8",
+        Fmi3Type::Boolean => "?",
+        // Strings and Binaries are not recorded.
+        _ => "d",
     }
 }
 
@@ -106,6 +104,8 @@ pub fn push_value(out: &mut Vec<u8>, code: &str, x: f64, int: Option<i128>) {
     let i = int.unwrap_or(x as i128);
     match code {
         "?" => out.push((x != 0.0) as u8),
+        // A Float32 value held as f64 exactly: the narrowing gives its bits back.
+        "f" => out.extend_from_slice(&(x as f32).to_le_bytes()),
         // The FMU gave a value of the variable's type: each narrowing is exact.
         "i1" => out.extend_from_slice(&(i as i8).to_le_bytes()),
         "u1" => out.extend_from_slice(&(i as u8).to_le_bytes()),

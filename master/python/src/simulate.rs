@@ -4,7 +4,7 @@ use crate::convert::{dtype_code, push_value};
 use crate::options::{run_options, InputTable};
 use crate::{master_err, SIGNAL_POLL};
 use master::simulation::{RunEnd, SimulateOptions, Simulation};
-use master::{Results, StopToken, VarType};
+use master::{Results, StopToken};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use pyo3::IntoPyObjectExt;
@@ -49,45 +49,12 @@ struct Table {
     crashed: Option<String>,
 }
 
-/// Orders the columns of a single FMU as fmpy's recorder does: Real, then Integer and
-/// Enumeration, then Boolean, each in model-description order.
-fn fmpy_order(sys: &master::System) -> Vec<usize> {
-    let group = |t: VarType| match t {
-        VarType::Real => 0,
-        VarType::Integer => 1,
-        VarType::Boolean => 2,
-        VarType::String => 3,
-    };
-    let mut keys: Vec<(usize, usize, usize)> = sys
-        .columns()
-        .iter()
-        .enumerate()
-        .map(|(i, c)| match sys.variable(c) {
-            Ok((r, v)) => (group(r.ty()), v.line, i),
-            Err(_) => (4, 0, i),
-        })
-        .collect();
-    keys.sort_unstable();
-    keys.into_iter().map(|k| k.2).collect()
-}
-
-/// The columns in the order the Python result has them (fmpy's for a single FMU).
-fn column_order(sim: &Simulation, path: &std::path::Path) -> Vec<usize> {
-    let sys = &sim.system;
-    if sys.component_names().len() == 1 && !master::is_system_path(path) {
-        fmpy_order(sys)
-    } else {
-        (0..sys.columns().len()).collect()
-    }
-}
-
 /// `step_finished` of fmpy: after each recorded row the Python hook's `row(time, values)` is
-/// called (values in the result's column order); a false answer stops the run after that
+/// called; a false answer stops the run after that
 /// row, as a return of False from fmpy's callback does.
 struct StepHook<'a> {
     inner: &'a mut Results,
     hook: Py<PyAny>,
-    order: Vec<usize>,
     /// Per column (the run's order), its index among the integer columns, if it is one.
     int_at: Vec<Option<usize>>,
     stop: StopToken,
@@ -122,10 +89,8 @@ impl master::Recorder for StepHook<'_> {
         }
         let answer = Python::attach(|py| {
             // Integers as Python ints, exactly (fmpy's rows hold them in their own dtype).
-            let ordered = self
-                .order
-                .iter()
-                .map(|&i| match self.int_at.get(i).copied().flatten() {
+            let ordered = (0..values.len())
+                .map(|i| match self.int_at.get(i).copied().flatten() {
                     Some(k) if k < ints.len() => ints[k].into_py_any(py),
                     _ => values[i].into_py_any(py),
                 })
@@ -163,14 +128,10 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
         Ok(s) => s,
         Err(e) => return Outcome::Failed(e),
     };
-    let order = column_order(&sim, &path);
     let mut results = Results::new();
     let (end, hook_stopped) = match hook {
         Some(hook) => {
-            let columns: Vec<String> = order
-                .iter()
-                .map(|&i| sim.system.columns()[i].clone())
-                .collect();
+            let columns = sim.system.columns().to_vec();
             let dtypes: Vec<&str> = columns
                 .iter()
                 .map(|c| {
@@ -187,7 +148,6 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
             let mut rec = StepHook {
                 inner: &mut results,
                 hook,
-                order: order.clone(),
                 int_at: vec![None; sim.system.columns().len()],
                 stop,
                 stopped: false,
@@ -222,12 +182,13 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
         Err(e) => return Outcome::Failed(e),
     };
     let sys = &sim.system;
-    let columns: Vec<String> = order.iter().map(|&i| results.columns[i].clone()).collect();
+    // The engine records a single FMU's columns in fmpy's order already.
+    let columns = results.columns.clone();
     let dtypes = columns
         .iter()
         .map(|c| sys.variable(c).map(|(_, v)| dtype_code(v)).unwrap_or("d"))
         .collect::<Vec<_>>();
-    // The rows go once, reordered, into the little-endian bytes NumPy reads.
+    // The rows go once into the little-endian bytes NumPy reads.
     let width = results.columns.len() + 1;
     let mut int_at = vec![None; results.columns.len()];
     for (k, &j) in results.integer_columns.iter().enumerate() {
@@ -237,7 +198,7 @@ fn run(path: PathBuf, opts: SimulateOptions, hook: Option<Py<PyAny>>) -> Outcome
     for (r, row) in results.data.chunks_exact(width).enumerate() {
         data.extend_from_slice(&row[0].to_le_bytes());
         let ints = results.row_ints(r);
-        for (&i, code) in order.iter().zip(&dtypes) {
+        for (i, code) in dtypes.iter().enumerate() {
             push_value(&mut data, code, row[1 + i], int_at[i].map(|k| ints[k]));
         }
     }

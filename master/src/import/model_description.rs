@@ -67,6 +67,25 @@ pub struct ScalarVariable {
     pub fmi3: Option<Fmi3Element>,
 }
 
+impl ScalarVariable {
+    /// The type of this variable's recorded column, as fmpy's recorder types it
+    /// (fmpy/simulation.py `Recorder`): an FMI 3.0 variable its own type, an Enumeration
+    /// `Int64` (fmpy reads it with fmi3GetInt64); FMI 2.0 `Real`, `Integer` (also an
+    /// Enumeration) and `Boolean` as `Float64`, `Int32` and `Boolean`, the C types of
+    /// fmi2Real, fmi2Integer and fmi2Boolean. The enum's order is fmpy's column order
+    /// (Float32, Float64, Int8 ... UInt64, Boolean; FMI 2.0: Real, Integer, Boolean).
+    pub fn record_type(&self) -> Fmi3Type {
+        match (&self.fmi3, self.ty) {
+            (Some(e), _) if e.ty == Fmi3Type::Enumeration => Fmi3Type::Int64,
+            (Some(e), _) => e.ty,
+            (None, VarType::Real) => Fmi3Type::Float64,
+            (None, VarType::Integer) => Fmi3Type::Int32,
+            (None, VarType::Boolean) => Fmi3Type::Boolean,
+            (None, VarType::String) => Fmi3Type::String,
+        }
+    }
+}
+
 /// What an FMI 3.0 scalar entry is in the FMU: one variable, or one element of an array
 /// variable (FMI 3.0, section 2.4.7.1: arrays are set and got as a whole, row-major).
 #[derive(Debug, Clone, PartialEq)]

@@ -208,6 +208,12 @@ impl SystemBuilder {
                 }
             }
         }
+        if self.single {
+            // fmpy's order (its `Recorder` groups by type, each group in model-description
+            // order), so that the CSV and the Python result of one FMU are laid out alike.
+            // Stable: the elements of an array (one line) keep their row-major order.
+            recorded.sort_by_key(|(_, v)| (v.record_type() as u8, v.line));
+        }
         Ok(recorded)
     }
 

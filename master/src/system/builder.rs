@@ -168,7 +168,8 @@ impl SystemBuilder {
         self.order = Some(order);
         self
     }
-    /// Recorded variables.
+    /// Recorded variables: in a system in the selection's order, of a single FMU in fmpy's
+    /// (grouped by [`crate::ScalarVariable::record_type`], each group in model-description order).
     pub fn record(&mut self, r: RecordSelection) -> &mut Self {
         self.record = r;
         self

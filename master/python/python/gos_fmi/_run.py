@@ -21,7 +21,7 @@ State = _native.State
 
 # The dtype codes `_native` gives each column: as fmpy's recorder types the variables (FMI 3.0
 # integers in their own width: Int64 and UInt64 exactly).
-_DTYPES = {"d": np.float64, "i": np.int32, "?": np.bool_, "i1": np.int8, "u1": np.uint8,
+_DTYPES = {"f": np.float32, "d": np.float64, "i": np.int32, "?": np.bool_, "i1": np.int8, "u1": np.uint8,
            "i2": np.int16, "u2": np.uint16, "u4": np.uint32, "i8": np.int64, "u8": np.uint64}
 
 
