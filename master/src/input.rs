@@ -4,6 +4,11 @@
 //! inputs hold the value of the last row at or before the time; before the first row the first
 //! row's values hold, after the last row the last one's. Rows may repeat a time (a jump); the
 //! later row then counts from that time on.
+//!
+//! A cell is read once, by [`cell`], as a number and, where it is one, as an exact integer:
+//! integer text as `i128` (so an Int64 or UInt64 input takes any value of its type, where f64
+//! is exact only up to 2^53), an integral number up to 2^53 also (`2.0`, `1e3`). Real inputs
+//! are set from the numbers, Integer and Boolean inputs from the integers.
 
 use crate::error::{Error, Result};
 use crate::import::model_description::{Causality, Value, VarType};
@@ -17,15 +22,81 @@ pub struct InputFile {
     /// Column names after `time`.
     pub names: Vec<String>,
     times: Vec<f64>,
-    /// `values[row][column]`.
-    values: Vec<Vec<f64>>,
+    /// One per name.
+    columns: Vec<Column>,
 }
 
-fn cell(s: &str) -> Option<f64> {
+/// One column of the table: its cells as numbers, and as exact integers where every cell is
+/// one.
+#[derive(Debug, Clone, PartialEq)]
+struct Column {
+    reals: Vec<f64>,
+    /// The cells as integers, or the row index of the first cell that is not an integer.
+    ints: std::result::Result<Vec<i128>, usize>,
+}
+
+/// The values of one column as a caller hands them over (e.g. a NumPy column: float or int).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cells {
+    Reals(Vec<f64>),
+    /// Exact integers (and Booleans as 0 and 1), e.g. an int64 or uint64 column.
+    Integers(Vec<i128>),
+}
+
+/// An integral number as the integer it is, up to 2^53 (beyond it an f64 no longer tells
+/// neighbouring integers apart: such a value must come as integer text or an integer column).
+fn integral(x: f64) -> Option<i128> {
+    (x == x.trunc() && x.abs() <= 2f64.powi(53)).then_some(x as i128)
+}
+
+/// The one parser of a cell: its number and, if it is an integer, its exact value.
+fn cell(s: &str) -> Option<(f64, Option<i128>)> {
     match s.trim() {
-        "true" | "True" | "TRUE" => Some(1.0),
-        "false" | "False" | "FALSE" => Some(0.0),
-        t => t.parse::<f64>().ok().filter(|x| x.is_finite()),
+        "true" | "True" | "TRUE" => Some((1.0, Some(1))),
+        "false" | "False" | "FALSE" => Some((0.0, Some(0))),
+        t => match t.parse::<i128>() {
+            Ok(i) => Some((i as f64, Some(i))),
+            Err(_) => t
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .map(|x| (x, integral(x))),
+        },
+    }
+}
+
+impl Column {
+    fn push(&mut self, (x, int): (f64, Option<i128>)) {
+        let row = self.reals.len();
+        self.reals.push(x);
+        match (&mut self.ints, int) {
+            (Ok(ints), Some(i)) => ints.push(i),
+            (Ok(_), None) => self.ints = Err(row),
+            (Err(_), _) => {}
+        }
+    }
+
+    fn new() -> Column {
+        Column {
+            reals: Vec::new(),
+            ints: Ok(Vec::new()),
+        }
+    }
+
+    fn from_cells(cells: Cells) -> Column {
+        match cells {
+            Cells::Reals(reals) => {
+                let mut c = Column::new();
+                for x in reals {
+                    c.push((x, integral(x)));
+                }
+                c
+            }
+            Cells::Integers(ints) => Column {
+                reals: ints.iter().map(|&i| i as f64).collect(),
+                ints: Ok(ints),
+            },
+        }
     }
 }
 
@@ -66,34 +137,37 @@ impl InputFile {
                 )));
             }
         }
-        let (mut times, mut values) = (Vec::new(), Vec::new());
+        let mut times = Vec::new();
+        let mut columns = vec![Column::new(); names.len()];
         for (i, rec) in rdr.records().enumerate() {
             let row = i + 2;
             let rec = rec.map_err(|e| err(format!("row {row}: {e}")))?;
-            let mut nums = Vec::with_capacity(rec.len());
             for (j, s) in rec.iter().enumerate() {
                 let col = if j == 0 {
                     "time"
                 } else {
                     names[j - 1].as_str()
                 };
-                nums.push(cell(s).ok_or_else(|| {
+                let c = cell(s).ok_or_else(|| {
                     err(format!(
                         "row {row}, column {} ({col}): {s:?} is not a number",
                         j + 1
                     ))
-                })?);
-            }
-            let t = nums[0];
-            if let Some(&prev) = times.last() {
-                if t < prev {
-                    return Err(err(format!(
-                        "row {row}, column 1 (time): {t} is before the previous row's {prev}"
-                    )));
+                })?;
+                if j > 0 {
+                    columns[j - 1].push(c);
+                    continue;
                 }
+                let t = c.0;
+                if let Some(&prev) = times.last() {
+                    if t < prev {
+                        return Err(err(format!(
+                            "row {row}, column 1 (time): {t} is before the previous row's {prev}"
+                        )));
+                    }
+                }
+                times.push(t);
             }
-            times.push(t);
-            values.push(nums[1..].to_vec());
         }
         if times.is_empty() {
             return Err(err("no rows".into()));
@@ -102,19 +176,20 @@ impl InputFile {
             path: path.to_path_buf(),
             names,
             times,
-            values,
+            columns,
         })
     }
 
     /// The table from memory, for callers with no CSV file: `names` of the inputs (as the
     /// file's header after `time`), the `times` of the rows and one column of values per
-    /// name, each as long as `times`. Checked as [`InputFile::read`] checks a file: at least
-    /// one row, finite numbers only (Booleans as 0 and 1), times not decreasing, names neither
-    /// empty nor repeated. Errors (and later the binding's) call the table `<input>`.
+    /// name, each as long as `times` (integer columns exact, as integer text in a file).
+    /// Checked as [`InputFile::read`] checks a file: at least one row, finite numbers only
+    /// (Booleans as 0 and 1), times not decreasing, names neither empty nor repeated. Errors
+    /// (and later the binding's) call the table `<input>`.
     pub fn from_columns(
         names: Vec<String>,
         times: Vec<f64>,
-        columns: Vec<Vec<f64>>,
+        columns: Vec<Cells>,
     ) -> Result<InputFile> {
         let err = |msg: String| Error::system(format!("<input>: {msg}"));
         if columns.len() != names.len() {
@@ -152,34 +227,32 @@ impl InputFile {
                 times[i]
             )));
         }
+        let columns: Vec<Column> = columns.into_iter().map(Column::from_cells).collect();
         for (j, c) in columns.iter().enumerate() {
-            if c.len() != times.len() {
+            if c.reals.len() != times.len() {
                 return Err(err(format!(
                     "column {} ({}): {} values for {} times",
                     j + 2,
                     names[j],
-                    c.len(),
+                    c.reals.len(),
                     times.len()
                 )));
             }
-            if let Some(i) = c.iter().position(|v| !v.is_finite()) {
+            if let Some(i) = c.reals.iter().position(|v| !v.is_finite()) {
                 return Err(err(format!(
                     "row {}, column {} ({}): {} is not a number",
                     i + 2,
                     j + 2,
                     names[j],
-                    c[i]
+                    c.reals[i]
                 )));
             }
         }
-        let values = (0..times.len())
-            .map(|i| columns.iter().map(|c| c[i]).collect())
-            .collect();
         Ok(InputFile {
             path: PathBuf::from("<input>"),
             names,
             times,
-            values,
+            columns,
         })
     }
 
@@ -192,14 +265,23 @@ impl InputFile {
         k
     }
 
-    fn value(&self, j: usize, ty: VarType, t: f64, k: usize) -> f64 {
-        let v = self.values[k][j];
-        if ty != VarType::Real || t <= self.times[0] || k + 1 >= self.times.len() {
-            return v;
+    /// The value of column `j` for an input of type `ty` at `t` (`k`: [`InputFile::row_at`]).
+    fn value(&self, j: usize, ty: VarType, t: f64, k: usize) -> Value {
+        let c = &self.columns[j];
+        // [`InputFile::check`] made sure the integers are there; the fallback is never taken.
+        let int = || c.ints.as_ref().map_or(c.reals[k] as i128, |ints| ints[k]);
+        match ty {
+            VarType::Integer => return Value::Integer(int()),
+            VarType::Boolean | VarType::String => return Value::Boolean(int() != 0),
+            VarType::Real => {}
+        }
+        let v = c.reals[k];
+        if t <= self.times[0] || k + 1 >= self.times.len() {
+            return Value::Real(v);
         }
         let (t0, t1) = (self.times[k], self.times[k + 1]);
         let w = (t - t0) / (t1 - t0);
-        v + w * (self.values[k + 1][j] - v)
+        Value::Real(v + w * (c.reals[k + 1] - v))
     }
 
     fn at(&self, j: usize, msg: impl std::fmt::Display) -> Error {
@@ -209,6 +291,33 @@ impl InputFile {
             j + 2,
             self.names[j]
         ))
+    }
+
+    /// Column `j` holds values of type `ty`: integers for an Integer (the variable's own range
+    /// is checked when it is set), 0 and 1 for a Boolean; never for a String.
+    fn check(&self, j: usize, ty: VarType) -> Result<()> {
+        let ints = &self.columns[j].ints;
+        match ty {
+            VarType::String => Err(self.at(j, "a String input cannot be given as a number")),
+            VarType::Boolean => match ints {
+                Ok(v) => match v.iter().position(|&i| i != 0 && i != 1) {
+                    Some(r) => Err(self.at(
+                        j,
+                        format!("row {}: not a Boolean (0, 1, true, false)", r + 2),
+                    )),
+                    None => Ok(()),
+                },
+                Err(r) => Err(self.at(
+                    j,
+                    format!("row {}: not a Boolean (0, 1, true, false)", r + 2),
+                )),
+            },
+            VarType::Integer => match ints {
+                Ok(_) => Ok(()),
+                Err(r) => Err(self.at(j, format!("row {}: not an Integer", r + 2))),
+            },
+            VarType::Real => Ok(()),
+        }
     }
 
     /// Checks every column against the builder's variables (an unconnected input of type Real,
@@ -221,37 +330,12 @@ impl InputFile {
             if v.causality != Causality::Input {
                 return Err(self.at(j, "not an input"));
             }
-            let bad_row = |ok: &dyn Fn(f64) -> bool| {
-                self.values
-                    .iter()
-                    .position(|row| !ok(row[j]))
-                    .map(|i| i + 2)
-            };
-            match v.ty {
-                VarType::String => {
-                    return Err(self.at(j, "a String input cannot be given as a number"))
-                }
-                VarType::Boolean => {
-                    if let Some(r) = bad_row(&|x| x == 0.0 || x == 1.0) {
-                        return Err(
-                            self.at(j, format!("row {r}: not a Boolean (0, 1, true, false)"))
-                        );
-                    }
-                }
-                VarType::Integer => {
-                    // Integers up to 2^53 are exact in the file's f64 values; the variable's own range is
-                    // checked when it is set.
-                    if let Some(r) = bad_row(&|x| x == x.trunc() && x.abs() <= 2f64.powi(53)) {
-                        return Err(self.at(j, format!("row {r}: not an Integer")));
-                    }
-                }
-                VarType::Real => {}
-            }
-            let x = self.values[k][j];
-            let value = match v.ty {
-                VarType::Real => Value::Real(x),
-                VarType::Integer => Value::Integer(x as i128),
-                _ => Value::Boolean(x != 0.0),
+            self.check(j, v.ty)?;
+            // The row's own value (a Real is not interpolated here: the first row is the
+            // start time's in fmpy's tables).
+            let value = match self.value(j, v.ty, t, k) {
+                Value::Real(_) => Value::Real(self.columns[j].reals[k]),
+                exact => exact,
             };
             // An empty component: the builder resolves `component.variable` itself.
             b.set("", name, value);
@@ -267,6 +351,7 @@ impl InputFile {
             if sys.is_connected_input(r) {
                 return Err(self.at(j, "a connected input (its value comes from the connection)"));
             }
+            self.check(j, v.ty)?;
             cols.push((r, v.ty));
         }
         Ok(InputTable {
@@ -290,12 +375,7 @@ impl Inputs for InputTable {
         // Times only move forward within a run: the cursor never goes back.
         self.cursor = self.file.row_at(t, self.cursor);
         for (j, &(r, ty)) in self.cols.iter().enumerate() {
-            let x = self.file.value(j, ty, t, self.cursor);
-            let v = match ty {
-                VarType::Real => Value::Real(x),
-                VarType::Integer => Value::Integer(x as i128),
-                _ => Value::Boolean(x != 0.0),
-            };
+            let v = self.file.value(j, ty, t, self.cursor);
             sys.set(r, &v)?;
         }
         Ok(())
@@ -322,16 +402,18 @@ mod tests {
             let k = f.row_at(t, 0);
             f.value(if ty == VarType::Real { 0 } else { 1 }, ty, t, k)
         };
-        assert_eq!(at(-1.0, VarType::Real), 0.0);
-        assert_eq!(at(0.5, VarType::Real), 5.0);
-        assert_eq!(at(0.5, VarType::Integer), 1.0);
+        let (r, i) = (Value::Real, Value::Integer);
+        assert_eq!(at(-1.0, VarType::Real), r(0.0));
+        assert_eq!(at(0.5, VarType::Real), r(5.0));
+        assert_eq!(at(0.5, VarType::Integer), i(1));
         // A jump at t = 1: the later row counts from then on.
-        assert_eq!(at(1.0, VarType::Real), 20.0);
-        assert_eq!(at(1.0, VarType::Integer), 3.0);
-        assert_eq!(at(2.0, VarType::Real), 10.0);
-        assert_eq!(at(2.9, VarType::Integer), 3.0);
-        assert_eq!(at(5.0, VarType::Real), 0.0);
-        assert_eq!(at(5.0, VarType::Integer), 4.0);
+        assert_eq!(at(1.0, VarType::Real), r(20.0));
+        assert_eq!(at(1.0, VarType::Integer), i(3));
+        assert_eq!(at(2.0, VarType::Real), r(10.0));
+        assert_eq!(at(2.9, VarType::Integer), i(3));
+        assert_eq!(at(5.0, VarType::Real), r(0.0));
+        assert_eq!(at(5.0, VarType::Integer), i(4));
+        assert_eq!(at(5.0, VarType::Boolean), Value::Boolean(true));
     }
 
     #[test]
@@ -352,15 +434,19 @@ mod tests {
         let m = InputFile::from_columns(
             vec!["u".into(), "k".into()],
             vec![0.0, 1.0, 1.0, 3.0],
-            vec![vec![0.0, 10.0, 20.0, 0.0], vec![1.0, 2.0, 3.0, 4.0]],
+            vec![
+                Cells::Reals(vec![0.0, 10.0, 20.0, 0.0]),
+                Cells::Integers(vec![1, 2, 3, 4]),
+            ],
         )
         .unwrap();
         let f = f.unwrap();
         assert_eq!(
-            (&m.names, &m.times, &m.values),
-            (&f.names, &f.times, &f.values)
+            (&m.names, &m.times, &m.columns),
+            (&f.names, &f.times, &f.columns)
         );
         let msg = |n: Vec<&str>, t: Vec<f64>, c: Vec<Vec<f64>>| {
+            let c = c.into_iter().map(Cells::Reals).collect();
             InputFile::from_columns(n.into_iter().map(String::from).collect(), t, c)
                 .unwrap_err()
                 .to_string()
@@ -374,5 +460,44 @@ mod tests {
         assert!(msg(vec!["u"], vec![0.0], vec![vec![f64::NAN]])
             .contains("row 2, column 2 (u): NaN is not a number"));
         assert!(msg(vec!["u"], vec![0.0], vec![]).contains("1 names but 0 columns"));
+    }
+
+    #[test]
+    fn integer_cells_are_exact_beyond_two_to_the_53() {
+        // 2^62 + 1 and UInt64's largest: f64 would round both to an even neighbour.
+        let (_d, f) = file("time,k,u\n0,4611686018427387905,18446744073709551615\n1,2.0,1e3\n");
+        let f = f.unwrap();
+        assert_eq!(
+            f.value(0, VarType::Integer, 0.0, 0),
+            Value::Integer((1 << 62) + 1)
+        );
+        assert_eq!(
+            f.value(1, VarType::Integer, 0.0, 0),
+            Value::Integer(u64::MAX as i128)
+        );
+        assert_eq!(f.value(0, VarType::Integer, 1.0, 1), Value::Integer(2));
+        assert_eq!(f.value(1, VarType::Integer, 1.0, 1), Value::Integer(1000));
+        // A Real input of the same column takes the number.
+        assert_eq!(
+            f.value(0, VarType::Real, 0.0, 0),
+            Value::Real(2f64.powi(62))
+        );
+        // A fraction, or a float beyond 2^53 that is not integer text, is no Integer.
+        let (_d, g) = file("time,k\n0,1\n1,1.5\n2,1e300\n");
+        let g = g.unwrap();
+        assert_eq!(g.columns[0].ints, Err(1));
+        assert!(g
+            .check(0, VarType::Integer)
+            .unwrap_err()
+            .to_string()
+            .contains("row 3: not an Integer"));
+        assert!(g.check(0, VarType::Real).is_ok());
+        let (_d, b) = file("time,b\n0,true\n1,2\n");
+        assert!(b
+            .unwrap()
+            .check(0, VarType::Boolean)
+            .unwrap_err()
+            .to_string()
+            .contains("row 3: not a Boolean"));
     }
 }

@@ -144,3 +144,33 @@ def test_an_int64_that_does_not_fit_an_fmi2_integer_is_an_error_at_its_step(tmp_
     line = xcheck.one_error_line(p)
     assert line.endswith("p: 2147483648 does not fit the 32-bit FMI 2.0 Integer variable k at t = 0.1"), line
     assert _text_rows(tmp_path / "n.csv")["a.y_Int64"] == ["0", "2147483648"]
+
+
+def test_an_input_file_sets_64_bit_integers_exactly(tmp_path):
+    """`--input FILE.csv` with Int64 and UInt64 columns beyond 2^53 (2^62 + 1, UInt64's largest: float64 would
+    round both): each cell is read as the integer it spells, so the outputs equal the formula y = u + p*n and
+    fmpy's run with the same table as int64/uint64 columns, digit for digit. FMI 3.0 section 2.2.6.2
+    (fmi3SetInt64/fmi3SetUInt64 take int64_t/uint64_t)."""
+    import numpy as np
+
+    fmu = xcheck.test_fmu3("AllTypes3")
+    big = 2**62 + 1
+    (tmp_path / "in.csv").write_text(f"time,u_Int64,u_UInt64\n0,{big},{M64 - 1}\n0.5,{-big},{2**63 + 1}\n")
+    starts = {"p_Int64": 3, "p_UInt64": 0}
+    xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", "-q", "--input", tmp_path / "in.csv",
+                       *_start_args(starts)])
+    ours = _text_rows(tmp_path / "a.csv")
+    signals = np.array([(0.0, big, M64 - 1), (0.5, -big, 2**63 + 1)],
+                       dtype=[("time", np.float64), ("u_Int64", np.int64), ("u_UInt64", np.uint64)])
+    theirs = simulate_fmu(str(fmu), input=signals, start_values=starts)
+    for c in ("y_Int64", "y_UInt64"):
+        assert ours[c] == [str(int(x)) for x in theirs[c]], (c, ours[c], list(theirs[c]))
+    # The row at t = 0.1 n holds the input of the step before it: the row at 0.5 applies from t = 0.5 on.
+    assert ours["y_Int64"] == [str(big + 3 * n if n <= 5 else -big + 3 * n) for n in range(11)]
+    assert ours["y_UInt64"] == [str(M64 - 1)] * 6 + [str(2**63 + 1)] * 5
+    # A cell that is not an integer, for an Integer input: one line naming file, row and column.
+    (tmp_path / "bad.csv").write_text("time,u_Int64\n0,1\n1,1.5\n")
+    p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "b.csv", "--input", tmp_path / "bad.csv"],
+                          check=False)
+    line = xcheck.one_error_line(p)
+    assert "bad.csv: row 1, column 2 (u_Int64): row 3: not an Integer" in line, line

@@ -223,10 +223,11 @@ def test_a_stepped_system_equals_simulate_and_a_restored_state_repeats_the_same_
         rows = []
         with gos_fmi.System(path, stop_time=4.0) as sys_:
             sys_.initialize()
-            rows.append([sys_.time, *sys_.get_values(cols)])
+            # float(): an Integer or Boolean among the columns makes get_values an object array.
+            rows.append([sys_.time, *map(float, sys_.get_values(cols))])
             while sys_.time < 4.0 - 1e-9:
                 sys_.step()
-                rows.append([sys_.time, *sys_.get_values(cols)])
+                rows.append([sys_.time, *map(float, sys_.get_values(cols))])
                 if len(rows) == 21:
                     state = sys_.save_state()
                     t_saved = sys_.time
@@ -239,7 +240,7 @@ def test_a_stepped_system_equals_simulate_and_a_restored_state_repeats_the_same_
             one = sys_.get(cols[0])
         flat = np.array([[float(x) for x in r] for r in ref.tolist()])
         print(json.dumps({"same": np.array(rows).tobytes() == flat.tobytes(), "rows": [len(rows), len(ref)],
-                          "restored_at": [t_saved, back], "repeat": end.tobytes() == again.tobytes(),
+                          "restored_at": [t_saved, back], "repeat": end.tolist() == again.tolist(),
                           "one": [one, float(end[0])], "closed": sys_.closed,
                           "moved": bool(np.ptp(flat[:, 1:], axis=0).max() > 0)}))
     """, cwd=tmp_path)
@@ -547,7 +548,7 @@ FMI3_CODE = """
         for _ in range(4):
             s.step()
         again = s.get_values(["y_Float64", "y_mat[2,3]", "y_dyn[3]"])
-    print(json.dumps({"same": same, "rows": [len(ours), len(ref)], "repeat": end.tobytes() == again.tobytes(),
+    print(json.dumps({"same": same, "rows": [len(ours), len(ref)], "repeat": end.tolist() == again.tolist(),
                       "end": [float(x) for x in end]}))
 """
 
@@ -606,3 +607,71 @@ def test_simulate_and_system_run_an_fmi3_fmu(venv, tmp_path):
     # After 7 steps: y_Float64 = u + 0.1*7, y_mat[2,3] = p_Int32*5 + 7 (wrapped to Int32), y_dyn[3] = 3*t.
     assert r["end"][:2] == [1.5 + 0.1 * 7, (-2000000000 * 5 + 7 + 2**31) % 2**32 - 2**31], r
     assert r["end"][2] == pytest.approx(3 * 0.7, abs=1e-12), r
+
+
+FMI3_EXACT_CODE = """
+    import json, sys, numpy as np, fmpy, gos_fmi
+    alltypes, fmi2_mixed = sys.argv[1:3]
+    def flat_names(ref):
+        # fmpy's field names with each array split into the master's element columns, in fmpy's order.
+        out = []
+        for n in ref.dtype.names:
+            shape = ref.dtype[n].shape
+            out += [n] if not shape else [f"{n}[{','.join(str(i + 1) for i in idx)}]" for idx in np.ndindex(*shape)]
+        return out
+    order = {}
+    for path in (alltypes, fmi2_mixed):
+        ours, ref = gos_fmi.simulate(path, stop_time=0.2), fmpy.simulate_fmu(path, stop_time=0.2)
+        order[path] = [list(ours.dtype.names), flat_names(ref)]
+    ours, ref = gos_fmi.simulate(alltypes), fmpy.simulate_fmu(alltypes)
+    hooked = {}
+    def finished(time, recorder):
+        hooked["r"] = recorder.result()
+        return True
+    gos_fmi.simulate(alltypes, step_finished=finished)
+    f32 = [ours["y_Float32"].dtype.str, ref["y_Float32"].dtype.str, hooked["r"]["y_Float32"].dtype.str,
+           ours["y_Float32"].tobytes() == ref["y_Float32"].tobytes() == hooked["r"]["y_Float32"].tobytes()]
+    # Int64 and UInt64 input columns beyond 2**53 (float64 would round 2**62 + 1 to 2**62).
+    big = 2**62 + 1
+    signals = np.array([(0.0, big, 2**64 - 1), (0.5, -big, 2**63 + 1)],
+                       dtype=[("time", np.float64), ("u_Int64", np.int64), ("u_UInt64", np.uint64)])
+    starts = {"p_Int64": 3, "p_UInt64": 0}
+    ours_in = gos_fmi.simulate(alltypes, input=signals, start_values=starts)
+    ref_in = fmpy.simulate_fmu(alltypes, input=signals, start_values=starts)
+    with gos_fmi.System(alltypes, start_values={"u_Int64": big, "p_Int64": 3}) as s:
+        s.initialize()
+        s.step()
+        mixed = s.get_values(["y_Int64", "y_UInt64", "y_Boolean", "y_Float32"])
+        reals = s.get_values(["y_Float64", "y_Float32"])
+        one = [s.get("y_Int64"), s.get("y_Float32")]
+    print(json.dumps({
+        "order": order, "f32": f32,
+        "in": {c: [[str(x) for x in ours_in[c]], [str(x) for x in ref_in[c]]] for c in ("y_Int64", "y_UInt64")},
+        "mixed": [mixed.dtype.str, [type(x).__name__ for x in mixed], str(mixed[0]), str(mixed[1])],
+        "reals": [reals.dtype.str, float(reals[1]) == one[1]], "one": str(one[0])}))
+"""
+
+
+def test_simulate_has_fmpys_column_order_float32_and_exact_integer_inputs(venv, tmp_path):
+    """`gos_fmi.simulate` lays out the columns as fmpy's `Recorder` (fmpy/simulation.py): grouped by type in the
+    order Float32, Float64, Int8 ... UInt64, Boolean (FMI 3.0, AllTypes3) or Real, Integer, Boolean (FMI 2.0,
+    WheeledRobot, whose description interleaves them), each group in model-description order; a Float32 column
+    is float32 with fmpy's bits (FMI 3.0 section 2.4.7.4: a Float32 is a C float). Int64/UInt64 input columns
+    reach the FMU exactly (fmpy's too: both equal AllTypes3's y = u + p*n, n the steps done); `System.get_values`
+    of non-Real variables is an object array of exact ints and bools, of Reals float64."""
+    r = json_py(venv, FMI3_EXACT_CODE, xcheck.test_fmu3("AllTypes3"), xcheck.fmu("WheeledRobot"), cwd=tmp_path)
+    for path, (ours, ref) in r["order"].items():
+        assert ours == ref, (path, ours, ref)
+    at3 = r["order"][str(xcheck.test_fmu3("AllTypes3"))][0]
+    assert at3[:3] == ["time", "y_Float32", "y_Float64"] and at3[-3:] == ["y_Enumeration", "y_UInt64", "y_Boolean"]
+    assert r["f32"] == ["<f4", "<f4", "<f4", True], r["f32"]
+    big, m64 = 2**62 + 1, 2**64
+    for c, (ours, ref) in r["in"].items():
+        assert ours == ref, (c, ours, ref)
+    # The row at t = 0.1 k holds u of the step before it (the input at t = 0.5 applies from that step on).
+    want_i64 = [big + 3 * n if n <= 5 else -big + 3 * n for n in range(11)]
+    assert r["in"]["y_Int64"][0] == [str(x) for x in want_i64], r["in"]
+    assert r["in"]["y_UInt64"][0] == [str(m64 - 1)] * 6 + [str(2**63 + 1)] * 5, r["in"]
+    assert r["mixed"][:2] == ["|O", ["int", "int", "bool", "float"]], r["mixed"]
+    assert r["mixed"][2] == r["one"] == str(big + 3), r
+    assert r["reals"] == ["<f8", True], r

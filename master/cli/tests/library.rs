@@ -146,7 +146,7 @@ fn input_columns_from_memory_drive_the_inputs() {
     let input = master::input::InputFile::from_columns(
         vec!["u".into()],
         vec![0.0, 1.0],
-        vec![vec![0.0, 10.0]],
+        vec![master::input::Cells::Reals(vec![0.0, 10.0])],
     )
     .unwrap();
     let mut o = opts(&[]);

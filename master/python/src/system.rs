@@ -10,6 +10,7 @@ use master::{SystemBuilder, VarType};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
+use pyo3::IntoPyObjectExt;
 use std::path::PathBuf;
 use std::sync::{Mutex, MutexGuard};
 
@@ -177,11 +178,13 @@ impl System {
         from_value(py, v)
     }
 
-    /// The values of `names` as float64, little-endian bytes (the Python side makes the array).
-    fn get_reals<'py>(&self, py: Python<'py>, names: Vec<String>) -> PyResult<Bound<'py, PyBytes>> {
+    /// The values of `names`: when every one is a Real, as float64 little-endian bytes (the
+    /// Python side makes the array: the fast path of the common case); else as a list of
+    /// the values `get` gives (exact integers, bools, floats).
+    fn get_values(&self, py: Python<'_>, names: Vec<String>) -> PyResult<Py<PyAny>> {
         let mut phase = self.lock();
         let sys = &mut System::running(py, &mut phase)?.system;
-        let mut bytes = Vec::with_capacity(names.len() * 8);
+        let mut refs = Vec::with_capacity(names.len());
         for n in &names {
             let (r, _) = sys.variable(n).map_err(master_err)?;
             if r.ty() == VarType::String {
@@ -189,15 +192,22 @@ impl System {
                     "{n} is a String variable: read it with get()"
                 )));
             }
-            let x = match sys.get(r).map_err(master_err)? {
-                master::Value::Real(x) => x,
-                master::Value::Integer(i) => i as f64,
-                master::Value::Boolean(b) => b as i32 as f64,
-                master::Value::String(_) => unreachable!(),
-            };
-            bytes.extend_from_slice(&x.to_le_bytes());
+            refs.push(r);
         }
-        Ok(PyBytes::new(py, &bytes))
+        if refs.iter().all(|r| r.ty() == VarType::Real) {
+            let mut bytes = Vec::with_capacity(refs.len() * 8);
+            for &r in &refs {
+                if let master::Value::Real(x) = sys.get(r).map_err(master_err)? {
+                    bytes.extend_from_slice(&x.to_le_bytes());
+                }
+            }
+            return PyBytes::new(py, &bytes).into_py_any(py);
+        }
+        let values = refs
+            .iter()
+            .map(|&r| from_value(py, sys.get(r).map_err(master_err)?))
+            .collect::<PyResult<Vec<_>>>()?;
+        values.into_py_any(py)
     }
 
     /// Saves the state of every instance (`fmi2GetFMUstate`), the time and the exchanged values.

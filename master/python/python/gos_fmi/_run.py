@@ -67,6 +67,18 @@ def _text(name: str, value: Any) -> str:
                     f"not {type(value).__name__}")
 
 
+def _input_column(col):
+    """One input column as the native side takes it: ints for an integer or bool column, exactly
+    (float64 holds integers only up to 2**53: an int64 or uint64 input beyond it would lose
+    digits), floats otherwise."""
+    kind = col.dtype.kind
+    if kind == "b":
+        return col.astype(np.int64).tolist()
+    if kind in "iu":
+        return col.tolist()
+    return np.asarray(col, dtype=np.float64).tolist()
+
+
 def _input(value):
     """fmpy's input format (a structured array, time first) or a CSV path."""
     if value is None:
@@ -76,7 +88,9 @@ def _input(value):
         if len(names) < 2:
             raise ValueError("input: a structured array needs a time field and one field per input")
         times = np.asarray(value[names[0]], dtype=np.float64).tolist()
-        cols = [np.asarray(value[n], dtype=np.float64).tolist() for n in names[1:]]
+        # Integer (and bool) columns go as Python ints, exactly: float64 holds integers only
+        # up to 2**53 (an int64 or uint64 input beyond it would lose digits).
+        cols = [_input_column(value[n]) for n in names[1:]]
         return None, (names[1:], times, cols)
     if isinstance(value, (str, os.PathLike)):
         return os.fspath(value), None
@@ -458,8 +472,13 @@ class System:
             self._sys.set(name, value)
 
     def get_values(self, names: Sequence[str]) -> np.ndarray:
-        """The values of ``names`` as a float64 array (Integer and Boolean as numbers)."""
-        return np.frombuffer(self._sys.get_reals(_str_list("names", names)), dtype="<f8").copy()
+        """The values of ``names``: a float64 array when every one is a Real (Float32 and Float64
+        included), else an object array of the values as ``get`` gives them (int, bool, float),
+        so that a 64-bit integer comes back exact."""
+        values = self._sys.get_values(_str_list("names", names))
+        if isinstance(values, bytes):
+            return np.frombuffer(values, dtype="<f8").copy()
+        return np.array(values, dtype=object)
 
     time = property(lambda self: self._sys.time, doc="The simulation time.")
     steps = property(lambda self: self._sys.steps, doc="The macro steps done.")
