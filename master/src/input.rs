@@ -38,6 +38,7 @@ struct Column {
 /// The values of one column as a caller hands them over (e.g. a NumPy column: float or int).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Cells {
+    /// Numbers (an integral one up to 2^53 also counts as an integer).
     Reals(Vec<f64>),
     /// Exact integers (and Booleans as 0 and 1), e.g. an int64 or uint64 column.
     Integers(Vec<i128>),
