@@ -11,7 +11,11 @@ to each signal's largest magnitude); and each one's number of FMI calls, counted
 appends them to $GOS_FMU_CALL_COUNTS at fmi2FreeInstance), the same counter for both (for fmpy it equals the
 count of its fmi_call_logger, checked once per case).
 
+With the package installed in the Python that runs this (e.g. target/wheel-venv, which the wheel tests fill), also
+`gos_fmi.simulate` in the same process as fmpy's call: the two Python APIs side by side, each unpacking the FMU.
+
     target/venv/bin/python tests/bench/bench_me.py [--repeats N] [--stop-time S] [--json FILE]
+    target/wheel-venv/bin/python tests/bench/bench_me.py ...   (with gos_fmi)
 """
 
 import os
@@ -31,6 +35,11 @@ import time
 
 import numpy as np
 from fmpy import simulate_fmu
+
+try:
+    import gos_fmi
+except ImportError:
+    gos_fmi = None
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MASTER = ROOT / "target" / "release" / "master"
@@ -89,6 +98,13 @@ def fmpy_run(fmu, starts, rtol, **kw):
     return time.perf_counter() - t0, time.process_time() - c0, r
 
 
+def gos_fmi_run(fmu, starts):
+    t0, c0 = time.perf_counter(), time.process_time()
+    r = gos_fmi.simulate(str(fmu), fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6,
+                         output_interval=0.01, stop_time=STOP[0], start_values=starts, record_events=False)
+    return time.perf_counter() - t0, time.process_time() - c0, r
+
+
 def fmpy_logged_calls(fmu, starts):
     """fmpy's own count of its FMI calls (fmi_call_logger), to check the FMU's counter."""
     n = [0]
@@ -132,22 +148,35 @@ def main():
                 (t, c, theirs), calls_fmpy = counted(lambda: fmpy_run(fmu, starts, 1e-6))
                 s["fmpy"].append(t)
                 s["fmpy CPU"].append(c)
+                if gos_fmi:
+                    t, c, api = gos_fmi_run(fmu, starts)
+                    s.setdefault("gos_fmi.simulate", []).append(t)
+                    s.setdefault("gos_fmi.simulate CPU", []).append(c)
             s["error"] = {"master": error(ours, ref), "fmpy": error(theirs, ref)}
+            if gos_fmi:
+                s["error"]["gos_fmi.simulate"] = error(api, ref)
             logged = fmpy_logged_calls(fmu, starts)
             if logged != calls_fmpy:
                 sys.exit(f"{label}: the FMU counted {calls_fmpy} calls of fmpy, its fmi_call_logger {logged}")
             s["calls"] = {"master": calls_master, "fmpy": calls_fmpy}
     print(f"{'case':<22}{'what':<18}{'min s':>10}{'median s':>10}{'max s':>10}")
     for label, s in samples.items():
-        for what in WHAT:
+        for what in WHAT + (("gos_fmi.simulate", "gos_fmi.simulate CPU") if gos_fmi else ()):
             xs = s[what]
             print(f"{label:<22}{what:<18}{min(xs):>10.4f}{statistics.median(xs):>10.4f}{max(xs):>10.4f}")
         med = statistics.median
         print(f"{label:<22}{'fmpy / master':<18}{med(s['fmpy']) / med(s['master process']):>10.1f} (wall)"
               f"{med(s['fmpy CPU']) / med(s['master process CPU']):>10.1f} (CPU)"
               f"{med(s['fmpy']) / max(med(s['master run']), 1e-9):>10.1f} (run)")
+        if gos_fmi:
+            print(f"{label:<22}{'fmpy / gos_fmi':<18}{med(s['fmpy']) / med(s['gos_fmi.simulate']):>10.1f} (wall)"
+                  f"{med(s['fmpy CPU']) / med(s['gos_fmi.simulate CPU']):>10.1f} (CPU)  in one process; error "
+                  f"{s['error']['gos_fmi.simulate']:.2e}")
         print(f"{label:<22}{'error vs 1e-10':<18} master {s['error']['master']:.2e}  fmpy {s['error']['fmpy']:.2e}")
         print(f"{label:<22}{'FMI calls':<18} master {s['calls']['master']}  fmpy {s['calls']['fmpy']}")
+    if not gos_fmi:
+        print("(gos_fmi is not installed in this Python: run it with target/wheel-venv/bin/python to compare the "
+              "Python APIs)")
     if a.json:
         a.json.write_text(json.dumps(samples, indent=1))
 
