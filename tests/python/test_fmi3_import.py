@@ -54,14 +54,76 @@ def test_isolated_instance_makes_the_fmi3_calls(tmp_path):
     assert (tmp_path / "in.csv").read_bytes() == (tmp_path / "iso.csv").read_bytes()
 
 
-def test_changing_a_structural_parameter_is_refused(tmp_path):
-    """n_dyn sizes y_dyn (FMI 3.0 section 2.4.7.1 <Dimension valueReference>): the master keeps the sizes of
-    modelDescription.xml, so a different value is one error naming it."""
+def _dyn(columns, prefix="y_dyn["):
+    return [c for c in columns if c.startswith(prefix)]
+
+
+def test_structural_parameter_resizes_the_array(tmp_path):
+    """n_dyn = 7 as a start value: the master sets it in Configuration Mode before initialization (FMI 3.0
+    sections 2.3.2 and 2.3.3; AllTypes3 refuses it in any other state) and y_dyn, whose <Dimension
+    valueReference="210"> names n_dyn (section 2.4.7.1), has seven columns with y_dyn[i] = i*time at every row.
+    fmpy 0.3.32 cannot referee the new size: fmpy/simulation.py never calls enterConfigurationMode and sizes
+    arrays by the structural parameters' start values. So fmpy referees the start size
+    (test_every_type_and_array_as_fmpy) and, here, every column the size leaves alone; the seven columns are
+    checked against the C FMU's formula. In process and isolated (the child configures its instance too)."""
     fmu = xcheck.test_fmu3("AllTypes3")
-    p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", *_start_args({**FIT, "n_dyn": 2})],
+    starts = {**FIT, **INPUTS}
+    ours = xcheck.master_simulate(fmu, tmp_path / "a.csv", *_start_args({**starts, "n_dyn": 7}), "-q")
+    assert _dyn(ours) == [f"y_dyn[{i}]" for i in range(1, 8)]
+    assert len(ours["time"]) == 11
+    # The FMU's time sums its steps (0.1 + 0.1 + 0.1 is not 0.3): y_dyn[1] is that time, y_dyn[i] = i*y_dyn[1].
+    assert ours["y_dyn[1]"] == pytest.approx(ours["time"], abs=1e-12)
+    for i in range(2, 8):
+        assert ours[f"y_dyn[{i}]"] == [i * t for t in ours["y_dyn[1]"]], i
+    theirs = xcheck.flat_columns(simulate_fmu(str(fmu), start_values=starts))
+    same = [c for c in theirs if c != "time" and not c.startswith("y_dyn[")] + _dyn(theirs)
+    assert len(_dyn(theirs)) == 4
+    xcheck.assert_bit_identical(ours, theirs, same, "master", "fmpy")
+    xcheck.run_master(["simulate", fmu, "-o", tmp_path / "iso.csv", "--isolate", "all",
+                       *_start_args({**starts, "n_dyn": 7}), "-q"])
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "iso.csv").read_bytes()
+
+
+@pytest.mark.parametrize("value, why", [
+    ("0", "below its minimum 1"),
+    ("1001", "above its maximum 1000"),
+    ("-1", "outside the range of UInt64"),
+])
+def test_structural_value_that_does_not_fit_is_one_line(tmp_path, value, why):
+    """n_dyn is UInt64 with min="1" max="1000": a value outside is one error naming the FMU, the variable and the
+    value, and nothing runs."""
+    fmu = xcheck.test_fmu3("AllTypes3")
+    p = xcheck.run_master(["simulate", fmu, "-o", tmp_path / "a.csv", "--start-value", f"n_dyn={value}"],
                           check=False)
     line = xcheck.one_error_line(p)
-    assert "n_dyn" in line and "structural parameter" in line, line
+    assert "AllTypes3.fmu" in line and f"n_dyn = {value}" in line and why in line, line
+    assert not (tmp_path / "a.csv").exists()
+
+
+def _structural_system(tmp_path, n_dyn, element):
+    """AllTypes3 with n_dyn bound by an SSP parameter binding, y_dyn[element] connected to a Passthrough."""
+    w = xcheck.SsdWriter("sized", algorithm="jacobi", step_size=0.1, stop_time=1.0)
+    w.component("a", xcheck.test_fmu3("AllTypes3"), **FIT, n_dyn=n_dyn)
+    w.component("p", xcheck.test_fmu("Passthrough"), gain=1.0, offset=0.0)
+    w.connect("a", f"y_dyn[{element}]", "p", "u")
+    w.write(tmp_path)
+    return w.ssp_path(tmp_path)
+
+
+def test_ssp_parameter_binding_resizes_the_array(tmp_path):
+    """An SSP parameter binding of n_dyn (SSP 1.0 section 5.3.5, set as a start value) sizes y_dyn as --start-value
+    does, and a connection to its seventh element carries 7*time; a connection to an element the binding leaves
+    out is one error naming the file, the component and the variable."""
+    r = xcheck.master_simulate(_structural_system(tmp_path, 7, 7), tmp_path / "s.csv", "--record", "all", "-q")
+    assert _dyn(r, "a.y_dyn[") == [f"a.y_dyn[{i}]" for i in range(1, 8)]
+    # Jacobi: the input at a row is the source's output one row before (at the start, the output at the start).
+    assert r["p.u"] == [r["a.y_dyn[7]"][0]] + r["a.y_dyn[7]"][:-1]
+    assert r["a.y_dyn[7]"] == [7 * t for t in r["a.y_dyn[1]"]]
+    assert r["a.y_dyn[1]"] == pytest.approx(r["time"], abs=1e-12)
+    p = xcheck.run_master(["simulate", _structural_system(tmp_path / "bad", 2, 4), "-o", tmp_path / "b.csv"],
+                          check=False)
+    line = xcheck.one_error_line(p)
+    assert "AllTypes3.fmu" in line and "component a" in line and "y_dyn[4]" in line and "n_dyn = 2" in line, line
 
 
 def test_terminate_simulation_as_fmpy(tmp_path):

@@ -104,14 +104,39 @@ def _outputs(slave, vrs):
     )
 
 
+def _configure(slave, vrs, n):
+    """FMI 3.0 section 2.3.2: "If the importer needs to change structural parameters, it must move the FMU into
+    Configuration Mode"; section 2.3.3: there, and only there, a fixed structural parameter is set."""
+    slave.enterConfigurationMode()
+    slave.setUInt64([vrs["n_dyn"]], [n])
+    slave.exitConfigurationMode()
+
+
 def test_alltypes3_structural_parameter_sizes_the_array(tmp_path):
-    # fmpy's simulate_fmu sizes arrays by the Dimension's start, so the FMU is driven directly:
-    # set in Instantiated (FMI 3.0 section 2.4.6.2), the array has the new length.
-    slave, vrs = _alltypes3_slave(tmp_path, lambda s, v: s.setUInt64([v["n_dyn"]], [2]))
+    # fmpy's simulate_fmu sizes arrays by the Dimension's start, so the FMU is driven directly: set in
+    # Configuration Mode, the array has the new length (2.4.7.1 <Dimension valueReference>).
+    slave, vrs = _alltypes3_slave(tmp_path, lambda s, v: _configure(s, v, 2))
     slave.doStep(0.0, 0.5)
     assert slave.getFloat64([vrs["y_dyn"]], nValues=2) == [0.5, 1.0]
     with pytest.raises(FMICallException):
         slave.getFloat64([vrs["y_dyn"]], nValues=4)
+    slave.freeInstance()
+
+
+@pytest.mark.parametrize("state", ["Instantiated", "Initialization Mode"])
+def test_alltypes3_refuses_a_structural_parameter_outside_configuration_mode(tmp_path, state):
+    # FMI 3.0 section 2.4.7.4: causality structuralParameter changes only in Configuration or Reconfiguration
+    # Mode; the test FMU checks the importer's calls, so the master's resized runs prove its Configuration Mode.
+    path = fmu3("AllTypes3")
+    md = read_model_description(str(path))
+    unzip = extract(str(path), unzipdir=str(tmp_path / "AllTypes3"))
+    slave = FMU3Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier="AllTypes3", instanceName="a")
+    slave.instantiate()
+    vr = next(v.valueReference for v in md.modelVariables if v.name == "n_dyn")
+    if state == "Initialization Mode":
+        slave.enterInitializationMode(startTime=0.0)
+    with pytest.raises(FMICallException):
+        slave.setUInt64([vr], [2])
     slave.freeInstance()
 
 

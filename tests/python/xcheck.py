@@ -214,7 +214,9 @@ class SsdWriter:
                 # An element of an FMI 3.0 array (`y[2]`) has its array's causality and type.
                 v = vars_[name].get(c) or vars_[name][c.split("[")[0]]
                 ty = _SSP_TYPE.get(v.type, v.type)
-                o.append(f'          <ssd:Connector name={quoteattr(c)} kind="{v.causality}"><ssc:{ty}/>'
+                # SSP 1.0 has no structural kind: an FMI 3.0 structural parameter is a parameter connector.
+                kind = "parameter" if v.causality == "structuralParameter" else v.causality
+                o.append(f'          <ssd:Connector name={quoteattr(c)} kind="{kind}"><ssc:{ty}/>'
                          "</ssd:Connector>")
             o.append("        </ssd:Connectors>")
             if params:

@@ -91,7 +91,7 @@
       <Dimension start="2"/>
       <Dimension start="3"/>
     </Int32>
-    <UInt64 name="n_dyn" valueReference="210" causality="structuralParameter" variability="fixed" start="4"/>
+    <UInt64 name="n_dyn" valueReference="210" causality="structuralParameter" variability="fixed" start="4" min="1" max="1000"/>
     <Float64 name="y_dyn" valueReference="211" causality="output" variability="continuous">
       <Dimension valueReference="210"/>
     </Float64>

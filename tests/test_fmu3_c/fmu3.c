@@ -351,15 +351,15 @@ static bool type_matches(VType declared, VType api) {
 }
 
 /* May variable d be set in the current state? (FMI 3.0 section 2.3, the allowed calls of each
- * state.) Instantiated: variability != constant and initial exact or approx, which includes
- * fixed structural parameters (their initial is exact); Initialization Mode: the same without
- * structural parameters (array sizes are fixed once initialization starts). */
+ * state.) Instantiated and Initialization Mode: variability != constant and initial exact or
+ * approx, but no structural parameter: "If the importer needs to change structural
+ * parameters, it must move the FMU into Configuration Mode" (section 2.3.2), and causality
+ * structuralParameter changes only in Configuration or Reconfiguration Mode (2.4.7.4). */
 static bool settable(Inst *m, const VarDef *d) {
     bool exact_or_approx = d->causality == C_PARAMETER || d->causality == C_INPUT;
     switch (m->state) {
     case S_INSTANTIATED:
-        return d->variability != V_CONSTANT && d->type != T_CLOCK &&
-               (exact_or_approx || d->causality == C_STRUCTURAL);
+        return d->variability != V_CONSTANT && exact_or_approx && d->type != T_CLOCK;
     case S_INITIALIZATION:
         return d->variability != V_CONSTANT && exact_or_approx && d->type != T_CLOCK;
     case S_CONFIGURATION:

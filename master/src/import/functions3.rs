@@ -101,6 +101,8 @@ function_table3! {
         serialize_fmu_state: SerializeFmuStateFn = "fmi3SerializeFMUState",
         deserialize_fmu_state: DeserializeFmuStateFn = "fmi3DeserializeFMUState",
         get_directional_derivative: GetDirectionalDerivativeFn = "fmi3GetDirectionalDerivative",
+        enter_configuration_mode: EnterConfigurationModeFn = "fmi3EnterConfigurationMode",
+        exit_configuration_mode: ExitConfigurationModeFn = "fmi3ExitConfigurationMode",
     }
 }
 

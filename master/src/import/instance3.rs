@@ -216,7 +216,52 @@ impl Instance {
             let s = unsafe { (fns.set_debug_logging)(c, 1, 0, std::ptr::null()) };
             check3!(inst, "fmi3SetDebugLogging", s);
         }
+        inst.configure3()?;
         Ok(inst)
+    }
+
+    /// The FMU's structural parameters ([`Fmu::configured`]) set in Configuration Mode, the
+    /// only state where a fixed one may change (FMI 3.0 section 2.3.2: "If the importer
+    /// needs to change structural parameters, it must move the FMU into Configuration Mode";
+    /// section 2.3.3): Instantiated, `fmi3EnterConfigurationMode`, the values,
+    /// `fmi3ExitConfigurationMode`, Instantiated again. Nothing for an unconfigured FMU.
+    fn configure3(&mut self) -> Result<()> {
+        if self.fmu.structural.is_empty() {
+            return Ok(());
+        }
+        let f = *self.f3();
+        let enter = self.state_fn(f.enter_configuration_mode, "fmi3EnterConfigurationMode")?;
+        let exit = self.state_fn(f.exit_configuration_mode, "fmi3ExitConfigurationMode")?;
+        let md = &self.fmu.md;
+        let (vrs, values): (Vec<u32>, Vec<i128>) = self
+            .fmu
+            .structural
+            .iter()
+            .filter_map(|&(r, x)| {
+                let i = md
+                    .variables
+                    .iter()
+                    .position(|v| v.fmi3.as_ref().is_some_and(|e| e.vr == r))?;
+                Some((i as u32, x))
+            })
+            .unzip();
+        // SAFETY: valid instance.
+        let s = unsafe { enter(self.c) };
+        check3!(self, "fmi3EnterConfigurationMode", s);
+        self.set3(
+            &vrs,
+            |k, v, p| {
+                if let Nums::I(x) = v {
+                    x[p] = values[k];
+                }
+                Ok(())
+            },
+            |n| Nums::I(vec![0; n]),
+        )?;
+        // SAFETY: valid instance.
+        let s = unsafe { exit(self.c) };
+        check3!(self, "fmi3ExitConfigurationMode", s);
+        Ok(())
     }
 
     #[inline]
@@ -758,18 +803,46 @@ impl Instance {
     }
 
     pub(super) fn set_integer3(&mut self, vrs: &[u32], values: &[i128]) -> Result<()> {
-        for (&vr, &x) in vrs.iter().zip(values) {
-            // The scalar view's arrays have the sizes of modelDescription.xml (2.4.7.1).
-            let v = self.fmu.md.variables.get(vr as usize);
-            if let Some(v) = v.filter(|v| v.fmi3.as_ref().is_some_and(|e| e.structural)) {
-                if v.start != Some(fmi2_abi::Value::Integer(x)) {
-                    return Err(Error::system(format!(
-                        "{}: structural parameter {} = {x}: changing a structural parameter is not \
-                         supported by this master (its arrays keep the sizes of modelDescription.xml)",
-                        self.name, v.name
-                    )));
+        let structural = |vr: u32| {
+            self.fmu
+                .md
+                .variables
+                .get(vr as usize)
+                .filter(|v| v.fmi3.as_ref().is_some_and(|e| e.structural))
+        };
+        if vrs.iter().any(|&vr| structural(vr).is_some()) {
+            // Structural parameters have their values from Configuration Mode (configure3):
+            // the same value again is no call, another one is too late (FMI 3.0 section
+            // 2.4.7.4: changed only in Configuration or Reconfiguration Mode).
+            let mut rest = (Vec::new(), Vec::new());
+            for (&vr, &x) in vrs.iter().zip(values) {
+                match structural(vr) {
+                    Some(v) if v.start != Some(fmi2_abi::Value::Integer(x)) => {
+                        return Err(Error::system(format!(
+                            "{}: {}: structural parameter {} = {x}: a structural parameter is set \
+                             before initialization only, in Configuration Mode (set it as a start \
+                             value: --set {}={x}); it is {} in this run",
+                            self.fmu.path.display(),
+                            self.name,
+                            v.name,
+                            v.name,
+                            match v.start {
+                                Some(fmi2_abi::Value::Integer(n)) => n.to_string(),
+                                _ => "unset".into(),
+                            }
+                        )));
+                    }
+                    Some(_) => {}
+                    None => {
+                        rest.0.push(vr);
+                        rest.1.push(x);
+                    }
                 }
             }
+            if rest.0.is_empty() {
+                return Ok(());
+            }
+            return self.set_integer3(&rest.0, &rest.1);
         }
         for &vr in vrs {
             if self.fmu.md.variables.get(vr as usize).is_some_and(|v| {
@@ -987,7 +1060,9 @@ impl Instance {
         // SAFETY: valid instance.
         let s = unsafe { f(self.c) };
         check3!(self, "fmi3Reset", s);
-        Ok(())
+        // FMI 3.0 section 2.3.1: reset gives every variable its start value, structural
+        // parameters too: configured again.
+        self.configure3()
     }
 
     fn state_fn<T>(&self, f: Option<T>, name: &'static str) -> Result<T> {

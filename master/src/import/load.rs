@@ -68,9 +68,17 @@ pub struct Fmu {
     /// FMI 3.0: the resources folder path handed to `fmi3InstantiateCoSimulation`.
     pub(super) resource_path: CString,
     pub(super) resource_uri: CString,
+    /// FMI 3.0: the text of modelDescription.xml, from which [`Fmu::configured`] makes the
+    /// scalar view of other structural parameter values.
+    md_text: Option<String>,
+    /// FMI 3.0: the structural parameters (FMI 3.0 value reference, value) that every instance
+    /// gets in Configuration Mode; `md` has the arrays' sizes they give.
+    pub(super) structural: Vec<(u32, i128)>,
     // Field order matters: the library is unloaded before its folder is deleted.
-    _lib: libloading::Library,
+    _lib: Arc<libloading::Library>,
     dir: Option<tempfile::TempDir>,
+    /// A configured FMU: the loaded one whose files it uses.
+    _base: Option<Arc<Fmu>>,
     root: PathBuf,
 }
 
@@ -152,6 +160,7 @@ impl Fmu {
         let text = std::fs::read_to_string(&md_path).map_err(|e| Error::io(&md_path, e))?;
         // Errors name the FMU and the file inside it.
         let md = ModelDescription::parse(&text, &path.join("modelDescription.xml"))?;
+        let md_text = md.is_fmi3().then_some(text);
         let id = &md.co_simulation.model_identifier;
         // FMI 3.0 section 2.5.1.4: binaries/<platform tuple>; FMI 2.0: binaries/linux64.
         let platform = if md.is_fmi3() {
@@ -189,8 +198,8 @@ impl Fmu {
             ));
         }
         let lib = open_library(path, &so, &format!("binaries/{platform}/{id}.so"))?;
-        if md.is_fmi3() {
-            return Fmu::load3(path, md, lib, dir, root);
+        if let Some(text) = md_text {
+            return Fmu::load3(path, md, text, lib, dir, root);
         }
         let mut absent = missing_functions(&lib);
         if !md.has_co_simulation {
@@ -269,8 +278,11 @@ impl Fmu {
             scalars3: Vec::new(),
             resource_path: CString::default(),
             resource_uri: CString::new(uri).expect("paths have no NUL"),
-            _lib: lib,
+            md_text: None,
+            structural: Vec::new(),
+            _lib: Arc::new(lib),
             dir,
+            _base: None,
             root,
         }))
     }
@@ -292,6 +304,7 @@ impl Fmu {
     fn load3(
         path: &Path,
         md: ModelDescription,
+        md_text: String,
         lib: libloading::Library,
         dir: Option<tempfile::TempDir>,
         root: PathBuf,
@@ -360,11 +373,7 @@ impl Fmu {
         let abs = resources_dir(&root);
         let resource_path = format!("{}/", abs.display());
         let uri = format!("file://{}", percent_encode(&abs.to_string_lossy()));
-        let scalars3 = md
-            .variables
-            .iter()
-            .map(|v| v.fmi3.as_ref().filter(|e| e.len == 1).map(|e| (e.ty, e.vr)))
-            .collect();
+        let scalars3 = scalars3(&md);
         Ok(Arc::new(Fmu {
             path: path.to_path_buf(),
             md,
@@ -378,10 +387,62 @@ impl Fmu {
             resource_path: CString::new(resource_path)
                 .map_err(|_| Error::archive(path, "the FMU's path contains NUL"))?,
             resource_uri: CString::new(uri).expect("paths have no NUL"),
-            _lib: lib,
+            md_text: Some(md_text),
+            structural: Vec::new(),
+            _lib: Arc::new(lib),
             dir,
+            _base: None,
             root,
         }))
+    }
+
+    /// This FMI 3.0 FMU with the structural parameters `values` (FMI 3.0 value reference,
+    /// value; later ones win) in place of their start values: its scalar view has the arrays'
+    /// new sizes, and its instances get the values in Configuration Mode (FMI 3.0 section
+    /// 2.3.3) before anything else. The same binary and files; an error names the FMU, the
+    /// parameter and the value that does not fit.
+    pub fn configured(self: &Arc<Self>, values: &[(u32, i128)]) -> Result<Arc<Fmu>> {
+        let Some(text) = &self.md_text else {
+            return Err(Error::archive(
+                &self.path,
+                "structural parameters are FMI 3.0 only",
+            ));
+        };
+        let mut all = self.structural.clone();
+        for &(vr, x) in values {
+            all.retain(|&(r, _)| r != vr);
+            all.push((vr, x));
+        }
+        let md = ModelDescription::parse_configured(
+            text,
+            &self.path.join("modelDescription.xml"),
+            &all,
+        )?;
+        Ok(Arc::new(Fmu {
+            path: self.path.clone(),
+            scalars3: scalars3(&md),
+            md,
+            missing_functions: self.missing_functions.clone(),
+            warned_missing: AtomicBool::new(true),
+            fns2: self.fns2,
+            fns_me: self.fns_me,
+            fns3: self.fns3,
+            fns_me3: self.fns_me3,
+            resource_path: self.resource_path.clone(),
+            resource_uri: self.resource_uri.clone(),
+            md_text: self.md_text.clone(),
+            structural: all,
+            _lib: self._lib.clone(),
+            dir: None,
+            _base: Some(self._base.clone().unwrap_or_else(|| self.clone())),
+            root: self.root.clone(),
+        }))
+    }
+
+    /// FMI 3.0: the structural parameters (FMI 3.0 value reference, value) set in
+    /// Configuration Mode by [`Fmu::configured`] (empty: the start values).
+    pub fn structural_values(&self) -> &[(u32, i128)] {
+        &self.structural
     }
 
     /// The folder the FMU is unpacked in.
@@ -412,6 +473,14 @@ impl Fmu {
             self.missing_functions.join(", ")
         );
     }
+}
+
+/// Per scalar-view value reference, the type and FMI 3.0 value reference of a scalar.
+fn scalars3(md: &ModelDescription) -> Vec<Option<(fmi2_abi::fmi3::Fmi3Type, u32)>> {
+    md.variables
+        .iter()
+        .map(|v| v.fmi3.as_ref().filter(|e| e.len == 1).map(|e| (e.ty, e.vr)))
+        .collect()
 }
 
 fn percent_encode(path: &str) -> String {

@@ -100,6 +100,8 @@ pub struct Fmi3Facts {
     pub variables: usize,
     /// The array variables: name and dimensions.
     pub arrays: Vec<(String, Vec<usize>)>,
+    /// The arrays sized by structural parameters: name and the parameters' names.
+    pub sized_by: Vec<(String, Vec<String>)>,
 }
 
 /// The parsed model description.
@@ -151,13 +153,30 @@ impl ModelDescription {
 
     /// Parses XML text; `path` names the file in errors.
     pub fn parse(text: &str, path: &Path) -> Result<ModelDescription> {
+        ModelDescription::parse_configured(text, path, &[])
+    }
+
+    /// [`ModelDescription::parse`] of an FMI 3.0 description with the structural parameters
+    /// `values` (FMI 3.0 value reference, value) in place of their start values: the arrays
+    /// they size take these sizes (see [`super::model_description3`]).
+    pub fn parse_configured(
+        text: &str,
+        path: &Path,
+        values: &[(u32, i128)],
+    ) -> Result<ModelDescription> {
         let root = xmltree::parse(text, path)?;
         if root.name == "fmiModelDescription"
             && root
                 .attr("fmiVersion")
                 .is_some_and(|v| v.trim().starts_with('3'))
         {
-            return super::model_description3::parse(&root, path);
+            return super::model_description3::parse(&root, path, values);
+        }
+        if !values.is_empty() {
+            return Err(Error::system(format!(
+                "{}: structural parameters are FMI 3.0 only",
+                path.display()
+            )));
         }
         Parser {
             path: path.to_path_buf(),
@@ -173,6 +192,25 @@ impl ModelDescription {
     /// A variable by name.
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// [`ModelDescription::variable`], or for an element beyond the start size of an array
+    /// sized by structural parameters (FMI 3.0 section 2.4.7.1) its first element: what an SSD
+    /// may connect before the parameters are bound (the system builder checks the element
+    /// against the configured size).
+    pub fn variable_or_resizable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variable(name).or_else(|| {
+            let (base, _) = name.split_once('[')?;
+            self.fmi3
+                .as_ref()?
+                .sized_by
+                .iter()
+                .any(|(n, _)| n == base)
+                .then(|| {
+                    let prefix = format!("{base}[");
+                    self.variables.iter().find(|v| v.name.starts_with(&prefix))
+                })?
+        })
     }
 
     /// The items (name, value) of an Enumeration variable's declared type.

@@ -33,8 +33,20 @@ pub fn storage(ty: Fmi3Type) -> Option<VarType> {
     })
 }
 
-/// Parses the root `<fmiModelDescription fmiVersion="3.0">`.
-pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
+/// The largest array the master sizes by a structural parameter (elements).
+const MAX_STRUCTURAL_SIZE: i128 = 1_000_000;
+
+/// Parses the root `<fmiModelDescription fmiVersion="3.0">` with the structural parameters
+/// `values` (FMI 3.0 value reference, value) in place of their start values: the one place
+/// where a description and structural values become the scalar view (FMI 3.0 section 2.4.7.1:
+/// a `<Dimension valueReference>` takes the parameter's value after Configuration Mode). A
+/// value that does not fit the parameter (its type's range, its min and max; 0 unless min
+/// allows it) is an error naming variable and value.
+pub(super) fn parse(
+    root: &Element,
+    path: &Path,
+    values: &[(u32, i128)],
+) -> Result<ModelDescription> {
     let p = Parser {
         path: path.to_path_buf(),
     };
@@ -141,16 +153,72 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
         .child("ModelVariables")
         .map(|mv| mv.children.iter().collect())
         .unwrap_or_default();
-    // Structural parameters' start values size arrays (2.4.7.1 <Dimension valueReference>).
+    // Structural parameters' values size arrays (2.4.7.1 <Dimension valueReference>): their
+    // start values unless configured.
     let mut structural: HashMap<u32, usize> = HashMap::new();
+    let mut structural_names: HashMap<u32, String> = HashMap::new();
     for el in &vars_el {
         if el.attr("causality") == Some("structuralParameter") {
-            if let (Some(vr), Some(start)) = (el.attr("valueReference"), el.attr("start")) {
-                if let (Ok(vr), Ok(n)) = (vr.trim().parse::<u32>(), start.trim().parse::<usize>()) {
+            if let Some(vr) = el
+                .attr("valueReference")
+                .and_then(|v| v.trim().parse::<u32>().ok())
+            {
+                structural_names.insert(vr, el.attr("name").unwrap_or("").to_string());
+                if let Some(n) = el
+                    .attr("start")
+                    .and_then(|s| s.trim().parse::<usize>().ok())
+                {
                     structural.insert(vr, n);
                 }
             }
         }
+    }
+    for &(vr, value) in values {
+        let el = vars_el
+            .iter()
+            .find(|el| {
+                el.attr("causality") == Some("structuralParameter")
+                    && el.attr("valueReference").map(str::trim) == Some(&vr.to_string())
+            })
+            .ok_or_else(|| {
+                p.err(
+                    root,
+                    format!("value reference {vr} is no structural parameter"),
+                )
+            })?;
+        let name = el.attr("name").unwrap_or("");
+        let bad = |why: String| {
+            Error::archive(
+                path.parent().unwrap_or(path),
+                format!("structural parameter {name} = {value}: {why}"),
+            )
+        };
+        let ty = Fmi3Type::from_xml_name(&el.name)
+            .filter(|t| t.integer_range().is_some() && *t != Fmi3Type::Enumeration)
+            .ok_or_else(|| bad(format!("a {} does not size arrays", el.name)))?;
+        in_range(ty, value).map_err(bad)?;
+        let bound = |attr: &str| el.attr(attr).and_then(|v| v.trim().parse::<i128>().ok());
+        let min = bound("min").unwrap_or(1);
+        if value < min {
+            let whence = match el.attr("min") {
+                Some(m) => format!("min=\"{m}\" in modelDescription.xml"),
+                None => {
+                    "no min in modelDescription.xml: an array of no elements needs min=\"0\"".into()
+                }
+            };
+            return Err(bad(format!("below its minimum {min} ({whence})")));
+        }
+        if let Some(max) = bound("max").filter(|&m| value > m) {
+            return Err(bad(format!(
+                "above its maximum {max} (max of modelDescription.xml)"
+            )));
+        }
+        if value > MAX_STRUCTURAL_SIZE {
+            return Err(bad(format!(
+                "above {MAX_STRUCTURAL_SIZE}, the largest array this master sizes"
+            )));
+        }
+        structural.insert(vr, value as usize);
     }
     let mut variables: Vec<ScalarVariable> = Vec::new();
     let mut by_vr: HashMap<u32, Vec<usize>> = HashMap::new();
@@ -205,6 +273,7 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
             ),
         };
         let mut dims = Vec::new();
+        let mut sized_by = Vec::new();
         for d in el.children_named("Dimension") {
             let n = match (d.attr("start"), d.attr("valueReference")) {
                 (Some(s), _) => s.trim().parse::<usize>().map_err(|_| {
@@ -218,6 +287,7 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
                             "<Dimension valueReference=\"{r}\"> is not a value reference"
                         ))
                     })?;
+                    sized_by.push(structural_names.get(&r).cloned().unwrap_or_default());
                     *structural.get(&r).ok_or_else(|| {
                         ctx(format!(
                             "<Dimension valueReference=\"{r}\"> names no structural parameter with a start value"
@@ -277,12 +347,18 @@ pub(super) fn parse(root: &Element, path: &Path) -> Result<ModelDescription> {
         if !dims.is_empty() {
             facts.arrays.push((name.clone(), dims.clone()));
         }
+        if !sized_by.is_empty() {
+            facts.sized_by.push((name.clone(), sized_by));
+        }
         facts.variables += 1;
         let mut indices = Vec::with_capacity(len);
+        // A configured structural parameter holds its value from Configuration Mode on.
+        let configured = values.iter().rev().find(|(r, _)| is_structural && *r == vr);
         for index in 0..len {
-            let start = match &starts {
-                None => None,
-                Some(s) => {
+            let start = match (&starts, configured) {
+                (_, Some(&(_, x))) => Some(Value::Integer(x)),
+                (None, None) => None,
+                (Some(s), None) => {
                     let text = if s.len() == 1 { &s[0] } else { &s[index] };
                     Some(start_value(ty, text).map_err(|m| ctx(format!("start: {m}")))?)
                 }

@@ -215,6 +215,7 @@ fn start(init: &[u8]) -> Result<Instance> {
         max_event_iterations: r.u64() as usize,
         ..Default::default()
     });
+    let structural: Vec<(u32, i128)> = (0..r.u32()).map(|_| (r.u32(), r.u64() as i128)).collect();
     if !r.ok {
         return Err(Error::system("isolation: a malformed first message"));
     }
@@ -234,8 +235,13 @@ fn start(init: &[u8]) -> Result<Instance> {
             )));
         }
     }
-    let fmu = Fmu::load_with(Path::new(&root), &LoadOptions::default())
+    let mut fmu = Fmu::load_with(Path::new(&root), &LoadOptions::default())
         .map_err(|e| Error::system(format!("{shown}: in the isolated instance's process: {e}")))?;
+    if !structural.is_empty() {
+        fmu = fmu.configured(&structural).map_err(|e| {
+            Error::system(format!("{shown}: in the isolated instance's process: {e}"))
+        })?;
+    }
     match me {
         Some(opts) => fmu.instantiate_me(&name, level, opts),
         None => fmu.instantiate_with_guid(&name, &guid, level),

@@ -211,6 +211,14 @@ impl Remote {
             w.u8((m.solver == crate::Solver::Euler) as u8);
             w.u64(m.max_event_iterations as u64);
         }
+        // The child's FMU gets the same scalar view, its instance the same Configuration Mode.
+        let structural = fmu.structural_values();
+        w.u32(structural.len() as u32);
+        for &(vr, x) in structural {
+            w.u32(vr);
+            // Checked by Fmu::configured: 0..=1e6.
+            w.u64(x as u64);
+        }
         r.exchange(&w.buf, None, |_| ())?;
         Ok(r)
     }

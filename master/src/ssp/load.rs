@@ -242,7 +242,7 @@ fn load_replacement(
             ]
         })
         .flatten()
-        .filter(|v| fmu.md.variable(v).is_none())
+        .filter(|v| fmu.md.variable_or_resizable(v).is_none())
         .collect::<BTreeSet<_>>()
         .into_iter()
         .collect();
@@ -256,7 +256,7 @@ fn load_replacement(
     }
     let mut kept = c.clone();
     kept.connectors
-        .retain(|k| fmu.md.variable(&k.name).is_some());
+        .retain(|k| fmu.md.variable_or_resizable(&k.name).is_some());
     check_connectors(&kept, &fmu).map_err(|e| Error::system(format!("{label}: {e}")))?;
     kept.parameters.retain(|prm| {
         let has = fmu.md.variable(&prm.name).is_some();
@@ -318,7 +318,7 @@ fn connect(
         let fmu = comp_fmu
             .get(el)
             .ok_or_else(|| Error::system(format!("{label}: unknown component \"{el}\"")))?;
-        let v = fmu.md.variable(conn).ok_or_else(|| {
+        let v = fmu.md.variable_or_resizable(conn).ok_or_else(|| {
             Error::system(format!(
                 "{label}: component {el} has no variable \"{conn}\""
             ))
@@ -512,7 +512,7 @@ fn bind_parameters(
 
 fn check_connectors(c: &SsdComponent, fmu: &Fmu) -> Result<()> {
     for con in &c.connectors {
-        let v = fmu.md.variable(&con.name).ok_or_else(|| {
+        let v = fmu.md.variable_or_resizable(&con.name).ok_or_else(|| {
             Error::system(format!(
                 "component {}: connector {} is not a variable of FMU {}",
                 c.name, con.name, fmu.md.model_name

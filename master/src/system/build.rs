@@ -76,9 +76,83 @@ impl SystemBuilder {
     /// Checks everything, instantiates and initializes all instances, and returns the system
     /// at its start time with outputs read and propagated once.
     pub fn build(&self) -> Result<System> {
+        if let Some(b) = self.configured()? {
+            return b.build();
+        }
         let r = self.resolved()?;
         let l = self.layout(&r);
         self.instantiate(r, l)
+    }
+
+    /// Phase 0: the builder whose FMI 3.0 components are [`crate::Fmu::configured`] with the
+    /// structural parameters among the settings (later ones win), so that every name, slot
+    /// and column after this has the arrays' new sizes; `None` if no setting is one.
+    /// Settings that do not resolve here are left to phase 1 (it names them).
+    fn configured(&self) -> Result<Option<SystemBuilder>> {
+        let mut values: Vec<Vec<(u32, i128)>> = vec![Vec::new(); self.components.len()];
+        for (comp, var, s) in &self.settings {
+            let found = if comp.is_empty() {
+                self.resolve(var)
+            } else {
+                self.find(comp, var)
+            };
+            let Ok((c, v)) = found else { continue };
+            let Some(e) = v.fmi3.as_ref().filter(|e| e.structural) else {
+                continue;
+            };
+            let fmu = &self.components[c].1;
+            let full = self.full_name(c, &v.name);
+            let value = match s {
+                Setting::Typed(Value::Integer(x)) => *x,
+                Setting::Typed(Value::Real(x)) if x.fract() == 0.0 && x.abs() < 1e30 => *x as i128,
+                Setting::Typed(other) => {
+                    return Err(Error::system(format!(
+                        "{}: structural parameter {full} = {other:?}: not an integer",
+                        fmu.path.display()
+                    )))
+                }
+                Setting::Text(t) => match parse_value(v.ty, t) {
+                    Ok(Value::Integer(x)) => x,
+                    _ => {
+                        return Err(Error::system(format!(
+                            "{}: structural parameter {full} = {t}: not an integer",
+                            fmu.path.display()
+                        )))
+                    }
+                },
+            };
+            values[c].retain(|&(r, _)| r != e.vr);
+            values[c].push((e.vr, value));
+        }
+        if values.iter().all(Vec::is_empty) {
+            return Ok(None);
+        }
+        let mut b = self.clone();
+        for (c, vals) in values.iter().enumerate() {
+            if vals.is_empty() {
+                continue;
+            }
+            let fmu = &self.components[c].1;
+            let configured = fmu.configured(vals).map_err(|e| match self.single {
+                true => e,
+                false => Error::system(format!("component {}: {e}", self.components[c].0)),
+            })?;
+            b.components[c].1 = configured;
+        }
+        // The configured FMUs hold the values: no second round.
+        let settings = std::mem::take(&mut b.settings);
+        b.settings = settings
+            .into_iter()
+            .filter(|(comp, var, _)| {
+                let found = if comp.is_empty() {
+                    b.resolve(var)
+                } else {
+                    b.find(comp, var)
+                };
+                !found.is_ok_and(|(_, v)| v.fmi3.as_ref().is_some_and(|e| e.structural))
+            })
+            .collect();
+        Ok(Some(b))
     }
 
     /// Phase 1: component names, times, connections, recorded variables, the execution order

@@ -249,8 +249,9 @@ impl SystemBuilder {
             .cloned()
             .ok_or_else(|| {
                 Error::system(format!(
-                    "component {comp} (FMU {}) has no variable \"{var}\"",
-                    self.components[c].1.md.model_name
+                    "component {comp} (FMU {}) has no variable \"{var}\"{}",
+                    self.components[c].1.md.model_name,
+                    sized_by(&self.components[c].1, var)
                 ))
             })?;
         Ok((c, v))
@@ -265,7 +266,12 @@ impl SystemBuilder {
                 .variable(name)
                 .cloned()
                 .map(|v| (0, v))
-                .ok_or_else(|| Error::system(format!("FMU {comp} has no variable \"{name}\"")));
+                .ok_or_else(|| {
+                    Error::system(format!(
+                        "FMU {comp} has no variable \"{name}\"{}",
+                        sized_by(fmu, name)
+                    ))
+                });
         }
         for (i, (comp, _)) in self.components.iter().enumerate() {
             if let Some(var) = name
@@ -293,4 +299,39 @@ impl SystemBuilder {
             format!("{}.{var}", self.components[c].0)
         }
     }
+}
+
+/// Why an element of an array sized by structural parameters (FMI 3.0 section 2.4.7.1) is
+/// missing: the array's size in this run and the parameters' values; empty for other names.
+fn sized_by(fmu: &Fmu, var: &str) -> String {
+    let base = var.split('[').next().unwrap_or(var);
+    let Some((_, params)) = fmu
+        .md
+        .fmi3
+        .as_ref()
+        .and_then(|f| f.sized_by.iter().find(|(n, _)| n == base))
+    else {
+        return String::new();
+    };
+    let prefix = format!("{base}[");
+    let len = fmu
+        .md
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with(&prefix))
+        .count();
+    let values: Vec<String> = params
+        .iter()
+        .map(
+            |p| match fmu.md.variable(p).and_then(|v| v.start.as_ref()) {
+                Some(Value::Integer(n)) => format!("{p} = {n}"),
+                _ => p.clone(),
+            },
+        )
+        .collect();
+    format!(
+        " ({}: {base} has {len} elements, sized by the structural parameter {})",
+        fmu.path.display(),
+        values.join(", ")
+    )
 }

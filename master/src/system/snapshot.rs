@@ -10,7 +10,9 @@ use crate::import::FmuState;
 #[derive(Debug, Clone)]
 pub struct Snapshot {
     system_id: u64,
-    layout: Vec<(String, String)>,
+    /// Per component: name, GUID and structural parameters (FMI 3.0: they size the arrays
+    /// whose values the FMU state holds).
+    layout: Vec<Layout>,
     states: Vec<SavedState>,
     time: f64,
     steps: u64,
@@ -19,6 +21,9 @@ pub struct Snapshot {
     int: (Vec<i128>, Vec<i128>),
     boolean: (Vec<i32>, Vec<i32>),
 }
+
+/// A component as a snapshot knows it: name, GUID, structural parameters.
+type Layout = (String, String, Vec<(u32, i128)>);
 
 #[derive(Debug, Clone)]
 enum SavedState {
@@ -88,10 +93,14 @@ impl System {
         })
     }
 
-    fn layout(&self) -> Vec<(String, String)> {
+    fn layout(&self) -> Vec<Layout> {
         self.comps
             .iter()
-            .map(|c| (c.name.clone(), c.inst.fmu().md.guid.clone()))
+            .map(|c| {
+                let fmu = c.inst.fmu();
+                let structural = fmu.structural_values().to_vec();
+                (c.name.clone(), fmu.md.guid.clone(), structural)
+            })
             .collect()
     }
 
@@ -100,7 +109,8 @@ impl System {
     pub fn restore_state(&mut self, s: &Snapshot) -> Result<()> {
         if s.layout != self.layout() || s.real.0.len() != self.real.out_f.len() {
             return Err(Error::system(
-                "snapshot was taken from a system with other components",
+                "snapshot was taken from a system with other components (or other structural \
+                 parameters)",
             ));
         }
         for (i, st) in s.states.iter().enumerate() {
