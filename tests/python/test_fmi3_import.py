@@ -15,6 +15,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 
 import xcheck
+from test_wheel import json_py, venv  # noqa: F401  (the fixture)
 
 # Small values for the wide integer types, so that this file's float comparisons are exact (the defaults at
 # the ends of the 64-bit ranges: test_fmi3_int64.py, compared as text).
@@ -124,6 +125,44 @@ def test_ssp_parameter_binding_resizes_the_array(tmp_path):
                           check=False)
     line = xcheck.one_error_line(p)
     assert "AllTypes3.fmu" in line and "component a" in line and "y_dyn[4]" in line and "n_dyn = 2" in line, line
+
+
+def test_python_simulate_and_system_resize_the_array(venv, tmp_path):
+    """The package's `simulate(start_values={"n_dyn": 7})` has the seven y_dyn fields (y_dyn[i] = i*time, the C
+    FMU's formula: fmpy cannot configure, see test_structural_parameter_resizes_the_array) and the other fields
+    of fmpy's run bit for bit; a `System` restores a snapshot of the resized arrays, and n_dyn set after
+    initialization is one error naming FMU, variable and value (FMI 3.0 section 2.4.7.4)."""
+    r = json_py(venv, """
+        import json, sys, numpy as np, fmpy, gos_fmi
+        path = sys.argv[1]
+        ours = gos_fmi.simulate(path, start_values={"n_dyn": 7})
+        ref = fmpy.simulate_fmu(path)
+        dyn = [n for n in ours.dtype.names if n.startswith("y_dyn[")]
+        formula = all(np.array_equal(ours[f"y_dyn[{i}]"], i * ours["y_dyn[1]"]) for i in range(1, 8))
+        others = [n for n in ref.dtype.names if n not in ("time", "y_dyn") and ref[n].ndim == 1]
+        same = all(np.array([float(x) for x in ours[n]]).tobytes() == np.array([float(x) for x in ref[n]]).tobytes()
+                   for n in others)
+        with gos_fmi.System(path, stop_time=1.0, start_values={"n_dyn": 7}) as s:
+            s.initialize()
+            s.step()
+            state = s.save_state()
+            s.step()
+            end = [float(x) for x in s.get_values(["y_dyn[7]"])]
+            s.restore_state(state)
+            s.step()
+            again = [float(x) for x in s.get_values(["y_dyn[7]"])]
+            try:
+                s.set_values({"n_dyn": 9})
+                late = ""
+            except Exception as e:
+                late = str(e)
+        print(json.dumps({"dyn": dyn, "formula": formula, "same": same, "others": len(others),
+                          "end": end, "again": again, "late": late}))
+    """, xcheck.test_fmu3("AllTypes3"), cwd=tmp_path)
+    assert r["dyn"] == [f"y_dyn[{i}]" for i in range(1, 8)], r
+    assert r["formula"] and r["same"] and r["others"] > 10, r
+    assert r["end"] == r["again"] == [pytest.approx(7 * 0.2, abs=1e-12)], r
+    assert "AllTypes3.fmu" in r["late"] and "n_dyn = 9" in r["late"], r
 
 
 def test_terminate_simulation_as_fmpy(tmp_path):

@@ -820,8 +820,8 @@ impl Instance {
                     Some(v) if v.start != Some(fmi2_abi::Value::Integer(x)) => {
                         return Err(Error::system(format!(
                             "{}: {}: structural parameter {} = {x}: a structural parameter is set \
-                             before initialization only, in Configuration Mode (set it as a start \
-                             value: --set {}={x}); it is {} in this run",
+                             before initialization only, in Configuration Mode (FMI 3.0 section \
+                             2.3.3): give {}={x} as a start value; it is {} in this run",
                             self.fmu.path.display(),
                             self.name,
                             v.name,
