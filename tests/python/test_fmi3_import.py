@@ -83,6 +83,9 @@ def test_structural_parameter_resizes_the_array(tmp_path):
     xcheck.run_master(["simulate", fmu, "-o", tmp_path / "iso.csv", "--isolate", "all",
                        *_start_args({**starts, "n_dyn": 7}), "-q"])
     assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "iso.csv").read_bytes()
+    # `info` shows the description's size and says where it comes from.
+    info = xcheck.run_master(["info", fmu]).stdout
+    assert "Array y_dyn: 4 elements from the structural parameter n_dyn" in info, info
 
 
 @pytest.mark.parametrize("value, why", [

@@ -180,6 +180,22 @@ fn info(file: &Path) -> master::Result<()> {
             unit
         );
     }
+    // FMI 3.0 section 2.4.7.1: these sizes are the structural parameters' start values; a
+    // start value of the parameter resizes the array in that run.
+    for (array, params) in md.fmi3.iter().flat_map(|f| &f.sized_by) {
+        let len = md
+            .variables
+            .iter()
+            .filter(|v| v.name.starts_with(&format!("{array}[")))
+            .count();
+        w!(
+            out,
+            "Array {array}: {len} elements from the structural parameter {} (its start value; \
+             a start value of {} resizes it)",
+            params.join(", "),
+            params.join(", ")
+        );
+    }
     // Written at once, and a closed pipe (`master info X | head`) is not an error.
     match std::io::Write::write_all(&mut std::io::stdout().lock(), out.as_bytes()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {

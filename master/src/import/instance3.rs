@@ -821,7 +821,7 @@ impl Instance {
                         return Err(Error::system(format!(
                             "{}: {}: structural parameter {} = {x}: a structural parameter is set \
                              before initialization only, in Configuration Mode (FMI 3.0 section \
-                             2.3.3): give {}={x} as a start value; it is {} in this run",
+                             2.3.3): give {}={x} as a start value; it is {} in this run{}",
                             self.fmu.path.display(),
                             self.name,
                             v.name,
@@ -829,6 +829,12 @@ impl Instance {
                             match v.start {
                                 Some(fmi2_abi::Value::Integer(n)) => n.to_string(),
                                 _ => "unset".into(),
+                            },
+                            if v.variability == fmi2_abi::Variability::Tunable {
+                                " (Reconfiguration Mode, where a tunable one may change during \
+                                 the run, is not supported by this master)"
+                            } else {
+                                ""
                             }
                         )));
                     }
