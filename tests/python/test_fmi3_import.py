@@ -80,8 +80,9 @@ def test_structural_parameter_resizes_the_array(tmp_path):
     same = [c for c in theirs if c != "time" and not c.startswith("y_dyn[")] + _dyn(theirs)
     assert len(_dyn(theirs)) == 4
     xcheck.assert_bit_identical(ours, theirs, same, "master", "fmpy")
+    # `--set` is `--start-value`'s other name.
     xcheck.run_master(["simulate", fmu, "-o", tmp_path / "iso.csv", "--isolate", "all",
-                       *_start_args({**starts, "n_dyn": 7}), "-q"])
+                       *_start_args(starts), "--set", "n_dyn=7", "-q"])
     assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "iso.csv").read_bytes()
     # `info` shows the description's size and says where it comes from.
     info = xcheck.run_master(["info", fmu]).stdout

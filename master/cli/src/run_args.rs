@@ -26,8 +26,9 @@ pub struct RunArgs {
     /// and the last one.
     #[arg(long, value_name = "DT", value_parser = positive_arg)]
     pub output_interval: Option<f64>,
-    /// NAME=VALUE set before initialization ends (NAME = variable, or component.variable in a system).
-    #[arg(long = "start-value", value_name = "NAME=VALUE")]
+    /// NAME=VALUE set before initialization ends (NAME = variable, or component.variable in a system;
+    /// an FMI 3.0 structural parameter is set in Configuration Mode, before the others).
+    #[arg(long = "start-value", visible_alias = "set", value_name = "NAME=VALUE")]
     pub start_values: Vec<String>,
     /// Input signals: a CSV with `time` first, then columns named like unconnected inputs
     /// (Real interpolated linearly, Integer and Boolean held).
