@@ -205,3 +205,26 @@ fn components_are_connected_by_the_elements_they_have() {
         "{e}"
     );
 }
+
+/// `fmi3Reset` gives every variable its start value, structural parameters too (FMI 3.0
+/// section 2.3.1): the instance of a configured FMU is configured again, so the next run has
+/// the same seven elements (AllTypes3 refuses a get of nValues 7 from a 4-element array).
+#[test]
+fn an_instance_is_configured_again_after_reset() {
+    let fmu = all_types().configured(&[(210, 7)]).unwrap();
+    assert_eq!(fmu.structural_values(), &[(210, 7)]);
+    let vr = fmu.md.variable("y_dyn[7]").unwrap().value_reference;
+    let mut inst = fmu.instantiate("a", master::LogLevel::Quiet).unwrap();
+    for run in 0..2 {
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        inst.do_step(0.0, 0.5).unwrap();
+        let mut out = [0.0];
+        inst.get_real(&[vr], &mut out).unwrap();
+        assert_eq!(out[0], 3.5, "run {run}");
+        inst.reset().unwrap();
+    }
+    // The unconfigured FMU keeps the description's size.
+    assert!(all_types().md.variable("y_dyn[7]").is_none());
+}
