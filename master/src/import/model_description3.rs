@@ -302,7 +302,17 @@ pub(super) fn parse(
             };
             dims.push(n);
         }
-        let len: usize = dims.iter().product();
+        let len = dims
+            .iter()
+            .try_fold(1usize, |a, &d| a.checked_mul(d))
+            .filter(|&n| sized_by.is_empty() || n as i128 <= MAX_STRUCTURAL_SIZE)
+            .ok_or_else(|| {
+                ctx(format!(
+                    "dimensions {dims:?} (structural parameters {}): more than \
+                     {MAX_STRUCTURAL_SIZE} elements, the largest array this master sizes",
+                    sized_by.join(", ")
+                ))
+            })?;
         let declared = el.attr("declaredType");
         let inherited = |attr: &str| -> Option<&str> {
             el.attr(attr).or_else(|| {
