@@ -198,8 +198,7 @@ fn components_are_connected_by_the_elements_they_have() {
     bad.connect("b", "y_dyn[4]", "a", "u_Float64");
     let e = bad.build().unwrap_err().to_string();
     assert!(
-        e.contains("AllTypes3.fmu")
-            && e.contains("component b")
+        e.contains("component b (FMU AllTypes3)")
             && e.contains("y_dyn[4]")
             && e.contains("n_dyn = 2"),
         "{e}"

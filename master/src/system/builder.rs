@@ -330,9 +330,9 @@ fn sized_by(fmu: &Fmu, var: &str) -> String {
             },
         )
         .collect();
+    // The FMU is named by the caller; its path may be a folder unpacked from an .ssp.
     format!(
-        " ({}: {base} has {len} elements, sized by the structural parameter {})",
-        fmu.path.display(),
+        " ({base} has {len} elements, sized by the structural parameter {})",
         values.join(", ")
     )
 }
