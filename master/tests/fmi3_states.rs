@@ -6,52 +6,26 @@
 
 mod common;
 use common::*;
-use master::{Fmu, IsolateOptions, Isolation, Results, SystemBuilder, Value};
-
-fn run(sys: &mut master::System, n: usize) -> Results {
-    let mut r = Results::new();
-    sys.start_recording(&mut r).unwrap();
-    for _ in 0..n {
-        sys.step().unwrap();
-        sys.record(&mut r).unwrap();
-    }
-    r
-}
+use master::{SystemBuilder, Value};
 
 fn check_restore(isolate: bool) {
-    let p = workspace().join("target/fmu3-test/AllTypes3.fmu");
-    assert!(
-        p.is_file(),
-        "{} is missing: run `cargo xtask fmus3-c`",
-        p.display()
-    );
-    let mut b = SystemBuilder::single_fmu(Fmu::load(&p).unwrap());
+    let mut b = SystemBuilder::single_fmu(all_types3());
     b.stop_time(100.0);
     // The 64-bit defaults lie beyond f64's exact integers (2^53); UInt64's beyond i64.
     b.set_text("u_UInt64=18446744073709551615").unwrap();
     if isolate {
         // The child is the master's executable (it serves isolated instances).
-        let exe = workspace().join("target/release/master");
-        assert!(
-            exe.is_file(),
-            "{} is missing: cargo build --release -p master_cli",
-            exe.display()
-        );
-        b.isolate(IsolateOptions {
-            isolation: Isolation::All,
-            executable: Some(exe),
-            ..Default::default()
-        });
+        b.isolate(isolate_all());
     }
     let mut sys = b.build().unwrap();
     sys.run_steps(3).unwrap();
     let snap = sys.save_state().unwrap();
-    let first = run(&mut sys, 5);
+    let first = run_recorded(&mut sys, 5);
     // An input changed after the snapshot is part of the restored state too.
     sys.set_value("u_Float64", Value::Real(7.5)).unwrap();
     sys.restore_state(&snap).unwrap();
     assert_eq!(sys.steps(), 3);
-    let second = run(&mut sys, 5);
+    let second = run_recorded(&mut sys, 5);
     assert_eq!(first, second);
     // Scalars of each type and array elements continue from step 3: y = u + p*n.
     assert_eq!(first.column("y_Float64").unwrap()[0], 2.5 + 0.1 * 4.0);
@@ -91,8 +65,7 @@ fn snapshot_of_an_isolated_fmi3_fmu_restores_identically() {
 /// holds the exchanged 64-bit values (the system's integer buffers) and the FMU states; after a
 /// restore the same steps give the same exact integers, in process and isolated.
 fn check_connected_restore(isolate: bool) {
-    let p = workspace().join("target/fmu3-test/AllTypes3.fmu");
-    let fmu = Fmu::load(&p).unwrap();
+    let fmu = all_types3();
     let mut b = SystemBuilder::new();
     b.component("a", fmu.clone()).component("b", fmu);
     b.connect("a", "y_Int64", "b", "u_Int64")
@@ -104,18 +77,14 @@ fn check_connected_restore(isolate: bool) {
     );
     b.stop_time(100.0).step_size(0.1);
     if isolate {
-        b.isolate(IsolateOptions {
-            isolation: Isolation::All,
-            executable: Some(workspace().join("target/release/master")),
-            ..Default::default()
-        });
+        b.isolate(isolate_all());
     }
     let mut sys = b.build().unwrap();
     sys.run_steps(3).unwrap();
     let snap = sys.save_state().unwrap();
-    let first = run(&mut sys, 4);
+    let first = run_recorded(&mut sys, 4);
     sys.restore_state(&snap).unwrap();
-    let second = run(&mut sys, 4);
+    let second = run_recorded(&mut sys, 4);
     assert_eq!(first, second);
     let a_u = first.integer_column("a.y_UInt64").unwrap();
     let b_u = first.integer_column("b.y_UInt64").unwrap();

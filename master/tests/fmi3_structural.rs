@@ -8,42 +8,7 @@
 
 mod common;
 use common::*;
-use master::{Fmu, IsolateOptions, Isolation, Results, SystemBuilder, Value};
-use std::sync::Arc;
-
-fn all_types() -> Arc<Fmu> {
-    let p = workspace().join("target/fmu3-test/AllTypes3.fmu");
-    assert!(
-        p.is_file(),
-        "{} is missing: run `cargo xtask fmus3-c`",
-        p.display()
-    );
-    Fmu::load(&p).unwrap()
-}
-
-fn isolated() -> IsolateOptions {
-    let exe = workspace().join("target/release/master");
-    assert!(
-        exe.is_file(),
-        "{} is missing: cargo build --release -p master_cli",
-        exe.display()
-    );
-    IsolateOptions {
-        isolation: Isolation::All,
-        executable: Some(exe),
-        ..Default::default()
-    }
-}
-
-fn run(sys: &mut master::System, n: usize) -> Results {
-    let mut r = Results::new();
-    sys.start_recording(&mut r).unwrap();
-    for _ in 0..n {
-        sys.step().unwrap();
-        sys.record(&mut r).unwrap();
-    }
-    r
-}
+use master::{SystemBuilder, Value};
 
 fn dyn_columns(columns: &[String], prefix: &str) -> Vec<String> {
     columns
@@ -54,11 +19,11 @@ fn dyn_columns(columns: &[String], prefix: &str) -> Vec<String> {
 }
 
 fn single(n_dyn: &str, isolate: bool) -> SystemBuilder {
-    let mut b = SystemBuilder::single_fmu(all_types());
+    let mut b = SystemBuilder::single_fmu(all_types3());
     b.stop_time(1.0).step_size(0.125);
     b.set_text(&format!("n_dyn={n_dyn}")).unwrap();
     if isolate {
-        b.isolate(isolated());
+        b.isolate(isolate_all());
     }
     b
 }
@@ -69,7 +34,7 @@ fn check_resized(isolate: bool) {
     let mut sys = single("7", isolate).build().unwrap();
     let want: Vec<String> = (1..=7).map(|i| format!("y_dyn[{i}]")).collect();
     assert_eq!(dyn_columns(sys.columns(), "y_dyn"), want);
-    let r = run(&mut sys, 4);
+    let r = run_recorded(&mut sys, 4);
     for i in 1..=7 {
         let col = r.column(&format!("y_dyn[{i}]")).unwrap();
         let t = [0.125, 0.25, 0.375, 0.5];
@@ -88,13 +53,13 @@ fn a_structural_parameter_resizes_the_array_in_process() {
 }
 
 #[test]
-fn a_structural_parameter_resizes_the_array_isolated() {
+fn a_structural_parameter_resizes_the_array_isolate_all() {
     check_resized(true);
 }
 
 #[test]
 fn the_start_value_keeps_the_description_size() {
-    let mut sys = SystemBuilder::single_fmu(all_types()).build().unwrap();
+    let mut sys = SystemBuilder::single_fmu(all_types3()).build().unwrap();
     assert_eq!(dyn_columns(sys.columns(), "y_dyn").len(), 4);
     assert_eq!(sys.value("n_dyn").unwrap(), Value::Integer(4));
 }
@@ -146,9 +111,9 @@ fn check_snapshot(isolate: bool) {
     let mut sys = single("7", isolate).build().unwrap();
     sys.run_steps(2).unwrap();
     let snap = sys.save_state().unwrap();
-    let first = run(&mut sys, 3);
+    let first = run_recorded(&mut sys, 3);
     sys.restore_state(&snap).unwrap();
-    let second = run(&mut sys, 3);
+    let second = run_recorded(&mut sys, 3);
     assert_eq!(first, second);
     assert_eq!(
         first.column("y_dyn[7]").unwrap(),
@@ -165,7 +130,7 @@ fn a_snapshot_restores_the_resized_arrays_in_process() {
 }
 
 #[test]
-fn a_snapshot_restores_the_resized_arrays_isolated() {
+fn a_snapshot_restores_the_resized_arrays_isolate_all() {
     check_snapshot(true);
 }
 
@@ -174,7 +139,7 @@ fn a_snapshot_restores_the_resized_arrays_isolated() {
 /// component and the variable.
 #[test]
 fn components_are_connected_by_the_elements_they_have() {
-    let fmu = all_types();
+    let fmu = all_types3();
     let mut b = SystemBuilder::new();
     b.component("a", fmu.clone()).component("b", fmu.clone());
     b.set("a", "n_dyn", Value::Integer(7))
@@ -185,7 +150,7 @@ fn components_are_connected_by_the_elements_they_have() {
     let cols = sys.columns().to_vec();
     assert_eq!(dyn_columns(&cols, "a.y_dyn").len(), 7);
     assert_eq!(dyn_columns(&cols, "b.y_dyn").len(), 2);
-    let r = run(&mut sys, 3);
+    let r = run_recorded(&mut sys, 3);
     // Jacobi: b's input is a's output of the step before: 7*t; y_Float64 = u + 0.1*n.
     let y = r.column("b.y_Float64").unwrap();
     for (k, t) in [0.0, 0.125, 0.25].iter().enumerate() {
@@ -210,7 +175,7 @@ fn components_are_connected_by_the_elements_they_have() {
 /// the same seven elements (AllTypes3 refuses a get of nValues 7 from a 4-element array).
 #[test]
 fn an_instance_is_configured_again_after_reset() {
-    let fmu = all_types().configured(&[(210, 7)]).unwrap();
+    let fmu = all_types3().configured(&[(210, 7)]).unwrap();
     assert_eq!(fmu.structural_values(), &[(210, 7)]);
     let vr = fmu.md.variable("y_dyn[7]").unwrap().value_reference;
     let mut inst = fmu.instantiate("a", master::LogLevel::Quiet).unwrap();
@@ -225,5 +190,5 @@ fn an_instance_is_configured_again_after_reset() {
         inst.reset().unwrap();
     }
     // The unconfigured FMU keeps the description's size.
-    assert!(all_types().md.variable("y_dyn[7]").is_none());
+    assert!(all_types3().md.variable("y_dyn[7]").is_none());
 }

@@ -407,21 +407,6 @@ fn an_ssp_component_runs_as_model_exchange() {
     assert_eq!(u[5], x[4]);
 }
 
-/// The child serving isolated instances: the master's executable.
-fn isolation() -> master::IsolateOptions {
-    let exe = workspace().join("target/release/master");
-    assert!(
-        exe.is_file(),
-        "{} is missing: cargo build --release -p master_cli",
-        exe.display()
-    );
-    master::IsolateOptions {
-        isolation: master::Isolation::All,
-        executable: Some(exe),
-        ..Default::default()
-    }
-}
-
 /// `--isolate`: a Model Exchange instance runs in the child with its integrator, so the rows
 /// (event rows too) are the in-process ones bit for bit, for both solvers, and so are the
 /// errors (a step size below the minimum, a non-converging event iteration).
@@ -438,7 +423,7 @@ fn an_isolated_model_exchange_instance_gives_the_in_process_rows_and_errors() {
             let mut o = opts(solver, starts);
             o.model_exchange.record_events = true;
             let (here, end_here) = run(id, &o);
-            o.isolate = isolation();
+            o.isolate = isolate_all();
             let (there, end_there) = run(id, &o);
             let what = format!("{id} {solver:?}");
             assert_eq!(
@@ -470,7 +455,7 @@ fn an_fmu_error_in_an_isolated_model_exchange_instance_is_named_as_in_process() 
         .instantiate_isolated_as(
             "decay",
             LogLevel::Quiet,
-            &isolation(),
+            &isolate_all(),
             None,
             Some(MeOptions::default()),
         )

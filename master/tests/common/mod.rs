@@ -266,3 +266,40 @@ pub fn assert_steps_repeat_after_restore(fmu: &Path, solver: master::Solver, lab
     let (a, b): (Vec<_>, Vec<_>) = (first.rows().collect(), again.rows().collect());
     assert_eq!(a, b, "{label}");
 }
+
+/// The C test FMU AllTypes3 (every FMI 3.0 type, arrays, a structural parameter), loaded.
+pub fn all_types3() -> std::sync::Arc<master::Fmu> {
+    let p = workspace().join("target/fmu3-test/AllTypes3.fmu");
+    assert!(
+        p.is_file(),
+        "{} is missing: run `cargo xtask fmus3-c`",
+        p.display()
+    );
+    master::Fmu::load(&p).unwrap()
+}
+
+/// Every instance isolated in a child process of the master's executable.
+pub fn isolate_all() -> master::IsolateOptions {
+    let exe = workspace().join("target/release/master");
+    assert!(
+        exe.is_file(),
+        "{} is missing: cargo build --release -p master_cli",
+        exe.display()
+    );
+    master::IsolateOptions {
+        isolation: master::Isolation::All,
+        executable: Some(exe),
+        ..Default::default()
+    }
+}
+
+/// `n` steps of `sys`, each recorded.
+pub fn run_recorded(sys: &mut master::System, n: usize) -> master::Results {
+    let mut r = master::Results::new();
+    sys.start_recording(&mut r).unwrap();
+    for _ in 0..n {
+        sys.step().unwrap();
+        sys.record(&mut r).unwrap();
+    }
+    r
+}
