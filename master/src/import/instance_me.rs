@@ -668,20 +668,27 @@ impl Instance {
         read
     }
 
-    /// A value was set: a history that went past the FMU's time (computed with the old
-    /// values) is no longer the solution there.
-    #[inline]
+    /// A value was set: the BDF's history must not go on as it was (see
+    /// [`Instance::me_history_after_set`]). Inline: for a Co-Simulation instance it is one test
+    /// on the hot path of every set.
+    #[inline(always)]
     pub(super) fn me_values_set(&mut self) {
-        if let Some(me) = self.me.as_deref_mut() {
-            match me.bdf.take() {
-                // A history that went past the FMU's time is no longer the solution there.
-                Some(h) if h.t() != h.at() => {}
-                // A running solver's root finding and Jacobian saw the old values: it starts
-                // anew from its history (as after a restored FMU state).
-                Some(mut h) => me.bdf = Some(History::Saved(Box::new(h.save().0), h.at())),
-                None => {}
-            }
+        if self.me.is_some() {
+            self.me_history_after_set();
         }
+    }
+
+    #[inline(never)]
+    fn me_history_after_set(&mut self) {
+        let me = self.me();
+        me.bdf = match me.bdf.take() {
+            // A history that went past the FMU's time (computed with the old values) is no
+            // longer the solution there.
+            Some(h) if h.t() != h.at() => None,
+            // A running solver's root finding and Jacobian saw the old values: it starts anew
+            // from its history (as after a restored FMU state).
+            h => h.map(History::stopped),
+        };
     }
 
     /// From now on, event rows of these variables (Real, Integer, Boolean value references)

@@ -332,8 +332,16 @@ impl History {
         }
     }
 
-    /// The history to save with an FMU state; a running solver becomes a saved one, so that
-    /// going on and restoring give the same steps.
+    /// The same history without its running solver: the next step starts one from it.
+    pub(super) fn stopped(self) -> History {
+        match self {
+            History::Running(r, at) => History::Saved(Box::new(r.state()), at),
+            saved => saved,
+        }
+    }
+
+    /// The history to save with an FMU state; a running solver stops, so that going on and
+    /// restoring the state give the same steps.
     pub(super) fn save(&mut self) -> (BdfState<V>, f64) {
         if let History::Running(r, at) = self {
             *self = History::Saved(Box::new(r.state()), *at);
