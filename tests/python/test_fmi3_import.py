@@ -128,7 +128,7 @@ def test_ssp_parameter_binding_resizes_the_array(tmp_path):
     p = xcheck.run_master(["simulate", _structural_system(tmp_path / "bad", 2, 4), "-o", tmp_path / "b.csv"],
                           check=False)
     line = xcheck.one_error_line(p)
-    assert "AllTypes3.fmu" in line and "component a" in line and "y_dyn[4]" in line and "n_dyn = 2" in line, line
+    assert "component a (FMU AllTypes3)" in line and "y_dyn[4]" in line and "n_dyn = 2" in line, line
 
 
 def test_python_simulate_and_system_resize_the_array(venv, tmp_path):
