@@ -109,12 +109,24 @@ fn errors_name_the_fmi3_calls() {
     assert!(e.contains("no <CoSimulation> element"), "{e}");
 }
 
+/// A run with `solver` and event rows, every instance in a child process.
+fn isolated(solver: Solver) -> SimulateOptions {
+    SimulateOptions {
+        model_exchange: MeOptions {
+            solver,
+            record_events: true,
+            ..Default::default()
+        },
+        isolate: isolate_all(),
+        ..Default::default()
+    }
+}
+
 /// terminateSimulation of fmi3UpdateDiscreteStates ends the run normally at the event; an event
 /// iteration that never converges is a named error with the rows before; both as the FMI 2.0
 /// faces, in process and isolated.
 #[test]
 fn terminate_and_a_non_converging_event_iteration_name_fmi3_update_discrete_states() {
-    let exe = workspace().join("target/release/master");
     for solver in [Solver::Euler, Solver::Bdf] {
         let (r, end) = run(&me3("TerminateME"), solver, &[]);
         match end.unwrap() {
@@ -136,19 +148,7 @@ fn terminate_and_a_non_converging_event_iteration_name_fmi3_update_discrete_stat
         );
         assert!((r.times().last().unwrap() - 0.3).abs() < 1e-12);
         for id in ["TerminateME", "NoConverge"] {
-            let o = SimulateOptions {
-                model_exchange: MeOptions {
-                    solver,
-                    record_events: true,
-                    ..Default::default()
-                },
-                isolate: master::IsolateOptions {
-                    isolation: master::Isolation::All,
-                    executable: Some(exe.clone()),
-                    ..Default::default()
-                },
-                ..Default::default()
-            };
+            let o = isolated(solver);
             let (_, here) = run(&me3(id), solver, &[]);
             let mut sim = Simulation::prepare(&me3(id), &o).unwrap();
             let there = sim.run(&mut Results::new(), None);
@@ -192,24 +192,10 @@ fn the_bdf_takes_its_jacobian_from_fmi3_get_directional_derivative() {
 /// rows bit for bit.
 #[test]
 fn an_isolated_fmi3_model_exchange_instance_gives_the_in_process_rows() {
-    let exe = workspace().join("target/release/master");
-    assert!(exe.is_file(), "{} is missing", exe.display());
     for id in ["BouncingBall", "Sampled"] {
         for solver in [Solver::Euler, Solver::Bdf] {
             let (here, _) = run(&me3(id), solver, &[]);
-            let o = SimulateOptions {
-                model_exchange: MeOptions {
-                    solver,
-                    record_events: true,
-                    ..Default::default()
-                },
-                isolate: master::IsolateOptions {
-                    isolation: master::Isolation::All,
-                    executable: Some(exe.clone()),
-                    ..Default::default()
-                },
-                ..Default::default()
-            };
+            let o = isolated(solver);
             let mut sim = Simulation::prepare(&me3(id), &o).unwrap();
             let mut there = Results::new();
             assert_eq!(sim.run(&mut there, None).unwrap(), RunEnd::Completed);

@@ -102,23 +102,19 @@ impl SystemBuilder {
             };
             let fmu = &self.components[c].1;
             let full = self.full_name(c, &v.name);
+            let not_an_integer = |shown: String| {
+                Error::system(format!(
+                    "{}: structural parameter {full} = {shown}: not an integer",
+                    fmu.path.display()
+                ))
+            };
             let value = match s {
                 Setting::Typed(Value::Integer(x)) => *x,
                 Setting::Typed(Value::Real(x)) if x.fract() == 0.0 && x.abs() < 1e30 => *x as i128,
-                Setting::Typed(other) => {
-                    return Err(Error::system(format!(
-                        "{}: structural parameter {full} = {other:?}: not an integer",
-                        fmu.path.display()
-                    )))
-                }
+                Setting::Typed(other) => return Err(not_an_integer(format!("{other:?}"))),
                 Setting::Text(t) => match parse_value(v.ty, t) {
                     Ok(Value::Integer(x)) => x,
-                    _ => {
-                        return Err(Error::system(format!(
-                            "{}: structural parameter {full} = {t}: not an integer",
-                            fmu.path.display()
-                        )))
-                    }
+                    _ => return Err(not_an_integer(t.clone())),
                 },
             };
             values[c].retain(|&(r, _)| r != e.vr);
